@@ -1,0 +1,44 @@
+// Whole-group encode and decode: the one entry point the container, the player and the CLI use to turn
+// steps into a group payload and back, for every format. A group holds format_info(f).steps_per_group
+// steps (SPEC §4); payload layout is Layout::Linear for raw and Layout::BlockArray for PVTC/E-PVTC.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "codec/format.h"
+#include "codec/profile.h"
+#include "codec/volume.h"
+
+namespace pvtc {
+
+enum class Quality : uint8_t { Fast = 0, High = 1, Max = 2 };
+std::optional<Quality> parse_quality(std::string_view name);
+std::string_view to_string(Quality q);
+
+struct EncodeOptions {
+  Format format = Format::PVTC;
+  Quality quality = Quality::High;
+  DecodeProfile profile = DecodeProfile::Ideal;  // the decoder the encoder optimises for
+  CccFormula ccc = CccFormula::Exact;            // E-PVTC only
+  bool even_precision = false;                   // PVTC/E-PVTC: even out the R/G/B precision (SPEC §4)
+};
+
+struct DecodeOptions {
+  DecodeProfile profile = DecodeProfile::Ideal;
+  CccFormula ccc = CccFormula::Exact;
+  bool apply_ccc = true;  // E-PVTC: return corrected values (false: the plain colour channels)
+};
+
+// `steps` holds exactly steps_per_group volumes of extent.voxels() bytes (the caller repeats the last
+// real step for padding; see group_step()). Deterministic: the same bytes for any thread count.
+std::vector<uint8_t> encode_group(const EncodeOptions& opt, Extent3 extent,
+                                  std::span<const std::span<const uint8_t>> steps);
+
+// Decodes a payload of group_bytes(format, extent) bytes into steps_per_group volumes of
+// extent.voxels() bytes (padding texels dropped). Throws std::invalid_argument on a size mismatch.
+std::vector<std::vector<uint8_t>> decode_group(Format format, Extent3 extent, std::span<const uint8_t> payload,
+                                               const DecodeOptions& opt);
+
+}  // namespace pvtc

@@ -1,0 +1,39 @@
+// Decode profiles (SPEC §3): the exact integer arithmetic one BC1/BC2 implementation uses for the
+// interpolated palette entries. E0, E1 and alpha are identical in every profile.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace pvtc {
+
+enum class DecodeProfile : uint8_t { Ideal = 0, Llvmpipe = 1, Nvidia = 2, Amd = 3, Intel = 4 };
+
+struct ProfileInfo {
+  DecodeProfile profile;
+  std::string_view name;    // as on the command line: "ideal", "llvmpipe", ...
+  std::string_view source;  // where the arithmetic comes from
+};
+
+inline constexpr ProfileInfo kProfiles[] = {
+    {DecodeProfile::Ideal, "ideal", "Mesa's C decoder, SwiftShader, the dEQP reference"},
+    {DecodeProfile::Llvmpipe, "llvmpipe", "Mesa gallivm lp_bld_format_s3tc.c (Mesa 22.3)"},
+    {DecodeProfile::Nvidia, "nvidia", "NVIDIA Texture Tools evaluatePaletteNV5x, rgbcx"},
+    {DecodeProfile::Amd, "amd", "rgbcx / icbc, read back from an RX 580"},
+    {DecodeProfile::Intel, "intel", "icbc"},
+};
+
+const ProfileInfo& profile_info(DecodeProfile p);
+std::optional<DecodeProfile> parse_profile(std::string_view name);
+inline std::string_view to_string(DecodeProfile p) { return profile_info(p).name; }
+
+// E-PVTC correction formula (SPEC §4).
+enum class CccFormula : uint8_t {
+  Exact = 0,   // v' = v + a*(15/255) - 7/255: correction (k - 7)/255, exactly -7..+8 LSB (default)
+  Thesis = 1,  // v' = v + a/16 - 7/255 (thesis eq. 4.6): correction k/240 - 7/255
+};
+std::optional<CccFormula> parse_ccc(std::string_view name);
+std::string_view to_string(CccFormula f);
+
+}  // namespace pvtc

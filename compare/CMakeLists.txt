@@ -1,0 +1,1 @@
+# compare/: arrives with its issue (see docs/architecture.md).

@@ -1,0 +1,1 @@
+# container/: see container.h

@@ -1,0 +1,82 @@
+// The container file (SPEC §5): one animation in one format, each group's payload optionally compressed
+// by LZO, with an index for seeking and a checksum per group verified on every read. The byte layout is
+// documented in docs/container-format.md. The container does not interpret payloads: a group is bytes.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "codec/format.h"
+#include "codec/group_codec.h"
+#include "codec/volume.h"
+
+namespace pvtc {
+
+// Stage-1 (CPU, lossless) codec applied to each group payload.
+enum class Stage1 : uint8_t { None = 0, Lzo1x1 = 1, Lzo1x999 = 2 };
+std::string_view to_string(Stage1 s);            // "none", "lzo1x-1", "lzo1x-999"
+std::optional<Stage1> parse_stage1(std::string_view name);  // also accepts the CLI names "fast", "best"
+
+struct ContainerHeader {
+  Format format = Format::Raw;
+  Layout layout = Layout::Linear;
+  Stage1 stage1 = Stage1::None;
+  Extent3 extent;    // true size (not padded)
+  Spacing3 spacing;
+  uint32_t steps = 0;  // real steps T; groups = group_count(format, steps)
+  ValueRange range;    // original value range (SPEC §1)
+  // How the payloads were encoded (recorded so decoders apply the matching CCC formula).
+  EncodeOptions encoding;
+};
+
+struct GroupEntry {
+  uint64_t offset = 0;        // from the start of the file
+  uint64_t stored_size = 0;   // bytes on disk (after stage 1)
+  uint64_t decoded_size = 0;  // bytes after stage-1 decompression == group_bytes(format, extent)
+  uint64_t checksum = 0;      // of the stored bytes
+};
+
+class ContainerWriter {
+public:
+  // Nothing appears under `path` until commit(); an earlier file of that name stays intact until then.
+  ContainerWriter(const std::filesystem::path& path, const ContainerHeader& header);
+  ~ContainerWriter();
+  // Groups in order, each of group_bytes(format, extent) bytes; compressed by the header's stage 1.
+  void add_group(std::span<const uint8_t> payload);
+  void commit();  // throws unless exactly group_count(format, steps) groups were added
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+class ContainerReader {
+public:
+  // Validates the header and the index against the file's length; throws FileError naming the problem.
+  static ContainerReader open(const std::filesystem::path& path);
+  ContainerReader(ContainerReader&&) noexcept;
+  ContainerReader& operator=(ContainerReader&&) noexcept;
+  ~ContainerReader();
+
+  const ContainerHeader& header() const;
+  const std::filesystem::path& path() const;
+  uint32_t group_count() const;
+  const GroupEntry& entry(uint32_t group) const;
+  uint64_t file_size() const;
+
+  // The stored bytes of a group, checksum verified (FileError naming the group on mismatch).
+  std::vector<uint8_t> read_stored(uint32_t group) const;
+  // The decoded payload of a group: read, verified, stage-1 decompressed (safe decoder), size checked.
+  std::vector<uint8_t> read_group(uint32_t group) const;
+
+private:
+  struct Impl;
+  explicit ContainerReader(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pvtc

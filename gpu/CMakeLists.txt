@@ -1,0 +1,1 @@
+# gpu/: arrives with its issue (see docs/architecture.md).

@@ -1,0 +1,1 @@
+# reference/: arrives with its issue (see docs/architecture.md).

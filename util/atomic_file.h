@@ -1,0 +1,43 @@
+// Writes a file so that the real name only ever holds a complete file: the bytes go to a temporary
+// name in the same directory, are fsync'ed, and then renamed over the target (SPEC §5). If the writer
+// is destroyed without commit(), or anything fails, the temporary is removed and an earlier file of
+// the target name is left untouched.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+
+namespace pvtc {
+
+class AtomicFile {
+public:
+  explicit AtomicFile(std::filesystem::path target);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void write(std::span<const uint8_t> bytes);
+  void write(const void* data, size_t size) { write({static_cast<const uint8_t*>(data), size}); }
+  // Overwrites bytes already written (e.g. a header patched after the payloads are known).
+  void pwrite(uint64_t offset, std::span<const uint8_t> bytes);
+  uint64_t size() const { return size_; }
+  // fsync, rename over the target, fsync the directory. After this the writer is closed.
+  void commit();
+
+  const std::filesystem::path& target() const { return target_; }
+  const std::filesystem::path& temporary() const { return temp_; }
+
+private:
+  void fail(const std::string& what);
+  std::filesystem::path target_;
+  std::filesystem::path temp_;
+  int fd_ = -1;
+  uint64_t size_ = 0;
+};
+
+// Convenience for small outputs: the whole content at once.
+void write_file_atomic(const std::filesystem::path& target, std::span<const uint8_t> bytes);
+
+}  // namespace pvtc
