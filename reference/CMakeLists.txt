@@ -1,1 +1,24 @@
-# reference/: arrives with its issue (see docs/architecture.md).
+# reference/: the CPU models of the GL path's arithmetic (SPEC §7, §8) and the scene description both
+# renderers share. Depends on codec/ and util/ only.
+
+# The transfer-function presets of data/tf/ are compiled in, so a preset name works from any directory.
+file(GLOB pvtc_tf_presets CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/data/tf/*.json")
+set(PVTC_TF_PRESETS "")
+foreach(preset ${pvtc_tf_presets})
+  get_filename_component(preset_name ${preset} NAME_WE)
+  file(READ ${preset} preset_text)
+  string(APPEND PVTC_TF_PRESETS "    {\"${preset_name}\", R\"pvtc_json(${preset_text})pvtc_json\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${preset})
+endforeach()
+configure_file(transfer_presets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/transfer_presets.cpp @ONLY)
+
+pvtc_add_library(reference
+  SOURCES fixed_point_filter.cpp float_filter.cpp filter_bounds.cpp transfer_table.cpp transfer_function.cpp scene.cpp slice_geometry.cpp
+          ${CMAKE_CURRENT_BINARY_DIR}/transfer_presets.cpp
+  PUBLIC_DEPS pvtc::codec pvtc::util
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+
+pvtc_add_tests(reference_tests
+  SOURCES fixed_point_filter_test.cpp float_filter_test.cpp filter_bounds_test.cpp layer_select_test.cpp output_conversion_test.cpp
+          blend_test.cpp transfer_table_test.cpp transfer_function_test.cpp scene_test.cpp slice_geometry_test.cpp
+  LIBS pvtc::reference)

@@ -1,0 +1,79 @@
+// pvtc gpuinfo: what the headless GL path finds: EGL platform and devices, the GL renderer and version,
+// and the extensions the project cares about.
+#include <cstdio>
+#include <cstdlib>
+
+#include "cli/command.h"
+#include "cli/exit_status.h"
+#include "gpu/context.h"
+#include "util/error.h"
+
+namespace pvtc::cli {
+namespace {
+
+constexpr const char* kRelevant[] = {
+    "GL_EXT_texture_compression_s3tc",  // DXT1/DXT3 upload (PVTC, E-PVTC)
+    "GL_NV_texture_compression_vtc",    // S3TC on GL_TEXTURE_3D in the VTC brick layout (SPEC §4)
+    "GL_KHR_debug",                     // GL errors as exceptions naming the call
+    "GL_ARB_direct_state_access",
+    "GL_ARB_buffer_storage",
+    "GL_ARB_timer_query",
+};
+
+void print_context(const gpu::GlInfo& info) {
+  std::printf("platform:    %s (EGL %s, %s)\n", info.platform.c_str(), info.egl_version.c_str(), info.egl_vendor.c_str());
+  std::printf("vendor:      %s\n", info.vendor.c_str());
+  std::printf("renderer:    %s\n", info.renderer.c_str());
+  std::printf("version:     %s\n", info.version.c_str());
+  std::printf("GLSL:        %s\n", info.glsl_version.c_str());
+  std::printf("extensions:  %zu, of which:\n", info.extensions.size());
+  for (const char* e : kRelevant) std::printf("  %-34s %s\n", e, info.has_extension(e) ? "yes" : "no");
+  if (info.is_llvmpipe()) {
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    std::printf("llvmpipe:    LP_NUM_THREADS=%s (rasteriser threads; default: one per CPU)\n", threads ? threads : "unset");
+  }
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto device = std::make_shared<int>(-1);
+  auto list = std::make_shared<bool>(false);
+  auto all = std::make_shared<bool>(false);
+  app.add_option("--device", *device, "EGL device index (see --list); -1: Mesa's surfaceless platform")
+      ->capture_default_str();
+  app.add_flag("--list", *list, "List the EGL devices and the renderer each one gives");
+  app.add_flag("--all-extensions", *all, "Print every GL extension of the context");
+  return [=] {
+    if (*list) {
+      const auto devices = gpu::list_egl_devices();
+      std::printf("%zu EGL device(s):\n", devices.size());
+      for (const auto& d : devices) {
+        std::string renderer;
+        try {
+          gpu::ContextOptions opt;
+          opt.device = d.index;
+          opt.debug = false;
+          gpu::GlContext ctx(opt);
+          renderer = ctx.info().renderer + ", OpenGL " + ctx.info().version;
+        } catch (const std::exception& e) {
+          renderer = std::string("no OpenGL 4.5 context: ") + e.what();
+        }
+        std::printf("  %d: %s%s%s\n      %s\n", d.index, d.software ? "software (Mesa)" : "hardware",
+                    d.drm_device.empty() ? "" : ", ", d.drm_device.c_str(), renderer.c_str());
+      }
+      return int(kOk);
+    }
+    gpu::ContextOptions opt;
+    opt.device = *device;
+    if (*device < -1) throw UsageError("--device must be -1 (surfaceless) or a device index");
+    gpu::GlContext ctx(opt);
+    print_context(ctx.info());
+    if (*all)
+      for (const auto& e : ctx.info().extensions) std::printf("  %s\n", e.c_str());
+    return int(kOk);
+  };
+}
+
+PVTC_COMMAND(gpuinfo, "gpuinfo", "Show the headless OpenGL context: EGL platform/devices, renderer, extensions", setup);
+
+}  // namespace
+}  // namespace pvtc::cli

@@ -1,0 +1,98 @@
+// pvtc probe: run the driver probes (gpu/probe.h) and report, per case, matches, mismatches and the worst
+// sample against the CPU models of reference/. Exit 0 when every probe passes, 2 otherwise.
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/command.h"
+#include "cli/exit_status.h"
+#include "cli/progress_bar.h"
+#include "gpu/probe.h"
+#include "util/error.h"
+
+namespace pvtc::cli {
+namespace {
+
+nlohmann::json to_json(const gpu::ProbeResult& r) {
+  nlohmann::json j{{"name", r.name}, {"summary", r.summary}, {"passed", r.passed}, {"notes", r.notes}};
+  j["cases"] = nlohmann::json::array();
+  for (const auto& c : r.cases)
+    j["cases"].push_back({{"name", c.name},
+                          {"must_match", c.must_match},
+                          {"samples", c.samples},
+                          {"mismatches", c.mismatches},
+                          {"max_abs_diff", c.max_abs_diff},
+                          {"worst", c.worst}});
+  return j;
+}
+
+void print(const gpu::ProbeResult& r) {
+  std::printf("%s: %s\n", r.name.c_str(), r.summary.c_str());
+  for (const auto& c : r.cases) {
+    std::printf("  %-7s %-58s %8llu samples, %8llu mismatches, max |diff| %d LSB\n", c.must_match ? "[model]" : "[info]",
+                c.name.c_str(), (unsigned long long)c.samples, (unsigned long long)c.mismatches, c.max_abs_diff);
+    if (!c.exact() && c.must_match) std::printf("          worst: %s\n", c.worst.c_str());
+  }
+  for (const auto& n : r.notes) std::printf("  note: %s\n", n.c_str());
+  std::printf("  %s\n\n", r.passed ? "PASS" : "FAILURE");
+}
+
+std::function<int()> setup(CLI::App& app) {
+  struct Args {
+    bool json = false;
+    int device = -1;
+    std::vector<std::string> names;
+    uint32_t samples = 65536;
+    uint64_t seed = 1;
+  };
+  auto a = std::make_shared<Args>();
+  std::string names;
+  for (const auto& p : gpu::probes()) names += (names.empty() ? "" : ", ") + std::string(p.name);
+  app.add_flag("--json", a->json, "Print the results as JSON on stdout");
+  app.add_option("--device", a->device, "EGL device index (pvtc gpuinfo --list); -1: Mesa's surfaceless platform")
+      ->capture_default_str();
+  app.add_option("--probe", a->names, "Run only these probes (repeatable): " + names);
+  app.add_option("--samples", a->samples, "Random samples per case")->capture_default_str()->check(CLI::Range(1u, 1u << 22));
+  app.add_option("--seed", a->seed, "Seed of the random inputs")->capture_default_str();
+  return [a, names] {
+    std::vector<const gpu::ProbeInfo*> chosen;
+    for (const auto& n : a->names) {
+      const gpu::ProbeInfo* p = gpu::find_probe(n);
+      if (!p) throw UsageError("unknown probe '" + n + "' (probes: " + names + ")");
+      chosen.push_back(p);
+    }
+    if (chosen.empty())
+      for (const auto& p : gpu::probes()) chosen.push_back(&p);
+    gpu::ContextOptions opt;
+    opt.device = a->device;
+    gpu::GlContext ctx(opt);
+    if (!a->json)
+      std::printf("renderer: %s, OpenGL %s (%s)\n\n", ctx.info().renderer.c_str(), ctx.info().version.c_str(),
+                  ctx.info().platform.c_str());
+    const Progress progress = terminal_progress();
+    gpu::ProbeOptions po;
+    po.samples = a->samples;
+    po.seed = a->seed;
+    bool all_passed = true;
+    nlohmann::json out{{"renderer", ctx.info().renderer}, {"version", ctx.info().version},
+                       {"platform", ctx.info().platform}, {"probes", nlohmann::json::array()}};
+    for (size_t i = 0; i < chosen.size(); ++i) {
+      report(progress, "probe " + std::string(chosen[i]->name), i, chosen.size());
+      const gpu::ProbeResult r = chosen[i]->run(ctx, po);
+      all_passed = all_passed && r.passed;
+      if (a->json) out["probes"].push_back(to_json(r));
+      else print(r);
+    }
+    report(progress, "probes", chosen.size(), chosen.size());
+    out["passed"] = all_passed;
+    if (a->json) std::printf("%s\n", out.dump(2).c_str());
+    else std::printf("%s\n", all_passed ? "all probes PASS" : "some probes FAILED");
+    return int(all_passed ? kOk : kFailure);
+  };
+}
+
+PVTC_COMMAND(probe, "probe", "Compare the GL driver's filtering, layer selection, blending and S3TC decode with the CPU models",
+             setup);
+
+}  // namespace
+}  // namespace pvtc::cli

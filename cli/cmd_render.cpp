@@ -1,0 +1,109 @@
+// pvtc render: one step of a container file through the GL slice renderer (SPEC §6) into an RGBA8 image.
+#include <chrono>
+#include <cstdio>
+
+#include "cli/command.h"
+#include "cli/exit_status.h"
+#include "compare/image_io.h"
+#include "container/container.h"
+#include "gpu/gl.h"
+#include "gpu/slice_renderer.h"
+#include "gpu/volume_texture.h"
+#include "reference/scene.h"
+#include "reference/transfer_function.h"
+#include "util/error.h"
+
+namespace pvtc::cli {
+namespace {
+
+struct Args {
+  std::string input, output = "render.png", renderer = "gl", tf = "vorticity", layers = "fixed8", ccc;
+  uint32_t step = 0, slices = 0;
+  std::vector<double> rotate{0, 0, 0};
+  double scale = 1.0;
+  std::string size = "512x512";
+  int device = -1;
+};
+
+std::pair<uint32_t, uint32_t> parse_size(const std::string& s) {
+  unsigned w = 0, h = 0;
+  char extra = 0;
+  if (std::sscanf(s.c_str(), "%ux%u%c", &w, &h, &extra) != 2 || w == 0 || h == 0)
+    throw UsageError("--size must be WIDTHxHEIGHT, e.g. 512x512 (got '" + s + "')");
+  return {w, h};
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto a = std::make_shared<Args>();
+  std::string presets;
+  for (const auto& n : reference::transfer_preset_names()) presets += (presets.empty() ? "" : ", ") + n;
+  app.add_option("FILE", a->input, "Container file (pvtc encode/import)")->required()->check(CLI::ExistingFile);
+  app.add_option("-o,--output", a->output, "Output image (PNG, EXR, ...; written atomically)")->capture_default_str();
+  app.add_option("--renderer", a->renderer, "Renderer: gl (the OpenGL slice renderer)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"gl"}));
+  app.add_option("--step", a->step, "Animation step to render")->capture_default_str();
+  app.add_option("--rotate", a->rotate, "View rotation about X, Y, Z in degrees")->expected(3)->capture_default_str();
+  app.add_option("--scale", a->scale, "Orthographic zoom (1: the bounding sphere fills the view)")->capture_default_str();
+  app.add_option("--size", a->size, "Viewport WIDTHxHEIGHT in pixels")->capture_default_str();
+  app.add_option("--slices", a->slices, "View-aligned slices (0: the volume's diagonal in voxels)")->capture_default_str();
+  app.add_option("--tf", a->tf, "Transfer function: a preset (" + presets + ") or a JSON file")->capture_default_str();
+  app.add_option("--layers", a->layers, "PVTC/E-PVTC layer interpolation: fixed8 (as hardware trilinear) or float")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fixed8", "float"}));
+  app.add_option("--ccc", a->ccc, "E-PVTC correction formula: exact or thesis (default: the file's)")
+      ->check(CLI::IsMember({"exact", "thesis"}));
+  app.add_option("--device", a->device, "EGL device index (pvtc gpuinfo --list); -1: Mesa's surfaceless platform")
+      ->capture_default_str();
+  return [a] {
+    const ContainerReader reader = ContainerReader::open(a->input);
+    const ContainerHeader& h = reader.header();
+    if (a->step >= h.steps)
+      throw UsageError("--step " + std::to_string(a->step) + ": " + a->input + " has " + std::to_string(h.steps) +
+                       " steps");
+    const auto [width, height] = parse_size(a->size);
+    reference::SceneParams p;
+    p.rotation_deg = {a->rotate[0], a->rotate[1], a->rotate[2]};
+    p.scale = a->scale;
+    p.width = width;
+    p.height = height;
+    p.slices = a->slices;
+    p.layers = *reference::parse_layer_interpolation(a->layers);
+    p.ccc = a->ccc.empty() ? h.encoding.ccc : *parse_ccc(a->ccc);
+    p.step = a->step;
+    const reference::Scene scene =
+        reference::make_scene(h.extent, h.spacing, reference::resolve_transfer_function(a->tf), p);
+
+    gpu::ContextOptions opt;
+    opt.device = a->device;
+    gpu::GlContext ctx(opt);
+    gpu::GroupTexture texture(ctx, h.format, h.extent);
+    gpu::SliceRenderer renderer(ctx, scene);
+    using clock = std::chrono::steady_clock;
+    const auto ms = [](clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
+    const auto t0 = clock::now();
+    const std::vector<uint8_t> payload = reader.read_group(group_of_step(h.format, a->step));
+    const auto t1 = clock::now();
+    texture.upload(payload);
+    glFinish();  // stage times cross the GPU (SPEC §10)
+    const auto t2 = clock::now();
+    const std::vector<uint8_t> rgba = renderer.render(texture, channel_of_step(h.format, a->step));
+    const auto t3 = clock::now();
+
+    compare::Image image(int(width), int(height), 4, compare::SampleType::u8);
+    for (uint32_t y = 0; y < height; ++y)  // GL's row 0 is the bottom one
+      for (uint32_t x = 0; x < width; ++x)
+        for (int c = 0; c < 4; ++c)
+          image.at(int(x), int(height - 1 - y), c) = float(rgba[(size_t(y) * width + x) * 4 + c]);
+    compare::write_image(a->output, image);
+    std::fprintf(stderr, "%s: step %u, %s, %s\n  load %.1f ms, upload %.1f ms, render %.1f ms (first frame: shader compilation and readback included)\n",
+                 a->output.c_str(), a->step, scene.to_string().c_str(), ctx.info().renderer.c_str(), ms(t1 - t0),
+                 ms(t2 - t1), ms(t3 - t2));
+    return int(kOk);
+  };
+}
+
+PVTC_COMMAND(render, "render", "Render one step of a container file with the OpenGL slice renderer", setup);
+
+}  // namespace
+}  // namespace pvtc::cli

@@ -1,0 +1,191 @@
+#include "gpu/slice_renderer.h"
+
+#include <string>
+
+#include "gpu/gl_error.h"
+#include "util/error.h"
+
+namespace pvtc::gpu {
+namespace {
+
+const char* kVertexShader = R"(#version 450 core
+// One triangle covering the viewport per instance (= slice); the slice index reaches the fragment flat.
+flat out int v_slice;
+void main() {
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+  v_slice = gl_InstanceID;
+}
+)";
+
+// The common part: the volume coordinate from gl_FragCoord (unfused, in the order of
+// reference::volume_coordinate), the inside test, the transfer-function lookup.
+const char* kFragmentHead = R"(#version 450 core
+layout(std430, binding = 0) readonly buffer Slices { vec4 u_base[]; };
+layout(binding = 1) uniform sampler1D u_transfer;
+uniform vec3 u_du;
+uniform vec3 u_dv;
+uniform float u_inv255;   // fp32(1/255): an 8-bit value k as the filter returns it, k * fp32(1/255)
+flat in int v_slice;
+layout(location = 0) out vec4 o_color;
+
+vec3 volume_coordinate() {
+  precise vec3 x = gl_FragCoord.x * u_du;
+  precise vec3 y = gl_FragCoord.y * u_dv;
+  precise vec3 s = u_base[v_slice].xyz + x;
+  precise vec3 v = s + y;
+  return v;
+}
+
+void shade(float value) {   // value: an 8-bit value as k * fp32(1/255) (or the float layer variant)
+  o_color = textureLod(u_transfer, value, 0.0);
+}
+)";
+
+// Raw groups: hardware trilinear on the R8 3D texture.
+const char* kRawMain = R"(
+layout(binding = 0) uniform sampler3D u_volume;
+void main() {
+  precise vec3 v = volume_coordinate();
+  if (any(lessThan(v, vec3(0.0))) || any(greaterThan(v, vec3(1.0)))) discard;
+  shade(textureLod(u_volume, v, 0.0).r);
+}
+)";
+
+// PVTC / E-PVTC groups: bilinear within a layer (hardware), between layers the 8-bit fixed-point weight of
+// hardware trilinear, in integers (SPEC §6, §7). CHANNEL selects the step (one program per channel).
+const char* kArrayMain = R"(
+layout(binding = 0) uniform sampler2DArray u_volume;
+uniform vec2 u_xy_scale;    // true / padded size along x and y
+uniform float u_z_scale;    // fp32(Z * 256)
+uniform int u_layers;       // Z
+uniform int u_fixed_layers; // 1: fixed-point layer weights; 0: float mix
+uniform float u_ccc_scale;  // E-PVTC: fp32(15/255) (exact formula) or 1/16 (thesis), per 8-bit alpha unit
+
+int to8(float x) { return int(round(x * 255.0)); }   // exact: x = k * fp32(1/255)
+
+void main() {
+  precise vec3 v = volume_coordinate();
+  if (any(lessThan(v, vec3(0.0))) || any(greaterThan(v, vec3(1.0)))) discard;
+  precise vec2 st = v.xy * u_xy_scale;
+  precise float zs = v.z * u_z_scale;
+  int u = int(roundEven(zs)) - 128;
+  int i0 = clamp(u >> 8, 0, u_layers - 1);
+  int i1 = clamp((u >> 8) + 1, 0, u_layers - 1);
+  int w = u & 255;
+  vec4 a = textureLod(u_volume, vec3(st, float(i0)), 0.0);
+  vec4 b = textureLod(u_volume, vec3(st, float(i1)), 0.0);
+  float value;
+  if (u_fixed_layers == 1) {
+    int ca = to8(a[CHANNEL]), cb = to8(b[CHANNEL]);
+    int c = ca + ((w * (cb - ca) + 128) >> 8);
+#if EPVTC
+    int aa = to8(a.a), ab = to8(b.a);
+    int k = aa + ((w * (ab - aa) + 128) >> 8);
+    precise float corr = float(k) * u_ccc_scale;
+    precise float sum = float(c) + corr;
+    precise float shifted = sum - 7.0;
+    value = shifted * u_inv255;
+#else
+    value = float(c) * u_inv255;
+#endif
+  } else {
+    float wf = float(w) * (1.0 / 256.0);
+    float c = mix(a[CHANNEL], b[CHANNEL], wf);
+#if EPVTC
+    float k = mix(a.a, b.a, wf);
+    value = c + k * u_ccc_scale - 7.0 * u_inv255;
+#else
+    value = c;
+#endif
+  }
+  shade(value);
+}
+)";
+
+}  // namespace
+
+SliceRenderer::SliceRenderer(GlContext& ctx, const reference::Scene& scene)
+    : ctx_(ctx),
+      scene_(scene),
+      geometry_(reference::slice_geometry(scene)),
+      transfer_(create_texture(GL_TEXTURE_1D)),
+      slices_(create_buffer()),
+      target_(scene.width, scene.height) {
+  if (scene.framebuffer != reference::FramebufferFormat::RGBA8)
+    throw UnsupportedError("the GL slice renderer writes RGBA8 framebuffers only (asked for " +
+                           std::string(reference::to_string(scene.framebuffer)) + ")");
+  PVTC_GL(glTextureStorage1D(transfer_.get(), 1, GL_RGBA8, GLsizei(reference::kTransferTableSize)));
+  PVTC_GL(glPixelStorei(GL_UNPACK_ALIGNMENT, 1));
+  PVTC_GL(glTextureSubImage1D(transfer_.get(), 0, 0, GLsizei(reference::kTransferTableSize), GL_RGBA,
+                              GL_UNSIGNED_BYTE, scene.transfer.data()->data()));
+  PVTC_GL(glTextureParameteri(transfer_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR));
+  PVTC_GL(glTextureParameteri(transfer_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR));
+  PVTC_GL(glTextureParameteri(transfer_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE));
+  PVTC_GL(glTextureParameteri(transfer_.get(), GL_TEXTURE_MAX_LEVEL, 0));
+  std::vector<float> bases;
+  for (const auto& s : geometry_.slices) bases.insert(bases.end(), {s.base[0], s.base[1], s.base[2], 0.0f});
+  PVTC_GL(glNamedBufferStorage(slices_.get(), GLsizeiptr(bases.size() * sizeof(float)), bases.data(), 0));
+  GLuint vao = 0;
+  PVTC_GL(glCreateVertexArrays(1, &vao));
+  vao_ = VertexArray(vao);
+}
+
+const Program& SliceRenderer::program_for(Format format, uint32_t channel) {
+  Program& p = programs_[int(format)][format == Format::Raw ? 0 : channel];
+  if (!p.get()) {
+    std::string fs = kFragmentHead;
+    if (format == Format::Raw) {
+      fs += kRawMain;
+    } else {
+      fs.insert(fs.find('\n') + 1, "#define CHANNEL " + std::to_string(channel) + "\n#define EPVTC " +
+                                       (format == Format::EPVTC ? "1" : "0") + "\n");
+      fs += kArrayMain;
+    }
+    p = build_program(kVertexShader, fs);
+  }
+  return p;
+}
+
+std::vector<uint8_t> SliceRenderer::render(const GroupTexture& texture, uint32_t channel) {
+  const Format f = texture.format();
+  if (channel >= format_info(f).steps_per_group)
+    throw std::invalid_argument("SliceRenderer::render: channel " + std::to_string(channel) + " of a " +
+                                std::string(to_string(f)) + " group");
+  if (texture.extent() != scene_.volume)
+    throw std::invalid_argument("SliceRenderer::render: the texture is " + texture.extent().to_string() +
+                                ", the scene's volume " + scene_.volume.to_string());
+  const GLuint prog = program_for(f, channel).get();
+  target_.bind();
+  PVTC_GL(glDisable(GL_DEPTH_TEST));
+  PVTC_GL(glDisable(GL_DITHER));
+  PVTC_GL(glClearColor(0, 0, 0, 0));
+  PVTC_GL(glClear(GL_COLOR_BUFFER_BIT));
+  PVTC_GL(glEnable(GL_BLEND));
+  PVTC_GL(glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
+  PVTC_GL(glUseProgram(prog));
+  PVTC_GL(glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, slices_.get()));
+  PVTC_GL(glBindTextureUnit(0, texture.id()));
+  PVTC_GL(glBindTextureUnit(1, transfer_.get()));
+  PVTC_GL(glUniform3f(glGetUniformLocation(prog, "u_du"), geometry_.du[0], geometry_.du[1], geometry_.du[2]));
+  PVTC_GL(glUniform3f(glGetUniformLocation(prog, "u_dv"), geometry_.dv[0], geometry_.dv[1], geometry_.dv[2]));
+  PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_inv255"), 1.0f / 255.0f));
+  if (f != Format::Raw) {
+    const Extent3 e = texture.extent(), p = texture.padded();
+    PVTC_GL(glUniform2f(glGetUniformLocation(prog, "u_xy_scale"), float(double(e.x) / p.x), float(double(e.y) / p.y)));
+    PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_z_scale"), float(e.z) * 256.0f));
+    PVTC_GL(glUniform1i(glGetUniformLocation(prog, "u_layers"), GLint(e.z)));
+    PVTC_GL(glUniform1i(glGetUniformLocation(prog, "u_fixed_layers"),
+                        scene_.layers == reference::LayerInterpolation::Fixed8 ? 1 : 0));
+    const float ccc = scene_.ccc == CccFormula::Exact ? float(15.0 / 255.0) : 1.0f / 16.0f;
+    if (f == Format::EPVTC) PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_ccc_scale"), ccc));
+  }
+  PVTC_GL(glBindVertexArray(vao_.get()));
+  PVTC_GL(glDrawArraysInstanced(GL_TRIANGLES, 0, 3, GLsizei(geometry_.slices.size())));
+  PVTC_GL(glBindVertexArray(0));
+  PVTC_GL(glUseProgram(0));
+  PVTC_GL(glDisable(GL_BLEND));
+  return target_.read_rgba8();
+}
+
+}  // namespace pvtc::gpu

@@ -1,0 +1,43 @@
+// The GL slice renderer (SPEC §6): view-aligned slices through one group texture, composited back to front
+// with premultiplied colour, glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA), into an RGBA8 framebuffer.
+// Everything that decides a pixel is reproducible on the CPU with reference/ (docs/gpu.md, "The slice
+// renderer"): each slice is one full-viewport triangle; the fragment computes its volume coordinate from
+// gl_FragCoord and per-slice uniforms (reference/slice_geometry.h) in unfused fp32 and discards outside the
+// volume; the 2D-array path interpolates layers with the 8-bit fixed-point weights in integers.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "gpu/context.h"
+#include "gpu/gl_objects.h"
+#include "gpu/volume_texture.h"
+#include "reference/scene.h"
+#include "reference/slice_geometry.h"
+
+namespace pvtc::gpu {
+
+class SliceRenderer {
+public:
+  // Only FramebufferFormat::RGBA8 is offered for now (UnsupportedError otherwise).
+  SliceRenderer(GlContext& ctx, const reference::Scene& scene);
+  // Renders step `channel` (0..2 for PVTC/E-PVTC, 0 for raw) of the group in `texture`. Returns
+  // width × height RGBA8 pixels, row 0 at the bottom (GL's order; reference/ indexes pixels the same way).
+  std::vector<uint8_t> render(const GroupTexture& texture, uint32_t channel);
+
+  const reference::SliceGeometry& geometry() const { return geometry_; }
+
+private:
+  const Program& program_for(Format format, uint32_t channel);
+
+  GlContext& ctx_;
+  reference::Scene scene_;
+  reference::SliceGeometry geometry_;
+  Texture transfer_;
+  Buffer slices_;
+  RenderTarget target_;
+  VertexArray vao_;
+  Program programs_[3][3];  // [format][channel], built on first use
+};
+
+}  // namespace pvtc::gpu

@@ -1,0 +1,70 @@
+#include "gpu/volume_texture.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "gpu/gl_error.h"
+
+namespace pvtc::gpu {
+
+const GlFormatInfo& gl_format_info(Format f) {
+  static const GlFormatInfo table[] = {
+      {Format::Raw, GL_TEXTURE_3D, GL_R8, false},
+      {Format::PVTC, GL_TEXTURE_2D_ARRAY, 0x83F0 /* GL_COMPRESSED_RGB_S3TC_DXT1_EXT */, true},
+      {Format::EPVTC, GL_TEXTURE_2D_ARRAY, 0x83F2 /* GL_COMPRESSED_RGBA_S3TC_DXT3_EXT */, true},
+  };
+  for (const auto& i : table)
+    if (i.format == f) return i;
+  throw std::invalid_argument("no GL format for format code " + std::to_string(int(f)));
+}
+
+GroupTexture::GroupTexture(GlContext& ctx, Format format, Extent3 extent)
+    : info_(&gl_format_info(format)), extent_(extent), padded_(padded_extent(format, extent)) {
+  const auto bytes = group_bytes(format, extent);
+  if (!bytes || extent.voxels() == 0) throw std::invalid_argument("GroupTexture: bad extent " + extent.to_string());
+  bytes_ = *bytes;
+  if (info_->compressed) ctx.require_extension("GL_EXT_texture_compression_s3tc", "PVTC/E-PVTC textures");
+  texture_ = create_texture(info_->target);
+  PVTC_GL(glTextureStorage3D(texture_.get(), 1, info_->internal_format, GLsizei(padded_.x), GLsizei(padded_.y),
+                             GLsizei(padded_.z)));
+  PVTC_GL(glTextureParameteri(texture_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR));
+  PVTC_GL(glTextureParameteri(texture_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR));
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+    PVTC_GL(glTextureParameteri(texture_.get(), wrap, GL_CLAMP_TO_EDGE));
+  PVTC_GL(glTextureParameteri(texture_.get(), GL_TEXTURE_MAX_LEVEL, 0));
+  for (auto& pbo : pbo_) {
+    pbo = create_buffer();
+    PVTC_GL(glNamedBufferStorage(pbo.get(), GLsizeiptr(bytes_), nullptr, GL_DYNAMIC_STORAGE_BIT));
+  }
+}
+
+void GroupTexture::upload(std::span<const uint8_t> payload) {
+  if (payload.size() != bytes_)
+    throw std::invalid_argument("GroupTexture::upload: " + std::to_string(payload.size()) + " bytes, a " +
+                                std::string(to_string(info_->format)) + " group of " + extent_.to_string() +
+                                " has " + std::to_string(bytes_));
+  const GLuint pbo = pbo_[next_].get();
+  next_ ^= 1;
+  PVTC_GL(glNamedBufferSubData(pbo, 0, GLsizeiptr(bytes_), payload.data()));
+  PVTC_GL(glBindBuffer(GL_PIXEL_UNPACK_BUFFER, pbo));
+  PVTC_GL(glPixelStorei(GL_UNPACK_ALIGNMENT, 1));
+  if (info_->compressed)
+    PVTC_GL(glCompressedTextureSubImage3D(texture_.get(), 0, 0, 0, 0, GLsizei(padded_.x), GLsizei(padded_.y),
+                                          GLsizei(padded_.z), info_->internal_format, GLsizei(bytes_), nullptr));
+  else
+    PVTC_GL(glTextureSubImage3D(texture_.get(), 0, 0, 0, 0, GLsizei(padded_.x), GLsizei(padded_.y),
+                                GLsizei(padded_.z), GL_RED, GL_UNSIGNED_BYTE, nullptr));
+  PVTC_GL(glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0));
+}
+
+std::vector<uint8_t> GroupTexture::read_back() const {
+  std::vector<uint8_t> out(static_cast<size_t>(bytes_));
+  PVTC_GL(glPixelStorei(GL_PACK_ALIGNMENT, 1));
+  if (info_->compressed)
+    PVTC_GL(glGetCompressedTextureImage(texture_.get(), 0, GLsizei(out.size()), out.data()));
+  else
+    PVTC_GL(glGetTextureImage(texture_.get(), 0, GL_RED, GL_UNSIGNED_BYTE, GLsizei(out.size()), out.data()));
+  return out;
+}
+
+}  // namespace pvtc::gpu

@@ -1,0 +1,27 @@
+#include "gpu/volume_texture.h"
+
+#include <random>
+
+#include <catch2/catch.hpp>
+
+#include "gpu/llvmpipe_context_test.h"
+
+using namespace pvtc;
+
+TEST_CASE("group payloads reach the texture byte for byte through the PBOs", "[gl][texture]") {
+  gpu::GlContext& ctx = gpu::test::llvmpipe_context();
+  const Extent3 e{10, 7, 5};
+  std::mt19937 rng(3);
+  for (Format f : {Format::Raw, Format::PVTC, Format::EPVTC}) {
+    gpu::GroupTexture tex(ctx, f, e);
+    CHECK(tex.target() == (f == Format::Raw ? GL_TEXTURE_3D : GL_TEXTURE_2D_ARRAY));
+    CHECK(tex.padded() == padded_extent(f, e));
+    for (int round = 0; round < 3; ++round) {  // both buffers, then the first again
+      std::vector<uint8_t> payload(*group_bytes(f, e));
+      for (auto& b : payload) b = uint8_t(rng());
+      tex.upload(payload);
+      CHECK(tex.read_back() == payload);
+    }
+    CHECK_THROWS_AS(tex.upload(std::vector<uint8_t>(3)), std::invalid_argument);
+  }
+}

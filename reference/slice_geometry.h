@@ -1,0 +1,57 @@
+// Where each fragment of each slice samples the volume (SPEC §6), computed once on the CPU and shared by
+// both renderers so that no triangle set-up, varying interpolation or fused multiply-add decides a pixel.
+//
+// World space: the volume box centred at the origin, size W = (X·sx, Y·sy, Z·sz); normalised volume
+// coordinate v = world / W + 0.5 (texel centres at (i + 0.5) / X). The view rotates the volume by
+// R = Rz(γ)·Ry(β)·Rx(α) (rotation_deg = (α, β, γ)); the viewer looks along −Z of eye space. Orthographic: the
+// bounding sphere (radius ρ = |W|/2) fills the shorter viewport side at scale 1. Slices are planes of
+// constant eye depth d_k = −ρ + (k + 0.5)·2ρ/n, k = 0 (farthest) .. n − 1, drawn in that order.
+// A fragment at gl_FragCoord (fx, fy) = (px + 0.5, py + 0.5) of slice k samples
+//     v = (base_k + fx·du) + fy·dv           (fp32, each operation rounded, never fused)
+// with base_k, du, dv rounded to fp32 from double, and is discarded unless every component is in [0, 1].
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "reference/scene.h"
+
+namespace pvtc::reference {
+
+using Vec3f = std::array<float, 3>;
+
+struct SliceFrame {
+  Vec3f base;  // v at fx = fy = 0
+};
+
+struct SliceGeometry {
+  std::vector<SliceFrame> slices;  // back to front
+  Vec3f du, dv;                    // v per pixel along x and y (the same for every slice)
+  std::array<double, 9> rotation;  // R, row-major: eye = R · world
+  double radius = 0;               // ρ, world units
+  double half_width = 0, half_height = 0;  // eye-space half extents of the viewport
+};
+
+SliceGeometry slice_geometry(const Scene& scene);
+
+// The shader's arithmetic, operation for operation.
+inline Vec3f volume_coordinate(const SliceFrame& s, const Vec3f& du, const Vec3f& dv, uint32_t px, uint32_t py) {
+  const float fx = float(px) + 0.5f, fy = float(py) + 0.5f;
+  Vec3f v;
+  for (int a = 0; a < 3; ++a) {
+    const float x = fx * du[a];
+    const float y = fy * dv[a];
+    const float sx = s.base[a] + x;
+    v[a] = sx + y;
+  }
+  return v;
+}
+
+inline bool inside_volume(const Vec3f& v) {
+  for (float c : v)
+    if (!(c >= 0.0f && c <= 1.0f)) return false;
+  return true;
+}
+
+}  // namespace pvtc::reference
