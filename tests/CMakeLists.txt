@@ -5,3 +5,9 @@ target_include_directories(pvtc_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pvtc_test_main PUBLIC Catch2::Catch2)
 
 add_subdirectory(cli)
+
+# The libraries install with a CMake package config another project can find.
+add_test(NAME install:find_package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer)
+set_tests_properties(install:find_package PROPERTIES LABELS install TIMEOUT 300)

@@ -1,0 +1,71 @@
+// Telling the input formats apart: by content first (magic numbers cannot lie about the kind of file),
+// then by name; a raw layout given by the caller means "read it as raw".
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "io/readers.h"
+#include "util/endian.h"
+#include "util/error.h"
+
+namespace pvtc::io {
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower((unsigned char)c));
+  return s;
+}
+
+uint32_t load_be32(const uint8_t* p) {
+  return (uint32_t(p[0]) << 24) | (uint32_t(p[1]) << 16) | (uint32_t(p[2]) << 8) | uint32_t(p[3]);
+}
+
+}  // namespace
+
+InputKind detect_input(const std::filesystem::path& path, const LoadOptions& opt) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return InputKind::Sequence;
+  if (!std::filesystem::exists(path, ec)) {
+    if (is_sequence_pattern(path)) return InputKind::Sequence;
+    throw FileError(path, "no such file or directory");
+  }
+  if (opt.raw) return InputKind::Raw;
+
+  uint8_t head[352] = {};
+  size_t got = 0;
+  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+    got = std::fread(head, 1, sizeof head, f);
+    std::fclose(f);
+  } else {
+    throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
+  }
+  const std::string name = lower(path.filename().string());
+  if (got >= 7 && std::memcmp(head, "NRRD000", 7) == 0) return InputKind::Nrrd;
+  if (got >= 4 && std::memcmp(head, "PVTC", 4) == 0) return InputKind::Container;
+  if (got >= 2 && head[0] == 0x1f && head[1] == 0x8b) {
+    if (ends_with(name, ".nii.gz")) return InputKind::Nifti;
+    throw FileError(path, "a gzip-compressed file; of compressed inputs only NIfTI (.nii.gz) is read");
+  }
+  bool nifti1 = got >= 348 && (load_le32(head) == 348 || load_be32(head) == 348) &&
+                (std::memcmp(head + 344, "n+1", 4) == 0 || std::memcmp(head + 344, "ni1", 4) == 0);
+  bool nifti2 = got >= 8 && (load_le32(head) == 540 || load_be32(head) == 540) &&
+                (std::memcmp(head + 4, "n+2", 4) == 0 || std::memcmp(head + 4, "ni2", 4) == 0);
+  if (nifti1 || nifti2) return InputKind::Nifti;
+
+  if (ends_with(name, ".nrrd") || ends_with(name, ".nhdr")) return InputKind::Nrrd;
+  if (ends_with(name, ".nii") || ends_with(name, ".hdr")) return InputKind::Nifti;
+  if (ends_with(name, ".pvtc")) return InputKind::Container;
+  if (ends_with(name, ".raw"))
+    throw UsageError(path.string() + ": a headerless raw file; give its layout (--raw-size, --raw-type, ...)");
+  throw FileError(path, "not a recognised format (NRRD, NIfTI-1, PVTC container); for a headerless raw file "
+                        "give its layout (--raw-size, --raw-type, ...)");
+}
+
+}  // namespace pvtc::io

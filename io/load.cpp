@@ -1,0 +1,117 @@
+// The entry points of io/load.h: choose the importer, assemble sequences, normalise to 8 bits.
+#include "io/load.h"
+
+#include <cmath>
+#include <string>
+
+#include "io/readers.h"
+#include "util/error.h"
+
+namespace pvtc::io {
+
+namespace {
+
+// One file (not a sequence) of any kind but the container.
+Loaded read_single(const std::filesystem::path& path, InputKind kind, const LoadOptions& opt,
+                   const Progress& progress) {
+  switch (kind) {
+    case InputKind::Raw: return read_raw(path, *opt.raw, progress);
+    case InputKind::Nrrd: return read_nrrd(path, progress);
+    case InputKind::Nifti: return read_nifti(path, progress);
+    case InputKind::Container:
+    case InputKind::Sequence: break;
+  }
+  throw FileError(path, "a sequence's files must each be a raw, NRRD or NIfTI volume");
+}
+
+Loaded read_sequence(const std::filesystem::path& path, const LoadOptions& opt) {
+  std::vector<std::filesystem::path> files = sequence_files(path);
+  LoadOptions per_file = opt;
+  if (per_file.raw) {
+    if (per_file.raw->steps != 1 && per_file.raw->steps != files.size())
+      throw UsageError(path.string() + ": a sequence of " + std::to_string(files.size()) +
+                       " raw files needs one step per file, not " + std::to_string(per_file.raw->steps));
+    per_file.raw->steps = 1;
+  }
+  Loaded out;
+  std::optional<ValueRange> common_range;
+  for (size_t i = 0; i < files.size(); ++i) {
+    Loaded one = read_single(files[i], detect_input(files[i], per_file), per_file, {});
+    if (one.data.step_count() != 1)
+      throw FileError(files[i], "holds " + std::to_string(one.data.step_count()) +
+                                    " steps; each file of a sequence must hold one step");
+    if (i == 0) {
+      out.data.extent = one.data.extent;
+      out.data.spacing = one.data.spacing;
+      out.data.source_type = one.data.source_type;
+      common_range = one.recorded_range;
+    } else {
+      if (one.data.extent != out.data.extent)
+        throw FileError(files[i], "is " + one.data.extent.to_string() + " voxels, but the sequence's first file " +
+                                      files[0].filename().string() + " is " + out.data.extent.to_string());
+      if (one.recorded_range != common_range) common_range.reset();
+    }
+    out.data.steps.push_back(std::move(one.data.steps[0]));
+    report(opt.progress, "reading files", i + 1, files.size());
+  }
+  out.recorded_range = common_range;
+  return out;
+}
+
+Loaded read_any(const std::filesystem::path& path, const LoadOptions& opt) {
+  InputKind kind = detect_input(path, opt);
+  if (kind == InputKind::Sequence) return read_sequence(path, opt);
+  return read_single(path, kind, opt, opt.progress);
+}
+
+}  // namespace
+
+FloatAnimation load_float(const std::filesystem::path& path, const LoadOptions& opt) {
+  if (detect_input(path, opt) == InputKind::Container) {
+    // A container holds 8-bit codes only: return them in the original units of its recorded range.
+    Animation a = read_container(path, opt.progress);
+    FloatAnimation f;
+    f.extent = a.extent;
+    f.spacing = a.spacing;
+    f.source_type = a.range.source_type;
+    f.steps.resize(a.steps.size());
+    for (size_t t = 0; t < a.steps.size(); ++t) {
+      f.steps[t].resize(a.steps[t].size());
+      for (size_t i = 0; i < a.steps[t].size(); ++i) f.steps[t][i] = float(a.range.to_original(a.steps[t][i]));
+    }
+    return f;
+  }
+  return read_any(path, opt).data;
+}
+
+Animation load_animation(const std::filesystem::path& path, const LoadOptions& opt) {
+  if (detect_input(path, opt) == InputKind::Container) return read_container(path, opt.progress);
+  Loaded l = read_any(path, opt);
+  if (l.data.steps.empty()) throw FileError(path, "holds no steps");
+  // 8-bit input is kept as it is (SPEC §1 normalises wider input only); a file written by
+  // save_nrrd(Animation) also brings back its recorded range.
+  auto are_codes = [&] {
+    for (const auto& s : l.data.steps)
+      for (float v : s)
+        if (!(v >= 0 && v <= 255 && v == std::floor(v))) return false;
+    return true;
+  };
+  if ((l.recorded_range || l.data.source_type == VoxelType::U8) && are_codes()) {
+    Animation a;
+    a.extent = l.data.extent;
+    a.spacing = l.data.spacing;
+    a.range = l.recorded_range.value_or(ValueRange{0, 255, VoxelType::U8});
+    a.steps.resize(l.data.steps.size());
+    for (size_t t = 0; t < l.data.steps.size(); ++t) {
+      a.steps[t].resize(l.data.steps[t].size());
+      for (size_t i = 0; i < l.data.steps[t].size(); ++i) a.steps[t][i] = uint8_t(l.data.steps[t][i]);
+    }
+    return a;
+  }
+  for (const auto& s : l.data.steps)
+    for (float v : s)
+      if (!std::isfinite(v)) throw FileError(path, "holds a NaN or infinite value, which cannot be normalised");
+  return quantize(l.data);
+}
+
+}  // namespace pvtc::io

@@ -1,0 +1,106 @@
+// NIfTI-1 (and NIfTI-2) input through libnifti2: .nii and .nii.gz, 3D or 4D (dim[4] = time), spacing from
+// pixdim[1..3], the scl_slope/scl_inter scaling applied. Sizes are validated from the header before the
+// data is read, and an uncompressed file's length is checked against them.
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include <nifti2_io.h>
+
+#include "io/readers.h"
+#include "io/voxel_convert.h"
+#include "util/checked.h"
+#include "util/error.h"
+
+namespace pvtc::io {
+
+namespace {
+
+struct ImageFreer {
+  void operator()(nifti_image* im) const { nifti_image_free(im); }
+};
+using NiftiImage = std::unique_ptr<nifti_image, ImageFreer>;
+
+std::optional<VoxelType> voxel_type(int datatype) {
+  switch (datatype) {
+    case DT_UINT8: return VoxelType::U8;
+    case DT_INT16: return VoxelType::I16;
+    case DT_UINT16: return VoxelType::U16;
+    case DT_FLOAT32: return VoxelType::F32;
+    case DT_FLOAT64: return VoxelType::F64;
+    default: return std::nullopt;
+  }
+}
+
+double spacing_of(double pixdim) {
+  double s = std::fabs(pixdim);
+  return std::isfinite(s) && s > 0 ? s : 1.0;
+}
+
+}  // namespace
+
+Loaded read_nifti(const std::filesystem::path& path, const Progress& progress) {
+  nifti_set_debug_level(0);
+  NiftiImage im(nifti_image_read(path.c_str(), 0));
+  if (!im) throw FileError(path, "not a readable NIfTI file (the header is invalid or the name lacks .nii/.nii.gz)");
+  auto type = voxel_type(im->datatype);
+  if (!type)
+    throw FileError(path, std::string("NIfTI datatype ") + nifti_datatype_string(im->datatype) + " (" +
+                              std::to_string(im->datatype) + ") is not supported (uint8, int16, uint16, float32, "
+                              "float64 are)");
+  const int64_t ndim = im->dim[0];
+  if (ndim < 1 || ndim > 7) throw FileError(path, "dim[0] = " + std::to_string(ndim) + " is not in 1..7");
+  int64_t d[8] = {ndim, 1, 1, 1, 1, 1, 1, 1};
+  for (int64_t i = 1; i <= ndim; ++i) {
+    d[i] = im->dim[i];
+    if (d[i] < 1 || d[i] > std::numeric_limits<uint32_t>::max())
+      throw FileError(path, "dim[" + std::to_string(i) + "] = " + std::to_string(d[i]) + " is not a usable size");
+  }
+  for (int i = 5; i <= 7; ++i)
+    if (d[i] != 1)
+      throw FileError(path, "dim[" + std::to_string(i) + "] = " + std::to_string(d[i]) +
+                                ": only 3D and 4D (time in dim[4]) images are supported");
+  const Extent3 extent{uint32_t(d[1]), uint32_t(d[2]), uint32_t(d[3])};
+  const uint32_t steps = uint32_t(d[4]);
+  auto data_bytes = checked_product(extent.x, extent.y, extent.z, steps, voxel_bytes(*type));
+  if (!data_bytes || uint64_t(im->nvox) != *checked_product(extent.x, extent.y, extent.z, steps))
+    throw FileError(path, "the header's sizes overflow or disagree with its voxel count");
+
+  if (!nifti_is_gzfile(im->iname) && im->iname_offset >= 0) {
+    int64_t size = nifti_get_filesize(im->iname);
+    auto needed = checked_add(uint64_t(im->iname_offset), *data_bytes);
+    if (size < 0 || !needed || uint64_t(size) != *needed)
+      throw FileError(im->iname, "the header describes " + extent.to_string() + " x " + std::to_string(steps) +
+                                     " step(s) of " + std::string(to_string(*type)) + " at offset " +
+                                     std::to_string(im->iname_offset) + ": " +
+                                     std::to_string(needed ? *needed : 0) + " bytes, the file holds " +
+                                     std::to_string(size));
+  }
+  if (nifti_image_load(im.get()) != 0 || im->data == nullptr)
+    throw FileError(im->iname, "reading the voxels failed (the file is shorter than its header says, or corrupt)");
+
+  Loaded out;
+  FloatAnimation& a = out.data;
+  a.extent = extent;
+  a.spacing = {spacing_of(im->pixdim[1]), spacing_of(im->pixdim[2]), spacing_of(im->pixdim[3])};
+  // Scaled data are real values whatever the stored type; NIfTI says a slope of 0 means "unscaled".
+  const double slope = im->scl_slope, inter = im->scl_inter;
+  const bool scaled = std::isfinite(slope) && slope != 0 && std::isfinite(inter) && (slope != 1 || inter != 0);
+  a.source_type = scaled ? VoxelType::F32 : *type;
+  const auto* bytes = static_cast<const uint8_t*>(im->data);
+  const uint64_t step_bytes = extent.voxels() * voxel_bytes(*type);
+  a.steps.resize(steps);
+  for (uint32_t t = 0; t < steps; ++t) {
+    auto& s = a.steps[t];
+    s.resize(extent.voxels());
+    // libnifti has swapped the data to this host's byte order.
+    convert_to_float(bytes + t * step_bytes, *type, !host_is_little_endian(), s.size(), s.data());
+    if (scaled)
+      for (float& v : s) v = float(slope * double(v) + inter);
+    report(progress, "reading", t + 1, steps);
+  }
+  return out;
+}
+
+}  // namespace pvtc::io

@@ -1,0 +1,131 @@
+#include <catch2/catch.hpp>
+
+#include <zlib.h>
+
+#include "io/fixtures_test.h"
+#include "io/load.h"
+#include "tests/support/temp_dir.h"
+
+using namespace pvtc;
+using namespace pvtc::io;
+using namespace pvtc::io::test;
+using Catch::Matchers::Contains;
+
+namespace {
+
+void write_gzip(const std::filesystem::path& p, const std::vector<uint8_t>& bytes) {
+  gzFile f = gzopen(p.c_str(), "wb");
+  REQUIRE(f != nullptr);
+  REQUIRE(gzwrite(f, bytes.data(), unsigned(bytes.size())) == int(bytes.size()));
+  REQUIRE(gzclose(f) == Z_OK);
+}
+
+// A 4D int16 image 3×2×2 × 3 steps: voxel value 100·t + i - 5, scaled by 2 and shifted by -1.
+NiftiFields fields_4d() {
+  NiftiFields f;
+  int16_t dim[8] = {4, 3, 2, 2, 3, 1, 1, 1};
+  std::copy(dim, dim + 8, f.dim);
+  f.datatype = 4;  // DT_INT16
+  f.bitpix = 16;
+  float pixdim[8] = {1, 0.5f, 0.75f, 2, 1, 1, 1, 1};
+  std::copy(pixdim, pixdim + 8, f.pixdim);
+  f.scl_slope = 2;
+  f.scl_inter = -1;
+  return f;
+}
+
+std::vector<int16_t> values_4d() {
+  std::vector<int16_t> v;
+  for (int t = 0; t < 3; ++t)
+    for (int i = 0; i < 12; ++i) v.push_back(int16_t(100 * t + i - 5));
+  return v;
+}
+
+void check_4d(const FloatAnimation& a) {
+  REQUIRE(a.step_count() == 3);
+  CHECK(a.extent == Extent3{3, 2, 2});
+  CHECK(a.spacing == Spacing3{0.5, 0.75, 2});
+  CHECK(a.source_type == VoxelType::F32);  // scaled values are real-valued
+  auto v = values_4d();
+  for (int t = 0; t < 3; ++t)
+    for (int i = 0; i < 12; ++i) CHECK(a.steps[t][i] == float(2 * v[t * 12 + i] - 1));
+}
+
+}  // namespace
+
+TEST_CASE("a 4D NIfTI-1 .nii with scl_slope and scl_inter") {
+  pvtc::test::TempDir dir;
+  for (bool big : {false, true}) {
+    pvtc::test::write_bytes(dir / "a.nii", nifti1_file(fields_4d(), bytes_of(values_4d(), big), big));
+    check_4d(load_float(dir / "a.nii"));
+  }
+}
+
+TEST_CASE("a 4D NIfTI-1 .nii.gz") {
+  pvtc::test::TempDir dir;
+  write_gzip(dir / "a.nii.gz", nifti1_file(fields_4d(), bytes_of(values_4d())));
+  check_4d(load_float(dir / "a.nii.gz"));
+}
+
+TEST_CASE("3D NIfTI-1 uint8, uint16, float32 and float64 keep their values") {
+  pvtc::test::TempDir dir;
+  NiftiFields f;
+  f.dim[1] = 2;
+  f.dim[2] = 2;
+  f.dim[3] = 1;
+  f.datatype = 2;
+  f.bitpix = 8;
+  pvtc::test::write_bytes(dir / "u8.nii", nifti1_file(f, {0, 10, 200, 255}));
+  auto a = load_float(dir / "u8.nii");
+  CHECK(a.source_type == VoxelType::U8);
+  CHECK(a.steps[0] == std::vector<float>{0, 10, 200, 255});
+  // Only 8-bit data are kept as codes by load_animation; they are not stretched.
+  CHECK(load_animation(dir / "u8.nii").steps[0] == std::vector<uint8_t>{0, 10, 200, 255});
+
+  f.datatype = 512;  // DT_UINT16
+  f.bitpix = 16;
+  pvtc::test::write_bytes(dir / "u16.nii", nifti1_file(f, bytes_of(std::vector<uint16_t>{1, 2, 60000, 65535}, true), true));
+  CHECK(load_float(dir / "u16.nii").steps[0] == std::vector<float>{1, 2, 60000, 65535});
+
+  f.datatype = 16;  // DT_FLOAT32
+  f.bitpix = 32;
+  pvtc::test::write_bytes(dir / "f32.nii", nifti1_file(f, bytes_of(std::vector<float>{-1.5f, 0, 2.25f, 1e20f})));
+  CHECK(load_float(dir / "f32.nii").steps[0] == std::vector<float>{-1.5f, 0, 2.25f, 1e20f});
+
+  f.datatype = 64;  // DT_FLOAT64
+  f.bitpix = 64;
+  pvtc::test::write_bytes(dir / "f64.nii", nifti1_file(f, bytes_of(std::vector<double>{0.5, -2, 3, 4}, true), true));
+  a = load_float(dir / "f64.nii");
+  CHECK(a.source_type == VoxelType::F64);
+  CHECK(a.steps[0] == std::vector<float>{0.5f, -2, 3, 4});
+}
+
+TEST_CASE("a NIfTI file shorter or longer than its header says is a FileError naming it") {
+  pvtc::test::TempDir dir;
+  auto bytes = nifti1_file(fields_4d(), bytes_of(values_4d()));
+  auto cut = bytes;
+  cut.resize(cut.size() - 3);
+  pvtc::test::write_bytes(dir / "cut.nii", cut);
+  CHECK_THAT(file_error_of([&] { load_float(dir / "cut.nii"); }),
+             Contains("cut.nii") && Contains("424 bytes") && Contains("holds 421"));
+  auto extra = bytes;
+  extra.push_back(0);
+  pvtc::test::write_bytes(dir / "extra.nii", extra);
+  CHECK_THAT(file_error_of([&] { load_float(dir / "extra.nii"); }), Contains("extra.nii") && Contains("holds 425"));
+  write_gzip(dir / "cut.nii.gz", cut);
+  CHECK_THAT(file_error_of([&] { load_float(dir / "cut.nii.gz"); }), Contains("cut.nii.gz"));
+}
+
+TEST_CASE("NIfTI files of unsupported shape or type are rejected") {
+  pvtc::test::TempDir dir;
+  NiftiFields f;
+  f.dim[0] = 5;
+  f.dim[5] = 2;
+  pvtc::test::write_bytes(dir / "5d.nii", nifti1_file(f, {1, 2}));
+  CHECK_THAT(file_error_of([&] { load_float(dir / "5d.nii"); }), Contains("5d.nii") && Contains("dim[5]"));
+  NiftiFields g;
+  g.datatype = 8;  // DT_INT32
+  g.bitpix = 32;
+  pvtc::test::write_bytes(dir / "i32.nii", nifti1_file(g, {1, 2, 3, 4}));
+  CHECK_THAT(file_error_of([&] { load_float(dir / "i32.nii"); }), Contains("i32.nii") && Contains("not supported"));
+}

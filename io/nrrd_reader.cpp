@@ -1,0 +1,167 @@
+// NRRD input through teem: 3D files (one step) and 4D files (time = the 4th, slowest axis), attached or
+// detached data, any encoding teem reads. The header is read and validated first (sizes, type, and for
+// attached raw data the file's length), then teem reads the data and its result is checked again.
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "io/readers.h"
+#include "io/teem_support.h"
+#include "io/voxel_convert.h"
+#include "util/checked.h"
+#include "util/error.h"
+
+namespace pvtc::io {
+
+namespace {
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+std::optional<VoxelType> voxel_type(int nrrd_type) {
+  switch (nrrd_type) {
+    case nrrdTypeUChar: return VoxelType::U8;
+    case nrrdTypeShort: return VoxelType::I16;
+    case nrrdTypeUShort: return VoxelType::U16;
+    case nrrdTypeFloat: return VoxelType::F32;
+    case nrrdTypeDouble: return VoxelType::F64;
+    default: return std::nullopt;
+  }
+}
+
+// Checks what the header alone says; returns the voxels of one step and the number of steps.
+std::pair<Extent3, uint32_t> check_header(const std::filesystem::path& path, const Nrrd* n) {
+  if (!voxel_type(n->type))
+    throw FileError(path, std::string("NRRD type '") + airEnumStr(nrrdType, n->type) +
+                              "' is not supported (uint8, int16, uint16, float, double are)");
+  if (n->dim != 3 && n->dim != 4)
+    throw FileError(path, "a 3D or 4D NRRD is needed (x, y, z[, time]); this one has " + std::to_string(n->dim) +
+                              " dimensions");
+  for (unsigned ax = 0; ax < n->dim; ++ax) {
+    if (n->axis[ax].size == 0 || n->axis[ax].size > std::numeric_limits<uint32_t>::max())
+      throw FileError(path, "axis " + std::to_string(ax) + " has the unusable size " +
+                                std::to_string(n->axis[ax].size));
+    int kind = n->axis[ax].kind;
+    if (ax < 3 && kind != nrrdKindUnknown && !nrrdKindIsDomain(kind))
+      throw FileError(path, "axis " + std::to_string(ax) + " is of kind '" + airEnumStr(nrrdKind, kind) +
+                                "', not a spatial axis (only scalar volumes are supported)");
+  }
+  Extent3 e{uint32_t(n->axis[0].size), uint32_t(n->axis[1].size), uint32_t(n->axis[2].size)};
+  uint32_t steps = n->dim == 4 ? uint32_t(n->axis[3].size) : 1;
+  if (!checked_product(e.x, e.y, e.z, steps, nrrdTypeSize[n->type]))
+    throw FileError(path, "the sizes in the header overflow: " + e.to_string() + " x " + std::to_string(steps));
+  return {e, steps};
+}
+
+double axis_spacing(const Nrrd* n, unsigned ax) {
+  double sp = AIR_NAN;
+  double vec[NRRD_SPACE_DIM_MAX];
+  int status = nrrdSpacingCalculate(n, ax, &sp, vec);
+  bool known = status == nrrdSpacingStatusScalarNoSpace || status == nrrdSpacingStatusScalarWithSpace ||
+               status == nrrdSpacingStatusDirection;
+  return known && std::isfinite(sp) && sp > 0 ? sp : 1.0;
+}
+
+std::string key_value(const Nrrd* n, const char* key) {
+  char* text = nrrdKeyValueGet(n, key);
+  std::string s = text ? text : "";
+  std::free(text);
+  return s;
+}
+
+// The type the data had before it was written (save_nrrd records it); nullopt when absent.
+std::optional<VoxelType> recorded_source_type(const std::filesystem::path& path, const Nrrd* n) {
+  std::string s = key_value(n, kKeySourceType);
+  if (s.empty()) return std::nullopt;
+  for (VoxelType t : {VoxelType::U8, VoxelType::I16, VoxelType::U16, VoxelType::F32, VoxelType::F64})
+    if (s == to_string(t)) return t;
+  throw FileError(path, std::string("unknown ") + kKeySourceType + " '" + s + "'");
+}
+
+// The range of the 8-bit codes of a file written by save_nrrd(Animation); nullopt when absent.
+std::optional<ValueRange> recorded_range(const std::filesystem::path& path, const Nrrd* n) {
+  std::string lo_s = key_value(n, kKeyRangeMin), hi_s = key_value(n, kKeyRangeMax);
+  if (lo_s.empty() && hi_s.empty()) return std::nullopt;
+  char* end_lo = nullptr;
+  char* end_hi = nullptr;
+  ValueRange r;
+  r.min = std::strtod(lo_s.c_str(), &end_lo);
+  r.max = std::strtod(hi_s.c_str(), &end_hi);
+  bool ok = !lo_s.empty() && *end_lo == '\0' && !hi_s.empty() && *end_hi == '\0' && std::isfinite(r.min) &&
+            std::isfinite(r.max) && r.min <= r.max;
+  if (!ok)
+    throw FileError(path, "the recorded range '" + lo_s + "'..'" + hi_s + "' (" + kKeyRangeMin + ", " +
+                              kKeyRangeMax + ") is not a valid pair of numbers");
+  r.source_type = recorded_source_type(path, n).value_or(VoxelType::U8);
+  return r;
+}
+
+// Reads the header only, from our own FILE so that for attached raw data the position where the data
+// starts is known and the file's length can be checked against the header before anything is allocated.
+void precheck(const std::filesystem::path& path) {
+  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
+  if (!f) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
+  NrrdOwned n(nrrdNew());
+  NrrdIo nio(nrrdIoStateNew());
+  nio->skipData = AIR_TRUE;
+  std::string dir = path.parent_path().empty() ? "." : path.parent_path().string();
+  nio->path = airStrdup(dir.c_str());
+  if (nrrdRead(n.get(), f.get(), nio.get()) != 0)
+    throw FileError(path, "not a readable NRRD header: " + take_teem_error());
+  auto [extent, steps] = check_header(path, n.get());
+  bool attached = nio->dataFNArr == nullptr || nio->dataFNArr->len == 0;
+  if (attached && nio->encoding == nrrdEncodingRaw && nio->byteSkip == 0 && nio->lineSkip == 0) {
+    off_t data_start = ftello(f.get());
+    std::error_code ec;
+    uint64_t size = std::filesystem::file_size(path, ec);
+    uint64_t needed = *checked_product(extent.x, extent.y, extent.z, steps, nrrdTypeSize[n->type]);
+    if (!ec && data_start >= 0 && size - uint64_t(data_start) != needed)
+      throw FileError(path, "the header describes " + extent.to_string() + " x " + std::to_string(steps) +
+                                " step(s) of " + airEnumStr(nrrdType, n->type) + " = " + std::to_string(needed) +
+                                " bytes of data, the file holds " + std::to_string(size - uint64_t(data_start)) +
+                                " bytes after the header");
+  }
+}
+
+}  // namespace
+
+Loaded read_nrrd(const std::filesystem::path& path, const Progress& progress) {
+  nrrdStateVerboseIO = 0;
+  precheck(path);
+  NrrdOwned n(nrrdNew());
+  if (nrrdLoad(n.get(), path.c_str(), nullptr) != 0)
+    throw FileError(path, "reading the NRRD failed: " + take_teem_error());
+  auto [extent, steps] = check_header(path, n.get());
+  // Validate what teem actually read, not only what the header promised.
+  uint64_t elements = *checked_product(extent.x, extent.y, extent.z, steps);
+  if (n->data == nullptr || nrrdElementNumber(n.get()) != elements)
+    throw FileError(path, "teem returned " + std::to_string(n->data ? nrrdElementNumber(n.get()) : 0) +
+                              " voxels, the header describes " + std::to_string(elements));
+
+  const VoxelType type = *voxel_type(n->type);
+  Loaded out;
+  FloatAnimation& a = out.data;
+  a.extent = extent;
+  a.spacing = {axis_spacing(n.get(), 0), axis_spacing(n.get(), 1), axis_spacing(n.get(), 2)};
+  // An 8-bit file with a recorded range holds codes of that range (load_animation keeps them as they
+  // are); its values as read are the codes themselves, of type uint8.
+  if (type == VoxelType::U8) out.recorded_range = recorded_range(path, n.get());
+  a.source_type = out.recorded_range ? VoxelType::U8 : recorded_source_type(path, n.get()).value_or(type);
+  const auto* bytes = static_cast<const uint8_t*>(n->data);
+  const uint64_t step_bytes = extent.voxels() * voxel_bytes(type);
+  a.steps.resize(steps);
+  for (uint32_t t = 0; t < steps; ++t) {
+    a.steps[t].resize(extent.voxels());
+    // teem has already swapped the data to this host's byte order.
+    convert_to_float(bytes + t * step_bytes, type, !host_is_little_endian(), extent.voxels(), a.steps[t].data());
+    report(progress, "reading", t + 1, steps);
+  }
+  return out;
+}
+
+}  // namespace pvtc::io

@@ -1,0 +1,44 @@
+// The individual importers behind load_float()/load_animation() (io/load.h). Each reads one kind of
+// input completely, validates every size against what the file really holds, and throws FileError
+// naming the file and the problem.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+
+#include "codec/volume.h"
+#include "io/load.h"
+
+namespace pvtc::io {
+
+// What a reader found: the data as float, plus the 8-bit range a file written by save_nrrd(Animation)
+// records (its voxels are then codes of that range, not values to normalise again).
+struct Loaded {
+  FloatAnimation data;
+  std::optional<ValueRange> recorded_range;
+};
+
+Loaded read_raw(const std::filesystem::path& path, const RawLayout& layout, const Progress& progress);
+Loaded read_nrrd(const std::filesystem::path& path, const Progress& progress);
+Loaded read_nifti(const std::filesystem::path& path, const Progress& progress);
+// A container file decoded with the ideal profile (and the CCC formula it was encoded for).
+Animation read_container(const std::filesystem::path& path, const Progress& progress);
+
+// The kinds of input load_float() tells apart.
+enum class InputKind { Raw, Nrrd, Nifti, Container, Sequence };
+
+// Decides by content (magic numbers), then by name; a directory or a name with one printf-style
+// integer conversion that is not itself a file is a sequence. Throws FileError for a missing file.
+InputKind detect_input(const std::filesystem::path& path, const LoadOptions& opt);
+
+// The files of a numbered sequence, in step order: a directory's regular files in natural order
+// (hidden files skipped), or a pattern's files from its first index (0 or 1) up to the first gap.
+std::vector<std::filesystem::path> sequence_files(const std::filesystem::path& path);
+
+// Whether a file name holds one printf-style integer conversion ("%d", "%03d"; "%%" is a literal %).
+bool is_sequence_pattern(const std::filesystem::path& path);
+
+// Natural order: runs of digits compare by value ("step2" < "step10"), the rest byte by byte.
+bool natural_less(const std::string& a, const std::string& b);
+
+}  // namespace pvtc::io
