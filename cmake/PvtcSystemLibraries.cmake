@@ -18,3 +18,12 @@ if(NOT TARGET pvtc_teem)
   target_include_directories(pvtc_teem INTERFACE ${PVTC_TEEM_INCLUDE_DIR})
   target_link_libraries(pvtc_teem INTERFACE ${PVTC_TEEM_LIBRARY})
 endif()
+#  - OpenImageIO: OpenImageIO::OpenImageIO names /usr/include/opencv4 among its include directories, which only
+#    libopencv-dev provides; CMake refuses a missing path, so it is dropped (OIIO's headers need no OpenCV).
+if(TARGET OpenImageIO::OpenImageIO)
+  get_target_property(pvtc_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+  if(pvtc_oiio_includes)
+    list(FILTER pvtc_oiio_includes EXCLUDE REGEX "opencv")
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${pvtc_oiio_includes}")
+  endif()
+endif()

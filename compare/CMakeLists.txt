@@ -1,1 +1,13 @@
-# compare/: arrives with its issue (see docs/architecture.md).
+# compare/: images and image metrics only (SPEC §9). Depends on util/ and OpenImageIO, nothing else.
+pvtc_add_library(compare
+  SOURCES image.cpp image_io.cpp thresholds.cpp metrics.cpp ssim.cpp error_maps.cpp report.cpp
+  PUBLIC_DEPS pvtc::util
+  PRIVATE_DEPS OpenImageIO::OpenImageIO)
+
+pvtc_add_tests(compare_tests
+  SOURCES image_test.cpp metrics_test.cpp ssim_test.cpp error_maps_test.cpp oiio_agreement_test.cpp
+  LIBS pvtc::compare OpenImageIO::OpenImageIO)
+if(TARGET compare_tests)
+  # ssim_test.cpp runs compare/ssim_skimage.py with the system python (/usr/bin/python3, python3-skimage).
+  target_compile_definitions(compare_tests PRIVATE PVTC_COMPARE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endif()

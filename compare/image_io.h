@@ -1,0 +1,26 @@
+// Reading and writing images through OpenImageIO (PNG 8/16-bit, OpenEXR half/float, and whatever else the
+// installed OIIO plugins handle). Samples are taken as stored: alpha is never premultiplied or divided out
+// (OIIO's "oiio:UnassociatedAlpha" on both read and write), and no colour conversion is applied.
+// Errors are pvtc::FileError naming the file. Writes are atomic (util/atomic_file.h): the file goes to a
+// temporary name beside the target and is renamed into place only once complete.
+#pragma once
+
+#include <filesystem>
+
+#include "compare/image.h"
+
+namespace pvtc::compare {
+
+// The first subimage of a 2D file with 1 to 4 channels. 8- and 16-bit unsigned files keep their code values
+// (SampleType u8/u16), half files are recorded as f16, everything else is read as float (f32).
+Image read_image(const std::filesystem::path& path);
+
+// Writes `image` as samples of type `file_type` (converted from the view's code values: integer types are
+// rounded to nearest and clamped). The format follows the extension; a plugin that cannot store the type
+// picks the nearest it can (PNG stores float as 16-bit).
+void write_image(const std::filesystem::path& path, const ConstImageView& image, SampleType file_type);
+inline void write_image(const std::filesystem::path& path, const ConstImageView& image) {
+  write_image(path, image, image.type);
+}
+
+}  // namespace pvtc::compare

@@ -1,0 +1,34 @@
+// The fixed text report of a comparison, in the manner of idiff: mean error, RMS, PSNR, SSIM, the max error
+// with its pixel, channel and both values, per-channel maxima, the pixels over the warn and fail thresholds,
+// the worst blocks, and one last word: PASS, WARNING or FAILURE.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compare/error_maps.h"
+#include "compare/image.h"
+#include "compare/metrics.h"
+
+namespace pvtc::compare {
+
+struct ImageInfo {
+  std::string path;
+  int width = 0, height = 0, channels = 0;
+  SampleType type = SampleType::u8;
+};
+ImageInfo describe(std::string path, const ConstImageView& image);
+
+struct ReportInput {
+  ImageInfo a, b;
+  Metrics metrics;
+  int block = 4;
+  std::vector<BlockRank> worst_blocks;
+};
+
+std::string text_report(const ReportInput& r);
+
+// "%g"-style text of a number with `digits` significant digits; "inf" and "n/a" (NaN) spelled out.
+std::string format_number(double v, int digits = 6);
+
+}  // namespace pvtc::compare
