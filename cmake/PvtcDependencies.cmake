@@ -12,6 +12,15 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(SQUISH IMPORTED_TARGET libsquish)   # benchmark peer only
+# Debian 12's libsquish.pc has an empty prefix, so its include directory is "/include", which does not exist and
+# fails the generate step; squish.h is in /usr/include, a default path.
+if(TARGET PkgConfig::SQUISH)
+  get_target_property(pvtc_squish_includes PkgConfig::SQUISH INTERFACE_INCLUDE_DIRECTORIES)
+  if(pvtc_squish_includes)
+    list(FILTER pvtc_squish_includes EXCLUDE REGEX "^/include$")
+    set_target_properties(PkgConfig::SQUISH PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${pvtc_squish_includes}")
+  endif()
+endif()
 if(PVTC_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(Catch)

@@ -36,8 +36,8 @@ std::optional<Layout> parse_layout(std::string_view name) {
 }
 
 uint32_t group_count(Format f, uint32_t steps) {
-  uint32_t n = format_info(f).steps_per_group;
-  return (steps + n - 1) / n;
+  uint64_t n = format_info(f).steps_per_group;
+  return uint32_t((uint64_t(steps) + n - 1) / n);  // 64-bit: no wrap for steps near 2^32
 }
 
 uint32_t group_step(Format f, uint32_t group, uint32_t channel, uint32_t steps) {

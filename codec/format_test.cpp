@@ -21,6 +21,7 @@ TEST_CASE("groups pad the last group with the last real step", "[codec][format]"
   CHECK(group_step(Format::PVTC, 32, 1, 98) == 97);
   CHECK(group_step(Format::PVTC, 32, 2, 98) == 97);
   CHECK(group_of_step(Format::PVTC, 97) == 32);
+  CHECK(group_count(Format::PVTC, 0xffffffffu) == 0x55555555u);
   CHECK(channel_of_step(Format::PVTC, 97) == 1);
 }
 

@@ -32,21 +32,19 @@ size_t voxel_bytes(VoxelType t) {
   return 0;
 }
 
-void Animation::validate() const {
+namespace {
+template <typename Steps>
+void validate_steps(const Steps& steps, Extent3 extent) {
   for (size_t t = 0; t < steps.size(); ++t)
     if (steps[t].size() != extent.voxels())
       throw std::invalid_argument("step " + std::to_string(t) + " holds " + std::to_string(steps[t].size()) +
                                   " voxels, the extent " + extent.to_string() + " needs " +
                                   std::to_string(extent.voxels()));
 }
+}  // namespace
 
-void FloatAnimation::validate() const {
-  for (size_t t = 0; t < steps.size(); ++t)
-    if (steps[t].size() != extent.voxels())
-      throw std::invalid_argument("step " + std::to_string(t) + " holds " + std::to_string(steps[t].size()) +
-                                  " voxels, the extent " + extent.to_string() + " needs " +
-                                  std::to_string(extent.voxels()));
-}
+void Animation::validate() const { validate_steps(steps, extent); }
+void FloatAnimation::validate() const { validate_steps(steps, extent); }
 
 uint8_t quantize_value(double v, const ValueRange& range) {
   if (!(range.max > range.min)) return 0;

@@ -1,1 +1,8 @@
-# container/: see container.h
+# container/: the container file (container.h), its stage-1 LZO codec and DDS export.
+pvtc_add_library(container
+  SOURCES layout.cpp header_bytes.cpp stage1.cpp writer.cpp reader.cpp write.cpp verify.cpp dds.cpp
+  PUBLIC_DEPS pvtc::codec pvtc::util
+  PRIVATE_DEPS PkgConfig::LZO2 PkgConfig::XXHASH TBB::tbb)
+pvtc_add_tests(container_tests
+  SOURCES container_test.cpp bad_input_test.cpp byte_flip_test.cpp dds_test.cpp
+  LIBS pvtc::container TBB::tbb OpenImageIO::OpenImageIO)

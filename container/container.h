@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -40,6 +41,9 @@ struct GroupEntry {
   uint64_t checksum = 0;      // of the stored bytes
 };
 
+// "group 4 (steps 12-14)": how errors and reports name a group.
+std::string describe_group(const ContainerHeader& h, uint32_t group);
+
 class ContainerWriter {
 public:
   // Nothing appears under `path` until commit(); an earlier file of that name stays intact until then.
@@ -47,6 +51,10 @@ public:
   ~ContainerWriter();
   // Groups in order, each of group_bytes(format, extent) bytes; compressed by the header's stage 1.
   void add_group(std::span<const uint8_t> payload);
+  // A group already through stage 1 (stage1_compress() in container/stage1.h), e.g. compressed on another
+  // thread; decoded_size must be group_bytes(format, extent).
+  void add_stored(std::span<const uint8_t> stored, uint64_t decoded_size);
+  uint32_t groups_added() const;
   void commit();  // throws unless exactly group_count(format, steps) groups were added
 
 private:

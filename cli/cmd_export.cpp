@@ -1,0 +1,49 @@
+// pvtc export: one group's exact payload bytes as a DDS file, for standard texture tools (SPEC §5).
+#include <cstdio>
+
+#include "cli/command.h"
+#include "cli/exit_status.h"
+#include "container/container.h"
+#include "container/dds.h"
+#include "util/error.h"
+
+namespace pvtc::cli {
+namespace {
+
+struct Args {
+  std::string file, output;
+  uint32_t group = 0;
+  bool dx10 = false;
+};
+
+int run(const Args& a) {
+  ContainerReader r = ContainerReader::open(a.file);
+  const ContainerHeader& h = r.header();
+  if (a.group >= r.group_count())
+    throw UsageError("--group " + std::to_string(a.group) + " is out of range: " + a.file + " has groups 0-" +
+                     std::to_string(r.group_count() - 1));
+  if (h.layout == Layout::VtcBricks)
+    throw UnsupportedError(a.file + " holds the VTC brick layout, which DDS files cannot describe");
+  std::vector<uint8_t> payload = r.read_group(a.group);
+  write_dds(a.output, h.format, h.extent, payload, {.dx10 = a.dx10});
+  std::printf("%s: %s of %s, %s %s, %zu payload bytes\n", a.output.c_str(), describe_group(h, a.group).c_str(),
+              a.file.c_str(), a.dx10 ? "DX10 2D array of" : "volume", h.extent.to_string().c_str(), payload.size());
+  return kOk;
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto a = std::make_shared<Args>();
+  app.add_option("file", a->file, "Container file")->required();
+  app.add_option("-g,--group", a->group, "Group to export (group g holds steps 3g..3g+2 for PVTC/E-PVTC)")
+      ->capture_default_str();
+  app.add_flag("--dx10", a->dx10,
+               "Write the DX10 header as a 2D texture array of Z layers (default: a legacy-header volume texture, "
+               "which OpenImageIO reads)");
+  app.add_option("-o,--output", a->output, "Output DDS file")->required();
+  return [a] { return run(*a); };
+}
+
+PVTC_COMMAND(export_dds, "export", "Export one group's payload as a DDS texture", setup);
+
+}  // namespace
+}  // namespace pvtc::cli

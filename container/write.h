@@ -1,0 +1,33 @@
+// Writing whole containers: groups produced and stage-1 compressed on several threads (TBB), written in
+// group order, so the file is byte-identical for any thread count. Only a bounded number of groups is in
+// memory at a time, so a producer that builds each group on demand never needs the whole animation.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "codec/group_codec.h"
+#include "codec/volume.h"
+#include "container/container.h"
+#include "util/progress.h"
+
+namespace pvtc {
+
+// Builds the payload of group g (group_bytes(format, extent) bytes). Called concurrently for different g.
+using GroupProducer = std::function<std::vector<uint8_t>(uint32_t group)>;
+
+// Writes group_count(header.format, header.steps) groups from `produce` atomically to `path`. Progress
+// reports "encode" per group written.
+void write_container(const std::filesystem::path& path, const ContainerHeader& header, const GroupProducer& produce,
+                     const Progress& progress = {});
+
+// The header for an animation encoded with `opt` (layout: linear for raw, block-array otherwise).
+ContainerHeader header_for(const Animation& a, const EncodeOptions& opt, Stage1 stage1);
+
+// An animation into a container: each group from group_step() and encode_group() (codec/group_codec.h).
+void write_animation(const std::filesystem::path& path, const Animation& a, const EncodeOptions& opt, Stage1 stage1,
+                     const Progress& progress = {});
+
+}  // namespace pvtc
