@@ -9,13 +9,11 @@
 
 #include "codec/format.h"
 #include "codec/profile.h"
+#include "codec/quality.h"
 #include "codec/volume.h"
 
 namespace pvtc {
 
-enum class Quality : uint8_t { Fast = 0, High = 1, Max = 2 };
-std::optional<Quality> parse_quality(std::string_view name);
-std::string_view to_string(Quality q);
 
 struct EncodeOptions {
   Format format = Format::PVTC;
@@ -40,5 +38,10 @@ std::vector<uint8_t> encode_group(const EncodeOptions& opt, Extent3 extent,
 // extent.voxels() bytes (padding texels dropped). Throws std::invalid_argument on a size mismatch.
 std::vector<std::vector<uint8_t>> decode_group(Format format, Extent3 extent, std::span<const uint8_t> payload,
                                                const DecodeOptions& opt);
+
+// The same into caller-owned buffers: `out` holds steps_per_group spans of extent.voxels() bytes each
+// (no allocation; the player's and the benchmark's path). Parallel over z (TBB).
+void decode_group_into(Format format, Extent3 extent, std::span<const uint8_t> payload, const DecodeOptions& opt,
+                       std::span<const std::span<uint8_t>> out);
 
 }  // namespace pvtc

@@ -1,0 +1,77 @@
+// pvtc decode: a container's groups decoded under a decode profile (SPEC §3) and written as NRRD;
+// E-PVTC values are CCC-corrected with the formula recorded in the file unless --no-ccc.
+#include <cstdio>
+
+#include "cli/command.h"
+#include "cli/exit_status.h"
+#include "cli/progress_bar.h"
+#include "codec/group_codec.h"
+#include "container/container.h"
+#include "io/load.h"
+#include "util/error.h"
+
+namespace pvtc::cli {
+namespace {
+
+struct Args {
+  std::string input, output;
+  std::string profile = "auto";
+  bool no_ccc = false;
+};
+
+int run(const Args& a) {
+  ContainerReader r = ContainerReader::open(a.input);
+  const ContainerHeader& h = r.header();
+  DecodeOptions d;
+  if (a.profile == "auto") {
+    d.profile = h.encoding.profile;
+  } else {
+    auto p = parse_profile(a.profile);
+    if (!p) throw UsageError("--profile must be auto, ideal, llvmpipe, nvidia, amd or intel, not '" + a.profile + "'");
+    d.profile = *p;
+  }
+  d.ccc = h.encoding.ccc;
+  d.apply_ccc = !a.no_ccc;
+
+  Animation out;
+  out.extent = h.extent;
+  out.spacing = h.spacing;
+  out.range = h.range;
+  out.steps.reserve(h.steps);
+  const Progress progress = terminal_progress();
+  for (uint32_t g = 0; g < r.group_count(); ++g) {
+    const std::vector<uint8_t> payload = r.read_group(g);
+    std::vector<std::vector<uint8_t>> steps;
+    try {
+      steps = decode_group(h.format, h.extent, payload, d);
+    } catch (const std::invalid_argument& e) {
+      throw FileError(a.input, "group " + std::to_string(g) + ": " + e.what());
+    }
+    for (auto& s : steps)
+      if (out.steps.size() < h.steps) out.steps.push_back(std::move(s));
+    report(progress, "decoding", g + 1, r.group_count());
+  }
+  io::save_nrrd(a.output, out);
+  std::printf("%s: %u steps of %s decoded under the %s profile%s\n", a.output.c_str(), out.step_count(),
+              h.extent.to_string().c_str(), std::string(to_string(d.profile)).c_str(),
+              h.format == Format::EPVTC ? (d.apply_ccc ? (", CCC " + std::string(to_string(d.ccc))).c_str()
+                                                       : ", CCC not applied")
+                                        : "");
+  return kOk;
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto a = std::make_shared<Args>();
+  app.add_option("input", a->input, "Container file (.pvtc)")->required();
+  app.add_option("-o,--output", a->output, "Output NRRD (3D for one step, 4D with time slowest)")->required();
+  app.add_option("--profile", a->profile,
+                 "Decode profile: ideal, llvmpipe, nvidia, amd, intel, or auto (the one the file was encoded for)")
+      ->capture_default_str();
+  app.add_flag("--no-ccc", a->no_ccc, "E-PVTC: write the plain colour channels, without the CCC correction");
+  return [a] { return run(*a); };
+}
+
+PVTC_COMMAND(decode, "decode", "Decode a container to NRRD under a decode profile (E-PVTC corrected)", setup);
+
+}  // namespace
+}  // namespace pvtc::cli

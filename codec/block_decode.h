@@ -1,0 +1,26 @@
+// BC1/BC2 block decoders and whole-group texel decoding (SPEC §2), bit-exact for every decode profile.
+// Blocks are read by assembling little-endian bytes, never by casting pointers. Thread-safe.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "codec/format.h"
+#include "codec/profile.h"
+#include "codec/rgba8.h"
+#include "codec/volume.h"
+
+namespace pvtc {
+
+// The 16 texels (i = 4·row + col) of an 8-byte BC1 block; alpha is 255 (GL RGB DXT1: black is opaque).
+void decode_bc1_block(const uint8_t* block8, DecodeProfile p, Rgba8 out[16]);
+// The 16 texels of a 16-byte BC2 block: colour always in 4-colour mode, a8 = 17·a4.
+void decode_bc2_block(const uint8_t* block16, DecodeProfile p, Rgba8 out[16]);
+
+// The texels of one group payload at padded_extent(f, extent), x fastest, then y, then z: what the GPU
+// samples. Raw: r = voxel, g = b = 0, a = 255. Parallel over layers (TBB); throws std::invalid_argument
+// if the payload is not group_bytes(f, extent) long.
+std::vector<Rgba8> decode_group_texels(Format f, Extent3 extent, std::span<const uint8_t> payload, DecodeProfile p);
+
+}  // namespace pvtc

@@ -1,0 +1,100 @@
+#include "codec/palette.h"
+
+#include <cstdlib>
+
+namespace pvtc {
+
+namespace {
+
+// Each profile of SPEC §3 is one function: raw fields and expanded endpoints of one channel in, the
+// interpolated entries out. `/` truncates and `>>` floors, exactly as in the table.
+constexpr ChannelEntries ideal(int, int, int e0, int e1, int) {
+  return {uint8_t((2 * e0 + e1) / 3), uint8_t((e0 + 2 * e1) / 3), uint8_t((e0 + e1) / 2)};
+}
+
+constexpr ChannelEntries llvmpipe(int, int, int e0, int e1, int) {
+  int d = e1 - e0;
+  return {uint8_t(e0 + ((85 * d) >> 8)), uint8_t(e0 + ((170 * d) >> 8)), uint8_t((e0 + e1 + 1) >> 1)};
+}
+
+constexpr ChannelEntries nvidia(int v0, int v1, int e0, int e1, int bits) {
+  if (bits == 5)  // R and B: from the raw 5-bit fields
+    return {uint8_t(((2 * v0 + v1) * 22) / 8), uint8_t(((v0 + 2 * v1) * 22) / 8), uint8_t(((v0 + v1) * 33) / 8)};
+  // G: from the expanded endpoints; P3 swaps the roles of E0 and E1
+  auto lerp = [](int a, int b, int k) { int d = b - a; return uint8_t((256 * a + d / 4 + 128 + k * d) / 256); };
+  return {lerp(e0, e1, 80), lerp(e1, e0, 80), lerp(e0, e1, 128)};
+}
+
+constexpr ChannelEntries amd(int, int, int e0, int e1, int) {
+  return {uint8_t((43 * e0 + 21 * e1 + 32) >> 6), uint8_t((21 * e0 + 43 * e1 + 32) >> 6),
+          uint8_t((e0 + e1 + 1) >> 1)};
+}
+
+constexpr ChannelEntries intel(int, int, int e0, int e1, int) {
+  return {uint8_t((171 * e0 + 85 * e1 + 128) >> 8), uint8_t((85 * e0 + 171 * e1 + 128) >> 8),
+          uint8_t((128 * e0 + 128 * e1 + 128) >> 8)};
+}
+
+using ProfileFn = ChannelEntries (*)(int v0, int v1, int e0, int e1, int bits);
+
+constexpr ProfileFn profile_fn(DecodeProfile p) {
+  switch (p) {
+    case DecodeProfile::Ideal: return ideal;
+    case DecodeProfile::Llvmpipe: return llvmpipe;
+    case DecodeProfile::Nvidia: return nvidia;
+    case DecodeProfile::Amd: return amd;
+    case DecodeProfile::Intel: return intel;
+  }
+  return ideal;  // unreachable for valid enum values; profile_info() rejects others at parse time
+}
+
+constexpr int exp_bits(int v, int bits) { return bits == 5 ? (v << 3) | (v >> 2) : (v << 2) | (v >> 4); }
+
+constexpr ChannelEntries entries(DecodeProfile p, int v0, int v1, int bits) {
+  return profile_fn(p)(v0, v1, exp_bits(v0, bits), exp_bits(v1, bits), bits);
+}
+
+constexpr detail::EntryTables make_tables() {
+  detail::EntryTables t{};
+  static_assert(std::size(kProfiles) == 5);
+  for (int p = 0; p < 5; ++p) {
+    for (int a = 0; a < 32; ++a)
+      for (int b = 0; b < 32; ++b) t.t5[p][a * 32 + b] = entries(DecodeProfile(p), a, b, 5);
+    for (int a = 0; a < 64; ++a)
+      for (int b = 0; b < 64; ++b) t.t6[p][a * 64 + b] = entries(DecodeProfile(p), a, b, 6);
+  }
+  return t;
+}
+
+}  // namespace
+
+// Constant-initialised (no static-initialisation order to worry about).
+constexpr detail::EntryTables detail::kEntryTables = make_tables();
+
+ChannelEntries channel_entries(DecodeProfile p, int v0, int v1, int bits) { return entries(p, v0, v1, bits); }
+
+std::array<Rgba8, 4> bc1_palette(uint16_t c0, uint16_t c1, DecodeProfile p, bool dxt3) {
+  const int f0[3] = {r5_of(c0), g6_of(c0), b5_of(c0)};
+  const int f1[3] = {r5_of(c1), g6_of(c1), b5_of(c1)};
+  const int bits[3] = {5, 6, 5};
+  const bool four = dxt3 || c0 > c1;
+  uint8_t ch[3][4];
+  for (int c = 0; c < 3; ++c) {
+    ChannelEntries e = channel_entries_lut(p, f0[c], f1[c], bits[c]);
+    ch[c][0] = uint8_t(expand_bits(f0[c], bits[c]));
+    ch[c][1] = uint8_t(expand_bits(f1[c], bits[c]));
+    ch[c][2] = four ? e.p2 : e.mid;
+    ch[c][3] = four ? e.p3 : 0;  // 3-colour mode: entry 3 is black
+  }
+  std::array<Rgba8, 4> out;
+  for (int i = 0; i < 4; ++i) out[i] = {ch[0][i], ch[1][i], ch[2][i], 255};
+  return out;
+}
+
+bool within_d3d11_bound(int decoded, int reference, int e0, int e1) {
+  if (reference == 0 || reference == 255) return decoded == reference;
+  // |d - r| / 255 < 1/255 + 0.03 |e0 - e1| / 255  ⇔  100 |d - r| < 100 + 3 |e0 - e1| (exact in integers)
+  return 100 * std::abs(decoded - reference) < 100 + 3 * std::abs(e0 - e1);
+}
+
+}  // namespace pvtc

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# End-to-end test of `pvtc decode` and `pvtc quality` (docs/codec.md) on top of generate and encode:
+# exit statuses, decode/quality consistency, the CCC effect, JSON. Usage: codec.sh PATH/TO/pvtc
+# Needs /usr/bin/python3 (JSON parsing).
+set -u
+pvtc=$(realpath "${1:?usage: codec.sh PATH/TO/pvtc}")
+[[ -x $pvtc ]] || { echo "FAIL: $pvtc is not an executable"; exit 1; }
+command -v /usr/bin/python3 >/dev/null || { echo "FAIL: /usr/bin/python3 is missing"; exit 1; }
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+cd "$dir"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+run() {  # run STATUS ARGS...: pvtc ARGS, output in out.txt/err.txt, exit status checked
+  local want=$1; shift
+  "$pvtc" "$@" >out.txt 2>err.txt
+  local got=$?
+  [[ $got == "$want" ]] || { fail "pvtc $* exited $got, expected $want"; cat out.txt err.txt; }
+}
+json() { /usr/bin/python3 -c "import json,sys; d=json.load(open('$1')); print($2)"; }
+
+# 7 steps of 21x18x7: x and y not multiples of 4 (padding), T not a multiple of 3 (a padded group)
+run 0 generate vortex --size 21x18x7 --steps 7 -o v.nrrd
+run 0 generate vortex --size 21x18x7 --steps 6 -o v6.nrrd
+run 0 encode v.nrrd -f pvtc -o p.pvtc
+run 0 encode v.nrrd -f epvtc -o e.pvtc
+run 0 encode v.nrrd -f epvtc --ccc thesis --profile llvmpipe -o et.pvtc
+run 0 encode v.nrrd -f raw -o r.pvtc
+
+# quality: one row per real step, a channel summary, sane PSNR, JSON
+for f in p e et; do
+  run 0 quality $f.pvtc --original v.nrrd --json
+  cp out.txt $f.json
+  [[ $(json $f.json "len(d['steps'])") == 7 ]] || fail "$f: quality reports $(json $f.json "len(d['steps'])") steps, not 7"
+  [[ $(json $f.json "sorted(d['channels'])") == "['B', 'G', 'R']" ]] || fail "$f: channel summary missing"
+  [[ $(json $f.json "d['overall']['psnr'] > 25") == True ]] || fail "$f: overall PSNR $(json $f.json "d['overall']['psnr']")"
+  [[ $(json $f.json "'psnr_jitter_db' in d['flicker']") == True ]] || fail "$f: no flicker figure"
+done
+[[ $(json et.json "d['profile'] + ' ' + d['ccc']") == "llvmpipe thesis" ]] || fail "the recorded profile/CCC are not used"
+# E-PVTC corrects: better than PVTC, and better than its own colour without the CCC
+run 0 quality e.pvtc --original v.nrrd --no-ccc --json
+cp out.txt en.json
+[[ $(json e.json "d['overall']['psnr'] > $(json p.json "d['overall']['psnr']")") == True ]] || fail "E-PVTC is not above PVTC"
+[[ $(json e.json "d['overall']['rmse'] <= $(json en.json "d['overall']['rmse']")") == True ]] ||
+  fail "the CCC makes E-PVTC worse"
+# raw: lossless, PSNR null in JSON (infinite)
+run 0 quality r.pvtc --original v.nrrd --json
+[[ $(json out.txt "d['overall']['psnr'] is None and d['overall']['max_abs'] == 0") == True ]] || fail "raw is not lossless"
+run 0 quality p.pvtc --original v.nrrd
+grep -q "steps in G" out.txt || fail "the text report lacks the channel summary"
+grep -q "flicker" out.txt || fail "the text report lacks the flicker figure"
+
+# decode: the decoded NRRD, re-stored losslessly, has exactly the container's error
+run 0 decode e.pvtc -o d.nrrd
+[[ -s d.nrrd ]] || fail "decode wrote nothing"
+run 0 encode d.nrrd -f raw -o d.pvtc
+run 0 quality d.pvtc --original v.nrrd --json
+[[ $(json out.txt "d['overall']['rmse']") == $(json e.json "d['overall']['rmse']") ]] ||
+  fail "decode output differs from what quality measures"
+run 0 decode e.pvtc --no-ccc --profile nvidia -o dn.nrrd
+grep -q "CCC not applied" out.txt || fail "decode --no-ccc does not say so"
+
+# errors: size mismatch 3, bad file 4, bad option 64; nothing written on failure
+run 3 quality p.pvtc --original v6.nrrd
+run 4 decode missing.pvtc -o x.nrrd
+head -c 100 p.pvtc > cut.pvtc
+run 4 decode cut.pvtc -o x.nrrd
+run 4 quality cut.pvtc --original v.nrrd
+[[ -e x.nrrd ]] && fail "a failed decode left x.nrrd"
+run 64 decode p.pvtc --profile foo -o x.nrrd
+run 64 quality p.pvtc
+
+if ((failures)); then echo "$failures failure(s)"; exit 1; fi
+echo "codec.sh: all passed"
