@@ -24,6 +24,6 @@ for spec in "raw fast" "pvtc none" "epvtc none"; do
 done
 for f in pvtc epvtc; do
   step "quality of $f against the original"
-  "$pvtc" quality "$out/vortex-$f.pvtc" --original "$out/vortex.nrrd" --json "$out/quality-$f.json" | tail -n 12
+  "$pvtc" quality "$out/vortex-$f.pvtc" --original "$out/vortex.nrrd" | tee "$out/quality-$f.txt" | tail -n 12
 done
 step "done: outputs in $out"
