@@ -1,4 +1,5 @@
-// pvtc render: one step of a container file through the GL slice renderer (SPEC §6) into an RGBA8 image.
+// pvtc render: one step of a container file through the GL slice renderer (SPEC §6) or the CPU reference
+// renderer (SPEC §8, bit-exact with GL on llvmpipe) into an RGBA8 image. Both take the same Scene.
 #include <chrono>
 #include <cstdio>
 
@@ -9,6 +10,9 @@
 #include "gpu/gl.h"
 #include "gpu/slice_renderer.h"
 #include "gpu/volume_texture.h"
+#include "io/load.h"
+#include "reference/ideal_renderer.h"
+#include "reference/renderer.h"
 #include "reference/scene.h"
 #include "reference/transfer_function.h"
 #include "util/error.h"
@@ -23,6 +27,8 @@ struct Args {
   double scale = 1.0;
   std::string size = "512x512";
   int device = -1;
+  std::string range = "analytic", original, ideal = "slices";
+  double march_step = 0.25;
 };
 
 std::pair<uint32_t, uint32_t> parse_size(const std::string& s) {
@@ -39,9 +45,11 @@ std::function<int()> setup(CLI::App& app) {
   for (const auto& n : reference::transfer_preset_names()) presets += (presets.empty() ? "" : ", ") + n;
   app.add_option("FILE", a->input, "Container file (pvtc encode/import)")->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", a->output, "Output image (PNG, EXR, ...; written atomically)")->capture_default_str();
-  app.add_option("--renderer", a->renderer, "Renderer: gl (the OpenGL slice renderer)")
+  app.add_option("--renderer", a->renderer,
+                 "Renderer: gl (the OpenGL slice renderer), reference (the CPU renderer; equals gl on llvmpipe) or "
+                 "ideal (double precision from --original, no quantisation)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"gl"}));
+      ->check(CLI::IsMember({"gl", "reference", "ideal"}));
   app.add_option("--step", a->step, "Animation step to render")->capture_default_str();
   app.add_option("--rotate", a->rotate, "View rotation about X, Y, Z in degrees")->expected(3)->capture_default_str();
   app.add_option("--scale", a->scale, "Orthographic zoom (1: the bounding sphere fills the view)")->capture_default_str();
@@ -55,6 +63,17 @@ std::function<int()> setup(CLI::App& app) {
       ->check(CLI::IsMember({"exact", "thesis"}));
   app.add_option("--device", a->device, "EGL device index (pvtc gpuinfo --list); -1: Mesa's surfaceless platform")
       ->capture_default_str();
+  app.add_option("--slice-range", a->range,
+                 "reference: how each pixel finds its slices: analytic, embree or all (the same image; speed only)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"analytic", "embree", "all"}));
+  app.add_option("--original", a->original,
+                 "ideal: the original (uncompressed, e.g. float NRRD) data the container was made from")
+      ->check(CLI::ExistingPath);
+  app.add_option("--ideal", a->ideal, "ideal: slices (the scene's slices, in double) or march (ray marching)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"slices", "march"}));
+  app.add_option("--march-step", a->march_step, "ideal march: step in voxel spacings")->capture_default_str();
   return [a] {
     const ContainerReader reader = ContainerReader::open(a->input);
     const ContainerHeader& h = reader.header();
@@ -74,21 +93,69 @@ std::function<int()> setup(CLI::App& app) {
     const reference::Scene scene =
         reference::make_scene(h.extent, h.spacing, reference::resolve_transfer_function(a->tf), p);
 
-    gpu::ContextOptions opt;
-    opt.device = a->device;
-    gpu::GlContext ctx(opt);
-    gpu::GroupTexture texture(ctx, h.format, h.extent);
-    gpu::SliceRenderer renderer(ctx, scene);
     using clock = std::chrono::steady_clock;
     const auto ms = [](clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
+    const uint32_t channel = channel_of_step(h.format, a->step);
+    std::vector<uint8_t> rgba;
+    std::string device, timing;
     const auto t0 = clock::now();
     const std::vector<uint8_t> payload = reader.read_group(group_of_step(h.format, a->step));
     const auto t1 = clock::now();
-    texture.upload(payload);
-    glFinish();  // stage times cross the GPU (SPEC §10)
-    const auto t2 = clock::now();
-    const std::vector<uint8_t> rgba = renderer.render(texture, channel_of_step(h.format, a->step));
-    const auto t3 = clock::now();
+    if (a->renderer == "ideal") {
+      if (a->original.empty()) throw UsageError("--renderer ideal needs --original FILE (the uncompressed data)");
+      const FloatAnimation orig = io::load_float(a->original);
+      if (orig.extent != h.extent)
+        throw FileError(a->original, "is " + orig.extent.to_string() + ", " + a->input + " is " + h.extent.to_string());
+      if (a->step >= orig.step_count())
+        throw FileError(a->original, "has " + std::to_string(orig.step_count()) + " steps, --step is " +
+                                         std::to_string(a->step));
+      const auto t2 = clock::now();
+      reference::IdealOptions io;
+      io.integration = a->ideal == "march" ? reference::IdealIntegration::RayMarch : reference::IdealIntegration::Slices;
+      io.march_step = a->march_step;
+      rgba = reference::to_rgba8(reference::render_ideal(scene, reference::resolve_transfer_function(a->tf),
+                                                         orig.steps[a->step], h.range, io));
+      const auto t3 = clock::now();
+      device = "ideal (double precision, " + a->ideal + ", from " + a->original + ")";
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "load %.1f ms, render %.1f ms", ms(t2 - t1), ms(t3 - t2));
+      timing = buf;
+    } else if (a->renderer == "reference") {
+      // The texels llvmpipe samples: its S3TC decoder (codec/profile.h), so the image equals GL's there.
+      const reference::FrameVolume volume =
+          reference::frame_volume_group(h.format, h.extent, payload, channel, DecodeProfile::Llvmpipe);
+      const auto t2 = clock::now();
+      reference::RenderOptions ro;
+      ro.range = a->range == "embree" ? reference::SliceRangeMethod::Embree
+                 : a->range == "all"  ? reference::SliceRangeMethod::All
+                                      : reference::SliceRangeMethod::Analytic;
+      rgba = reference::render_frame(scene, volume, ro);
+      const auto t3 = clock::now();
+      device = "reference (CPU, texels decoded under profile llvmpipe)";
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "load %.1f ms, decode %.1f ms, render %.1f ms", ms(t1 - t0), ms(t2 - t1),
+                    ms(t3 - t2));
+      timing = buf;
+    } else {
+      gpu::ContextOptions opt;
+      opt.device = a->device;
+      gpu::GlContext ctx(opt);
+      gpu::GroupTexture texture(ctx, h.format, h.extent);
+      gpu::SliceRenderer renderer(ctx, scene);
+      const auto t2 = clock::now();
+      texture.upload(payload);
+      glFinish();  // stage times cross the GPU (SPEC §10)
+      const auto t3 = clock::now();
+      rgba = renderer.render(texture, channel);
+      const auto t4 = clock::now();
+      device = ctx.info().renderer;
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "load %.1f ms, upload %.1f ms, render %.1f ms (first frame: shader compilation and readback "
+                    "included)",
+                    ms(t1 - t0), ms(t3 - t2), ms(t4 - t3));
+      timing = buf;
+    }
 
     compare::Image image(int(width), int(height), 4, compare::SampleType::u8);
     for (uint32_t y = 0; y < height; ++y)  // GL's row 0 is the bottom one
@@ -96,14 +163,13 @@ std::function<int()> setup(CLI::App& app) {
         for (int c = 0; c < 4; ++c)
           image.at(int(x), int(height - 1 - y), c) = float(rgba[(size_t(y) * width + x) * 4 + c]);
     compare::write_image(a->output, image);
-    std::fprintf(stderr, "%s: step %u, %s, %s\n  load %.1f ms, upload %.1f ms, render %.1f ms (first frame: shader compilation and readback included)\n",
-                 a->output.c_str(), a->step, scene.to_string().c_str(), ctx.info().renderer.c_str(), ms(t1 - t0),
-                 ms(t2 - t1), ms(t3 - t2));
+    std::fprintf(stderr, "%s: step %u, %s, %s\n  %s\n", a->output.c_str(), a->step, scene.to_string().c_str(),
+                 device.c_str(), timing.c_str());
     return int(kOk);
   };
 }
 
-PVTC_COMMAND(render, "render", "Render one step of a container file with the OpenGL slice renderer", setup);
+PVTC_COMMAND(render, "render", "Render one step of a container file (OpenGL slice renderer or CPU reference)", setup);
 
 }  // namespace
 }  // namespace pvtc::cli

@@ -61,6 +61,7 @@ uniform float u_z_scale;    // fp32(Z * 256)
 uniform int u_layers;       // Z
 uniform int u_fixed_layers; // 1: fixed-point layer weights; 0: float mix
 uniform float u_ccc_scale;  // E-PVTC: fp32(15/255) (exact formula) or 1/16 (thesis), per 8-bit alpha unit
+uniform float u_ccc_bias;   // E-PVTC float layers: fp32(7/255)
 
 int to8(float x) { return int(round(x * 255.0)); }   // exact: x = k * fp32(1/255)
 
@@ -90,11 +91,19 @@ void main() {
     value = float(c) * u_inv255;
 #endif
   } else {
-    float wf = float(w) * (1.0 / 256.0);
-    float c = mix(a[CHANNEL], b[CHANNEL], wf);
+    // a + w·(b − a) in fp32, each operation rounded, never fused; E-PVTC then corrects after filtering
+    // with codec/ccc.h's float form (v + a·scale) − fp32(7/255).
+    float wf = float(w) * (1.0 / 256.0);   // exact
+    precise float d = b[CHANNEL] - a[CHANNEL];
+    precise float m = wf * d;
+    precise float c = a[CHANNEL] + m;
 #if EPVTC
-    float k = mix(a.a, b.a, wf);
-    value = c + k * u_ccc_scale - 7.0 * u_inv255;
+    precise float e = b.a - a.a;
+    precise float n = wf * e;
+    precise float k = a.a + n;
+    precise float corrected = c + k * u_ccc_scale;
+    precise float shifted = corrected - u_ccc_bias;
+    value = shifted;
 #else
     value = c;
 #endif
@@ -178,7 +187,10 @@ std::vector<uint8_t> SliceRenderer::render(const GroupTexture& texture, uint32_t
     PVTC_GL(glUniform1i(glGetUniformLocation(prog, "u_fixed_layers"),
                         scene_.layers == reference::LayerInterpolation::Fixed8 ? 1 : 0));
     const float ccc = scene_.ccc == CccFormula::Exact ? float(15.0 / 255.0) : 1.0f / 16.0f;
-    if (f == Format::EPVTC) PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_ccc_scale"), ccc));
+    if (f == Format::EPVTC) {
+      PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_ccc_scale"), ccc));
+      PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_ccc_bias"), float(7.0 / 255.0)));
+    }
   }
   PVTC_GL(glBindVertexArray(vao_.get()));
   PVTC_GL(glDrawArraysInstanced(GL_TRIANGLES, 0, 3, GLsizei(geometry_.slices.size())));

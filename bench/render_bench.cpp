@@ -1,0 +1,195 @@
+// Renders one frame both ways in the same run (SPEC §10, issue 5): the GL slice renderer on llvmpipe and the
+// CPU reference renderer, on a generated, encoded volume; checks the two images are byte-identical and
+// reports the reference's speed-up. Sweeps of image size, slice count and volume size with --sweep.
+// bench/render.sh runs it for docs/bench-render.md.
+#include <algorithm>
+#include <cmath>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "codec/block_decode.h"
+#include "codec/group_codec.h"
+#include "data/generators/datasets.h"
+#include "gpu/context.h"
+#include "gpu/slice_renderer.h"
+#include "gpu/volume_texture.h"
+#include "reference/renderer.h"
+#include "reference/transfer_function.h"
+
+using namespace pvtc;
+using clock_type = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(clock_type::time_point t) { return std::chrono::duration<double>(clock_type::now() - t).count(); }
+
+struct Group {
+  Extent3 extent;
+  Format format;
+  std::vector<uint8_t> payload;
+};
+
+// Steps 0..2 of the data set at `extent`, quantised and encoded at quality fast for llvmpipe's decoder.
+Group make_group(const std::string& dataset, Extent3 extent, Format format) {
+  data::GenerateOptions g;
+  g.size = extent;
+  g.steps = 3;
+  const Animation anim = quantize(data::generate(dataset, g));
+  Group out{extent, format, {}};
+  if (format == Format::Raw) {
+    out.payload = anim.steps[1];
+    return out;
+  }
+  const std::span<const uint8_t> spans[] = {anim.steps[0], anim.steps[1], anim.steps[2]};
+  EncodeOptions opt;
+  opt.format = format;
+  opt.quality = Quality::Fast;
+  opt.profile = DecodeProfile::Llvmpipe;
+  out.payload = encode_group(opt, extent, spans);
+  return out;
+}
+
+struct Result {
+  double gl_s = 0, ref_s = 0, ref_embree_s = 0, ref_noskip_s = 0, decode_s = 0;
+  size_t differing_bytes = 0, embree_differing_bytes = 0, visible = 0;
+};
+
+// Best of `reps` timed frames each (after one untimed GL frame that compiles the shader).
+Result run_case(gpu::GlContext& ctx, const Group& grp, const reference::Scene& scene, int reps, bool embree) {
+  const uint32_t channel = grp.format == Format::Raw ? 0 : 1;
+  Result r;
+  gpu::GroupTexture tex(ctx, grp.format, grp.extent);
+  tex.upload(grp.payload);
+  gpu::SliceRenderer renderer(ctx, scene);
+  std::vector<uint8_t> gl = renderer.render(tex, channel);
+  r.gl_s = 1e30;
+  for (int i = 0; i < reps; ++i) {
+    const auto t = clock_type::now();
+    gl = renderer.render(tex, channel);
+    r.gl_s = std::min(r.gl_s, seconds_since(t));
+  }
+  const auto td = clock_type::now();
+  const reference::FrameVolume vol =
+      reference::frame_volume_group(grp.format, grp.extent, grp.payload, channel, DecodeProfile::Llvmpipe);
+  r.decode_s = seconds_since(td);
+  std::vector<uint8_t> ref;
+  r.ref_s = r.ref_embree_s = 1e30;
+  for (int i = 0; i < reps; ++i) {
+    auto t = clock_type::now();
+    ref = reference::render_frame(scene, vol, {reference::SliceRangeMethod::Analytic, true});
+    r.ref_s = std::min(r.ref_s, seconds_since(t));
+  }
+  for (size_t i = 0; i < gl.size(); ++i) r.differing_bytes += gl[i] != ref[i];
+  for (size_t i = 3; i < gl.size(); i += 4) r.visible += gl[i] != 0;
+  if (embree) {
+    std::vector<uint8_t> emb;
+    for (int i = 0; i < reps; ++i) {
+      auto t = clock_type::now();
+      emb = reference::render_frame(scene, vol, {reference::SliceRangeMethod::Embree, true});
+      r.ref_embree_s = std::min(r.ref_embree_s, seconds_since(t));
+    }
+    for (size_t i = 0; i < gl.size(); ++i) r.embree_differing_bytes += gl[i] != emb[i];
+    // Without empty-space skipping: the per-pixel slice ranges alone.
+    r.ref_noskip_s = 1e30;
+    for (int i = 0; i < reps; ++i) {
+      auto t = clock_type::now();
+      emb = reference::render_frame(scene, vol, {reference::SliceRangeMethod::Analytic, false});
+      r.ref_noskip_s = std::min(r.ref_noskip_s, seconds_since(t));
+    }
+    for (size_t i = 0; i < gl.size(); ++i) r.embree_differing_bytes += gl[i] != emb[i];
+  }
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Reference renderer vs the GL slice renderer on llvmpipe: one frame each, same scene"};
+  std::string dataset = "vortex", format_name = "epvtc", tf = "vorticity", json_path;
+  uint32_t volume = 256, size = 512, slices = 443;
+  int reps = 2;
+  bool sweep = false, sweep_512 = false;
+  std::vector<double> rotate{20, 30, 0};
+  app.add_option("--dataset", dataset, "Generated data set (pvtc generate --list)")->capture_default_str();
+  app.add_option("--format", format_name, "raw, pvtc or epvtc")->capture_default_str()->check(CLI::IsMember({"raw", "pvtc", "epvtc"}));
+  app.add_option("--volume", volume, "Cubic volume size N (N³ voxels)")->capture_default_str();
+  app.add_option("--size", size, "Square image size in pixels")->capture_default_str();
+  app.add_option("--slices", slices, "Slices")->capture_default_str();
+  app.add_option("--rotate", rotate, "View rotation about X, Y, Z, degrees")->expected(3)->capture_default_str();
+  app.add_option("--tf", tf, "Transfer function preset")->capture_default_str();
+  app.add_option("--reps", reps, "Timed frames per renderer (the best is reported)")->capture_default_str();
+  app.add_flag("--sweep", sweep, "Also vary image size, slice count and volume size (64³..256³)");
+  app.add_flag("--sweep-512", sweep_512, "With --sweep, include a 512³ volume");
+  app.add_option("--json", json_path, "Write the results as JSON");
+  CLI11_PARSE(app, argc, argv);
+
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  if (!std::getenv("LP_NUM_THREADS")) setenv("LP_NUM_THREADS", std::to_string(cores).c_str(), 1);
+  gpu::GlContext ctx(gpu::ContextOptions{});
+  const Format format = *parse_format(format_name);
+  std::printf("renderer: %s, LP_NUM_THREADS=%s; reference: %u TBB threads\n", ctx.info().renderer.c_str(),
+              std::getenv("LP_NUM_THREADS"), cores);
+  std::printf("%-8s %-7s %-7s %-7s %10s %10s %10s %8s %10s %6s\n", "volume", "format", "image", "slices", "gl_ms",
+              "ref_ms", "embree_ms", "speedup", "diff_bytes", "cover");
+  std::map<uint32_t, Group> groups;
+  nlohmann::json out = nlohmann::json::array();
+  int failures = 0;
+  auto one = [&](uint32_t n, uint32_t img, uint32_t sl, bool embree) {
+    if (!groups.count(n)) {
+      const auto t = clock_type::now();
+      groups.emplace(n, make_group(dataset, {n, n, n}, format));
+      std::fprintf(stderr, "  generated and encoded %s %u^3 in %.1f s\n", dataset.c_str(), n, seconds_since(t));
+    }
+    reference::SceneParams p;
+    p.rotation_deg = {rotate[0], rotate[1], rotate[2]};
+    p.width = p.height = img;
+    p.slices = sl;
+    const reference::Scene scene =
+        reference::make_scene({n, n, n}, {}, reference::resolve_transfer_function(tf), p);
+    const Result r = run_case(ctx, groups.at(n), scene, reps, embree);
+    const double cover = double(r.visible) / (double(img) * img);
+    char emb[32] = "-";
+    if (embree) std::snprintf(emb, sizeof emb, "%.1f", r.ref_embree_s * 1e3);
+    std::printf("%-8s %-7s %-7s %-7u %10.1f %10.1f %10s %7.1fx %10zu %5.0f%%\n", (std::to_string(n) + "^3").c_str(),
+                format_name.c_str(), (std::to_string(img) + "^2").c_str(), sl, r.gl_s * 1e3, r.ref_s * 1e3, emb,
+                r.gl_s / r.ref_s, r.differing_bytes + r.embree_differing_bytes, 100 * cover);
+    if (embree)
+      std::printf("  (this case without empty-space skipping: reference %.1f ms, %.1fx; texel decode %.1f ms)\n",
+                  r.ref_noskip_s * 1e3, r.gl_s / r.ref_noskip_s, r.decode_s * 1e3);
+    std::fflush(stdout);
+    failures += r.differing_bytes + r.embree_differing_bytes != 0;
+    out.push_back({{"volume", n}, {"format", format_name}, {"image", img}, {"slices", sl}, {"gl_s", r.gl_s},
+                   {"reference_s", r.ref_s}, {"reference_embree_s", embree ? r.ref_embree_s : -1.0},
+                   {"reference_no_skip_s", embree ? r.ref_noskip_s : -1.0},
+                   {"texel_decode_s", r.decode_s}, {"speedup", r.gl_s / r.ref_s},
+                   {"differing_bytes", r.differing_bytes}, {"embree_differing_bytes", r.embree_differing_bytes},
+                   {"covered_pixels", r.visible}});
+  };
+  one(volume, size, slices, true);
+  if (sweep) {
+    for (uint32_t img : {128u, 256u, 1024u}) one(volume, img, slices, false);
+    for (uint32_t sl : {111u, 222u, 886u}) one(volume, size, sl, false);
+    std::vector<uint32_t> volumes{64, 128};
+    if (sweep_512) volumes.push_back(512);
+    for (uint32_t n : volumes) {
+      groups.clear();  // one volume in memory at a time
+      one(n, size, std::max(1u, uint32_t(std::ceil(n * std::sqrt(3.0)))), false);
+    }
+  }
+  if (!json_path.empty()) {
+    FILE* f = std::fopen(json_path.c_str(), "w");
+    if (f) {
+      std::fputs(out.dump(2).c_str(), f);
+      std::fclose(f);
+    }
+  }
+  if (failures) std::printf("FAIL: %d case(s) with differing bytes\n", failures);
+  return failures ? 1 : 0;
+}

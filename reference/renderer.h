@@ -1,0 +1,77 @@
+// The CPU reference renderer (SPEC §8): the same view-aligned slices as the GL path, every pixel computed
+// with the stage models of reference/, bit for bit equal to the GL slice renderer on llvmpipe
+// (docs/reference.md). Per pixel and slice: volume coordinate (slice_geometry.h) → inside test → filtered
+// fetch (hardware trilinear for raw; bilinear per layer + 8-bit fixed-point or float layer interpolation for
+// PVTC / E-PVTC) → E-PVTC correction after filtering → transfer-function lookup → premultiplied "over".
+// Parallel over image tiles (TBB); every pixel is a pure function of its inputs, so the image does not
+// depend on the thread count or the tile order.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "codec/format.h"
+#include "codec/profile.h"
+#include "codec/rgba8.h"
+#include "codec/volume.h"
+#include "reference/scene.h"
+#include "reference/slice_geometry.h"
+
+namespace pvtc::reference {
+
+// The texels one frame samples, decoded once: raw voxels (one byte per voxel at the true extent), or for
+// PVTC / E-PVTC the step's channel and the CCC alpha of every texel at the padded extent, interleaved.
+struct FrameVolume {
+  Format format = Format::Raw;
+  Extent3 extent;   // true size
+  Extent3 texture;  // the texture's size: extent for raw, padded_extent() otherwise
+  uint32_t channels = 1;  // bytes per texel in `texels`: 1 (raw, PVTC) or 2 (E-PVTC: channel, alpha)
+  std::vector<uint8_t> texels;
+};
+
+// A raw volume (extent.voxels() bytes).
+FrameVolume frame_volume_raw(Extent3 extent, std::span<const uint8_t> voxels);
+// Step `channel` of a group's decoded texels (decode_group_texels(), padded_extent(format, extent) many).
+FrameVolume frame_volume_texels(Format format, Extent3 extent, std::span<const Rgba8> texels, uint32_t channel);
+// Decodes a group payload under `profile` (the driver's decoder; llvmpipe's for bit-exactness there).
+FrameVolume frame_volume_group(Format format, Extent3 extent, std::span<const uint8_t> payload, uint32_t channel,
+                               DecodeProfile profile);
+
+// How each pixel finds the slices whose sample lies inside the volume. Every method then applies the
+// shader's exact inside test, so they give identical images; they differ in speed only.
+enum class SliceRangeMethod : uint8_t {
+  All = 0,       // every slice (what the GL path does: one fragment per slice and pixel)
+  Analytic = 1,  // the ray's entry and exit through the box, in double, widened by a proven error margin
+  Embree = 2,    // the same from an Embree ray query against the box (reference/embree_range.h)
+};
+
+struct RenderOptions {
+  SliceRangeMethod range = SliceRangeMethod::Analytic;
+  // Skips samples whose every tap lies in a brick whose values can only reach transfer-function entries
+  // that are all (0, 0, 0, 0): blending zero leaves the destination unchanged, so the image is the same.
+  bool skip_empty = true;
+};
+
+// A slice index range [first, last) of scene slices (back to front).
+struct SliceRange {
+  uint32_t first = 0, last = 0;
+};
+
+// Conservative per-pixel slice ranges from the box, in double: contains every slice whose fp32 sample
+// is inside; a range with first >= last means none.
+class AnalyticSliceRanges {
+public:
+  explicit AnalyticSliceRanges(const SliceGeometry& g);
+  SliceRange operator()(uint32_t px, uint32_t py) const;
+
+private:
+  std::array<double, 3> base_, dk_, du_, dv_;
+  uint32_t slices_;
+};
+
+// width × height RGBA8 pixels, row 0 at the bottom (as SliceRenderer::render returns them). The volume's
+// extent must be the scene's; only FramebufferFormat::RGBA8 is offered (UnsupportedError otherwise).
+std::vector<uint8_t> render_frame(const Scene& scene, const FrameVolume& volume, const RenderOptions& opt = {});
+
+}  // namespace pvtc::reference
