@@ -1,0 +1,73 @@
+// pvtc block: one 4×4×1 block of a PVTC / E-PVTC container under the microscope (docs/block-debugger.md).
+#include <cstdio>
+
+#include "cli/command.h"
+#include "cli/exit_status.h"
+#include "conform/block_inspect.h"
+#include "container/container.h"
+#include "io/load.h"
+#include "util/error.h"
+
+namespace pvtc::cli {
+namespace {
+
+struct Args {
+  std::string input, original, block, profile, ccc;
+  uint32_t group = 0;
+  bool json = false;
+};
+
+conform::BlockRef parse_block(const std::string& s, uint32_t group) {
+  unsigned bx = 0, by = 0, z = 0;
+  char extra = 0;
+  if (std::sscanf(s.c_str(), "%u,%u,%u%c", &bx, &by, &z, &extra) != 3)
+    throw UsageError("--block must be BX,BY,Z (block column, block row, layer), e.g. 2,3,10 (got '" + s + "')");
+  return {group, bx, by, z};
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto a = std::make_shared<Args>();
+  std::string profiles;
+  for (const auto& p : kProfiles) profiles += (profiles.empty() ? "" : ", ") + std::string(p.name);
+  app.add_option("FILE", a->input, "PVTC or E-PVTC container file")->required()->check(CLI::ExistingFile);
+  app.add_option("--group", a->group, "Group (steps 3G..3G+2)")->capture_default_str();
+  app.add_option("--block", a->block, "Block BX,BY,Z: block column, block row (4 texels each), layer")->required();
+  app.add_option("--profile", a->profile, "Decode profile for the decoded values (" + profiles +
+                                              "; default: the one the file was encoded for)");
+  app.add_option("--ccc", a->ccc, "E-PVTC correction formula: exact or thesis (default: the file's)")
+      ->check(CLI::IsMember({"exact", "thesis"}));
+  app.add_option("--original", a->original, "The animation the file was encoded from (any input pvtc encode takes)")
+      ->check(CLI::ExistingPath);
+  app.add_flag("--json", a->json, "Print JSON instead of text");
+  return [a] {
+    const ContainerReader reader = ContainerReader::open(a->input);
+    const ContainerHeader& h = reader.header();
+    if (h.format != Format::Raw && h.layout != Layout::BlockArray)
+      throw UnsupportedError(a->input + ": layout " + std::string(to_string(h.layout)) + " is not inspected (only " +
+                             std::string(to_string(Layout::BlockArray)) + ")");
+    DecodeProfile profile = h.encoding.profile;
+    if (!a->profile.empty()) {
+      const auto p = parse_profile(a->profile);
+      if (!p) throw UsageError("--profile: unknown decode profile '" + a->profile + "' (see pvtc formats)");
+      profile = *p;
+    }
+    const CccFormula ccc = a->ccc.empty() ? h.encoding.ccc : *parse_ccc(a->ccc);
+    const conform::BlockRef ref = parse_block(a->block, a->group);
+    if (ref.group >= reader.group_count())
+      throw UsageError("--group " + std::to_string(ref.group) + ": " + a->input + " has " +
+                       std::to_string(reader.group_count()) + " groups");
+    Animation original;
+    if (!a->original.empty()) original = io::load_animation(a->original);
+    const auto b = conform::inspect_block(h.format, h.extent, h.steps, reader.read_group(ref.group), ref, profile, ccc,
+                                          a->original.empty() ? nullptr : &original);
+    const std::string text = a->json ? conform::to_json(b) + "\n" : conform::to_text(b);
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    return int(kOk);
+  };
+}
+
+PVTC_COMMAND(block, "block", "Show one block of a PVTC/E-PVTC file: bytes, endpoints, palettes, indices, values",
+             setup);
+
+}  // namespace
+}  // namespace pvtc::cli

@@ -1,0 +1,87 @@
+// pvtc conform: run a conformance suite (docs/conformance.md) on a driver against the CPU reference.
+#include <cstdio>
+#include <unistd.h>
+
+#include "cli/command.h"
+#include "cli/exit_status.h"
+#include "cli/progress_bar.h"
+#include "compare/report.h"
+#include "conform/report.h"
+#include "conform/runner.h"
+#include "conform/suite.h"
+#include "util/error.h"
+
+namespace pvtc::cli {
+namespace {
+
+struct Args {
+  std::string suite = "default", filter, report, renderer = "gl", reference_profile;
+  int device = -1;
+  bool list = false, json = false;
+};
+
+std::function<int()> setup(CLI::App& app) {
+  auto a = std::make_shared<Args>();
+  app.add_option("--suite", a->suite, "Suite: a name in " + conform::default_suite_dir().string() +
+                                          " ($PVTC_SUITE_DIR) or a JSON file")
+      ->capture_default_str();
+  app.add_option("--filter", a->filter, "Run only cases whose name matches this glob (* and ?)");
+  app.add_option("--report", a->report, "Directory for result.json, junit.xml and report.html");
+  app.add_option("--renderer", a->renderer, "Implementation under test: gl (the OpenGL slice renderer and probes)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"gl"}));
+  app.add_option("--device", a->device, "EGL device index (pvtc gpuinfo --list); -1: Mesa's surfaceless platform")
+      ->capture_default_str();
+  app.add_option("--reference-profile", a->reference_profile,
+                 "Decode profile of the reference for every frame case (default: each case's)");
+  app.add_flag("--list", a->list, "List the suite's cases and exit");
+  app.add_flag("--json", a->json, "Print the JSON result on stdout instead of the summary");
+  return [a] {
+    const conform::Suite suite = conform::resolve_suite(a->suite, conform::default_suite_dir());
+    if (a->list) {
+      for (const auto& c : suite.cases)
+        if (conform::matches(a->filter, c.name))
+          std::printf("%-28s %-5s %s\n", c.name.c_str(), c.kind == conform::Case::Kind::Probe ? "probe" : "frame",
+                      c.description.c_str());
+      return int(kOk);
+    }
+    conform::RunOptions opt;
+    opt.filter = a->filter;
+    if (!a->reference_profile.empty()) {
+      const auto p = parse_profile(a->reference_profile);
+      if (!p) throw UsageError("--reference-profile: unknown decode profile '" + a->reference_profile + "'");
+      opt.reference_profile = *p;
+    }
+    opt.progress = terminal_progress();
+    const bool tty = isatty(STDERR_FILENO);
+    opt.on_case = [tty](const conform::CaseResult& c) {
+      std::fprintf(stderr, "%s%-28s %-13s %5.2f s  %s\n", tty ? "\r\033[K" : "", c.name.c_str(),
+                   std::string(conform::to_string(c.verdict)).c_str(), c.seconds, c.message.c_str());
+    };
+    const auto driver = conform::make_gl_driver(a->device);
+    std::fprintf(stderr, "suite %s on %s\n", suite.name.c_str(), driver->description().c_str());
+    const conform::SuiteResult r = conform::run_suite(suite, *driver, opt);
+    if (r.cases.empty()) throw UsageError("--filter '" + a->filter + "' matches no case of suite " + suite.name);
+    if (!a->report.empty()) conform::write_reports(a->report, r);
+    if (a->json) {
+      const std::string j = conform::to_json(r);
+      std::fwrite(j.data(), 1, j.size(), stdout);
+    } else {
+      std::printf("%zu cases: %zu bit-exact, %zu within bounds, %zu failed (%s s)\n", r.cases.size(),
+                  r.count(conform::CaseVerdict::BitExact), r.count(conform::CaseVerdict::WithinBounds),
+                  r.count(conform::CaseVerdict::Failed), compare::format_number(r.seconds, 3).c_str());
+      for (const auto& c : r.cases)
+        if (c.verdict == conform::CaseVerdict::Failed)
+          std::printf("  FAILED %s at %s: %s\n", c.name.c_str(), c.first_stage.c_str(), c.message.c_str());
+      if (!a->report.empty()) std::printf("report: %s/report.html\n", a->report.c_str());
+      std::printf("%s\n", r.passed() ? "PASS" : "FAILURE");
+    }
+    return int(r.passed() ? kOk : kFailure);
+  };
+}
+
+PVTC_COMMAND(conform, "conform", "Run a conformance suite: driver probes and frames against the CPU reference",
+             setup);
+
+}  // namespace
+}  // namespace pvtc::cli

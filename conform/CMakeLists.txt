@@ -1,0 +1,18 @@
+# conform/: the per-block artefact debugger and the conformance suite framework (SPEC §3, §7, §9):
+# cases from data/suites/*.json, run through the reference and the GL renderer, judged and reported.
+pvtc_add_library(conform
+  SOURCES block_inspect.cpp block_map.cpp suite.cpp runner.cpp gl_driver.cpp report.cpp golden.cpp
+  PUBLIC_DEPS pvtc::gpu pvtc::reference pvtc::compare pvtc::codec pvtc::util
+  PRIVATE_DEPS pvtc::data nlohmann_json::nlohmann_json)
+# The built-in suites are found in the source tree unless $PVTC_SUITE_DIR names another directory.
+target_compile_definitions(pvtc_conform PRIVATE PVTC_SUITE_DIR="${PROJECT_SOURCE_DIR}/data/suites")
+
+pvtc_add_tests(conform_tests
+  SOURCES block_inspect_test.cpp suite_test.cpp
+  LIBS pvtc::conform pvtc::container pvtc::io)
+
+# Needs a GL 4.5 context (llvmpipe): fails, never skips, without one (docs/gpu.md).
+pvtc_add_tests(conform_gl_tests
+  SOURCES conform_gl_test.cpp
+  LIBS pvtc::conform
+  LABELS gl conformance)

@@ -1,0 +1,79 @@
+// The conformance runner on llvmpipe (label gl, conformance): the reference models llvmpipe, so frame cases
+// are bit-exact; told to decode with profile `ideal` instead, the compressed cases must fail at "decode"
+// while the raw case (no decode stage) stays bit-exact. This is what shows the suite can fail.
+#include <catch2/catch.hpp>
+
+#include "conform/report.h"
+#include "conform/runner.h"
+#include "conform/suite.h"
+#include "gpu/context.h"
+
+namespace pvtc::conform {
+namespace {
+
+const char* kSuite = R"({
+  "name": "gl-test",
+  "defaults": {"size": [24, 20, 8], "steps": 3, "image": [48, 40], "render_steps": [1], "rotate": [25, 40, 5], "tf": "fire"},
+  "cases": [
+    {"name": "probe-s3tc", "type": "probe", "probe": "s3tc", "samples": 256},
+    {"name": "frame-raw", "format": "raw"},
+    {"name": "frame-pvtc", "format": "pvtc"},
+    {"name": "frame-epvtc", "format": "epvtc", "render_steps": [0, 2]},
+    {"name": "frame-pvtc-bounds", "format": "pvtc", "expect": "bounds", "tolerance_lsb": 2}
+  ]})";
+
+const CaseResult& find(const SuiteResult& r, const std::string& name) {
+  for (const auto& c : r.cases)
+    if (c.name == name) return c;
+  FAIL("no case " << name);
+  throw;
+}
+
+}  // namespace
+
+TEST_CASE("conformance on llvmpipe: bit-exact, and failing at decode under profile ideal", "[conform][gl]") {
+  const Suite suite = parse_suite(kSuite, "gl-test.json");
+  const auto driver = make_gl_driver(-1);
+  REQUIRE(driver->description().find("llvmpipe") != std::string::npos);
+
+  const SuiteResult exact = run_suite(suite, *driver);
+  REQUIRE(exact.cases.size() == 5);
+  for (const auto& c : exact.cases) {
+    INFO(c.name << ": " << c.message);
+    CHECK(c.verdict == CaseVerdict::BitExact);
+  }
+  CHECK(exact.passed());
+
+  RunOptions opt;
+  opt.reference_profile = DecodeProfile::Ideal;
+  opt.filter = "frame-*";
+  const SuiteResult ideal = run_suite(suite, *driver, opt);
+  REQUIRE(ideal.cases.size() == 4);
+  CHECK(!ideal.passed());
+  CHECK(find(ideal, "frame-raw").verdict == CaseVerdict::BitExact);
+  for (const char* name : {"frame-pvtc", "frame-epvtc"}) {
+    const CaseResult& c = find(ideal, name);
+    INFO(name << ": " << c.message);
+    CHECK(c.verdict == CaseVerdict::Failed);
+    CHECK(c.first_stage == "decode");
+    REQUIRE(!c.stages.empty());
+    CHECK(!c.stages[0].exact);
+    for (size_t i = 1; i < c.stages.size(); ++i) CHECK(c.stages[i].exact);  // only the decode stage differs
+  }
+
+  // A case that asks only for bounds passes: ideal and llvmpipe differ by at most 1 LSB per texel, inside the
+  // D3D11 bound, and the frames by no more than the tolerance.
+  const CaseResult& bounded = find(ideal, "frame-pvtc-bounds");
+  INFO(bounded.message);
+  CHECK(bounded.verdict == CaseVerdict::WithinBounds);
+  CHECK(bounded.first_stage == "decode");
+
+  // The reports carry the verdicts and stages.
+  const std::string junit = to_junit(ideal), html = to_html(ideal), json = to_json(ideal);
+  CHECK(junit.find("failures=\"2\"") != std::string::npos);
+  CHECK(junit.find("<failure type=\"decode\"") != std::string::npos);
+  CHECK(html.find("data:image/png;base64,iVBORw0KGgo") != std::string::npos);  // PNG signature, base64
+  CHECK(json.find("\"first_stage\": \"decode\"") != std::string::npos);
+}
+
+}  // namespace pvtc::conform

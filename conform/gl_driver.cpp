@@ -1,0 +1,54 @@
+// The OpenGL implementation under test: gpu/'s slice renderer and probes on one EGL context.
+#include <map>
+
+#include "conform/runner.h"
+#include "gpu/context.h"
+#include "gpu/slice_renderer.h"
+#include "gpu/volume_texture.h"
+#include "util/error.h"
+
+namespace pvtc::conform {
+namespace {
+
+class GlDriver final : public Driver {
+public:
+  explicit GlDriver(int device) : ctx_(gpu::ContextOptions{device, true}) {}
+
+  std::string description() const override {
+    const gpu::GlInfo& i = ctx_.info();
+    return "gl: " + i.renderer + ", OpenGL " + i.version + " (" + i.platform + ")";
+  }
+
+  std::vector<uint8_t> render(const reference::Scene& scene, Format format, Extent3 extent,
+                              std::span<const uint8_t> payload, uint32_t channel) override {
+    ctx_.make_current();
+    gpu::GroupTexture texture(ctx_, format, extent);
+    texture.upload(payload);
+    gpu::SliceRenderer renderer(ctx_, scene);
+    return renderer.render(texture, channel);
+  }
+
+  gpu::ProbeResult probe(const std::string& name, const gpu::ProbeOptions& opt) override {
+    const gpu::ProbeInfo* p = gpu::find_probe(name);
+    if (!p) {
+      std::string names;
+      for (const auto& q : gpu::probes()) names += (names.empty() ? "" : ", ") + std::string(q.name);
+      throw UsageError("no probe named '" + name + "' (probes: " + names + ")");
+    }
+    // A probe is a pure function of the driver and its options: run each once per driver.
+    const std::string key = name + " " + std::to_string(opt.samples) + " " + std::to_string(opt.seed);
+    if (auto it = probes_.find(key); it != probes_.end()) return it->second;
+    ctx_.make_current();
+    return probes_.emplace(key, p->run(ctx_, opt)).first->second;
+  }
+
+private:
+  gpu::GlContext ctx_;
+  std::map<std::string, gpu::ProbeResult> probes_;
+};
+
+}  // namespace
+
+std::unique_ptr<Driver> make_gl_driver(int device) { return std::make_unique<GlDriver>(device); }
+
+}  // namespace pvtc::conform

@@ -1,0 +1,265 @@
+#include "conform/runner.h"
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+
+#include "codec/group_codec.h"
+#include "compare/error_maps.h"
+#include "data/generators/datasets.h"
+#include "reference/renderer.h"
+#include "reference/transfer_function.h"
+#include "util/error.h"
+
+namespace pvtc::conform {
+namespace {
+
+// Generated and encoded data, kept for the whole run: cases that share a data set generate it once.
+class DataCache {
+public:
+  const Animation& animation(const FrameCase& c) {
+    const std::string key = c.dataset + " " + c.size.to_string() + " " + std::to_string(c.steps) + " " +
+                            std::to_string(c.seed);
+    auto it = animations_.find(key);
+    if (it == animations_.end()) {
+      data::GenerateOptions g;
+      g.size = c.size;
+      g.steps = c.steps;
+      g.seed = c.seed;
+      it = animations_.emplace(key, quantize(data::generate(c.dataset, g))).first;
+    }
+    return it->second;
+  }
+
+  const std::vector<std::vector<uint8_t>>& groups(const FrameCase& c) {
+    const std::string key = c.dataset + " " + c.size.to_string() + " " + std::to_string(c.steps) + " " +
+                            std::to_string(c.seed) + " " + std::string(to_string(c.format)) + " " +
+                            std::string(to_string(c.quality)) + " " + std::string(to_string(c.encode_profile)) + " " +
+                            std::string(to_string(c.ccc));
+    auto it = groups_.find(key);
+    if (it != groups_.end()) return it->second;
+    const Animation& a = animation(c);
+    EncodeOptions eo;
+    eo.format = c.format;
+    eo.quality = c.quality;
+    eo.profile = c.encode_profile;
+    eo.ccc = c.ccc;
+    std::vector<std::vector<uint8_t>> out;
+    const uint32_t spg = format_info(c.format).steps_per_group;
+    for (uint32_t g = 0; g < group_count(c.format, a.step_count()); ++g) {
+      std::vector<std::span<const uint8_t>> steps;
+      for (uint32_t ch = 0; ch < spg; ++ch) steps.push_back(a.step(group_step(c.format, g, ch, a.step_count())));
+      out.push_back(encode_group(eo, a.extent, steps));
+    }
+    return groups_.emplace(key, std::move(out)).first->second;
+  }
+
+private:
+  std::map<std::string, Animation> animations_;
+  std::map<std::string, std::vector<std::vector<uint8_t>>> groups_;
+};
+
+// Row 0 at the bottom (GL) to an image with row 0 at the top.
+compare::Image to_image(const std::vector<uint8_t>& rgba, uint32_t w, uint32_t h) {
+  compare::Image img(int(w), int(h), 4, compare::SampleType::u8);
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x)
+      for (int c = 0; c < 4; ++c) img.at(int(x), int(h - 1 - y), c) = float(rgba[(size_t(y) * w + x) * 4 + c]);
+  return img;
+}
+
+// The stage a probe checks and how its result reads: `model_cases` must be exact for the stage to match the
+// reference; `bounds_case` (if any) must be exact for the stage to be within bounds.
+StageCheck judge_probe(const std::string& stage, const gpu::ProbeResult& r) {
+  StageCheck s;
+  s.stage = stage;
+  s.probe = r.name;
+  for (const gpu::ProbeCase& c : r.cases) {
+    if (!c.must_match || c.exact()) continue;
+    if (s.exact) s.detail = c.name + ": " + std::to_string(c.mismatches) + " of " + std::to_string(c.samples) +
+                            " samples differ, max " + std::to_string(c.max_abs_diff) + " LSB; worst " + c.worst;
+    s.exact = false;
+  }
+  s.within_bounds = s.exact;
+  for (const gpu::ProbeCase& c : r.cases)
+    if (c.name.find("vs d3d11-minimum bounds") != std::string::npos) s.within_bounds = s.within_bounds || c.exact();
+  return s;
+}
+
+}  // namespace
+
+std::string_view to_string(CaseVerdict v) {
+  switch (v) {
+    case CaseVerdict::BitExact: return "bit-exact";
+    case CaseVerdict::WithinBounds: return "within-bounds";
+    case CaseVerdict::Failed: break;
+  }
+  return "failed";
+}
+
+size_t SuiteResult::count(CaseVerdict v) const {
+  size_t n = 0;
+  for (const auto& c : cases) n += c.verdict == v;
+  return n;
+}
+
+std::vector<StageCheck> check_stages(const FrameCase& c, Driver& driver) {
+  gpu::ProbeOptions po;
+  po.samples = 4096;
+  std::vector<StageCheck> out;
+  const bool blocks = c.format != Format::Raw;
+  if (blocks) {
+    // Decode: does the driver decode exactly as the reference's profile does (texelFetch path)?
+    const gpu::ProbeResult r = driver.probe("s3tc", po);
+    StageCheck s;
+    s.stage = "decode";
+    s.probe = "s3tc";
+    const std::string fmt = c.format == Format::EPVTC ? "dxt3" : "dxt1";
+    const std::string want = fmt + " texelFetch vs " + std::string(to_string(c.reference_profile));
+    const gpu::ProbeCase* pc = r.find(want);
+    s.exact = pc && pc->exact();
+    s.within_bounds = r.passed;  // a profile matched exactly or every value is within the D3D11 bound
+    s.detail = pc ? want + ": " + std::to_string(pc->mismatches) + " of " + std::to_string(pc->samples) +
+                        " texels differ, max " + std::to_string(pc->max_abs_diff) + " LSB"
+                  : "the probe has no case '" + want + "'";
+    for (const auto& n : r.notes) s.detail += "; " + n;
+    out.push_back(s);
+  }
+  out.push_back(judge_probe("coordinates", driver.probe("fp32", po)));
+  out.push_back(judge_probe("filter", driver.probe(blocks ? "bilinear" : "trilinear", po)));
+  if (blocks) out.push_back(judge_probe("layer", driver.probe("layer", po)));
+  out.push_back(judge_probe("transfer", driver.probe("transfer", po)));
+  out.push_back(judge_probe("blend", driver.probe("blend", po)));
+  return out;
+}
+
+namespace {
+
+reference::SceneParams scene_params(const FrameCase& c) {
+  reference::SceneParams p;
+  p.rotation_deg = c.rotate;
+  p.scale = c.scale;
+  p.width = c.width;
+  p.height = c.height;
+  p.slices = c.slices;
+  p.framebuffer = c.framebuffer;
+  p.layers = c.layers;
+  p.ccc = c.ccc;
+  return p;
+}
+
+void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, CaseResult& res) {
+  const Animation& a = cache.animation(c);
+  const auto& groups = cache.groups(c);
+  reference::SceneParams p = scene_params(c);
+  const reference::TransferFunction tf = reference::resolve_transfer_function(c.tf);
+  uint64_t differing = 0;
+  double worst = 0;
+  for (uint32_t t : c.render_steps) {
+    p.step = t;
+    const reference::Scene scene = reference::make_scene(a.extent, a.spacing, tf, p);
+    const auto& payload = groups[group_of_step(c.format, t)];
+    const uint32_t channel = channel_of_step(c.format, t);
+    const auto volume = reference::frame_volume_group(c.format, a.extent, payload, channel, c.reference_profile);
+    StepResult s;
+    s.step = t;
+    s.reference = to_image(reference::render_frame(scene, volume), c.width, c.height);
+    s.driver = to_image(driver.render(scene, c.format, a.extent, payload, channel), c.width, c.height);
+    s.metrics = compare::compare_images(s.reference, s.driver, compare::Thresholds{});
+    s.differing_pixels = s.metrics.fail.pixels;
+    s.difference = compare::heat_map(s.reference, s.driver);
+    differing += s.differing_pixels;
+    worst = std::max(worst, s.metrics.max.error);
+    res.steps.push_back(std::move(s));
+  }
+  const std::string what = std::to_string(c.render_steps.size()) + " frame(s) of " + c.dataset + " " +
+                           c.size.to_string() + " " + std::string(to_string(c.format)) + ", reference profile " +
+                           std::string(to_string(c.reference_profile));
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%llu differing pixels, max %g LSB", (unsigned long long)differing, worst);
+  if (differing == 0) {
+    res.verdict = CaseVerdict::BitExact;
+    res.message = what + ": identical";
+    return;
+  }
+  res.stages = check_stages(c, driver);
+  bool bounded = worst <= c.tolerance_lsb;
+  for (const StageCheck& s : res.stages) {
+    if (!s.exact && res.first_stage.empty()) res.first_stage = s.stage;
+    bounded = bounded && s.within_bounds;
+  }
+  if (res.first_stage.empty()) res.first_stage = "composite";  // every stage probe matches: their combination
+  res.verdict = c.expect == Expectation::Bounds && bounded ? CaseVerdict::WithinBounds : CaseVerdict::Failed;
+  res.message = what + ": " + buf + "; first differing stage: " + res.first_stage;
+  if (c.expect == Expectation::Exact) res.message += " (the case expects bit-exact)";
+  else if (!bounded) res.message += " (outside the bounds)";
+}
+
+}  // namespace
+
+std::vector<compare::Image> reference_frames(const FrameCase& c) {
+  DataCache cache;
+  const Animation& a = cache.animation(c);
+  const auto& groups = cache.groups(c);
+  reference::SceneParams p = scene_params(c);
+  const reference::TransferFunction tf = reference::resolve_transfer_function(c.tf);
+  std::vector<compare::Image> out;
+  for (uint32_t t : c.render_steps) {
+    p.step = t;
+    const reference::Scene scene = reference::make_scene(a.extent, a.spacing, tf, p);
+    const auto volume = reference::frame_volume_group(c.format, a.extent, groups[group_of_step(c.format, t)],
+                                                      channel_of_step(c.format, t), c.reference_profile);
+    out.push_back(to_image(reference::render_frame(scene, volume), c.width, c.height));
+  }
+  return out;
+}
+
+SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt) {
+  using clock = std::chrono::steady_clock;
+  const auto t_suite = clock::now();
+  SuiteResult out;
+  out.suite = suite.name;
+  out.description = suite.description;
+  out.driver = driver.description();
+  std::vector<const Case*> cases;
+  for (const Case& c : suite.cases)
+    if (matches(opt.filter, c.name)) cases.push_back(&c);
+  DataCache cache;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const Case& c = *cases[i];
+    report(opt.progress, "conformance", i, cases.size());
+    CaseResult res;
+    res.name = c.name;
+    res.description = c.description;
+    res.kind = c.kind;
+    const auto t0 = clock::now();
+    try {
+      if (c.kind == Case::Kind::Probe) {
+        gpu::ProbeOptions po;
+        po.samples = c.probe.samples;
+        po.seed = c.probe.seed;
+        res.probe = driver.probe(c.probe.probe, po);
+        res.verdict = res.probe->passed ? CaseVerdict::BitExact : CaseVerdict::Failed;
+        if (!res.probe->passed) res.first_stage = c.probe.probe;
+        res.message = "probe " + c.probe.probe + ": " + (res.probe->passed ? "every model case exact" : "a model case differs");
+        for (const auto& n : res.probe->notes) res.message += "; " + n;
+      } else {
+        FrameCase fc = c.frame;
+        if (opt.reference_profile) fc.reference_profile = *opt.reference_profile;
+        run_frame_case(fc, driver, cache, res);
+      }
+    } catch (const std::exception& e) {
+      res.verdict = CaseVerdict::Failed;
+      res.first_stage = "setup";
+      res.message = e.what();
+    }
+    res.seconds = std::chrono::duration<double>(clock::now() - t0).count();
+    if (opt.on_case) opt.on_case(res);
+    out.cases.push_back(std::move(res));
+  }
+  report(opt.progress, "conformance", cases.size(), cases.size());
+  out.seconds = std::chrono::duration<double>(clock::now() - t_suite).count();
+  return out;
+}
+
+}  // namespace pvtc::conform

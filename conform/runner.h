@@ -1,0 +1,94 @@
+// The conformance runner (docs/conformance.md): for each case of a suite, the driver's result against the
+// reference's, one verdict per case and, when a frame differs, the first pipeline stage whose probe differs
+// (decode → coordinates → filter → layer → transfer → blend), so a failure names where to look.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "compare/image.h"
+#include "compare/metrics.h"
+#include "conform/suite.h"
+#include "gpu/probe.h"
+#include "reference/scene.h"
+#include "util/progress.h"
+
+namespace pvtc::conform {
+
+// The implementation under test: renders frames and runs the stage probes. GlDriver is the OpenGL one.
+class Driver {
+public:
+  virtual ~Driver() = default;
+  virtual std::string description() const = 0;  // e.g. "gl: llvmpipe (LLVM 15.0.6, 256 bits), 4.5 ..."
+  // width × height RGBA8 pixels, row 0 at the bottom, of step `channel` of a group payload.
+  virtual std::vector<uint8_t> render(const reference::Scene& scene, Format format, Extent3 extent,
+                                      std::span<const uint8_t> payload, uint32_t channel) = 0;
+  virtual gpu::ProbeResult probe(const std::string& name, const gpu::ProbeOptions& opt) = 0;
+};
+
+// The OpenGL slice renderer and probes on an EGL context (device -1: Mesa's surfaceless platform).
+std::unique_ptr<Driver> make_gl_driver(int device);
+
+enum class CaseVerdict : uint8_t { BitExact = 0, WithinBounds = 1, Failed = 2 };
+std::string_view to_string(CaseVerdict v);  // "bit-exact", "within-bounds", "failed"
+
+// One stage check behind a differing frame: the probe run and what it showed.
+struct StageCheck {
+  std::string stage;   // "decode", "coordinates", "filter", "layer", "transfer", "blend"
+  std::string probe;   // the probe that checks it
+  bool exact = true;   // the driver matches the reference's model of this stage
+  bool within_bounds = true;  // ... or at least the stage's bounds (D3D11 decode, dEQP-style filter)
+  std::string detail;  // the first mismatching case, or the probe's note
+};
+
+struct StepResult {
+  uint32_t step = 0;
+  compare::Metrics metrics;
+  uint64_t differing_pixels = 0;
+  compare::Image reference, driver, difference;  // row 0 at the top; difference: compare/ heat map
+};
+
+struct CaseResult {
+  std::string name, description;
+  Case::Kind kind = Case::Kind::Frame;
+  CaseVerdict verdict = CaseVerdict::Failed;
+  std::string first_stage;  // the first differing stage ("" when none differs; "setup" for an error)
+  std::string message;      // one sentence: what was compared and what came out
+  double seconds = 0;
+  std::vector<StepResult> steps;   // frame cases
+  std::vector<StageCheck> stages;  // frame cases that differ: the stages checked, in order
+  std::optional<gpu::ProbeResult> probe;  // probe cases
+};
+
+struct SuiteResult {
+  std::string suite, description, driver;
+  std::vector<CaseResult> cases;
+  double seconds = 0;
+  size_t count(CaseVerdict v) const;
+  bool passed() const { return count(CaseVerdict::Failed) == 0; }
+};
+
+struct RunOptions {
+  std::string filter;                                // glob on case names
+  std::optional<DecodeProfile> reference_profile;    // overrides every frame case's
+  Progress progress;                                 // "conformance", cases done of total
+  std::function<void(const CaseResult&)> on_case;    // called after each case (the CLI prints a line)
+};
+
+// Runs the matching cases in order; a case that throws is recorded as failed at stage "setup" with the
+// error's message, except UnsupportedError from creating the driver, which propagates.
+SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt = {});
+
+// The reference's frames of a frame case (row 0 at the top), one per render step, from the data generated
+// and encoded as run_suite() does (the golden images of `pvtc golden`).
+std::vector<compare::Image> reference_frames(const FrameCase& c);
+
+// The frame difference attribution alone: the stages a frame of `c` goes through, checked in order.
+std::vector<StageCheck> check_stages(const FrameCase& c, Driver& driver);
+
+}  // namespace pvtc::conform

@@ -1,0 +1,82 @@
+// Conformance suites (docs/conformance.md): JSON files under data/suites/ listing cases. A *probe* case runs
+// one driver probe (gpu/probe.h); a *frame* case generates a data set, encodes it, renders steps with the
+// reference and with the driver, and compares the frames. Fields a case leaves out come from the suite's
+// "defaults" object, then from the initialisers below.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "codec/format.h"
+#include "codec/profile.h"
+#include "codec/quality.h"
+#include "codec/volume.h"
+#include "reference/scene.h"
+
+namespace pvtc::conform {
+
+// What a frame case asks of the driver: the same bytes as the reference (the reference models this
+// driver), or only a result within the bounds of every stage that differs (an unmodelled driver).
+enum class Expectation : uint8_t { Exact = 0, Bounds = 1 };
+
+struct FrameCase {
+  std::string dataset = "vortex";  // data/generators/datasets.h
+  Extent3 size{24, 20, 8};
+  uint32_t steps = 3;              // generated
+  uint64_t seed = 1;
+  std::vector<uint32_t> render_steps{0, 1, 2};
+  Format format = Format::PVTC;
+  Quality quality = Quality::Fast;
+  DecodeProfile encode_profile = DecodeProfile::Llvmpipe;
+  DecodeProfile reference_profile = DecodeProfile::Llvmpipe;  // the decoder the reference models
+  CccFormula ccc = CccFormula::Exact;
+  std::array<double, 3> rotate{20, 35, 10};
+  double scale = 1.0;
+  uint32_t slices = 0;              // 0: the volume's diagonal
+  uint32_t width = 48, height = 40;
+  std::string tf = "vorticity";
+  reference::FramebufferFormat framebuffer = reference::FramebufferFormat::RGBA8;
+  reference::LayerInterpolation layers = reference::LayerInterpolation::Fixed8;
+  Expectation expect = Expectation::Exact;
+  double tolerance_lsb = 2;         // Bounds: largest per-channel frame difference accepted
+};
+
+struct ProbeCaseSpec {
+  std::string probe;                // gpu/probe.h name
+  uint32_t samples = 4096;
+  uint64_t seed = 1;
+};
+
+struct Case {
+  enum class Kind : uint8_t { Probe, Frame } kind = Kind::Frame;
+  std::string name;                 // unique in the suite
+  std::string description;
+  ProbeCaseSpec probe;
+  FrameCase frame;
+};
+
+struct Suite {
+  std::string name;
+  std::string description;
+  std::filesystem::path source;
+  std::vector<Case> cases;
+};
+
+// Parses a suite; `source` names it in errors (FileError naming the case and the field at fault).
+Suite parse_suite(std::string_view json_text, const std::filesystem::path& source);
+Suite load_suite(const std::filesystem::path& path);
+// A suite name (a file NAME.json in `suite_dir`) or a path to a JSON file.
+Suite resolve_suite(const std::string& name_or_path, const std::filesystem::path& suite_dir);
+// The directory of the built-in suites: $PVTC_SUITE_DIR, else the source tree's data/suites.
+std::filesystem::path default_suite_dir();
+
+// Cases whose name matches a glob `pattern` ('*' any run, '?' one character; empty: all).
+bool matches(std::string_view pattern, std::string_view name);
+
+std::string_view to_string(Expectation e);
+
+}  // namespace pvtc::conform

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# ctest-labels: gl;conformance
+# End-to-end test of `pvtc conform` (docs/conformance.md) on llvmpipe: the default suite passes bit-exact,
+# the reports are well-formed, and a reference told to decode with profile `ideal` makes the compressed
+# frame cases fail at stage "decode" (exit 2). Usage: conform.sh PATH/TO/pvtc. Needs /usr/bin/python3.
+set -u
+pvtc=$(realpath "${1:?usage: conform.sh PATH/TO/pvtc}")
+[[ -x $pvtc ]] || { echo "FAIL: $pvtc is not an executable"; exit 1; }
+command -v /usr/bin/python3 >/dev/null || { echo "FAIL: /usr/bin/python3 is missing"; exit 1; }
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+cd "$dir"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+run() {  # run STATUS ARGS...: pvtc ARGS, output in out.txt/err.txt, exit status checked
+  local want=$1; shift
+  "$pvtc" "$@" >out.txt 2>err.txt
+  local got=$?
+  [[ $got == "$want" ]] || { fail "pvtc $* exited $got, expected $want"; cat out.txt err.txt; }
+}
+py() { /usr/bin/python3 -c "$@"; }
+
+run 0 conform --list
+grep -q "probe-s3tc" out.txt && grep -q "frame-epvtc" out.txt || fail "--list misses cases"
+
+run 0 conform --report rep
+tail -1 out.txt | grep -qx PASS || fail "the default suite does not PASS on llvmpipe"
+py "
+import json, xml.etree.ElementTree as ET
+d = json.load(open('rep/result.json'))
+assert d['passed'] and d['counts']['failed'] == 0, d['counts']
+assert all(c['verdict'] == 'bit-exact' for c in d['cases']), [(c['name'], c['verdict']) for c in d['cases']]
+assert 'llvmpipe' in d['driver']
+s = ET.parse('rep/junit.xml').getroot().find('testsuite')
+assert int(s.get('tests')) == len(d['cases']) and int(s.get('failures')) == 0
+h = open('rep/report.html').read()
+assert h.count('data:image/png;base64,') >= 3 and 'bit-exact' in h
+" || fail "reports of the passing run"
+
+run 2 conform --filter 'frame-*' --reference-profile ideal --report bad --json
+py "
+import json, xml.etree.ElementTree as ET
+d = json.load(open('bad/result.json'))
+v = {c['name']: (c['verdict'], c['first_stage']) for c in d['cases']}
+assert v['frame-raw'] == ('bit-exact', None), v
+for n, (verdict, stage) in v.items():
+    if n != 'frame-raw': assert (verdict, stage) == ('failed', 'decode'), (n, verdict, stage)
+f = ET.parse('bad/junit.xml').getroot().findall('.//failure')
+assert len(f) == len(v) - 1 and all(x.get('type') == 'decode' for x in f)
+assert json.load(open('out.txt'))['passed'] is False
+" || fail "profile ideal must fail the compressed frame cases at decode"
+
+# golden: the reference's frames stored, then checked; a changed image is found
+run 0 golden generate --filter 'frame-*pvtc' -o gold
+[[ -s gold/manifest.json && -s gold/suite.json && -s gold/frame-pvtc-step0.png ]] || fail "golden generate wrote no set"
+run 0 golden check gold
+grep -qx PASS out.txt || fail "golden check of a fresh set does not PASS"
+cp gold/frame-pvtc-step1.png gold/frame-pvtc-step0.png
+run 2 golden check gold
+grep -q "DIFFERS frame-pvtc-step0.png" out.txt || fail "golden check misses a changed image"
+run 64 golden generate --filter 'no-such*' -o gold2
+
+# bad input
+run 64 conform --suite no-such-suite
+run 64 conform --filter 'no-such-case*'
+run 64 conform --reference-profile nosuch
+printf '{"cases": [{"name": "x", "format": "dxt5"}]}' > bad.json
+run 4 conform --suite bad.json
+grep -q '"format"' err.txt || fail "a bad suite's error does not name the field"
+
+[[ $failures == 0 ]] && echo "PASS" || { echo "$failures failure(s)"; exit 1; }
