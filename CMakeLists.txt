@@ -3,7 +3,8 @@ project(pvtc VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "PVTC: animated volume compression, real OpenGL path and bit-exact CPU reference")
 
 # The folders are the architecture; each one is one library target:
-#   util <- codec <- container, io <- data ; codec <- reference <- gpu ; compare (images only) ; cli on top.
+#   util <- codec <- container, io <- data ; codec <- reference <- gpu ; compare (images only) ;
+#   conform and player put them together ; cli on top.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -46,19 +47,12 @@ add_subdirectory(data)
 add_subdirectory(reference)
 add_subdirectory(gpu)
 add_subdirectory(compare)
-foreach(dir conform player)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+add_subdirectory(conform)
+add_subdirectory(player)
 
-# The tool and the benchmarks link every library the folders above defined.
-set(PVTC_ALL_LIBRARIES "")
-foreach(lib util codec container io data reference gpu compare conform player)
-  if(TARGET pvtc_${lib})
-    list(APPEND PVTC_ALL_LIBRARIES pvtc::${lib})
-  endif()
-endforeach()
+# The tool and the benchmarks link every library.
+set(PVTC_ALL_LIBRARIES pvtc::util pvtc::codec pvtc::container pvtc::io pvtc::data pvtc::reference pvtc::gpu
+    pvtc::compare pvtc::conform pvtc::player)
 add_subdirectory(cli)
 if(PVTC_BUILD_BENCH)
   add_subdirectory(bench)

@@ -27,6 +27,11 @@ function(pvtc_add_tests name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS "${ARG_LABELS}"
-                       DISCOVERY_TIMEOUT 60)
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)
+  # Labels are set once CTest has discovered the tests: catch_discover_tests' PROPERTIES flattens a list
+  # value, so a second label would be lost there.
+  set(label_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+  file(WRITE "${label_script}"
+       "foreach(t IN LISTS ${name}_TESTS)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${ARG_LABELS}\")\nendforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${label_script}")
 endfunction()

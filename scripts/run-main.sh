@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Set-up (packages, configure, build) and then the main job on the built-in data.
-# Until the conformance suite lands (issue 6), the main job is the longest end-to-end chain that works:
-#   generate the vortex data set -> encode raw+LZO, PVTC and E-PVTC -> verify every checksum -> quality report.
-# Output goes to out/main (PVTC_OUT to change); set PVTC_MAIN_SIZE / PVTC_MAIN_STEPS for other sizes.
+# Set-up (packages, configure, build) and then the main job on the built-in data:
+#  1. the default conformance suite on this machine's OpenGL driver (llvmpipe everywhere): driver probes and
+#     frames rendered by the GL path and the CPU reference, compared, reported (JSON, JUnit XML, HTML);
+#  2. the codec chain on the vortex data set: generate -> encode raw+LZO, PVTC, E-PVTC -> verify every
+#     checksum -> per-step quality against the original -> one frame rendered through GL and the reference,
+#     compared bit for bit.
+# Output goes to out/main (PVTC_OUT to change); PVTC_MAIN_SIZE / PVTC_MAIN_STEPS set the vortex's size.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh"
@@ -13,6 +16,9 @@ steps=${PVTC_MAIN_STEPS:-98}
 mkdir -p "$out"
 
 step() { printf '\n== %s\n' "$*"; }
+step "conformance suite 'default' on $("$pvtc" gpuinfo 2>/dev/null | grep -i -m1 renderer || echo 'the default EGL device')"
+"$pvtc" conform --suite default --report "$out/conformance"
+
 step "generate vortex ${size} x ${steps} steps"
 "$pvtc" generate vortex --size "$size" --steps "$steps" -o "$out/vortex.nrrd"
 for spec in "raw fast" "pvtc none" "epvtc none"; do
@@ -20,10 +26,19 @@ for spec in "raw fast" "pvtc none" "epvtc none"; do
   step "encode -f $1 --lzo $2"
   "$pvtc" encode "$out/vortex.nrrd" -f "$1" --lzo "$2" -o "$out/vortex-$1.pvtc"
   "$pvtc" verify "$out/vortex-$1.pvtc"
-  "$pvtc" info "$out/vortex-$1.pvtc" | head -n 20
+  "$pvtc" info "$out/vortex-$1.pvtc" | head -n 14
 done
 for f in pvtc epvtc; do
   step "quality of $f against the original"
   "$pvtc" quality "$out/vortex-$f.pvtc" --original "$out/vortex.nrrd" | tee "$out/quality-$f.txt" | tail -n 12
 done
-step "done: outputs in $out"
+
+step "render step 1 of the E-PVTC file through OpenGL and the CPU reference, and compare"
+view=(--step 1 --rotate 20 30 0 --size 512x512)
+"$pvtc" render "$out/vortex-epvtc.pvtc" --renderer gl "${view[@]}" -o "$out/frame-gl.png"
+"$pvtc" render "$out/vortex-epvtc.pvtc" --renderer reference "${view[@]}" -o "$out/frame-reference.png"
+"$pvtc" compare "$out/frame-gl.png" "$out/frame-reference.png" --diff "$out/frame-diff.png"
+
+step "done"
+echo "conformance report: $out/conformance/report.html"
+echo "all outputs:        $out"

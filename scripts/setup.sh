@@ -19,6 +19,9 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
 
+# ccache: hash paths relative to the checkout and ignore the working directory, so a fresh clone elsewhere
+# (CI, a second checkout) reuses the cache instead of rebuilding from nothing.
+export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=true
 if [[ ! -f $build/CMakeCache.txt ]]; then
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE="${PVTC_BUILD_TYPE:-RelWithDebInfo}" >&2
 fi
