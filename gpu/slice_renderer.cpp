@@ -132,12 +132,26 @@ SliceRenderer::SliceRenderer(GlContext& ctx, const reference::Scene& scene)
   PVTC_GL(glTextureParameteri(transfer_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR));
   PVTC_GL(glTextureParameteri(transfer_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE));
   PVTC_GL(glTextureParameteri(transfer_.get(), GL_TEXTURE_MAX_LEVEL, 0));
-  std::vector<float> bases;
-  for (const auto& s : geometry_.slices) bases.insert(bases.end(), {s.base[0], s.base[1], s.base[2], 0.0f});
-  PVTC_GL(glNamedBufferStorage(slices_.get(), GLsizeiptr(bases.size() * sizeof(float)), bases.data(), 0));
+  // The slice count does not depend on the view, so one allocation serves every set_rotation().
+  PVTC_GL(glNamedBufferStorage(slices_.get(), GLsizeiptr(geometry_.slices.size() * 4 * sizeof(float)), nullptr,
+                               GL_DYNAMIC_STORAGE_BIT));
+  upload_slices();
   GLuint vao = 0;
   PVTC_GL(glCreateVertexArrays(1, &vao));
   vao_ = VertexArray(vao);
+}
+
+void SliceRenderer::upload_slices() {
+  std::vector<float> bases;
+  bases.reserve(geometry_.slices.size() * 4);
+  for (const auto& s : geometry_.slices) bases.insert(bases.end(), {s.base[0], s.base[1], s.base[2], 0.0f});
+  PVTC_GL(glNamedBufferSubData(slices_.get(), 0, GLsizeiptr(bases.size() * sizeof(float)), bases.data()));
+}
+
+void SliceRenderer::set_rotation(const std::array<double, 3>& rotation_deg) {
+  scene_.rotation_deg = rotation_deg;
+  geometry_ = reference::slice_geometry(scene_);
+  upload_slices();
 }
 
 const Program& SliceRenderer::program_for(Format format, uint32_t channel) {
@@ -157,6 +171,11 @@ const Program& SliceRenderer::program_for(Format format, uint32_t channel) {
 }
 
 std::vector<uint8_t> SliceRenderer::render(const GroupTexture& texture, uint32_t channel) {
+  draw(texture, channel);
+  return read_rgba8();
+}
+
+void SliceRenderer::draw(const GroupTexture& texture, uint32_t channel) {
   const Format f = texture.format();
   if (channel >= format_info(f).steps_per_group)
     throw std::invalid_argument("SliceRenderer::render: channel " + std::to_string(channel) + " of a " +
@@ -197,7 +216,6 @@ std::vector<uint8_t> SliceRenderer::render(const GroupTexture& texture, uint32_t
   PVTC_GL(glBindVertexArray(0));
   PVTC_GL(glUseProgram(0));
   PVTC_GL(glDisable(GL_BLEND));
-  return target_.read_rgba8();
 }
 
 }  // namespace pvtc::gpu

@@ -6,6 +6,7 @@
 // volume; the 2D-array path interpolates layers with the 8-bit fixed-point weights in integers.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -24,11 +25,20 @@ public:
   // Renders step `channel` (0..2 for PVTC/E-PVTC, 0 for raw) of the group in `texture`. Returns
   // width × height RGBA8 pixels, row 0 at the bottom (GL's order; reference/ indexes pixels the same way).
   std::vector<uint8_t> render(const GroupTexture& texture, uint32_t channel);
+  // The same without waiting for the GPU or reading back (the player's per-frame path); read_rgba8() reads.
+  void draw(const GroupTexture& texture, uint32_t channel);
+  std::vector<uint8_t> read_rgba8() const { return target_.read_rgba8(); }
 
+  // Turns the view: recomputes the slice geometry and re-uploads the slice origins; the programs stay.
+  // A frame after set_rotation(r) equals a frame of a renderer built for a scene with rotation r.
+  void set_rotation(const std::array<double, 3>& rotation_deg);
+
+  const reference::Scene& scene() const { return scene_; }
   const reference::SliceGeometry& geometry() const { return geometry_; }
 
 private:
   const Program& program_for(Format format, uint32_t channel);
+  void upload_slices();
 
   GlContext& ctx_;
   reference::Scene scene_;

@@ -1,7 +1,7 @@
 # player/: the out-of-core player (SPEC §5, §6, §10): loader threads read and LZO-decompress groups into a
 # bounded ring of staging buffers, the GL thread uploads them through PBOs and renders a turning view.
 pvtc_add_library(player
-  SOURCES byte_gauge.cpp staging_ring.cpp page_cache.cpp view_renderer.cpp play_schedule.cpp player.cpp play_stats.cpp
+  SOURCES byte_gauge.cpp staging_ring.cpp page_cache.cpp play_schedule.cpp player.cpp play_stats.cpp
   PUBLIC_DEPS pvtc::gpu pvtc::container pvtc::reference pvtc::codec pvtc::util Threads::Threads
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 

@@ -14,7 +14,7 @@
 #include "player/page_cache.h"
 #include "player/play_schedule.h"
 #include "player/staging_ring.h"
-#include "player/view_renderer.h"
+#include "gpu/slice_renderer.h"
 #include "util/error.h"
 
 namespace pvtc::player {
@@ -147,7 +147,7 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
   st.slices = scene.slices;
 
   gpu::GroupTexture texture(ctx, h.format, h.extent);
-  std::optional<ViewRenderer> renderer;
+  std::optional<gpu::SliceRenderer> renderer;
   if (opt.render) renderer.emplace(ctx, scene);
 
   ByteGauge gauge;
@@ -201,7 +201,7 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
     if (renderer) {
       const auto tr = Clock::now();
       renderer->set_rotation(view_rotation(f, opt.deg_per_frame));
-      renderer->render(texture, plan.channel);
+      renderer->draw(texture, plan.channel);
       PVTC_GL(glFinish());
       ft.render_ms = ms_since(tr);
     }

@@ -18,6 +18,7 @@
 #include <functional>
 
 #include "gpu/context.h"
+#include "gpu/slice_renderer.h"
 #include "gpu/volume_texture.h"
 #include "player/play_stats.h"
 #include "reference/scene.h"
@@ -46,7 +47,7 @@ struct PlayOptions {
   // Called on the GL thread right after a group is uploaded (before rendering from it), and after each
   // frame is rendered (before the next starts); tests read the texture and the image back there.
   std::function<void(uint32_t group, const gpu::GroupTexture&)> on_upload;
-  std::function<void(const FrameTiming&, const class ViewRenderer*)> on_frame;
+  std::function<void(const FrameTiming&, const gpu::SliceRenderer*)> on_frame;
   Progress progress;              // "playing", frames done of frames
 };
 

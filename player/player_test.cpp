@@ -13,7 +13,7 @@
 #include "gpu/slice_renderer.h"
 #include "player/play_schedule.h"
 #include "player/player.h"
-#include "player/view_renderer.h"
+#include "gpu/slice_renderer.h"
 #include "tests/support/files.h"
 #include "tests/support/temp_dir.h"
 #include "util/error.h"
@@ -83,7 +83,7 @@ TEST_CASE("every group uploaded is the group in the file, every frame the step i
           uploaded.push_back(g);
           CHECK(xxh3(t.read_back()) == want[g]);
         };
-        o.on_frame = [&](const FrameTiming& ft, const ViewRenderer*) { played.push_back(ft.step); };
+        o.on_frame = [&](const FrameTiming& ft, const gpu::SliceRenderer*) { played.push_back(ft.step); };
         INFO(path.filename().string() << (p == Pipeline::Serial ? " serial" : " threaded"));
         const PlayStats st = play(context(), path, o);
         CHECK(st.frames == o.frames);
@@ -136,7 +136,7 @@ TEST_CASE("a damaged group stops the play with an error naming the step and the 
   for (Pipeline p : {Pipeline::Serial, Pipeline::Threaded}) {
     PlayOptions o = small_options(p);
     uint64_t frames = 0;
-    o.on_frame = [&](const FrameTiming&, const ViewRenderer*) { ++frames; };
+    o.on_frame = [&](const FrameTiming&, const gpu::SliceRenderer*) { ++frames; };
     try {
       play(context(), path, o);
       FAIL("play accepted a damaged group");
@@ -166,7 +166,7 @@ TEST_CASE("a player frame is SliceRenderer's image of the same view", "[player][
     gpu::SliceRenderer want(context(), scene);
     reference::Scene first = scene;
     first.rotation_deg = {0, 0, 0};
-    ViewRenderer got(context(), first);
+    gpu::SliceRenderer got(context(), first);
     got.set_rotation(sp.rotation_deg);  // the turn, not the construction, sets this view
     const uint32_t channel = f == Format::Raw ? 0 : 2;
     got.render(tex, channel);
