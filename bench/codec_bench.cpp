@@ -1,5 +1,5 @@
 // Codec benchmark (docs/bench-codec.md): PSNR per format and quality level, encode speed single- and
-// multi-threaded, decode speed against memcpy, for PVTC/E-PVTC and the peer encoders (libsquish), on
+// multi-threaded, decode speed against memcpy, for PVTC/E-PVTC and the peer encoders (libsquish, Mesa's own encoder through GL), on
 // the synthetic vortex, jet and head data sets (pvtc::data). Results are printed as a table and as JSON.
 #include <chrono>
 #include <cmath>
@@ -25,6 +25,8 @@
 #include "codec/metrics.h"
 #include "data/generators/datasets.h"
 #include "data/generators/resample.h"
+#include "gpu/context.h"
+#include "gpu/mesa_encoder.h"
 #include "util/endian.h"
 
 namespace pvtc::bench {
@@ -40,6 +42,28 @@ void gather_rgba(Extent3 e, Steps steps, uint32_t i, uint32_t j, uint32_t z, uin
       uint8_t* p = rgba + 4 * (4 * r + c);
       p[0] = steps[0][v], p[1] = steps[1][v], p[2] = steps[2][v], p[3] = 255;
     }
+}
+
+// For a peer that knows nothing of the CCC: the best code per texel for the block's decoded DXT3 colour
+// ("E-PVTC with a colour fitted to the uncorrected values"), written into the block's alpha.
+void choose_ccc(uint8_t* block16, const uint8_t rgba[64]) {
+  Rgba8 t[16];
+  decode_bc2_block(block16, DecodeProfile::Ideal, t);
+  uint64_t alpha = 0;
+  for (int k = 0; k < 16; ++k) {
+    int best = 1 << 30, bk = 7;
+    for (int code = 0; code < 16; ++code) {
+      const uint8_t ch[3] = {t[k].r, t[k].g, t[k].b};
+      int err = 0;
+      for (int c = 0; c < 3; ++c) {
+        const int d = ccc_correct8(CccFormula::Exact, ch[c], code) - rgba[4 * k + c];
+        err += d * d;
+      }
+      if (err < best) best = err, bk = code;
+    }
+    alpha |= uint64_t(bk) << (4 * k);
+  }
+  store_le64(block16, alpha);
 }
 
 // libsquish on every block; for BC2 its DXT3 colour with the best CCC per texel chosen afterwards
@@ -61,27 +85,33 @@ PeerEncoder squish_peer(std::string name, Format f, int flags) {
         gather_rgba(e, steps, i, j, z, rgba);
         uint8_t* dst = out.data() + b * bb;
         squish::Compress(rgba, dst, flags);
-        if (f == Format::EPVTC) {
-          Rgba8 t[16];
-          decode_bc2_block(dst, DecodeProfile::Ideal, t);
-          uint64_t alpha = 0;
-          for (int k = 0; k < 16; ++k) {
-            int best = 1 << 30, bk = 7;
-            for (int code = 0; code < 16; ++code) {
-              const uint8_t ch[3] = {t[k].r, t[k].g, t[k].b};
-              int err = 0;
-              for (int c = 0; c < 3; ++c) {
-                const int d = ccc_correct8(CccFormula::Exact, ch[c], code) - rgba[4 * k + c];
-                err += d * d;
-              }
-              if (err < best) best = err, bk = code;
-            }
-            alpha |= uint64_t(bk) << (4 * k);
-          }
-          store_le64(dst, alpha);
-        }
+        if (f == Format::EPVTC) choose_ccc(dst, rgba);
       }
     });
+    return out;
+  };
+  return p;
+}
+
+// Mesa's own S3TC encoder through the GL driver (gpu/mesa_encoder.h; on llvmpipe Mesa's util/format
+// packer), one GL context for the run, on the calling thread. For BC2 the CCC is chosen afterwards as for
+// libsquish.
+PeerEncoder mesa_peer(std::string name, Format f) {
+  PeerEncoder p;
+  p.name = std::move(name);
+  p.format = f;
+  p.parallel = false;
+  p.encode = [f](Extent3 e, Steps steps) {
+    static gpu::GlContext ctx;
+    std::vector<uint8_t> out = gpu::mesa_encode_blocks(ctx, f, e, gpu::interleave_steps(e, steps));
+    if (f == Format::EPVTC) {
+      const uint32_t bx = blocks_x(f, e), by = blocks_y(f, e);
+      uint8_t rgba[64];
+      for (uint64_t b = 0; b < uint64_t(bx) * by * e.z; ++b) {
+        gather_rgba(e, steps, uint32_t(b % bx), uint32_t(b / bx % by), uint32_t(b / (uint64_t(bx) * by)), rgba);
+        choose_ccc(out.data() + b * 16, rgba);
+      }
+    }
     return out;
   };
   return p;
@@ -109,11 +139,13 @@ std::vector<PeerEncoder> peer_encoders() {
   for (Quality q : {Quality::Fast, Quality::High, Quality::Max}) v.push_back(pvtc_peer(Format::PVTC, q, CccFormula::Exact));
   v.push_back(squish_peer("squish-cluster", Format::PVTC, squish::kDxt1 | squish::kColourClusterFit));
   v.push_back(squish_peer("squish-iterative", Format::PVTC, squish::kDxt1 | squish::kColourIterativeClusterFit));
+  v.push_back(mesa_peer("mesa-dxt1", Format::PVTC));
   for (Quality q : {Quality::Fast, Quality::High, Quality::Max}) {
     v.push_back(pvtc_peer(Format::EPVTC, q, CccFormula::Exact));
     v.push_back(pvtc_peer(Format::EPVTC, q, CccFormula::Thesis));
   }
   v.push_back(squish_peer("squish-dxt3-cluster+ccc", Format::EPVTC, squish::kDxt3 | squish::kColourClusterFit));
+  v.push_back(mesa_peer("mesa-dxt3+ccc", Format::EPVTC));
   return v;
 }
 

@@ -26,7 +26,8 @@ for spec in "raw fast" "pvtc none" "epvtc none"; do
   step "encode -f $1 --lzo $2"
   "$pvtc" encode "$out/vortex.nrrd" -f "$1" --lzo "$2" -o "$out/vortex-$1.pvtc"
   "$pvtc" verify "$out/vortex-$1.pvtc"
-  "$pvtc" info "$out/vortex-$1.pvtc" | head -n 14
+  "$pvtc" info "$out/vortex-$1.pvtc" >"$out/info-$1.txt"
+  sed -n 1,14p "$out/info-$1.txt"   # the header and the first groups; the whole index is in the file
 done
 for f in pvtc epvtc; do
   step "quality of $f against the original"
