@@ -9,6 +9,6 @@ pvtc_add_library(gpu
 # never skip, where EGL or GL 4.5 is missing.
 pvtc_add_tests(gpu_gl_tests
   SOURCES context_test.cpp probe_test.cpp mesa_encoder_test.cpp volume_texture_test.cpp slice_renderer_test.cpp
-          render_matrix_test.cpp
+          render_matrix_test.cpp simple_scenes_test.cpp
   LIBS pvtc::gpu
   LABELS gl)
