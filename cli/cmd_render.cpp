@@ -5,6 +5,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/scene_options.h"
 #include "compare/image_io.h"
 #include "container/container.h"
 #include "gpu/gl.h"
@@ -21,28 +22,15 @@ namespace pvtc::cli {
 namespace {
 
 struct Args {
-  std::string input, output = "render.png", renderer = "gl", tf = "vorticity", layers = "fixed8", ccc;
-  uint32_t step = 0, slices = 0;
-  std::vector<double> rotate{0, 0, 0};
-  double scale = 1.0;
-  std::string size = "512x512";
+  std::string input, output = "render.png", renderer = "gl";
+  SceneOptions scene;
   int device = -1;
   std::string range = "analytic", original, ideal = "slices";
   double march_step = 0.25;
 };
 
-std::pair<uint32_t, uint32_t> parse_size(const std::string& s) {
-  unsigned w = 0, h = 0;
-  char extra = 0;
-  if (std::sscanf(s.c_str(), "%ux%u%c", &w, &h, &extra) != 2 || w == 0 || h == 0)
-    throw UsageError("--size must be WIDTHxHEIGHT, e.g. 512x512 (got '" + s + "')");
-  return {w, h};
-}
-
 std::function<int()> setup(CLI::App& app) {
   auto a = std::make_shared<Args>();
-  std::string presets;
-  for (const auto& n : reference::transfer_preset_names()) presets += (presets.empty() ? "" : ", ") + n;
   app.add_option("FILE", a->input, "Container file (pvtc encode/import)")->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", a->output, "Output image (PNG, EXR, ...; written atomically)")->capture_default_str();
   app.add_option("--renderer", a->renderer,
@@ -50,17 +38,7 @@ std::function<int()> setup(CLI::App& app) {
                  "ideal (double precision from --original, no quantisation)")
       ->capture_default_str()
       ->check(CLI::IsMember({"gl", "reference", "ideal"}));
-  app.add_option("--step", a->step, "Animation step to render")->capture_default_str();
-  app.add_option("--rotate", a->rotate, "View rotation about X, Y, Z in degrees")->expected(3)->capture_default_str();
-  app.add_option("--scale", a->scale, "Orthographic zoom (1: the bounding sphere fills the view)")->capture_default_str();
-  app.add_option("--size", a->size, "Viewport WIDTHxHEIGHT in pixels")->capture_default_str();
-  app.add_option("--slices", a->slices, "View-aligned slices (0: the volume's diagonal in voxels)")->capture_default_str();
-  app.add_option("--tf", a->tf, "Transfer function: a preset (" + presets + ") or a JSON file")->capture_default_str();
-  app.add_option("--layers", a->layers, "PVTC/E-PVTC layer interpolation: fixed8 (as hardware trilinear) or float")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"fixed8", "float"}));
-  app.add_option("--ccc", a->ccc, "E-PVTC correction formula: exact or thesis (default: the file's)")
-      ->check(CLI::IsMember({"exact", "thesis"}));
+  add_scene_options(app, a->scene);
   app.add_option("--device", a->device, "EGL device index (pvtc gpuinfo --list); -1: Mesa's surfaceless platform")
       ->capture_default_str();
   app.add_option("--slice-range", a->range,
@@ -77,44 +55,31 @@ std::function<int()> setup(CLI::App& app) {
   return [a] {
     const ContainerReader reader = ContainerReader::open(a->input);
     const ContainerHeader& h = reader.header();
-    if (a->step >= h.steps)
-      throw UsageError("--step " + std::to_string(a->step) + ": " + a->input + " has " + std::to_string(h.steps) +
-                       " steps");
-    const auto [width, height] = parse_size(a->size);
-    reference::SceneParams p;
-    p.rotation_deg = {a->rotate[0], a->rotate[1], a->rotate[2]};
-    p.scale = a->scale;
-    p.width = width;
-    p.height = height;
-    p.slices = a->slices;
-    p.layers = *reference::parse_layer_interpolation(a->layers);
-    p.ccc = a->ccc.empty() ? h.encoding.ccc : *parse_ccc(a->ccc);
-    p.step = a->step;
-    const reference::Scene scene =
-        reference::make_scene(h.extent, h.spacing, reference::resolve_transfer_function(a->tf), p);
+    const reference::Scene scene = make_scene(a->scene, h, a->input);
+    const uint32_t width = scene.width, height = scene.height;
 
     using clock = std::chrono::steady_clock;
     const auto ms = [](clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
-    const uint32_t channel = channel_of_step(h.format, a->step);
+    const uint32_t channel = channel_of_step(h.format, a->scene.step);
     std::vector<uint8_t> rgba;
     std::string device, timing;
     const auto t0 = clock::now();
-    const std::vector<uint8_t> payload = reader.read_group(group_of_step(h.format, a->step));
+    const std::vector<uint8_t> payload = reader.read_group(group_of_step(h.format, a->scene.step));
     const auto t1 = clock::now();
     if (a->renderer == "ideal") {
       if (a->original.empty()) throw UsageError("--renderer ideal needs --original FILE (the uncompressed data)");
       const FloatAnimation orig = io::load_float(a->original);
       if (orig.extent != h.extent)
         throw FileError(a->original, "is " + orig.extent.to_string() + ", " + a->input + " is " + h.extent.to_string());
-      if (a->step >= orig.step_count())
+      if (a->scene.step >= orig.step_count())
         throw FileError(a->original, "has " + std::to_string(orig.step_count()) + " steps, --step is " +
-                                         std::to_string(a->step));
+                                         std::to_string(a->scene.step));
       const auto t2 = clock::now();
       reference::IdealOptions io;
       io.integration = a->ideal == "march" ? reference::IdealIntegration::RayMarch : reference::IdealIntegration::Slices;
       io.march_step = a->march_step;
-      rgba = reference::to_rgba8(reference::render_ideal(scene, reference::resolve_transfer_function(a->tf),
-                                                         orig.steps[a->step], h.range, io));
+      rgba = reference::to_rgba8(reference::render_ideal(scene, reference::resolve_transfer_function(a->scene.tf),
+                                                         orig.steps[a->scene.step], h.range, io));
       const auto t3 = clock::now();
       device = "ideal (double precision, " + a->ideal + ", from " + a->original + ")";
       char buf[160];
@@ -163,7 +128,7 @@ std::function<int()> setup(CLI::App& app) {
         for (int c = 0; c < 4; ++c)
           image.at(int(x), int(height - 1 - y), c) = float(rgba[(size_t(y) * width + x) * 4 + c]);
     compare::write_image(a->output, image);
-    std::fprintf(stderr, "%s: step %u, %s, %s\n  %s\n", a->output.c_str(), a->step, scene.to_string().c_str(),
+    std::fprintf(stderr, "%s: step %u, %s, %s\n  %s\n", a->output.c_str(), a->scene.step, scene.to_string().c_str(),
                  device.c_str(), timing.c_str());
     return int(kOk);
   };

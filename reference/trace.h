@@ -1,0 +1,59 @@
+// One pixel of the CPU reference renderer, sample by sample (pvtc trace): for every slice whose sample lies
+// inside the volume, back to front, where it sampled, what it read, the value the transfer function saw and
+// the destination after blending. The arithmetic is render_frame()'s, so the final colour equals its pixel
+// (trace_test.cpp). Given the original step's 8-bit voxels, it also says what each sample would have been
+// from them and how much each sample's error moves the final colour.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "reference/renderer.h"
+#include "reference/scene.h"
+#include "reference/slice_geometry.h"
+#include "reference/texel.h"
+
+namespace pvtc::reference {
+
+using Texel3 = std::array<int32_t, 3>;
+
+struct TraceSample {
+  uint32_t slice = 0;  // scene slice index (0: farthest)
+  Vec3f v{};           // normalised volume coordinate, fp32 as the shader computes it
+  // The 8 taps (x, y, layer) into the texture (padded extent for PVTC / E-PVTC): layer z.i0 then z.i1, each
+  // (i0, j0), (i1, j0), (i0, j1), (i1, j1); and the 8-bit weights of the second tap along x, y, z.
+  std::array<Texel3, 8> taps{};
+  std::array<uint32_t, 3> weights{};
+  // The 4×4 block (bx, by, layer) holding the tap with the largest weight (per axis the tap whose weight is
+  // ≥ 128/256). For raw volumes this is the block an encoding of the same extent would use.
+  Texel3 block{};
+  float value = 0;  // what the transfer function is looked up at (filtered, E-PVTC: corrected), 1.0 = 255
+  Texel tf{};       // the premultiplied RGBA8 transfer-function entry fetched at `value`
+  Texel dst{};      // the destination after blending this sample
+  // With original data only.
+  float original_value = 0;  // the same sample from the original 8-bit voxels, raw (hardware trilinear) model
+  Texel original_tf{};
+  // render_frame's final colour minus the final colour when this sample alone takes its original value (and
+  // TF entry), per channel: the error this sample's value adds to the pixel, all other samples as rendered.
+  // (Blending is not linear, so these need not add up to final_colour − original_colour.)
+  std::array<int32_t, 4> contribution{};
+};
+
+struct PixelTrace {
+  uint32_t px = 0, py = 0;
+  std::vector<TraceSample> samples;  // back to front
+  Texel final_colour{};              // equals render_frame()'s pixel (px, py)
+  bool has_original = false;
+  Texel original_colour{};  // every sample from the original voxels (the raw model of the step)
+};
+
+// Traces pixel (px, py) (row 0 at the bottom) of render_frame(scene, volume). `original`, if not empty, is
+// the rendered step's original 8-bit voxels (scene.volume.voxels() bytes). Throws std::invalid_argument for
+// a pixel outside the viewport or mismatched sizes.
+PixelTrace trace_pixel(const Scene& scene, const FrameVolume& volume, uint32_t px, uint32_t py,
+                       std::span<const uint8_t> original = {});
+
+}  // namespace pvtc::reference

@@ -1,0 +1,98 @@
+// trace_pixel() reproduces render_frame()'s pixels exactly, and its error attribution is zero against the
+// rendered data itself.
+#include "reference/trace.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "codec/group_codec.h"
+#include "reference/transfer_function.h"
+
+using namespace pvtc;
+using namespace pvtc::reference;
+
+namespace {
+
+std::vector<uint8_t> blob(Extent3 e, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::vector<uint8_t> v(e.voxels());
+  for (uint32_t z = 0; z < e.z; ++z)
+    for (uint32_t y = 0; y < e.y; ++y)
+      for (uint32_t x = 0; x < e.x; ++x) {
+        const double dx = (x + 0.5) / e.x - 0.5, dy = (y + 0.5) / e.y - 0.5, dz = (z + 0.5) / e.z - 0.5;
+        const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+        v[e.index(x, y, z)] = uint8_t(std::clamp(255.0 * (1.0 - 1.8 * r) + int(rng() % 30) - 15, 0.0, 255.0));
+      }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("trace_pixel's final colour equals render_frame's pixel", "[reference][trace]") {
+  const Extent3 e{13, 10, 7};
+  const auto s0 = blob(e, 1), s1 = blob(e, 2), s2 = blob(e, 3);
+  const std::span<const uint8_t> spans[] = {s0, s1, s2};
+  for (Format f : {Format::Raw, Format::PVTC, Format::EPVTC})
+    for (LayerInterpolation layers : {LayerInterpolation::Fixed8, LayerInterpolation::Float}) {
+      FrameVolume vol;
+      if (f == Format::Raw) {
+        vol = frame_volume_raw(e, s1);
+      } else {
+        EncodeOptions opt;
+        opt.format = f;
+        opt.quality = Quality::Fast;
+        opt.profile = DecodeProfile::Llvmpipe;
+        vol = frame_volume_group(f, e, encode_group(opt, e, spans), 1, DecodeProfile::Llvmpipe);
+      }
+      SceneParams p;
+      p.rotation_deg = {31, -47, 12};
+      p.scale = 1.3;
+      p.width = 40;
+      p.height = 33;
+      p.layers = layers;
+      const Scene scene = make_scene(e, {1, 1.2, 1.5}, transfer_preset("vorticity"), p);
+      const std::vector<uint8_t> img = render_frame(scene, vol);
+      size_t traced_samples = 0, mismatches = 0;
+      for (uint32_t py = 0; py < scene.height; ++py)
+        for (uint32_t px = 0; px < scene.width; ++px) {
+          const PixelTrace t = trace_pixel(scene, vol, px, py, s1);
+          traced_samples += t.samples.size();
+          for (int c = 0; c < 4; ++c) mismatches += t.final_colour[c] != img[(size_t(py) * scene.width + px) * 4 + c];
+          if (!t.samples.empty()) {
+            CHECK(t.samples.back().dst == t.final_colour);
+            for (size_t i = 1; i < t.samples.size(); ++i) CHECK(t.samples[i - 1].slice < t.samples[i].slice);
+          }
+          if (f == Format::Raw) {  // the original is the rendered data: no error anywhere
+            CHECK(t.original_colour == t.final_colour);
+            for (const TraceSample& s : t.samples) {
+              CHECK(s.original_value == s.value);
+              CHECK(s.contribution == std::array<int32_t, 4>{0, 0, 0, 0});
+            }
+          }
+        }
+      INFO("format " << to_string(f) << ", layers " << to_string(layers));
+      CHECK(traced_samples > 0);
+      CHECK(mismatches == 0);
+    }
+}
+
+TEST_CASE("trace_pixel's samples are inside the volume and their taps in the texture", "[reference][trace]") {
+  const Extent3 e{9, 9, 9};
+  const auto s0 = blob(e, 4);
+  const FrameVolume vol = frame_volume_raw(e, s0);
+  SceneParams p;
+  p.width = p.height = 16;
+  const Scene scene = make_scene(e, {}, transfer_preset("fire"), p);
+  const PixelTrace t = trace_pixel(scene, vol, 8, 8);
+  REQUIRE(!t.samples.empty());
+  CHECK(!t.has_original);
+  for (const TraceSample& s : t.samples) {
+    CHECK(inside_volume(s.v));
+    for (const Texel3& tap : s.taps) {
+      CHECK((tap[0] >= 0 && tap[0] < 9 && tap[1] >= 0 && tap[1] < 9 && tap[2] >= 0 && tap[2] < 9));
+    }
+  }
+  CHECK_THROWS_AS(trace_pixel(scene, vol, 16, 0), std::invalid_argument);
+  CHECK_THROWS_AS(trace_pixel(scene, vol, 0, 8, std::vector<uint8_t>(5)), std::invalid_argument);
+}
