@@ -7,6 +7,7 @@
 #include "cli/progress_bar.h"
 #include "codec/group_codec.h"
 #include "container/container.h"
+#include "container/decode.h"
 #include "io/load.h"
 #include "util/error.h"
 
@@ -22,35 +23,8 @@ struct Args {
 int run(const Args& a) {
   ContainerReader r = ContainerReader::open(a.input);
   const ContainerHeader& h = r.header();
-  DecodeOptions d;
-  if (a.profile == "auto") {
-    d.profile = h.encoding.profile;
-  } else {
-    auto p = parse_profile(a.profile);
-    if (!p) throw UsageError("--profile must be auto, ideal, llvmpipe, nvidia, amd or intel, not '" + a.profile + "'");
-    d.profile = *p;
-  }
-  d.ccc = h.encoding.ccc;
-  d.apply_ccc = !a.no_ccc;
-
-  Animation out;
-  out.extent = h.extent;
-  out.spacing = h.spacing;
-  out.range = h.range;
-  out.steps.reserve(h.steps);
-  const Progress progress = terminal_progress();
-  for (uint32_t g = 0; g < r.group_count(); ++g) {
-    const std::vector<uint8_t> payload = r.read_group(g);
-    std::vector<std::vector<uint8_t>> steps;
-    try {
-      steps = decode_group(h.format, h.extent, payload, d);
-    } catch (const std::invalid_argument& e) {
-      throw FileError(a.input, "group " + std::to_string(g) + ": " + e.what());
-    }
-    for (auto& s : steps)
-      if (out.steps.size() < h.steps) out.steps.push_back(std::move(s));
-    report(progress, "decoding", g + 1, r.group_count());
-  }
+  const DecodeOptions d = decode_options_for(h, a.profile, a.no_ccc);
+  const Animation out = decode_container(r, d, terminal_progress());
   io::save_nrrd(a.output, out);
   std::printf("%s: %u steps of %s decoded under the %s profile%s\n", a.output.c_str(), out.step_count(),
               h.extent.to_string().c_str(), std::string(to_string(d.profile)).c_str(),

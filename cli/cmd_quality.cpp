@@ -12,6 +12,7 @@
 #include "codec/group_codec.h"
 #include "codec/metrics.h"
 #include "container/container.h"
+#include "container/decode.h"
 #include "io/load.h"
 #include "util/error.h"
 
@@ -35,16 +36,7 @@ nlohmann::json stats_json(const ErrorStats& s) {
 int run(const Args& a) {
   ContainerReader r = ContainerReader::open(a.input);
   const ContainerHeader& h = r.header();
-  DecodeOptions d;
-  if (a.profile == "auto") {
-    d.profile = h.encoding.profile;
-  } else {
-    auto p = parse_profile(a.profile);
-    if (!p) throw UsageError("--profile must be auto, ideal, llvmpipe, nvidia, amd or intel, not '" + a.profile + "'");
-    d.profile = *p;
-  }
-  d.ccc = h.encoding.ccc;
-  d.apply_ccc = !a.no_ccc;
+  const DecodeOptions d = decode_options_for(h, a.profile, a.no_ccc);
 
   io::LoadOptions load;
   load.progress = terminal_progress();

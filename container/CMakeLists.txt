@@ -1,6 +1,6 @@
 # container/: the container file (container.h), its stage-1 LZO codec and DDS export.
 pvtc_add_library(container
-  SOURCES layout.cpp header_bytes.cpp stage1.cpp writer.cpp reader.cpp write.cpp verify.cpp dds.cpp
+  SOURCES layout.cpp header_bytes.cpp stage1.cpp writer.cpp reader.cpp write.cpp verify.cpp dds.cpp decode.cpp
   PUBLIC_DEPS pvtc::codec pvtc::util
   PRIVATE_DEPS PkgConfig::LZO2 PkgConfig::XXHASH TBB::tbb)
 pvtc_add_tests(container_tests

@@ -1,0 +1,52 @@
+#include "container/decode.h"
+
+#include <string>
+
+#include "util/error.h"
+
+namespace pvtc {
+
+DecodeOptions decode_options_for(const ContainerHeader& h, std::string_view profile, bool no_ccc) {
+  DecodeOptions d;
+  if (profile == "auto") {
+    d.profile = h.encoding.profile;
+  } else {
+    auto p = parse_profile(profile);
+    if (!p)
+      throw UsageError("--profile must be auto, ideal, llvmpipe, nvidia, amd or intel, not '" + std::string(profile) +
+                       "'");
+    d.profile = *p;
+  }
+  d.ccc = h.encoding.ccc;
+  d.apply_ccc = !no_ccc;
+  return d;
+}
+
+Animation decode_container(const ContainerReader& reader, const DecodeOptions& opt, const Progress& progress) {
+  const ContainerHeader& h = reader.header();
+  if (h.layout == Layout::VtcBricks)
+    throw FileError(reader.path(), "holds groups in the VTC brick layout, which is decoded on the GPU only; "
+                                   "re-encode it with the block-array layout");
+  Animation a;
+  a.extent = h.extent;
+  a.spacing = h.spacing;
+  a.range = h.range;
+  a.steps.reserve(h.steps);
+  for (uint32_t g = 0; g < reader.group_count(); ++g) {
+    std::vector<std::vector<uint8_t>> steps;
+    try {
+      steps = decode_group(h.format, h.extent, reader.read_group(g), opt);
+    } catch (const std::invalid_argument& e) {
+      throw FileError(reader.path(), describe_group(h, g) + " cannot be decoded: " + e.what());
+    }
+    for (auto& s : steps)
+      if (a.steps.size() < h.steps) a.steps.push_back(std::move(s));
+    report(progress, "decoding", g + 1, reader.group_count());
+  }
+  if (a.steps.size() != h.steps)
+    throw FileError(reader.path(), "its groups hold " + std::to_string(a.steps.size()) + " steps, the header says " +
+                                       std::to_string(h.steps));
+  return a;
+}
+
+}  // namespace pvtc
