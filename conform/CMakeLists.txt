@@ -4,8 +4,9 @@ pvtc_add_library(conform
   SOURCES block_inspect.cpp block_map.cpp suite.cpp runner.cpp gl_driver.cpp report.cpp golden.cpp
   PUBLIC_DEPS pvtc::gpu pvtc::reference pvtc::compare pvtc::codec pvtc::util
   PRIVATE_DEPS pvtc::data nlohmann_json::nlohmann_json)
-# The built-in suites are found in the source tree unless $PVTC_SUITE_DIR names another directory.
+# The built-in suites: $PVTC_SUITE_DIR, else the source tree, else the installed copy (suite.cpp).
 target_compile_definitions(pvtc_conform PRIVATE PVTC_SUITE_DIR="${PROJECT_SOURCE_DIR}/data/suites")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/suites/ DESTINATION share/pvtc/suites FILES_MATCHING PATTERN "*.json")
 
 pvtc_add_tests(conform_tests
   SOURCES block_inspect_test.cpp suite_test.cpp

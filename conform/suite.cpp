@@ -159,6 +159,15 @@ Suite load_suite(const std::filesystem::path& path) {
 
 std::filesystem::path default_suite_dir() {
   if (const char* d = std::getenv("PVTC_SUITE_DIR"); d && *d) return d;
+  // A build tree finds the source tree's suites; an installed tool, the copy installed beside it
+  // (PREFIX/bin/pvtc -> PREFIX/share/pvtc/suites).
+  if (std::filesystem::is_directory(PVTC_SUITE_DIR)) return PVTC_SUITE_DIR;
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed = exe.parent_path().parent_path() / "share" / "pvtc" / "suites";
+    if (std::filesystem::is_directory(installed)) return installed;
+  }
   return PVTC_SUITE_DIR;
 }
 

@@ -71,7 +71,8 @@ Suite parse_suite(std::string_view json_text, const std::filesystem::path& sourc
 Suite load_suite(const std::filesystem::path& path);
 // A suite name (a file NAME.json in `suite_dir`) or a path to a JSON file.
 Suite resolve_suite(const std::string& name_or_path, const std::filesystem::path& suite_dir);
-// The directory of the built-in suites: $PVTC_SUITE_DIR, else the source tree's data/suites.
+// The directory of the built-in suites: $PVTC_SUITE_DIR, else the source tree's data/suites, else the
+// installed copy, PREFIX/share/pvtc/suites beside PREFIX/bin/pvtc.
 std::filesystem::path default_suite_dir();
 
 // Cases whose name matches a glob `pattern` ('*' any run, '?' one character; empty: all).
