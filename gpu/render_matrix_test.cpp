@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/support/noisy_blob.h"
 #include "codec/block_decode.h"
 #include "codec/group_codec.h"
 #include "gpu/llvmpipe_context_test.h"
@@ -17,18 +18,7 @@ using namespace pvtc::reference;
 
 namespace {
 
-std::vector<uint8_t> test_volume(Extent3 e, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::vector<uint8_t> v(e.voxels());
-  for (uint32_t z = 0; z < e.z; ++z)
-    for (uint32_t y = 0; y < e.y; ++y)
-      for (uint32_t x = 0; x < e.x; ++x) {
-        const double dx = (x + 0.5) / e.x - 0.45, dy = (y + 0.5) / e.y - 0.55, dz = (z + 0.5) / e.z - 0.5;
-        const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-        v[e.index(x, y, z)] = uint8_t(std::clamp(255.0 * (1.0 - 1.6 * r) + int(rng() % 50) - 25, 0.0, 255.0));
-      }
-  return v;
-}
+std::vector<uint8_t> test_volume(Extent3 e, uint32_t seed) { return test::noisy_blob(e, seed, {0.45, 0.55, 0.5, 1.6, 50}); }
 
 struct View {
   std::array<double, 3> rotation;

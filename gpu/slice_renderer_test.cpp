@@ -1,5 +1,6 @@
 // The GL slice renderer against the stage models of reference/, pixel for pixel on llvmpipe: each pixel is
 // recomputed here from slice_geometry, the filter models, the transfer lookup and the blend.
+#include "tests/support/noisy_blob.h"
 #include "gpu/slice_renderer.h"
 
 #include <random>
@@ -18,19 +19,7 @@ using namespace pvtc::reference;
 
 namespace {
 
-// A smooth blob plus noise, so that every part of the transfer function is crossed.
-std::vector<uint8_t> test_volume(Extent3 e, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::vector<uint8_t> v(e.voxels());
-  for (uint32_t z = 0; z < e.z; ++z)
-    for (uint32_t y = 0; y < e.y; ++y)
-      for (uint32_t x = 0; x < e.x; ++x) {
-        const double dx = (x + 0.5) / e.x - 0.5, dy = (y + 0.5) / e.y - 0.5, dz = (z + 0.5) / e.z - 0.5;
-        const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-        v[e.index(x, y, z)] = uint8_t(std::clamp(255.0 * (1.0 - 1.6 * r) + int(rng() % 40) - 20, 0.0, 255.0));
-      }
-  return v;
-}
+std::vector<uint8_t> test_volume(Extent3 e, uint32_t seed) { return test::noisy_blob(e, seed, {0.5, 0.5, 0.5, 1.6, 40}); }
 
 Scene test_scene(Extent3 e) {
   SceneParams p;

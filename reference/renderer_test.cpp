@@ -1,6 +1,7 @@
 // The reference renderer's own invariants (the comparison with GL is gpu/render_matrix_test.cpp): its inline
 // filter steps equal fixed_point_filter.cpp, and every slice-range method and empty-space skipping give the
 // same bytes as drawing every slice, at any thread count.
+#include "tests/support/noisy_blob.h"
 #include "reference/renderer.h"
 
 #include <random>
@@ -19,18 +20,7 @@ using namespace pvtc::reference;
 
 namespace {
 
-std::vector<uint8_t> blob(Extent3 e, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::vector<uint8_t> v(e.voxels());
-  for (uint32_t z = 0; z < e.z; ++z)
-    for (uint32_t y = 0; y < e.y; ++y)
-      for (uint32_t x = 0; x < e.x; ++x) {
-        const double dx = (x + 0.5) / e.x - 0.5, dy = (y + 0.5) / e.y - 0.5, dz = (z + 0.5) / e.z - 0.5;
-        const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-        v[e.index(x, y, z)] = uint8_t(std::clamp(255.0 * (1.0 - 1.8 * r) + int(rng() % 30) - 15, 0.0, 255.0));
-      }
-  return v;
-}
+std::vector<uint8_t> blob(Extent3 e, uint32_t seed) { return test::noisy_blob(e, seed, {0.5, 0.5, 0.5, 1.8, 30}); }
 
 FrameVolume make_volume(Format f, Extent3 e, CccFormula ccc, uint32_t channel) {
   const auto s0 = blob(e, 1), s1 = blob(e, 2), s2 = blob(e, 3);

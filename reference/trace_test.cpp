@@ -1,5 +1,6 @@
 // trace_pixel() reproduces render_frame()'s pixels exactly, and its error attribution is zero against the
 // rendered data itself.
+#include "tests/support/noisy_blob.h"
 #include "reference/trace.h"
 
 #include <catch2/catch.hpp>
@@ -14,18 +15,7 @@ using namespace pvtc::reference;
 
 namespace {
 
-std::vector<uint8_t> blob(Extent3 e, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::vector<uint8_t> v(e.voxels());
-  for (uint32_t z = 0; z < e.z; ++z)
-    for (uint32_t y = 0; y < e.y; ++y)
-      for (uint32_t x = 0; x < e.x; ++x) {
-        const double dx = (x + 0.5) / e.x - 0.5, dy = (y + 0.5) / e.y - 0.5, dz = (z + 0.5) / e.z - 0.5;
-        const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-        v[e.index(x, y, z)] = uint8_t(std::clamp(255.0 * (1.0 - 1.8 * r) + int(rng() % 30) - 15, 0.0, 255.0));
-      }
-  return v;
-}
+std::vector<uint8_t> blob(Extent3 e, uint32_t seed) { return test::noisy_blob(e, seed, {0.5, 0.5, 0.5, 1.8, 30}); }
 
 }  // namespace
 

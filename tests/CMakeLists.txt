@@ -1,6 +1,6 @@
 # The shared Catch2 main and helpers for every folder's tests (the tests sit beside the code they pin),
 # plus the end-to-end tests of the command-line tool in tests/cli.
-add_library(pvtc_test_main STATIC main.cpp support/temp_dir.cpp support/files.cpp)
+add_library(pvtc_test_main STATIC main.cpp support/temp_dir.cpp support/files.cpp support/noisy_blob.cpp)
 target_include_directories(pvtc_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pvtc_test_main PUBLIC Catch2::Catch2)
 
