@@ -25,7 +25,7 @@ struct Args {
   std::string input, output = "render.png", renderer = "gl";
   SceneOptions scene;
   int device = -1;
-  std::string range = "analytic", original, ideal = "slices";
+  std::string range = "analytic", original, ideal = "slices", texture = "array";
   double march_step = 0.25;
 };
 
@@ -41,6 +41,11 @@ std::function<int()> setup(CLI::App& app) {
   add_scene_options(app, a->scene);
   app.add_option("--device", a->device, "EGL device index (pvtc gpuinfo --list); -1: Mesa's surfaceless platform")
       ->capture_default_str();
+  app.add_option("--texture", a->texture,
+                 "gl, PVTC/E-PVTC: array (GL_TEXTURE_2D_ARRAY, every driver; bit-exact with the reference on "
+                 "llvmpipe) or vtc (GL_TEXTURE_3D in NV_texture_compression_vtc's brick order, where exposed)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"array", "vtc"}));
   app.add_option("--slice-range", a->range,
                  "reference: how each pixel finds its slices: analytic, embree or all (the same image; speed only)")
       ->capture_default_str()
@@ -53,6 +58,8 @@ std::function<int()> setup(CLI::App& app) {
       ->check(CLI::IsMember({"slices", "march"}));
   app.add_option("--march-step", a->march_step, "ideal march: step in voxel spacings")->capture_default_str();
   return [a] {
+    if (a->texture == "vtc" && a->renderer != "gl")
+      throw UsageError("--texture vtc applies to --renderer gl only (the reference models the 2D-array path)");
     const ContainerReader reader = ContainerReader::open(a->input);
     const ContainerHeader& h = reader.header();
     const reference::Scene scene = make_scene(a->scene, h, a->input);
@@ -105,7 +112,10 @@ std::function<int()> setup(CLI::App& app) {
       gpu::ContextOptions opt;
       opt.device = a->device;
       gpu::GlContext ctx(opt);
-      gpu::GroupTexture texture(ctx, h.format, h.extent);
+      if (a->texture == "vtc" && h.format == Format::Raw)
+        throw UsageError("--texture vtc is for PVTC/E-PVTC files; " + a->input + " is raw");
+      gpu::GroupTexture texture(ctx, h.format, h.extent,
+                                a->texture == "vtc" ? Layout::VtcBricks : Layout::BlockArray);
       gpu::SliceRenderer renderer(ctx, scene);
       const auto t2 = clock::now();
       texture.upload(payload);

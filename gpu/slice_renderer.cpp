@@ -112,6 +112,29 @@ void main() {
 }
 )";
 
+// PVTC / E-PVTC groups as VTC 3D textures (NV_texture_compression_vtc): the hardware filters all three
+// directions, so the layer-interpolation mode does not apply and E-PVTC corrects after filtering with
+// codec/ccc.h's float form. The reference renderer does not model this path (docs/gpu.md).
+const char* kVtcMain = R"(
+layout(binding = 0) uniform sampler3D u_volume;
+uniform vec2 u_xy_scale;    // true / padded size along x and y
+uniform float u_ccc_scale;  // E-PVTC: fp32(15/255) (exact formula) or 1/16 (thesis), per unit of alpha
+uniform float u_ccc_bias;   // E-PVTC: fp32(7/255)
+void main() {
+  precise vec3 v = volume_coordinate();
+  if (any(lessThan(v, vec3(0.0))) || any(greaterThan(v, vec3(1.0)))) discard;
+  precise vec2 st = v.xy * u_xy_scale;
+  vec4 t = textureLod(u_volume, vec3(st, v.z), 0.0);
+#if EPVTC
+  precise float corrected = t[CHANNEL] + t.a * u_ccc_scale;
+  precise float shifted = corrected - u_ccc_bias;
+  shade(shifted);
+#else
+  shade(t[CHANNEL]);
+#endif
+}
+)";
+
 }  // namespace
 
 SliceRenderer::SliceRenderer(GlContext& ctx, const reference::Scene& scene)
@@ -154,8 +177,9 @@ void SliceRenderer::set_rotation(const std::array<double, 3>& rotation_deg) {
   upload_slices();
 }
 
-const Program& SliceRenderer::program_for(Format format, uint32_t channel) {
-  Program& p = programs_[int(format)][format == Format::Raw ? 0 : channel];
+const Program& SliceRenderer::program_for(Format format, Layout layout, uint32_t channel) {
+  const bool vtc = layout == Layout::VtcBricks;
+  Program& p = programs_[vtc][int(format)][format == Format::Raw ? 0 : channel];
   if (!p.get()) {
     std::string fs = kFragmentHead;
     if (format == Format::Raw) {
@@ -163,7 +187,7 @@ const Program& SliceRenderer::program_for(Format format, uint32_t channel) {
     } else {
       fs.insert(fs.find('\n') + 1, "#define CHANNEL " + std::to_string(channel) + "\n#define EPVTC " +
                                        (format == Format::EPVTC ? "1" : "0") + "\n");
-      fs += kArrayMain;
+      fs += vtc ? kVtcMain : kArrayMain;
     }
     p = build_program(kVertexShader, fs);
   }
@@ -183,7 +207,7 @@ void SliceRenderer::draw(const GroupTexture& texture, uint32_t channel) {
   if (texture.extent() != scene_.volume)
     throw std::invalid_argument("SliceRenderer::render: the texture is " + texture.extent().to_string() +
                                 ", the scene's volume " + scene_.volume.to_string());
-  const GLuint prog = program_for(f, channel).get();
+  const GLuint prog = program_for(f, texture.layout(), channel).get();
   target_.bind();
   PVTC_GL(glDisable(GL_DEPTH_TEST));
   PVTC_GL(glDisable(GL_DITHER));
@@ -201,10 +225,12 @@ void SliceRenderer::draw(const GroupTexture& texture, uint32_t channel) {
   if (f != Format::Raw) {
     const Extent3 e = texture.extent(), p = texture.padded();
     PVTC_GL(glUniform2f(glGetUniformLocation(prog, "u_xy_scale"), float(double(e.x) / p.x), float(double(e.y) / p.y)));
-    PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_z_scale"), float(e.z) * 256.0f));
-    PVTC_GL(glUniform1i(glGetUniformLocation(prog, "u_layers"), GLint(e.z)));
-    PVTC_GL(glUniform1i(glGetUniformLocation(prog, "u_fixed_layers"),
-                        scene_.layers == reference::LayerInterpolation::Fixed8 ? 1 : 0));
+    if (texture.layout() != Layout::VtcBricks) {
+      PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_z_scale"), float(e.z) * 256.0f));
+      PVTC_GL(glUniform1i(glGetUniformLocation(prog, "u_layers"), GLint(e.z)));
+      PVTC_GL(glUniform1i(glGetUniformLocation(prog, "u_fixed_layers"),
+                          scene_.layers == reference::LayerInterpolation::Fixed8 ? 1 : 0));
+    }
     const float ccc = scene_.ccc == CccFormula::Exact ? float(15.0 / 255.0) : 1.0f / 16.0f;
     if (f == Format::EPVTC) {
       PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_ccc_scale"), ccc));

@@ -28,6 +28,8 @@ public:
   // The same without waiting for the GPU or reading back (the player's per-frame path); read_rgba8() reads.
   void draw(const GroupTexture& texture, uint32_t channel);
   std::vector<uint8_t> read_rgba8() const { return target_.read_rgba8(); }
+  // The framebuffer object draw() renders into (the player blits it into its window).
+  GLuint framebuffer() const { return target_.framebuffer(); }
 
   // Turns the view: recomputes the slice geometry and re-uploads the slice origins; the programs stay.
   // A frame after set_rotation(r) equals a frame of a renderer built for a scene with rotation r.
@@ -37,7 +39,7 @@ public:
   const reference::SliceGeometry& geometry() const { return geometry_; }
 
 private:
-  const Program& program_for(Format format, uint32_t channel);
+  const Program& program_for(Format format, Layout layout, uint32_t channel);
   void upload_slices();
 
   GlContext& ctx_;
@@ -47,7 +49,7 @@ private:
   Buffer slices_;
   RenderTarget target_;
   VertexArray vao_;
-  Program programs_[3][3];  // [format][channel], built on first use
+  Program programs_[2][3][3];  // [VTC texture][format][channel], built on first use
 };
 
 }  // namespace pvtc::gpu

@@ -3,7 +3,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "codec/vtc_layout.h"
 #include "gpu/gl_error.h"
+#include "util/error.h"
 
 namespace pvtc::gpu {
 
@@ -18,13 +20,31 @@ const GlFormatInfo& gl_format_info(Format f) {
   throw std::invalid_argument("no GL format for format code " + std::to_string(int(f)));
 }
 
-GroupTexture::GroupTexture(GlContext& ctx, Format format, Extent3 extent)
-    : info_(&gl_format_info(format)), extent_(extent), padded_(padded_extent(format, extent)) {
+namespace {
+constexpr std::string_view kVtcExtension = "GL_NV_texture_compression_vtc";
+}
+
+bool vtc_supported(const GlContext& ctx) { return ctx.info().has_extension(kVtcExtension); }
+
+GroupTexture::GroupTexture(GlContext& ctx, Format format, Extent3 extent, Layout layout)
+    : info_(&gl_format_info(format)),
+      layout_(layout),
+      target_(info_->target),
+      extent_(extent),
+      padded_(padded_extent(format, extent)) {
   const auto bytes = group_bytes(format, extent);
   if (!bytes || extent.voxels() == 0) throw std::invalid_argument("GroupTexture: bad extent " + extent.to_string());
   bytes_ = *bytes;
   if (info_->compressed) ctx.require_extension("GL_EXT_texture_compression_s3tc", "PVTC/E-PVTC textures");
-  texture_ = create_texture(info_->target);
+  if (layout == Layout::VtcBricks) {
+    if (!info_->compressed) throw std::invalid_argument("GroupTexture: the VTC layout is for PVTC/E-PVTC groups");
+    ctx.require_extension(kVtcExtension, "PVTC/E-PVTC groups as 3D textures (--texture vtc)");
+    target_ = GL_TEXTURE_3D;
+    retiled_.resize(size_t(bytes_));
+  } else {
+    layout_ = info_->compressed ? Layout::BlockArray : Layout::Linear;  // the portable layout of the format
+  }
+  texture_ = create_texture(target_);
   PVTC_GL(glTextureStorage3D(texture_.get(), 1, info_->internal_format, GLsizei(padded_.x), GLsizei(padded_.y),
                              GLsizei(padded_.z)));
   PVTC_GL(glTextureParameteri(texture_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR));
@@ -45,6 +65,10 @@ void GroupTexture::upload(std::span<const uint8_t> payload) {
                                 " has " + std::to_string(bytes_));
   const GLuint pbo = pbo_[next_].get();
   next_ ^= 1;
+  if (layout_ == Layout::VtcBricks) {
+    block_array_to_vtc(info_->format, extent_, payload, retiled_);
+    payload = retiled_;
+  }
   PVTC_GL(glNamedBufferSubData(pbo, 0, GLsizeiptr(bytes_), payload.data()));
   PVTC_GL(glBindBuffer(GL_PIXEL_UNPACK_BUFFER, pbo));
   PVTC_GL(glPixelStorei(GL_UNPACK_ALIGNMENT, 1));
@@ -64,6 +88,11 @@ std::vector<uint8_t> GroupTexture::read_back() const {
     PVTC_GL(glGetCompressedTextureImage(texture_.get(), 0, GLsizei(out.size()), out.data()));
   else
     PVTC_GL(glGetTextureImage(texture_.get(), 0, GL_RED, GL_UNSIGNED_BYTE, GLsizei(out.size()), out.data()));
+  if (layout_ == Layout::VtcBricks) {
+    std::vector<uint8_t> array(out.size());
+    vtc_to_block_array(info_->format, extent_, out, array);
+    return array;
+  }
   return out;
 }
 

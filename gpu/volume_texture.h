@@ -1,6 +1,8 @@
 // Group textures on the GPU (SPEC §6): a raw group is an R8 GL_TEXTURE_3D (hardware trilinear); a PVTC or
 // E-PVTC group is a GL_TEXTURE_2D_ARRAY of z layers in DXT1 / DXT3 (Mesa rejects S3TC on GL_TEXTURE_3D),
-// interpolated between layers in the shader. Both GL_LINEAR, CLAMP_TO_EDGE, one level. Payloads stream in
+// interpolated between layers in the shader. Where the driver exposes NV_texture_compression_vtc, a PVTC or
+// E-PVTC group can instead be a compressed GL_TEXTURE_3D in the VTC brick order (codec/vtc_layout.h), filtered
+// by the hardware in all three directions. Both GL_LINEAR, CLAMP_TO_EDGE, one level. Payloads stream in
 // through two pixel-unpack buffers used in turn, so filling one overlaps the driver's copy from the other.
 #pragma once
 
@@ -23,24 +25,36 @@ struct GlFormatInfo {
 };
 const GlFormatInfo& gl_format_info(Format f);
 
+// Whether this context can hold PVTC/E-PVTC groups as VTC 3D textures.
+bool vtc_supported(const GlContext& ctx);
+
 class GroupTexture {
 public:
-  // Allocates the texture at padded_extent(format, extent); needs S3TC for PVTC/E-PVTC.
-  GroupTexture(GlContext& ctx, Format format, Extent3 extent);
+  // Allocates the texture at padded_extent(format, extent); needs S3TC for PVTC/E-PVTC. `layout` is the
+  // texture's: Layout::VtcBricks (PVTC/E-PVTC only; UnsupportedError naming the extension where
+  // NV_texture_compression_vtc is not exposed) or anything else for the format's portable layout (R8 3D
+  // texture for raw, 2D array for PVTC/E-PVTC), which layout() then reports.
+  GroupTexture(GlContext& ctx, Format format, Extent3 extent, Layout layout = Layout::BlockArray);
   // Replaces the texture's content with one group payload of group_bytes(format, extent) bytes
-  // (std::invalid_argument otherwise), through the next pixel-unpack buffer.
+  // (std::invalid_argument otherwise), through the next pixel-unpack buffer. The payload is always in the
+  // container's order (block array); a VTC texture re-tiles it on the way.
   void upload(std::span<const uint8_t> payload);
 
   GLuint id() const { return texture_.get(); }
-  GLenum target() const { return info_->target; }
+  GLenum target() const { return target_; }
+  Layout layout() const { return layout_; }
   Format format() const { return info_->format; }
   Extent3 extent() const { return extent_; }   // true size
   Extent3 padded() const { return padded_; }   // texture size
-  // The texture's content as the driver holds it: R8 voxels or compressed blocks (for tests and checks).
+  // The texture's content as the driver holds it: R8 voxels or compressed blocks (for tests and checks),
+  // compressed blocks returned in the container's order whatever the texture's layout.
   std::vector<uint8_t> read_back() const;
 
 private:
   const GlFormatInfo* info_;
+  Layout layout_;
+  GLenum target_;
+  std::vector<uint8_t> retiled_;  // VTC only: the payload in brick order
   Extent3 extent_, padded_;
   uint64_t bytes_;
   Texture texture_;

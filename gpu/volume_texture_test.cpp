@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "gpu/llvmpipe_context_test.h"
+#include "util/error.h"
 
 using namespace pvtc;
 
@@ -23,5 +24,30 @@ TEST_CASE("group payloads reach the texture byte for byte through the PBOs", "[g
       CHECK(tex.read_back() == payload);
     }
     CHECK_THROWS_AS(tex.upload(std::vector<uint8_t>(3)), std::invalid_argument);
+  }
+}
+
+TEST_CASE("VTC 3D textures: refused with the extension named where it is not exposed, else exact", "[gl][texture][vtc]") {
+  gpu::GlContext& ctx = gpu::test::llvmpipe_context();
+  const Extent3 e{10, 7, 6};  // odd x, y and a last brick layer of depth 2
+  if (!gpu::vtc_supported(ctx)) {
+    // Mesa implements neither VTC nor S3TC on GL_TEXTURE_3D (SPEC §6): the request must fail clearly.
+    try {
+      gpu::GroupTexture tex(ctx, Format::PVTC, e, Layout::VtcBricks);
+      FAIL("a VTC texture was created without GL_NV_texture_compression_vtc");
+    } catch (const UnsupportedError& err) {
+      CHECK_THAT(err.what(), Catch::Matchers::Contains("GL_NV_texture_compression_vtc"));
+    }
+    return;
+  }
+  // A driver that exposes it: the blocks reach the 3D texture in brick order and come back unchanged.
+  std::mt19937 rng(5);
+  for (Format f : {Format::PVTC, Format::EPVTC}) {
+    gpu::GroupTexture tex(ctx, f, e, Layout::VtcBricks);
+    CHECK(tex.target() == GL_TEXTURE_3D);
+    std::vector<uint8_t> payload(*group_bytes(f, e));
+    for (auto& b : payload) b = uint8_t(rng());
+    tex.upload(payload);
+    CHECK(tex.read_back() == payload);
   }
 }

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# ctest-labels: gl
+# End to end: `pvtc render` through OpenGL and through the CPU reference writes the same PNG on llvmpipe;
+# `--texture vtc` on a driver without GL_NV_texture_compression_vtc fails with status 5 naming the extension
+# and leaves no output; vtc with the reference or with a raw file is a usage error (64).
+# Usage: render.sh PATH/TO/pvtc
+set -euo pipefail
+pvtc=$(realpath "${1:?usage: render.sh PATH/TO/pvtc}")
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cd "$tmp"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+expect_status() {  # expect_status N CMD...: run CMD, output in out.txt, require exit status N
+  local want=$1; shift
+  set +e; "$@" >out.txt 2>&1; local got=$?; set -e
+  [ "$got" -eq "$want" ] || fail "$* exited $got, expected $want: $(cat out.txt)"
+}
+"$pvtc" generate vortex --size 21x18x11 --steps 3 -o v.nrrd >/dev/null
+"$pvtc" encode v.nrrd -f epvtc --quality fast -o e.pvtc >/dev/null
+"$pvtc" encode v.nrrd -f raw -o r.pvtc >/dev/null
+view=(--step 2 --rotate 10 -20 5 --size 40x36)
+expect_status 0 "$pvtc" render e.pvtc "${view[@]}" -o gl.png
+expect_status 0 "$pvtc" render e.pvtc --renderer reference "${view[@]}" -o ref.png
+cmp -s gl.png ref.png || fail "gl and reference PNGs differ"
+if "$pvtc" gpuinfo | grep -q 'GL_NV_texture_compression_vtc *no'; then
+  expect_status 5 "$pvtc" render e.pvtc --texture vtc "${view[@]}" -o vtc.png
+  grep -q "GL_NV_texture_compression_vtc" out.txt || fail "vtc refusal does not name the extension: $(cat out.txt)"
+  [ ! -e vtc.png ] || fail "a refused render left vtc.png"
+else
+  expect_status 0 "$pvtc" render e.pvtc --texture vtc "${view[@]}" -o vtc.png
+fi
+expect_status 64 "$pvtc" render e.pvtc --texture vtc --renderer reference -o x.png
+expect_status 64 "$pvtc" render r.pvtc --texture vtc -o x.png
+echo "gl == reference; --texture vtc refused or rendered as the driver allows; usage errors 64"
