@@ -39,17 +39,18 @@ const NearestField& nearest_field() {
 enum class Mode { Four, Three };
 
 // Single-colour tables: for an 8-bit value v and a channel, the endpoint fields (a, b) whose palette entry
-// e (2: P2, 3: P3) under a profile is nearest to v, separately for a > b, a == b and a < b (the order of
-// the R fields, then G, B decides c0 > c1). Built once per profile from the profile's own palette.
+// e (0: P2, 1: P3, 2: the 3-colour midpoint) under a profile is nearest to v, separately for a > b, a == b
+// and a < b (the order of the R fields, then G, B decides c0 > c1). Built once per profile from the
+// profile's own palette.
 struct SingleColour {
   struct Pair {
     uint8_t a, b, err;
   };
-  Pair t[2][2][3][256];  // [bits 5/6][entry 2/3][order][v]
+  Pair t[2][3][3][256];  // [bits 5/6][entry P2/P3/mid][order][v]
   explicit SingleColour(DecodeProfile p) {
     for (int bi = 0; bi < 2; ++bi) {
       const int bits = bi ? 6 : 5, n = 1 << bits;
-      for (int e = 0; e < 2; ++e)
+      for (int e = 0; e < 3; ++e)
         for (int ord = 0; ord < 3; ++ord) {
           int have[256];
           Pair pair[256];
@@ -58,7 +59,7 @@ struct SingleColour {
             for (int b = 0; b < n; ++b) {
               if ((ord == 0 && !(a > b)) || (ord == 1 && a != b) || (ord == 2 && !(a < b))) continue;
               const ChannelEntries& c = channel_entries_lut(p, a, b, bits);
-              const int x = e == 0 ? c.p2 : c.p3;
+              const int x = e == 0 ? c.p2 : e == 1 ? c.p3 : c.mid;
               if (!have[x]) have[x] = 1, pair[x] = {uint8_t(a), uint8_t(b), 0};
             }
           for (int v = 0; v < 256; ++v) {
@@ -98,13 +99,18 @@ using Vec3 = std::array<float, 3>;
 using V4f = float __attribute__((vector_size(16)));
 using V4i = int32_t __attribute__((vector_size(16)));
 
-// Count-only factors of the 4-cluster least-squares fit of 16 texels, per partition (i, j, k):
-// clusters [0, i) → E0, [i, j) → P2, [j, k) → P3, [k, 16) → E1; aa, bb, 2·ab divided by the determinant
-// (0 for the singular partitions, which the single-colour fit covers).
+// The 4-cluster least-squares fit of 16 texels, per partition (i, j, k): clusters [0, i) → E0, [i, j) → P2,
+// [j, k) → P3, [k, 16) → E1, weights α = 1, 2/3, 1/3, 0 of E0 and β = 1 − α of E1. With the targets
+// centred on their mean (Σt = 0, so Σβt = −Σαt) the least-squares fit explains
+//   q = Σ_c w_c (Σ α t_c)² · Σ(α + β)² / det = 16 · Σ_c w_c (Σ α t_c)² / det,  det = Σα²·Σβ² − (Σαβ)²,
+// of the squared error, so the best partition is the one of the largest Σ_c w_c (S_i + S_j + S_k)²_c / det
+// (S: prefix sums of the centred targets; the constant 16/9 dropped). The table holds 1/det (0 for the
+// singular partitions, which the single-colour fit covers). Centring keeps q small, so that float
+// rounding does not decide between partitions whose true residuals differ.
 struct PartitionTable {
   static constexpr int kCount = 969;  // C(19, 3)
   static constexpr int kPadded = 972;  // a multiple of 4
-  float aa[kCount], bb[kCount], ab2[kCount];
+  float inv_det[kCount];
   std::array<uint8_t, 3> ijk[kCount];
   int offset[17][17];
   PartitionTable() {
@@ -113,16 +119,18 @@ struct PartitionTable {
       for (int j = i; j <= 16; ++j) {
         offset[i][j] = x;
         for (int k = j; k <= 16; ++k, ++x) {
-          const float n0 = float(i), n2 = float(j - i), n3 = float(k - j), n1 = float(16 - k);
-          const float a = n0 + n2 * (4.0f / 9.0f) + n3 * (1.0f / 9.0f);
-          const float b = n1 + n2 * (1.0f / 9.0f) + n3 * (4.0f / 9.0f);
-          const float ab = (n2 + n3) * (2.0f / 9.0f);
-          const float det = a * b - ab * ab;
-          const bool ok = det > 1e-4f;
-          aa[x] = ok ? a / det : 0, bb[x] = ok ? b / det : 0, ab2[x] = ok ? 2 * ab / det : 0;
+          inv_det[x] = inverse_det4(float(i), float(j - i), float(k - j), float(16 - k));
           ijk[x] = {uint8_t(i), uint8_t(j), uint8_t(k)};
         }
       }
+  }
+  // n0, n2, n3, n1: the sizes of the clusters E0, P2, P3, E1.
+  static float inverse_det4(float n0, float n2, float n3, float n1) {
+    const float a = n0 + n2 * (4.0f / 9.0f) + n3 * (1.0f / 9.0f);
+    const float b = n1 + n2 * (1.0f / 9.0f) + n3 * (4.0f / 9.0f);
+    const float ab = (n2 + n3) * (2.0f / 9.0f);
+    const float det = a * b - ab * ab;
+    return det > 1e-4f ? 1.0f / det : 0.0f;
   }
 };
 const PartitionTable& partition_table() {
@@ -144,27 +152,22 @@ public:
 
   Candidate run() {
     const Quality q = p_.quality;
+    bool constant = true;
+    for (int i = 1; i < 16 && constant; ++i)
+      for (int c = 0; c < 3; ++c) constant = constant && o_[c][i] == o_[c][0];
+    if (constant && !epvtc_) return constant_block();
     targets_from(nullptr);
     const Vec3 axis = principal_axis();
     // 4-colour mode (the only mode of E-PVTC).
     minmax(axis, Mode::Four, best4_);
     single(mean(), best4_);
-    // A constant block (common: background) is done: every texel takes the same code, and the nearest
-    // endpoint and the single-colour tables are the best for each code (3-colour black below).
-    bool constant = true;
-    for (int i = 1; i < 16 && constant; ++i)
-      for (int c = 0; c < 3; ++c) constant = constant && o_[c][i] == o_[c][0];
-    if (constant && (!epvtc_ || best4_.err == 0)) {
-      if (!epvtc_ && best4_.err > 0) minmax(axis, Mode::Three, best3_);
-      if (!epvtc_) return best3_.err < best4_.err ? best3_ : best4_;
-      return best4_;
-    }
+    if (constant && best4_.err == 0) return best4_;  // E-PVTC: exact without a correction
     if (q != Quality::Fast && best4_.err > 0) cluster_fit4(axis, 1, best4_);
     refine(Mode::Four, best4_, q == Quality::Fast ? 1 : 2);
     // The endpoint searches only where the fit is not already within about one LSB per value (3·16);
     // max keeps exactly high's path up to its extra rounds, so that it is never worse than high.
     if (q != Quality::Fast && best4_.err > 48) {
-      optimise(Mode::Four, best4_, 2, 2);
+      optimise(Mode::Four, best4_, 1, 2);
       descend(Mode::Four, best4_, false);
     }
     // 3-colour mode (with black), PVTC only, kept only where it lowers the error.
@@ -206,6 +209,58 @@ public:
   }
 
 private:
+  // A constant PVTC block (common: background) in closed form. Every texel takes the same code, so the
+  // optimum is the best single code: E0 on the nearest fields (the other word free, so any order; it also
+  // covers black, 0 being an endpoint value), or P2, P3 (4-colour) or the midpoint (3-colour) from the
+  // single-colour tables, each over the field orders its mode allows. The error is 16 × one texel's.
+  Candidate constant_block() const {
+    const auto& nf = nearest_field().q;
+    const SingleColour& sc = single_colour(p_.profile);
+    const int v[3] = {o_[0][0], o_[1][0], o_[2][0]};
+    Candidate best;
+    Fields f{};
+    int err = 0;
+    for (int c = 0; c < 3; ++c) {
+      f.f[0][c] = f.f[1][c] = nf[c][v[c]];
+      const int d = expand_bits(f.f[0][c], kBits[c]) - v[c];
+      err += w_[c] * d * d;
+    }
+    best.c0 = best.c1 = f.word(0), best.codes = 0, best.err = 16 * uint64_t(err);
+    constexpr uint32_t kAllCodes[3] = {0xAAAAAAAAu, 0xFFFFFFFFu, 0xAAAAAAAAu};  // code 2, 3, 2 (midpoint)
+    for (int e = 0; e < 3 && best.err > 0; ++e) {
+      const Fields g = best_single_fields(sc, v, e, e == 2 ? Mode::Three : Mode::Four, &err);
+      if (err == INT_MAX || 16 * uint64_t(err) >= best.err) continue;
+      best.c0 = g.word(0), best.c1 = g.word(1), best.codes = kAllCodes[e], best.err = 16 * uint64_t(err);
+    }
+    return best;
+  }
+
+  // The fields of entry e of the single-colour tables for the colour v, combined over the per-channel field
+  // orders that give `mode` (the first unequal channel decides: 4-colour a > b; 3-colour a < b or all
+  // equal); *err_out: the weighted squared error of one texel (INT_MAX if no order fits).
+  Fields best_single_fields(const SingleColour& sc, const int v[3], int e, Mode mode, int* err_out) const {
+    int best_err = INT_MAX;
+    Fields bf{};
+    for (int o0 = 0; o0 < 3; ++o0)
+      for (int o1 = 0; o1 < 3; ++o1)
+        for (int o2 = 0; o2 < 3; ++o2) {
+          const int ord[3] = {o0, o1, o2};
+          int decide = 1;
+          for (int c = 0; c < 3 && decide == 1; ++c) decide = ord[c];
+          if (mode == Mode::Four ? decide != 0 : decide == 0) continue;
+          Fields f;
+          int err = 0;
+          for (int c = 0; c < 3; ++c) {
+            const auto& pr = sc.t[c == 1][e][ord[c]][v[c]];
+            f.f[0][c] = pr.a, f.f[1][c] = pr.b;
+            err += w_[c] * pr.err * pr.err;
+          }
+          if (err < best_err) best_err = err, bf = f;
+        }
+    *err_out = best_err;
+    return bf;
+  }
+
   // ---- error of a palette -------------------------------------------------------------------------------
   void palette(uint16_t c0, uint16_t c1, int pal[3][4]) const {
     const bool four = epvtc_ || c0 > c1;
@@ -224,6 +279,29 @@ private:
     int pal[3][4];
     palette(c0, c1, pal);
     return epvtc_ ? eval_ccc(pal, codes, alpha) : eval_plain(pal, codes);
+  }
+
+  // The error alone (no codes): most candidates of the searches lose, and only a winner needs its codes.
+  uint64_t eval_err(uint16_t c0, uint16_t c1) const {
+    int pal[3][4];
+    palette(c0, c1, pal);
+    if (epvtc_) {
+      uint32_t codes;
+      uint64_t alpha;
+      return eval_ccc(pal, &codes, &alpha);
+    }
+    V4f best[4];
+    for (int v = 0; v < 4; ++v) best[v] = V4f{} + INFINITY;
+    for (int e = 0; e < 4; ++e) {
+      const float p0 = float(pal[0][e]), p1 = float(pal[1][e]), p2 = float(pal[2][e]);
+      for (int v = 0; v < 4; ++v) {
+        const V4f d0 = p0 - ov_[0][v], d1 = p1 - ov_[1][v], d2 = p2 - ov_[2][v];
+        const V4f err = wf_[0] * d0 * d0 + wf_[1] * d1 * d1 + wf_[2] * d2 * d2;
+        best[v] = err < best[v] ? err : best[v];
+      }
+    }
+    const V4f s = (best[0] + best[1]) + (best[2] + best[3]);  // exact: integers below 2^24
+    return uint64_t((s[0] + s[1]) + (s[2] + s[3]));
   }
 
   // In float, which SSE2 vectorises (it has no 32-bit integer multiply): every value is an integer below
@@ -314,14 +392,19 @@ private:
     } else {
       c0 = std::min(a, b), c1 = std::max(a, b);
     }
-    Candidate c;
-    c.c0 = c0, c.c1 = c1;
-    c.err = eval(c0, c1, &c.codes, &c.alpha);
-    if (c.err < best.err) {
+    if (epvtc_) {
+      Candidate c;
+      c.c0 = c0, c.c1 = c1;
+      c.err = eval(c0, c1, &c.codes, &c.alpha);
+      if (!(c.err < best.err)) return false;
       best = c;
       return true;
     }
-    return false;
+    const uint64_t err = eval_err(c0, c1);
+    if (!(err < best.err)) return false;
+    best.c0 = c0, best.c1 = c1;
+    best.err = eval(c0, c1, &best.codes, &best.alpha);
+    return true;
   }
 
   bool try_points(const Vec3& a, const Vec3& b, Mode mode, Candidate& best) const {
@@ -340,16 +423,15 @@ private:
       const int off = c ? off_[(c->alpha >> (4 * i)) & 15] : 0;
       for (int c2 = 0; c2 < 3; ++c2) t_[c2][i] = float(o_[c2][i] - off);
     }
+    for (int c = 0; c < 3; ++c) {
+      float m = 0;
+      for (int i = 0; i < 16; ++i) m += t_[c][i];
+      mean_[c] = m / 16.0f;
+    }
   }
 
-  Vec3 mean() const {
-    Vec3 m{0, 0, 0};
-    for (int c = 0; c < 3; ++c) {
-      for (int i = 0; i < 16; ++i) m[c] += t_[c][i];
-      m[c] /= 16.0f;
-    }
-    return m;
-  }
+  // The mean of the fit targets (kept by targets_from).
+  const Vec3& mean() const { return mean_; }
 
   Vec3 principal_axis() const {
     const Vec3 m = mean();
@@ -398,8 +480,7 @@ private:
     }
     Vec3 a, b;
     for (int c = 0; c < 3; ++c) a[c] = m[c] + lo * axis[c], b[c] = m[c] + hi * axis[c];
-    try_points(a, b, mode, best);
-    try_points(b, a, mode, best);
+    try_points(a, b, mode, best);  // (b, a) would give the same words: try_words orders them by mode
   }
 
   // The best 4-colour interpolated entry for one colour m, per channel from the single-colour tables,
@@ -408,27 +489,10 @@ private:
     const SingleColour& sc = single_colour(p_.profile);
     int v[3];
     for (int c = 0; c < 3; ++c) v[c] = int(std::lround(std::clamp(m[c], 0.0f, 255.0f)));
-    for (int e = 0; e < 2; ++e) {
-      int best_err = INT_MAX;
-      Fields bf{};
-      for (int o0 = 0; o0 < 3; ++o0)
-        for (int o1 = 0; o1 < 3; ++o1)
-          for (int o2 = 0; o2 < 3; ++o2) {
-            // lexicographic order of the fields (R, G, B): the first unequal channel decides
-            const int ord[3] = {o0, o1, o2};
-            int decide = 1;
-            for (int c = 0; c < 3 && decide == 1; ++c) decide = ord[c];
-            if (decide != 0) continue;  // 4-colour BC1 needs c0 > c1, and BC2 is written with c0 > c1
-            Fields f;
-            int err = 0;
-            for (int c = 0; c < 3; ++c) {
-              const auto& pr = sc.t[c == 1][e][ord[c]][v[c]];
-              f.f[0][c] = pr.a, f.f[1][c] = pr.b;
-              err += w_[c] * pr.err * pr.err;
-            }
-            if (err < best_err) best_err = err, bf = f;
-          }
-      if (best_err != INT_MAX) try_words(bf.word(0), bf.word(1), Mode::Four, best);
+    for (int e = 0; e < 2; ++e) {  // 4-colour BC1 needs c0 > c1, and BC2 is written with c0 > c1
+      int err;
+      const Fields bf = best_single_fields(sc, v, e, Mode::Four, &err);
+      if (err != INT_MAX) try_words(bf.word(0), bf.word(1), Mode::Four, best);
     }
   }
 
@@ -447,17 +511,6 @@ private:
     float err;
     Vec3 a, b;
   };
-  static void keep_best(Partition* kept, int& nkept, int cap, const Partition& p) {
-    if (nkept < cap) {
-      kept[nkept++] = p;
-    } else if (p.err < kept[nkept - 1].err) {
-      kept[nkept - 1] = p;
-    } else {
-      return;
-    }
-    for (int i = nkept - 1; i > 0 && kept[i].err < kept[i - 1].err; --i) std::swap(kept[i], kept[i - 1]);
-  }
-
   // Least-squares endpoints of a partition (α: weight of endpoint a per cluster, n: counts, s: sums).
   // Returns false if the system is singular (one cluster only).
   bool solve(float aa, float bb, float ab, const Vec3& ax, const Vec3& total, Partition& out) const {
@@ -475,20 +528,19 @@ private:
   }
 
   // All ordered partitions of the 16 texels sorted along `axis` into the clusters {E0, P2, P3, E1}
-  // (969 of them). The least-squares error of partition (i, j, k) is Σ w t² − q with, per channel,
-  // q = (ax²·bb + bx²·aa − 2·ax·bx·ab) / det, where ax = (S_i + S_j + S_k)/3 from prefix sums S and
-  // bx = S_16 − ax; the count-only factors come from a table, the loop over k is contiguous.
+  // (969 of them), scored as in PartitionTable from prefix sums of the centred targets; the loop over k
+  // is contiguous. The `keep` best are solved and tried.
   void cluster_fit4(const Vec3& axis, int keep, Candidate& best) const {
     int order[16], n;
     sort_along(axis, nullptr, order, n);
     if (keep == 1 && cluster_fit4_unique(order, best)) return;
     const PartitionTable& pt = partition_table();
+    const Vec3& m = mean();
     float pre[3][17];
     for (int c = 0; c < 3; ++c) {
       pre[c][0] = 0;
-      for (int i = 0; i < 16; ++i) pre[c][i + 1] = pre[c][i] + t_[c][order[i]];
+      for (int i = 0; i < 16; ++i) pre[c][i + 1] = pre[c][i] + (t_[c][order[i]] - m[c]);
     }
-    const float wf[3] = {float(w_[0]), float(w_[1]), float(w_[2])};
     float q[PartitionTable::kPadded];
     for (int i = 0; i <= 16; ++i)
       for (int j = i; j <= 16; ++j) {
@@ -496,12 +548,8 @@ private:
         const float s[3] = {pre[0][i] + pre[0][j], pre[1][i] + pre[1][j], pre[2][i] + pre[2][j]};
         for (int k = j; k <= 16; ++k) {
           const int x = base + k - j;
-          float acc = 0;
-          for (int c = 0; c < 3; ++c) {
-            const float ax = (s[c] + pre[c][k]) * (1.0f / 3.0f), bx = pre[c][16] - ax;
-            acc += wf[c] * (ax * ax * pt.bb[x] + bx * bx * pt.aa[x] - ax * bx * pt.ab2[x]);
-          }
-          q[x] = acc;
+          const float a0 = s[0] + pre[0][k], a1 = s[1] + pre[1][k], a2 = s[2] + pre[2][k];
+          q[x] = (wf_[0] * a0 * a0 + wf_[1] * a1 * a1 + wf_[2] * a2 * a2) * pt.inv_det[x];
         }
       }
     // the `keep` partitions of the largest q (ties: the first in table order)
@@ -529,24 +577,34 @@ private:
       for (; y > 0 && q[x] > q[top[y - 1]]; --y) top[y] = top[y - 1];
       top[y] = x;
     }
-    const Vec3 total{pre[0][16], pre[1][16], pre[2][16]};
-    for (int m = 0; m < ntop; ++m) {
-      const auto [i, j, k] = pt.ijk[top[m]];
-      const float n0 = float(i), n2 = float(j - i), n3 = float(k - j), n1 = float(16 - k);
-      Vec3 ax;
-      for (int c = 0; c < 3; ++c) ax[c] = (pre[c][i] + pre[c][j] + pre[c][k]) * (1.0f / 3.0f);
-      Partition p;
-      if (solve(n0 + n2 * (4.0f / 9.0f) + n3 * (1.0f / 9.0f), n1 + n2 * (1.0f / 9.0f) + n3 * (4.0f / 9.0f),
-                (n2 + n3) * (2.0f / 9.0f), ax, total, p))
-        try_points(p.a, p.b, Mode::Four, best);
+    for (int t = 0; t < ntop; ++t) {
+      const auto [i, j, k] = pt.ijk[top[t]];
+      Vec3 ax, total;
+      for (int c = 0; c < 3; ++c) ax[c] = (pre[c][i] + pre[c][j] + pre[c][k]) * (1.0f / 3.0f), total[c] = pre[c][16];
+      solve_centred4(float(i), float(j - i), float(k - j), float(16 - k), ax, total, m, best);
     }
+  }
+
+  // Least-squares endpoints of a 4-colour partition with cluster sizes n0 (E0), n2 (P2), n3 (P3), n1 (E1)
+  // from the centred sums ax = Σαt and total = Σt (≈ 0), moved back by the mean m and tried.
+  void solve_centred4(float n0, float n2, float n3, float n1, const Vec3& ax, const Vec3& total, const Vec3& m,
+                      Candidate& best) const {
+    Partition p;
+    if (!solve(n0 + n2 * (4.0f / 9.0f) + n3 * (1.0f / 9.0f), n1 + n2 * (1.0f / 9.0f) + n3 * (4.0f / 9.0f),
+               (n2 + n3) * (2.0f / 9.0f), ax, total, p))
+      return;
+    for (int c = 0; c < 3; ++c) p.a[c] += m[c], p.b[c] += m[c];
+    try_points(p.a, p.b, Mode::Four, best);
   }
 
   // The same over the distinct texels only (identical neighbours in the order merged, with their counts):
   // far fewer partitions where a block has repeated values. Returns false (nothing done) when there are
   // more than 10 distinct texels, where the table version is cheaper.
   bool cluster_fit4_unique(const int order[16], Candidate& best) const {
-    float cnt[17], pre[3][17];
+    // cnt, pre: prefix counts and sums (of the centred targets) over the distinct texels, padded by 4 for
+    // the vectors over k
+    const Vec3& m = mean();
+    float cnt[21], pre[3][21];
     int nu = 0;
     cnt[0] = 0, pre[0][0] = pre[1][0] = pre[2][0] = 0;
     for (int i = 0; i < 16; ++i) {
@@ -559,35 +617,42 @@ private:
         for (int c = 0; c < 3; ++c) pre[c][nu] = pre[c][nu - 1];
       }
       cnt[nu] += 1;
-      for (int c = 0; c < 3; ++c) pre[c][nu] += t_[c][x];
+      for (int c = 0; c < 3; ++c) pre[c][nu] += t_[c][x] - m[c];
     }
     if (nu > 10) return false;
+    for (int k = nu + 1; k < 21; ++k) {
+      cnt[k] = cnt[nu];
+      for (int c = 0; c < 3; ++c) pre[c][k] = pre[c][nu];
+    }
+    // Four partitions (i, j, k..k+3) at a time, scored as in PartitionTable (0 where singular).
     float best_q = 0;
-    Partition bp;
-    bool found = false;
+    int bi = -1, bj = 0, bk = 0;
+    const V4f lane{0, 1, 2, 3};
     for (int i = 0; i <= nu; ++i)
-      for (int j = i; j <= nu; ++j)
-        for (int k = j; k <= nu; ++k) {
-          const float n0 = cnt[i], n2 = cnt[j] - cnt[i], n3 = cnt[k] - cnt[j], n1 = 16.0f - cnt[k];
-          const float aa = n0 + n2 * (4.0f / 9.0f) + n3 * (1.0f / 9.0f);
-          const float bb = n1 + n2 * (1.0f / 9.0f) + n3 * (4.0f / 9.0f);
-          const float ab = (n2 + n3) * (2.0f / 9.0f);
-          const float det = aa * bb - ab * ab;
-          if (!(det > 1e-4f)) continue;
-          float q = 0;
-          for (int c = 0; c < 3; ++c) {
-            const float ax = (pre[c][i] + pre[c][j] + pre[c][k]) * (1.0f / 3.0f), bx = pre[c][nu] - ax;
-            q += float(w_[c]) * (ax * ax * bb + bx * bx * aa - 2 * ab * ax * bx) / det;
-          }
-          if (q > best_q) {
-            best_q = q, found = true;
-            const Vec3 axv{(pre[0][i] + pre[0][j] + pre[0][k]) * (1.0f / 3.0f),
-                           (pre[1][i] + pre[1][j] + pre[1][k]) * (1.0f / 3.0f),
-                           (pre[2][i] + pre[2][j] + pre[2][k]) * (1.0f / 3.0f)};
-            solve(aa, bb, ab, axv, Vec3{pre[0][nu], pre[1][nu], pre[2][nu]}, bp);
-          }
+      for (int j = i; j <= nu; ++j) {
+        const float n0 = cnt[i], n2 = cnt[j] - cnt[i];
+        const float s[3] = {pre[0][i] + pre[0][j], pre[1][i] + pre[1][j], pre[2][i] + pre[2][j]};
+        for (int k = j; k <= nu; k += 4) {
+          V4f ck, pk[3];
+          std::memcpy(&ck, cnt + k, sizeof ck);
+          for (int c = 0; c < 3; ++c) std::memcpy(&pk[c], pre[c] + k, sizeof(V4f));
+          const V4f n3 = ck - cnt[j], n1 = 16.0f - ck;
+          const V4f aa = n0 + n2 * (4.0f / 9.0f) + n3 * (1.0f / 9.0f);
+          const V4f bb = n1 + n2 * (1.0f / 9.0f) + n3 * (4.0f / 9.0f);
+          const V4f ab = (n2 + n3) * (2.0f / 9.0f);
+          const V4f det = aa * bb - ab * ab;
+          const V4f a0 = s[0] + pk[0], a1 = s[1] + pk[1], a2 = s[2] + pk[2];
+          const V4f num = wf_[0] * a0 * a0 + wf_[1] * a1 * a1 + wf_[2] * a2 * a2;
+          const V4i ok = (det > 1e-4f) & (float(k) + lane <= float(nu));
+          const V4f q = (V4f)((V4i)(num / det) & ok);
+          for (int l = 0; l < 4; ++l)
+            if (q[l] > best_q) best_q = q[l], bi = i, bj = j, bk = k + l;
         }
-    if (found) try_points(bp.a, bp.b, Mode::Four, best);
+      }
+    if (bi < 0) return true;
+    Vec3 ax, total;
+    for (int c = 0; c < 3; ++c) ax[c] = (pre[c][bi] + pre[c][bj] + pre[c][bk]) * (1.0f / 3.0f), total[c] = pre[c][nu];
+    solve_centred4(cnt[bi], cnt[bj] - cnt[bi], cnt[bk] - cnt[bj], 16.0f - cnt[bk], ax, total, m, best);
     return true;
   }
 
@@ -620,28 +685,45 @@ private:
     if (used == 0) return true;
     int order[16], n;
     sort_along(principal_axis(), use, order, n);
+    // centred on the mean of the used texels: the partition of the largest Σ_c w_c (Σαt)²_c / det
+    // (weights α = 1, 1/2, 0), as in PartitionTable; solved once
+    Vec3 m{0, 0, 0};
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) m[c] += t_[c][order[i]];
+    for (int c = 0; c < 3; ++c) m[c] /= float(n);
     Vec3 pre[17];
     pre[0] = {0, 0, 0};
     for (int i = 0; i < n; ++i)
-      for (int c = 0; c < 3; ++c) pre[i + 1][c] = pre[i][c] + t_[c][order[i]];
-    const Vec3 total = pre[n];
-    Partition kept[2];
-    int nkept = 0;
+      for (int c = 0; c < 3; ++c) pre[i + 1][c] = pre[i][c] + (t_[c][order[i]] - m[c]);
+    float best_q = 0;
+    int bi = -1, bj = 0;
     for (int i = 0; i <= n; ++i)
       for (int j = i; j <= n; ++j) {
         const float n0 = float(i), n2 = float(j - i), n1 = float(n - j);
-        Vec3 ax;
-        for (int c = 0; c < 3; ++c) ax[c] = pre[i][c] + (pre[j][c] - pre[i][c]) * 0.5f;
-        Partition p;
-        if (solve(n0 + n2 * 0.25f, n1 + n2 * 0.25f, n2 * 0.25f, ax, total, p)) keep_best(kept, nkept, 1, p);
+        const float aa = n0 + n2 * 0.25f, bb = n1 + n2 * 0.25f, ab = n2 * 0.25f;
+        const float det = aa * bb - ab * ab;
+        if (!(det > 1e-4f)) continue;
+        float num = 0;
+        for (int c = 0; c < 3; ++c) {
+          const float ax = pre[i][c] + pre[j][c];  // 2·Σαt
+          num += wf_[c] * ax * ax;
+        }
+        if (num > best_q * det) best_q = num / det, bi = i, bj = j;
       }
-    if (nkept == 0) {  // all used texels in one cluster: a constant plus black
-      Vec3 m{0, 0, 0};
-      for (int c = 0; c < 3; ++c) m[c] = total[c] / float(n);
+    Partition p;
+    bool solved = false;
+    if (bi >= 0) {
+      const float n0 = float(bi), n2 = float(bj - bi), n1 = float(n - bj);
+      Vec3 ax;
+      for (int c = 0; c < 3; ++c) ax[c] = (pre[bi][c] + pre[bj][c]) * 0.5f;
+      solved = solve(n0 + n2 * 0.25f, n1 + n2 * 0.25f, n2 * 0.25f, ax, pre[n], p);
+    }
+    if (!solved) {  // all used texels in one cluster: a constant plus black
       try_points(m, m, Mode::Three, best);
       return used < 16;
     }
-    try_points(kept[0].a, kept[0].b, Mode::Three, best);
+    for (int c = 0; c < 3; ++c) p.a[c] += m[c], p.b[c] += m[c];
+    try_points(p.a, p.b, Mode::Three, best);
     return used < 16;
   }
 
@@ -676,14 +758,21 @@ private:
   bool optimise_channels(Mode mode, Candidate& best, int window) {
     if (best.err == UINT64_MAX || best.err == 0) return false;
     targets_from(epvtc_ ? &best : nullptr);
-    const Fields cur = Fields::of(best.c0, best.c1);
-    const bool four = epvtc_ || best.c0 > best.c1;
+    Fields f;
+    if (!channel_fit(mode, epvtc_ || best.c0 > best.c1, best.codes, Fields::of(best.c0, best.c1), window, f))
+      return false;
+    return try_words(f.word(0), f.word(1), mode, best);
+  }
+
+  // The fields of optimise_channels for the codes `codes` (of a palette in 4-colour mode if `four`) against
+  // the current targets, within ±window of `cur` (every pair if window < 0).
+  bool channel_fit(Mode mode, bool four, uint32_t codes, const Fields& cur, int window, Fields& f) const {
     float bestc[3][3];  // [channel][order] error
     int pair[3][3][2];
     for (int c = 0; c < 3; ++c) {
       float n[4] = {0, 0, 0, 0}, sum[4] = {0, 0, 0, 0};
       for (int i = 0; i < 16; ++i) {
-        const int e = (best.codes >> (2 * i)) & 3;
+        const int e = (codes >> (2 * i)) & 3;
         n[e] += 1, sum[e] += t_[c][i];
       }
       const int maxf = kFieldMax[c];
@@ -721,9 +810,8 @@ private:
           if (total < best_total) best_total = total, choice[0] = o0, choice[1] = o1, choice[2] = o2;
         }
     if (choice[0] < 0) return false;
-    Fields f;
     for (int c = 0; c < 3; ++c) f.f[0][c] = pair[c][choice[c]][0], f.f[1][c] = pair[c][choice[c]][1];
-    return try_words(f.word(0), f.word(1), mode, best);
+    return true;
   }
 
   void optimise(Mode mode, Candidate& best, int window, int iterations) {
@@ -731,10 +819,61 @@ private:
     }
   }
 
+  // The weighted squared errors of a palette split by channel, for the trials of the descent that change
+  // one channel's fields only: such a trial recomputes one channel and adds the other two from here.
+  struct ChannelCache {
+    uint16_t c0 = 0, c1 = 0;
+    bool valid = false;
+    V4f others[3][4][4];  // [changed channel][entry][texel quad]: the sum of the other two channels
+  };
+  void fill_cache(const Candidate& best, ChannelCache& cc) const {
+    int pal[3][4];
+    palette(best.c0, best.c1, pal);
+    V4f e[3][4][4];
+    for (int c = 0; c < 3; ++c)
+      for (int en = 0; en < 4; ++en)
+        for (int v = 0; v < 4; ++v) {
+          const V4f d = float(pal[c][en]) - ov_[c][v];
+          e[c][en][v] = wf_[c] * d * d;
+        }
+    for (int c = 0; c < 3; ++c)
+      for (int en = 0; en < 4; ++en)
+        for (int v = 0; v < 4; ++v) cc.others[c][en][v] = e[(c + 1) % 3][en][v] + e[(c + 2) % 3][en][v];
+    cc.c0 = best.c0, cc.c1 = best.c1, cc.valid = true;
+  }
+
+  // try_words for fields f that differ from best's in channel c only. Where the words keep best's order
+  // (so the mode and the other channels' entries stay), the error comes from the cache: the same exact
+  // integer sums as eval (in float, every partial sum below 2^24), so the same decisions.
+  bool try_channel(const Fields& f, int c, Mode mode, Candidate& best, ChannelCache& cc) const {
+    const uint16_t a = f.word(0), b = f.word(1);
+    const bool same_order = mode == Mode::Four ? a > b && best.c0 > best.c1 : a < b && best.c0 < best.c1;
+    if (epvtc_ || !same_order) return try_words(a, b, mode, best);
+    if (!cc.valid || cc.c0 != best.c0 || cc.c1 != best.c1) fill_cache(best, cc);
+    const bool four = mode == Mode::Four;
+    const ChannelEntries& en = channel_entries_lut(p_.profile, f.f[0][c], f.f[1][c], kBits[c]);
+    const float p[4] = {float(expand_bits(f.f[0][c], kBits[c])), float(expand_bits(f.f[1][c], kBits[c])),
+                        float(four ? en.p2 : en.mid), float(four ? en.p3 : 0)};
+    V4f bestv[4];
+    for (int v = 0; v < 4; ++v) bestv[v] = V4f{} + INFINITY;
+    for (int e = 0; e < 4; ++e)
+      for (int v = 0; v < 4; ++v) {
+        const V4f d = p[e] - ov_[c][v];
+        const V4f err = cc.others[c][e][v] + wf_[c] * d * d;
+        bestv[v] = err < bestv[v] ? err : bestv[v];
+      }
+    const V4f sum = (bestv[0] + bestv[1]) + (bestv[2] + bestv[3]);
+    if (!(uint64_t((sum[0] + sum[1]) + (sum[2] + sum[3])) < best.err)) return false;
+    best.c0 = a, best.c1 = b;
+    best.err = eval(a, b, &best.codes, &best.alpha);
+    return true;
+  }
+
   // Coordinate descent over the six raw endpoint fields on the true (quantised, profile) error.
   void descend(Mode mode, Candidate& best, bool wide) const {
     if (best.err == UINT64_MAX) return;
     const int max_passes = wide ? 32 : 2;
+    ChannelCache cc;
     for (int pass = 0; pass < max_passes && best.err > 0; ++pass) {
       bool improved = false;
       for (int c = 0; c < 3; ++c) {
@@ -744,7 +883,7 @@ private:
             Fields f = Fields::of(best.c0, best.c1);
             f.f[e][c] += d;
             if (f.f[e][c] < 0 || f.f[e][c] > kFieldMax[c]) continue;
-            improved |= try_words(f.word(0), f.word(1), mode, best);
+            improved |= try_channel(f, c, mode, best, cc);
           }
         if (wide)
           for (int d0 : {1, -1})
@@ -752,7 +891,7 @@ private:
               Fields f = Fields::of(best.c0, best.c1);
               f.f[0][c] += d0, f.f[1][c] += d1;
               if (f.f[0][c] < 0 || f.f[0][c] > kFieldMax[c] || f.f[1][c] < 0 || f.f[1][c] > kFieldMax[c]) continue;
-              improved |= try_words(f.word(0), f.word(1), mode, best);
+              improved |= try_channel(f, c, mode, best, cc);
             }
       }
       if (!improved) break;
@@ -766,6 +905,7 @@ private:
   V4f ov_[3][4];  // o_ as float (exact), four texels per vector, for the vectorised error
   float wf_[3];
   float t_[3][16];
+  Vec3 mean_{};
   int w_[3];
   int wsum_;
   int off_[16];

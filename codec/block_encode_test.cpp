@@ -162,3 +162,40 @@ TEST_CASE("encoding for a profile is better on that profile than encoding for id
     CHECK(aimed < ideal);
   }
 }
+
+// Constant PVTC blocks are solved in closed form (block_encode.cpp, constant_block): no pair of endpoint
+// words near the colour, in either mode, may give a lower error with one code for all texels.
+TEST_CASE("a constant PVTC block is optimal among the words near its colour", "[codec][encode]") {
+  std::mt19937 rng(6);
+  for (const auto& prof : kProfiles)
+    for (int n = 0; n < 8; ++n) {
+      const int v[3] = {int(rng() % 256), int(rng() % 256), int(rng() % 256)};
+      BlockTexels t;
+      for (auto& px : t) px = {uint8_t(v[0]), uint8_t(v[1]), uint8_t(v[2])};
+      BlockEncodeParams p;
+      p.profile = prof.profile;
+      p.quality = Quality::High;
+      uint8_t b[8];
+      const uint64_t got = encode_pvtc_block(t, p, b);
+      CHECK(got == decoded_error(t, b, false, prof.profile, p.ccc));
+      // fields within ±2 of v/8 (R, B) and v/4 (G) for both words: 5^6 pairs
+      const int centre[3] = {v[0] >> 3, v[1] >> 2, v[2] >> 3}, fmax[3] = {31, 63, 31};
+      uint64_t best = UINT64_MAX;
+      int f[6];
+      for (int x = 0; x < 15625; ++x) {
+        bool ok = true;
+        for (int k = 0, y = x; k < 6; ++k, y /= 5) {
+          f[k] = centre[k % 3] - 2 + y % 5;
+          ok = ok && f[k] >= 0 && f[k] <= fmax[k % 3];
+        }
+        if (!ok) continue;
+        const auto pal = bc1_palette(pack565(f[0], f[1], f[2]), pack565(f[3], f[4], f[5]), prof.profile, false);
+        for (const Rgba8& e : pal) {
+          const int d[3] = {e.r - v[0], e.g - v[1], e.b - v[2]};
+          best = std::min(best, 16 * uint64_t(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+        }
+      }
+      INFO("profile " << prof.name << " colour " << v[0] << "," << v[1] << "," << v[2]);
+      CHECK(got <= best);
+    }
+}
