@@ -54,7 +54,7 @@ for d in $datasets; do
     for l in none fast; do
       for p in serial threaded; do
         echo "frames $d $f $l $p (load $(cut -d' ' -f1 /proc/loadavg))" >&2
-        "$pvtc" play "$d-$n-$f-$l.pvtc" --size "${view[$d]}" --cache cold --pipeline $p \
+        "$pvtc" play "$d-$n-$f-$l.pvtc" --window off --size "${view[$d]}" --cache cold --pipeline $p \
           --json "$results/frames-$d-$f-$l-$p.json" > /dev/null
       done
     done
@@ -79,9 +79,9 @@ for d in $datasets; do
     "$pvtc" generate ${gen[$d]} --steps $((4 * n)) -o v4.nrrd > /dev/null
     for f in raw pvtc; do
       "$pvtc" encode v4.nrrd -f $f --quality fast --lzo fast -o v4-$f.pvtc > /dev/null
-      /usr/bin/time -v "$pvtc" play "$d-$n-$f-fast.pvtc" --size 64x64 --slices 32 \
+      /usr/bin/time -v "$pvtc" play "$d-$n-$f-fast.pvtc" --window off --size 64x64 --slices 32 \
         --json "$results/rss-$f-T.json" > /dev/null 2> "$results/rss-$f-T.time"
-      /usr/bin/time -v "$pvtc" play v4-$f.pvtc --size 64x64 --slices 32 \
+      /usr/bin/time -v "$pvtc" play v4-$f.pvtc --window off --size 64x64 --slices 32 \
         --json "$results/rss-$f-4T.json" > /dev/null 2> "$results/rss-$f-4T.time"
     done
     rm -f v4.nrrd v4-*.pvtc

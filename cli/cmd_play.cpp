@@ -1,13 +1,20 @@
-// pvtc play: the out-of-core player (SPEC §5, §6, §10, docs/player.md). Plays a container file headless:
-// loader threads read and decompress groups into a bounded ring, the GL thread uploads and renders a view
-// that turns 2° about X and Y per frame; prints fps and the time per stage, optionally as JSON.
+// pvtc play: the out-of-core player (SPEC §5, §6, §10, docs/player.md). Plays a container file headless or
+// in a window: loader threads read and decompress groups into a bounded ring, the GL thread uploads and
+// renders a view that turns 2° about X and Y per frame; prints fps and the time per stage, optionally as
+// JSON. A damaged group stops the play (exit 4) or, with --on-error skip, is skipped (exit 1).
+#include <cstdlib>
 #include <csignal>
 #include <cstdio>
+#include <optional>
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/play_window.h"
 #include "cli/progress_bar.h"
+#include "compare/image.h"
+#include "compare/image_io.h"
 #include "gpu/context.h"
+#include "player/play_controls.h"
 #include "player/player.h"
 #include "reference/transfer_function.h"
 #include "util/atomic_file.h"
@@ -19,9 +26,14 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_interrupt(int) { g_stop.store(true); }
 
+constexpr const char* kControls =
+    "controls: drag (left button) turns the view, space play/pause, left/right step back/forward, "
+    "T next transfer function, R reset the view, Esc/Q quit\n";
+
 struct Args {
   std::string input, size = "256x256", tf = "vorticity", pipeline = "threaded", cache = "warm", json;
-  uint64_t frames = 0;
+  std::string window = "auto", on_error = "stop", screenshot;
+  uint64_t frames = 0, screenshot_frame = 0;
   bool loop = false, no_render = false;
   uint32_t slices = 0, loaders = 2, ring = 4;
   int device = -1;
@@ -35,12 +47,33 @@ std::pair<uint32_t, uint32_t> parse_size(const std::string& s) {
   return {w, h};
 }
 
+// GL's RGBA8 rows (row 0 at the bottom) as a PNG with row 0 at the top, like pvtc render writes.
+void write_screenshot(const std::string& path, const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height) {
+  compare::Image image(int(width), int(height), 4, compare::SampleType::u8);
+  for (uint32_t y = 0; y < height; ++y)
+    for (uint32_t x = 0; x < width; ++x)
+      for (int c = 0; c < 4; ++c)
+        image.at(int(x), int(height - 1 - y), c) = float(rgba[(size_t(y) * width + x) * 4 + c]);
+  compare::write_image(path, image);
+}
+
+// The transfer functions T cycles through: the one asked for first, then every other preset.
+std::vector<std::pair<std::string, reference::TransferFunction>> tf_cycle(const std::string& first,
+                                                                          const reference::TransferFunction& tf) {
+  std::vector<std::pair<std::string, reference::TransferFunction>> out{{first, tf}};
+  for (const auto& n : reference::transfer_preset_names())
+    if (n != first) out.emplace_back(n, reference::transfer_preset(n));
+  return out;
+}
+
 std::function<int()> setup(CLI::App& app) {
   auto a = std::make_shared<Args>();
   std::string presets;
   for (const auto& n : reference::transfer_preset_names()) presets += (presets.empty() ? "" : ", ") + n;
   app.add_option("FILE", a->input, "Container file (pvtc encode/import)")->required()->check(CLI::ExistingFile);
-  auto* frames = app.add_option("--frames", a->frames, "Frames to play (0: every step once); frame f shows step f mod T")
+  auto* frames = app.add_option("--frames", a->frames,
+                                "Frames to play (0: every step once; in a window: until quit); frame f shows step "
+                                "f mod T")
                      ->capture_default_str();
   app.add_flag("--loop", a->loop, "Play until interrupted (Ctrl-C), then print the statistics")->excludes(frames);
   app.add_option("--size", a->size, "Viewport WIDTHxHEIGHT in pixels (SPEC §10: 256x256 for 128³ data)")
@@ -63,6 +96,21 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--json", a->json, "Write the statistics, every frame's timings included, as JSON to this file");
   app.add_option("--device", a->device, "EGL device index (pvtc gpuinfo --list); -1: Mesa's surfaceless platform")
       ->capture_default_str();
+  app.add_option("--window", a->window,
+                 "on: show the frames in a window (GLFW; exit 5 without a display); auto: a window if DISPLAY or "
+                 "WAYLAND_DISPLAY is set and one opens, else headless; off: headless. Controls: drag turns the view, "
+                 "space play/pause, left/right step, T transfer function, R reset view, Esc/Q quit")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "on", "off"}));
+  app.add_option("--screenshot", a->screenshot,
+                 "Write frame --screenshot-frame as PNG: read from the window's framebuffer in a window, from the "
+                 "renderer's framebuffer headless (the two are equal byte for byte)");
+  app.add_option("--screenshot-frame", a->screenshot_frame, "The frame --screenshot saves")->capture_default_str();
+  app.add_option("--on-error", a->on_error,
+                 "A group that cannot be played (checksum mismatch, short read, bad LZO stream): stop (exit 4), or "
+                 "skip its frames, report each skipped group and exit 1 at the end")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"stop", "skip"}));
   return [a] {
     const auto [width, height] = parse_size(a->size);
     player::PlayOptions opt;
@@ -78,23 +126,106 @@ std::function<int()> setup(CLI::App& app) {
     opt.loaders = a->loaders;
     opt.ring_slots = a->ring;
     opt.render = !a->no_render;
-    if (!a->loop) opt.progress = terminal_progress();
-    gpu::ContextOptions copt;
-    copt.device = a->device;
-    gpu::GlContext ctx(copt);
-    if (a->loop) std::signal(SIGINT, on_interrupt);
-    const player::PlayStats stats = player::play(ctx, a->input, opt);
-    if (a->loop) std::signal(SIGINT, SIG_DFL);
+    opt.on_error = a->on_error == "skip" ? player::OnError::Skip : player::OnError::Stop;
+    opt.on_skip = [](const std::string& message) { std::fprintf(stderr, "pvtc: warning: %s\n", message.c_str()); };
+    const bool shot = !a->screenshot.empty();
+    if (shot && a->no_render) throw UsageError("--screenshot needs rendered frames (drop --no-render)");
+    if (a->window == "on" && a->no_render) throw UsageError("--window on shows nothing with --no-render");
+
+    // The window, when asked for and possible; its context replaces the headless one.
+    const auto cycle = tf_cycle(a->tf, opt.tf);
+    player::PlayControls controls(uint32_t(cycle.size()));
+    std::unique_ptr<PlayWindow> window;
+    const auto set = [](const char* v) { const char* s = std::getenv(v); return s && *s; };
+    const bool display = set("DISPLAY") || set("WAYLAND_DISPLAY");
+    // auto without any display is plain headless use (scripts, CI, ssh): nothing to try and nothing to say.
+    if (a->window == "on" || (a->window == "auto" && display && !a->no_render)) {
+      std::string why;
+      window = PlayWindow::open(width, height, "pvtc play " + a->input, controls, &why);
+      if (!window && a->window == "on")
+        throw UnsupportedError("--window on: " + why +
+                               " (run on a desktop, or under a virtual X server: apt-get install xvfb xauth, then "
+                               "xvfb-run -a pvtc play ...)");
+      if (!window) std::fprintf(stderr, "pvtc play: %s; playing headless\n", why.c_str());
+    }
+    const uint64_t last_frame = window ? (a->frames ? a->frames : UINT64_MAX) : (a->loop ? UINT64_MAX : 0);
+    if (shot && !a->loop && a->frames && a->screenshot_frame >= a->frames)
+      throw UsageError("--screenshot-frame " + std::to_string(a->screenshot_frame) + " is never shown (--frames " +
+                       std::to_string(a->frames) + ")");
+
+    std::optional<gpu::GlContext> headless;
+    if (!window) {
+      gpu::ContextOptions copt;
+      copt.device = a->device;
+      headless.emplace(copt);
+    }
+    gpu::GlContext& ctx = window ? window->context() : *headless;
+
+    bool shot_written = false;
+    uint64_t shown = 0;
+    opt.on_frame = [&](const player::FrameTiming& ft, const gpu::SliceRenderer* r) {
+      ++shown;
+      if (a->loop && shown == 1) std::fprintf(stderr, "pvtc play: first frame shown, playing until Ctrl-C\n");
+      const bool want = shot && ft.frame == a->screenshot_frame && r;
+      if (window && r) {
+        uint32_t fw = 0, fh = 0;
+        std::vector<uint8_t> pixels = window->present(*r, want, &fw, &fh);
+        if (want) write_screenshot(a->screenshot, pixels, fw, fh);
+        shot_written |= want;
+      } else if (want) {
+        write_screenshot(a->screenshot, r->read_rgba8(), width, height);
+        shot_written = true;
+      }
+    };
+    if (window) {
+      std::fprintf(stderr, "pvtc play: a window on %s (%d alpha bits)\n%s", ctx.info().renderer.c_str(),
+                   window->alpha_bits(), kControls);
+      // Paused, it waits for events (0.1 s at a time, so Ctrl-C is seen) instead of rendering.
+      opt.next_frame = [&, preset = uint32_t(0), requests = uint64_t(0),
+                        title = std::string()](player::FrameRequest& req) mutable {
+        if (requests >= last_frame) return false;
+        for (bool first = true;; first = false) {
+          if (g_stop.load() || !window->poll(first ? 0 : 0.1) || controls.quit()) return false;
+          if (controls.next_frame()) break;
+        }
+        ++requests;
+        req.position = controls.position();
+        req.rotation_deg = controls.rotation_deg();
+        if (controls.preset() != preset) {
+          preset = controls.preset();
+          req.tf = &cycle[preset].second;
+        }
+        const std::string t = "pvtc play " + a->input + " - frame " + std::to_string(req.position) + ", " +
+                              cycle[preset].first + (controls.playing() ? "" : " (paused)");
+        if (t != title) window->set_title(title = t);
+        return true;
+      };
+    } else if (!a->loop) {
+      opt.progress = terminal_progress();
+    }
+    if (a->loop || window) std::signal(SIGINT, on_interrupt);  // in a window, Ctrl-C quits like Q
+    player::PlayStats stats;
+    try {
+      stats = player::play(ctx, a->input, opt);
+    } catch (const FileError&) {
+      std::fprintf(stderr, "pvtc play: stopped after %llu frames\n", (unsigned long long)shown);
+      throw;
+    }
+    std::signal(SIGINT, SIG_DFL);
     std::fputs(stats.to_text().c_str(), stdout);
     if (!a->json.empty()) {
       const std::string j = stats.to_json();
       write_file_atomic(a->json, {reinterpret_cast<const uint8_t*>(j.data()), j.size()});
     }
-    return int(kOk);
+    if (shot && !shot_written)
+      throw FileError(a->screenshot, "not written: frame " + std::to_string(a->screenshot_frame) +
+                                         " was never rendered (" + std::to_string(stats.frames) + " frames shown)");
+    return int(stats.skipped_groups ? kWarning : kOk);
   };
 }
 
-PVTC_COMMAND(play, "play", "Play a container file out of core through the OpenGL renderer, with timings", setup);
+PVTC_COMMAND(play, "play", "Play a container file out of core through the OpenGL renderer (headless or in a window), "
+             "with timings", setup);
 
 }  // namespace
 }  // namespace pvtc::cli

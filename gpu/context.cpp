@@ -110,6 +110,7 @@ bool GlInfo::has_extension(std::string_view name) const {
 struct GlContext::Impl {
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
+  bool adopted = false;  // someone else's context: nothing to destroy (display and context stay empty)
   GlInfo info;
 
   ~Impl() {
@@ -196,7 +197,17 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
                            "with OpenGL 4.5; check GALLIUM_DRIVER and LIBGL_ALWAYS_SOFTWARE are not forcing softpipe");
   }
   make_current();
+  query_current(m, options.debug);
+}
 
+GlContext::GlContext(const AdoptCurrentContext& adopt) : impl_(std::make_unique<Impl>()) {
+  impl_->adopted = true;
+  impl_->info.platform = adopt.platform;
+  query_current(*impl_, adopt.debug);
+}
+
+// Fills info from the current context, checks GL 4.5, installs the debug callback.
+void GlContext::query_current(Impl& m, bool debug) {
   auto str = [](GLenum e) {
     const GLubyte* s = glGetString(e);
     return s ? std::string(reinterpret_cast<const char*>(s)) : std::string();
@@ -212,7 +223,7 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
   if (epoxy_gl_version() < 45)
     throw UnsupportedError("the context on " + m.info.platform + " is OpenGL " + m.info.version + " (" +
                            m.info.renderer + "), 4.5 is needed");
-  if (options.debug) {
+  if (debug) {
     glEnable(GL_DEBUG_OUTPUT);
     glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
     glDebugMessageCallback(debug_callback, nullptr);
@@ -226,6 +237,7 @@ GlContext::~GlContext() = default;
 const GlInfo& GlContext::info() const { return impl_->info; }
 
 void GlContext::make_current() {
+  if (impl_->adopted) return;
   if (!eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context))
     throw UnsupportedError("eglMakeCurrent failed on " + impl_->info.platform + ": " +
                            egl_error_name(eglGetError()));

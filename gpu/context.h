@@ -36,9 +36,18 @@ struct GlInfo {
   bool is_llvmpipe() const { return renderer.find("llvmpipe") != std::string::npos; }
 };
 
+// Tag: wrap the OpenGL context already current on this thread (a window's, made by GLFW) instead of making one.
+struct AdoptCurrentContext {
+  std::string platform;  // how it was made, for info().platform, e.g. "GLFW window (GLX)"
+  bool debug = true;
+};
+
 class GlContext {
 public:
   explicit GlContext(const ContextOptions& options = {});
+  // Checks OpenGL 4.5 and fills info() like the EGL path; owns nothing, make_current() does nothing (the
+  // creator keeps the context current on this thread and destroys it after this object).
+  explicit GlContext(const AdoptCurrentContext& adopt);
   ~GlContext();
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;
@@ -50,6 +59,7 @@ public:
 
 private:
   struct Impl;
+  static void query_current(Impl& m, bool debug);
   std::unique_ptr<Impl> impl_;
 };
 

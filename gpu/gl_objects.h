@@ -67,6 +67,7 @@ public:
   std::vector<uint8_t> read_rgba8() const;
   uint32_t width() const { return width_; }
   uint32_t height() const { return height_; }
+  GLuint framebuffer() const { return fbo_.get(); }  // e.g. to blit a frame into a window
 
 private:
   uint32_t width_, height_;

@@ -58,6 +58,9 @@ std::string PlayStats::to_json() const {
   j["stored_bytes"] = stored_bytes;
   j["peak_staging_bytes"] = peak_staging_bytes;
   j["ring_high_water"] = ring_high_water;
+  j["skipped_groups"] = skipped_groups;
+  j["skipped_frames"] = skipped_frames;
+  j["staging_bytes_left"] = staging_bytes_left;
   j["total_ms"] = total_ms;
   j["fps"] = {{"mean", s.mean_fps}, {"median", s.median_fps}, {"worst", s.worst_fps}};
   const double u = uploads ? double(uploads) : 1.0;
@@ -91,6 +94,11 @@ std::string PlayStats::to_text() const {
                 s.slowest.c_str(), s.efficiency, double(peak_staging_bytes) / (1024.0 * 1024.0), ring_high_water,
                 ring_slots);
   std::string out = buf;
+  if (skipped_groups) {
+    std::snprintf(buf, sizeof buf, "  skipped %llu damaged group loads (%llu frames not rendered)\n",
+                  (unsigned long long)skipped_groups, (unsigned long long)skipped_frames);
+    out += buf;
+  }
   if (cache == "cold") {
     std::snprintf(buf, sizeof buf, "  cache drop: %.1f %% of the file resident before, %.1f %% after (%s)\n",
                   100 * cache_resident_before, 100 * cache_resident_after,

@@ -45,6 +45,10 @@ struct PlayStats {
   uint32_t ring_high_water = 0;                  // most ring slots occupied at once
   double total_ms = 0;                           // from the first frame's start to the last frame's end
   double read_ms = 0, decompress_ms = 0;         // sums over the uploads
+  // --on-error skip: the groups that could not be played (each once per time it was needed) and the frames
+  // not rendered for that; staging bytes still counted after the play (0 unless memory leaked in the ring).
+  uint64_t skipped_groups = 0, skipped_frames = 0;
+  uint64_t staging_bytes_left = 0;
   std::vector<FrameTiming> per_frame;
 
   StageSummary summary() const;

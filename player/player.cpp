@@ -1,5 +1,6 @@
 #include "player/player.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -58,49 +59,68 @@ StagedGroup load_group(const ContainerReader& reader, uint32_t group, ByteGauge&
   return g;
 }
 
-// Rethrows a load's error as a FileError that also names the step being played.
-[[noreturn]] void rethrow_for_step(const std::exception_ptr& e, const ContainerReader& reader, uint32_t step) {
+// A load's error as text without the file's name: "group 2 (steps 6-8): checksum mismatch (...)".
+std::string load_error_text(const std::exception_ptr& e, const ContainerReader& reader) {
   const std::string prefix = reader.path().string() + ": ";
   try {
     std::rethrow_exception(e);
   } catch (const FileError& err) {
     std::string what = err.what();
     if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
-    throw FileError(reader.path(), "cannot play step " + std::to_string(step) + ": " + what);
+    return what;
   }
 }
 
-// The loader threads of the threaded pipeline: each takes the next load number and fills its slot.
+// The loader threads of the threaded pipeline: each takes the next load number (from `first` up to
+// `loads`) and fills its slot. With `go_on_after_error` (skip mode) a failed load does not stop them.
 class Loaders {
 public:
-  Loaders(const ContainerReader& reader, const PlaySchedule& schedule, uint64_t loads, uint32_t threads,
-          StagingRing& ring, ByteGauge& gauge)
-      : ring_(ring) {
+  Loaders(const ContainerReader& reader, const PlaySchedule& schedule, uint64_t first, uint64_t loads,
+          uint32_t threads, bool go_on_after_error, StagingRing& ring, ByteGauge& gauge)
+      : ring_(ring), gauge_(gauge), next_(first) {
     const ContainerReader* r = &reader;
     const PlaySchedule* s = &schedule;
     StagingRing* q = &ring;
     ByteGauge* b = &gauge;
     for (uint32_t i = 0; i < threads; ++i)
-      threads_.emplace_back([this, r, s, q, b, loads] {
+      threads_.emplace_back([this, r, s, q, b, loads, go_on_after_error] {
         for (;;) {
           const uint64_t n = next_.fetch_add(1);
           if (n >= loads || !q->acquire(n)) return;
           StagedGroup g = load_group(*r, s->load_group(n), *b);
           const bool failed = bool(g.error);
           q->publish(n, std::move(g));
-          if (failed) return;  // the GL thread stops there; loading on would only waste time
+          if (failed && !go_on_after_error) return;  // the GL thread stops there; loading on would waste time
         }
       });
   }
+  // Closes the ring, joins the threads and frees what they staged that the GL thread never took.
   ~Loaders() {
     ring_.close();
     for (auto& t : threads_) t.join();
+    gauge_.sub(ring_.drop_all());
   }
 
 private:
   StagingRing& ring_;
-  std::atomic<uint64_t> next_{0};
+  ByteGauge& gauge_;
+  std::atomic<uint64_t> next_;
   std::vector<std::thread> threads_;
+};
+
+// The threaded pipeline's ring and loaders, restartable at any load (the window stepping backwards).
+struct LoadPipeline {
+  std::unique_ptr<StagingRing> ring;
+  std::unique_ptr<Loaders> loaders;
+  uint64_t next_load = 0;   // the load the ring hands out next
+  uint32_t high_water = 0;  // over every ring so far
+
+  void stop() {
+    loaders.reset();  // before the ring it uses
+    if (ring) high_water = std::max(high_water, ring->high_water());
+    ring.reset();
+  }
+  ~LoadPipeline() { stop(); }
 };
 
 }  // namespace
@@ -118,7 +138,7 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
   const ContainerHeader& h = reader.header();
   const PlaySchedule schedule(h.format, h.steps);
   const uint64_t frames = opt.loop ? UINT64_MAX : (opt.frames ? opt.frames : h.steps);
-  const uint64_t loads = opt.loop ? UINT64_MAX : schedule.loads_for(frames);
+  const uint64_t loads = opt.loop || opt.next_frame ? UINT64_MAX : schedule.loads_for(frames);
   const bool threaded = opt.pipeline == Pipeline::Threaded;
   if (threaded && (opt.loaders == 0 || opt.ring_slots == 0))
     throw UsageError("the threaded pipeline needs at least one loader thread and one ring slot");
@@ -151,56 +171,92 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
   if (opt.render) renderer.emplace(ctx, scene);
 
   ByteGauge gauge;
-  std::unique_ptr<StagingRing> ring;
-  std::unique_ptr<Loaders> loaders;
-  if (threaded) {
-    ring = std::make_unique<StagingRing>(opt.ring_slots);
-    loaders = std::make_unique<Loaders>(reader, schedule, loads, opt.loaders, *ring, gauge);
-  }
+  LoadPipeline pipe;
+  auto start_loaders = [&](uint64_t first) {
+    pipe.stop();
+    pipe.ring = std::make_unique<StagingRing>(opt.ring_slots, first);
+    pipe.loaders = std::make_unique<Loaders>(reader, schedule, first, loads, opt.loaders,
+                                             opt.on_error == OnError::Skip, *pipe.ring, gauge);
+    pipe.next_load = first;
+  };
+  if (threaded) start_loaders(0);
 
-  uint64_t next_load = 0;
+  // The group in the texture, and the last load that failed (skip mode; a later pass retries): -1 for none.
+  int64_t shown_group = -1, failed_load = -1;
+  uint32_t failures_in_a_row = 0;
   const auto start = Clock::now();
-  for (uint64_t f = 0; f < frames; ++f) {
-    if (opt.loop && opt.stop && opt.stop->load()) break;
+  for (uint64_t f = 0;; ++f) {
+    uint64_t position = f;
+    std::array<double, 3> rotation{};
+    if (opt.next_frame) {
+      FrameRequest req;
+      if (!opt.next_frame(req)) break;
+      position = req.position;
+      rotation = req.rotation_deg;
+      if (req.tf && opt.render) renderer.emplace(ctx, reference::make_scene(h.extent, h.spacing, *req.tf, params));
+    } else {
+      if (f >= frames || (opt.loop && opt.stop && opt.stop->load())) break;
+      rotation = view_rotation(f, opt.deg_per_frame);
+    }
     const auto t0 = Clock::now();
-    const FramePlan plan = schedule.frame(f);
+    const FramePlan plan = schedule.frame(position);
+    const int64_t load = int64_t(schedule.loads_for(position + 1) - 1);  // the load holding this step
     FrameTiming ft;
     ft.frame = f;
     ft.step = plan.step;
     ft.group = plan.group;
     ft.channel = plan.channel;
-    if (plan.new_group) {
+    if (int64_t(plan.group) != shown_group && load != failed_load) {
       StagedGroup g;
       const auto tw = Clock::now();
       if (threaded) {
-        if (!ring->take(next_load, g)) throw std::logic_error("player: the staging ring closed early");
+        if (uint64_t(load) != pipe.next_load) start_loaders(uint64_t(load));  // a jump: load from there on
+        if (!pipe.ring->take(pipe.next_load, g)) throw std::logic_error("player: the staging ring closed early");
       } else {
-        g = load_group(reader, schedule.load_group(next_load), gauge);
+        g = load_group(reader, schedule.load_group(uint64_t(load)), gauge);
       }
       ft.wait_ms = ms_since(tw);
-      if (g.error) rethrow_for_step(g.error, reader, plan.step);
       if (g.group != plan.group) throw std::logic_error("player: a load arrived out of order");
-      const auto tu = Clock::now();
-      texture.upload(g.payload);  // copies into a PBO: the staging buffer is free after this call
-      PVTC_GL(glFinish());
-      ft.upload_ms = ms_since(tu);
-      ft.uploaded = true;
-      ft.read_ms = g.read_ms;
-      ft.decompress_ms = g.decompress_ms;
-      st.read_ms += g.read_ms;
-      st.decompress_ms += g.decompress_ms;
-      st.group_bytes += g.payload.size();
-      st.stored_bytes += reader.entry(g.group).stored_size;
-      ++st.uploads;
-      gauge.sub(g.payload.size());
-      g.payload = {};
-      if (threaded) ring->release(next_load);
-      ++next_load;
-      if (opt.on_upload) opt.on_upload(plan.group, texture);
+      if (g.error) {
+        const std::string what = load_error_text(g.error, reader);
+        if (opt.on_error == OnError::Stop)
+          throw FileError(reader.path(), "cannot play step " + std::to_string(plan.step) + ": " + what);
+        if (threaded) pipe.ring->release(pipe.next_load++);
+        failed_load = load;
+        shown_group = -1;  // the texture keeps the previous group, which this step is not in
+        ++st.skipped_groups;
+        if (opt.on_skip) opt.on_skip(reader.path().string() + ": skipping a damaged group: " + what);
+        if (++failures_in_a_row >= schedule.groups())
+          throw FileError(reader.path(), "no group can be played: the last " + std::to_string(failures_in_a_row) +
+                                             " loads failed, the latest with " + what);
+      } else {
+        const auto tu = Clock::now();
+        texture.upload(g.payload);  // copies into a PBO: the staging buffer is free after this call
+        PVTC_GL(glFinish());
+        ft.upload_ms = ms_since(tu);
+        ft.uploaded = true;
+        ft.read_ms = g.read_ms;
+        ft.decompress_ms = g.decompress_ms;
+        st.read_ms += g.read_ms;
+        st.decompress_ms += g.decompress_ms;
+        st.group_bytes += g.payload.size();
+        st.stored_bytes += reader.entry(g.group).stored_size;
+        ++st.uploads;
+        gauge.sub(g.payload.size());
+        g.payload = {};
+        if (threaded) pipe.ring->release(pipe.next_load++);
+        shown_group = plan.group;
+        failures_in_a_row = 0;
+        if (opt.on_upload) opt.on_upload(plan.group, texture);
+      }
+    }
+    if (int64_t(plan.group) != shown_group) {  // skip mode: this step's group could not be loaded
+      ++st.skipped_frames;
+      continue;
     }
     if (renderer) {
       const auto tr = Clock::now();
-      renderer->set_rotation(view_rotation(f, opt.deg_per_frame));
+      renderer->set_rotation(rotation);
       renderer->draw(texture, plan.channel);
       PVTC_GL(glFinish());
       ft.render_ms = ms_since(tr);
@@ -209,12 +265,13 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
     ++st.frames;
     if (opt.keep_per_frame) st.per_frame.push_back(ft);
     if (opt.on_frame) opt.on_frame(ft, renderer ? &*renderer : nullptr);
-    if (!opt.loop) report(opt.progress, "playing", f + 1, frames);
+    if (!opt.loop && !opt.next_frame) report(opt.progress, "playing", f + 1, frames);
   }
   st.total_ms = ms_since(start);
-  loaders.reset();  // joins the loader threads
+  pipe.stop();  // joins the loader threads, frees what they staged ahead
   st.peak_staging_bytes = gauge.peak();
-  st.ring_high_water = ring ? ring->high_water() : 0;
+  st.ring_high_water = pipe.high_water;
+  st.staging_bytes_left = gauge.now();
   return st;
 }
 

@@ -5,7 +5,7 @@
 
 namespace pvtc::player {
 
-StagingRing::StagingRing(uint32_t slots) : slots_(slots) {
+StagingRing::StagingRing(uint32_t slots, uint64_t first) : slots_(slots), released_(first), acquired_max_(first) {
   if (slots == 0) throw std::invalid_argument("StagingRing: at least one slot");
 }
 
@@ -54,6 +54,17 @@ void StagingRing::close() {
     closed_ = true;
   }
   cv_.notify_all();
+}
+
+uint64_t StagingRing::drop_all() {
+  std::lock_guard lock(m_);
+  uint64_t bytes = 0;
+  for (Slot& s : slots_) {
+    bytes += s.group.payload.size();
+    s.group = {};
+    s.ready = false;
+  }
+  return bytes;
 }
 
 uint32_t StagingRing::high_water() const {

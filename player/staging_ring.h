@@ -22,7 +22,8 @@ struct StagedGroup {
 
 class StagingRing {
 public:
-  explicit StagingRing(uint32_t slots);
+  // The first load handed over is `first` (a player restarting its loaders at a later position).
+  explicit StagingRing(uint32_t slots, uint64_t first = 0);
   uint32_t slots() const { return uint32_t(slots_.size()); }
 
   // Loader: waits until load n's slot is free (load n − slots released). False once closed.
@@ -33,6 +34,9 @@ public:
   bool take(uint64_t n, StagedGroup& out);
   void release(uint64_t n);
   void close();
+  // After close() and once no loader can publish any more: frees every payload still staged (taken or
+  // not) and returns their bytes, so the caller can account for them.
+  uint64_t drop_all();
   // The most slots that were occupied (acquired and not yet released) at once.
   uint32_t high_water() const;
 

@@ -51,6 +51,6 @@ done
 # Absolute frame rates: 256³ at 512×512, each format, threaded pipeline (SPEC §10; the thesis: 18 fps PVTC,
 # 4 fps raw on a 2010 GPU).
 for f in raw pvtc epvtc; do
-  run "play-$f" "$pvtc" play "$d/v256-$f.pvtc" --device "$dev" --size 512x512 --frames 36 --json "$out/play-$f.json"
+  run "play-$f" "$pvtc" play "$d/v256-$f.pvtc" --window off --device "$dev" --size 512x512 --frames 36 --json "$out/play-$f.json"
 done
 echo "results in $out" | tee -a "$log"

@@ -10,5 +10,7 @@ foreach(script ${cli_tests})
     list(APPEND labels ${extra})
   endforeach()
   add_test(NAME cli:${name} COMMAND bash ${script} $<TARGET_FILE:pvtc>)
-  set_tests_properties(cli:${name} PROPERTIES LABELS "${labels}" TIMEOUT 600)
+  # No display reaches the tests: `pvtc play` (window auto by default) stays headless on a desktop too;
+  # play_window.sh starts its own X server.
+  set_tests_properties(cli:${name} PROPERTIES LABELS "${labels}" TIMEOUT 600 ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=")
 endforeach()
