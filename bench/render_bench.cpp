@@ -6,6 +6,7 @@
 #include <cmath>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <map>
 #include <string>
@@ -108,6 +109,30 @@ Result run_case(gpu::GlContext& ctx, const Group& grp, const reference::Scene& s
   return r;
 }
 
+// The reference frame alone, without a GL context (for profiling, e.g. under callgrind): best of `reps`.
+double reference_only(const Group& grp, const reference::Scene& scene, int reps, double& decode_s) {
+  const uint32_t channel = grp.format == Format::Raw ? 0 : 1;
+  const auto td = clock_type::now();
+  const reference::FrameVolume vol =
+      reference::frame_volume_group(grp.format, grp.extent, grp.payload, channel, DecodeProfile::Llvmpipe);
+  decode_s = seconds_since(td);
+  double best = 1e30, best_cpu = 1e30;
+  reference::RenderStats stats;
+  for (int i = 0; i < reps; ++i) {
+    stats = {};
+    const auto t = clock_type::now();
+    const std::clock_t c = std::clock();  // CPU time of all threads: less sensitive to other load than wall time
+    const std::vector<uint8_t> img = reference::render_frame(scene, vol, {reference::SliceRangeMethod::Analytic, true, &stats});
+    best_cpu = std::min(best_cpu, double(std::clock() - c) / CLOCKS_PER_SEC);
+    best = std::min(best, seconds_since(t));
+  }
+  std::printf("reference frame CPU time (all threads): %.1f ms; samples tested %llu, filtered %llu, empty by level",
+              best_cpu * 1e3, (unsigned long long)stats.samples_tested, (unsigned long long)stats.samples_filtered);
+  for (uint64_t j : stats.jumps) std::printf(" %llu", (unsigned long long)j);
+  std::printf("\n");
+  return best;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -115,7 +140,7 @@ int main(int argc, char** argv) {
   std::string dataset = "vortex", format_name = "epvtc", tf = "vorticity", json_path;
   uint32_t volume = 256, size = 512, slices = 443;
   int reps = 2;
-  bool sweep = false, sweep_512 = false;
+  bool sweep = false, sweep_512 = false, ref_only = false;
   std::vector<double> rotate{20, 30, 0};
   app.add_option("--dataset", dataset, "Generated data set (pvtc generate --list)")->capture_default_str();
   app.add_option("--format", format_name, "raw, pvtc or epvtc")->capture_default_str()->check(CLI::IsMember({"raw", "pvtc", "epvtc"}));
@@ -128,7 +153,25 @@ int main(int argc, char** argv) {
   app.add_flag("--sweep", sweep, "Also vary image size, slice count and volume size (64³..256³)");
   app.add_flag("--sweep-512", sweep_512, "With --sweep, include a 512³ volume");
   app.add_option("--json", json_path, "Write the results as JSON");
+  app.add_flag("--reference-only", ref_only, "Time the reference frame alone (no GL, nothing compared), for profiling");
   CLI11_PARSE(app, argc, argv);
+
+  if (ref_only) {
+    const auto t = clock_type::now();
+    const Group grp = make_group(dataset, {volume, volume, volume}, *parse_format(format_name));
+    std::fprintf(stderr, "  generated and encoded %s %u^3 in %.1f s\n", dataset.c_str(), volume, seconds_since(t));
+    reference::SceneParams p;
+    p.rotation_deg = {rotate[0], rotate[1], rotate[2]};
+    p.width = p.height = size;
+    p.slices = slices;
+    const reference::Scene scene =
+        reference::make_scene(grp.extent, {}, reference::resolve_transfer_function(tf), p);
+    double decode_s = 0;
+    const double ref_s = reference_only(grp, scene, reps, decode_s);
+    std::printf("reference only: %u^3 %s, %u^2, %u slices: %.1f ms (texel decode %.1f ms, not included)\n", volume,
+                format_name.c_str(), size, slices, ref_s * 1e3, decode_s * 1e3);
+    return 0;
+  }
 
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   if (!std::getenv("LP_NUM_THREADS")) setenv("LP_NUM_THREADS", std::to_string(cores).c_str(), 1);

@@ -3,7 +3,8 @@
 # float data from `pvtc generate --float`, encoded raw / PVTC / E-PVTC (exact, thesis) at quality fast for
 # llvmpipe's decoder, rendered by the reference renderer (= GL on llvmpipe) and by the ideal renderer
 # (slices and ray marching) from the float data; PSNR and SSIM from `pvtc compare --json`.
-# Usage: bench/render_quality.sh [BUILD_DIR] [SIZE (default 64)] [IMAGE (default 256)]; table on stdout.
+# Usage: bench/render_quality.sh [BUILD_DIR] [SIZE (default 64; "native": each data set's own size, e.g.
+# vortex 128³, jet 104×129×129)] [IMAGE (default 256)]; table on stdout.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${1:-$root/build}
@@ -17,7 +18,14 @@ metric() { "$pvtc" compare "$1" "$2" --json | python3 -c 'import json,sys; d=jso
 echo "| data set | ideal | raw | PVTC | E-PVTC exact | E-PVTC thesis |"
 echo "|---|---|---|---|---|---|"
 for ds in vortex jet; do
-  "$pvtc" generate "$ds" --size "${n}x${n}x${n}" --steps 3 --float -o "$work/$ds.nrrd" >/dev/null 2>&1
+  if [ "$n" = native ]; then
+    size_opt=()
+    label=$("$pvtc" generate --list | awk -v d="$ds" '$1 == d {print $2}')
+  else
+    size_opt=(--size "${n}x${n}x${n}")
+    label="${n}³"
+  fi
+  "$pvtc" generate "$ds" "${size_opt[@]}" --steps 3 --float -o "$work/$ds.nrrd" >/dev/null 2>&1
   for f in raw pvtc epvtc; do
     "$pvtc" encode "$work/$ds.nrrd" -o "$work/$ds-$f.pvtc" -f $f --quality fast --profile llvmpipe >/dev/null 2>&1
   done
@@ -28,7 +36,7 @@ for ds in vortex jet; do
   for m in slices march; do
     "$pvtc" render "$work/$ds-raw.pvtc" --renderer ideal --original "$work/$ds.nrrd" --ideal $m "${view[@]}" \
       -o "$work/$ds-ideal-$m.png" 2>/dev/null
-    echo "| $ds ${n}³ | $m | $(metric "$work/$ds-ideal-$m.png" "$work/$ds-raw.png") |" \
+    echo "| $ds $label | $m | $(metric "$work/$ds-ideal-$m.png" "$work/$ds-raw.png") |" \
          "$(metric "$work/$ds-ideal-$m.png" "$work/$ds-pvtc.png") |" \
          "$(metric "$work/$ds-ideal-$m.png" "$work/$ds-epvtc.png") |" \
          "$(metric "$work/$ds-ideal-$m.png" "$work/$ds-thesis.png") |"

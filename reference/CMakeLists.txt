@@ -14,7 +14,7 @@ configure_file(transfer_presets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/transfer_pres
 
 pvtc_add_library(reference
   SOURCES fixed_point_filter.cpp float_filter.cpp filter_bounds.cpp transfer_table.cpp transfer_function.cpp scene.cpp slice_geometry.cpp
-          renderer.cpp embree_range.cpp ideal_renderer.cpp linearity.cpp trace.cpp
+          renderer.cpp empty_space.cpp embree_range.cpp ideal_renderer.cpp linearity.cpp trace.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/transfer_presets.cpp
   PUBLIC_DEPS pvtc::codec pvtc::util
   PRIVATE_DEPS nlohmann_json::nlohmann_json TBB::tbb embree)
@@ -22,5 +22,5 @@ pvtc_add_library(reference
 pvtc_add_tests(reference_tests
   SOURCES fixed_point_filter_test.cpp float_filter_test.cpp filter_bounds_test.cpp layer_select_test.cpp output_conversion_test.cpp
           blend_test.cpp transfer_table_test.cpp transfer_function_test.cpp scene_test.cpp slice_geometry_test.cpp
-          renderer_test.cpp ideal_renderer_test.cpp linearity_test.cpp trace_test.cpp
+          renderer_test.cpp empty_space_test.cpp ideal_renderer_test.cpp linearity_test.cpp trace_test.cpp
   LIBS pvtc::reference)

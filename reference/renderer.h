@@ -7,6 +7,7 @@
 // depend on the thread count or the tile order.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -46,11 +47,20 @@ enum class SliceRangeMethod : uint8_t {
   Embree = 2,    // the same from an Embree ray query against the box (reference/embree_range.h)
 };
 
+// What one frame's loop did (RenderOptions::stats): the slices it looked at and what became of them.
+struct RenderStats {
+  uint64_t samples_tested = 0;    // samples inside the volume that were looked at (not those jumped over)
+  uint64_t samples_filtered = 0;  // of those, filtered, looked up and blended
+  std::array<uint64_t, 3> jumps{};  // of those, found in an empty brick of each level (empty_space.h)
+};
+
 struct RenderOptions {
   SliceRangeMethod range = SliceRangeMethod::Analytic;
   // Skips samples whose every tap lies in a brick whose values can only reach transfer-function entries
-  // that are all (0, 0, 0, 0): blending zero leaves the destination unchanged, so the image is the same.
+  // that are all (0, 0, 0, 0): blending zero leaves the destination unchanged, so the image is the same
+  // (reference/empty_space.h).
   bool skip_empty = true;
+  RenderStats* stats = nullptr;  // if set, filled in (for tests and the benchmark)
 };
 
 // A slice index range [first, last) of scene slices (back to front).
@@ -66,7 +76,7 @@ public:
   SliceRange operator()(uint32_t px, uint32_t py) const;
 
 private:
-  std::array<double, 3> base_, dk_, du_, dv_;
+  std::array<double, 3> base_, dk_, du_, dv_, margin_;
   uint32_t slices_;
 };
 

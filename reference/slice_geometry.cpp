@@ -54,6 +54,11 @@ SliceGeometry slice_geometry(const Scene& scene) {
     const double depth = -g.radius + (k + 0.5) * (2 * g.radius / n);
     g.slices.push_back({to_float(to_volume(g.rotation, {-g.half_width, -g.half_height, depth}, w, 0.5))});
   }
+  for (int a = 0; a < 3; ++a) {
+    const double m = std::max(std::abs(double(g.slices.front().base[a])), std::abs(double(g.slices.back().base[a]))) +
+                     double(scene.width) * std::abs(double(g.du[a])) + double(scene.height) * std::abs(double(g.dv[a]));
+    g.coord_error[a] = 8 * std::ldexp(m, -24);  // six roundings, with room to spare
+  }
   return g;
 }
 

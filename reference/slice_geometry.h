@@ -31,6 +31,10 @@ struct SliceGeometry {
   std::array<double, 9> rotation;  // R, row-major: eye = R · world
   double radius = 0;               // ρ, world units
   double half_width = 0, half_height = 0;  // eye-space half extents of the viewport
+  // Per axis, a bound on |fp32 v − v| over every slice and pixel of the viewport, where v is the affine
+  // function of (k, fx, fy) through base_0, base_{n−1}, du and dv in double: the two fp32 bases' rounding
+  // and four rounded operations, each within 2^−24 of a magnitude M = max |base| + width·|du| + height·|dv|.
+  std::array<double, 3> coord_error{};
 };
 
 SliceGeometry slice_geometry(const Scene& scene);

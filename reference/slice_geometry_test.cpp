@@ -1,6 +1,7 @@
 #include "reference/slice_geometry.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 using namespace pvtc::reference;
 using pvtc::Extent3;
@@ -63,4 +64,39 @@ TEST_CASE("volume_coordinate is the unfused fp32 sum in a fixed order", "[geomet
   CHECK(inside_volume({0, 1, 0.5f}));
   CHECK(!inside_volume({-1e-9f, 0.5f, 0.5f}));
   CHECK(!inside_volume({0.5f, 1.0000001f, 0.5f}));
+}
+
+TEST_CASE("coord_error bounds the fp32 coordinates' distance from the affine model", "[geometry]") {
+  struct View {
+    std::array<double, 3> rot, spacing;
+    double scale;
+  };
+  const View views[] = {{{20, 30, 0}, {1, 1, 1}, 1.0}, {{-61, 117, 205}, {1, 1.25, 1.5}, 0.1},
+                        {{0, 1e-3, 0}, {1, 1, 8}, 0.05}, {{45, 45, 45}, {3, 1, 1}, 4.0}};
+  for (const View& view : views) {
+    SceneParams p;
+    p.rotation_deg = view.rot;
+    p.scale = view.scale;
+    p.width = 301;
+    p.height = 203;
+    p.slices = 157;
+    const Scene s = make_scene({64, 50, 40}, {view.spacing[0], view.spacing[1], view.spacing[2]},
+                               transfer_preset("fire"), p);
+    const SliceGeometry g = slice_geometry(s);
+    const double n = double(g.slices.size());
+    double worst = 0;  // the largest error as a fraction of the bound
+    for (uint32_t k = 0; k < g.slices.size(); k += 3)
+      for (uint32_t py = 0; py < s.height; py += 7)
+        for (uint32_t px = 0; px < s.width; px += 5) {
+          const Vec3f v = volume_coordinate(g.slices[k], g.du, g.dv, px, py);
+          for (int a = 0; a < 3; ++a) {
+            const double dk = (double(g.slices.back().base[a]) - g.slices.front().base[a]) / (n - 1);
+            const double affine = double(g.slices.front().base[a]) + k * dk + (px + 0.5) * double(g.du[a]) +
+                                  (py + 0.5) * double(g.dv[a]);
+            REQUIRE(std::abs(double(v[a]) - affine) <= g.coord_error[a]);
+            worst = std::max(worst, std::abs(double(v[a]) - affine) / g.coord_error[a]);
+          }
+        }
+    CHECK(worst > 0.01);  // the bound is not vacuous
+  }
 }

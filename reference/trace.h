@@ -1,8 +1,8 @@
 // One pixel of the CPU reference renderer, sample by sample (pvtc trace): for every slice whose sample lies
 // inside the volume, back to front, where it sampled, what it read, the value the transfer function saw and
-// the destination after blending. The arithmetic is render_frame()'s, so the final colour equals its pixel
-// (trace_test.cpp). Given the original step's 8-bit voxels, it also says what each sample would have been
-// from them and how much each sample's error moves the final colour.
+// the destination after blending. The arithmetic is render_frame()'s (the same SampleFetch, sample_fetch.h),
+// so the final colour equals its pixel (trace_test.cpp). Given the original step's 8-bit voxels, it also says
+// what each sample would have been from them and how much each sample's error moves the final colour.
 #pragma once
 
 #include <array>

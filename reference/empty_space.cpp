@@ -1,0 +1,151 @@
+#include "reference/empty_space.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/parallel_for.h>
+
+#include "reference/transfer_table.h"
+
+namespace pvtc::reference {
+namespace {
+
+// Per brick bx of one texel row (C channels a texel, the first one used): min and max over texels
+// bx·B .. bx·B + B (the brick and the next texel), clamped to the row.
+template <uint32_t C>
+void row_ranges(const uint8_t* row, uint32_t width, uint32_t B, uint32_t nx, uint8_t* mn, uint8_t* mx) {
+  for (uint32_t bx = 0; bx < nx; ++bx) {
+    const uint32_t end = std::min(bx * B + B, width - 1);
+    uint8_t lo = 255, hi = 0;
+    for (uint32_t x = bx * B; x <= end; ++x) {
+      lo = std::min(lo, row[x * C]);
+      hi = std::max(hi, row[x * C]);
+    }
+    mn[bx] = lo;
+    mx[bx] = hi;
+  }
+}
+
+void merge_ranges(const uint8_t* mn, const uint8_t* mx, size_t n, uint8_t* out_mn, uint8_t* out_mx) {
+  for (size_t i = 0; i < n; ++i) {
+    out_mn[i] = std::min(out_mn[i], mn[i]);
+    out_mx[i] = std::max(out_mx[i], mx[i]);
+  }
+}
+
+}  // namespace
+
+EmptySpace::EmptySpace(const Scene& scene, const FrameVolume& vol) {
+  const Extent3 t = vol.texture;
+  for (uint32_t l = 0; l < kEmptyLevels; ++l) {
+    Level& L = levels_[l];
+    L.shift = kBrickShift[l];
+    const uint32_t b = 1u << L.shift;
+    L.nx = (t.x + b - 1) / b;
+    L.ny = (t.y + b - 1) / b;
+    L.nz = (t.z + b - 1) / b;
+    L.empty.assign(size_t(L.nx) * L.ny * L.nz, 0);
+  }
+  // nonzero[i]: entries 0..i−1 that are not (0, 0, 0, 0).
+  std::array<int, kTransferTableSize + 1> nonzero{};
+  for (uint32_t i = 0; i < kTransferTableSize; ++i) {
+    const Texel& e = scene.transfer[i];
+    nonzero[i + 1] = nonzero[i] + (e[0] | e[1] | e[2] | e[3] ? 1 : 0);
+  }
+  // The CCC offset in 8-bit units: k·15/255·255 − 7 ∈ [−7, 8] (exact), k/16·255 − 7 ≤ 8.94 (thesis).
+  const bool epvtc = vol.format == Format::EPVTC;
+  const double max_offset = !epvtc ? 0 : scene.ccc == CccFormula::Exact ? 8.0 : 255.0 / 16 - 7;
+  const double min_offset = !epvtc ? 0 : -7.0;
+  const uint32_t ch = vol.channels;
+
+  // The finest level from the texels: per brick the min/max of the channel over the brick and the next texel
+  // along each axis, separably (along x per row, then y per plane, then z).
+  Level& f = levels_[0];
+  const uint32_t B = 1u << f.shift;
+  const size_t plane = size_t(f.nx) * f.ny;
+  std::vector<uint8_t> pmn(plane * t.z), pmx(plane * t.z);  // per texel plane z and brick (bx, by)
+  tbb::parallel_for(uint32_t(0), t.z, [&](uint32_t z) {
+    std::vector<uint8_t> rmn(size_t(t.y) * f.nx), rmx(size_t(t.y) * f.nx);  // per row y and brick bx
+    for (uint32_t y = 0; y < t.y; ++y) {
+      const uint8_t* row = vol.texels.data() + (size_t(z) * t.y + y) * t.x * ch;
+      if (ch == 1)
+        row_ranges<1>(row, t.x, B, f.nx, &rmn[size_t(y) * f.nx], &rmx[size_t(y) * f.nx]);
+      else
+        row_ranges<2>(row, t.x, B, f.nx, &rmn[size_t(y) * f.nx], &rmx[size_t(y) * f.nx]);
+    }
+    uint8_t* mn = &pmn[plane * z];
+    uint8_t* mx = &pmx[plane * z];
+    for (uint32_t by = 0; by < f.ny; ++by) {
+      std::fill_n(mn + size_t(by) * f.nx, f.nx, uint8_t(255));
+      std::fill_n(mx + size_t(by) * f.nx, f.nx, uint8_t(0));
+      for (uint32_t y = by * B; y <= std::min(by * B + B, t.y - 1); ++y)
+        merge_ranges(&rmn[size_t(y) * f.nx], &rmx[size_t(y) * f.nx], f.nx, mn + size_t(by) * f.nx,
+                     mx + size_t(by) * f.nx);
+    }
+  });
+  tbb::parallel_for(uint32_t(0), f.nz, [&](uint32_t bz) {
+    std::vector<uint8_t> mn(plane, 255), mx(plane, 0);
+    for (uint32_t z = bz * B; z <= std::min(bz * B + B, t.z - 1); ++z)
+      merge_ranges(&pmn[plane * z], &pmx[plane * z], plane, mn.data(), mx.data());
+    for (size_t b = 0; b < plane; ++b) {
+      // Filtering stays within the taps' range; the correction adds [min_offset, max_offset]; the lookup
+      // reads the entries around value·256/255 − 0.5. Two entries of margin cover every rounding.
+      const int lo = std::max(0, int(std::floor(mn[b] + min_offset)) - 2);
+      const int hi = std::min(int(kTransferTableSize) - 1, int(std::ceil(mx[b] + max_offset)) + 2);
+      f.empty[plane * bz + b] = lo > hi || nonzero[hi + 1] - nonzero[lo] == 0;
+    }
+  });
+
+  // Coarser levels: empty when every finer brick inside is.
+  for (uint32_t l = 1; l < kEmptyLevels; ++l) {
+    const Level& fine = levels_[l - 1];
+    Level& c = levels_[l];
+    const uint32_t r = 1u << (c.shift - fine.shift);
+    for (uint32_t bz = 0; bz < c.nz; ++bz)
+      for (uint32_t by = 0; by < c.ny; ++by)
+        for (uint32_t bx = 0; bx < c.nx; ++bx) {
+          bool empty = true;
+          for (uint32_t z = bz * r; empty && z < std::min(bz * r + r, fine.nz); ++z)
+            for (uint32_t y = by * r; empty && y < std::min(by * r + r, fine.ny); ++y)
+              for (uint32_t x = bx * r; empty && x < std::min(bx * r + r, fine.nx); ++x)
+                empty = fine.empty[(size_t(z) * fine.ny + y) * fine.nx + x] != 0;
+          c.empty[(size_t(bz) * c.ny + by) * c.nx + bx] = empty;
+        }
+  }
+  any_ = empty_bricks(0) > 0;
+}
+
+size_t EmptySpace::empty_bricks(uint32_t level) const {
+  const std::vector<uint8_t>& e = levels_.at(level).empty;
+  return size_t(std::count(e.begin(), e.end(), uint8_t(1)));
+}
+
+BrickRay::BrickRay(const SliceGeometry& g, float fx, float fy, const std::array<double, 3>& texel_scale)
+    : slices_(uint32_t(g.slices.size())) {
+  const double n = double(g.slices.size());
+  double err = 0;  // the double rounding of the interval ends, in slices
+  for (int a = 0; a < 3; ++a) {
+    const double c = double(g.slices.front().base[a]) + double(fx) * g.du[a] + double(fy) * g.dv[a];
+    const double dk = n > 1 ? (double(g.slices.back().base[a]) - g.slices.front().base[a]) / (n - 1) : 0.0;
+    const double t0 = c * texel_scale[a], dt = dk * texel_scale[a];
+    t0_[a] = t0;
+    eps_[a] = 0.01 + 2 * (g.coord_error[a] * texel_scale[a] + std::ldexp(std::abs(t0) + std::abs(dt) * n + 1, -22));
+    moves_[a] = std::abs(dt) * n > 1e-4;
+    if (!moves_[a]) continue;
+    const double inv = 1.0 / dt;
+    inv_[a] = inv;
+    // Slices with t in [L + 0.5 + ε, L + B + 0.5 − ε]: k between (L + 0.5 + ε − t0)·inv and (L + B + 0.5 − ε − t0)·inv.
+    const double c_first = (0.5 + eps_[a] - t0) * inv, c_last = (0.5 - eps_[a] - t0) * inv;
+    lo_edge_[a] = dt > 0 ? 0 : 1;
+    lo_c_[a] = dt > 0 ? c_first : c_last;
+    hi_edge_[a] = dt > 0 ? 1 : 0;
+    hi_c_[a] = dt > 0 ? c_last : c_first;
+    // Each end is a sum of terms below (texture size + largest brick + |t0| + 1)·|inv| and n (texture size ≤
+    // 2·texel_scale: the padding adds at most 3 texels), a few roundings of 2^−53 each: 2^−48 is plenty.
+    const double big = 2 * texel_scale[a] + double(1u << kBrickShift.back()) + std::abs(t0) + 1;
+    err = std::max(err, std::ldexp(big * std::abs(inv) + n, -48));
+  }
+  delta_ = 1e-3 + err;
+}
+
+}  // namespace pvtc::reference

@@ -1,0 +1,102 @@
+// Exact empty-space skipping for the reference renderer (docs/reference.md, "What is allowed for speed").
+//
+// A brick of texels is empty when every sample whose first taps (i0 along each axis) lie in it can only reach
+// transfer-function entries that are all (0, 0, 0, 0): such a sample's source is zero, and blending a zero
+// source leaves the RGBA8 destination unchanged, so skipping it changes no byte. The test covers the brick
+// and the next texel along each axis (a sample's second taps), the CCC's offset range and two table entries
+// of margin for the lookup's taps and roundings. Bricks come in levels of growing size (kBrickShift); a
+// coarser brick is empty when all the finer ones it holds are. After an empty sample the renderer jumps over
+// the following slices that provably sample the coarsest empty brick holding it (BrickRay).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "reference/renderer.h"
+#include "reference/scene.h"
+#include "reference/slice_geometry.h"
+
+namespace pvtc::reference {
+
+inline constexpr uint32_t kEmptyLevels = std::tuple_size_v<decltype(RenderStats::jumps)>;
+// log2 of the brick edge per level, finest first: 4³, 16³ and 64³ texels. The finest decides which samples
+// are skipped (small bricks reject less), the coarser ones how far a jump goes (a ray crosses a brick in
+// about 2/3 of its edge on average, less the margins below).
+inline constexpr std::array<uint32_t, kEmptyLevels> kBrickShift = {2, 4, 6};
+
+class EmptySpace {
+public:
+  EmptySpace(const Scene& scene, const FrameVolume& vol);
+
+  bool any() const { return any_; }
+  // The coarsest level whose brick holding texel (i, j, k) is empty, or −1 when not even the finest is.
+  int coarsest_empty(int32_t i, int32_t j, int32_t k) const {
+    if (!levels_[0].at(i, j, k)) return -1;
+    for (int l = int(kEmptyLevels) - 1; l > 0; --l)
+      if (levels_[size_t(l)].at(i, j, k)) return l;
+    return 0;
+  }
+  // Empty bricks per level (for tests and the benchmark).
+  size_t empty_bricks(uint32_t level) const;
+
+private:
+  struct Level {
+    uint32_t shift = 0, nx = 0, ny = 0, nz = 0;
+    std::vector<uint8_t> empty;
+    bool at(int32_t i, int32_t j, int32_t k) const {
+      return empty[(size_t(uint32_t(k) >> shift) * ny + (uint32_t(j) >> shift)) * nx + (uint32_t(i) >> shift)];
+    }
+  };
+  std::array<Level, kEmptyLevels> levels_;
+  bool any_ = false;
+};
+
+// One pixel's ray through the slices' samples in texel units, t_a(k) = t0_a + k·dt_a (double, from the first
+// and last slice's fp32 base), which is the taps' t·size of slice k up to ε_a: the fp32 error of v
+// (SliceGeometry::coord_error) times the size plus the taps' two fp32 products, plus 0.01 texel to spare.
+class BrickRay {
+public:
+  BrickRay() = default;
+  BrickRay(const SliceGeometry& g, float fx, float fy, const std::array<double, 3>& texel_scale);
+
+  // The last slice k_last >= k such that every slice in (k, k_last] has its first taps in the brick of edge
+  // 2^shift holding texel (i, j, l), or k when no slice after k provably does. Along each axis, t·size in
+  // [L + 0.5 + ε, L + B + 0.5 − ε] (L the brick's first texel, B its edge) rounds to a first tap in
+  // L..L + B − 1 (clamping to the texture keeps it in the last brick); the slices in all three such intervals,
+  // each end shrunk by 10⁻³ slice plus a bound on the double rounding of the interval's ends.
+  uint32_t last_slice_in_brick(uint32_t k, int32_t i, int32_t j, int32_t l, uint32_t shift) const;
+
+private:
+  // Per axis: whether t moves along the ray (by more than 10⁻⁴ texel over all slices; if not, t0 stands for
+  // every slice, with 10⁻⁴ more margin); 1/dt; the interval's ends (L + B·edge)·inv + c for the lower and the
+  // upper end (edge 0 or 1 and c depend on the sign of dt).
+  std::array<double, 3> t0_{}, eps_{}, inv_{}, lo_edge_{}, lo_c_{}, hi_edge_{}, hi_c_{};
+  std::array<bool, 3> moves_{};
+  double delta_ = 0;
+  uint32_t slices_ = 0;
+};
+
+// Inline: it runs once per empty sample.
+inline uint32_t BrickRay::last_slice_in_brick(uint32_t k, int32_t i, int32_t j, int32_t l, uint32_t shift) const {
+  const int32_t idx[3] = {i, j, l};
+  const double edge = double(1u << shift);
+  double lo = -1e300, hi = double(slices_) - 1;
+  for (int a = 0; a < 3; ++a) {
+    const double first = double((idx[a] >> shift) << shift);
+    if (!moves_[a]) {
+      const double e = eps_[a] + 1e-4;
+      if (t0_[a] < first + 0.5 + e || t0_[a] > first + edge + 0.5 - e) return k;
+      continue;
+    }
+    lo = std::max(lo, (first + edge * lo_edge_[a]) * inv_[a] + lo_c_[a]);
+    hi = std::min(hi, (first + edge * hi_edge_[a]) * inv_[a] + hi_c_[a]);
+  }
+  const double last = std::floor(hi - delta_);
+  if (!(std::ceil(lo + delta_) <= double(k) + 1) || !(last > double(k))) return k;
+  return uint32_t(last);
+}
+
+}  // namespace pvtc::reference

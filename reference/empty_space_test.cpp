@@ -1,0 +1,141 @@
+// Empty-space skipping (empty_space.h): brick jumps only pass over slices whose first taps are in the brick,
+// coarse bricks are empty only where the fine ones are, and frames with every level in use are byte for byte
+// those drawn without skipping.
+#include "tests/support/noisy_blob.h"
+#include "reference/empty_space.h"
+
+#include <random>
+
+#include <catch2/catch.hpp>
+
+#include "codec/group_codec.h"
+#include "reference/sample_fetch.h"
+#include "reference/transfer_function.h"
+
+using namespace pvtc;
+using namespace pvtc::reference;
+
+namespace {
+
+// A small blob in one corner of a larger volume: empty bricks of every level around it.
+FrameVolume corner_blob(Format f, Extent3 e) {
+  const test::BlobShape shape{0.3, 0.35, 0.4, 4.0, 30};
+  const auto s0 = test::noisy_blob(e, 1, shape), s1 = test::noisy_blob(e, 2, shape), s2 = test::noisy_blob(e, 3, shape);
+  if (f == Format::Raw) return frame_volume_raw(e, s1);
+  const std::span<const uint8_t> spans[] = {s0, s1, s2};
+  EncodeOptions opt;
+  opt.format = f;
+  opt.quality = Quality::Fast;
+  opt.profile = DecodeProfile::Llvmpipe;
+  return frame_volume_group(f, e, encode_group(opt, e, spans), 1, DecodeProfile::Llvmpipe);
+}
+
+}  // namespace
+
+TEST_CASE("a brick jump passes only over slices whose first taps are in the brick", "[reference][empty_space]") {
+  const Extent3 e{70, 61, 53};
+  const FrameVolume vol = frame_volume_raw(e, std::vector<uint8_t>(e.voxels(), 0));
+  const std::array<double, 3> rotations[] = {{0, 0, 0}, {0, 1e-3, 0}, {90, 0, 1e-4}, {31, 17, 5}, {-61, 117, 205}};
+  std::mt19937 rng(3);
+  for (Format f : {Format::Raw, Format::PVTC})
+    for (const auto& rot : rotations) {
+      SceneParams p;
+      p.rotation_deg = rot;
+      p.width = 40;
+      p.height = 36;
+      p.slices = 211;
+      const Scene scene = make_scene(e, {1, 1.1, 1.3}, transfer_preset("vorticity"), p);
+      const SliceGeometry g = slice_geometry(scene);
+      FrameVolume fv = vol;
+      if (f != Format::Raw) {  // the texture of a PVTC volume of this extent (padded), contents irrelevant here
+        fv.format = f;
+        fv.texture = padded_extent(f, e);
+        fv.texels.assign(fv.texture.voxels(), 0);
+      }
+      const SampleFetch fetch(scene, fv);
+      uint64_t jumped = 0, checked = 0;
+      for (int n = 0; n < 200; ++n) {
+        const uint32_t px = rng() % scene.width, py = rng() % scene.height;
+        const float fx = float(px) + 0.5f, fy = float(py) + 0.5f;
+        const BrickRay ray(g, fx, fy, fetch.texel_scale(f));
+        std::vector<SampleTaps> taps(g.slices.size());
+        std::vector<bool> inside(g.slices.size());
+        for (uint32_t k = 0; k < g.slices.size(); ++k) {
+          const Vec3f v = volume_coordinate(g.slices[k], g.du, g.dv, px, py);
+          inside[k] = inside_volume(v);
+          taps[k] = fetch.taps(f, v);
+        }
+        for (uint32_t k = 0; k < g.slices.size(); ++k) {
+          if (!inside[k]) continue;
+          for (uint32_t shift : kBrickShift) {
+            const SampleTaps& t = taps[k];
+            const uint32_t last = ray.last_slice_in_brick(k, t.x.i0, t.y.i0, t.z.i0, shift);
+            REQUIRE(last >= k);
+            REQUIRE(last < g.slices.size());
+            jumped += last - k;
+            for (uint32_t j = k + 1; j <= last; ++j) {
+              if (!inside[j]) continue;  // discarded by the shader: nothing to skip
+              INFO("rotation " << rot[0] << " " << rot[1] << " " << rot[2] << ", pixel " << px << " " << py
+                               << ", slice " << k << " → " << j << ", brick edge " << (1u << shift));
+              REQUIRE(taps[j].x.i0 >> shift == t.x.i0 >> shift);
+              REQUIRE(taps[j].y.i0 >> shift == t.y.i0 >> shift);
+              REQUIRE(taps[j].z.i0 >> shift == t.z.i0 >> shift);
+              ++checked;
+            }
+          }
+        }
+      }
+      CHECK(jumped > 1000);  // the jumps are not all empty
+      CHECK(checked > 1000);
+    }
+}
+
+TEST_CASE("coarse bricks are empty only where every finer brick is", "[reference][empty_space]") {
+  const Extent3 e{150, 133, 140};
+  const FrameVolume vol = corner_blob(Format::Raw, e);
+  const Scene scene = make_scene(e, {}, transfer_preset("vorticity"), {});
+  const EmptySpace empty(scene, vol);
+  REQUIRE(empty.any());
+  for (uint32_t l = 0; l < kEmptyLevels; ++l) CHECK(empty.empty_bricks(l) > 0);
+  std::mt19937 rng(5);
+  for (int n = 0; n < 200000; ++n) {
+    const int32_t i = int32_t(rng() % e.x), j = int32_t(rng() % e.y), k = int32_t(rng() % e.z);
+    const int level = empty.coarsest_empty(i, j, k);
+    if (level < 0) continue;
+    // Every texel of the level's brick lies in empty bricks of the finest level.
+    const int32_t b = 1 << kBrickShift[size_t(level)];
+    const int32_t i2 = std::min(int32_t(e.x) - 1, (i / b) * b + int32_t(rng() % uint32_t(b)));
+    const int32_t j2 = std::min(int32_t(e.y) - 1, (j / b) * b + int32_t(rng() % uint32_t(b)));
+    const int32_t k2 = std::min(int32_t(e.z) - 1, (k / b) * b + int32_t(rng() % uint32_t(b)));
+    REQUIRE(empty.coarsest_empty(i2, j2, k2) >= 0);
+  }
+}
+
+TEST_CASE("frames that jump through every brick level equal those without skipping", "[reference][empty_space]") {
+  const Extent3 e{150, 133, 140};
+  for (Format f : {Format::Raw, Format::PVTC, Format::EPVTC}) {
+    const FrameVolume vol = corner_blob(f, e);
+    const std::array<double, 3> rotations[] = {{0, 0, 0}, {20, 30, 0}, {-61, 117, 205}};
+    for (const auto& rot : rotations) {
+      SceneParams p;
+      p.rotation_deg = rot;
+      p.width = 64;
+      p.height = 56;
+      const Scene scene = make_scene(e, {}, transfer_preset("vorticity"), p);
+      INFO(to_string(f) << " " << scene.to_string());
+      const auto all = render_frame(scene, vol, {SliceRangeMethod::All, false});
+      RenderStats stats;
+      const auto skipped = render_frame(scene, vol, {SliceRangeMethod::Analytic, true, &stats});
+      size_t visible = 0;
+      for (size_t i = 3; i < all.size(); i += 4) visible += all[i] != 0;
+      CHECK(visible > 100);
+      CHECK(skipped == all);
+      for (uint32_t l = 0; l < kEmptyLevels; ++l) CHECK(stats.jumps[l] > 0);
+      CHECK(stats.samples_filtered + stats.jumps[0] + stats.jumps[1] + stats.jumps[2] == stats.samples_tested);
+      RenderStats none;
+      render_frame(scene, vol, {SliceRangeMethod::Analytic, false, &none});
+      CHECK(none.samples_filtered == none.samples_tested);
+      CHECK(stats.samples_tested < none.samples_tested / 2);  // the jumps pass over most of the empty slices
+    }
+  }
+}
