@@ -33,6 +33,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(PvtcDependencies)
 include(PvtcTargets)
+include(PvtcSanitizers)
 
 if(PVTC_BUILD_TESTS)
   enable_testing()
@@ -49,6 +50,7 @@ add_subdirectory(gpu)
 add_subdirectory(compare)
 add_subdirectory(conform)
 add_subdirectory(player)
+add_subdirectory(fuzz)     # the libFuzzer targets, or their replay tests (docs/fuzzing.md)
 
 # The tool and the benchmarks link every library.
 set(PVTC_ALL_LIBRARIES pvtc::util pvtc::codec pvtc::container pvtc::io pvtc::data pvtc::reference pvtc::gpu

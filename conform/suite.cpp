@@ -2,8 +2,10 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +29,7 @@ public:
   template <class T>
   void get(const char* k, T& out) const {
     if (!has(k)) return;
+    check_integers<T>(k, j_.at(k));
     try {
       out = j_.at(k).get<T>();
     } catch (const json::exception& e) {
@@ -44,6 +47,23 @@ public:
   }
 
 private:
+  // nlohmann converts any number to an integer field with a plain cast: 1e76 into a uint32_t is undefined
+  // behaviour, and -1 or 2^32 + 1 silently wrap (found by fuzz/suite_fuzz). Integer fields (and lists of
+  // them) take integers in range only.
+  template <class T>
+  void check_integers(const char* k, const json& v) const {
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+      using limits = std::numeric_limits<T>;
+      const bool ok = v.is_number_integer() &&
+                      (v.is_number_unsigned() ? v.get<uint64_t>() <= uint64_t(limits::max())
+                                              : std::is_signed_v<T> && v.get<int64_t>() >= int64_t(limits::min()));
+      if (!ok) fail(k, "must be an integer in " + std::to_string(limits::min()) + ".." + std::to_string(limits::max()));
+    } else if constexpr (requires { typename T::value_type; } && !std::is_same_v<T, std::string>) {
+      if (v.is_array())
+        for (const json& e : v) check_integers<typename T::value_type>(k, e);
+    }
+  }
+
   const json& j_;
   std::filesystem::path source_;
   std::string where_;
@@ -114,6 +134,9 @@ Suite parse_suite(std::string_view text, const std::filesystem::path& source) {
     throw FileError(source, "a suite is an object with a \"cases\" array");
   Suite s;
   s.source = source;
+  // json::value() throws type_error for a field of another type (found by fuzz/suite_fuzz).
+  for (const char* k : {"name", "description"})
+    if (j.contains(k) && !j[k].is_string()) throw FileError(source, "\"" + std::string(k) + "\" must be a string");
   s.name = j.value("name", source.stem().string());
   s.description = j.value("description", "");
   const json defaults = j.value("defaults", json::object());

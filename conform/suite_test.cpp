@@ -42,6 +42,32 @@ TEST_CASE("suite JSON: defaults merge under cases, fields are validated", "[conf
                                                                           Catch::Contains("\"steps\""));
 }
 
+// Found by fuzz/suite_fuzz (fuzz/regressions/suite/): a number that does not fit an integer field was cast
+// to it (1e76 into a uint32_t: undefined behaviour; 2^32 + 1: silently 1).
+TEST_CASE("integer fields take integers in range only", "[conform][suite]") {
+  const auto error_of = [](const std::string& fields) {
+    try {
+      parse_suite(R"({"cases": [{"name": "a", )" + fields + "}]}", "bad.json");
+    } catch (const FileError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK_THAT(error_of(R"("size": [24, 2e76, 8])"), Catch::Contains("\"size\"") && Catch::Contains("integer"));
+  CHECK_THAT(error_of(R"("steps": 4294967297)"), Catch::Contains("\"steps\": must be an integer in 0..4294967295"));
+  CHECK_THAT(error_of(R"("render_steps": [-1])"), Catch::Contains("\"render_steps\""));
+  CHECK_THAT(error_of(R"("image": [48.5, 40])"), Catch::Contains("\"image\""));
+  CHECK_THAT(error_of(R"("type": "probe", "probe": "s3tc", "samples": 1e10)"), Catch::Contains("\"samples\""));
+  CHECK(error_of(R"("steps": 4, "seed": 18446744073709551615)").empty());
+}
+
+// Found by fuzz/suite_fuzz (fuzz/regressions/suite/name-not-a-string): nlohmann's type_error escaped.
+TEST_CASE("a suite name or description that is not a string is a FileError", "[conform][suite]") {
+  CHECK_THROWS_WITH(parse_suite(R"({"name": {}, "cases": []})", "bad.json"),
+                    Catch::Contains("bad.json") && Catch::Contains("\"name\" must be a string"));
+  CHECK_THROWS_AS(parse_suite(R"({"description": 3, "cases": []})", "bad.json"), FileError);
+}
+
 TEST_CASE("the built-in suites parse", "[conform][suite]") {
   size_t n = 0;
   for (const auto& e : std::filesystem::directory_iterator(default_suite_dir()))

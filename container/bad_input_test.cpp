@@ -3,6 +3,7 @@
 
 #include "container/container.h"
 #include "container/forge_test.h"
+#include "container/header_bytes.h"
 #include "container/stage1.h"
 #include "container/verify.h"
 #include "container/write.h"
@@ -125,6 +126,48 @@ TEST_CASE("sizes whose product overflows are rejected before any allocation", "[
   store_le32(bad.data() + cl::kGroupCountAt, 0xFFFFFFFFu);
   test::reseal_header(bad);
   CHECK(contains(open_error(dir, bad), "truncated: the index of 4294967295 groups"));
+}
+
+// A header may describe a huge extent honestly; with LZO an index entry then claims gigabytes decoded from
+// a few stored bytes, and read_group() allocated the decoded size before the decoder could object.
+// (fuzz/regressions/container/lzo-decoded-size-beyond-expansion is the file this builds.)
+TEST_CASE("a group that claims more decoded bytes than LZO1X can expand to is rejected at open",
+          "[container][bad-input]") {
+  test::TempDir dir;
+  ContainerHeader h;
+  h.format = h.encoding.format = Format::Raw;
+  h.layout = Layout::Linear;
+  h.stage1 = Stage1::Lzo1x1;
+  h.extent = {1u << 20, 1u << 20, 16};  // 2^44 bytes, 16 TiB
+  h.spacing = {1, 1, 1};
+  h.steps = 1;
+  const std::vector<uint8_t> stream = {0x11, 0, 0, 0, 0, 0, 0, 0};
+  const uint64_t start = *cl::payload_start(1);
+  std::vector<uint8_t> file(start + stream.size());
+  auto head = cl::encode_header(h, file.size());
+  std::copy(head.begin(), head.end(), file.begin());
+  uint8_t* e = test::entry_at(file, 0);
+  store_le64(e + cl::kEntryOffsetAt, start);
+  store_le64(e + cl::kEntryStoredAt, stream.size());
+  store_le64(e + cl::kEntryDecodedAt, h.extent.voxels());
+  store_le64(e + cl::kEntryChecksumAt, cl::checksum(stream));
+  std::copy(stream.begin(), stream.end(), file.begin() + long(start));
+  test::reseal_index(file, 1);
+  CHECK(contains(open_error(dir, file), "group 0 (step 0): the index records 17592186044416 decoded bytes from 8 "
+                                        "stored bytes"));
+}
+
+TEST_CASE("all-zero groups, LZO1X's best case, stay within the expansion bound", "[container][bad-input]") {
+  test::TempDir dir;
+  Animation zeros;
+  zeros.extent = {256, 256, 64};  // 4 MiB per step
+  zeros.steps.assign(2, std::vector<uint8_t>(zeros.extent.voxels(), 0));
+  for (Stage1 s : {Stage1::Lzo1x1, Stage1::Lzo1x999}) {
+    write_animation(dir / "zeros.pvtc", zeros, raw_options(), s);
+    ContainerReader r = ContainerReader::open(dir / "zeros.pvtc");
+    CHECK(r.entry(0).decoded_size > 150 * r.entry(0).stored_size);  // 186x and 225x measured: near the bound
+    CHECK(r.read_group(1) == zeros.steps[1]);
+  }
 }
 
 TEST_CASE("index entries are checked against the file and the format", "[container][bad-input]") {

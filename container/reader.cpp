@@ -110,6 +110,11 @@ ContainerReader ContainerReader::open(const std::filesystem::path& path) {
     if (h.stage1 == Stage1::None && e.stored_size != e.decoded_size)
       r->fail(name + "an uncompressed group stored in " + std::to_string(e.stored_size) + " bytes where it has " +
               std::to_string(e.decoded_size));
+    // LZO1X writes at most 255 bytes per stream byte (a run-length byte of a match), so a larger claim is
+    // a lie that would otherwise size read_group()'s output buffer (seen while writing fuzz/container_fuzz).
+    if (h.stage1 != Stage1::None && e.decoded_size / 256 > e.stored_size)
+      r->fail(name + "the index records " + std::to_string(e.decoded_size) + " decoded bytes from " +
+              std::to_string(e.stored_size) + " stored bytes, more than LZO1X can expand to (255 per byte)");
     auto end = checked_add(e.offset, e.stored_size);
     if (!end || *end > r->size)
       r->fail(name + "its stored bytes (offset " + std::to_string(e.offset) + ", " + std::to_string(e.stored_size) +

@@ -1,6 +1,7 @@
 // NIfTI-1 (and NIfTI-2) input through libnifti2: .nii and .nii.gz, 3D or 4D (dim[4] = time), spacing from
 // pixdim[1..3], the scl_slope/scl_inter scaling applied. Sizes are validated from the header before the
 // data is read, and an uncompressed file's length is checked against them.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -67,15 +68,26 @@ Loaded read_nifti(const std::filesystem::path& path, const Progress& progress) {
   if (!data_bytes || uint64_t(im->nvox) != *checked_product(extent.x, extent.y, extent.z, steps))
     throw FileError(path, "the header's sizes overflow or disagree with its voxel count");
 
-  if (!nifti_is_gzfile(im->iname) && im->iname_offset >= 0) {
-    int64_t size = nifti_get_filesize(im->iname);
-    auto needed = checked_add(uint64_t(im->iname_offset), *data_bytes);
-    if (size < 0 || !needed || uint64_t(size) != *needed)
-      throw FileError(im->iname, "the header describes " + extent.to_string() + " x " + std::to_string(steps) +
-                                     " step(s) of " + std::string(to_string(*type)) + " at offset " +
-                                     std::to_string(im->iname_offset) + ": " +
-                                     std::to_string(needed ? *needed : 0) + " bytes, the file holds " +
-                                     std::to_string(size));
+  // libnifti reads a negative offset (a vox_offset it converts to a negative int) as "the data are the
+  // file's last bytes"; that case once skipped the length check and a 448-byte file had libnifti allocate
+  // 19 TB (found by fuzz/nifti_fuzz).
+  const int64_t size = nifti_get_filesize(im->iname);
+  const bool at_end = im->iname_offset < 0;
+  const auto needed = at_end ? data_bytes : checked_add(uint64_t(im->iname_offset), *data_bytes);
+  const std::string described = "the header describes " + extent.to_string() + " x " + std::to_string(steps) +
+                                " step(s) of " + std::string(to_string(*type)) + " at offset " +
+                                std::to_string(im->iname_offset) + ": " + std::to_string(needed ? *needed : 0) +
+                                " bytes, ";
+  if (!nifti_is_gzfile(im->iname)) {
+    if (size < 0 || !needed || (at_end ? uint64_t(size) < *needed : uint64_t(size) != *needed))
+      throw FileError(im->iname, described + "the file holds " + std::to_string(size));
+  } else {
+    // The voxels' size is unknown until they are inflated, but deflate expands at most 1032-fold (258-byte
+    // matches of 2 bits): a larger claim is false, and libnifti would allocate it before reading.
+    constexpr uint64_t kMaxDeflateRatio = 1032;
+    auto most = checked_mul(uint64_t(std::max<int64_t>(size, 0)), kMaxDeflateRatio);
+    if (size < 0 || !needed || !most || *needed > *most)
+      throw FileError(im->iname, described + "more than the " + std::to_string(size) + " compressed bytes can hold");
   }
   if (nifti_image_load(im.get()) != 0 || im->data == nullptr)
     throw FileError(im->iname, "reading the voxels failed (the file is shorter than its header says, or corrupt)");

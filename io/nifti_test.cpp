@@ -116,6 +116,32 @@ TEST_CASE("a NIfTI file shorter or longer than its header says is a FileError na
   CHECK_THAT(file_error_of([&] { load_float(dir / "cut.nii.gz"); }), Contains("cut.nii.gz"));
 }
 
+// Found by fuzz/nifti_fuzz (fuzz/regressions/nifti/negative-offset-claims-19tb): a
+// vox_offset libnifti turns into a negative offset skipped the length check, and libnifti allocated the
+// header's 19 TB before reading failed.
+TEST_CASE("a NIfTI file with a negative data offset is still checked against the header's sizes") {
+  pvtc::test::TempDir dir;
+  NiftiFields f;
+  f.dim[1] = 4096, f.dim[2] = 4096, f.dim[3] = 4096;
+  std::vector<uint8_t> file = nifti1_file(f, std::vector<uint8_t>(64));
+  const float offset = -1e30f;
+  std::memcpy(file.data() + 108, &offset, 4);  // vox_offset
+  std::memset(file.data() + 344, 0, 4);         // no magic: libnifti reads it as ANALYZE 7.5, offset and all
+  pvtc::test::write_bytes(dir / "negative.nii", file);
+  CHECK_THAT(file_error_of([&] { load_float(dir / "negative.nii"); }),
+             Contains("negative.nii") && Contains("at offset -") && Contains("the file holds 416"));
+}
+
+// A .nii.gz's length says nothing of its voxels: the claim is held to what deflate can expand it to.
+TEST_CASE("a .nii.gz claiming more voxels than deflate can expand its bytes to is rejected before reading") {
+  pvtc::test::TempDir dir;
+  NiftiFields f;
+  f.dim[1] = 4096, f.dim[2] = 4096, f.dim[3] = 4096;  // 64 GiB of uint8
+  write_gzip(dir / "claim.nii.gz", nifti1_file(f, std::vector<uint8_t>(64)));
+  CHECK_THAT(file_error_of([&] { load_float(dir / "claim.nii.gz"); }),
+             Contains("claim.nii.gz") && Contains("68719477088 bytes") && Contains("compressed"));
+}
+
 TEST_CASE("NIfTI files of unsupported shape or type are rejected") {
   pvtc::test::TempDir dir;
   NiftiFields f;

@@ -106,6 +106,13 @@ std::optional<ValueRange> recorded_range(const std::filesystem::path& path, cons
 void precheck(const std::filesystem::path& path) {
   std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
   if (!f) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
+  // Only NRRD itself goes to teem: nrrdRead also tries its text, PNM, VTK, PNG and EPS readers on a file
+  // without the magic, and some of those leak on malformed input (found by fuzz/nrrd_fuzz).
+  char magic[8] = {};
+  if (std::fread(magic, 1, sizeof magic, f.get()) != sizeof magic || std::memcmp(magic, "NRRD000", 7) != 0 ||
+      magic[7] < '1' || magic[7] > '5')
+    throw FileError(path, "not a NRRD file: it does not start with the magic \"NRRD0001\"..\"NRRD0005\"");
+  std::rewind(f.get());
   NrrdOwned n(nrrdNew());
   NrrdIo nio(nrrdIoStateNew());
   nio->skipData = AIR_TRUE;

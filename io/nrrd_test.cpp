@@ -110,6 +110,19 @@ TEST_CASE("NRRD files the importer cannot use give a clear FileError") {
   CHECK_THAT(file_error_of([&] { load_float(dir / "huge.nrrd"); }), Contains("huge.nrrd"));
 }
 
+// Found by fuzz/nrrd_fuzz (fuzz/regressions/nrrd/): a .nrrd file without the magic went to teem's other
+// format readers, whose text reader leaks on malformed numbers. The importer reads NRRD only.
+TEST_CASE("a .nrrd file without the NRRD magic is a FileError before teem reads it") {
+  pvtc::test::TempDir dir;
+  write_text_and_bytes(dir / "text.nrrd", "-pi 1 2\n3 4 5\n", {});
+  CHECK_THAT(file_error_of([&] { load_float(dir / "text.nrrd"); }),
+             Contains("text.nrrd") && Contains("does not start with the magic"));
+  write_text_and_bytes(dir / "short.nrrd", "NRRD", {});
+  CHECK_THAT(file_error_of([&] { load_float(dir / "short.nrrd"); }), Contains("short.nrrd") && Contains("magic"));
+  write_text_and_bytes(dir / "version.nrrd", "NRRD000N\n1 2\n", {});
+  CHECK_THAT(file_error_of([&] { load_float(dir / "version.nrrd"); }), Contains("version.nrrd") && Contains("magic"));
+}
+
 TEST_CASE("save_nrrd(Animation) round trips the codes, the range and the spacing") {
   pvtc::test::TempDir dir;
   for (uint32_t steps : {1u, 4u}) {

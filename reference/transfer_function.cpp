@@ -37,7 +37,7 @@ TransferFunction parse_transfer_function(std::string_view json_text, const std::
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // out_of_range too: a number too large for a double
     throw FileError(source, std::string("not valid JSON: ") + e.what());
   }
   if (!j.is_object()) throw FileError(source, "expected a JSON object with a \"points\" array");

@@ -59,6 +59,13 @@ TEST_CASE("bad transfer functions give errors naming the file and the field", "[
              Catch::Contains("points[1]"));
 }
 
+// Found by fuzz/transfer_function_fuzz (fuzz/regressions/transfer_function/): nlohmann reports a number
+// beyond double's range as out_of_range, not parse_error, and it escaped the reader.
+TEST_CASE("a number too large for a double is a FileError, not another exception", "[tf]") {
+  CHECK_THAT(error_of(R"({"points": [{"value": 1e999, "color": [0,0,0], "alpha": 0}]})"),
+             Catch::Contains("t.json") && Catch::Contains("not valid JSON") && Catch::Contains("number overflow"));
+}
+
 TEST_CASE("presets: vorticity, ct and fire parse and are transparent at 0", "[tf]") {
   const auto names = transfer_preset_names();
   for (const char* n : {"ct", "fire", "vorticity"})

@@ -1,0 +1,56 @@
+#include "fuzz/fuzz_support.h"
+
+#include <unistd.h>
+
+#include <tbb/global_control.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <system_error>
+
+namespace pvtc::fuzz {
+
+namespace {
+
+// One thread for TBB's parallel loops (the decoders use them): a target runs one small input at a time,
+// and worker threads would only contend with the fuzzer for the cores, at a fraction of its speed.
+const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+
+std::filesystem::path make_scratch_dir() {
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("pvtc-fuzz-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::atexit([] {
+    std::error_code ec;
+    std::filesystem::remove_all(scratch_dir(), ec);
+  });
+  return dir;
+}
+
+}  // namespace
+
+const std::filesystem::path& scratch_dir() {
+  static const std::filesystem::path dir = make_scratch_dir();
+  return dir;
+}
+
+std::filesystem::path write_scratch(std::string_view name, const uint8_t* data, size_t size) {
+  std::filesystem::path p = scratch_dir() / std::string(name);
+  std::FILE* f = std::fopen(p.c_str(), "wb");
+  if (!f || (size > 0 && std::fwrite(data, 1, size, f) != size) || std::fclose(f) != 0) {
+    std::perror(p.c_str());
+    std::abort();  // the harness itself failed, not the code under test
+  }
+  return p;
+}
+
+}  // namespace pvtc::fuzz
+
+// teem (Debian libteem 1.12) leaks inside nrrdRead on malformed input: its header field parsers' scratch
+// (airMop) on several error paths, its gzip state on a corrupt stream. A few KB per bad file, allocated
+// and lost inside teem, not pvtc's to free (docs/fuzzing.md, "Findings"). Every target that detects by
+// content can reach it. teem has no frame pointers, so a leak's recorded stack ends in teem: the
+// suppression is of blocks teem allocated. pvtc holds every Nrrd it gets in a unique_ptr
+// (io/teem_support.h); every other sanitizer report stays a finding.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libteem.so\n"; }

@@ -1,0 +1,173 @@
+// pvtc_fuzz_seeds OUTDIR: writes the seed corpora, one folder per fuzz target, as small valid files made
+// by the project's own writers (containers, NRRD) and its built-in data (transfer-function presets,
+// suites); NIfTI files are assembled field by field (io/fixtures_test.h), as the importer's tests do.
+// Everything is deterministic, so the seeds are regenerated instead of committed.
+#include <zlib.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "container/write.h"
+#include "io/fixtures_test.h"
+#include "io/load.h"
+#include "tests/support/files.h"
+
+namespace fs = std::filesystem;
+using pvtc::test::write_bytes;
+
+namespace {
+
+// A small animation with structure in every block (a blob moving one voxel per step).
+pvtc::Animation animation(pvtc::Extent3 e, uint32_t steps) {
+  pvtc::Animation a;
+  a.extent = e;
+  a.range = {-10.0, 90.0, pvtc::VoxelType::I16};
+  for (uint32_t t = 0; t < steps; ++t) {
+    std::vector<uint8_t> v(e.voxels());
+    for (uint32_t k = 0; k < e.z; ++k)
+      for (uint32_t j = 0; j < e.y; ++j)
+        for (uint32_t i = 0; i < e.x; ++i) {
+          int d = int(i + t) * 29 + int(j) * 13 + int(k) * 7;
+          v[e.index(i, j, k)] = uint8_t((d * d) >> 3);
+        }
+    a.steps.push_back(std::move(v));
+  }
+  return a;
+}
+
+std::vector<uint8_t> text_bytes(const std::string& s) { return {s.begin(), s.end()}; }
+
+std::vector<uint8_t> gzip(const std::vector<uint8_t>& in) {
+  std::vector<uint8_t> out(compressBound(uLong(in.size())) + 64);
+  z_stream z{};
+  deflateInit2(&z, Z_BEST_COMPRESSION, Z_DEFLATED, 31, 8, Z_DEFAULT_STRATEGY);  // 31: gzip framing
+  z.next_in = const_cast<uint8_t*>(in.data());
+  z.avail_in = uInt(in.size());
+  z.next_out = out.data();
+  z.avail_out = uInt(out.size());
+  deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  return out;
+}
+
+void containers(const fs::path& dir) {
+  using pvtc::Format;
+  using pvtc::Stage1;
+  const struct {
+    const char* name;
+    Format format;
+    Stage1 stage1;
+  } kinds[] = {{"raw", Format::Raw, Stage1::None},        {"raw-lzo", Format::Raw, Stage1::Lzo1x1},
+               {"pvtc", Format::PVTC, Stage1::None},      {"pvtc-lzo", Format::PVTC, Stage1::Lzo1x1},
+               {"epvtc", Format::EPVTC, Stage1::None},    {"epvtc-lzo", Format::EPVTC, Stage1::Lzo1x999}};
+  for (const auto& k : kinds) {
+    pvtc::EncodeOptions opt;
+    opt.format = k.format;
+    opt.quality = pvtc::Quality::Fast;
+    // 4 steps: the last PVTC group carries padding steps; 6x5x2 pads X and Y to whole blocks.
+    pvtc::write_animation(dir / (std::string(k.name) + ".pvtc"), animation({6, 5, 2}, 4), opt, k.stage1);
+  }
+}
+
+void nrrds(const fs::path& dir) {
+  pvtc::io::save_nrrd(dir / "one-step.nrrd", animation({5, 4, 3}, 1));
+  pvtc::io::save_nrrd(dir / "four-d.nrrd", animation({4, 3, 2}, 3));
+  pvtc::FloatAnimation f;
+  f.extent = {3, 3, 2};
+  f.steps = {std::vector<float>(18, 0.5f), std::vector<float>(18, -2.25f)};
+  pvtc::io::save_nrrd(dir / "float.nrrd", f);
+  // Detached headers name the data files the fuzz target keeps beside its input (4096 bytes each).
+  write_bytes(dir / "detached.nhdr",
+              text_bytes("NRRD0004\ntype: uint8\ndimension: 3\nsizes: 16 16 16\nencoding: raw\n"
+                         "spacings: 1 1 2\ndata file: data.raw\n"));
+  write_bytes(dir / "detached-4d-u16.nhdr",
+              text_bytes("NRRD0004\ntype: uint16\ndimension: 4\nsizes: 8 8 8 4\nendian: big\n"
+                         "encoding: raw\nkinds: space space space time\ndata file: data.raw\n"));
+  write_bytes(dir / "detached-gzip.nhdr",
+              text_bytes("NRRD0004\ntype: uint8\ndimension: 3\nsizes: 16 16 16\nencoding: gzip\n"
+                         "data file: data.raw.gz\n"));
+  std::vector<uint8_t> body(2 * 3 * 4);
+  for (size_t i = 0; i < body.size(); ++i) body[i] = uint8_t(i * 11);
+  std::vector<uint8_t> gz_nrrd = text_bytes("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 3 4\nencoding: gzip\n\n");
+  std::vector<uint8_t> packed = gzip(body);
+  gz_nrrd.insert(gz_nrrd.end(), packed.begin(), packed.end());
+  write_bytes(dir / "attached-gzip.nrrd", gz_nrrd);
+}
+
+void niftis(const fs::path& dir) {
+  using pvtc::io::test::NiftiFields;
+  using pvtc::io::test::nifti1_file;
+  NiftiFields u8;
+  u8.dim[1] = 4, u8.dim[2] = 3, u8.dim[3] = 2;
+  std::vector<uint8_t> data(24);
+  for (size_t i = 0; i < data.size(); ++i) data[i] = uint8_t(i * 10);
+  write_bytes(dir / "u8.nii", nifti1_file(u8, data));
+  write_bytes(dir / "u8.nii.gz", gzip(nifti1_file(u8, data)));
+  NiftiFields i16 = u8;
+  i16.dim[0] = 4, i16.dim[4] = 2, i16.datatype = 4, i16.bitpix = 16;  // DT_INT16, two steps
+  i16.scl_slope = 0.5f, i16.scl_inter = -3;
+  std::vector<uint8_t> data16(24 * 2 * 2);
+  for (size_t i = 0; i < data16.size(); ++i) data16[i] = uint8_t(i * 7);
+  write_bytes(dir / "i16-4d-be.nii", nifti1_file(i16, data16, true));
+  NiftiFields f32 = u8;
+  f32.datatype = 16, f32.bitpix = 32;  // DT_FLOAT32
+  std::vector<uint8_t> data32;
+  for (int i = 0; i < 24; ++i) pvtc::io::test::put<float>(data32, float(i) * 0.25f - 1);
+  write_bytes(dir / "f32.nii", nifti1_file(f32, data32));
+  // Two-file form: "ni1" header whose data is the fixed 4096-byte input.img the fuzz target writes.
+  NiftiFields pair;
+  pair.dim[1] = 16, pair.dim[2] = 16, pair.dim[3] = 16;
+  std::vector<uint8_t> hdr = nifti1_file(pair, {});
+  hdr.resize(348);
+  std::memcpy(hdr.data() + 344, "ni1", 4);
+  const float zero = 0;
+  std::memcpy(hdr.data() + 108, &zero, 4);  // vox_offset 0 in the .img
+  write_bytes(dir / "pair.hdr", hdr);
+}
+
+void raws(const fs::path& dir) {
+  auto seed = [&](const char* name, const std::string& options, size_t data_bytes) {
+    std::vector<uint8_t> b = text_bytes(options);
+    for (size_t i = 0; i < data_bytes; ++i) b.push_back(uint8_t(i * 13));
+    write_bytes(dir / name, b);
+  };
+  seed("u8", "4x4x2\nuint8\nlittle\n1\n0\n\n", 32);
+  seed("u16-be-steps", "2x3x2\nuint16\nbig\n3\n0\n1,1,2.5\n", 2 * 3 * 2 * 2 * 3);
+  seed("f32-header", "2x2x2\nfloat32\nlittle\n2\n16\n0.5,0.5,1\n", 16 + 8 * 4 * 2);
+  seed("f64", "2x1x1\nfloat64\nlittle\n1\n0\n\n", 16);
+  seed("i16-short", "3x3x3\nint16\nlittle\n1\n0\n\n", 53);  // one byte short: an error, not a crash
+}
+
+void copy_json(const fs::path& from, const fs::path& to) {
+  for (const auto& e : fs::directory_iterator(from))
+    if (e.path().extension() == ".json") fs::copy_file(e.path(), to / e.path().filename(), fs::copy_options::overwrite_existing);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s OUTDIR\n", argv[0]);
+    return 64;
+  }
+  const fs::path out = argv[1];
+  const fs::path source = PVTC_SOURCE_DIR;
+  for (const char* t : {"container", "nrrd", "nifti", "raw", "transfer_function", "suite"})
+    fs::create_directories(out / t);
+  containers(out / "container");
+  nrrds(out / "nrrd");
+  niftis(out / "nifti");
+  raws(out / "raw");
+  copy_json(source / "data/tf", out / "transfer_function");
+  write_bytes(out / "transfer_function" / "step.json",
+              text_bytes(R"({"name": "step", "points": [{"value": 10, "color": [1, 0.5, 0], "alpha": 0.25},)"
+                         R"( {"value": 10, "color": [0, 0, 1], "alpha": 1}]})"));
+  copy_json(source / "data/suites", out / "suite");
+  std::printf("seed corpora written to %s\n", out.c_str());
+  return 0;
+}
