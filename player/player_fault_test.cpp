@@ -13,6 +13,7 @@
 #include "container/layout.h"
 #include "player/play_schedule.h"
 #include "player/player.h"
+#include "player/random_container_test.h"
 #include "tests/support/files.h"
 #include "tests/support/temp_dir.h"
 #include "util/endian.h"
@@ -28,23 +29,8 @@ gpu::GlContext& context() {
   return ctx;
 }
 
-// Random payloads, half of each in runs so that LZO has something to compress.
 void write_container(const std::filesystem::path& path, Format f, Stage1 s1, Extent3 e, uint32_t steps) {
-  ContainerHeader h;
-  h.format = f;
-  h.layout = f == Format::Raw ? Layout::Linear : Layout::BlockArray;
-  h.stage1 = s1;
-  h.extent = e;
-  h.steps = steps;
-  h.encoding.format = f;
-  ContainerWriter w(path, h);
-  std::mt19937 rng(steps * 7 + 3);
-  for (uint32_t g = 0; g < group_count(f, steps); ++g) {
-    std::vector<uint8_t> p(*group_bytes(f, e));
-    for (size_t i = 0; i < p.size(); ++i) p[i] = i % 64 < 32 ? uint8_t(rng()) : uint8_t(g);
-    w.add_group(p);
-  }
-  w.commit();
+  test::write_random_container(path, f, s1, e, steps, steps * 7 + 3);
 }
 
 uint64_t group_offset(const std::filesystem::path& path, uint32_t g) {

@@ -13,6 +13,7 @@
 #include "gpu/slice_renderer.h"
 #include "player/play_schedule.h"
 #include "player/player.h"
+#include "player/random_container_test.h"
 #include "gpu/slice_renderer.h"
 #include "tests/support/files.h"
 #include "tests/support/temp_dir.h"
@@ -30,25 +31,8 @@ gpu::GlContext& context() {
 
 uint64_t xxh3(std::span<const uint8_t> b) { return XXH3_64bits(b.data(), b.size()); }
 
-// A container of random payloads (any bytes are valid R8 voxels and BC1/BC2 blocks).
 void write_container(const std::filesystem::path& path, Format f, Stage1 s1, Extent3 e, uint32_t steps) {
-  ContainerHeader h;
-  h.format = f;
-  h.layout = f == Format::Raw ? Layout::Linear : Layout::BlockArray;
-  h.stage1 = s1;
-  h.extent = e;
-  h.steps = steps;
-  h.encoding.format = f;
-  ContainerWriter w(path, h);
-  std::mt19937 rng(uint32_t(steps) * 31 + uint32_t(f));
-  const uint64_t bytes = *group_bytes(f, e);
-  for (uint32_t g = 0; g < group_count(f, steps); ++g) {
-    std::vector<uint8_t> p(bytes);
-    // Half random, half runs: LZO has something to compress.
-    for (size_t i = 0; i < p.size(); ++i) p[i] = i % 64 < 32 ? uint8_t(rng()) : uint8_t(g);
-    w.add_group(p);
-  }
-  w.commit();
+  test::write_random_container(path, f, s1, e, steps, uint32_t(steps) * 31 + uint32_t(f));
 }
 
 PlayOptions small_options(Pipeline p) {
