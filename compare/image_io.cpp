@@ -1,5 +1,6 @@
 #include "compare/image_io.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -121,10 +122,14 @@ Image read_image(const fs::path& path) {
 }
 
 void write_image(const fs::path& path, const ConstImageView& image, SampleType file_type) {
-  // OIIO writes the temporary file AtomicFile created (the plugin is chosen from the real name's extension);
-  // on any failure AtomicFile removes it, after the plugin has let go of it (declared first, destroyed last),
-  // and the real name keeps whatever it held before.
+  // The plugin is chosen from the real name's extension. Where it can, it encodes into memory and AtomicFile
+  // writes the bytes, checking every write: OIIO 2.4's PNG writer ignores a failed write, so writing the file
+  // itself committed a truncated image with exit 0 on a full disk (tests/fault/disk_full.sh). A plugin without
+  // I/O proxies writes AtomicFile's temporary by name. On any failure AtomicFile removes the temporary, after
+  // the plugin has let go of it (declared first, destroyed last), and the real name keeps its earlier file.
   AtomicFile file(path);
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput memory(encoded);
   auto out = OIIO::ImageOutput::create(path.string());
   if (!out) throw FileError(path, "no image format for this file name: " + or_unknown(OIIO::geterror()));
   OIIO::ImageSpec spec(image.width, image.height, image.channels, oiio_type(file_type));
@@ -146,11 +151,13 @@ void write_image(const fs::path& path, const ConstImageView& image, SampleType f
     data = bf.data(), data_type = OIIO::TypeDesc::FLOAT;
   }
 
-  if (!out->open(file.temporary().string(), spec))
+  const bool in_memory = out->supports("ioproxy") && out->set_ioproxy(&memory);
+  if (!out->open(in_memory ? path.string() : file.temporary().string(), spec))
     throw FileError(path, "cannot write: " + or_unknown(out->geterror()));
   if (!out->write_image(data_type, data))
     throw FileError(path, "cannot write the pixels: " + or_unknown(out->geterror()));
   if (!out->close()) throw FileError(path, "cannot finish writing: " + or_unknown(out->geterror()));
+  if (in_memory) file.write(encoded.data(), encoded.size());
   file.commit();
 }
 

@@ -15,13 +15,13 @@ void write_container(const std::filesystem::path& path, const ContainerHeader& h
   ContainerWriter writer(path, header);
   const uint32_t groups = uint32_t(container_layout::groups_for(header.format, header.steps));
   const uint64_t decoded = *group_bytes(header.format, header.extent);
-  struct Item {
-    uint32_t group = 0;
-    std::vector<uint8_t> stored;
-  };
   uint32_t next = 0;
   // Enough groups in flight to keep every thread busy, few enough to bound memory.
-  size_t tokens = 2 * std::max(1u, std::thread::hardware_concurrency());
+  const size_t tokens = 2 * std::max(1u, std::thread::hardware_concurrency());
+  // The stored bytes live in slots owned here, not in the items passed between filters: when a filter throws,
+  // oneTBB cancels the pipeline without destroying the items buffered between filters, which leaked them.
+  // At most `tokens` groups are in flight and they enter in order, so group g can use slot g % tokens.
+  std::vector<std::vector<uint8_t>> slots(tokens);
   report(progress, "encode", 0, groups);
   tbb::parallel_pipeline(
       tokens,
@@ -31,15 +31,18 @@ void write_container(const std::filesystem::path& path, const ContainerHeader& h
           return 0;
         }
         return next++;
-      }) & tbb::make_filter<uint32_t, Item>(tbb::filter_mode::parallel, [&](uint32_t g) {
+      }) & tbb::make_filter<uint32_t, uint32_t>(tbb::filter_mode::parallel, [&](uint32_t g) {
         std::vector<uint8_t> payload = produce(g);
         if (payload.size() != decoded)
           throw std::invalid_argument(describe_group(header, g) + " was built with " + std::to_string(payload.size()) +
                                       " bytes where " + std::to_string(decoded) + " are expected");
-        return Item{g, stage1_compress(header.stage1, payload)};
-      }) & tbb::make_filter<Item, void>(tbb::filter_mode::serial_in_order, [&](const Item& item) {
-        writer.add_stored(item.stored, decoded);
-        report(progress, "encode", item.group + 1, groups);
+        slots[g % tokens] = stage1_compress(header.stage1, payload);
+        return g;
+      }) & tbb::make_filter<uint32_t, void>(tbb::filter_mode::serial_in_order, [&](uint32_t g) {
+        std::vector<uint8_t>& stored = slots[g % tokens];
+        writer.add_stored(stored, decoded);
+        stored = {};
+        report(progress, "encode", g + 1, groups);
       }));
   writer.commit();
 }

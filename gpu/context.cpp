@@ -125,6 +125,9 @@ struct GlContext::Impl {
         eglTerminate(display);
       }
     }
+    // EGL keeps per-thread state (current API, last error) until the thread ends or releases it; the main
+    // thread never ends before exit, so LeakSanitizer reported it. Releasing is harmless and idempotent.
+    if (!adopted) eglReleaseThread();
   }
 };
 
@@ -151,6 +154,8 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
   EGLint major = 0, minor = 0;
   if (!eglInitialize(m.display, &major, &minor)) {
     const EGLint err = eglGetError();
+    eglTerminate(m.display);  // frees what the failed initialisation allocated
+    eglReleaseThread();
     m.display = EGL_NO_DISPLAY;
     throw UnsupportedError("eglInitialize(" + m.info.platform + ") failed: " + egl_error_name(err) + "; " +
                            kInstallHint);

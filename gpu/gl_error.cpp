@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "gpu/gl.h"
+#include "util/error.h"
 
 namespace pvtc::gpu {
 namespace {
@@ -21,6 +22,7 @@ std::string gl_enum_name(unsigned e) {
     case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
     case GL_STACK_OVERFLOW: return "GL_STACK_OVERFLOW";
     case GL_STACK_UNDERFLOW: return "GL_STACK_UNDERFLOW";
+    case 0x0507: return "GL_CONTEXT_LOST";
   }
   char buf[32];
   std::snprintf(buf, sizeof buf, "GL error 0x%04X", e);
@@ -33,8 +35,12 @@ void check_gl(const char* call, const char* file, int line) {
     t_debug_message.clear();
     return;
   }
-  while (glGetError() != GL_NO_ERROR) {
+  // Drain the other pending errors, boundedly: a lost context may report GL_CONTEXT_LOST on every call.
+  for (int i = 0; i < 64 && glGetError() != GL_NO_ERROR; ++i) {
   }
+  if (err == 0x0507 /* GL_CONTEXT_LOST */)
+    throw UnsupportedError(std::string("the OpenGL context was lost (GPU reset, driver failure or device removed) "
+                                       "at ") + call + "; nothing more can be drawn with it: run the command again");
   std::string what = std::string(call) + ": " + gl_enum_name(err);
   if (!t_debug_message.empty()) what += " (" + t_debug_message + ")";
   t_debug_message.clear();

@@ -5,6 +5,7 @@ target_include_directories(pvtc_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pvtc_test_main PUBLIC Catch2::Catch2)
 
 add_subdirectory(cli)
+add_subdirectory(fault)   # fault injection: full disk, killed writers, no GL driver
 
 # The libraries install with a CMake package config another project can find.
 add_test(NAME install:find_package

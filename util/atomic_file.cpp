@@ -1,6 +1,8 @@
 #include "util/atomic_file.h"
 
+#include <cctype>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -12,12 +14,46 @@ namespace pvtc {
 
 namespace {
 std::string errno_text() { return std::strerror(errno); }
+
+// The host part of a temporary's name: its owner's pid means something only on the same host (NFS) and,
+// since a container has a host name of its own, in the same pid namespace.
+std::string host_name() {
+  char buf[256] = {};
+  if (::gethostname(buf, sizeof buf - 1) != 0) return "host";
+  std::string h;
+  for (const char* c = buf; *c && h.size() < 32; ++c)
+    h += (std::isalnum(static_cast<unsigned char>(*c)) || *c == '.') ? *c : '_';
+  return h.empty() ? "host" : h;
+}
+
+// Removes the temporaries a writer of the same target left when it was killed (SIGKILL, power loss) before
+// it could clean up: names ".NAME.tmp-HOST-PID-XXXXXX" of this host whose PID no longer runs. A live
+// writer's temporary, and one of another host, are left alone; failures are ignored (only a clean-up).
+void remove_stale_temporaries(const std::filesystem::path& dir, const std::string& prefix) {
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() + 7 || name.compare(0, prefix.size(), prefix) != 0) continue;
+    // What follows the prefix is "PID-XXXXXX" (mkstemp's six characters).
+    if (name[name.size() - 7] != '-') continue;
+    const std::string pid_text = name.substr(prefix.size(), name.size() - prefix.size() - 7);
+    if (pid_text.empty() || pid_text.size() > 9 || pid_text.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    const pid_t pid = pid_t(std::stol(pid_text));
+    if (pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(pid, 0) == 0 || errno != ESRCH) continue;  // running, or not ours to signal (EPERM): alive
+    ::unlink(it->path().c_str());
+  }
+}
 }  // namespace
 
 AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
   std::filesystem::path dir = target_.parent_path();
   if (dir.empty()) dir = ".";
-  std::string pattern = (dir / ("." + target_.filename().string() + ".tmp-XXXXXX")).string();
+  const std::string host = host_name();
+  remove_stale_temporaries(dir, "." + target_.filename().string() + ".tmp-" + host + "-");
+  std::string pattern = (dir / ("." + target_.filename().string() + ".tmp-" + host + "-" +
+                                std::to_string(::getpid()) + "-XXXXXX")).string();
   fd_ = ::mkstemp(pattern.data());
   if (fd_ < 0) throw FileError(target_, "cannot create a temporary file beside it: " + errno_text());
   temp_ = pattern;

@@ -1,7 +1,9 @@
 // Writes a file so that the real name only ever holds a complete file: the bytes go to a temporary
 // name in the same directory, are fsync'ed, and then renamed over the target (SPEC §5). If the writer
 // is destroyed without commit(), or anything fails, the temporary is removed and an earlier file of
-// the target name is left untouched.
+// the target name is left untouched. The temporary is ".NAME.tmp-HOST-PID-XXXXXX": a writer killed before it
+// could remove its own leaves it behind, and the next AtomicFile of the same target on the same host removes
+// those whose PID no longer runs.
 #pragma once
 
 #include <cstdint>

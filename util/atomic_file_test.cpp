@@ -1,5 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <cctype>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "tests/support/files.h"
 #include "tests/support/temp_dir.h"
 #include "util/atomic_file.h"
@@ -42,4 +47,45 @@ TEST_CASE("AtomicFile into a missing directory is a FileError naming the file", 
   } catch (const FileError& e) {
     CHECK(std::string(e.what()).find("out.bin") != std::string::npos);
   }
+}
+
+namespace {
+// A pid that ran and has exited (reaped), so no process has it until the kernel's pid counter wraps.
+pid_t dead_pid() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  ::waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+std::string temporary_prefix(const std::filesystem::path& target) {
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  std::string h;
+  for (const char* c = host; *c && h.size() < 32; ++c)
+    h += (std::isalnum(static_cast<unsigned char>(*c)) || *c == '.') ? *c : '_';
+  return "." + target.filename().string() + ".tmp-" + (h.empty() ? "host" : h) + "-";
+}
+}  // namespace
+
+TEST_CASE("AtomicFile removes a killed writer's temporary of the same target, nothing else", "[util]") {
+  test::TempDir dir;
+  auto target = dir / "out.bin";
+  test::write_bytes(target, {1, 2, 3});
+  const std::string prefix = temporary_prefix(target);
+  const std::string stale = prefix + std::to_string(dead_pid()) + "-AbC123";
+  const std::string live = prefix + std::to_string(::getppid()) + "-AbC123";  // the test runner's parent runs
+  const std::string other_host = ".out.bin.tmp-elsewhere.example-" + std::to_string(dead_pid()) + "-AbC123";
+  const std::string other_target = temporary_prefix(dir / "other.bin") + std::to_string(dead_pid()) + "-AbC123";
+  for (const auto& name : {stale, live, other_host, other_target}) test::write_bytes(dir / name, {7});
+
+  AtomicFile f(target);
+  f.write(std::vector<uint8_t>{4});
+  CHECK_FALSE(std::filesystem::exists(dir / stale));
+  CHECK(std::filesystem::exists(dir / live));
+  CHECK(std::filesystem::exists(dir / other_host));
+  CHECK(std::filesystem::exists(dir / other_target));
+  CHECK(f.temporary().filename().string().rfind(prefix + std::to_string(::getpid()) + "-", 0) == 0);
+  f.commit();
+  CHECK(test::read_bytes(target) == std::vector<uint8_t>{4});
 }

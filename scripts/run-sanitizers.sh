@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# The whole CTest suite built with AddressSanitizer (LeakSanitizer on) and UndefinedBehaviorSanitizer
+# (docs/robustness.md). Configures build-asan (benchmarks off), builds, runs ctest; extra arguments go to
+# ctest (e.g. -L fault, -R util). Any finding aborts the test it happens in, so the suite fails.
+# Environment: PVTC_ASAN_BUILD_DIR (default build-asan), PVTC_JOBS.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${PVTC_ASAN_BUILD_DIR:-$root/build-asan}
+jobs=${PVTC_JOBS:-$(nproc)}
+supp="$root/tests/sanitizers/lsan.supp"
+
+# The options hold for the build too: catch_discover_tests runs the test executables at build time.
+# Every report also goes to a file under $build/sanitizer-logs: a shell test that expects pvtc to fail
+# would otherwise take a sanitizer's abort for the failure it wanted, so any log there fails this script.
+logs="$build/sanitizer-logs"
+rm -rf "$logs" && mkdir -p "$logs"
+common="halt_on_error=1:abort_on_error=1:print_summary=1:log_path=$logs/report"
+export ASAN_OPTIONS="$common:detect_leaks=1:check_initialization_order=1:strict_init_order=1"
+export UBSAN_OPTIONS="$common:print_stacktrace=1"
+export LSAN_OPTIONS="suppressions=$supp:print_suppressions=0"
+# The same ccache as the normal build (scripts/setup.sh): paths hashed relative to the checkout.
+export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=true
+
+if [[ ! -f $build/CMakeCache.txt ]]; then
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPVTC_SANITIZE=ON \
+        -DPVTC_BUILD_BENCH=OFF >&2
+fi
+cmake --build "$build" -j "$jobs" >&2
+cd "$build"
+status=0
+ctest --output-on-failure -j "$jobs" "$@" || status=$?
+if compgen -G "$logs/report*" >/dev/null; then
+  echo "run-sanitizers: sanitizer reports (in $logs):" >&2
+  cat "$logs"/report* >&2
+  exit 1
+fi
+exit "$status"

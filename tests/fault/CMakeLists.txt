@@ -1,0 +1,22 @@
+# Fault injection (docs/robustness.md): each script drives the built `pvtc` into a failure a user meets
+# (full disk, a killed process, no GL driver) and fails if the behaviour it pins regresses. Label fault
+# (plus cli, as they run the tool); "# ctest-labels: gl" lines add labels as in tests/cli.
+
+# The LD_PRELOAD shim of fsync_fails.sh, built without sanitizers: it only wraps two libc calls.
+add_library(pvtc_fail_fsync MODULE fail_fsync.c)
+target_link_libraries(pvtc_fail_fsync PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(pvtc_fail_fsync PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "" PREFIX "lib")
+
+file(GLOB fault_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.sh")
+list(FILTER fault_tests EXCLUDE REGEX "/lib\\.sh$")
+foreach(script ${fault_tests})
+  get_filename_component(name ${script} NAME_WE)
+  file(STRINGS ${script} label_lines REGEX "^# ctest-labels: ")
+  set(labels fault cli)
+  foreach(line ${label_lines})
+    string(REGEX REPLACE "^# ctest-labels: " "" extra "${line}")
+    list(APPEND labels ${extra})
+  endforeach()
+  add_test(NAME fault:${name} COMMAND bash ${script} $<TARGET_FILE:pvtc> $<TARGET_FILE:pvtc_fail_fsync>)
+  set_tests_properties(fault:${name} PROPERTIES LABELS "${labels}" TIMEOUT 600)
+endforeach()

@@ -1,0 +1,44 @@
+/* LD_PRELOAD shim for tests/fault/fsync_fails.sh: fsync and fdatasync of a file under $PVTC_FAULT_FSYNC_DIR
+ * fail with ENOSPC, as they do when a full disk (delayed allocation) or NFS reports only at the flush. Every
+ * other call goes to libc. fsync is called directly by util/atomic_file.cpp, so interposing it is reliable
+ * (unlike write, which glibc's stdio calls internally). */
+#define _GNU_SOURCE
+#include <dlfcn.h>
+#include <errno.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static int under_fault_dir(int fd) {
+  const char* dir = getenv("PVTC_FAULT_FSYNC_DIR");
+  if (!dir || !*dir) return 0;
+  char link[64], path[PATH_MAX];
+  snprintf(link, sizeof link, "/proc/self/fd/%d", fd);
+  ssize_t n = readlink(link, path, sizeof path - 1);
+  if (n <= 0) return 0;
+  path[n] = '\0';
+  size_t len = strlen(dir);
+  return strncmp(path, dir, len) == 0 && (path[len] == '/' || path[len] == '\0');
+}
+
+int fsync(int fd) {
+  static int (*real)(int);
+  if (under_fault_dir(fd)) {
+    errno = ENOSPC;
+    return -1;
+  }
+  if (!real) real = (int (*)(int))dlsym(RTLD_NEXT, "fsync");
+  return real(fd);
+}
+
+int fdatasync(int fd) {
+  static int (*real)(int);
+  if (under_fault_dir(fd)) {
+    errno = ENOSPC;
+    return -1;
+  }
+  if (!real) real = (int (*)(int))dlsym(RTLD_NEXT, "fdatasync");
+  return real(fd);
+}
