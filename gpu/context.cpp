@@ -13,6 +13,11 @@
 #include "gpu/gl_error.h"
 #include "util/error.h"
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <dlfcn.h>
+#include <link.h>
+#endif
+
 namespace pvtc::gpu {
 namespace {
 
@@ -74,6 +79,26 @@ std::vector<EGLDeviceEXT> egl_devices() {
 // eglTerminate ends a display for every context on it: count the users of each display.
 std::mutex g_display_mutex;
 std::map<EGLDisplay, int> g_display_users;
+
+#if defined(__SANITIZE_ADDRESS__)
+// Sanitizer builds only: Mesa keeps a little per-process state in its DRI driver and vendor libraries and
+// unloads them at eglTerminate (or glvnd at exit), so LeakSanitizer, which looks at exit, found that state
+// unreachable and could not even name the module. Pinning the loaded GL driver libraries (RTLD_NODELETE)
+// keeps their globals, and so that state, reachable.
+void pin_gl_drivers() {
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void*) {
+        const char* n = info->dlpi_name;
+        if (n && (std::strstr(n, "/dri/") || std::strstr(n, "libEGL_") || std::strstr(n, "libGLX_") ||
+                  std::strstr(n, "libgallium")))
+          dlopen(n, RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
+        return 0;
+      },
+      nullptr);
+}
+#else
+void pin_gl_drivers() {}
+#endif
 
 void debug_callback(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length, const GLchar* message,
                     const void* user) {
@@ -152,7 +177,9 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
     throw UnsupportedError("eglGetPlatformDisplay(" + m.info.platform + ") failed: " + egl_error_name(eglGetError()) +
                            "; " + kInstallHint);
   EGLint major = 0, minor = 0;
-  if (!eglInitialize(m.display, &major, &minor)) {
+  const bool initialised = eglInitialize(m.display, &major, &minor);
+  pin_gl_drivers();
+  if (!initialised) {
     const EGLint err = eglGetError();
     eglTerminate(m.display);  // frees what the failed initialisation allocated
     eglReleaseThread();
@@ -208,6 +235,7 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
 GlContext::GlContext(const AdoptCurrentContext& adopt) : impl_(std::make_unique<Impl>()) {
   impl_->adopted = true;
   impl_->info.platform = adopt.platform;
+  pin_gl_drivers();  // the window's GLX/EGL driver (sanitizer builds)
   query_current(*impl_, adopt.debug);
 }
 

@@ -27,7 +27,10 @@ expect __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json 5 "EGL has no surfaceles
 expect __EGL_VENDOR_LIBRARY_DIRS=/nonexistent 5 "install Mesa's EGL and drivers"
 # Mesa's EGL is there but cannot load its driver (swrast_dri.so) or the Gallium driver named.
 expect LIBGL_DRIVERS_PATH=/nonexistent 5 "eglInitialize(surfaceless) failed: EGL_NOT_INITIALIZED"
-expect GALLIUM_DRIVER=nonexistent 5 "eglInitialize(surfaceless) failed"
+# Under the sanitizers (scripts/run-sanitizers.sh), leak checking is off for this case only: Mesa 22.3's DRI
+# driver leaks about 6 KiB when it cannot create a screen and unloads itself inside eglInitialize, before
+# anything could name or pin it (docs/robustness.md). Memory errors and undefined behaviour are still checked.
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" expect GALLIUM_DRIVER=nonexistent 5 "eglInitialize(surfaceless) failed"
 # No vendor library and a device asked for: the devices cannot even be listed.
 commands=("probe --probe fp32 --device 0" "render small.pvtc -o out.png --device 0" "play small.pvtc --frames 1 --device 0")
 expect __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json 5 "EGL cannot enumerate devices"
