@@ -88,7 +88,8 @@ cp v.pvtc live.pvtc
 play_bg live.pvtc --pipeline serial
 truncate -s $(($(offset 7) + 5)) live.pvtc
 wait_bg 4
-grep -q "^pvtc: error: live.pvtc: cannot play step 21: cannot read group 7 (steps 21-23): the file ended early" err.txt ||
+# The cut makes groups 7-9 unreadable; which one the looping player needs first depends on where it is.
+grep -Eq "^pvtc: error: live.pvtc: cannot play step (21: cannot read group 7 \(steps 21-23\)|24: cannot read group 8 \(steps 24-26\)|27: cannot read group 9 \(steps 27-29\)): the file ended early" err.txt ||
   fail "truncated while playing: $(cat err.txt)"
 
 # Truncated while playing, skip: groups 7-9 are skipped on every pass until Ctrl-C; then exit 1.
