@@ -10,7 +10,8 @@
 #   memory:    peak RSS of playing T and 4T steps (/usr/bin/time -v).
 # Usage: bench/play.sh PVTC_BINARY [RESULTS_DIR]
 #   env: FRAME_STEPS (default 12), FRAME_STEPS_256 (6), PATH_STEPS_VORTEX (98), PATH_STEPS_JET (150),
-#        PATH_STEPS_256 (30), DATASETS (default "vortex jet vortex256")
+#        PATH_STEPS_256 (30), DATASETS (default "vortex jet vortex256"), PARTS (default "frames path"; the
+#        memory runs go with "path" on vortex)
 # then:  /usr/bin/python3 bench/play_report.py RESULTS_DIR docs/bench-player.md docs/bench-player.png
 set -euo pipefail
 pvtc=$(realpath "$1")
@@ -18,6 +19,7 @@ results=$(realpath -m "${2:-bench-play-results}")
 frame_steps=${FRAME_STEPS:-12}
 frame_steps_256=${FRAME_STEPS_256:-6}
 datasets=${DATASETS:-vortex jet vortex256}
+parts=${PARTS:-frames path}
 mkdir -p "$results"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -43,14 +45,15 @@ encode_all() {  # encode_all NAME STEPS: NAME-STEPS-FORMAT-LZO.pvtc for every fo
   echo "cpus=$(nproc)"
   echo "cpu=$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
   echo "renderer=$("$pvtc" gpuinfo 2>/dev/null | sed -n 's/^renderer: *//p')"
-  echo "command=bench/play.sh $1 $2 (FRAME_STEPS=$frame_steps FRAME_STEPS_256=$frame_steps_256 DATASETS='$datasets')"
+  echo "command=bench/play.sh $1 ${2:-} (FRAME_STEPS=$frame_steps FRAME_STEPS_256=$frame_steps_256 DATASETS='$datasets' PARTS='$parts')"
 } > "$results/machine.txt"
 
 for d in $datasets; do
   # Frames: the whole (short) animation once per run.
   n=${frames_steps[$d]}
-  encode_all "$d" "$n"
-  for f in raw pvtc epvtc; do
+  [[ " $parts " == *" frames "* ]] || n=0
+  ((n == 0)) || encode_all "$d" "$n"
+  ((n == 0)) || for f in raw pvtc epvtc; do
     for l in none fast; do
       for p in serial threaded; do
         echo "frames $d $f $l $p (load $(cut -d' ' -f1 /proc/loadavg))" >&2
@@ -60,6 +63,7 @@ for d in $datasets; do
     done
   done
   rm -f "$d-$n-"*.pvtc
+  [[ " $parts " == *" path "* ]] || continue
   # Data path over the thesis's step counts.
   n=${path_steps[$d]}
   encode_all "$d" "$n"
