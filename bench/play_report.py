@@ -139,7 +139,7 @@ def plot(results, med, out_png):
         for k, c in colours.items():
             ax.bar(labels, stages[k], bottom=bottom, color=c, label=k if k != "load" else "load (wait)")
             bottom = [b + v for b, v in zip(bottom, stages[k])]
-        ax.set_title(f"{d} {SIZES[d]}: frame, threaded")
+        ax.set_title(f"{SIZES[d]}: frame, threaded")
         ax.set_ylabel("ms per frame")
         if i == 0:
             ax.legend(fontsize=8)
