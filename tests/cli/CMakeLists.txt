@@ -1,6 +1,7 @@
-# End-to-end tests: each script drives the built `pvtc` binary like a user would. A script may name extra
+# End-to-end tests (lib.sh holds their shared set-up): each script drives the built `pvtc` binary like a user would. A script may name extra
 # CTest labels in a line "# ctest-labels: gl;conformance" (every script has the label cli).
 file(GLOB cli_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.sh")
+list(REMOVE_ITEM cli_tests "${CMAKE_CURRENT_SOURCE_DIR}/lib.sh")  # sourced by the others, not a test
 foreach(script ${cli_tests})
   get_filename_component(name ${script} NAME_WE)
   file(STRINGS ${script} label_lines REGEX "^# ctest-labels: ")

@@ -3,20 +3,9 @@
 # with `pvtc decode`, the listed worst block is the worst, the exact inspect command works, bad input exits
 # with the right status. Usage: block.sh PATH/TO/pvtc. Needs /usr/bin/python3.
 set -u
-pvtc=$(realpath "${1:?usage: block.sh PATH/TO/pvtc}")
-[[ -x $pvtc ]] || { echo "FAIL: $pvtc is not an executable"; exit 1; }
-command -v /usr/bin/python3 >/dev/null || { echo "FAIL: /usr/bin/python3 is missing"; exit 1; }
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$dir"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-run() {  # run STATUS ARGS...: pvtc ARGS, output in out.txt/err.txt, exit status checked
-  local want=$1; shift
-  "$pvtc" "$@" >out.txt 2>err.txt
-  local got=$?
-  [[ $got == "$want" ]] || { fail "pvtc $* exited $got, expected $want"; cat out.txt err.txt; }
-}
+source "$(dirname "$0")/lib.sh" "$@"
+require_tools /usr/bin/python3
+count_failures
 py() { /usr/bin/python3 -c "$@"; }
 
 # 21x18x7 (x, y padded), 5 steps (group 1 pads step 5)
@@ -122,4 +111,5 @@ printf 'not a container' > bad.pvtc
 run 4 block bad.pvtc --block 0,0,0
 [[ -e m.png ]] && fail "a failed blockmap left an image"
 
-[[ $failures == 0 ]] && echo "PASS" || { echo "$failures failure(s)"; exit 1; }
+finish
+echo "PASS"

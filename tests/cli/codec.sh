@@ -3,20 +3,9 @@
 # exit statuses, decode/quality consistency, the CCC effect, JSON. Usage: codec.sh PATH/TO/pvtc
 # Needs /usr/bin/python3 (JSON parsing).
 set -u
-pvtc=$(realpath "${1:?usage: codec.sh PATH/TO/pvtc}")
-[[ -x $pvtc ]] || { echo "FAIL: $pvtc is not an executable"; exit 1; }
-command -v /usr/bin/python3 >/dev/null || { echo "FAIL: /usr/bin/python3 is missing"; exit 1; }
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$dir"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-run() {  # run STATUS ARGS...: pvtc ARGS, output in out.txt/err.txt, exit status checked
-  local want=$1; shift
-  "$pvtc" "$@" >out.txt 2>err.txt
-  local got=$?
-  [[ $got == "$want" ]] || { fail "pvtc $* exited $got, expected $want"; cat out.txt err.txt; }
-}
+source "$(dirname "$0")/lib.sh" "$@"
+require_tools /usr/bin/python3
+count_failures
 json() { /usr/bin/python3 -c "import json,sys; d=json.load(open('$1')); print($2)"; }
 
 # 7 steps of 21x18x7: x and y not multiples of 4 (padding), T not a multiple of 3 (a padded group)
@@ -70,5 +59,5 @@ run 4 quality cut.pvtc --original v.nrrd
 run 64 decode p.pvtc --profile foo -o x.nrrd
 run 64 quality p.pvtc
 
-if ((failures)); then echo "$failures failure(s)"; exit 1; fi
+finish
 echo "codec.sh: all passed"

@@ -4,20 +4,9 @@
 # the reports are well-formed, and a reference told to decode with profile `ideal` makes the compressed
 # frame cases fail at stage "decode" (exit 2). Usage: conform.sh PATH/TO/pvtc. Needs /usr/bin/python3.
 set -u
-pvtc=$(realpath "${1:?usage: conform.sh PATH/TO/pvtc}")
-[[ -x $pvtc ]] || { echo "FAIL: $pvtc is not an executable"; exit 1; }
-command -v /usr/bin/python3 >/dev/null || { echo "FAIL: /usr/bin/python3 is missing"; exit 1; }
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$dir"
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-run() {  # run STATUS ARGS...: pvtc ARGS, output in out.txt/err.txt, exit status checked
-  local want=$1; shift
-  "$pvtc" "$@" >out.txt 2>err.txt
-  local got=$?
-  [[ $got == "$want" ]] || { fail "pvtc $* exited $got, expected $want"; cat out.txt err.txt; }
-}
+source "$(dirname "$0")/lib.sh" "$@"
+require_tools /usr/bin/python3
+count_failures
 py() { /usr/bin/python3 -c "$@"; }
 
 run 0 conform --list
@@ -68,4 +57,5 @@ printf '{"cases": [{"name": "x", "format": "dxt5"}]}' > bad.json
 run 4 conform --suite bad.json
 grep -q '"format"' err.txt || fail "a bad suite's error does not name the field"
 
-[[ $failures == 0 ]] && echo "PASS" || { echo "$failures failure(s)"; exit 1; }
+finish
+echo "PASS"

@@ -3,17 +3,7 @@
 # check them with verify, export a group as DDS, and require verify to fail (exit 2) on a damaged copy
 # and to say "not a container" (exit 4) on a file that is not one.
 set -euo pipefail
-pvtc=$1
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$dir"
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
-expect_status() {  # expect_status WANT command...
-  local want=$1; shift
-  set +e; "$@" >out.txt 2>err.txt; local got=$?; set -e
-  [[ $got == "$want" ]] || { cat out.txt err.txt >&2; fail "'$*' exited $got, expected $want"; }
-}
+source "$(dirname "$0")/lib.sh" "$@"
 
 # 20x12x6 voxels x 7 steps of uint8, compressible but not constant.
 steps=7 voxels=$((20 * 12 * 6))

@@ -3,17 +3,7 @@
 # types and byte orders, NRRD, sequences), checking the NRRD headers and voxel bytes written, and the exit
 # statuses of bad options (64) and bad or missing files (4).
 set -euo pipefail
-pvtc=$1
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$dir"
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
-expect_status() {  # expect_status WANT command...
-  local want=$1; shift
-  set +e; "$@" >out.txt 2>err.txt; local got=$?; set -e
-  [[ $got == "$want" ]] || { cat out.txt err.txt >&2; fail "'$*' exited $got, expected $want"; }
-}
+source "$(dirname "$0")/lib.sh" "$@"
 has() {  # has FILE TEXT: the file's NRRD header holds TEXT
   head -c 2000 "$1" | grep -a -q -- "$2" || fail "$1 lacks '$2': $(head -c 600 "$1" | tr -d '\0')"
 }

@@ -5,17 +5,7 @@
 # times the data path alone; a damaged group stops the play (exit 4) naming the step and the group;
 # bad options exit 64.
 set -euo pipefail
-pvtc=$1
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$dir"
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
-expect_status() {  # expect_status WANT command...
-  local want=$1; shift
-  set +e; "$@" >out.txt 2>err.txt; local got=$?; set -e
-  [[ $got == "$want" ]] || { cat out.txt err.txt >&2; fail "'$*' exited $got, expected $want"; }
-}
+source "$(dirname "$0")/lib.sh" "$@"
 
 steps=7
 "$pvtc" generate vortex --size 20x16x12 --steps $steps -o v.nrrd > /dev/null

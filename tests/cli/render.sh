@@ -5,16 +5,7 @@
 # and leaves no output; vtc with the reference or with a raw file is a usage error (64).
 # Usage: render.sh PATH/TO/pvtc
 set -euo pipefail
-pvtc=$(realpath "${1:?usage: render.sh PATH/TO/pvtc}")
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp"
-fail() { echo "FAIL: $*" >&2; exit 1; }
-expect_status() {  # expect_status N CMD...: run CMD, output in out.txt, require exit status N
-  local want=$1; shift
-  set +e; "$@" >out.txt 2>&1; local got=$?; set -e
-  [ "$got" -eq "$want" ] || fail "$* exited $got, expected $want: $(cat out.txt)"
-}
+source "$(dirname "$0")/lib.sh" "$@"
 "$pvtc" generate vortex --size 21x18x11 --steps 3 -o v.nrrd >/dev/null
 "$pvtc" encode v.nrrd -f epvtc --quality fast -o e.pvtc >/dev/null
 "$pvtc" encode v.nrrd -f raw -o r.pvtc >/dev/null
@@ -24,7 +15,7 @@ expect_status 0 "$pvtc" render e.pvtc --renderer reference "${view[@]}" -o ref.p
 cmp -s gl.png ref.png || fail "gl and reference PNGs differ"
 if "$pvtc" gpuinfo | grep -q 'GL_NV_texture_compression_vtc *no'; then
   expect_status 5 "$pvtc" render e.pvtc --texture vtc "${view[@]}" -o vtc.png
-  grep -q "GL_NV_texture_compression_vtc" out.txt || fail "vtc refusal does not name the extension: $(cat out.txt)"
+  grep -q "GL_NV_texture_compression_vtc" err.txt || fail "vtc refusal does not name the extension: $(cat err.txt)"
   [ ! -e vtc.png ] || fail "a refused render left vtc.png"
 else
   expect_status 0 "$pvtc" render e.pvtc --texture vtc "${view[@]}" -o vtc.png
