@@ -1,5 +1,5 @@
 // Test inputs written independently of the code under test: NRRD files as a plain text header plus raw
-// bytes, NIfTI-1 files by assembling the 348-byte header field by field, values in either byte order.
+// bytes, NIfTI-1 and NIfTI-2 files by assembling the header field by field, values in either byte order.
 #pragma once
 
 #include <cstdint>
@@ -68,6 +68,24 @@ inline std::vector<uint8_t> nifti1_file(const NiftiFields& f, const std::vector<
   at(344);
   h.insert(h.end(), {'n', '+', '1', '\0'});
   h.insert(h.end(), {0, 0, 0, 0});  // no extensions
+  h.insert(h.end(), data.begin(), data.end());
+  return h;
+}
+
+// A single-file NIfTI-2 (.nii), little-endian: 540-byte header with 64-bit dims, 4 bytes of empty
+// extension flags, data at offset 544; uint8 voxels, unit spacing, unscaled.
+inline std::vector<uint8_t> nifti2_uint8_file(const int64_t (&dim)[8], const std::vector<uint8_t>& data) {
+  std::vector<uint8_t> h;
+  put<int32_t>(h, 540);  // sizeof_hdr
+  h.insert(h.end(), {'n', '+', '2', '\0', '\r', '\n', 0x1a, '\n'});
+  put<int16_t>(h, 2);  // datatype DT_UINT8, at byte 12
+  put<int16_t>(h, 8);  // bitpix
+  for (int64_t d : dim) put<int64_t>(h, d);  // at byte 16
+  h.resize(104, 0);                          // intent_p1..3
+  for (int i = 0; i < 8; ++i) put<double>(h, 1.0);  // pixdim
+  put<int64_t>(h, 544);                             // vox_offset at byte 168
+  h.resize(540, 0);  // scl_slope = scl_inter = 0 (unscaled), the rest unused here
+  h.insert(h.end(), {0, 0, 0, 0});
   h.insert(h.end(), data.begin(), data.end());
   return h;
 }

@@ -26,6 +26,7 @@ Loaded read_single(const std::filesystem::path& path, InputKind kind, const Load
 
 Loaded read_sequence(const std::filesystem::path& path, const LoadOptions& opt) {
   std::vector<std::filesystem::path> files = sequence_files(path);
+  check_step_count(path, files.size());
   LoadOptions per_file = opt;
   if (per_file.raw) {
     if (per_file.raw->steps != 1 && per_file.raw->steps != files.size())
@@ -65,6 +66,12 @@ Loaded read_any(const std::filesystem::path& path, const LoadOptions& opt) {
 }
 
 }  // namespace
+
+void check_step_count(const std::filesystem::path& path, uint64_t steps) {
+  if (steps > kMaxLoadSteps)
+    throw FileError(path, "holds " + std::to_string(steps) + " time steps; at most " + std::to_string(kMaxLoadSteps) +
+                              " can be loaded (split the animation, or encode it in parts)");
+}
 
 FloatAnimation load_float(const std::filesystem::path& path, const LoadOptions& opt) {
   if (detect_input(path, opt) == InputKind::Container) {

@@ -21,6 +21,12 @@ struct RawLayout {
   uint64_t header_bytes = 0;  // bytes to skip at the start
 };
 
+// The most steps an animation loaded into memory may have. Each step is a separate volume, so a
+// compressed file claiming millions of one-voxel steps (a 4 KB .nii.gz inflates 1032-fold) would cost
+// seconds and hundreds of MB in per-step overhead alone; 65536 steps is 36 minutes at 30 fps. Every
+// importer checks its header against it before reading voxels (the player streams and has no limit).
+inline constexpr uint32_t kMaxLoadSteps = 1u << 16;
+
 struct LoadOptions {
   std::optional<RawLayout> raw;  // required for .raw files (and accepted for any headerless file)
   Progress progress;

@@ -2,12 +2,15 @@
 // pixdim[1..3], the scl_slope/scl_inter scaling applied. Sizes are validated from the header before the
 // data is read, and an uncompressed file's length is checked against them.
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <string>
 
 #include <nifti2_io.h>
+#include <zlib.h>
 
 #include "io/readers.h"
 #include "io/voxel_convert.h"
@@ -39,10 +42,49 @@ double spacing_of(double pixdim) {
   return std::isfinite(s) && s > 0 ? s : 1.0;
 }
 
+struct GzCloser {
+  void operator()(gzFile f) const { gzclose(f); }
+};
+
+template <typename T>
+T field(const uint8_t* p, bool swapped) {
+  uint8_t b[sizeof(T)];
+  for (size_t i = 0; i < sizeof(T); ++i) b[i] = p[swapped ? sizeof(T) - 1 - i : i];
+  T v;
+  std::memcpy(&v, b, sizeof(T));
+  return v;
+}
+
+// libnifti trusts dim[0] of a NIfTI-2 header: one of 6.3 million made nifti_convert_n2hdr2nim write far
+// past its stack copy of the header (found by fuzz/nifti_fuzz). So the header is read here first (zlib
+// reads plain and gzip files alike) and must be NIfTI-1/ANALYZE (sizeof_hdr 348, int16 dims at byte 40)
+// or NIfTI-2 (540, int64 dims at byte 16) in either byte order, with dim[0] in 1..7 in that order.
+void precheck_header(const std::filesystem::path& path) {
+  std::unique_ptr<gzFile_s, GzCloser> f(gzopen(path.c_str(), "rb"));
+  if (!f) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
+  uint8_t h[540] = {};
+  const int got = gzread(f.get(), h, sizeof h);
+  if (got < 0) throw FileError(path, "cannot read the NIfTI header (a damaged gzip stream?)");
+  for (bool swapped : {false, true}) {
+    const int32_t size = field<int32_t>(h, swapped);
+    if (size != 348 && size != 540) continue;
+    if (got < size)
+      throw FileError(path, "holds " + std::to_string(got) + " bytes, less than its " + std::to_string(size) +
+                                "-byte NIfTI header");
+    const int64_t dim0 = size == 348 ? field<int16_t>(h + 40, swapped) : field<int64_t>(h + 16, swapped);
+    if (dim0 < 1 || dim0 > 7)
+      throw FileError(path, "dim[0] = " + std::to_string(dim0) + " is not in 1..7 (a damaged NIfTI header)");
+    return;
+  }
+  throw FileError(path, "not a NIfTI file: sizeof_hdr is neither 348 (NIfTI-1, ANALYZE) nor 540 (NIfTI-2) in "
+                        "either byte order");
+}
+
 }  // namespace
 
 Loaded read_nifti(const std::filesystem::path& path, const Progress& progress) {
   nifti_set_debug_level(0);
+  precheck_header(path);
   NiftiImage im(nifti_image_read(path.c_str(), 0));
   if (!im) throw FileError(path, "not a readable NIfTI file (the header is invalid or the name lacks .nii/.nii.gz)");
   auto type = voxel_type(im->datatype);
@@ -64,6 +106,7 @@ Loaded read_nifti(const std::filesystem::path& path, const Progress& progress) {
                                 ": only 3D and 4D (time in dim[4]) images are supported");
   const Extent3 extent{uint32_t(d[1]), uint32_t(d[2]), uint32_t(d[3])};
   const uint32_t steps = uint32_t(d[4]);
+  check_step_count(path, steps);
   auto data_bytes = checked_product(extent.x, extent.y, extent.z, steps, voxel_bytes(*type));
   if (!data_bytes || uint64_t(im->nvox) != *checked_product(extent.x, extent.y, extent.z, steps))
     throw FileError(path, "the header's sizes overflow or disagree with its voxel count");

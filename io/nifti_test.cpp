@@ -155,3 +155,54 @@ TEST_CASE("NIfTI files of unsupported shape or type are rejected") {
   pvtc::test::write_bytes(dir / "i32.nii", nifti1_file(g, {1, 2, 3, 4}));
   CHECK_THAT(file_error_of([&] { load_float(dir / "i32.nii"); }), Contains("i32.nii") && Contains("not supported"));
 }
+
+// Found by the CI's fuzz run (fuzz/nifti_fuzz, a slow unit): NIfTI-2 has 64-bit dims, and a 4 KB .nii.gz
+// of one-voxel steps inflates to millions of them, each a separate volume. The step limit is checked
+// from the header, before any voxel is read.
+TEST_CASE("a NIfTI-2 file with more steps than kMaxLoadSteps is rejected, one at the limit loads") {
+  pvtc::test::TempDir dir;
+  const int64_t over = int64_t(kMaxLoadSteps) + 1;
+  const int64_t over_dim[8] = {4, 1, 1, 1, over, 1, 1, 1};
+  write_gzip(dir / "many.nii.gz", nifti2_uint8_file(over_dim, std::vector<uint8_t>(size_t(over), 7)));
+  CHECK_THAT(file_error_of([&] { load_float(dir / "many.nii.gz"); }),
+             Contains("many.nii.gz") && Contains(std::to_string(over) + " time steps") &&
+                 Contains("at most " + std::to_string(kMaxLoadSteps)));
+
+  const int64_t at_dim[8] = {4, 1, 1, 1, int64_t(kMaxLoadSteps), 1, 1, 1};
+  std::vector<uint8_t> data(kMaxLoadSteps);
+  for (size_t t = 0; t < data.size(); ++t) data[t] = uint8_t(t * 7);
+  pvtc::test::write_bytes(dir / "limit.nii", nifti2_uint8_file(at_dim, data));
+  const FloatAnimation a = load_float(dir / "limit.nii");
+  REQUIRE(a.step_count() == kMaxLoadSteps);
+  CHECK(a.extent == Extent3{1, 1, 1});
+  CHECK(a.steps[kMaxLoadSteps - 1] == std::vector<float>{float(uint8_t((kMaxLoadSteps - 1) * 7))});
+}
+
+// Found by fuzz/nifti_fuzz (fuzz/regressions/nifti/nifti2-dim0-stack-overflow): libnifti2 loops up to a
+// NIfTI-2 header's dim[0] writing into its 8-entry copy of dim[], far past the stack. The header is now
+// checked before libnifti sees it.
+TEST_CASE("a NIfTI header whose dim[0] is not 1..7, or that is cut short, is rejected before libnifti reads it") {
+  pvtc::test::TempDir dir;
+  const int64_t dim[8] = {3, 2, 1, 1, 1, 1, 1, 1};
+  std::vector<uint8_t> n2 = nifti2_uint8_file(dim, {1, 2});
+  pvtc::test::write_bytes(dir / "good.nii", n2);
+  CHECK(load_float(dir / "good.nii").steps[0] == std::vector<float>{1, 2});
+
+  std::vector<uint8_t> bad = n2;
+  const int64_t dim0 = 0x604000;
+  std::memcpy(bad.data() + 16, &dim0, 8);
+  pvtc::test::write_bytes(dir / "dim0.nii", bad);
+  CHECK_THAT(file_error_of([&] { load_float(dir / "dim0.nii"); }),
+             Contains("dim0.nii") && Contains("dim[0] = 6307840"));
+  write_gzip(dir / "dim0.nii.gz", bad);
+  CHECK_THAT(file_error_of([&] { load_float(dir / "dim0.nii.gz"); }), Contains("dim[0] = 6307840"));
+
+  NiftiFields f;
+  f.dim[0] = 9;
+  pvtc::test::write_bytes(dir / "n1.nii", nifti1_file(f, {1}, /*big_endian=*/true));
+  CHECK_THAT(file_error_of([&] { load_float(dir / "n1.nii"); }), Contains("n1.nii") && Contains("dim[0] = 9"));
+
+  pvtc::test::write_bytes(dir / "short.nii", std::vector<uint8_t>(n2.begin(), n2.begin() + 300));
+  CHECK_THAT(file_error_of([&] { load_float(dir / "short.nii"); }),
+             Contains("short.nii") && Contains("holds 300 bytes") && Contains("540-byte"));
+}

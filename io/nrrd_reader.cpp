@@ -53,6 +53,7 @@ std::pair<Extent3, uint32_t> check_header(const std::filesystem::path& path, con
   }
   Extent3 e{uint32_t(n->axis[0].size), uint32_t(n->axis[1].size), uint32_t(n->axis[2].size)};
   uint32_t steps = n->dim == 4 ? uint32_t(n->axis[3].size) : 1;
+  check_step_count(path, steps);
   if (!checked_product(e.x, e.y, e.z, steps, nrrdTypeSize[n->type]))
     throw FileError(path, "the sizes in the header overflow: " + e.to_string() + " x " + std::to_string(steps));
   return {e, steps};

@@ -171,3 +171,13 @@ TEST_CASE("save_nrrd into a missing directory is a FileError and leaves nothing 
   CHECK_THAT(file_error_of([&] { save_nrrd(dir / "no" / "x.nrrd", a); }), Contains("x.nrrd"));
   CHECK(std::filesystem::is_empty(dir.path()));
 }
+
+TEST_CASE("a 4D NRRD of more steps than kMaxLoadSteps is rejected before teem reads its data") {
+  pvtc::test::TempDir dir;
+  const uint32_t over = kMaxLoadSteps + 1;
+  write_text_and_bytes(dir / "many.nrrd",
+                       "NRRD0004\ntype: uchar\ndimension: 4\nsizes: 1 1 1 " + std::to_string(over) + "\nencoding: raw\n\n",
+                       std::vector<uint8_t>(over));
+  CHECK_THAT(file_error_of([&] { load_float(dir / "many.nrrd"); }),
+             Contains("many.nrrd") && Contains(std::to_string(over) + " time steps"));
+}

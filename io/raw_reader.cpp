@@ -24,6 +24,7 @@ Loaded read_raw(const std::filesystem::path& path, const RawLayout& layout, cons
   const Extent3 e = layout.extent;
   if (e.x == 0 || e.y == 0 || e.z == 0) throw FileError(path, "the raw size " + e.to_string() + " is empty");
   if (layout.steps == 0) throw FileError(path, "a raw file needs at least one step");
+  check_step_count(path, layout.steps);
   const size_t vb = voxel_bytes(layout.type);
   auto step_bytes = checked_product(e.x, e.y, e.z, vb);
   auto data_bytes = step_bytes ? checked_mul(*step_bytes, layout.steps) : std::nullopt;

@@ -92,3 +92,11 @@ TEST_CASE("a .raw file without a layout asks for one") {
   pvtc::test::write_bytes(dir / "v.raw", std::vector<uint8_t>(8));
   CHECK_THROWS_AS(load_float(dir / "v.raw"), UsageError);
 }
+
+TEST_CASE("a raw layout of more steps than kMaxLoadSteps is rejected") {
+  pvtc::test::TempDir dir;
+  const uint32_t over = kMaxLoadSteps + 1;
+  pvtc::test::write_bytes(dir / "many.raw", std::vector<uint8_t>(over));
+  std::string msg = file_error_of([&] { load_float(dir / "many.raw", raw({1, 1, 1}, VoxelType::U8, false, over)); });
+  CHECK_THAT(msg, Contains("many.raw") && Contains(std::to_string(over) + " time steps"));
+}

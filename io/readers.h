@@ -24,6 +24,9 @@ Loaded read_nifti(const std::filesystem::path& path, const Progress& progress);
 // A container file decoded with the ideal profile (and the CCC formula it was encoded for).
 Animation read_container(const std::filesystem::path& path, const Progress& progress);
 
+// Throws FileError naming `path` if `steps` exceeds kMaxLoadSteps.
+void check_step_count(const std::filesystem::path& path, uint64_t steps);
+
 // The kinds of input load_float() tells apart.
 enum class InputKind { Raw, Nrrd, Nifti, Container, Sequence };
 

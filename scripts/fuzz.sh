@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# scripts/fuzz.sh [--seconds N] [--jobs J] [TARGET...]: builds the libFuzzer targets of fuzz/ with clang
-# (build-fuzz, -DPVTC_FUZZ=ON), writes the seed corpora, and runs each target for N seconds (default 600),
-# J targets at a time (default 1). The grown corpus stays in build-fuzz/corpus/TARGET (the next run starts
-# from it), crash inputs go to build-fuzz/artifacts/TARGET/, logs to build-fuzz/logs/TARGET.log.
-# Prints per target: executions, exec/s, final cov/ft, corpus size, exit status. Exits 1 if any target
+# scripts/fuzz.sh [--seconds N] [--jobs J] [--seed S] [TARGET...]: builds the libFuzzer targets of fuzz/
+# with clang (build-fuzz, -DPVTC_FUZZ=ON), writes the seed corpora, and runs each target for N seconds
+# (default 600), J targets at a time (default 1), with libFuzzer's random seed S (default: a new one each
+# run; CI fixes it, so that a failure replays). The grown corpus stays in build-fuzz/corpus/TARGET (the next
+# run starts from it), crash inputs go to build-fuzz/artifacts/TARGET/, logs to build-fuzz/logs/TARGET.log.
+# Prints per target: executions, exec/s, final cov/ft, corpus size, exit status, then each finding's
+# report and, base64-encoded, its input (a CI log is then enough to reproduce it). Exits 1 if any target
 # found something (see docs/fuzzing.md to reproduce and keep it as a regression), 64 on bad usage.
 # Targets: container nrrd nifti raw transfer_function suite (default: all).
 set -euo pipefail
@@ -13,13 +15,15 @@ build=${PVTC_FUZZ_BUILD:-$root/build-fuzz}
 all_targets=(container nrrd nifti raw transfer_function suite)
 seconds=600
 jobs=1
+seed=
 targets=()
 
-usage() { sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-64}"; }
+usage() { sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-64}"; }
 while [[ $# -gt 0 ]]; do
   case $1 in
     --seconds) [[ ${2:-} =~ ^[0-9]+$ && $2 -gt 0 ]] || usage; seconds=$2; shift 2 ;;
     --jobs) [[ ${2:-} =~ ^[0-9]+$ && $2 -gt 0 ]] || usage; jobs=$2; shift 2 ;;
+    --seed) [[ ${2:-} =~ ^[0-9]+$ && $2 -gt 0 ]] || usage; seed=$2; shift 2 ;;
     -h|--help) usage 0 ;;
     -*) echo "fuzz.sh: unknown option $1" >&2; usage ;;
     *) [[ " ${all_targets[*]} " == *" $1 "* ]] || { echo "fuzz.sh: no target '$1' (${all_targets[*]})" >&2; exit 64; }
@@ -57,7 +61,7 @@ run_one() {
   # -timeout: one input running 10 s is a hang; -rss_limit_mb also bounds single allocations (a
   # 100-byte file must not make a reader ask for gigabytes). The outer timeout only guards the harness.
   timeout $((seconds + 300)) "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" "$build/seeds/$t" \
+    -print_final_stats=1 ${seed:+-seed=$seed} -artifact_prefix="$artifacts/" "$corpus" "$build/seeds/$t" \
     >"$build/logs/$t.log" 2>&1 || status=$?
   echo "$status" >"$build/logs/$t.status"
 }
@@ -86,5 +90,17 @@ for t in "${targets[@]}"; do
   if [[ $status -ne 0 || $artifacts -gt 0 ]]; then found=1; fi
   printf '%-18s %12s %8s %7s %7s %14s %7s %s\n' "$t" "${execs:-?}" "${rate:-?}" "${cov:-?}" "${ft:-?}" "$corpus" \
     "$status" "$([[ $artifacts -gt 0 ]] && echo "$artifacts input(s) in $build/artifacts/$t" || echo none)"
+done
+# What a finding was and the input itself: libFuzzer's report (crash, leak, timeout, slow unit, ...) and
+# the file as base64 (`base64 -d > input` restores it).
+for t in "${targets[@]}"; do
+  while IFS= read -r -d '' a; do
+    echo
+    echo "=== $t: $(basename "$a") ($(stat -c %s "$a") bytes)"
+    grep -E -A12 '==ERROR|ERROR: libFuzzer|runtime error|Slowest unit|slow-unit|DEADLYSIGNAL' "$build/logs/$t.log" | head -40 || true
+    echo "--- base64 of the input:"
+    base64 -w 100 "$a" | head -c 12000
+    echo
+  done < <(find "$build/artifacts/$t" -type f -print0)
 done
 exit $found
