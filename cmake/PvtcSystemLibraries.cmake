@@ -3,6 +3,7 @@
 #  - NIfTI: NIFTIConfig.cmake points at /usr/lib/libznz.so.3.0.0, which the package does not ship.
 #  - Teem: TeemLibraryDepends.cmake points at the package's build tree (/build/teem-*/.../libteem.so.1.12.0).
 find_package(ZLIB REQUIRED)
+find_package(BZip2 REQUIRED)  # io/ counts a bzip2 NRRD's data before teem allocates them
 if(NOT TARGET pvtc_nifti2)
   find_path(PVTC_NIFTI2_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
   find_library(PVTC_NIFTI2_LIBRARY nifti2 REQUIRED)

@@ -125,9 +125,8 @@ Loaded read_nifti(const std::filesystem::path& path, const Progress& progress) {
     if (size < 0 || !needed || (at_end ? uint64_t(size) < *needed : uint64_t(size) != *needed))
       throw FileError(im->iname, described + "the file holds " + std::to_string(size));
   } else {
-    // The voxels' size is unknown until they are inflated, but deflate expands at most 1032-fold (258-byte
-    // matches of 2 bits): a larger claim is false, and libnifti would allocate it before reading.
-    constexpr uint64_t kMaxDeflateRatio = 1032;
+    // The voxels' size is unknown until they are inflated; a claim beyond deflate's limit is false, and
+    // libnifti would allocate it before reading.
     auto most = checked_mul(uint64_t(std::max<int64_t>(size, 0)), kMaxDeflateRatio);
     if (size < 0 || !needed || !most || *needed > *most)
       throw FileError(im->iname, described + "more than the " + std::to_string(size) + " compressed bytes can hold");

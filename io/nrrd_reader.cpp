@@ -6,8 +6,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <algorithm>
 #include <limits>
+#include <memory>
 #include <string>
+#include <vector>
+
+#include <bzlib.h>
 
 #include "io/readers.h"
 #include "io/teem_support.h"
@@ -102,6 +107,70 @@ std::optional<ValueRange> recorded_range(const std::filesystem::path& path, cons
   return r;
 }
 
+// Where a NRRD's data are: the rest of the file after the header (attached), or each detached data file
+// from its start (named in the header, as a list, or by a printf format and a range of indices).
+struct DataSegment {
+  std::filesystem::path file;
+  uint64_t start = 0, bytes = 0;
+};
+
+std::vector<DataSegment> data_segments(const std::filesystem::path& path, std::FILE* header, const NrrdIoState* nio) {
+  std::vector<DataSegment> out;
+  auto add = [&](const std::filesystem::path& file, uint64_t start) {
+    std::error_code ec;
+    const uint64_t size = std::filesystem::file_size(file, ec);
+    if (ec) throw FileError(path, "cannot read the data file " + file.string() + ": " + ec.message());
+    out.push_back({file, start, size > start ? size - start : 0});
+  };
+  const std::filesystem::path dir = path.parent_path();
+  auto resolve = [&](const std::string& name) {
+    std::filesystem::path p(name);
+    return p.is_absolute() ? p : dir / p;
+  };
+  if (nio->dataFNFormat) {
+    const int step = nio->dataFNStep;
+    if (step == 0 || (step > 0) != (nio->dataFNMax >= nio->dataFNMin))
+      throw FileError(path, "the data file range does not step from its first index to its last");
+    for (int64_t i = nio->dataFNMin; step > 0 ? i <= nio->dataFNMax : i >= nio->dataFNMax; i += step) {
+      char name[4096];
+      std::snprintf(name, sizeof name, nio->dataFNFormat, int(i));
+      add(resolve(name), 0);
+    }
+  } else if (nio->dataFNArr && nio->dataFNArr->len > 0) {
+    for (unsigned i = 0; i < nio->dataFNArr->len; ++i) add(resolve(nio->dataFN[i]), 0);
+  } else {
+    const off_t start = ftello(header);
+    if (start < 0) throw FileError(path, std::string("cannot find where the data start: ") + std::strerror(errno));
+    add(path, uint64_t(start));
+  }
+  return out;
+}
+
+// The bytes a bzip2 stream (from s.start) decodes to, counted without keeping them, stopping once `enough`
+// are seen; a damaged stream counts what it gave before the damage.
+uint64_t bzip2_decoded_bytes(const DataSegment& s, uint64_t enough) {
+  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(s.file.c_str(), "rb"));
+  if (!f || fseeko(f.get(), off_t(s.start), SEEK_SET) != 0) return 0;
+  bz_stream z{};
+  if (BZ2_bzDecompressInit(&z, 0, 0) != BZ_OK) return 0;
+  std::vector<char> in(1 << 16), out(1 << 16);
+  uint64_t total = 0;
+  int status = BZ_OK;
+  while (status == BZ_OK && total < enough) {
+    if (z.avail_in == 0) {
+      z.avail_in = unsigned(std::fread(in.data(), 1, in.size(), f.get()));
+      z.next_in = in.data();
+      if (z.avail_in == 0) break;
+    }
+    z.next_out = out.data();
+    z.avail_out = unsigned(out.size());
+    status = BZ2_bzDecompress(&z);
+    total += out.size() - z.avail_out;
+  }
+  BZ2_bzDecompressEnd(&z);
+  return total;
+}
+
 // Reads the header only, from our own FILE so that for attached raw data the position where the data
 // starts is known and the file's length can be checked against the header before anything is allocated.
 void precheck(const std::filesystem::path& path) {
@@ -122,18 +191,45 @@ void precheck(const std::filesystem::path& path) {
   if (nrrdRead(n.get(), f.get(), nio.get()) != 0)
     throw FileError(path, "not a readable NRRD header: " + take_teem_error());
   auto [extent, steps] = check_header(path, n.get());
-  bool attached = nio->dataFNArr == nullptr || nio->dataFNArr->len == 0;
-  if (attached && nio->encoding == nrrdEncodingRaw && nio->byteSkip == 0 && nio->lineSkip == 0) {
-    off_t data_start = ftello(f.get());
-    std::error_code ec;
-    uint64_t size = std::filesystem::file_size(path, ec);
-    uint64_t needed = *checked_product(extent.x, extent.y, extent.z, steps, nrrdTypeSize[n->type]);
-    if (!ec && data_start >= 0 && size - uint64_t(data_start) != needed)
-      throw FileError(path, "the header describes " + extent.to_string() + " x " + std::to_string(steps) +
+  const uint64_t needed = *checked_product(extent.x, extent.y, extent.z, steps, nrrdTypeSize[n->type]);
+  const std::string described = "the header describes " + extent.to_string() + " x " + std::to_string(steps) +
                                 " step(s) of " + airEnumStr(nrrdType, n->type) + " = " + std::to_string(needed) +
-                                " bytes of data, the file holds " + std::to_string(size - uint64_t(data_start)) +
-                                " bytes after the header");
+                                " bytes of data";
+  const std::vector<DataSegment> segments = data_segments(path, f.get(), nio.get());
+  const NrrdEncoding* encoding = nio->encoding;
+  if (encoding == nrrdEncodingRaw && segments.size() == 1 && segments[0].file == path && nio->byteSkip == 0 &&
+      nio->lineSkip == 0) {
+    const uint64_t held = segments[0].bytes;
+    if (held != needed)
+      throw FileError(path, described + ", the file holds " + std::to_string(held) + " bytes after the header");
+    return;
   }
+  // teem allocates the header's claim before it reads a byte of data, so the claim is held to what the
+  // stored bytes can decode to (a 100-byte gzip file claiming 8 GB was found by fuzz/nrrd_fuzz).
+  uint64_t stored = 0;
+  for (const DataSegment& s : segments) stored = checked_add(stored, s.bytes).value_or(UINT64_MAX);
+  uint64_t most = 0;
+  if (encoding == nrrdEncodingRaw) {
+    most = stored;
+  } else if (encoding == nrrdEncodingAscii) {  // a value is at least one character, and values are separated
+    most = checked_mul(stored / 2 + 1, nrrdTypeSize[n->type]).value_or(UINT64_MAX);
+  } else if (encoding == nrrdEncodingHex) {  // two characters per byte
+    most = stored / 2;
+  } else if (encoding == nrrdEncodingGzip) {
+    most = checked_mul(stored, kMaxDeflateRatio).value_or(UINT64_MAX);
+  } else if (encoding == nrrdEncodingBzip2) {  // no useful ratio bound: count what the streams hold, up to the claim
+    for (const DataSegment& s : segments) {
+      most += bzip2_decoded_bytes(s, needed - std::min(most, needed));
+      if (most >= needed) break;
+    }
+  } else {
+    throw FileError(path, std::string("NRRD encoding '") + encoding->name +
+                              "' is not supported (raw, ascii, hex, gzip and bzip2 are): the size of its data "
+                              "cannot be checked before teem allocates it");
+  }
+  if (needed > most)
+    throw FileError(path, described + ", more than the " + std::to_string(stored) + " stored bytes of " +
+                              nio->encoding->name + " data can hold (at most " + std::to_string(most) + ")");
 }
 
 }  // namespace

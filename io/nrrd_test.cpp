@@ -3,6 +3,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <bzlib.h>
+#include <zlib.h>
+
 #include "io/fixtures_test.h"
 #include "io/load.h"
 #include "tests/support/temp_dir.h"
@@ -13,6 +16,29 @@ using namespace pvtc::io::test;
 using Catch::Matchers::Contains;
 
 namespace {
+std::vector<uint8_t> gzip_of(const std::vector<uint8_t>& data) {
+  uLongf n = compressBound(uLong(data.size())) + 32;
+  std::vector<uint8_t> out(n);
+  z_stream z{};
+  REQUIRE(deflateInit2(&z, 9, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) == Z_OK);  // +16: gzip wrapper
+  z.next_in = const_cast<uint8_t*>(data.data());
+  z.avail_in = unsigned(data.size());
+  z.next_out = out.data();
+  z.avail_out = unsigned(out.size());
+  REQUIRE(deflate(&z, Z_FINISH) == Z_STREAM_END);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  return out;
+}
+
+std::vector<uint8_t> bzip2_of(const std::vector<uint8_t>& data) {
+  std::vector<char> out(data.size() + data.size() / 100 + 600);
+  unsigned n = unsigned(out.size());
+  REQUIRE(BZ2_bzBuffToBuffCompress(out.data(), &n, reinterpret_cast<char*>(const_cast<uint8_t*>(data.data())),
+                                   unsigned(data.size()), 9, 0, 0) == BZ_OK);
+  return {out.begin(), out.begin() + n};
+}
+
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream s;
@@ -180,4 +206,46 @@ TEST_CASE("a 4D NRRD of more steps than kMaxLoadSteps is rejected before teem re
                        std::vector<uint8_t>(over));
   CHECK_THAT(file_error_of([&] { load_float(dir / "many.nrrd"); }),
              Contains("many.nrrd") && Contains(std::to_string(over) + " time steps"));
+}
+
+// Found by fuzz/nrrd_fuzz (fuzz/regressions/nrrd/gzip-100-bytes-claim-8gb): teem allocates the header's
+// claim before it reads the data, so a 100-byte gzip NRRD claiming 2048³ doubles asked for 8 GB.
+TEST_CASE("a compressed NRRD's claim is held to what its data can decode to before teem allocates it") {
+  pvtc::test::TempDir dir;
+  std::vector<uint8_t> voxels(2 * 3 * 4 * 2);
+  for (size_t i = 0; i < voxels.size(); ++i) voxels[i] = uint8_t(i * 5);
+  const std::string head = "NRRD0004\ntype: uchar\ndimension: 4\nsizes: 2 3 4 2\nencoding: ";
+  auto expect_voxels = [&](const std::filesystem::path& p) {
+    FloatAnimation a = load_float(p);
+    REQUIRE(a.step_count() == 2);
+    for (size_t i = 0; i < voxels.size(); ++i) CHECK(a.steps[i / 24][i % 24] == float(voxels[i]));
+  };
+  write_text_and_bytes(dir / "gz.nrrd", head + "gzip\n\n", gzip_of(voxels));
+  expect_voxels(dir / "gz.nrrd");
+  write_text_and_bytes(dir / "bz.nrrd", head + "bzip2\n\n", bzip2_of(voxels));
+  expect_voxels(dir / "bz.nrrd");
+  std::string text;
+  for (uint8_t v : voxels) text += std::to_string(v) + " ";
+  write_text_and_bytes(dir / "ascii.nrrd", head + "ascii\n\n" + text, {});
+  expect_voxels(dir / "ascii.nrrd");
+
+  const std::vector<uint8_t> zeros(1000);
+  write_text_and_bytes(dir / "claim.nrrd",
+                       "NRRD0004\ntype: double\ndimension: 3\nsizes: 1024 1024 1024\nendian: little\nencoding: gzip\n\n", gzip_of(zeros));
+  CHECK_THAT(file_error_of([&] { load_float(dir / "claim.nrrd"); }),
+             Contains("claim.nrrd") && Contains("8589934592 bytes") && Contains("stored bytes of gzip"));
+  // bzip2 has no useful ratio bound: its streams are counted. 1000 zeros are not 1001 bytes.
+  write_text_and_bytes(dir / "bzclaim.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1001 1 1\nencoding: bzip2\n\n",
+                       bzip2_of(zeros));
+  CHECK_THAT(file_error_of([&] { load_float(dir / "bzclaim.nrrd"); }),
+             Contains("bzclaim.nrrd") && Contains("1001 bytes") && Contains("at most 1000"));
+  write_text_and_bytes(dir / "hex.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 1 1\nencoding: hex\n\n0a0b0c", {});
+  CHECK_THAT(file_error_of([&] { load_float(dir / "hex.nrrd"); }), Contains("hex.nrrd") && Contains("hex data"));
+  write_text_and_bytes(dir / "zrl.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 1 1\nencoding: zrl\n\n", {1, 2});
+  CHECK_THAT(file_error_of([&] { load_float(dir / "zrl.nrrd"); }), Contains("zrl.nrrd") && Contains("'zrl' is not supported"));
+  // Detached data are counted too: a 10-byte gzip data file cannot hold 100 MB.
+  pvtc::test::write_bytes(dir / "d.raw.gz", gzip_of(std::vector<uint8_t>(2)));
+  write_text_and_bytes(dir / "d.nhdr",
+                       "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1000 1000 100\nencoding: gzip\ndata file: d.raw.gz\n", {});
+  CHECK_THAT(file_error_of([&] { load_float(dir / "d.nhdr"); }), Contains("d.nhdr") && Contains("100000000 bytes"));
 }

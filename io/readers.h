@@ -24,6 +24,10 @@ Loaded read_nifti(const std::filesystem::path& path, const Progress& progress);
 // A container file decoded with the ideal profile (and the CCC formula it was encoded for).
 Animation read_container(const std::filesystem::path& path, const Progress& progress);
 
+// Deflate expands at most 1032-fold (a 258-byte match coded in 2 bits): a gzip stream of n bytes holds at
+// most 1032·n. Compressed inputs' claims are held to it before a library allocates them.
+inline constexpr uint64_t kMaxDeflateRatio = 1032;
+
 // Throws FileError naming `path` if `steps` exceeds kMaxLoadSteps.
 void check_step_count(const std::filesystem::path& path, uint64_t steps);
 
