@@ -132,9 +132,11 @@ std::vector<DataSegment> data_segments(const std::filesystem::path& path, std::F
     if (step == 0 || (step > 0) != (nio->dataFNMax >= nio->dataFNMin))
       throw FileError(path, "the data file range does not step from its first index to its last");
     for (int64_t i = nio->dataFNMin; step > 0 ? i <= nio->dataFNMax : i >= nio->dataFNMax; i += step) {
-      char name[4096];
-      std::snprintf(name, sizeof name, nio->dataFNFormat, int(i));
-      add(resolve(name), 0);
+      const auto name = format_pattern(nio->dataFNFormat, i);
+      if (!name)
+        throw FileError(path, std::string("the data file format '") + nio->dataFNFormat +
+                                  "' is not one integer conversion such as %d or %03d");
+      add(resolve(*name), 0);
     }
   } else if (nio->dataFNArr && nio->dataFNArr->len > 0) {
     for (unsigned i = 0; i < nio->dataFNArr->len; ++i) add(resolve(nio->dataFN[i]), 0);

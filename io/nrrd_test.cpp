@@ -248,4 +248,17 @@ TEST_CASE("a compressed NRRD's claim is held to what its data can decode to befo
   write_text_and_bytes(dir / "d.nhdr",
                        "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1000 1000 100\nencoding: gzip\ndata file: d.raw.gz\n", {});
   CHECK_THAT(file_error_of([&] { load_float(dir / "d.nhdr"); }), Contains("d.nhdr") && Contains("100000000 bytes"));
+
+  // Numbered data files ("data file: FORMAT MIN MAX STEP"), one step per file, counted file by file.
+  for (int t = 0; t < 2; ++t)
+    pvtc::test::write_bytes(dir / ("s" + std::to_string(t + 1) + ".gz"),
+                            gzip_of(std::vector<uint8_t>(voxels.begin() + t * 24, voxels.begin() + (t + 1) * 24)));
+  write_text_and_bytes(dir / "list.nhdr", head + "gzip\ndata file: s%d.gz 1 2 1\n", {});
+  expect_voxels(dir / "list.nhdr");
+  write_text_and_bytes(dir / "listclaim.nhdr",
+                       "NRRD0004\ntype: uchar\ndimension: 4\nsizes: 1000 1000 10 2\nencoding: gzip\n"
+                       "data file: s%d.gz 1 2 1 3\n",
+                       {});
+  CHECK_THAT(file_error_of([&] { load_float(dir / "listclaim.nhdr"); }),
+             Contains("listclaim.nhdr") && Contains("20000000 bytes"));
 }

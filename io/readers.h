@@ -45,6 +45,10 @@ std::vector<std::filesystem::path> sequence_files(const std::filesystem::path& p
 // Whether a file name holds one printf-style integer conversion ("%d", "%03d"; "%%" is a literal %).
 bool is_sequence_pattern(const std::filesystem::path& path);
 
+// The name a pattern of is_sequence_pattern's kind gives for `index` ("s%03d.raw", 7: "s007.raw"), as printf
+// would; nullopt if `pattern` is not one. Never hands the pattern itself to printf.
+std::optional<std::string> format_pattern(const std::string& pattern, int64_t index);
+
 // Natural order: runs of digits compare by value ("step2" < "step10"), the rest byte by byte.
 bool natural_less(const std::string& a, const std::string& b);
 

@@ -43,9 +43,11 @@ struct Pattern {
   int width = 0;
   bool zero_pad = false;
 
-  std::string format(unsigned index) const {
+  // As printf would: the width counts a minus sign, zeros go after it.
+  std::string format(int64_t index) const {
     std::string digits = std::to_string(index);
-    if (int(digits.size()) < width) digits.insert(0, size_t(width) - digits.size(), zero_pad ? '0' : ' ');
+    if (int(digits.size()) < width)
+      digits.insert(zero_pad && index < 0 ? 1 : 0, size_t(width) - digits.size(), zero_pad ? '0' : ' ');
     return prefix + digits + suffix;
   }
 };
@@ -92,6 +94,12 @@ bool is_file(const std::filesystem::path& p) {
 
 bool is_sequence_pattern(const std::filesystem::path& path) {
   return parse_pattern(path.filename().string()).has_value();
+}
+
+std::optional<std::string> format_pattern(const std::string& pattern, int64_t index) {
+  auto p = parse_pattern(pattern);
+  if (!p) return std::nullopt;
+  return p->format(index);
 }
 
 std::vector<std::filesystem::path> sequence_files(const std::filesystem::path& path) {

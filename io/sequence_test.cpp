@@ -76,3 +76,13 @@ TEST_CASE("each file of a sequence must hold one step") {
   std::filesystem::create_directory(dir / "empty");
   CHECK_THAT(file_error_of([&] { load_float(dir / "empty"); }), Contains("empty") && Contains("no files"));
 }
+
+TEST_CASE("format_pattern formats one integer conversion as printf would and refuses anything else") {
+  CHECK(format_pattern("s%03d.raw", 7) == "s007.raw");
+  CHECK(format_pattern("s%3d.raw", 7) == "s  7.raw");
+  CHECK(format_pattern("s%d.raw", -12) == "s-12.raw");
+  CHECK(format_pattern("s%04d", -12) == "s-012");
+  CHECK(format_pattern("100%%-%u", 5) == "100%-5");
+  for (const char* bad : {"s%s.raw", "s%n", "s%d%d", "none", "s%*d", "s%ld", "s%1234d"})
+    CHECK_FALSE(format_pattern(bad, 1).has_value());
+}
