@@ -6,8 +6,7 @@
 #              256×256 and on the vortex 256³ upscale at 512×512; serial and threaded; cold cache;
 #              slices = the volume's diagonal; FRAME_STEPS steps (llvmpipe renders slowly).
 #   data path: `pvtc play --no-render` (load + upload of every step), cold cache, 3 runs each, over the
-#              thesis's step counts (vortex 98, jet 150; 256³: PATH_STEPS_256); serial, threaded, and
-#              threaded with --prefetch off.
+#              thesis's step counts (vortex 98, jet 150; 256³: PATH_STEPS_256).
 #   memory:    peak RSS of playing T and 4T steps (/usr/bin/time -v).
 # Usage: bench/play.sh PVTC_BINARY [RESULTS_DIR]
 #   env: FRAME_STEPS (default 12), FRAME_STEPS_256 (6), PATH_STEPS_VORTEX (98), PATH_STEPS_JET (150),
@@ -68,13 +67,11 @@ for d in $datasets; do
   # Data path over the thesis's step counts.
   n=${path_steps[$d]}
   encode_all "$d" "$n"
-  for p in serial threaded threaded_noprefetch; do
-    args=(--pipeline "${p%_noprefetch}")
-    [[ $p == *_noprefetch ]] && args+=(--prefetch off)
+  for p in serial threaded; do
     for f in raw pvtc epvtc; do
       for l in none fast; do
         for r in 1 2 3; do
-          "$pvtc" play "$d-$n-$f-$l.pvtc" --no-render --cache cold "${args[@]}" \
+          "$pvtc" play "$d-$n-$f-$l.pvtc" --no-render --cache cold --pipeline $p \
             --json "$results/path-$d-$f-$l-$p-$r.json" > /dev/null
         done
         echo "path $d $f $l $p done (load $(cut -d' ' -f1 /proc/loadavg))" >&2

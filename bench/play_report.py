@@ -18,7 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 FORMATS = ["raw", "pvtc", "epvtc"]
 LZO = ["none", "fast"]
-PIPES = ["serial", "threaded", "threaded_noprefetch"]  # the last: --prefetch off, data path only
+PIPES = ["serial", "threaded"]
 SIZES = {"vortex": "128³", "jet": "104×129×129", "vortex256": "256³ (vortex upscale)"}
 
 

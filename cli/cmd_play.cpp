@@ -32,7 +32,7 @@ constexpr const char* kControls =
 
 struct Args {
   std::string input, size = "256x256", tf = "vorticity", pipeline = "threaded", cache = "warm", json;
-  std::string window = "auto", on_error = "stop", screenshot, prefetch = "on";
+  std::string window = "auto", on_error = "stop", screenshot;
   uint64_t frames = 0, screenshot_frame = 0;
   bool loop = false, no_render = false;
   uint32_t slices = 0, loaders = 2, ring = 4;
@@ -88,11 +88,6 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--ring", a->ring, "Decoded groups staged at most (threaded pipeline)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));
-  app.add_option("--prefetch", a->prefetch,
-                 "on: ask the OS to read the groups one ring ahead (posix_fadvise WILLNEED), so the loaders seldom wait "
-                 "for the disk; off: leave it to the kernel's readahead (threaded pipeline)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--cache", a->cache,
                  "cold: drop the file from the OS cache first (posix_fadvise DONTNEED; checked with mincore); warm: leave it")
       ->capture_default_str()
@@ -130,7 +125,6 @@ std::function<int()> setup(CLI::App& app) {
     opt.cache = a->cache == "cold" ? player::CacheMode::Cold : player::CacheMode::Warm;
     opt.loaders = a->loaders;
     opt.ring_slots = a->ring;
-    opt.prefetch = a->prefetch == "on";
     opt.render = !a->no_render;
     opt.on_error = a->on_error == "skip" ? player::OnError::Skip : player::OnError::Stop;
     opt.on_skip = [](const std::string& message) { std::fprintf(stderr, "pvtc: warning: %s\n", message.c_str()); };

@@ -78,9 +78,6 @@ public:
 
   // The stored bytes of a group, checksum verified (FileError naming the group on mismatch).
   std::vector<uint8_t> read_stored(uint32_t group) const;
-  // Asks the OS to start reading a group's stored bytes into its page cache (posix_fadvise WILLNEED)
-  // and returns at once: a hint for a reader that knows what it needs next. Errors are ignored.
-  void prefetch(uint32_t group) const;
   // The decoded payload of a group: read, verified, stage-1 decompressed (safe decoder), size checked.
   std::vector<uint8_t> read_group(uint32_t group) const;
 

@@ -1,12 +1,5 @@
 #include "container/container.h"
 
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <unistd.h>
-
-#include <chrono>
-#include <thread>
-
 #include <tbb/task_arena.h>
 
 #include <catch2/catch.hpp>
@@ -167,44 +160,4 @@ TEST_CASE("stage-1 names parse, including the CLI's fast and best", "[container]
   CHECK(parse_stage1("lzo1x-999") == Stage1::Lzo1x999);
   CHECK_FALSE(parse_stage1("zstd"));
   CHECK(to_string(Stage1::Lzo1x1) == "lzo1x-1");
-}
-
-// The hint must reach the OS: after the file is dropped from the page cache, prefetching every group
-// brings its pages back without a read (checked with mincore; vacuous where the cache cannot be dropped).
-TEST_CASE("prefetch asks the OS to read groups into its cache and ignores groups past the end", "[container]") {
-  test::TempDir dir;
-  Animation a = test::small_animation({64, 64, 32}, 6);
-  auto path = dir / "p.pvtc";
-  write_animation(path, a, raw_options(), Stage1::None);
-  ContainerReader r = ContainerReader::open(path);
-  r.prefetch(r.group_count());  // past the end: nothing happens
-  r.prefetch(UINT32_MAX);
-
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  REQUIRE(fd >= 0);
-  const size_t size = size_t(r.file_size());
-  void* map = ::mmap(nullptr, size, PROT_READ, MAP_SHARED, fd, 0);
-  REQUIRE(map != MAP_FAILED);
-  const size_t page = size_t(::sysconf(_SC_PAGESIZE));
-  std::vector<unsigned char> resident((size + page - 1) / page);
-  auto resident_pages = [&] {
-    REQUIRE(::mincore(map, size, resident.data()) == 0);
-    size_t n = 0;
-    for (unsigned char c : resident) n += c & 1;
-    return n;
-  };
-  ::fdatasync(fd);
-  ::posix_fadvise(fd, 0, 0, POSIX_FADV_DONTNEED);
-  const size_t dropped = resident_pages();
-  for (uint32_t g = 0; g < r.group_count(); ++g) r.prefetch(g);
-  size_t after = resident_pages();
-  for (int i = 0; i < 200 && after < resident.size() * 9 / 10; ++i) {  // the reads finish asynchronously
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    after = resident_pages();
-  }
-  INFO(dropped << " of " << resident.size() << " pages resident after the drop, " << after << " after prefetch");
-  CHECK(after >= resident.size() * 9 / 10);
-  ::munmap(map, size);
-  ::close(fd);
-  for (uint32_t g = 0; g < r.group_count(); ++g) CHECK(r.read_group(g) == a.steps[g]);
 }

@@ -143,12 +143,6 @@ const GroupEntry& ContainerReader::entry(uint32_t group) const {
   return impl_->entries[group];
 }
 
-void ContainerReader::prefetch(uint32_t group) const {
-  if (group >= impl_->entries.size()) return;
-  const GroupEntry& e = impl_->entries[group];
-  (void)::posix_fadvise(impl_->fd, off_t(e.offset), off_t(e.stored_size), POSIX_FADV_WILLNEED);
-}
-
 std::vector<uint8_t> ContainerReader::read_stored(uint32_t group) const {
   const GroupEntry& e = entry(group);
   std::string name = describe_group(impl_->header, group);

@@ -47,7 +47,6 @@ std::string PlayStats::to_json() const {
   j["pipeline"] = pipeline;
   j["loaders"] = loaders;
   j["ring_slots"] = ring_slots;
-  j["prefetch"] = prefetch;
   j["renderer"] = renderer;
   j["rendered"] = rendered;
   j["viewport"] = {width, height};

@@ -36,7 +36,6 @@ struct PlayStats {
   std::string file, format, stage1, pipeline, renderer, cache;
   std::string extent;
   uint32_t steps = 0, groups = 0, loaders = 0, ring_slots = 0;
-  bool prefetch = false;                         // threaded with PlayOptions::prefetch
   uint32_t width = 0, height = 0, slices = 0;
   bool rendered = true;                          // false: the data path alone (--no-render)
   double cache_resident_before = -1, cache_resident_after = -1;  // fractions; -1 when not measured

@@ -73,26 +73,20 @@ std::string load_error_text(const std::exception_ptr& e, const ContainerReader& 
 
 // The loader threads of the threaded pipeline: each takes the next load number (from `first` up to
 // `loads`) and fills its slot. With `go_on_after_error` (skip mode) a failed load does not stop them.
-// The OS is told which groups come next, one ring ahead (loads first .. first+slots-1 at the start, then
-// load n + slots as load n starts): two loaders reading alternate groups from one file look random to the
-// kernel's readahead, and a read that misses the page cache waits for the disk (docs/bench-player.md).
 class Loaders {
 public:
   Loaders(const ContainerReader& reader, const PlaySchedule& schedule, uint64_t first, uint64_t loads,
-          uint32_t threads, bool prefetch, bool go_on_after_error, StagingRing& ring, ByteGauge& gauge)
+          uint32_t threads, bool go_on_after_error, StagingRing& ring, ByteGauge& gauge)
       : ring_(ring), gauge_(gauge), next_(first) {
     const ContainerReader* r = &reader;
     const PlaySchedule* s = &schedule;
     StagingRing* q = &ring;
     ByteGauge* b = &gauge;
-    const uint64_t ahead = prefetch ? ring.slots() : 0;
-    for (uint64_t n = first; n < first + ahead && n < loads; ++n) reader.prefetch(schedule.load_group(n));
     for (uint32_t i = 0; i < threads; ++i)
-      threads_.emplace_back([this, r, s, q, b, loads, ahead, go_on_after_error] {
+      threads_.emplace_back([this, r, s, q, b, loads, go_on_after_error] {
         for (;;) {
           const uint64_t n = next_.fetch_add(1);
           if (n >= loads || !q->acquire(n)) return;
-          if (ahead > 0 && n + ahead < loads) r->prefetch(s->load_group(n + ahead));
           StagedGroup g = load_group(*r, s->load_group(n), *b);
           const bool failed = bool(g.error);
           q->publish(n, std::move(g));
@@ -157,7 +151,6 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
   st.pipeline = threaded ? "threaded" : "serial";
   st.loaders = threaded ? opt.loaders : 1;
   st.ring_slots = threaded ? opt.ring_slots : 0;
-  st.prefetch = threaded && opt.prefetch;
   st.renderer = ctx.info().renderer;
   st.rendered = opt.render;
   st.width = opt.width;
@@ -182,7 +175,7 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
   auto start_loaders = [&](uint64_t first) {
     pipe.stop();
     pipe.ring = std::make_unique<StagingRing>(opt.ring_slots, first);
-    pipe.loaders = std::make_unique<Loaders>(reader, schedule, first, loads, opt.loaders, opt.prefetch,
+    pipe.loaders = std::make_unique<Loaders>(reader, schedule, first, loads, opt.loaders,
                                              opt.on_error == OnError::Skip, *pipe.ring, gauge);
     pipe.next_load = first;
   };

@@ -4,8 +4,7 @@
 //
 //   threaded: `loaders` threads read and decompress groups ahead into a StagingRing of `ring_slots`
 //             decoded groups (memory bounded whatever T is); the calling thread, which must have the GL
-//             context current, uploads each through GroupTexture's two PBOs and renders. The OS is
-//             asked to read the groups one ring ahead into its cache (`prefetch`).
+//             context current, uploads each through GroupTexture's two PBOs and renders.
 //   serial:   the calling thread does read, decompress, upload and render one after another.
 //
 // GPU stages are bounded with glFinish. A group that cannot be read or decoded (damaged, truncated, even
@@ -54,7 +53,6 @@ struct PlayOptions {
   CacheMode cache = CacheMode::Warm;
   uint32_t loaders = 2;           // threaded: loader threads
   uint32_t ring_slots = 4;        // threaded: decoded groups staged at most
-  bool prefetch = true;           // threaded: tell the OS which groups come next, one ring ahead
   bool render = true;             // false: the data path alone (load + upload)
   double deg_per_frame = 2.0;
   bool keep_per_frame = true;     // record every frame's timings (a long --loop may turn it off)

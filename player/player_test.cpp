@@ -53,8 +53,7 @@ TEST_CASE("every group uploaded is the group in the file, every frame the step i
   const uint32_t steps = 7;
   for (Format f : {Format::Raw, Format::PVTC, Format::EPVTC})
     for (Stage1 s1 : {Stage1::None, Stage1::Lzo1x1})
-      for (int variant = 0; variant < 3; ++variant) {  // serial, threaded, threaded without prefetch
-        const Pipeline p = variant == 0 ? Pipeline::Serial : Pipeline::Threaded;
+      for (Pipeline p : {Pipeline::Serial, Pipeline::Threaded}) {
         const auto path = dir / (std::string(to_string(f)) + "-" + std::string(to_string(s1)) + ".pvtc");
         if (!std::filesystem::exists(path)) write_container(path, f, s1, e, steps);
         const ContainerReader reader = ContainerReader::open(path);
@@ -62,7 +61,6 @@ TEST_CASE("every group uploaded is the group in the file, every frame the step i
         for (uint32_t g = 0; g < reader.group_count(); ++g) want[g] = xxh3(reader.read_group(g));
 
         PlayOptions o = small_options(p);
-        o.prefetch = variant != 2;
         o.frames = 2 * steps + 1;  // wraps around: the first group is uploaded again
         std::vector<uint32_t> uploaded, played;
         o.on_upload = [&](uint32_t g, const gpu::GroupTexture& t) {
@@ -70,8 +68,7 @@ TEST_CASE("every group uploaded is the group in the file, every frame the step i
           CHECK(xxh3(t.read_back()) == want[g]);
         };
         o.on_frame = [&](const FrameTiming& ft, const gpu::SliceRenderer*) { played.push_back(ft.step); };
-        INFO(path.filename().string() << (p == Pipeline::Serial ? " serial" : " threaded")
-                                      << (o.prefetch ? "" : ", no prefetch"));
+        INFO(path.filename().string() << (p == Pipeline::Serial ? " serial" : " threaded"));
         const PlayStats st = play(context(), path, o);
         CHECK(st.frames == o.frames);
         REQUIRE(played.size() == o.frames);
