@@ -78,6 +78,9 @@ public:
 
   // The stored bytes of a group, checksum verified (FileError naming the group on mismatch).
   std::vector<uint8_t> read_stored(uint32_t group) const;
+  // The same into `bytes`, resized to the stored size: a caller that recycles its buffers (the player)
+  // keeps their memory instead of allocating and faulting in a new one per group.
+  void read_stored_into(uint32_t group, std::vector<uint8_t>& bytes) const;
   // The decoded payload of a group: read, verified, stage-1 decompressed (safe decoder), size checked.
   std::vector<uint8_t> read_group(uint32_t group) const;
 

@@ -144,12 +144,17 @@ const GroupEntry& ContainerReader::entry(uint32_t group) const {
 }
 
 std::vector<uint8_t> ContainerReader::read_stored(uint32_t group) const {
-  const GroupEntry& e = entry(group);
-  std::string name = describe_group(impl_->header, group);
-  std::vector<uint8_t> bytes(e.stored_size);
-  impl_->read_at(e.offset, bytes.data(), bytes.size(), name);
-  if (cl::checksum(bytes) != e.checksum) impl_->fail(name + ": checksum mismatch (its stored bytes are damaged)");
+  std::vector<uint8_t> bytes;
+  read_stored_into(group, bytes);
   return bytes;
+}
+
+void ContainerReader::read_stored_into(uint32_t group, std::vector<uint8_t>& bytes) const {
+  const GroupEntry& e = entry(group);
+  bytes.resize(e.stored_size);
+  impl_->read_at(e.offset, bytes.data(), bytes.size(), describe_group(impl_->header, group));
+  if (cl::checksum(bytes) != e.checksum)
+    impl_->fail(describe_group(impl_->header, group) + ": checksum mismatch (its stored bytes are damaged)");
 }
 
 std::vector<uint8_t> ContainerReader::read_group(uint32_t group) const {

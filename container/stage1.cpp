@@ -80,24 +80,31 @@ std::vector<uint8_t> stage1_compress(Stage1 codec, std::span<const uint8_t> payl
 }
 
 std::vector<uint8_t> stage1_decompress(Stage1 codec, std::span<const uint8_t> stored, uint64_t decoded_size) {
+  std::vector<uint8_t> out;
+  stage1_decompress_into(codec, stored, decoded_size, out);
+  return out;
+}
+
+void stage1_decompress_into(Stage1 codec, std::span<const uint8_t> stored, uint64_t decoded_size,
+                            std::vector<uint8_t>& out) {
   if (codec == Stage1::None) {
     if (stored.size() != decoded_size)
       throw Stage1Error("an uncompressed group of " + std::to_string(stored.size()) + " bytes where " +
                         std::to_string(decoded_size) + " are expected");
-    return {stored.begin(), stored.end()};
+    out.assign(stored.begin(), stored.end());
+    return;
   }
   if (codec != Stage1::Lzo1x1 && codec != Stage1::Lzo1x999)
     throw std::invalid_argument("unknown stage-1 codec " + std::to_string(int(codec)));
   init_lzo();
   // Both LZO1X levels write the same stream format; one safe decoder reads them.
-  std::vector<uint8_t> out(decoded_size);
+  out.resize(decoded_size);
   lzo_uint out_len = out.size();
   int r = lzo1x_decompress_safe(stored.data(), stored.size(), out.data(), &out_len, nullptr);
   if (r != LZO_E_OK) throw Stage1Error("corrupt LZO stream: " + lzo_error_text(r));
   if (out_len != decoded_size)
     throw Stage1Error("the LZO stream decodes to " + std::to_string(out_len) + " bytes where " +
                       std::to_string(decoded_size) + " are expected");
-  return out;
 }
 
 }  // namespace pvtc

@@ -22,5 +22,8 @@ class Stage1Error : public std::runtime_error {
 std::vector<uint8_t> stage1_compress(Stage1 codec, std::span<const uint8_t> payload);
 // Exactly decoded_size bytes or a Stage1Error (a decoder error, or a stream of another length).
 std::vector<uint8_t> stage1_decompress(Stage1 codec, std::span<const uint8_t> stored, uint64_t decoded_size);
+// The same into `out`, resized to decoded_size (its capacity is reused); on error its contents are unspecified.
+void stage1_decompress_into(Stage1 codec, std::span<const uint8_t> stored, uint64_t decoded_size,
+                            std::vector<uint8_t>& out);
 
 }  // namespace pvtc

@@ -11,6 +11,7 @@
 #include "container/stage1.h"
 #include "gpu/gl.h"
 #include "gpu/gl_error.h"
+#include "player/buffer_pool.h"
 #include "player/byte_gauge.h"
 #include "player/page_cache.h"
 #include "player/play_schedule.h"
@@ -26,15 +27,28 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// Read (checksum verified by the reader) and decompress one group, counting what it holds in `gauge`.
-// The returned payload stays counted until the caller subtracts it.
-StagedGroup load_group(const ContainerReader& reader, uint32_t group, ByteGauge& gauge) {
+// Runs fill(buffer) on a buffer from `pool` and counts any growth of its capacity, even when fill throws.
+template <typename F>
+void fill_counted(BufferPool& pool, std::vector<uint8_t>& buffer, F&& fill) {
+  const uint64_t before = buffer.capacity();
+  try {
+    fill(buffer);
+  } catch (...) {
+    pool.grew(before, buffer);
+    throw;
+  }
+  pool.grew(before, buffer);
+}
+
+// Read (checksum verified by the reader) and decompress one group into buffers from `pool`; the stored
+// bytes' buffer goes back to the pool once decompressed, the payload's when the caller is done with it.
+StagedGroup load_group(const ContainerReader& reader, uint32_t group, BufferPool& pool) {
   StagedGroup g;
   g.group = group;
+  std::vector<uint8_t> stored = pool.take();
   try {
     const auto t0 = Clock::now();
-    std::vector<uint8_t> stored = reader.read_stored(group);
-    gauge.add(stored.size());
+    fill_counted(pool, stored, [&](std::vector<uint8_t>& b) { reader.read_stored_into(group, b); });
     g.read_ms = ms_since(t0);
     const ContainerHeader& h = reader.header();
     const uint64_t decoded = reader.entry(group).decoded_size;
@@ -42,20 +56,21 @@ StagedGroup load_group(const ContainerReader& reader, uint32_t group, ByteGauge&
       g.payload = std::move(stored);
     } else {
       const auto t1 = Clock::now();
+      g.payload = pool.take();
       try {
-        g.payload = stage1_decompress(h.stage1, stored, decoded);
+        fill_counted(pool, g.payload,
+                     [&](std::vector<uint8_t>& b) { stage1_decompress_into(h.stage1, stored, decoded, b); });
       } catch (const Stage1Error& e) {
-        gauge.sub(stored.size());
         throw FileError(reader.path(), describe_group(h, group) + ": " + e.what());
       }
-      gauge.add(g.payload.size());
-      gauge.sub(stored.size());
       g.decompress_ms = ms_since(t1);
     }
   } catch (...) {
-    g.payload.clear();
     g.error = std::current_exception();
+    pool.give(std::move(g.payload));
+    g.payload = {};
   }
+  pool.give(std::move(stored));  // a no-op when it became the payload
   return g;
 }
 
@@ -76,12 +91,12 @@ std::string load_error_text(const std::exception_ptr& e, const ContainerReader& 
 class Loaders {
 public:
   Loaders(const ContainerReader& reader, const PlaySchedule& schedule, uint64_t first, uint64_t loads,
-          uint32_t threads, bool go_on_after_error, StagingRing& ring, ByteGauge& gauge)
+          uint32_t threads, bool go_on_after_error, StagingRing& ring, BufferPool& pool, ByteGauge& gauge)
       : ring_(ring), gauge_(gauge), next_(first) {
     const ContainerReader* r = &reader;
     const PlaySchedule* s = &schedule;
     StagingRing* q = &ring;
-    ByteGauge* b = &gauge;
+    BufferPool* b = &pool;
     for (uint32_t i = 0; i < threads; ++i)
       threads_.emplace_back([this, r, s, q, b, loads, go_on_after_error] {
         for (;;) {
@@ -171,12 +186,13 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
   if (opt.render) renderer.emplace(ctx, scene);
 
   ByteGauge gauge;
+  BufferPool pool(gauge);  // outlives the loaders (declared before `pipe`)
   LoadPipeline pipe;
   auto start_loaders = [&](uint64_t first) {
     pipe.stop();
     pipe.ring = std::make_unique<StagingRing>(opt.ring_slots, first);
     pipe.loaders = std::make_unique<Loaders>(reader, schedule, first, loads, opt.loaders,
-                                             opt.on_error == OnError::Skip, *pipe.ring, gauge);
+                                             opt.on_error == OnError::Skip, *pipe.ring, pool, gauge);
     pipe.next_load = first;
   };
   if (threaded) start_loaders(0);
@@ -213,7 +229,7 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
         if (uint64_t(load) != pipe.next_load) start_loaders(uint64_t(load));  // a jump: load from there on
         if (!pipe.ring->take(pipe.next_load, g)) throw std::logic_error("player: the staging ring closed early");
       } else {
-        g = load_group(reader, schedule.load_group(uint64_t(load)), gauge);
+        g = load_group(reader, schedule.load_group(uint64_t(load)), pool);
       }
       ft.wait_ms = ms_since(tw);
       if (g.group != plan.group) throw std::logic_error("player: a load arrived out of order");
@@ -242,8 +258,7 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
         st.group_bytes += g.payload.size();
         st.stored_bytes += reader.entry(g.group).stored_size;
         ++st.uploads;
-        gauge.sub(g.payload.size());
-        g.payload = {};
+        pool.give(std::move(g.payload));
         if (threaded) pipe.ring->release(pipe.next_load++);
         shown_group = plan.group;
         failures_in_a_row = 0;
@@ -269,6 +284,7 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
   }
   st.total_ms = ms_since(start);
   pipe.stop();  // joins the loader threads, frees what they staged ahead
+  pool.free_all();
   st.peak_staging_bytes = gauge.peak();
   st.ring_high_water = pipe.high_water;
   st.staging_bytes_left = gauge.now();

@@ -60,7 +60,7 @@ uint64_t StagingRing::drop_all() {
   std::lock_guard lock(m_);
   uint64_t bytes = 0;
   for (Slot& s : slots_) {
-    bytes += s.group.payload.size();
+    bytes += s.group.payload.capacity();
     s.group = {};
     s.ready = false;
   }

@@ -35,7 +35,7 @@ public:
   void release(uint64_t n);
   void close();
   // After close() and once no loader can publish any more: frees every payload still staged (taken or
-  // not) and returns their bytes, so the caller can account for them.
+  // not) and returns their capacity in bytes, so the caller can account for them.
   uint64_t drop_all();
   // The most slots that were occupied (acquired and not yet released) at once.
   uint32_t high_water() const;

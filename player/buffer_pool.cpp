@@ -1,0 +1,36 @@
+#include "player/buffer_pool.h"
+
+#include <utility>
+
+namespace pvtc::player {
+
+std::vector<uint8_t> BufferPool::take() {
+  std::lock_guard lock(m_);
+  if (pooled_.empty()) return {};
+  std::vector<uint8_t> b = std::move(pooled_.back());
+  pooled_.pop_back();
+  return b;
+}
+
+void BufferPool::give(std::vector<uint8_t>&& buffer) {
+  if (buffer.capacity() == 0) return;
+  std::lock_guard lock(m_);
+  pooled_.push_back(std::move(buffer));
+}
+
+void BufferPool::grew(uint64_t capacity_before, const std::vector<uint8_t>& buffer) {
+  if (buffer.capacity() > capacity_before) gauge_.add(buffer.capacity() - capacity_before);
+}
+
+void BufferPool::discard(std::vector<uint8_t>&& buffer) {
+  gauge_.sub(buffer.capacity());
+  std::vector<uint8_t>().swap(buffer);
+}
+
+void BufferPool::free_all() {
+  std::lock_guard lock(m_);
+  for (auto& b : pooled_) gauge_.sub(b.capacity());
+  pooled_.clear();
+}
+
+}  // namespace pvtc::player
