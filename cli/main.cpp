@@ -1,11 +1,8 @@
 // pvtc: the command-line tool. Subcommands live in cli/cmd_*.cpp and register themselves.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <exception>
-#include <filesystem>
 #include <new>
-#include <thread>
 
 #include <CLI/CLI.hpp>
 
@@ -20,34 +17,7 @@ std::vector<Command>& command_registry() {
 }
 }  // namespace pvtc::cli
 
-namespace {
-
-#ifdef __SANITIZE_ADDRESS__
-// LeakSanitizer's check at exit ptrace-attaches every task listed in /proc/self/task. A thread that
-// pthread_join has already returned for can stay listed for a moment while the kernel finishes it, and
-// attaching to it crashes LeakSanitizer's tracer ("Tracer caught signal 11": 7 to 10 of 10 threaded
-// `pvtc play` runs right after the loaders were joined, none with 50 ms between). So sanitizer builds wait
-// until the number of tasks has held still for 20 ms, 0.5 s at most (docs/robustness.md).
-size_t task_count() {
-  std::error_code ec;
-  size_t n = 0;
-  std::filesystem::directory_iterator it("/proc/self/task", ec), end;
-  for (; !ec && it != end; it.increment(ec)) ++n;
-  return n;
-}
-
-void let_joined_threads_finish() {
-  size_t last = task_count();
-  for (int i = 0; i < 25; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    const size_t now = task_count();
-    if (now == last) return;
-    last = now;
-  }
-}
-#endif
-
-int run(int argc, char** argv) {
+int main(int argc, char** argv) {
   using namespace pvtc::cli;
   CLI::App app{"pvtc: animated volume compression (PVTC, E-PVTC), an OpenGL renderer and a bit-exact CPU "
                "reference to validate it.\nRun 'pvtc COMMAND --help' for a command's options.",
@@ -90,14 +60,4 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "pvtc: error: %s\n", e.what());
     return kInternal;
   }
-}
-
-}  // namespace
-
-int main(int argc, char** argv) {
-  const int rc = run(argc, argv);
-#ifdef __SANITIZE_ADDRESS__
-  let_joined_threads_finish();
-#endif
-  return rc;
 }
