@@ -155,17 +155,20 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_path, "Write the results as JSON");
   app.add_flag("--reference-only", ref_only, "Time the reference frame alone (no GL, nothing compared), for profiling");
   CLI11_PARSE(app, argc, argv);
+  // The benchmark's view of a volume: the --rotate and --tf given, a square image, unit spacing.
+  auto scene_of = [&](Extent3 extent, uint32_t image, uint32_t slice_count) {
+    reference::SceneParams p;
+    p.rotation_deg = {rotate[0], rotate[1], rotate[2]};
+    p.width = p.height = image;
+    p.slices = slice_count;
+    return reference::make_scene(extent, {}, reference::resolve_transfer_function(tf), p);
+  };
 
   if (ref_only) {
     const auto t = clock_type::now();
     const Group grp = make_group(dataset, {volume, volume, volume}, *parse_format(format_name));
     std::fprintf(stderr, "  generated and encoded %s %u^3 in %.1f s\n", dataset.c_str(), volume, seconds_since(t));
-    reference::SceneParams p;
-    p.rotation_deg = {rotate[0], rotate[1], rotate[2]};
-    p.width = p.height = size;
-    p.slices = slices;
-    const reference::Scene scene =
-        reference::make_scene(grp.extent, {}, reference::resolve_transfer_function(tf), p);
+    const reference::Scene scene = scene_of(grp.extent, size, slices);
     double decode_s = 0;
     const double ref_s = reference_only(grp, scene, reps, decode_s);
     std::printf("reference only: %u^3 %s, %u^2, %u slices: %.1f ms (texel decode %.1f ms, not included)\n", volume,
@@ -190,12 +193,7 @@ int main(int argc, char** argv) {
       groups.emplace(n, make_group(dataset, {n, n, n}, format));
       std::fprintf(stderr, "  generated and encoded %s %u^3 in %.1f s\n", dataset.c_str(), n, seconds_since(t));
     }
-    reference::SceneParams p;
-    p.rotation_deg = {rotate[0], rotate[1], rotate[2]};
-    p.width = p.height = img;
-    p.slices = sl;
-    const reference::Scene scene =
-        reference::make_scene({n, n, n}, {}, reference::resolve_transfer_function(tf), p);
+    const reference::Scene scene = scene_of({n, n, n}, img, sl);
     const Result r = run_case(ctx, groups.at(n), scene, reps, embree);
     const double cover = double(r.visible) / (double(img) * img);
     char emb[32] = "-";

@@ -38,7 +38,7 @@ function(pvtc_fuzz_target name)
 endfunction()
 
 pvtc_fuzz_target(container LIBS pvtc::container)
-pvtc_fuzz_target(nrrd LIBS pvtc::io ZLIB::ZLIB)
+pvtc_fuzz_target(nrrd SOURCES ${PROJECT_SOURCE_DIR}/tests/support/files.cpp LIBS pvtc::io ZLIB::ZLIB)
 pvtc_fuzz_target(nifti LIBS pvtc::io)
 pvtc_fuzz_target(raw LIBS pvtc::io)
 pvtc_fuzz_target(transfer_function LIBS pvtc::reference)

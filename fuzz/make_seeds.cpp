@@ -2,7 +2,6 @@
 // by the project's own writers (containers, NRRD) and its built-in data (transfer-function presets,
 // suites); NIfTI files are assembled field by field (io/fixtures_test.h), as the importer's tests do.
 // Everything is deterministic, so the seeds are regenerated instead of committed.
-#include <zlib.h>
 
 #include <cstdio>
 #include <cstring>
@@ -40,20 +39,6 @@ pvtc::Animation animation(pvtc::Extent3 e, uint32_t steps) {
 }
 
 std::vector<uint8_t> text_bytes(const std::string& s) { return {s.begin(), s.end()}; }
-
-std::vector<uint8_t> gzip(const std::vector<uint8_t>& in) {
-  std::vector<uint8_t> out(compressBound(uLong(in.size())) + 64);
-  z_stream z{};
-  deflateInit2(&z, Z_BEST_COMPRESSION, Z_DEFLATED, 31, 8, Z_DEFAULT_STRATEGY);  // 31: gzip framing
-  z.next_in = const_cast<uint8_t*>(in.data());
-  z.avail_in = uInt(in.size());
-  z.next_out = out.data();
-  z.avail_out = uInt(out.size());
-  deflate(&z, Z_FINISH);
-  out.resize(z.total_out);
-  deflateEnd(&z);
-  return out;
-}
 
 void containers(const fs::path& dir) {
   using pvtc::Format;
@@ -94,7 +79,7 @@ void nrrds(const fs::path& dir) {
   std::vector<uint8_t> body(2 * 3 * 4);
   for (size_t i = 0; i < body.size(); ++i) body[i] = uint8_t(i * 11);
   std::vector<uint8_t> gz_nrrd = text_bytes("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 3 4\nencoding: gzip\n\n");
-  std::vector<uint8_t> packed = gzip(body);
+  std::vector<uint8_t> packed = pvtc::test::gzip_bytes(body);
   gz_nrrd.insert(gz_nrrd.end(), packed.begin(), packed.end());
   write_bytes(dir / "attached-gzip.nrrd", gz_nrrd);
 }
@@ -107,7 +92,7 @@ void niftis(const fs::path& dir) {
   std::vector<uint8_t> data(24);
   for (size_t i = 0; i < data.size(); ++i) data[i] = uint8_t(i * 10);
   write_bytes(dir / "u8.nii", nifti1_file(u8, data));
-  write_bytes(dir / "u8.nii.gz", gzip(nifti1_file(u8, data)));
+  write_bytes(dir / "u8.nii.gz", pvtc::test::gzip_bytes(nifti1_file(u8, data)));
   NiftiFields i16 = u8;
   i16.dim[0] = 4, i16.dim[4] = 2, i16.datatype = 4, i16.bitpix = 16;  // DT_INT16, two steps
   i16.scl_slope = 0.5f, i16.scl_inter = -3;

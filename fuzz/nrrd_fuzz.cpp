@@ -8,6 +8,7 @@
 
 #include "fuzz/fuzz_support.h"
 #include "io/load.h"
+#include "tests/support/files.h"
 
 namespace {
 
@@ -16,18 +17,8 @@ void write_data_files() {
   std::vector<uint8_t> data(4096);
   for (size_t i = 0; i < data.size(); ++i) data[i] = uint8_t(i * 37 + (i >> 8));
   pvtc::fuzz::write_scratch("data.raw", data.data(), data.size());
-  uLongf gz_size = compressBound(uLong(data.size())) + 64;
-  std::vector<uint8_t> gz(gz_size);
-  // A gzip stream (windowBits 31), as teem writes and reads for "encoding: gzip".
-  z_stream z{};
-  deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 31, 8, Z_DEFAULT_STRATEGY);
-  z.next_in = data.data();
-  z.avail_in = uInt(data.size());
-  z.next_out = gz.data();
-  z.avail_out = uInt(gz.size());
-  deflate(&z, Z_FINISH);
-  gz.resize(z.total_out);
-  deflateEnd(&z);
+  // A gzip stream, as teem reads for "encoding: gzip".
+  const std::vector<uint8_t> gz = pvtc::test::gzip_bytes(data, Z_DEFAULT_COMPRESSION);
   pvtc::fuzz::write_scratch("data.raw.gz", gz.data(), gz.size());
 }
 

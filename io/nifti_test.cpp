@@ -1,7 +1,5 @@
 #include <catch2/catch.hpp>
 
-#include <zlib.h>
-
 #include "io/fixtures_test.h"
 #include "io/load.h"
 #include "tests/support/temp_dir.h"
@@ -14,10 +12,7 @@ using Catch::Matchers::Contains;
 namespace {
 
 void write_gzip(const std::filesystem::path& p, const std::vector<uint8_t>& bytes) {
-  gzFile f = gzopen(p.c_str(), "wb");
-  REQUIRE(f != nullptr);
-  REQUIRE(gzwrite(f, bytes.data(), unsigned(bytes.size())) == int(bytes.size()));
-  REQUIRE(gzclose(f) == Z_OK);
+  pvtc::test::write_bytes(p, pvtc::test::gzip_bytes(bytes));
 }
 
 // A 4D int16 image 3×2×2 × 3 steps: voxel value 100·t + i - 5, scaled by 2 and shifted by -1.

@@ -4,7 +4,6 @@
 #include <sstream>
 
 #include <bzlib.h>
-#include <zlib.h>
 
 #include "io/fixtures_test.h"
 #include "io/load.h"
@@ -16,21 +15,6 @@ using namespace pvtc::io::test;
 using Catch::Matchers::Contains;
 
 namespace {
-std::vector<uint8_t> gzip_of(const std::vector<uint8_t>& data) {
-  uLongf n = compressBound(uLong(data.size())) + 32;
-  std::vector<uint8_t> out(n);
-  z_stream z{};
-  REQUIRE(deflateInit2(&z, 9, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) == Z_OK);  // +16: gzip wrapper
-  z.next_in = const_cast<uint8_t*>(data.data());
-  z.avail_in = unsigned(data.size());
-  z.next_out = out.data();
-  z.avail_out = unsigned(out.size());
-  REQUIRE(deflate(&z, Z_FINISH) == Z_STREAM_END);
-  out.resize(z.total_out);
-  deflateEnd(&z);
-  return out;
-}
-
 std::vector<uint8_t> bzip2_of(const std::vector<uint8_t>& data) {
   std::vector<char> out(data.size() + data.size() / 100 + 600);
   unsigned n = unsigned(out.size());
@@ -220,7 +204,7 @@ TEST_CASE("a compressed NRRD's claim is held to what its data can decode to befo
     REQUIRE(a.step_count() == 2);
     for (size_t i = 0; i < voxels.size(); ++i) CHECK(a.steps[i / 24][i % 24] == float(voxels[i]));
   };
-  write_text_and_bytes(dir / "gz.nrrd", head + "gzip\n\n", gzip_of(voxels));
+  write_text_and_bytes(dir / "gz.nrrd", head + "gzip\n\n", pvtc::test::gzip_bytes(voxels));
   expect_voxels(dir / "gz.nrrd");
   write_text_and_bytes(dir / "bz.nrrd", head + "bzip2\n\n", bzip2_of(voxels));
   expect_voxels(dir / "bz.nrrd");
@@ -231,7 +215,7 @@ TEST_CASE("a compressed NRRD's claim is held to what its data can decode to befo
 
   const std::vector<uint8_t> zeros(1000);
   write_text_and_bytes(dir / "claim.nrrd",
-                       "NRRD0004\ntype: double\ndimension: 3\nsizes: 1024 1024 1024\nendian: little\nencoding: gzip\n\n", gzip_of(zeros));
+                       "NRRD0004\ntype: double\ndimension: 3\nsizes: 1024 1024 1024\nendian: little\nencoding: gzip\n\n", pvtc::test::gzip_bytes(zeros));
   CHECK_THAT(file_error_of([&] { load_float(dir / "claim.nrrd"); }),
              Contains("claim.nrrd") && Contains("8589934592 bytes") && Contains("stored bytes of gzip"));
   // bzip2 has no useful ratio bound: its streams are counted. 1000 zeros are not 1001 bytes.
@@ -244,7 +228,7 @@ TEST_CASE("a compressed NRRD's claim is held to what its data can decode to befo
   write_text_and_bytes(dir / "zrl.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 1 1\nencoding: zrl\n\n", {1, 2});
   CHECK_THAT(file_error_of([&] { load_float(dir / "zrl.nrrd"); }), Contains("zrl.nrrd") && Contains("'zrl' is not supported"));
   // Detached data are counted too: a 10-byte gzip data file cannot hold 100 MB.
-  pvtc::test::write_bytes(dir / "d.raw.gz", gzip_of(std::vector<uint8_t>(2)));
+  pvtc::test::write_bytes(dir / "d.raw.gz", pvtc::test::gzip_bytes(std::vector<uint8_t>(2)));
   write_text_and_bytes(dir / "d.nhdr",
                        "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1000 1000 100\nencoding: gzip\ndata file: d.raw.gz\n", {});
   CHECK_THAT(file_error_of([&] { load_float(dir / "d.nhdr"); }), Contains("d.nhdr") && Contains("100000000 bytes"));
@@ -252,7 +236,7 @@ TEST_CASE("a compressed NRRD's claim is held to what its data can decode to befo
   // Numbered data files ("data file: FORMAT MIN MAX STEP"), one step per file, counted file by file.
   for (int t = 0; t < 2; ++t)
     pvtc::test::write_bytes(dir / ("s" + std::to_string(t + 1) + ".gz"),
-                            gzip_of(std::vector<uint8_t>(voxels.begin() + t * 24, voxels.begin() + (t + 1) * 24)));
+                            pvtc::test::gzip_bytes(std::vector<uint8_t>(voxels.begin() + t * 24, voxels.begin() + (t + 1) * 24)));
   write_text_and_bytes(dir / "list.nhdr", head + "gzip\ndata file: s%d.gz 1 2 1\n", {});
   expect_voxels(dir / "list.nhdr");
   write_text_and_bytes(dir / "listclaim.nhdr",

@@ -2,7 +2,7 @@
 # plus the end-to-end tests of the command-line tool in tests/cli.
 add_library(pvtc_test_main STATIC main.cpp support/temp_dir.cpp support/files.cpp support/noisy_blob.cpp)
 target_include_directories(pvtc_test_main PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pvtc_test_main PUBLIC Catch2::Catch2)
+target_link_libraries(pvtc_test_main PUBLIC Catch2::Catch2 ZLIB::ZLIB)
 
 add_subdirectory(cli)
 add_subdirectory(fault)   # fault injection: full disk, killed writers, no GL driver

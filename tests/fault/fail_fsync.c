@@ -23,22 +23,22 @@ static int under_fault_dir(int fd) {
   return strncmp(path, dir, len) == 0 && (path[len] == '/' || path[len] == '\0');
 }
 
-int fsync(int fd) {
-  static int (*real)(int);
+/* ENOSPC for a file under the fault directory, else the real call `name` (looked up once in *real). */
+static int fail_or_call(int fd, int (**real)(int), const char* name) {
   if (under_fault_dir(fd)) {
     errno = ENOSPC;
     return -1;
   }
-  if (!real) real = (int (*)(int))dlsym(RTLD_NEXT, "fsync");
-  return real(fd);
+  if (!*real) *real = (int (*)(int))dlsym(RTLD_NEXT, name);
+  return (*real)(fd);
+}
+
+int fsync(int fd) {
+  static int (*real)(int);
+  return fail_or_call(fd, &real, "fsync");
 }
 
 int fdatasync(int fd) {
   static int (*real)(int);
-  if (under_fault_dir(fd)) {
-    errno = ENOSPC;
-    return -1;
-  }
-  if (!real) real = (int (*)(int))dlsym(RTLD_NEXT, "fdatasync");
-  return real(fd);
+  return fail_or_call(fd, &real, "fdatasync");
 }
