@@ -5,13 +5,14 @@
 #   frames:    raw, PVTC, E-PVTC, each with and without LZO (fast), on vortex 128³ and jet 104×129×129 at
 #              256×256 and on the vortex 256³ upscale at 512×512; serial and threaded; cold cache;
 #              slices = the volume's diagonal; FRAME_STEPS steps (llvmpipe renders slowly).
-#   data path: `pvtc play --no-render` (load + upload of every step), cold cache, 3 runs each, over the
-#              thesis's step counts (vortex 98, jet 150; 256³: PATH_STEPS_256).
+#   data path: `pvtc play --no-render` (load + upload of every step), cold cache, PATH_RUNS runs each, over
+#              the thesis's step counts (vortex 98, jet 150; 256³: PATH_STEPS_256), with cached reads after
+#              posix_fadvise(DONTNEED) and with direct reads (O_DIRECT).
 #   memory:    peak RSS of playing T and 4T steps (/usr/bin/time -v).
 # Usage: bench/play.sh PVTC_BINARY [RESULTS_DIR]
 #   env: FRAME_STEPS (default 12), FRAME_STEPS_256 (6), PATH_STEPS_VORTEX (98), PATH_STEPS_JET (150),
-#        PATH_STEPS_256 (30), DATASETS (default "vortex jet vortex256"), PARTS (default "frames path"; the
-#        memory runs go with "path" on vortex)
+#        PATH_STEPS_256 (30), PATH_RUNS (5), PATH_IO (default "cached direct"), DATASETS (default "vortex jet
+#        vortex256"), PARTS (default "frames path"; the memory runs go with "path" on vortex)
 # then:  /usr/bin/python3 bench/play_report.py RESULTS_DIR docs/bench-player.md docs/bench-player.png
 set -euo pipefail
 pvtc=$(realpath "$1")
@@ -20,6 +21,8 @@ frame_steps=${FRAME_STEPS:-12}
 frame_steps_256=${FRAME_STEPS_256:-6}
 datasets=${DATASETS:-vortex jet vortex256}
 parts=${PARTS:-frames path}
+path_io=${PATH_IO:-cached direct}
+path_runs=${PATH_RUNS:-5}
 mkdir -p "$results"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -45,7 +48,7 @@ encode_all() {  # encode_all NAME STEPS: NAME-STEPS-FORMAT-LZO.pvtc for every fo
   echo "cpus=$(nproc)"
   echo "cpu=$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
   echo "renderer=$("$pvtc" gpuinfo 2>/dev/null | sed -n 's/^renderer: *//p')"
-  echo "command=bench/play.sh $1 ${2:-} (FRAME_STEPS=$frame_steps FRAME_STEPS_256=$frame_steps_256 DATASETS='$datasets' PARTS='$parts')"
+  echo "command=bench/play.sh $1 ${2:-} (FRAME_STEPS=$frame_steps FRAME_STEPS_256=$frame_steps_256 PATH_RUNS=$path_runs PATH_IO='$path_io' DATASETS='$datasets' PARTS='$parts')"
 } > "$results/machine.txt"
 
 for d in $datasets; do
@@ -67,15 +70,19 @@ for d in $datasets; do
   # Data path over the thesis's step counts.
   n=${path_steps[$d]}
   encode_all "$d" "$n"
+  # The runs of one (pipeline, io) interleave the formats, so that a slow minute of the VM's disk
+  # hits every format alike instead of one.
   for p in serial threaded; do
-    for f in raw pvtc epvtc; do
-      for l in none fast; do
-        for r in 1 2 3; do
-          "$pvtc" play "$d-$n-$f-$l.pvtc" --no-render --cache cold --pipeline $p \
-            --json "$results/path-$d-$f-$l-$p-$r.json" > /dev/null
+    for io in $path_io; do
+      for r in $(seq "$path_runs"); do
+        for f in raw pvtc epvtc; do
+          for l in none fast; do
+            "$pvtc" play "$d-$n-$f-$l.pvtc" --no-render --cache cold --io $io --pipeline $p \
+              --json "$results/path-$d-$f-$l-$p-$io-$r.json" > /dev/null
+          done
         done
-        echo "path $d $f $l $p done (load $(cut -d' ' -f1 /proc/loadavg))" >&2
       done
+      echo "path $d $p $io done (load $(cut -d' ' -f1 /proc/loadavg))" >&2
     done
   done
   if [ "$d" = vortex ]; then

@@ -19,6 +19,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 FORMATS = ["raw", "pvtc", "epvtc"]
 LZO = ["none", "fast"]
 PIPES = ["serial", "threaded"]
+IOS = ["cached", "direct"]
+TARGETS = {"pvtc": 5.0, "epvtc": 2.5}  # issue 7: per-step data path, cold cache, no LZO, over raw
 SIZES = {"vortex": "128³", "jet": "104×129×129", "vortex256": "256³ (vortex upscale)"}
 
 
@@ -64,40 +66,76 @@ def frames_table(results, lines):
 
 
 def path_medians(results):
-    """(dataset, format, lzo, pipeline) -> (median ms per step, the median run's statistics)."""
+    """(dataset, format, lzo, pipeline, io) -> (median ms per step, the median run's statistics, runs)."""
     runs = {}
     for p in glob.glob(os.path.join(results, "path-*.json")):
-        m = re.match(r"path-(\w+)-(\w+)-(\w+)-(\w+)-(\d)\.json", os.path.basename(p))
+        m = re.match(r"path-(\w+)-(\w+)-(\w+)-(\w+)-(\w+)-(\d+)\.json", os.path.basename(p))
         if m:
             s = load(p)
-            runs.setdefault(m.groups()[:4], []).append((s["total_ms"] / s["steps"], s))
-    out = {}
-    for k, v in runs.items():
-        v.sort(key=lambda r: r[0])
-        out[k] = v[len(v) // 2]
-    return out
+            runs.setdefault(m.groups()[:5], []).append((s["total_ms"] / s["steps"], s))
+    return {k: median_run(v) for k, v in runs.items()}
+
+
+def median_run(v):
+    """(ms per step, statistics, runs) of the median run; the lower median for an even count."""
+    v = sorted(v, key=lambda r: r[0])
+    return (*v[(len(v) - 1) // 2], len(v))
+
+
+def with_prepare(results, key):
+    """The median over the runs of key of (prepare + total) ÷ T: the data path with the staging set-up."""
+    d, f, l, p, io = key
+    v = [(s["prepare_ms"] + s["total_ms"]) / s["steps"]
+         for s in map(load, glob.glob(os.path.join(results, f"path-{d}-{f}-{l}-{p}-{io}-*.json")))]
+    return statistics.median_low(v) if v else float("nan")
+
+
+
+def targets_table(results, med, lines):
+    """The issue's must-show: PVTC and E-PVTC over raw, no LZO, per data set, pipeline and read path; and
+    the same ratios with the staging set-up before the first frame (prepare_ms) counted in."""
+    lines += ["| data | pipeline | reads | raw ms/step | PVTC ms/step | PVTC ÷ raw (target 5×) | E-PVTC ms/step |"
+              " E-PVTC ÷ raw (target 2.5×) | with set-up: PVTC ÷ raw | E-PVTC ÷ raw |",
+              "|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for d in SIZES:
+        for p in PIPES:
+            for io in IOS:
+                if (d, "raw", "none", p, io) not in med:
+                    continue
+                raw = med[(d, "raw", "none", p, io)][0]
+                row = f"| {d} | {p} | {io} | {raw:.3f} |"
+                for f in ["pvtc", "epvtc"]:
+                    ms = med.get((d, f, "none", p, io), (float("nan"),))[0]
+                    verdict = "met" if raw / ms >= TARGETS[f] else "missed"
+                    row += f" {ms:.3f} | {raw / ms:.2f}× ({verdict}) |"
+                raw_set_up = with_prepare(results, (d, "raw", "none", p, io))
+                for f in ["pvtc", "epvtc"]:
+                    row += f" {raw_set_up / with_prepare(results, (d, f, 'none', p, io)):.2f}× |"
+                lines.append(row)
 
 
 def path_table(results, lines):
     med = path_medians(results)
-    lines += ["| data | steps | pipeline | format | LZO | MiB per step read | read ms/group | decompress ms/group |"
-              " upload ms/group | ms per step (median of 3) | speed-up vs raw, same LZO | vs raw without LZO |",
-              "|---|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+    lines += ["| data | steps | pipeline | reads | format | LZO | MiB per step read | read ms/group |"
+              " decompress ms/group | upload ms/group | ms per step (median) | runs | speed-up vs raw, same LZO |"
+              " vs raw without LZO |",
+              "|---|---:|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for d in datasets(results, "path"):
         for p in PIPES:
-            for f in FORMATS:
-                for l in LZO:
-                    if (d, f, l, p) not in med:
-                        continue
-                    ms, s = med[(d, f, l, p)]
-                    raw_same = med.get((d, "raw", l, p), (float("nan"),))[0]
-                    raw_none = med.get((d, "raw", "none", p), (float("nan"),))[0]
-                    upload = s["per_frame_ms"]["upload"] * s["frames"] / max(s["uploads"], 1)
-                    mib = s["stored_bytes"] / s["steps"] / 2**20
-                    lines.append(
-                        f"| {d} | {s['steps']} | {p} | {f} | {l} | {mib:.2f} | {s['per_upload_ms']['read']:.2f} | "
-                        f"{s['per_upload_ms']['decompress']:.2f} | {upload:.2f} | {ms:.2f} | "
-                        f"{raw_same / ms:.2f}× | {raw_none / ms:.2f}× |")
+            for io in IOS:
+                for f in FORMATS:
+                    for l in LZO:
+                        if (d, f, l, p, io) not in med:
+                            continue
+                        ms, s, n = med[(d, f, l, p, io)]
+                        raw_same = med.get((d, "raw", l, p, io), (float("nan"),))[0]
+                        raw_none = med.get((d, "raw", "none", p, io), (float("nan"),))[0]
+                        upload = s["per_frame_ms"]["upload"] * s["frames"] / max(s["uploads"], 1)
+                        mib = s["stored_bytes"] / s["steps"] / 2**20
+                        lines.append(
+                            f"| {d} | {s['steps']} | {p} | {io} | {f} | {l} | {mib:.2f} | "
+                            f"{s['per_upload_ms']['read']:.2f} | {s['per_upload_ms']['decompress']:.2f} | "
+                            f"{upload:.2f} | {ms:.3f} | {n} | {raw_same / ms:.2f}× | {raw_none / ms:.2f}× |")
     return med
 
 
@@ -147,15 +185,15 @@ def plot(results, med, out_png):
         labels, load_ms, up_ms = [], [], []
         for f in FORMATS:
             for l in LZO:
-                if (d, f, l, "threaded") in med:
-                    ms, s = med[(d, f, l, "threaded")]
+                if (d, f, l, "threaded", "direct") in med:
+                    ms, s, _ = med[(d, f, l, "threaded", "direct")]
                     up = s["per_frame_ms"]["upload"] * s["frames"] / s["steps"]
                     labels.append(f"{f}\n{'LZO' if l == 'fast' else '—'}")
                     up_ms.append(up)
                     load_ms.append(max(ms - up, 0.0))
         ax.bar(labels, load_ms, color=colours["load"], label="load (read + LZO), not hidden")
         ax.bar(labels, up_ms, bottom=load_ms, color=colours["upload"], label="upload")
-        ax.set_title(f"{d}: data path per step, cold cache")
+        ax.set_title(f"{d}: data path per step, direct reads")
         ax.set_ylabel("ms per step")
         if i == 0:
             ax.legend(fontsize=8)
@@ -172,7 +210,8 @@ def main():
              f"Machine: {m.get('cpus')}-core {m.get('cpu')}, {m.get('renderer')}; {m.get('date')}.",
              f"Command: `{m.get('command')}`, then `/usr/bin/python3 bench/play_report.py RESULTS "
              f"{out_md} {out_png}`. Load average after the run: {m.get('load_after', '?')}.", "",
-             "Every timing is one run on a shared VM: compare ratios within a table, not single rows across runs.",
+             "Frame timings are one run each, data-path timings the median of several runs, all on a shared VM:",
+             "compare ratios within a table, not single rows across runs.",
              "", f"![per-stage breakdown]({os.path.basename(out_png)})", "",
              "## Frames (cold cache, slices = the volume's diagonal)", "",
              "`pvtc play FILE --size V --cache cold --pipeline P --json s.json`; per-frame means in ms. load = read +",
@@ -180,8 +219,14 @@ def main():
              "stage ÷ frame time.", ""]
     frames_table(results, lines)
     lines += ["", "## The data path alone (cold cache): load + upload per step", "",
-              "`pvtc play FILE --no-render --cache cold --pipeline P --json s.json`, 3 runs, the median of total ÷ T.", ""]
-    med = path_table(results, lines)
+              "`pvtc play FILE --no-render --cache cold --io IO --pipeline P --json s.json`; the median run of",
+              "total ÷ T. Reads: cached = through the page cache after posix_fadvise(DONTNEED); direct = O_DIRECT.",
+              "The runs of one pipeline and read path take the formats in turn.", ""]
+    body = []
+    med = path_table(results, body)
+    lines += ["Against the targets (no LZO):", ""]
+    targets_table(results, med, lines)
+    lines += ["", "Every run:", ""] + body
     lines += ["", "## Peak resident memory, T against 4T steps (vortex 128³, LZO fast)", "",
               "`/usr/bin/time -v pvtc play FILE --size 64x64 --slices 32` (threaded, 2 loaders, ring of 4).", ""]
     rss_table(results, lines)

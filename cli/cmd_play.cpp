@@ -31,7 +31,8 @@ constexpr const char* kControls =
     "T next transfer function, R reset the view, Esc/Q quit\n";
 
 struct Args {
-  std::string input, size = "256x256", tf = "vorticity", pipeline = "threaded", cache = "warm", json;
+  std::string input, size = "256x256", tf = "vorticity", pipeline = "threaded", cache = "warm", io = "cached";
+  std::string json;
   std::string window = "auto", on_error = "stop", screenshot;
   uint64_t frames = 0, screenshot_frame = 0;
   bool loop = false, no_render = false;
@@ -92,6 +93,11 @@ std::function<int()> setup(CLI::App& app) {
                  "cold: drop the file from the OS cache first (posix_fadvise DONTNEED; checked with mincore); warm: leave it")
       ->capture_default_str()
       ->check(CLI::IsMember({"cold", "warm"}));
+  app.add_option("--io", a->io,
+                 "How groups are read: cached, through the OS page cache; direct, with O_DIRECT (every read comes from "
+                 "the disk and fills no cache, whatever --cache says; the file system must support it)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"cached", "direct"}));
   app.add_flag("--no-render", a->no_render, "Time the data path alone: load and upload every group, render nothing");
   app.add_option("--json", a->json, "Write the statistics, every frame's timings included, as JSON to this file");
   app.add_option("--device", a->device, "EGL device index (pvtc gpuinfo --list); -1: Mesa's surfaceless platform")
@@ -123,6 +129,7 @@ std::function<int()> setup(CLI::App& app) {
     opt.tf = reference::resolve_transfer_function(a->tf);
     opt.pipeline = a->pipeline == "serial" ? player::Pipeline::Serial : player::Pipeline::Threaded;
     opt.cache = a->cache == "cold" ? player::CacheMode::Cold : player::CacheMode::Warm;
+    opt.io = a->io == "direct" ? IoMode::Direct : IoMode::Cached;
     opt.loaders = a->loaders;
     opt.ring_slots = a->ring;
     opt.render = !a->no_render;

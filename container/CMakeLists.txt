@@ -4,5 +4,5 @@ pvtc_add_library(container
   PUBLIC_DEPS pvtc::codec pvtc::util
   PRIVATE_DEPS PkgConfig::LZO2 PkgConfig::XXHASH TBB::tbb)
 pvtc_add_tests(container_tests
-  SOURCES container_test.cpp bad_input_test.cpp byte_flip_test.cpp dds_test.cpp
+  SOURCES container_test.cpp bad_input_test.cpp byte_flip_test.cpp direct_read_test.cpp dds_test.cpp
   LIBS pvtc::container TBB::tbb OpenImageIO::OpenImageIO)

@@ -62,10 +62,20 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
+// How a reader reads the groups' stored bytes. Cached: through the OS page cache. Direct: with O_DIRECT,
+// whole aligned blocks straight from the disk into an aligned buffer; the page cache is neither filled
+// nor consulted, so every read is a cold read of just the bytes asked for (SPEC §10's other cold-cache
+// method, and what a player streaming more than memory needs so as not to evict everything else). The
+// header and the index are read through the cache either way.
+enum class IoMode : uint8_t { Cached = 0, Direct = 1 };
+std::string_view to_string(IoMode m);  // "cached", "direct"
+
 class ContainerReader {
 public:
   // Validates the header and the index against the file's length; throws FileError naming the problem.
-  static ContainerReader open(const std::filesystem::path& path);
+  // With IoMode::Direct, UnsupportedError where the file system does not do direct reads (tmpfs before
+  // Linux 6.6).
+  static ContainerReader open(const std::filesystem::path& path, IoMode io = IoMode::Cached);
   ContainerReader(ContainerReader&&) noexcept;
   ContainerReader& operator=(ContainerReader&&) noexcept;
   ~ContainerReader();
@@ -75,12 +85,17 @@ public:
   uint32_t group_count() const;
   const GroupEntry& entry(uint32_t group) const;
   uint64_t file_size() const;
+  IoMode io() const;
+  // The largest buffer read_stored_into() resizes to, over every group (direct reads' alignment included).
+  uint64_t read_buffer_bytes() const;
 
   // The stored bytes of a group, checksum verified (FileError naming the group on mismatch).
   std::vector<uint8_t> read_stored(uint32_t group) const;
-  // The same into `bytes`, resized to the stored size: a caller that recycles its buffers (the player)
-  // keeps their memory instead of allocating and faulting in a new one per group.
-  void read_stored_into(uint32_t group, std::vector<uint8_t>& bytes) const;
+  // The same into `buffer`, grown as needed, returning where in it the stored bytes lie: all of it when
+  // cached; with IoMode::Direct a span inside it (the read covers whole aligned blocks). A caller that
+  // recycles its buffers (the player) keeps their memory instead of allocating and faulting in a new one
+  // per group.
+  std::span<const uint8_t> read_stored_into(uint32_t group, std::vector<uint8_t>& buffer) const;
   // The decoded payload of a group: read, verified, stage-1 decompressed (safe decoder), size checked.
   std::vector<uint8_t> read_group(uint32_t group) const;
 

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -26,15 +27,41 @@ std::string describe_group(const ContainerHeader& h, uint32_t group) {
   return s + " (steps " + std::to_string(first) + "-" + std::to_string(last) + ")";
 }
 
+std::string_view to_string(IoMode m) { return m == IoMode::Direct ? "direct" : "cached"; }
+
 struct ContainerReader::Impl {
   std::filesystem::path path;
   int fd = -1;
+  int direct_fd = -1;         // IoMode::Direct: the same file opened with O_DIRECT
+  uint64_t offset_align = 1;  // Direct: what file offsets and lengths must be multiples of
+  uint64_t memory_align = 1;  // Direct: what the buffer's address must be a multiple of
   uint64_t size = 0;
   ContainerHeader header;
   std::vector<GroupEntry> entries;
 
   ~Impl() {
     if (fd >= 0) ::close(fd);
+    if (direct_fd >= 0) ::close(direct_fd);
+  }
+
+  [[noreturn]] void unsupported() const {
+    throw UnsupportedError(path.string() + ": direct reads (O_DIRECT) are not supported by the file system it is on");
+  }
+
+  // Opens direct_fd and learns the alignments from statx (STATX_DIOALIGN, Linux 6.1); a kernel or file
+  // system that does not report them gets 4096, which covers every common block size.
+  void open_direct() {
+    struct statx sx {};
+    if (::statx(fd, "", AT_EMPTY_PATH, STATX_DIOALIGN, &sx) == 0 && (sx.stx_mask & STATX_DIOALIGN)) {
+      if (sx.stx_dio_offset_align == 0) unsupported();
+      offset_align = sx.stx_dio_offset_align;
+      memory_align = sx.stx_dio_mem_align;
+    } else {
+      offset_align = memory_align = 4096;
+    }
+    direct_fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_DIRECT);
+    if (direct_fd < 0 && errno == EINVAL) unsupported();
+    if (direct_fd < 0) fail(std::string("cannot open for direct reads: ") + std::strerror(errno));
   }
 
   [[noreturn]] void fail(const std::string& problem) const { throw FileError(path, problem); }
@@ -51,6 +78,29 @@ struct ContainerReader::Impl {
       n -= uint64_t(r);
     }
   }
+
+  // The n bytes at offset through direct_fd: the aligned blocks around them are read into `buffer`
+  // (grown to hold them and the slack that aligns its address); returns where the n bytes lie. The last
+  // block may run past the end of the file, where the kernel's short read is expected.
+  std::span<const uint8_t> read_direct(uint64_t offset, uint64_t n, std::vector<uint8_t>& buffer,
+                                       const std::string& what) const {
+    const uint64_t first = offset / offset_align * offset_align;
+    const uint64_t last = (offset + n + offset_align - 1) / offset_align * offset_align;
+    buffer.resize(last - first + memory_align);
+    const uint64_t at = (memory_align - reinterpret_cast<uintptr_t>(buffer.data()) % memory_align) % memory_align;
+    uint8_t* dst = buffer.data() + at;
+    const uint64_t need = offset + n - first;
+    for (uint64_t got = 0; got < need;) {
+      ssize_t r = ::pread(direct_fd, dst + got, last - first - got, off_t(first + got));
+      if (r < 0 && errno == EINTR) continue;
+      if (r < 0) fail("cannot read " + what + " (direct): " + std::strerror(errno));
+      got += uint64_t(r);
+      // The kernel stops a direct read short only at the end of the file, so short of `need` it ended early.
+      if (r == 0 || (got < need && got % offset_align != 0))
+        fail("cannot read " + what + ": the file ended early (was it truncated while open?)");
+    }
+    return {dst + (offset - first), n};
+  }
 };
 
 ContainerReader::ContainerReader(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -58,7 +108,7 @@ ContainerReader::ContainerReader(ContainerReader&&) noexcept = default;
 ContainerReader& ContainerReader::operator=(ContainerReader&&) noexcept = default;
 ContainerReader::~ContainerReader() = default;
 
-ContainerReader ContainerReader::open(const std::filesystem::path& path) {
+ContainerReader ContainerReader::open(const std::filesystem::path& path, IoMode io) {
   auto r = std::make_unique<Impl>();
   r->path = path;
   r->fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -128,6 +178,7 @@ ContainerReader ContainerReader::open(const std::filesystem::path& path) {
   }
   if (expected_offset != r->size)
     r->fail(std::to_string(r->size - expected_offset) + " bytes after the last group are not part of any group");
+  if (io == IoMode::Direct) r->open_direct();
   return ContainerReader(std::move(r));
 }
 
@@ -135,6 +186,16 @@ const ContainerHeader& ContainerReader::header() const { return impl_->header; }
 const std::filesystem::path& ContainerReader::path() const { return impl_->path; }
 uint32_t ContainerReader::group_count() const { return uint32_t(impl_->entries.size()); }
 uint64_t ContainerReader::file_size() const { return impl_->size; }
+IoMode ContainerReader::io() const { return impl_->direct_fd >= 0 ? IoMode::Direct : IoMode::Cached; }
+
+uint64_t ContainerReader::read_buffer_bytes() const {
+  uint64_t most = 0;
+  for (const GroupEntry& e : impl_->entries) most = std::max(most, e.stored_size);
+  if (impl_->direct_fd < 0) return most;
+  // read_direct's span: from the block holding the first byte to the end of the block holding the last.
+  const uint64_t a = impl_->offset_align;
+  return (most + 2 * (a - 1)) / a * a + impl_->memory_align;
+}
 
 const GroupEntry& ContainerReader::entry(uint32_t group) const {
   if (group >= impl_->entries.size())
@@ -144,17 +205,25 @@ const GroupEntry& ContainerReader::entry(uint32_t group) const {
 }
 
 std::vector<uint8_t> ContainerReader::read_stored(uint32_t group) const {
-  std::vector<uint8_t> bytes;
-  read_stored_into(group, bytes);
-  return bytes;
+  std::vector<uint8_t> buffer;
+  const std::span<const uint8_t> bytes = read_stored_into(group, buffer);
+  if (bytes.size() == buffer.size()) return buffer;
+  return {bytes.begin(), bytes.end()};
 }
 
-void ContainerReader::read_stored_into(uint32_t group, std::vector<uint8_t>& bytes) const {
+std::span<const uint8_t> ContainerReader::read_stored_into(uint32_t group, std::vector<uint8_t>& buffer) const {
   const GroupEntry& e = entry(group);
-  bytes.resize(e.stored_size);
-  impl_->read_at(e.offset, bytes.data(), bytes.size(), describe_group(impl_->header, group));
-  if (cl::checksum(bytes) != e.checksum)
-    impl_->fail(describe_group(impl_->header, group) + ": checksum mismatch (its stored bytes are damaged)");
+  const std::string what = describe_group(impl_->header, group);
+  std::span<const uint8_t> bytes;
+  if (impl_->direct_fd >= 0) {
+    bytes = impl_->read_direct(e.offset, e.stored_size, buffer, what);
+  } else {
+    buffer.resize(e.stored_size);
+    impl_->read_at(e.offset, buffer.data(), buffer.size(), what);
+    bytes = buffer;
+  }
+  if (cl::checksum(bytes) != e.checksum) impl_->fail(what + ": checksum mismatch (its stored bytes are damaged)");
+  return bytes;
 }
 
 std::vector<uint8_t> ContainerReader::read_group(uint32_t group) const {

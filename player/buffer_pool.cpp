@@ -4,6 +4,14 @@
 
 namespace pvtc::player {
 
+void BufferPool::reserve(uint32_t count, uint64_t bytes) {
+  for (uint32_t i = 0; i < count; ++i) {
+    std::vector<uint8_t> b(bytes);  // value-initialised: every page written
+    gauge_.add(b.capacity());
+    give(std::move(b));
+  }
+}
+
 std::vector<uint8_t> BufferPool::take() {
   std::lock_guard lock(m_);
   if (pooled_.empty()) return {};

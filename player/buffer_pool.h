@@ -21,6 +21,10 @@ public:
   BufferPool(const BufferPool&) = delete;
   BufferPool& operator=(const BufferPool&) = delete;
 
+  // Pools `count` buffers of `bytes` bytes, each written once so that its pages are faulted in now and
+  // not while the play is timed: on this project's VM a first touch costs 11–15 µs per 4 KiB page, so a
+  // fresh 2 MiB buffer took 7.5 ms, eight times the direct read that fills it (docs/player.md).
+  void reserve(uint32_t count, uint64_t bytes);
   // A pooled buffer (of any size, to be resized by the caller), or an empty one.
   std::vector<uint8_t> take();
   void give(std::vector<uint8_t>&& buffer);

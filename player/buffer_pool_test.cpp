@@ -47,3 +47,24 @@ TEST_CASE("the buffer pool hands back what it was given and counts every buffer'
   }
   CHECK(gauge.now() == 0);  // the destructor freed the pooled 32-byte buffer
 }
+
+TEST_CASE("reserved buffers are pooled at their full size and counted from the start", "[player]") {
+  ByteGauge gauge;
+  BufferPool pool(gauge);
+  pool.reserve(3, 4096);
+  CHECK(gauge.now() >= 3 * 4096);
+  const uint64_t held = gauge.now();
+  std::vector<std::vector<uint8_t>> taken;
+  for (int i = 0; i < 3; ++i) {
+    std::vector<uint8_t> b = pool.take();
+    CHECK(b.size() == 4096);
+    const uint64_t before = b.capacity();
+    b.resize(4000);  // a group no larger than reserved costs nothing more
+    pool.grew(before, b);
+    taken.push_back(std::move(b));
+  }
+  CHECK(gauge.now() == held);
+  CHECK(pool.take().capacity() == 0);  // exactly three were made
+  for (auto& b : taken) pool.discard(std::move(b));
+  CHECK(gauge.now() == 0);
+}

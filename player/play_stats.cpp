@@ -52,6 +52,7 @@ std::string PlayStats::to_json() const {
   j["viewport"] = {width, height};
   j["slices"] = slices;
   j["cache"] = {{"mode", cache}, {"resident_before", cache_resident_before}, {"resident_after", cache_resident_after}};
+  j["io"] = io;
   j["frames"] = frames;
   j["uploads"] = uploads;
   j["group_bytes"] = group_bytes;
@@ -61,6 +62,7 @@ std::string PlayStats::to_json() const {
   j["skipped_groups"] = skipped_groups;
   j["skipped_frames"] = skipped_frames;
   j["staging_bytes_left"] = staging_bytes_left;
+  j["prepare_ms"] = prepare_ms;
   j["total_ms"] = total_ms;
   j["fps"] = {{"mean", s.mean_fps}, {"median", s.median_fps}, {"worst", s.worst_fps}};
   const double u = uploads ? double(uploads) : 1.0;
@@ -82,17 +84,17 @@ std::string PlayStats::to_text() const {
   const StageSummary s = summary();
   char buf[1024];
   std::snprintf(buf, sizeof buf,
-                "%s: %s %s, %s x %u steps, %s pipeline, cache %s, %s\n"
+                "%s: %s %s, %s x %u steps, %s pipeline, cache %s, %s reads, %s\n"
                 "  %llu frames (%llu uploads) in %.1f ms: fps mean %.2f, median %.2f, worst %.2f\n"
                 "  per frame: load %.2f ms, wait %.2f ms, upload %.2f ms, render %.2f ms, frame %.2f ms\n"
                 "  per upload: read %.2f ms, decompress %.2f ms; slowest stage %s, pipeline efficiency %.2f\n"
-                "  peak staging %.1f MiB (ring high water %u of %u slots)\n",
+                "  peak staging %.1f MiB (ring high water %u of %u slots), prepared in %.1f ms\n",
                 file.c_str(), format.c_str(), stage1.c_str(), extent.c_str(), steps, pipeline.c_str(), cache.c_str(),
-                renderer.c_str(), (unsigned long long)frames, (unsigned long long)uploads, total_ms, s.mean_fps,
-                s.median_fps, s.worst_fps, s.load_ms, s.wait_ms, s.upload_ms, s.render_ms, s.frame_ms,
+                io.c_str(), renderer.c_str(), (unsigned long long)frames, (unsigned long long)uploads, total_ms,
+                s.mean_fps, s.median_fps, s.worst_fps, s.load_ms, s.wait_ms, s.upload_ms, s.render_ms, s.frame_ms,
                 uploads ? read_ms / double(uploads) : 0.0, uploads ? decompress_ms / double(uploads) : 0.0,
                 s.slowest.c_str(), s.efficiency, double(peak_staging_bytes) / (1024.0 * 1024.0), ring_high_water,
-                ring_slots);
+                ring_slots, prepare_ms);
   std::string out = buf;
   if (skipped_groups) {
     std::snprintf(buf, sizeof buf, "  skipped %llu damaged group loads (%llu frames not rendered)\n",

@@ -33,7 +33,7 @@ struct StageSummary {
 };
 
 struct PlayStats {
-  std::string file, format, stage1, pipeline, renderer, cache;
+  std::string file, format, stage1, pipeline, renderer, cache, io;
   std::string extent;
   uint32_t steps = 0, groups = 0, loaders = 0, ring_slots = 0;
   uint32_t width = 0, height = 0, slices = 0;
@@ -43,6 +43,7 @@ struct PlayStats {
   uint64_t group_bytes = 0, stored_bytes = 0;    // decoded and stored bytes of all uploads
   uint64_t peak_staging_bytes = 0;               // decoded + stored group bytes held at once, all threads
   uint32_t ring_high_water = 0;                  // most ring slots occupied at once
+  double prepare_ms = 0;                         // before the first frame: staging buffers made and faulted in
   double total_ms = 0;                           // from the first frame's start to the last frame's end
   double read_ms = 0, decompress_ms = 0;         // sums over the uploads
   // --on-error skip: the groups that could not be played (each once per time it was needed) and the frames

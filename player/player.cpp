@@ -11,12 +11,12 @@
 #include "container/stage1.h"
 #include "gpu/gl.h"
 #include "gpu/gl_error.h"
+#include "gpu/slice_renderer.h"
 #include "player/buffer_pool.h"
 #include "player/byte_gauge.h"
 #include "player/page_cache.h"
 #include "player/play_schedule.h"
 #include "player/staging_ring.h"
-#include "gpu/slice_renderer.h"
 #include "util/error.h"
 
 namespace pvtc::player {
@@ -48,18 +48,22 @@ StagedGroup load_group(const ContainerReader& reader, uint32_t group, BufferPool
   std::vector<uint8_t> stored = pool.take();
   try {
     const auto t0 = Clock::now();
-    fill_counted(pool, stored, [&](std::vector<uint8_t>& b) { reader.read_stored_into(group, b); });
+    std::span<const uint8_t> bytes;
+    fill_counted(pool, stored, [&](std::vector<uint8_t>& b) { bytes = reader.read_stored_into(group, b); });
     g.read_ms = ms_since(t0);
     const ContainerHeader& h = reader.header();
     const uint64_t decoded = reader.entry(group).decoded_size;
     if (h.stage1 == Stage1::None) {
-      g.payload = std::move(stored);
+      g.payload_at = uint64_t(bytes.data() - stored.data());
+      g.payload_size = bytes.size();
+      g.payload = std::move(stored);  // moving keeps the buffer, so payload_at still holds
     } else {
       const auto t1 = Clock::now();
       g.payload = pool.take();
       try {
         fill_counted(pool, g.payload,
-                     [&](std::vector<uint8_t>& b) { stage1_decompress_into(h.stage1, stored, decoded, b); });
+                     [&](std::vector<uint8_t>& b) { stage1_decompress_into(h.stage1, bytes, decoded, b); });
+        g.payload_size = g.payload.size();
       } catch (const Stage1Error& e) {
         throw FileError(reader.path(), describe_group(h, group) + ": " + e.what());
       }
@@ -144,12 +148,13 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
   PlayStats st;
   st.file = file.string();
   st.cache = opt.cache == CacheMode::Cold ? "cold" : "warm";
+  st.io = std::string(to_string(opt.io));
   if (opt.cache == CacheMode::Cold) {
     const CacheDrop d = drop_file_cache(file);
     st.cache_resident_before = d.resident_before;
     st.cache_resident_after = d.resident_after;
   }
-  const ContainerReader reader = ContainerReader::open(file);
+  const ContainerReader reader = ContainerReader::open(file, opt.io);
   const ContainerHeader& h = reader.header();
   const PlaySchedule schedule(h.format, h.steps);
   const uint64_t frames = opt.loop ? UINT64_MAX : (opt.frames ? opt.frames : h.steps);
@@ -185,8 +190,16 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
   std::optional<gpu::SliceRenderer> renderer;
   if (opt.render) renderer.emplace(ctx, scene);
 
+  // Every staging buffer the play can hold at once, faulted in before the clock starts: a ring slot's
+  // payload each, and a loader's stored bytes while it decompresses (serial: one of each).
+  const auto prepare = Clock::now();
   ByteGauge gauge;
   BufferPool pool(gauge);  // outlives the loaders (declared before `pipe`)
+  const bool lzo = h.stage1 != Stage1::None;
+  const uint32_t buffers = threaded ? opt.ring_slots + (lzo ? opt.loaders : 0) : (lzo ? 2 : 1);
+  pool.reserve(std::min(buffers, 2 * reader.group_count()),
+               std::max(reader.read_buffer_bytes(), lzo ? *group_bytes(h.format, h.extent) : 0));
+  st.prepare_ms = ms_since(prepare);
   LoadPipeline pipe;
   auto start_loaders = [&](uint64_t first) {
     pipe.stop();
@@ -247,7 +260,7 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
                                              " loads failed, the latest with " + what);
       } else {
         const auto tu = Clock::now();
-        texture.upload(g.payload);  // copies into a PBO: the staging buffer is free after this call
+        texture.upload(g.bytes());  // copies into a PBO: the staging buffer is free after this call
         PVTC_GL(glFinish());
         ft.upload_ms = ms_since(tu);
         ft.uploaded = true;
@@ -255,7 +268,7 @@ PlayStats play(gpu::GlContext& ctx, const std::filesystem::path& file, const Pla
         ft.decompress_ms = g.decompress_ms;
         st.read_ms += g.read_ms;
         st.decompress_ms += g.decompress_ms;
-        st.group_bytes += g.payload.size();
+        st.group_bytes += g.payload_size;
         st.stored_bytes += reader.entry(g.group).stored_size;
         ++st.uploads;
         pool.give(std::move(g.payload));

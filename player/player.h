@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "container/container.h"
 #include "gpu/context.h"
 #include "gpu/slice_renderer.h"
 #include "gpu/volume_texture.h"
@@ -51,6 +52,7 @@ struct PlayOptions {
   reference::TransferFunction tf;  // empty points: the "vorticity" preset
   Pipeline pipeline = Pipeline::Threaded;
   CacheMode cache = CacheMode::Warm;
+  IoMode io = IoMode::Cached;     // Direct: groups read with O_DIRECT, every read cold (container.h)
   uint32_t loaders = 2;           // threaded: loader threads
   uint32_t ring_slots = 4;        // threaded: decoded groups staged at most
   bool render = true;             // false: the data path alone (load + upload)

@@ -11,10 +11,10 @@
 
 #include "container/container.h"
 #include "gpu/slice_renderer.h"
+#include "player/page_cache.h"
 #include "player/play_schedule.h"
 #include "player/player.h"
 #include "player/random_container_test.h"
-#include "gpu/slice_renderer.h"
 #include "tests/support/files.h"
 #include "tests/support/temp_dir.h"
 #include "util/error.h"
@@ -53,31 +53,62 @@ TEST_CASE("every group uploaded is the group in the file, every frame the step i
   const uint32_t steps = 7;
   for (Format f : {Format::Raw, Format::PVTC, Format::EPVTC})
     for (Stage1 s1 : {Stage1::None, Stage1::Lzo1x1})
-      for (Pipeline p : {Pipeline::Serial, Pipeline::Threaded}) {
-        const auto path = dir / (std::string(to_string(f)) + "-" + std::string(to_string(s1)) + ".pvtc");
-        if (!std::filesystem::exists(path)) write_container(path, f, s1, e, steps);
-        const ContainerReader reader = ContainerReader::open(path);
-        std::map<uint32_t, uint64_t> want;
-        for (uint32_t g = 0; g < reader.group_count(); ++g) want[g] = xxh3(reader.read_group(g));
+      for (Pipeline p : {Pipeline::Serial, Pipeline::Threaded})
+        for (IoMode io : {IoMode::Cached, IoMode::Direct}) {
+          const auto path = dir / (std::string(to_string(f)) + "-" + std::string(to_string(s1)) + ".pvtc");
+          if (!std::filesystem::exists(path)) write_container(path, f, s1, e, steps);
+          const ContainerReader reader = ContainerReader::open(path);
+          std::map<uint32_t, uint64_t> want;
+          for (uint32_t g = 0; g < reader.group_count(); ++g) want[g] = xxh3(reader.read_group(g));
 
-        PlayOptions o = small_options(p);
-        o.frames = 2 * steps + 1;  // wraps around: the first group is uploaded again
-        std::vector<uint32_t> uploaded, played;
-        o.on_upload = [&](uint32_t g, const gpu::GroupTexture& t) {
-          uploaded.push_back(g);
-          CHECK(xxh3(t.read_back()) == want[g]);
-        };
-        o.on_frame = [&](const FrameTiming& ft, const gpu::SliceRenderer*) { played.push_back(ft.step); };
-        INFO(path.filename().string() << (p == Pipeline::Serial ? " serial" : " threaded"));
-        const PlayStats st = play(context(), path, o);
-        CHECK(st.frames == o.frames);
-        REQUIRE(played.size() == o.frames);
-        for (uint64_t i = 0; i < o.frames; ++i) CHECK(played[i] == i % steps);
-        const PlaySchedule sched(f, steps);
-        REQUIRE(uploaded.size() == sched.loads_for(o.frames));
-        for (size_t n = 0; n < uploaded.size(); ++n) CHECK(uploaded[n] == sched.load_group(n));
-        CHECK(st.uploads == uploaded.size());
-      }
+          PlayOptions o = small_options(p);
+          o.io = io;
+          o.frames = 2 * steps + 1;  // wraps around: the first group is uploaded again
+          std::vector<uint32_t> uploaded, played;
+          o.on_upload = [&](uint32_t g, const gpu::GroupTexture& t) {
+            uploaded.push_back(g);
+            CHECK(xxh3(t.read_back()) == want[g]);
+          };
+          o.on_frame = [&](const FrameTiming& ft, const gpu::SliceRenderer*) { played.push_back(ft.step); };
+          INFO(path.filename().string() << (p == Pipeline::Serial ? " serial " : " threaded ") << to_string(io));
+          const PlayStats st = play(context(), path, o);
+          CHECK(st.frames == o.frames);
+          REQUIRE(played.size() == o.frames);
+          for (uint64_t i = 0; i < o.frames; ++i) CHECK(played[i] == i % steps);
+          const PlaySchedule sched(f, steps);
+          REQUIRE(uploaded.size() == sched.loads_for(o.frames));
+          for (size_t n = 0; n < uploaded.size(); ++n) CHECK(uploaded[n] == sched.load_group(n));
+          CHECK(st.uploads == uploaded.size());
+        }
+}
+
+TEST_CASE("a direct play reads around the page cache, a cached one through it", "[player][gl]") {
+  test::TempDir dir;
+  const auto path = dir / "big.pvtc";
+  write_container(path, Format::Raw, Stage1::None, {64, 64, 64}, 8);  // 2 MiB in 256 KiB groups
+  for (IoMode io : {IoMode::Direct, IoMode::Cached}) {
+    INFO(to_string(io));
+    PlayOptions o = small_options(Pipeline::Threaded);
+    o.render = false;
+    o.io = io;
+    o.cache = CacheMode::Cold;
+    PlayStats st;
+    try {
+      st = play(context(), path, o);
+    } catch (const UnsupportedError& e) {  // a file system without O_DIRECT (tmpfs before Linux 6.6)
+      REQUIRE_THAT(e.what(), Catch::Contains("not supported by the file system"));
+      WARN("not checked here: " << e.what());
+      continue;
+    }
+    CHECK(st.io == to_string(io));
+    if (st.cache_resident_after > 0.01) {  // tmpfs, say: its pages are the file and never dropped
+      WARN("not checked here: the page cache kept the file after DONTNEED");
+      continue;
+    }
+    // Direct: only the header and index pages went through the cache.
+    if (io == IoMode::Direct) CHECK(resident_fraction(path) < 0.01);
+    if (io == IoMode::Cached) CHECK(resident_fraction(path) > 0.99);
+  }
 }
 
 TEST_CASE("staging memory is bounded by the ring, not by the number of steps", "[player][gl]") {

@@ -8,16 +8,21 @@
 #include <cstdint>
 #include <exception>
 #include <mutex>
+#include <span>
 #include <vector>
 
 namespace pvtc::player {
 
-// One loaded group: its payload, or the error that loading it raised.
+// One loaded group: its payload, or the error that loading it raised. The payload's bytes lie at
+// payload_at in the buffer (not at 0 after a direct read of whole aligned blocks).
 struct StagedGroup {
   uint32_t group = 0;
   std::vector<uint8_t> payload;
+  uint64_t payload_at = 0, payload_size = 0;
   std::exception_ptr error;
   double read_ms = 0, decompress_ms = 0;
+
+  std::span<const uint8_t> bytes() const { return std::span<const uint8_t>(payload).subspan(payload_at, payload_size); }
 };
 
 class StagingRing {

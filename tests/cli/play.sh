@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # ctest-labels: gl
 # End to end: pvtc play on small containers of every format, with and without LZO, serial and threaded,
-# warm and cold cache; the JSON statistics hold one entry per frame showing step f mod T; --no-render
+# warm and cold cache, cached and direct reads; the JSON statistics hold one entry per frame showing step f mod T; --no-render
 # times the data path alone; a damaged group stops the play (exit 4) naming the step and the group;
 # bad options exit 64.
 set -euo pipefail
@@ -55,6 +55,20 @@ python3 -c "import json; c = json.load(open('c.json'))['cache']; assert c['mode'
 ASAN_OPTIONS=$no_leak_check expect_status 0 "$pvtc" play v-epvtc-fast.pvtc --no-render --frames 21
 grep -q "21 frames (9 uploads)" out.txt || fail "--no-render: $(cat out.txt)"
 
+# Direct reads (O_DIRECT): the same groups, reported as direct; where the file system refuses them, exit 5
+# naming the problem.
+set +e
+ASAN_OPTIONS=$no_leak_check "$pvtc" play v-epvtc-fast.pvtc --no-render --frames 21 --io direct --json d.json \
+  > out.txt 2> err.txt
+status=$?
+set -e
+if ((status == 0)); then
+  grep -q "21 frames (9 uploads)" out.txt && grep -q "direct reads" out.txt || fail "--io direct: $(cat out.txt)"
+  python3 -c "import json; s = json.load(open('d.json')); assert s['io'] == 'direct' and s['uploads'] == 9, s['io']"
+else
+  ((status == 5)) && grep -q "direct reads (O_DIRECT) are not supported" err.txt || fail "--io direct exit $status: $(cat err.txt)"
+fi
+
 # A damaged group: exit 4, naming the step and the group; nothing after it is played.
 cp v-pvtc-none.pvtc bad.pvtc
 size=$(stat -c %s bad.pvtc)
@@ -71,6 +85,7 @@ expect_status 64 "$pvtc" play v-raw-none.pvtc --size 0x5
 expect_status 64 "$pvtc" play v-raw-none.pvtc --pipeline parallel
 expect_status 64 "$pvtc" play v-raw-none.pvtc --frames 3 --loop
 expect_status 64 "$pvtc" play v-raw-none.pvtc --tf no-such-preset
+expect_status 64 "$pvtc" play v-raw-none.pvtc --io mmap
 expect_status 0 "$pvtc" play --help
 grep -q -- "--pipeline" out.txt || fail "help lacks --pipeline"
 echo "play: all checks passed"

@@ -6,6 +6,10 @@
 add_library(pvtc_fail_fsync MODULE fail_fsync.c)
 target_link_libraries(pvtc_fail_fsync PRIVATE ${CMAKE_DL_LIBS})
 set_target_properties(pvtc_fail_fsync PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "" PREFIX "lib")
+# The LD_PRELOAD shim of no_direct_io.sh: every open with O_DIRECT fails with EINVAL.
+add_library(pvtc_no_direct_io MODULE no_direct_io.c)
+target_link_libraries(pvtc_no_direct_io PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(pvtc_no_direct_io PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "" PREFIX "lib")
 
 file(GLOB fault_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.sh")
 list(FILTER fault_tests EXCLUDE REGEX "/lib\\.sh$")
@@ -17,6 +21,7 @@ foreach(script ${fault_tests})
     string(REGEX REPLACE "^# ctest-labels: " "" extra "${line}")
     list(APPEND labels ${extra})
   endforeach()
-  add_test(NAME fault:${name} COMMAND bash ${script} $<TARGET_FILE:pvtc> $<TARGET_FILE:pvtc_fail_fsync>)
+  add_test(NAME fault:${name} COMMAND bash ${script} $<TARGET_FILE:pvtc> $<TARGET_FILE:pvtc_fail_fsync>
+                                              $<TARGET_FILE:pvtc_no_direct_io>)
   set_tests_properties(fault:${name} PROPERTIES LABELS "${labels}" TIMEOUT 600)
 endforeach()

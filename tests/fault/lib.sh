@@ -1,6 +1,6 @@
 # Shared by the fault-injection scripts (sourced). Each script runs in a fresh directory, removed on exit.
 set -euo pipefail
-pvtc=$(realpath "${1:?usage: SCRIPT PATH/TO/pvtc [PATH/TO/libpvtc_fail_fsync.so]}")
+pvtc=$(realpath "${1:?usage: SCRIPT PATH/TO/pvtc [PATH/TO/libpvtc_fail_fsync.so [PATH/TO/libpvtc_no_direct_io.so]]}")
 shim=${2:+$(realpath "$2")}  # the LD_PRELOAD shim (fail_fsync.c), for the scripts that use it
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 work=$(mktemp -d)
