@@ -66,32 +66,23 @@ def frames_table(results, lines):
 
 
 def path_medians(results):
-    """(dataset, format, lzo, pipeline, io) -> (median ms per step, the median run's statistics, runs)."""
+    """(dataset, format, lzo, pipeline, io) -> (median ms per step, the median run's statistics, runs,
+    median ms per step with the staging set-up before the first frame counted in)."""
     runs = {}
     for p in glob.glob(os.path.join(results, "path-*.json")):
         m = re.match(r"path-(\w+)-(\w+)-(\w+)-(\w+)-(\w+)-(\d+)\.json", os.path.basename(p))
         if m:
             s = load(p)
             runs.setdefault(m.groups()[:5], []).append((s["total_ms"] / s["steps"], s))
-    return {k: median_run(v) for k, v in runs.items()}
+    out = {}
+    for k, v in runs.items():
+        v.sort(key=lambda r: r[0])  # the lower median for an even count
+        set_up = statistics.median_low((s["prepare_ms"] + s["total_ms"]) / s["steps"] for _, s in v)
+        out[k] = (*v[(len(v) - 1) // 2], len(v), set_up)
+    return out
 
 
-def median_run(v):
-    """(ms per step, statistics, runs) of the median run; the lower median for an even count."""
-    v = sorted(v, key=lambda r: r[0])
-    return (*v[(len(v) - 1) // 2], len(v))
-
-
-def with_prepare(results, key):
-    """The median over the runs of key of (prepare + total) ÷ T: the data path with the staging set-up."""
-    d, f, l, p, io = key
-    v = [(s["prepare_ms"] + s["total_ms"]) / s["steps"]
-         for s in map(load, glob.glob(os.path.join(results, f"path-{d}-{f}-{l}-{p}-{io}-*.json")))]
-    return statistics.median_low(v) if v else float("nan")
-
-
-
-def targets_table(results, med, lines):
+def targets_table(med, lines):
     """The issue's must-show: PVTC and E-PVTC over raw, no LZO, per data set, pipeline and read path; and
     the same ratios with the staging set-up before the first frame (prepare_ms) counted in."""
     lines += ["| data | pipeline | reads | raw ms/step | PVTC ms/step | PVTC ÷ raw (target 5×) | E-PVTC ms/step |"
@@ -108,9 +99,10 @@ def targets_table(results, med, lines):
                     ms = med.get((d, f, "none", p, io), (float("nan"),))[0]
                     verdict = "met" if raw / ms >= TARGETS[f] else "missed"
                     row += f" {ms:.3f} | {raw / ms:.2f}× ({verdict}) |"
-                raw_set_up = with_prepare(results, (d, "raw", "none", p, io))
+                nan = (float("nan"),) * 4
+                raw_set_up = med[(d, "raw", "none", p, io)][3]
                 for f in ["pvtc", "epvtc"]:
-                    row += f" {raw_set_up / with_prepare(results, (d, f, 'none', p, io)):.2f}× |"
+                    row += f" {raw_set_up / med.get((d, f, 'none', p, io), nan)[3]:.2f}× |"
                 lines.append(row)
 
 
@@ -127,7 +119,7 @@ def path_table(results, lines):
                     for l in LZO:
                         if (d, f, l, p, io) not in med:
                             continue
-                        ms, s, n = med[(d, f, l, p, io)]
+                        ms, s, n, _ = med[(d, f, l, p, io)]
                         raw_same = med.get((d, "raw", l, p, io), (float("nan"),))[0]
                         raw_none = med.get((d, "raw", "none", p, io), (float("nan"),))[0]
                         upload = s["per_frame_ms"]["upload"] * s["frames"] / max(s["uploads"], 1)
@@ -186,7 +178,7 @@ def plot(results, med, out_png):
         for f in FORMATS:
             for l in LZO:
                 if (d, f, l, "threaded", "direct") in med:
-                    ms, s, _ = med[(d, f, l, "threaded", "direct")]
+                    ms, s, _, _ = med[(d, f, l, "threaded", "direct")]
                     up = s["per_frame_ms"]["upload"] * s["frames"] / s["steps"]
                     labels.append(f"{f}\n{'LZO' if l == 'fast' else '—'}")
                     up_ms.append(up)
@@ -225,7 +217,7 @@ def main():
     body = []
     med = path_table(results, body)
     lines += ["Against the targets (no LZO):", ""]
-    targets_table(results, med, lines)
+    targets_table(med, lines)
     lines += ["", "Every run:", ""] + body
     lines += ["", "## Peak resident memory, T against 4T steps (vortex 128³, LZO fast)", "",
               "`/usr/bin/time -v pvtc play FILE --size 64x64 --slices 32` (threaded, 2 loaders, ring of 4).", ""]

@@ -24,10 +24,6 @@ namespace pvtc::io {
 
 namespace {
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-
 std::optional<VoxelType> voxel_type(int nrrd_type) {
   switch (nrrd_type) {
     case nrrdTypeUChar: return VoxelType::U8;

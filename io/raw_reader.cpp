@@ -14,12 +14,6 @@
 
 namespace pvtc::io {
 
-namespace {
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-}  // namespace
-
 Loaded read_raw(const std::filesystem::path& path, const RawLayout& layout, const Progress& progress) {
   const Extent3 e = layout.extent;
   if (e.x == 0 || e.y == 0 || e.z == 0) throw FileError(path, "the raw size " + e.to_string() + " is empty");

@@ -3,6 +3,7 @@
 // naming the file and the problem.
 #pragma once
 
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 
@@ -27,6 +28,11 @@ Animation read_container(const std::filesystem::path& path, const Progress& prog
 // Deflate expands at most 1032-fold (a 258-byte match coded in 2 bits): a gzip stream of n bytes holds at
 // most 1032·n. Compressed inputs' claims are held to it before a library allocates them.
 inline constexpr uint64_t kMaxDeflateRatio = 1032;
+
+// For std::unique_ptr<std::FILE, FileCloser>: the readers' files closed on every path out.
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
 
 // Throws FileError naming `path` if `steps` exceeds kMaxLoadSteps.
 void check_step_count(const std::filesystem::path& path, uint64_t steps);
