@@ -15,16 +15,12 @@ for f in raw pvtc epvtc; do
   done
 done
 
-# Under the sanitizers, the successful plays run without leak checking: at their exit LeakSanitizer's own
-# tracer crashes ("Tracer caught signal 11") in most threaded plays since the staging buffers are pooled,
-# so it cannot give a verdict. player_gl_tests plays the same paths with leak checking on
-# (docs/robustness.md). AddressSanitizer and UBSan stay on.
-no_leak_check="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+# Under the sanitizers, the successful plays run without leak checking (lib.sh: without_leak_check).
 for f in raw pvtc epvtc; do
   for lzo in none fast; do
     for pipe in serial threaded; do
-      ASAN_OPTIONS=$no_leak_check \
-        expect_status 0 "$pvtc" play "v-$f-$lzo.pvtc" --size 32x32 --pipeline $pipe --frames 10 --json s.json
+      expect_status 0 "${without_leak_check[@]}" "$pvtc" play "v-$f-$lzo.pvtc" --size 32x32 --pipeline $pipe \
+        --frames 10 --json s.json
       grep -q "10 frames" out.txt || fail "play $f $lzo $pipe: $(cat out.txt)"
       python3 - "$f" "$lzo" "$pipe" <<'PY' || fail "JSON of $f $lzo $pipe"
 import json, sys
@@ -47,18 +43,18 @@ PY
 done
 
 # Cold cache: the drop is measured and reported.
-ASAN_OPTIONS=$no_leak_check expect_status 0 "$pvtc" play v-pvtc-fast.pvtc --size 32x32 --cache cold --json c.json
+expect_status 0 "${without_leak_check[@]}" "$pvtc" play v-pvtc-fast.pvtc --size 32x32 --cache cold --json c.json
 grep -q "cache drop:" out.txt || fail "cold cache not reported: $(cat out.txt)"
 python3 -c "import json; c = json.load(open('c.json'))['cache']; assert c['mode'] == 'cold' and 0 <= c['resident_after'] <= 1, c"
 
 # The data path alone.
-ASAN_OPTIONS=$no_leak_check expect_status 0 "$pvtc" play v-epvtc-fast.pvtc --no-render --frames 21
+expect_status 0 "${without_leak_check[@]}" "$pvtc" play v-epvtc-fast.pvtc --no-render --frames 21
 grep -q "21 frames (9 uploads)" out.txt || fail "--no-render: $(cat out.txt)"
 
 # Direct reads (O_DIRECT): the same groups, reported as direct; where the file system refuses them, exit 5
 # naming the problem.
 set +e
-ASAN_OPTIONS=$no_leak_check "$pvtc" play v-epvtc-fast.pvtc --no-render --frames 21 --io direct --json d.json \
+"${without_leak_check[@]}" "$pvtc" play v-epvtc-fast.pvtc --no-render --frames 21 --io direct --json d.json \
   > out.txt 2> err.txt
 status=$?
 set -e

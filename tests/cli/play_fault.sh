@@ -26,12 +26,10 @@ with open(sys.argv[1], "r+b") as f:
 PY
 }
 # play_bg FILE ARGS...: plays FILE in a loop in the background, returns once frames have been shown.
-# Under the sanitizers, leak checking is off for these runs only: LeakSanitizer's own tracer crashes (signal
-# 11 in StopTheWorld) at the exit of a looping play that ends on a damaged file, so it cannot give a verdict;
-# player_fault_tests covers the same paths with leak checking on (docs/robustness.md).
+# Under the sanitizers these plays run without leak checking (lib.sh: without_leak_check); the tracer also
+# crashes at the exit of a looping play that ends on a damaged file.
 play_bg() {
-  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
-    "$pvtc" play "$@" --size 16x16 --loop --cache cold > out.txt 2> err.txt &
+  "${without_leak_check[@]}" "$pvtc" play "$@" --size 16x16 --loop --cache cold > out.txt 2> err.txt &
   pid=$!
   for i in $(seq 300); do
     grep -q "first frame shown" err.txt && { sleep 0.5; return; }
