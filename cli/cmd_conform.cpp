@@ -4,6 +4,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/gl_options.h"
 #include "cli/progress_bar.h"
 #include "compare/report.h"
 #include "conform/report.h"
@@ -15,8 +16,8 @@ namespace pvtc::cli {
 namespace {
 
 struct Args {
-  std::string suite = "default", filter, report, renderer = "gl", reference_profile;
-  int device = -1;
+  std::string suite = "default", filter, report, renderer = "gl", reference_profile, reference_model;
+  GlOptions gl;
   bool list = false, json = false;
 };
 
@@ -30,10 +31,12 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--renderer", a->renderer, "Implementation under test: gl (the OpenGL slice renderer and probes)")
       ->capture_default_str()
       ->check(CLI::IsMember({"gl"}));
-  app.add_option("--device", a->device, "EGL device index (pvtc gpuinfo --list); -1: Mesa's surfaceless platform")
-      ->capture_default_str();
+  add_gl_options(app, a->gl);
+  app.add_option("--reference-model", a->reference_model,
+                 "Driver model the reference follows (" + reference::driver_model_names() +
+                     "; default: the one the probes identify, llvmpipe's if none matches)");
   app.add_option("--reference-profile", a->reference_profile,
-                 "Decode profile of the reference for every frame case (default: each case's)");
+                 "Decode profile of the reference for every frame case (default: each case's, else the model's)");
   app.add_flag("--list", a->list, "List the suite's cases and exit");
   app.add_flag("--json", a->json, "Print the JSON result on stdout instead of the summary");
   return [a] {
@@ -52,15 +55,17 @@ std::function<int()> setup(CLI::App& app) {
       if (!p) throw UsageError("--reference-profile: unknown decode profile '" + a->reference_profile + "'");
       opt.reference_profile = *p;
     }
+    if (!a->reference_model.empty()) opt.reference_model = reference::driver_model(a->reference_model);
     opt.progress = terminal_progress();
     const bool tty = isatty(STDERR_FILENO);
     opt.on_case = [tty](const conform::CaseResult& c) {
       std::fprintf(stderr, "%s%-28s %-13s %5.2f s  %s\n", tty ? "\r\033[K" : "", c.name.c_str(),
                    std::string(conform::to_string(c.verdict)).c_str(), c.seconds, c.message.c_str());
     };
-    const auto driver = conform::make_gl_driver(a->device);
+    const auto driver = conform::make_gl_driver(context_options(a->gl));
     std::fprintf(stderr, "suite %s on %s\n", suite.name.c_str(), driver->description().c_str());
     const conform::SuiteResult r = conform::run_suite(suite, *driver, opt);
+    std::fprintf(stderr, "reference: driver model %s (%s)\n", r.reference_model.c_str(), r.identification.c_str());
     if (r.cases.empty()) throw UsageError("--filter '" + a->filter + "' matches no case of suite " + suite.name);
     if (!a->report.empty()) conform::write_reports(a->report, r);
     if (a->json) {

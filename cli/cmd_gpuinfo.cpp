@@ -5,6 +5,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/gl_options.h"
 #include "gpu/context.h"
 #include "util/error.h"
 
@@ -16,7 +17,9 @@ constexpr const char* kRelevant[] = {
     "GL_NV_texture_compression_vtc",    // S3TC on GL_TEXTURE_3D in the VTC brick layout (SPEC §4)
     "GL_KHR_debug",                     // GL errors as exceptions naming the call
     "GL_ARB_direct_state_access",
+    "GL_ARB_texture_storage",
     "GL_ARB_buffer_storage",
+    "GL_ARB_gpu_shader5",               // precise on a 3.3 context
     "GL_ARB_timer_query",
 };
 
@@ -26,6 +29,9 @@ void print_context(const gpu::GlInfo& info) {
   std::printf("renderer:    %s\n", info.renderer.c_str());
   std::printf("version:     %s\n", info.version.c_str());
   std::printf("GLSL:        %s\n", info.glsl_version.c_str());
+  std::printf("GL path:     OpenGL %d.%d core, shaders in GLSL %d, optional features:\n", info.features.version / 10,
+              info.features.version % 10, info.features.glsl_version);
+  for (const auto& [name, used] : info.features.list()) std::printf("  %-34s %s\n", std::string(name).c_str(), used ? "used" : "not offered");
   std::printf("extensions:  %zu, of which:\n", info.extensions.size());
   for (const char* e : kRelevant) std::printf("  %-34s %s\n", e, info.has_extension(e) ? "yes" : "no");
   if (info.is_llvmpipe()) {
@@ -35,11 +41,10 @@ void print_context(const gpu::GlInfo& info) {
 }
 
 std::function<int()> setup(CLI::App& app) {
-  auto device = std::make_shared<int>(-1);
+  auto gl = std::make_shared<GlOptions>();
   auto list = std::make_shared<bool>(false);
   auto all = std::make_shared<bool>(false);
-  app.add_option("--device", *device, "EGL device index (see --list); -1: Mesa's surfaceless platform")
-      ->capture_default_str();
+  add_gl_options(app, *gl);
   app.add_flag("--list", *list, "List the EGL devices and the renderer each one gives");
   app.add_flag("--all-extensions", *all, "Print every GL extension of the context");
   return [=] {
@@ -55,17 +60,14 @@ std::function<int()> setup(CLI::App& app) {
           gpu::GlContext ctx(opt);
           renderer = ctx.info().renderer + ", OpenGL " + ctx.info().version;
         } catch (const std::exception& e) {
-          renderer = std::string("no OpenGL 4.5 context: ") + e.what();
+          renderer = std::string("no usable OpenGL context: ") + e.what();
         }
         std::printf("  %d: %s%s%s\n      %s\n", d.index, d.software ? "software (Mesa)" : "hardware",
                     d.drm_device.empty() ? "" : ", ", d.drm_device.c_str(), renderer.c_str());
       }
       return int(kOk);
     }
-    gpu::ContextOptions opt;
-    opt.device = *device;
-    if (*device < -1) throw UsageError("--device must be -1 (surfaceless) or a device index");
-    gpu::GlContext ctx(opt);
+    gpu::GlContext ctx(context_options(*gl));
     print_context(ctx.info());
     if (*all)
       for (const auto& e : ctx.info().extensions) std::printf("  %s\n", e.c_str());

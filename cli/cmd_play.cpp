@@ -9,6 +9,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/gl_options.h"
 #include "cli/play_window.h"
 #include "cli/progress_bar.h"
 #include "compare/image.h"
@@ -37,7 +38,7 @@ struct Args {
   uint64_t frames = 0, screenshot_frame = 0;
   bool loop = false, no_render = false;
   uint32_t slices = 0, loaders = 2, ring = 4;
-  int device = -1;
+  GlOptions gl;
 };
 
 std::pair<uint32_t, uint32_t> parse_size(const std::string& s) {
@@ -100,8 +101,7 @@ std::function<int()> setup(CLI::App& app) {
       ->check(CLI::IsMember({"cached", "direct"}));
   app.add_flag("--no-render", a->no_render, "Time the data path alone: load and upload every group, render nothing");
   app.add_option("--json", a->json, "Write the statistics, every frame's timings included, as JSON to this file");
-  app.add_option("--device", a->device, "EGL device index (pvtc gpuinfo --list); -1: Mesa's surfaceless platform")
-      ->capture_default_str();
+  add_gl_options(app, a->gl);
   app.add_option("--window", a->window,
                  "on: show the frames in a window (GLFW; exit 5 without a display); auto: a window if DISPLAY or "
                  "WAYLAND_DISPLAY is set and one opens, else headless; off: headless. Controls: drag turns the view, "
@@ -162,9 +162,7 @@ std::function<int()> setup(CLI::App& app) {
 
     std::optional<gpu::GlContext> headless;
     if (!window) {
-      gpu::ContextOptions copt;
-      copt.device = a->device;
-      headless.emplace(copt);
+      headless.emplace(context_options(a->gl));
     }
     gpu::GlContext& ctx = window ? window->context() : *headless;
 

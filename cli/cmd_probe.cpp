@@ -6,6 +6,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/gl_options.h"
 #include "cli/progress_bar.h"
 #include "gpu/probe.h"
 #include "util/error.h"
@@ -14,10 +15,13 @@ namespace pvtc::cli {
 namespace {
 
 nlohmann::json to_json(const gpu::ProbeResult& r) {
-  nlohmann::json j{{"name", r.name}, {"summary", r.summary}, {"passed", r.passed}, {"notes", r.notes}};
+  nlohmann::json j{{"name", r.name},       {"summary", r.summary}, {"passed", r.passed},
+                   {"notes", r.notes},     {"stage", r.stage},     {"matched", r.matched},
+                   {"closest", r.closest}, {"closest_mismatches", r.closest_mismatches}};
   j["cases"] = nlohmann::json::array();
   for (const auto& c : r.cases)
     j["cases"].push_back({{"name", c.name},
+                          {"model", c.model},
                           {"must_match", c.must_match},
                           {"samples", c.samples},
                           {"mismatches", c.mismatches},
@@ -29,18 +33,18 @@ nlohmann::json to_json(const gpu::ProbeResult& r) {
 void print(const gpu::ProbeResult& r) {
   std::printf("%s: %s\n", r.name.c_str(), r.summary.c_str());
   for (const auto& c : r.cases) {
-    std::printf("  %-7s %-58s %8llu samples, %8llu mismatches, max |diff| %d LSB\n", c.must_match ? "[model]" : "[info]",
-                c.name.c_str(), (unsigned long long)c.samples, (unsigned long long)c.mismatches, c.max_abs_diff);
-    if (!c.exact() && c.must_match) std::printf("          worst: %s\n", c.worst.c_str());
+    const std::string tag = c.must_match ? "[" + c.model + "]" : "[info]";
+    std::printf("  %-10s %-66s %8llu samples, %8llu mismatches, max |diff| %d LSB\n", tag.c_str(), c.name.c_str(),
+                (unsigned long long)c.samples, (unsigned long long)c.mismatches, c.max_abs_diff);
   }
   for (const auto& n : r.notes) std::printf("  note: %s\n", n.c_str());
-  std::printf("  %s\n\n", r.passed ? "PASS" : "FAILURE");
+  std::printf("  %s\n\n", r.passed ? "PASS" : "FAILURE (no candidate model matches)");
 }
 
 std::function<int()> setup(CLI::App& app) {
   struct Args {
     bool json = false;
-    int device = -1;
+    GlOptions gl;
     std::vector<std::string> names;
     uint32_t samples = 65536;
     uint64_t seed = 1;
@@ -49,8 +53,7 @@ std::function<int()> setup(CLI::App& app) {
   std::string names;
   for (const auto& p : gpu::probes()) names += (names.empty() ? "" : ", ") + std::string(p.name);
   app.add_flag("--json", a->json, "Print the results as JSON on stdout");
-  app.add_option("--device", a->device, "EGL device index (pvtc gpuinfo --list); -1: Mesa's surfaceless platform")
-      ->capture_default_str();
+  add_gl_options(app, a->gl);
   app.add_option("--probe", a->names, "Run only these probes (repeatable): " + names);
   app.add_option("--samples", a->samples, "Random samples per case")->capture_default_str()->check(CLI::Range(1u, 1u << 22));
   app.add_option("--seed", a->seed, "Seed of the random inputs")->capture_default_str();
@@ -63,9 +66,7 @@ std::function<int()> setup(CLI::App& app) {
     }
     if (chosen.empty())
       for (const auto& p : gpu::probes()) chosen.push_back(&p);
-    gpu::ContextOptions opt;
-    opt.device = a->device;
-    gpu::GlContext ctx(opt);
+    gpu::GlContext ctx(context_options(a->gl));
     if (!a->json)
       std::printf("renderer: %s, OpenGL %s (%s)\n\n", ctx.info().renderer.c_str(), ctx.info().version.c_str(),
                   ctx.info().platform.c_str());
@@ -76,17 +77,36 @@ std::function<int()> setup(CLI::App& app) {
     bool all_passed = true;
     nlohmann::json out{{"renderer", ctx.info().renderer}, {"version", ctx.info().version},
                        {"platform", ctx.info().platform}, {"probes", nlohmann::json::array()}};
+    std::vector<gpu::ProbeResult> results;
     for (size_t i = 0; i < chosen.size(); ++i) {
       report(progress, "probe " + std::string(chosen[i]->name), i, chosen.size());
-      const gpu::ProbeResult r = chosen[i]->run(ctx, po);
+      results.push_back(chosen[i]->run(ctx, po));
+      const gpu::ProbeResult& r = results.back();
       all_passed = all_passed && r.passed;
       if (a->json) out["probes"].push_back(to_json(r));
       else print(r);
     }
     report(progress, "probes", chosen.size(), chosen.size());
+    // Per stage the model that matched, then the row of the driver-model table they add up to.
+    const gpu::DriverIdentification id = gpu::identify_driver(results);
+    nlohmann::json stages = nlohmann::json::object();
+    for (const auto& st : id.stages)
+      stages[st.stage] = st.matched.empty() ? nlohmann::json(nullptr) : nlohmann::json(st.matched.front());
+    out["stages"] = stages;
+    out["driver_model"] = id.model ? nlohmann::json(std::string(id.model->name)) : nlohmann::json(nullptr);
+    out["closest_model"] = id.closest ? nlohmann::json(std::string(id.closest->name)) : nlohmann::json(nullptr);
+    out["differing_stages"] = id.differing_stages;
+    out["identification"] = id.summary();
     out["passed"] = all_passed;
-    if (a->json) std::printf("%s\n", out.dump(2).c_str());
-    else std::printf("%s\n", all_passed ? "all probes PASS" : "some probes FAILED");
+    if (a->json) {
+      std::printf("%s\n", out.dump(2).c_str());
+    } else {
+      for (const auto& st : id.stages)
+        std::printf("%-10s %s\n", (st.stage + ":").c_str(),
+                    st.matched.empty() ? ("no model matches (closest " + st.closest + ")").c_str()
+                                       : st.matched.front().c_str());
+      std::printf("%s\n%s\n", id.summary().c_str(), all_passed ? "all probes PASS" : "some probes FAILED");
+    }
     return int(all_passed ? kOk : kFailure);
   };
 }

@@ -5,6 +5,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/gl_options.h"
 #include "cli/scene_options.h"
 #include "compare/image_io.h"
 #include "container/container.h"
@@ -24,8 +25,8 @@ namespace {
 struct Args {
   std::string input, output = "render.png", renderer = "gl";
   SceneOptions scene;
-  int device = -1;
-  std::string range = "analytic", original, ideal = "slices", texture = "array";
+  GlOptions gl;
+  std::string range = "analytic", original, ideal = "slices", texture = "array", reference_model;
   double march_step = 0.25;
 };
 
@@ -39,13 +40,15 @@ std::function<int()> setup(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember({"gl", "reference", "ideal"}));
   add_scene_options(app, a->scene);
-  app.add_option("--device", a->device, "EGL device index (pvtc gpuinfo --list); -1: Mesa's surfaceless platform")
-      ->capture_default_str();
+  add_gl_options(app, a->gl);
   app.add_option("--texture", a->texture,
                  "gl, PVTC/E-PVTC: array (GL_TEXTURE_2D_ARRAY, every driver; bit-exact with the reference on "
                  "llvmpipe) or vtc (GL_TEXTURE_3D in NV_texture_compression_vtc's brick order, where exposed)")
       ->capture_default_str()
       ->check(CLI::IsMember({"array", "vtc"}));
+  app.add_option("--reference-model", a->reference_model,
+                 "reference: the driver model whose arithmetic it follows (" + reference::driver_model_names() +
+                     "; default: the --driver's, llvmpipe for auto)");
   app.add_option("--slice-range", a->range,
                  "reference: how each pixel finds its slices: analytic, embree or all (the same image; speed only)")
       ->capture_default_str()
@@ -93,25 +96,26 @@ std::function<int()> setup(CLI::App& app) {
       std::snprintf(buf, sizeof buf, "load %.1f ms, render %.1f ms", ms(t2 - t1), ms(t3 - t2));
       timing = buf;
     } else if (a->renderer == "reference") {
-      // The texels llvmpipe samples: its S3TC decoder (codec/profile.h), so the image equals GL's there.
-      const reference::FrameVolume volume =
-          reference::frame_volume_group(h.format, h.extent, payload, channel, DecodeProfile::Llvmpipe);
-      const auto t2 = clock::now();
+      // The driver's whole arithmetic, its S3TC decoder included, so the image equals that driver's.
       reference::RenderOptions ro;
+      ro.model = reference_model_for(a->gl, a->reference_model);
+      reference::check_renders(ro.model, width, height);
+      const reference::FrameVolume volume =
+          reference::frame_volume_group(h.format, h.extent, payload, channel, ro.model.decode);
+      const auto t2 = clock::now();
       ro.range = a->range == "embree" ? reference::SliceRangeMethod::Embree
                  : a->range == "all"  ? reference::SliceRangeMethod::All
                                       : reference::SliceRangeMethod::Analytic;
       rgba = reference::render_frame(scene, volume, ro);
       const auto t3 = clock::now();
-      device = "reference (CPU, texels decoded under profile llvmpipe)";
+      device = "reference (CPU, driver model " + std::string(ro.model.name) + ", texels decoded under profile " +
+               std::string(to_string(ro.model.decode)) + ")";
       char buf[160];
       std::snprintf(buf, sizeof buf, "load %.1f ms, decode %.1f ms, render %.1f ms", ms(t1 - t0), ms(t2 - t1),
                     ms(t3 - t2));
       timing = buf;
     } else {
-      gpu::ContextOptions opt;
-      opt.device = a->device;
-      gpu::GlContext ctx(opt);
+      gpu::GlContext ctx(context_options(a->gl));
       if (a->texture == "vtc" && h.format == Format::Raw)
         throw UsageError("--texture vtc is for PVTC/E-PVTC files; " + a->input + " is raw");
       gpu::GroupTexture texture(ctx, h.format, h.extent,

@@ -60,15 +60,21 @@ std::unique_ptr<PlayWindow> PlayWindow::open(uint32_t width, uint32_t height, co
   glfwWindowHint(GLFW_SAMPLES, 0);
   glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);
   w->window_ = glfwCreateWindow(int(width), int(height), title.c_str(), nullptr, nullptr);
+  if (!w->window_) {  // the GL path's baseline, as for headless contexts (gpu/context.h)
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    w->window_ = glfwCreateWindow(int(width), int(height), title.c_str(), nullptr, nullptr);
+  }
   if (!w->window_) {
-    *why_not = "GLFW cannot open a window with an OpenGL 4.5 core context: " + g_glfw_error;
+    *why_not = "GLFW cannot open a window with an OpenGL 4.5 or 3.3 core context: " + g_glfw_error;
     return nullptr;  // the destructor terminates GLFW
   }
   glfwMakeContextCurrent(w->window_);
   glfwSwapInterval(0);  // the player measures its own pace; a display's refresh would cap it
   w->ctx_ = std::make_unique<gpu::GlContext>(gpu::AdoptCurrentContext{"GLFW window", true});
-  PVTC_GL(glGetNamedFramebufferAttachmentParameteriv(0, GL_BACK_LEFT, GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE,
-                                                     &w->alpha_bits_));
+  PVTC_GL(glBindFramebuffer(GL_FRAMEBUFFER, 0));
+  PVTC_GL(glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_BACK_LEFT, GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE,
+                                                &w->alpha_bits_));
 
   glfwSetWindowUserPointer(w->window_, &controls);
   glfwSetKeyCallback(w->window_, [](GLFWwindow* win, int key, int, int action, int) {
@@ -106,8 +112,9 @@ std::vector<uint8_t> PlayWindow::present(const gpu::SliceRenderer& renderer, boo
   glfwGetFramebufferSize(window_, &fw, &fh);
   const GLint w = GLint(renderer.scene().width), h = GLint(renderer.scene().height);
   PVTC_GL(glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0));
+  PVTC_GL(glBindFramebuffer(GL_READ_FRAMEBUFFER, renderer.framebuffer()));
   if (fw == w && fh == h) {
-    PVTC_GL(glBlitNamedFramebuffer(renderer.framebuffer(), 0, 0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST));
+    PVTC_GL(glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST));
   } else {
     // A framebuffer of another size (a HiDPI scale, a window manager's choice): fit, keep the aspect.
     PVTC_GL(glViewport(0, 0, fw, fh));
@@ -115,8 +122,7 @@ std::vector<uint8_t> PlayWindow::present(const gpu::SliceRenderer& renderer, boo
     PVTC_GL(glClear(GL_COLOR_BUFFER_BIT));
     const double s = std::min(double(fw) / w, double(fh) / h);
     const GLint dw = GLint(w * s), dh = GLint(h * s), x0 = (fw - dw) / 2, y0 = (fh - dh) / 2;
-    PVTC_GL(glBlitNamedFramebuffer(renderer.framebuffer(), 0, 0, 0, w, h, x0, y0, x0 + dw, y0 + dh,
-                                   GL_COLOR_BUFFER_BIT, GL_LINEAR));
+    PVTC_GL(glBlitFramebuffer(0, 0, w, h, x0, y0, x0 + dw, y0 + dh, GL_COLOR_BUFFER_BIT, GL_LINEAR));
   }
   std::vector<uint8_t> pixels;
   if (read_back) {

@@ -33,7 +33,7 @@ const CaseResult& find(const SuiteResult& r, const std::string& name) {
 
 TEST_CASE("conformance on llvmpipe: bit-exact, and failing at decode under profile ideal", "[conform][gl]") {
   const Suite suite = parse_suite(kSuite, "gl-test.json");
-  const auto driver = make_gl_driver(-1);
+  const auto driver = make_gl_driver();
   REQUIRE(driver->description().find("llvmpipe") != std::string::npos);
 
   const SuiteResult exact = run_suite(suite, *driver);

@@ -12,7 +12,7 @@ namespace {
 
 class GlDriver final : public Driver {
 public:
-  explicit GlDriver(int device) : ctx_(gpu::ContextOptions{device, true}) {}
+  explicit GlDriver(const gpu::ContextOptions& options) : ctx_(options) {}
 
   std::string description() const override {
     const gpu::GlInfo& i = ctx_.info();
@@ -49,6 +49,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Driver> make_gl_driver(int device) { return std::make_unique<GlDriver>(device); }
+std::unique_ptr<Driver> make_gl_driver(const gpu::ContextOptions& options) {
+  return std::make_unique<GlDriver>(options);
+}
 
 }  // namespace pvtc::conform

@@ -99,6 +99,8 @@ std::string to_json(const SuiteResult& r) {
   j["suite"] = r.suite;
   j["description"] = r.description;
   j["driver"] = r.driver;
+  j["reference_model"] = r.reference_model;
+  j["identification"] = r.identification;
   j["seconds"] = r.seconds;
   j["passed"] = r.passed();
   j["counts"] = {{"bit-exact", r.count(CaseVerdict::BitExact)},
@@ -147,7 +149,8 @@ std::string to_junit(const SuiteResult& r) {
     << r.count(CaseVerdict::Failed) << "\" time=\"" << t << "\">\n";
   o << "  <testsuite name=\"" << xml_escape(r.suite) << "\" tests=\"" << r.cases.size() << "\" failures=\""
     << r.count(CaseVerdict::Failed) << "\" errors=\"0\" skipped=\"0\" time=\"" << t << "\">\n";
-  o << "    <properties><property name=\"driver\" value=\"" << xml_escape(r.driver) << "\"/></properties>\n";
+  o << "    <properties><property name=\"driver\" value=\"" << xml_escape(r.driver)
+    << "\"/><property name=\"reference_model\" value=\"" << xml_escape(r.reference_model) << "\"/></properties>\n";
   for (const CaseResult& c : r.cases) {
     std::snprintf(t, sizeof t, "%.3f", c.seconds);
     o << "    <testcase classname=\"" << xml_escape(r.suite + "." + kind_name(c.kind)) << "\" name=\""
@@ -171,7 +174,8 @@ std::string to_html(const SuiteResult& r) {
        ".bit-exact{background:#cfc}.within-bounds{background:#ffc}.failed{background:#fcc}"
        "img{image-rendering:pixelated;width:144px;border:1px solid #888}small{color:#555}</style></head><body>\n";
   o << "<h1>Conformance: " << esc(r.suite) << "</h1>\n<p>" << esc(r.description) << "</p>\n";
-  o << "<p>Driver: <b>" << esc(r.driver) << "</b><br>" << r.cases.size() << " cases: "
+  o << "<p>Driver: <b>" << esc(r.driver) << "</b><br>Reference: driver model <b>" << esc(r.reference_model)
+    << "</b> (" << esc(r.identification) << ")<br>" << r.cases.size() << " cases: "
     << r.count(CaseVerdict::BitExact) << " bit-exact, " << r.count(CaseVerdict::WithinBounds) << " within bounds, "
     << r.count(CaseVerdict::Failed) << " failed; " << compare::format_number(r.seconds, 3) << " s. Verdict: <b>"
     << (r.passed() ? "PASS" : "FAILURE") << "</b></p>\n";

@@ -68,23 +68,31 @@ compare::Image to_image(const std::vector<uint8_t>& rgba, uint32_t w, uint32_t h
   return img;
 }
 
-// The stage a probe checks and how its result reads: `model_cases` must be exact for the stage to match the
-// reference; `bounds_case` (if any) must be exact for the stage to be within bounds.
-StageCheck judge_probe(const std::string& stage, const gpu::ProbeResult& r) {
+// A stage's probe against the model's entry for that stage: exact if every case holding the driver to that
+// entry is; within bounds if exact or the probe's bound cases are exact.
+StageCheck judge_probe(const std::string& stage, const gpu::ProbeResult& r, const reference::DriverModel& model) {
   StageCheck s;
   s.stage = stage;
   s.probe = r.name;
-  for (const gpu::ProbeCase& c : r.cases) {
-    if (!c.must_match || c.exact()) continue;
-    if (s.exact) s.detail = c.name + ": " + std::to_string(c.mismatches) + " of " + std::to_string(c.samples) +
-                            " samples differ, max " + std::to_string(c.max_abs_diff) + " LSB; worst " + c.worst;
-    s.exact = false;
+  const std::string want = gpu::stage_model(model, r.stage);
+  s.exact = r.model_matches(want);
+  s.within_bounds = s.exact || r.model_matches("bounds");
+  if (!s.exact) {
+    s.detail = "the driver is not " + want + " here";
+    for (const gpu::ProbeCase& c : r.cases)
+      if (c.must_match && c.model == want && !c.exact()) {
+        s.detail = c.name + ": " + std::to_string(c.mismatches) + " of " + std::to_string(c.samples) +
+                   " samples differ, max " + std::to_string(c.max_abs_diff) + " LSB; worst " + c.worst;
+        break;
+      }
+    if (!r.matched.empty()) s.detail += " (it matches " + r.matched.front() + ")";
   }
-  s.within_bounds = s.exact;
-  for (const gpu::ProbeCase& c : r.cases)
-    if (c.name.find("vs d3d11-minimum bounds") != std::string::npos) s.within_bounds = s.within_bounds || c.exact();
   return s;
 }
+
+// The stage probes and the sample count they run with in a conformance run (cached per driver).
+constexpr const char* kStageProbes[] = {"s3tc", "fp32", "bilinear", "trilinear", "layer", "transfer", "output", "blend"};
+constexpr uint32_t kStageSamples = 4096;
 
 }  // namespace
 
@@ -103,33 +111,43 @@ size_t SuiteResult::count(CaseVerdict v) const {
   return n;
 }
 
-std::vector<StageCheck> check_stages(const FrameCase& c, Driver& driver) {
+gpu::DriverIdentification identify(Driver& driver) {
   gpu::ProbeOptions po;
-  po.samples = 4096;
+  po.samples = kStageSamples;
+  std::vector<gpu::ProbeResult> results;
+  for (const char* name : kStageProbes) results.push_back(driver.probe(name, po));
+  return gpu::identify_driver(results);
+}
+
+std::vector<StageCheck> check_stages(const FrameCase& c, Driver& driver, const reference::DriverModel& model) {
+  gpu::ProbeOptions po;
+  po.samples = kStageSamples;
   std::vector<StageCheck> out;
   const bool blocks = c.format != Format::Raw;
   if (blocks) {
-    // Decode: does the driver decode exactly as the reference's profile does (texelFetch path)?
+    // Decode: does the driver decode exactly as the reference's profile does (both formats and paths)?
     const gpu::ProbeResult r = driver.probe("s3tc", po);
+    const std::string want(to_string(c.reference_profile.value_or(model.decode)));
     StageCheck s;
     s.stage = "decode";
     s.probe = "s3tc";
-    const std::string fmt = c.format == Format::EPVTC ? "dxt3" : "dxt1";
-    const std::string want = fmt + " texelFetch vs " + std::string(to_string(c.reference_profile));
-    const gpu::ProbeCase* pc = r.find(want);
-    s.exact = pc && pc->exact();
+    s.exact = r.model_matches(want);
     s.within_bounds = r.passed;  // a profile matched exactly or every value is within the D3D11 bound
-    s.detail = pc ? want + ": " + std::to_string(pc->mismatches) + " of " + std::to_string(pc->samples) +
-                        " texels differ, max " + std::to_string(pc->max_abs_diff) + " LSB"
-                  : "the probe has no case '" + want + "'";
-    for (const auto& n : r.notes) s.detail += "; " + n;
+    for (const gpu::ProbeCase& pc : r.cases)
+      if (pc.model == want && !pc.exact()) {
+        s.detail = pc.name + ": " + std::to_string(pc.mismatches) + " of " + std::to_string(pc.samples) +
+                   " texels differ, max " + std::to_string(pc.max_abs_diff) + " LSB";
+        break;
+      }
+    for (const auto& n : r.notes) s.detail += (s.detail.empty() ? "" : "; ") + n;
     out.push_back(s);
   }
-  out.push_back(judge_probe("coordinates", driver.probe("fp32", po)));
-  out.push_back(judge_probe("filter", driver.probe(blocks ? "bilinear" : "trilinear", po)));
-  if (blocks) out.push_back(judge_probe("layer", driver.probe("layer", po)));
-  out.push_back(judge_probe("transfer", driver.probe("transfer", po)));
-  out.push_back(judge_probe("blend", driver.probe("blend", po)));
+  out.push_back(judge_probe("coordinates", driver.probe("fp32", po), model));
+  out.push_back(judge_probe("filter", driver.probe(blocks ? "bilinear" : "trilinear", po), model));
+  if (blocks) out.push_back(judge_probe("layer", driver.probe("layer", po), model));
+  out.push_back(judge_probe("transfer", driver.probe("transfer", po), model));
+  out.push_back(judge_probe("blend", driver.probe("blend", po), model));
+  out.push_back(judge_probe("output", driver.probe("output", po), model));
   return out;
 }
 
@@ -148,7 +166,8 @@ reference::SceneParams scene_params(const FrameCase& c) {
   return p;
 }
 
-void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, CaseResult& res) {
+void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
+                    CaseResult& res) {
   const Animation& a = cache.animation(c);
   const auto& groups = cache.groups(c);
   reference::SceneParams p = scene_params(c);
@@ -160,10 +179,13 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, CaseRe
     const reference::Scene scene = reference::make_scene(a.extent, a.spacing, tf, p);
     const auto& payload = groups[group_of_step(c.format, t)];
     const uint32_t channel = channel_of_step(c.format, t);
-    const auto volume = reference::frame_volume_group(c.format, a.extent, payload, channel, c.reference_profile);
+    const auto volume =
+        reference::frame_volume_group(c.format, a.extent, payload, channel, c.reference_profile.value_or(model.decode));
     StepResult s;
     s.step = t;
-    s.reference = to_image(reference::render_frame(scene, volume), c.width, c.height);
+    reference::RenderOptions ro;
+    ro.model = model;
+    s.reference = to_image(reference::render_frame(scene, volume, ro), c.width, c.height);
     s.driver = to_image(driver.render(scene, c.format, a.extent, payload, channel), c.width, c.height);
     s.metrics = compare::compare_images(s.reference, s.driver, compare::Thresholds{});
     s.differing_pixels = s.metrics.fail.pixels;
@@ -173,8 +195,9 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, CaseRe
     res.steps.push_back(std::move(s));
   }
   const std::string what = std::to_string(c.render_steps.size()) + " frame(s) of " + c.dataset + " " +
-                           c.size.to_string() + " " + std::string(to_string(c.format)) + ", reference profile " +
-                           std::string(to_string(c.reference_profile));
+                           c.size.to_string() + " " + std::string(to_string(c.format)) + ", reference model " +
+                           std::string(model.name) + ", decode profile " +
+                           std::string(to_string(c.reference_profile.value_or(model.decode)));
   char buf[96];
   std::snprintf(buf, sizeof buf, "%llu differing pixels, max %g LSB", (unsigned long long)differing, worst);
   if (differing == 0) {
@@ -182,7 +205,7 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, CaseRe
     res.message = what + ": identical";
     return;
   }
-  res.stages = check_stages(c, driver);
+  res.stages = check_stages(c, driver, model);
   bool bounded = worst <= c.tolerance_lsb;
   for (const StageCheck& s : res.stages) {
     if (!s.exact && res.first_stage.empty()) res.first_stage = s.stage;
@@ -197,7 +220,7 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, CaseRe
 
 }  // namespace
 
-std::vector<compare::Image> reference_frames(const FrameCase& c) {
+std::vector<compare::Image> reference_frames(const FrameCase& c, const reference::DriverModel& model) {
   DataCache cache;
   const Animation& a = cache.animation(c);
   const auto& groups = cache.groups(c);
@@ -207,9 +230,12 @@ std::vector<compare::Image> reference_frames(const FrameCase& c) {
   for (uint32_t t : c.render_steps) {
     p.step = t;
     const reference::Scene scene = reference::make_scene(a.extent, a.spacing, tf, p);
-    const auto volume = reference::frame_volume_group(c.format, a.extent, groups[group_of_step(c.format, t)],
-                                                      channel_of_step(c.format, t), c.reference_profile);
-    out.push_back(to_image(reference::render_frame(scene, volume), c.width, c.height));
+    const auto volume =
+        reference::frame_volume_group(c.format, a.extent, groups[group_of_step(c.format, t)],
+                                      channel_of_step(c.format, t), c.reference_profile.value_or(model.decode));
+    reference::RenderOptions ro;
+    ro.model = model;
+    out.push_back(to_image(reference::render_frame(scene, volume, ro), c.width, c.height));
   }
   return out;
 }
@@ -221,6 +247,18 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
   out.suite = suite.name;
   out.description = suite.description;
   out.driver = driver.description();
+  // The reference follows the forced model, else the one the probes identify; a driver no row explains
+  // bit for bit is compared with llvmpipe's arithmetic and fails where it differs.
+  reference::DriverModel model = reference::kDriverModels[0];
+  if (opt.reference_model) {
+    model = *opt.reference_model;
+    out.identification = "driver model " + std::string(model.name) + " forced (--reference-model)";
+  } else {
+    const gpu::DriverIdentification id = identify(driver);
+    out.identification = id.summary();
+    if (id.model && id.model->renders()) model = *id.model;
+  }
+  out.reference_model = std::string(model.name);
   std::vector<const Case*> cases;
   for (const Case& c : suite.cases)
     if (matches(opt.filter, c.name)) cases.push_back(&c);
@@ -239,14 +277,23 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
         po.samples = c.probe.samples;
         po.seed = c.probe.seed;
         res.probe = driver.probe(c.probe.probe, po);
-        res.verdict = res.probe->passed ? CaseVerdict::BitExact : CaseVerdict::Failed;
-        if (!res.probe->passed) res.first_stage = c.probe.probe;
-        res.message = "probe " + c.probe.probe + ": " + (res.probe->passed ? "every model case exact" : "a model case differs");
+        // Bit-exact where the probe's stage matches the reference model's entry; a model with no entry
+        // (bounds, unknown) accepts any explained or bounded result.
+        const std::string want = gpu::stage_model(model, res.probe->stage);
+        const bool known = res.probe->model_matches(want) || !res.probe->matched.empty() || res.probe->passed;
+        const bool exact = res.probe->model_matches(want);
+        res.verdict = exact ? CaseVerdict::BitExact
+                      : (!model.renders() && known) ? CaseVerdict::WithinBounds
+                                                    : CaseVerdict::Failed;
+        if (res.verdict == CaseVerdict::Failed) res.first_stage = res.probe->stage;
+        res.message = "probe " + c.probe.probe + ": " +
+                      (exact ? "the driver is " + want + ", as model " + std::string(model.name) + " says"
+                             : "model " + std::string(model.name) + " says " + want + ", the driver is not");
         for (const auto& n : res.probe->notes) res.message += "; " + n;
       } else {
         FrameCase fc = c.frame;
         if (opt.reference_profile) fc.reference_profile = *opt.reference_profile;
-        run_frame_case(fc, driver, cache, res);
+        run_frame_case(fc, driver, cache, model, res);
       }
     } catch (const std::exception& e) {
       res.verdict = CaseVerdict::Failed;

@@ -14,7 +14,9 @@
 #include "compare/image.h"
 #include "compare/metrics.h"
 #include "conform/suite.h"
+#include "gpu/context.h"
 #include "gpu/probe.h"
+#include "reference/driver_model.h"
 #include "reference/scene.h"
 #include "util/progress.h"
 
@@ -31,8 +33,8 @@ public:
   virtual gpu::ProbeResult probe(const std::string& name, const gpu::ProbeOptions& opt) = 0;
 };
 
-// The OpenGL slice renderer and probes on an EGL context (device -1: Mesa's surfaceless platform).
-std::unique_ptr<Driver> make_gl_driver(int device);
+// The OpenGL slice renderer and probes on an EGL context.
+std::unique_ptr<Driver> make_gl_driver(const gpu::ContextOptions& options = {});
 
 enum class CaseVerdict : uint8_t { BitExact = 0, WithinBounds = 1, Failed = 2 };
 std::string_view to_string(CaseVerdict v);  // "bit-exact", "within-bounds", "failed"
@@ -67,6 +69,8 @@ struct CaseResult {
 
 struct SuiteResult {
   std::string suite, description, driver;
+  std::string reference_model;  // the driver model the reference followed
+  std::string identification;   // what the probes said of the driver (gpu::DriverIdentification::summary)
   std::vector<CaseResult> cases;
   double seconds = 0;
   size_t count(CaseVerdict v) const;
@@ -75,6 +79,8 @@ struct SuiteResult {
 
 struct RunOptions {
   std::string filter;                                // glob on case names
+  // The driver model the reference follows; unset: the one the probes identify (llvmpipe's if none does).
+  std::optional<reference::DriverModel> reference_model;
   std::optional<DecodeProfile> reference_profile;    // overrides every frame case's
   Progress progress;                                 // "conformance", cases done of total
   std::function<void(const CaseResult&)> on_case;    // called after each case (the CLI prints a line)
@@ -86,9 +92,15 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt 
 
 // The reference's frames of a frame case (row 0 at the top), one per render step, from the data generated
 // and encoded as run_suite() does (the golden images of `pvtc golden`).
-std::vector<compare::Image> reference_frames(const FrameCase& c);
+std::vector<compare::Image> reference_frames(const FrameCase& c,
+                                             const reference::DriverModel& model = reference::kDriverModels[0]);
 
-// The frame difference attribution alone: the stages a frame of `c` goes through, checked in order.
-std::vector<StageCheck> check_stages(const FrameCase& c, Driver& driver);
+// The frame difference attribution alone: the stages a frame of `c` goes through, checked in order against
+// `model`'s entry for each.
+std::vector<StageCheck> check_stages(const FrameCase& c, Driver& driver,
+                                     const reference::DriverModel& model = reference::kDriverModels[0]);
+
+// Runs every stage probe on `driver` and names the driver model they match.
+gpu::DriverIdentification identify(Driver& driver);
 
 }  // namespace pvtc::conform

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,7 +33,8 @@ struct FrameCase {
   Format format = Format::PVTC;
   Quality quality = Quality::Fast;
   DecodeProfile encode_profile = DecodeProfile::Llvmpipe;
-  DecodeProfile reference_profile = DecodeProfile::Llvmpipe;  // the decoder the reference models
+  // The decoder the reference models; unset: the driver model's (RunOptions::reference_model).
+  std::optional<DecodeProfile> reference_profile;
   CccFormula ccc = CccFormula::Exact;
   std::array<double, 3> rotate{20, 35, 10};
   double scale = 1.0;

@@ -1,6 +1,7 @@
 #include "gpu/context.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -105,7 +106,53 @@ void debug_callback(GLenum source, GLenum type, GLuint id, GLenum severity, GLsi
   if (type == GL_DEBUG_TYPE_ERROR) record_debug_message(std::string(message, length > 0 ? size_t(length) : std::strlen(message)));
 }
 
+// Asks for a core context of one version; EGL_NO_CONTEXT if the driver has none. Mesa's EGL refuses the
+// debug and profile-mask attributes for softpipe (EGL_BAD_ATTRIBUTE, measured with Mesa 22.3), so they are
+// dropped in turn: core is EGL's default profile for 3.2 and later, and KHR_debug reports errors in a
+// context without the debug flag too.
+EGLContext create_core_context(EGLDisplay display, EGLConfig config, int major, int minor, bool debug) {
+  const EGLint with_debug[] = {EGL_CONTEXT_MAJOR_VERSION, major, EGL_CONTEXT_MINOR_VERSION, minor,
+                               EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                               EGL_CONTEXT_OPENGL_DEBUG, debug ? EGL_TRUE : EGL_FALSE, EGL_NONE};
+  const EGLint with_profile[] = {EGL_CONTEXT_MAJOR_VERSION, major, EGL_CONTEXT_MINOR_VERSION, minor,
+                                 EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  const EGLint plain[] = {EGL_CONTEXT_MAJOR_VERSION, major, EGL_CONTEXT_MINOR_VERSION, minor, EGL_NONE};
+  for (const EGLint* attribs : {with_debug, with_profile, plain}) {
+    const EGLContext c = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs);
+    if (c != EGL_NO_CONTEXT) return c;
+  }
+  return EGL_NO_CONTEXT;
+}
+
+// Mesa reads these when the process first initialises a display: a later request cannot change the driver
+// (GlContext then checks the renderer it got).
+void select_mesa_driver(MesaDriver d) {
+  if (d == MesaDriver::Auto) return;
+  setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
+  setenv("GALLIUM_DRIVER", std::string(to_string(d)).c_str(), 1);
+}
+
 }  // namespace
+
+std::string_view to_string(MesaDriver d) {
+  switch (d) {
+    case MesaDriver::Auto: return "auto";
+    case MesaDriver::Llvmpipe: return "llvmpipe";
+    case MesaDriver::Softpipe: return "softpipe";
+  }
+  return "?";
+}
+
+std::string offered_drivers() {
+  return "'auto' (Mesa's choice, or an EGL device with --device N: pvtc gpuinfo --list) and Mesa's software "
+         "drivers on the surfaceless platform, 'llvmpipe' (OpenGL 4.5) and 'softpipe' (OpenGL 3.3)";
+}
+
+MesaDriver parse_mesa_driver(std::string_view name) {
+  for (MesaDriver d : {MesaDriver::Auto, MesaDriver::Llvmpipe, MesaDriver::Softpipe})
+    if (name == to_string(d)) return d;
+  throw UnsupportedError("no driver '" + std::string(name) + "' here; this machine offers " + offered_drivers());
+}
 
 std::vector<EglDeviceInfo> list_egl_devices() {
   auto query_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
@@ -159,6 +206,10 @@ struct GlContext::Impl {
 GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   const char* client = client_extensions();
+  if (options.driver != MesaDriver::Auto && options.device >= 0)
+    throw UsageError("--driver " + std::string(to_string(options.driver)) +
+                     " names a Mesa software driver on the surfaceless platform; it does not combine with --device");
+  select_mesa_driver(options.driver);
   if (options.device >= 0) {
     const auto devices = egl_devices();
     if (size_t(options.device) >= devices.size())
@@ -208,12 +259,13 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
     if (!eglChooseConfig(m.display, want, &config, 1, &n) || n < 1)
       throw UnsupportedError("the EGL display (" + m.info.platform + ") has no OpenGL config");
   }
-  const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                            EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                            EGL_CONTEXT_OPENGL_DEBUG, options.debug ? EGL_TRUE : EGL_FALSE, EGL_NONE};
-  m.context = eglCreateContext(m.display, config, EGL_NO_CONTEXT, attribs);
+  // OpenGL 4.5 where the driver has it, else the 3.3 baseline (softpipe offers no more; asking it for 4.5
+  // fails with EGL_BAD_ATTRIBUTE or EGL_BAD_MATCH).
+  m.context = create_core_context(m.display, config, 4, 5, options.debug);
+  EGLint err = m.context == EGL_NO_CONTEXT ? eglGetError() : EGL_SUCCESS;
+  if (m.context == EGL_NO_CONTEXT) m.context = create_core_context(m.display, config, 3, 3, options.debug);
   if (m.context == EGL_NO_CONTEXT) {
-    const EGLint err = eglGetError();
+    err = eglGetError();
     // Say what the driver does offer: a default context reports its renderer and version.
     std::string offered = "unknown";
     const EGLint plain[] = {EGL_NONE};
@@ -224,12 +276,18 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
       eglMakeCurrent(m.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }
     if (any != EGL_NO_CONTEXT) eglDestroyContext(m.display, any);
-    throw UnsupportedError("no OpenGL 4.5 core context on " + m.info.platform + " (" + egl_error_name(err) +
-                           "; the driver offers: " + offered + "). Needs Mesa >= 20 (llvmpipe) or a GPU driver "
-                           "with OpenGL 4.5; check GALLIUM_DRIVER and LIBGL_ALWAYS_SOFTWARE are not forcing softpipe");
+    throw UnsupportedError("no OpenGL 4.5 or 3.3 core context on " + m.info.platform + " (" + egl_error_name(err) +
+                           "; the driver offers: " + offered + "). Needs a driver with OpenGL 3.3 core and "
+                           "EXT_texture_compression_s3tc (Mesa's llvmpipe or softpipe, or a GPU driver); check that "
+                           "MESA_GL_VERSION_OVERRIDE is not lowering the version");
   }
   make_current();
   query_current(m, options.debug);
+  if (options.driver != MesaDriver::Auto && m.info.renderer.find(to_string(options.driver)) == std::string::npos)
+    throw UnsupportedError("--driver " + std::string(to_string(options.driver)) + ": the surfaceless platform gave '" +
+                           m.info.renderer + "' (Mesa picks one driver per process, when it first starts; is "
+                           "another driver's context open, or is this Mesa built without it?). This machine offers " +
+                           offered_drivers());
 }
 
 GlContext::GlContext(const AdoptCurrentContext& adopt) : impl_(std::make_unique<Impl>()) {
@@ -239,7 +297,7 @@ GlContext::GlContext(const AdoptCurrentContext& adopt) : impl_(std::make_unique<
   query_current(*impl_, adopt.debug);
 }
 
-// Fills info from the current context, checks GL 4.5, installs the debug callback.
+// Fills info from the current context, checks GL 3.3, decides the features, installs the debug callback.
 void GlContext::query_current(Impl& m, bool debug) {
   auto str = [](GLenum e) {
     const GLubyte* s = glGetString(e);
@@ -253,10 +311,13 @@ void GlContext::query_current(Impl& m, bool debug) {
   glGetIntegerv(GL_NUM_EXTENSIONS, &n);
   for (GLint i = 0; i < n; ++i)
     m.info.extensions.emplace_back(reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, GLuint(i))));
-  if (epoxy_gl_version() < 45)
+  const int version = epoxy_gl_version();
+  if (version < 33)
     throw UnsupportedError("the context on " + m.info.platform + " is OpenGL " + m.info.version + " (" +
-                           m.info.renderer + "), 4.5 is needed");
-  if (debug) {
+                           m.info.renderer + "); the GL path needs OpenGL 3.3 core");
+  m.info.features = detect_features(version, m.info.extensions, baseline_requested());
+  set_current_features(&m.info.features);
+  if (debug && m.info.features.debug_output) {
     glEnable(GL_DEBUG_OUTPUT);
     glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
     glDebugMessageCallback(debug_callback, nullptr);
@@ -265,11 +326,14 @@ void GlContext::query_current(Impl& m, bool debug) {
   }
 }
 
-GlContext::~GlContext() = default;
+GlContext::~GlContext() {
+  if (current_features_if_any() == &impl_->info.features) set_current_features(nullptr);
+}
 
 const GlInfo& GlContext::info() const { return impl_->info; }
 
 void GlContext::make_current() {
+  set_current_features(&impl_->info.features);
   if (impl_->adopted) return;
   if (!eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context))
     throw UnsupportedError("eglMakeCurrent failed on " + impl_->info.platform + ": " +

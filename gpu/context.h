@@ -1,8 +1,10 @@
-// A headless OpenGL 4.5 core context through EGL, rendering into framebuffer objects only (SPEC §6).
-// Platforms: Mesa's surfaceless platform (the default; llvmpipe where there is no GPU, which is every
-// CI machine) and the EGL device platform (EGL_EXT_device_enumeration + EGL_EXT_platform_device), where
-// a device is picked by index. A missing EGL, platform, GL 4.5 or extension throws pvtc::UnsupportedError
-// saying what is missing and what to install. One context per thread; it is made current on creation.
+// A headless OpenGL core context through EGL, rendering into framebuffer objects only (SPEC §6): 4.5 where
+// the driver offers it, else 3.3 (softpipe, 3.3-class hardware); what the path then uses beyond 3.3 is
+// decided once, here (gpu/gl_features.h). Platforms: Mesa's surfaceless platform (the default; llvmpipe
+// where there is no GPU, which is every CI machine; softpipe on request) and the EGL device platform
+// (EGL_EXT_device_enumeration + EGL_EXT_platform_device), where a device is picked by index. A missing EGL,
+// platform, GL version or extension throws pvtc::UnsupportedError saying what is missing and what to
+// install. One context per thread; it is made current on creation.
 #pragma once
 
 #include <memory>
@@ -10,11 +12,27 @@
 #include <string_view>
 #include <vector>
 
+#include "gpu/gl_features.h"
+
 namespace pvtc::gpu {
+
+// Which of Mesa's software drivers the surfaceless platform loads (GALLIUM_DRIVER). Mesa picks the driver
+// when a process first initialises the display, so a process holds one of them.
+enum class MesaDriver : uint8_t {
+  Auto = 0,      // whatever Mesa picks: a GPU's Mesa driver or llvmpipe, as without the option
+  Llvmpipe = 1,  // SPEC §7
+  Softpipe = 2,  // SPEC §11: OpenGL 3.3 core only
+};
+std::string_view to_string(MesaDriver d);
+// "auto", "llvmpipe", "softpipe"; anything else throws UnsupportedError naming what there is.
+MesaDriver parse_mesa_driver(std::string_view name);
+// What `--driver` can name here, for messages and --help.
+std::string offered_drivers();
 
 struct ContextOptions {
   int device = -1;     // >= 0: the EGL device platform, device number `device` (see list_egl_devices())
   bool debug = true;   // a debug context with a synchronous KHR_debug callback (errors name the call)
+  MesaDriver driver = MesaDriver::Auto;  // Llvmpipe or Softpipe: surfaceless only (device must be -1)
 };
 
 struct EglDeviceInfo {
@@ -32,8 +50,10 @@ struct GlInfo {
   std::string egl_version, egl_vendor;
   std::string vendor, renderer, version, glsl_version;
   std::vector<std::string> extensions;
+  GlFeatures features;      // what the GL path uses of this context
   bool has_extension(std::string_view name) const;
   bool is_llvmpipe() const { return renderer.find("llvmpipe") != std::string::npos; }
+  bool is_softpipe() const { return renderer.find("softpipe") != std::string::npos; }
 };
 
 // Tag: wrap the OpenGL context already current on this thread (a window's, made by GLFW) instead of making one.
@@ -45,7 +65,7 @@ struct AdoptCurrentContext {
 class GlContext {
 public:
   explicit GlContext(const ContextOptions& options = {});
-  // Checks OpenGL 4.5 and fills info() like the EGL path; owns nothing, make_current() does nothing (the
+  // Checks OpenGL 3.3 and fills info() like the EGL path; owns nothing, make_current() does nothing (the
   // creator keeps the context current on this thread and destroys it after this object).
   explicit GlContext(const AdoptCurrentContext& adopt);
   ~GlContext();

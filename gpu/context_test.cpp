@@ -1,33 +1,53 @@
+#include <cstdlib>
 #include <memory>
+#include <string_view>
 
 #include <catch2/catch.hpp>
 
 #include "gpu/context.h"
 #include "gpu/gl.h"
 #include "gpu/gl_error.h"
-#include "gpu/llvmpipe_context_test.h"
+#include "gpu/gl_test_context.h"
 #include "util/error.h"
 
 namespace pvtc::gpu::test {
 
-GlContext& llvmpipe_context() {
+namespace {
+
+bool softpipe_requested() {
+  const char* d = std::getenv("PVTC_TEST_DRIVER");
+  return d && std::string_view(d) == "softpipe";
+}
+
+}  // namespace
+
+const reference::DriverModel& context_model() {
+  return reference::driver_model(softpipe_requested() ? "softpipe" : "llvmpipe");
+}
+
+GlContext& gl_context() {
   static std::unique_ptr<GlContext> ctx;
   if (!ctx) {
     ContextOptions opt;
-    try {
-      for (const auto& d : list_egl_devices())
-        if (d.software) opt.device = d.index;
-    } catch (const UnsupportedError&) {
-      // No device enumeration: the surfaceless platform below.
+    if (softpipe_requested()) {
+      opt.driver = MesaDriver::Softpipe;
+    } else {
+      try {
+        for (const auto& d : list_egl_devices())
+          if (d.software) opt.device = d.index;
+      } catch (const UnsupportedError&) {
+        // No device enumeration: the surfaceless platform below.
+      }
     }
     try {
       ctx = std::make_unique<GlContext>(opt);
     } catch (const std::exception& e) {
-      FAIL("the gl tests need a headless OpenGL 4.5 context through EGL: " << e.what()
+      FAIL("the gl tests need a headless OpenGL context through EGL: " << e.what()
            << "\n(Debian/Ubuntu: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri)");
     }
-    if (!ctx->info().is_llvmpipe())
-      FAIL("the gl tests assert llvmpipe's arithmetic, but the context's renderer is '" << ctx->info().renderer
+    const std::string want(context_model().name);
+    if (ctx->info().renderer.find(want) == std::string::npos)
+      FAIL("the gl tests assert " << want << "'s arithmetic, but the context's renderer is '" << ctx->info().renderer
            << "' (unset GALLIUM_DRIVER / MESA_LOADER_DRIVER_OVERRIDE)");
   }
   ctx->make_current();
@@ -59,7 +79,7 @@ TEST_CASE("EGL devices are listed and an index beyond them is a usage error", "[
 }
 
 TEST_CASE("a GL error becomes an exception naming the call and the error", "[gl]") {
-  test::llvmpipe_context();
+  test::gl_context();
   try {
     PVTC_GL(glBindTexture(0x1234, 0));
     FAIL("no exception");

@@ -43,18 +43,18 @@ std::vector<uint8_t> mesa_encode_blocks(GlContext& ctx, Format format, Extent3 e
   PVTC_GL(glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GLint(internal), GLsizei(padded.x), GLsizei(padded.y),
                        GLsizei(padded.z), 0, GL_RGBA, GL_UNSIGNED_BYTE, image.data()));
   PVTC_GL(glBindTexture(GL_TEXTURE_2D_ARRAY, 0));
-  GLint compressed = 0, size = 0, stored_format = 0;
-  PVTC_GL(glGetTextureLevelParameteriv(tex.get(), 0, GL_TEXTURE_COMPRESSED, &compressed));
-  PVTC_GL(glGetTextureLevelParameteriv(tex.get(), 0, GL_TEXTURE_INTERNAL_FORMAT, &stored_format));
+  const GLenum target = GL_TEXTURE_2D_ARRAY;
+  const GLint compressed = texture_level_parameter(tex.get(), target, GL_TEXTURE_COMPRESSED);
+  const GLint stored_format = texture_level_parameter(tex.get(), target, GL_TEXTURE_INTERNAL_FORMAT);
   if (!compressed || GLenum(stored_format) != internal)
     throw UnsupportedError(ctx.info().renderer + " stored the S3TC texture uncompressed; no encoder to compare with");
-  PVTC_GL(glGetTextureLevelParameteriv(tex.get(), 0, GL_TEXTURE_COMPRESSED_IMAGE_SIZE, &size));
+  const GLint size = texture_level_parameter(tex.get(), target, GL_TEXTURE_COMPRESSED_IMAGE_SIZE);
   if (uint64_t(size) != *expected)
     throw UnsupportedError("the driver's compressed image is " + std::to_string(size) + " bytes, expected " +
                            std::to_string(*expected) + " for " + extent.to_string());
   std::vector<uint8_t> out(static_cast<size_t>(size));
   PVTC_GL(glPixelStorei(GL_PACK_ALIGNMENT, 1));
-  PVTC_GL(glGetCompressedTextureImage(tex.get(), 0, size, out.data()));
+  read_compressed_texture_image(tex.get(), target, out.size(), out.data());
   return out;
 }
 

@@ -6,7 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "codec/block_decode.h"
-#include "gpu/llvmpipe_context_test.h"
+#include "gpu/gl_test_context.h"
 
 using namespace pvtc;
 
@@ -28,7 +28,7 @@ std::vector<uint8_t> gradient(Extent3 e) {
 }  // namespace
 
 TEST_CASE("Mesa's encoder reproduces a colour exactly representable in RGB565", "[gl][mesa]") {
-  gpu::GlContext& ctx = gpu::test::llvmpipe_context();
+  gpu::GlContext& ctx = gpu::test::gl_context();
   const Extent3 e{8, 4, 2};
   std::vector<uint8_t> img;
   for (size_t i = 0; i < e.voxels(); ++i) img.insert(img.end(), {255, 0, 255, 255});  // (31, 0, 31)
@@ -46,7 +46,7 @@ TEST_CASE("Mesa's encoder reproduces a colour exactly representable in RGB565", 
 }
 
 TEST_CASE("Mesa's encoder pads to whole blocks and bounds the error of a gradient", "[gl][mesa]") {
-  gpu::GlContext& ctx = gpu::test::llvmpipe_context();
+  gpu::GlContext& ctx = gpu::test::gl_context();
   const Extent3 e{10, 7, 3};  // padded to 12 x 8
   const auto img = gradient(e);
   const auto blocks = gpu::mesa_encode_blocks(ctx, Format::PVTC, e, img);

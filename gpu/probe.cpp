@@ -1,6 +1,7 @@
 #include "gpu/probe.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 
@@ -14,16 +15,20 @@ ProbeResult probe_transfer(GlContext&, const ProbeOptions&);
 ProbeResult probe_blend(GlContext&, const ProbeOptions&);
 ProbeResult probe_s3tc(GlContext&, const ProbeOptions&);
 ProbeResult probe_fp32(GlContext&, const ProbeOptions&);
+ProbeResult probe_output(GlContext&, const ProbeOptions&);
 
 const std::vector<ProbeInfo>& probes() {
   static const std::vector<ProbeInfo> list = {
-      {"bilinear", "RGBA8 2D textureLod, GL_LINEAR/GL_NEAREST, CLAMP_TO_EDGE and REPEAT, vs the 8-bit fixed-point model",
+      {"bilinear", "RGBA8 and S3TC 2D textureLod, GL_LINEAR/GL_NEAREST, CLAMP_TO_EDGE and REPEAT: fixed8 or float32",
        probe_bilinear},
-      {"trilinear", "R8 GL_TEXTURE_3D textureLod, GL_LINEAR, vs the fixed-point model (x, y, then z)", probe_trilinear},
+      {"trilinear", "R8 GL_TEXTURE_3D textureLod, GL_LINEAR (x, y, then z): fixed8 or float32", probe_trilinear},
       {"layer", "GL_TEXTURE_2D_ARRAY layer selection at exact halves: RNE vs floor(r + 0.5)", probe_layer},
-      {"transfer", "256-entry RGBA8 GL_TEXTURE_1D, GL_LINEAR, CLAMP_TO_EDGE (the TF lookup)", probe_transfer},
-      {"blend", "RGBA8 blending (ONE, ONE_MINUS_SRC_ALPHA) and (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) vs M(a, b)",
-       probe_blend},
+      {"transfer", "256-entry RGBA8 GL_TEXTURE_1D, GL_LINEAR, CLAMP_TO_EDGE (the TF lookup): fixed8 or float32",
+       probe_transfer},
+      {"output", "fragment output to RGBA8 without blending: clamp(RNE(x * 255)) or softpipe's two steps",
+       probe_output},
+      {"blend", "RGBA8 blending (ONE, ONE_MINUS_SRC_ALPHA) and (SRC_ALPHA, ONE_MINUS_SRC_ALPHA): fixed8 M(a, b) or "
+                "float32", probe_blend},
       {"s3tc", "DXT1 (both modes) and DXT3 decode via texelFetch and glGetTexImage vs the decode profiles",
        probe_s3tc},
       {"fp32", "fp32 a*b + c with precise, without, and fma(): fused or not (the renderers need unfused)", probe_fp32},
@@ -43,9 +48,20 @@ const ProbeCase* ProbeResult::find(std::string_view case_name) const {
   return nullptr;
 }
 
-CaseRecorder::CaseRecorder(std::string name, bool must_match, int channels) : channels_(channels) {
+CaseRecorder::CaseRecorder(std::string name, std::string model, int channels) : channels_(channels) {
   c_.name = std::move(name);
-  c_.must_match = must_match;
+  c_.must_match = !model.empty();
+  c_.model = std::move(model);
+}
+
+bool ProbeResult::model_matches(std::string_view model) const {
+  bool any = false;
+  for (const auto& c : cases)
+    if (c.must_match && c.model == model) {
+      if (!c.exact()) return false;
+      any = true;
+    }
+  return any;
 }
 
 void CaseRecorder::add(const reference::Texel& driver, const reference::Texel& model,
@@ -61,16 +77,105 @@ void CaseRecorder::add(const reference::Texel& driver, const reference::Texel& m
   }
 }
 
+ProbeResult new_result(std::string name, std::string summary, std::string stage) {
+  ProbeResult r;
+  r.name = std::move(name);
+  r.summary = std::move(summary);
+  r.stage = std::move(stage);
+  return r;
+}
+
 std::string to_string(const reference::Texel& t) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "(%d, %d, %d, %d)", t[0], t[1], t[2], t[3]);
   return buf;
 }
 
-void settle(ProbeResult& r) {
-  r.passed = true;
-  for (const auto& c : r.cases)
-    if (c.must_match && !c.exact()) r.passed = false;
+void settle(ProbeResult& r, const std::vector<std::string>& candidates) {
+  r.matched.clear();
+  r.closest.clear();
+  r.closest_mismatches = UINT64_MAX;
+  for (const auto& m : candidates) {
+    uint64_t mismatches = 0;
+    bool any = false;
+    for (const auto& c : r.cases)
+      if (c.must_match && c.model == m) {
+        mismatches += c.mismatches;
+        any = true;
+      }
+    if (!any) continue;
+    if (mismatches == 0) r.matched.push_back(m);
+    if (mismatches < r.closest_mismatches) {
+      r.closest = m;
+      r.closest_mismatches = mismatches;
+    }
+  }
+  if (r.closest_mismatches == UINT64_MAX) r.closest_mismatches = 0;
+  r.passed = !r.matched.empty();
+  if (r.passed) {
+    std::string names;
+    for (const auto& m : r.matched) names += (names.empty() ? "" : ", ") + m;
+    r.notes.push_back(r.stage + " model matched bit for bit: " + names);
+  } else if (!r.closest.empty()) {
+    r.notes.push_back("no " + r.stage + " model matches; closest: " + r.closest + " (" +
+                      std::to_string(r.closest_mismatches) + " mismatching samples)");
+  }
+}
+
+std::string stage_model(const reference::DriverModel& m, std::string_view stage) {
+  if (stage == "decode") return std::string(pvtc::to_string(m.decode));
+  if (stage == "filter" || stage == "transfer") return std::string(reference::to_string(m.filter));
+  if (stage == "layer") return std::string(reference::to_string(m.layer));
+  if (stage == "blend") return std::string(reference::to_string(m.blend));
+  if (stage == "output") return std::string(reference::to_string(m.output));
+  if (stage == "fp32") return std::string(reference::to_string(m.fp32));
+  return "";
+}
+
+DriverIdentification identify_driver(const std::vector<ProbeResult>& results) {
+  DriverIdentification id;
+  for (const auto& r : results) {
+    if (r.stage.empty()) continue;
+    auto it = std::find_if(id.stages.begin(), id.stages.end(), [&](const StageMatch& s) { return s.stage == r.stage; });
+    if (it == id.stages.end()) {
+      id.stages.push_back({r.stage, r.matched, r.closest, r.closest_mismatches});
+      continue;
+    }
+    // Two probes of one stage (bilinear and trilinear): a model matches the stage if it matches both.
+    std::vector<std::string> both;
+    for (const auto& m : it->matched)
+      if (std::find(r.matched.begin(), r.matched.end(), m) != r.matched.end()) both.push_back(m);
+    it->matched = both;
+    if (r.closest_mismatches > it->closest_mismatches) {
+      it->closest = r.closest;
+      it->closest_mismatches = r.closest_mismatches;
+    }
+  }
+  for (const auto& row : reference::kDriverModels) {
+    uint32_t differ = 0;
+    std::string names;
+    for (const auto& s : id.stages) {
+      const std::string want = stage_model(row, s.stage);
+      if (std::find(s.matched.begin(), s.matched.end(), want) == s.matched.end()) {
+        ++differ;
+        names += (names.empty() ? "" : ", ") + s.stage;
+      }
+    }
+    if (!id.closest || differ < id.differing_stages) {
+      id.closest = &row;
+      id.differing_stages = differ;
+      id.differing = names;
+    }
+  }
+  if (id.closest && id.differing_stages == 0 && !id.stages.empty()) id.model = id.closest;
+  return id;
+}
+
+std::string DriverIdentification::summary() const {
+  if (model) return "driver model " + std::string(model->name) + ": every measured stage matches bit for bit";
+  if (!closest) return "no stage was measured";
+  return "no driver model matches every stage; closest: " + std::string(closest->name) + " (" +
+         std::to_string(differing_stages) + " stage(s) differ: " + differing + ")";
 }
 
 }  // namespace pvtc::gpu

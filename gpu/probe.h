@@ -1,6 +1,9 @@
 // Driver probes: each asks the GL driver to do one stage of the pipeline (filter, layer selection, TF
-// lookup, blend, S3TC decode) on known inputs and compares the result with the CPU model of reference/,
-// bit for bit, recording matches, mismatches and the worst case. docs/probes.md says what each proves.
+// lookup, blend, output conversion, S3TC decode, fp32 arithmetic) on known inputs and compares the result
+// with each candidate CPU model of that stage in reference/ (driver_model.h), bit for bit, recording
+// matches, mismatches and the worst case; the probe then names the model that matches, or the closest.
+// identify_driver() puts the stages together into a row of reference::kDriverModels. docs/probes.md says
+// what each proves.
 #pragma once
 
 #include <cstdint>
@@ -10,14 +13,18 @@
 #include <vector>
 
 #include "gpu/context.h"
+#include "reference/driver_model.h"
 #include "reference/texel.h"
 
 namespace pvtc::gpu {
 
 // One comparison: a driver path against one model on one set of inputs.
 struct ProbeCase {
-  std::string name;          // e.g. "rgba8 13x7 clamp_to_edge vs llvmpipe model"
-  bool must_match = true;    // false: informational (another model, shown for contrast)
+  std::string name;          // e.g. "rgba8 13x7 linear clamp_to_edge vs fixed8 model"
+  // The stage model this case holds the driver to (e.g. "fixed8", "float32", "rne", a decode profile's
+  // name; "bounds" for a bound check); empty: informational, shown for contrast.
+  std::string model;
+  bool must_match = true;    // the case decides whether `model` matches (false: informational)
   uint64_t samples = 0;
   uint64_t mismatches = 0;   // samples with any channel different
   int max_abs_diff = 0;      // over all channels, in LSB
@@ -30,8 +37,14 @@ struct ProbeResult {
   std::string summary;
   std::vector<ProbeCase> cases;
   std::vector<std::string> notes;  // conclusions (e.g. which decode profile matches)
-  bool passed = false;             // every must_match case exact (and the probe's own verdict)
+  bool passed = false;             // a candidate model matched (decode: a profile, or the D3D11 bound)
+  std::string stage;               // what it measures: "decode", "filter", "layer", "transfer", "blend", ...
+  std::vector<std::string> matched;  // the candidate models every decisive case of which is exact
+  std::string closest;             // the candidate with the fewest mismatching samples (= matched[0] if any)
+  uint64_t closest_mismatches = 0;
   const ProbeCase* find(std::string_view case_name) const;
+  // Whether every decisive case of `model` is exact (false when the probe has none for it).
+  bool model_matches(std::string_view model) const;
 };
 
 struct ProbeOptions {
@@ -53,7 +66,8 @@ const ProbeInfo* find_probe(std::string_view name);
 // Accumulates one case: compare a driver texel with the model's over the first `channels` channels.
 class CaseRecorder {
 public:
-  CaseRecorder(std::string name, bool must_match = true, int channels = 4);
+  // `model`: the stage model compared against (ProbeCase::model); empty: informational.
+  CaseRecorder(std::string name, std::string model, int channels = 4);
   // `describe` is called only when this sample becomes the worst one.
   void add(const reference::Texel& driver, const reference::Texel& model, const std::function<std::string()>& describe);
   ProbeCase finish() { return std::move(c_); }
@@ -63,8 +77,29 @@ private:
   int channels_;
 };
 
+ProbeResult new_result(std::string name, std::string summary, std::string stage);
 std::string to_string(const reference::Texel& t);
-// The verdict of a result: passed = every must_match case is exact.
-void settle(ProbeResult& r);
+// The verdict of a result: which of the `candidates` match, the closest, passed = one matched.
+void settle(ProbeResult& r, const std::vector<std::string>& candidates);
+
+// The stage models the probes measured, put together: the row of reference::kDriverModels whose every
+// measured stage matches (nullptr if none does), else the closest row and how many stages differ.
+struct StageMatch {
+  std::string stage;
+  std::vector<std::string> matched;  // the stage's models that matched
+  std::string closest;
+  uint64_t closest_mismatches = 0;
+};
+struct DriverIdentification {
+  std::vector<StageMatch> stages;           // in probe order, one per stage measured
+  const reference::DriverModel* model = nullptr;
+  const reference::DriverModel* closest = nullptr;
+  uint32_t differing_stages = 0;            // of `closest`
+  std::string differing;                    // their names, comma separated
+  std::string summary() const;              // one sentence
+};
+DriverIdentification identify_driver(const std::vector<ProbeResult>& results);
+// The model name a driver model row gives `stage` ("" where the row has nothing to say about it).
+std::string stage_model(const reference::DriverModel& m, std::string_view stage);
 
 }  // namespace pvtc::gpu

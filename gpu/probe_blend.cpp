@@ -1,6 +1,9 @@
-// Probes of the fragment output conversion and of blending into RGBA8: the shader writes a known source
+// Probes of the fragment output conversion and of blending into RGBA8. Output: the shader writes floats in
+// and around [0, 1] (exact halves among them) with blending off. Blend: the shader writes a known source
 // (an 8-bit value as k · fp32(1/255)) over a known destination; every (destination, 255 − source alpha)
-// pair of the products M(a, b) is covered, then random texels.
+// pair of the products M(a, b) is covered, then random texels; fixed8 (llvmpipe) against float32 (softpipe:
+// a float destination, converted once by its output conversion).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -26,11 +29,10 @@ uint8_t mul_rounded(uint8_t a, uint8_t b) { return uint8_t((2 * a * b + 255) / 5
 
 }  // namespace
 
-ProbeResult probe_blend(GlContext&, const ProbeOptions& opt) {
-  ProbeResult r{"blend", "fragment output conversion and RGBA8 blending", {}, {}, false};
-  std::mt19937_64 rng(opt.seed + 4);
-
-  {  // Output conversion: floats in and around [0, 1], exact halves (k + 0.5)/255 among them.
+ProbeResult probe_output(GlContext&, const ProbeOptions& opt) {
+  ProbeResult r = new_result("output", "fragment output conversion to RGBA8, blending off", "output");
+  std::mt19937_64 rng(opt.seed + 8);
+  {
     SamplePass pass;
     pass.body = "  o_color = in0;";
     std::uniform_real_distribution<float> u(-0.1f, 1.1f);
@@ -40,19 +42,30 @@ ProbeResult probe_blend(GlContext&, const ProbeOptions& opt) {
       else pass.inputs.push_back({(k(rng) + 0.5f) / 255.0f, (k(rng) + 0.5f) / 255.0f, k(rng) * (1.0f / 255.0f), u(rng)});
     }
     const auto got = run_sample_pass(pass);
-    CaseRecorder rec("output conversion vs clamp(RNE(x * 255))");
+    CaseRecorder rec("output conversion vs clamp(RNE(x * 255))", "rne");
+    CaseRecorder trunc("output conversion vs clamp(floor(x * 255 + 0.5))", "");
     for (size_t i = 0; i < got.size(); ++i) {
       const auto& x = pass.inputs[i];
-      const Texel want{reference::unorm8_from_float(x[0]), reference::unorm8_from_float(x[1]),
-                       reference::unorm8_from_float(x[2]), reference::unorm8_from_float(x[3])};
-      rec.add(got[i], want, [&] {
+      const auto describe = [&] {
         char buf[96];
         std::snprintf(buf, sizeof buf, "x = (%.9g, %.9g, %.9g, %.9g)", x[0], x[1], x[2], x[3]);
         return std::string(buf);
-      });
+      };
+      rec.add(got[i], {reference::unorm8_from_float(x[0]), reference::unorm8_from_float(x[1]),
+                       reference::unorm8_from_float(x[2]), reference::unorm8_from_float(x[3])}, describe);
+      const auto half_up = [](float v) { return uint8_t(std::clamp(std::floor(v * 255.0f + 0.5f), 0.0f, 255.0f)); };
+      trunc.add(got[i], {half_up(x[0]), half_up(x[1]), half_up(x[2]), half_up(x[3])}, describe);
     }
     r.cases.push_back(rec.finish());
+    r.cases.push_back(trunc.finish());
   }
+  settle(r, {"rne"});
+  return r;
+}
+
+ProbeResult probe_blend(GlContext&, const ProbeOptions& opt) {
+  ProbeResult r = new_result("blend", "RGBA8 blending", "blend");
+  std::mt19937_64 rng(opt.seed + 4);
 
   for (bool premultiplied : {true, false}) {
     std::vector<Texel> src, dst;
@@ -73,14 +86,20 @@ ProbeResult probe_blend(GlContext&, const ProbeOptions& opt) {
     pass.dst_factor = GL_ONE_MINUS_SRC_ALPHA;
     const auto got = run_sample_pass(pass);
     const std::string name = premultiplied ? "(ONE, ONE_MINUS_SRC_ALPHA)" : "(SRC_ALPHA, ONE_MINUS_SRC_ALPHA)";
-    CaseRecorder model(name + " vs M(a, b) model");
-    CaseRecorder ideal(name + " vs round(a*b/255)", false);
+    CaseRecorder model(name + " vs fixed8 M(a, b) model", "fixed8");
+    CaseRecorder model_f32(name + " vs float32 model", "float32");
+    CaseRecorder ideal(name + " vs round(a*b/255)", "");
     for (size_t i = 0; i < got.size(); ++i) {
       const Texel& s = src[i];
       const Texel& d = dst[i];
       const auto describe = [&] { return "src " + to_string(s) + " over dst " + to_string(d); };
       model.add(got[i], premultiplied ? reference::blend_premultiplied_over(s, d) : reference::blend_alpha_over(s, d),
                 describe);
+      const reference::ColorF fs = reference::to_float(s), fd = reference::to_float(d);
+      model_f32.add(got[i],
+                    reference::to_unorm8_two_step(premultiplied ? reference::blend_premultiplied_over_f32(fs, fd)
+                                                                : reference::blend_alpha_over_f32(fs, fd)),
+                    describe);
       Texel want;
       for (int c = 0; c < 4; ++c) {
         const int a = premultiplied ? s[c] : mul_rounded(s[c], s[3]);
@@ -89,9 +108,10 @@ ProbeResult probe_blend(GlContext&, const ProbeOptions& opt) {
       ideal.add(got[i], want, describe);
     }
     r.cases.push_back(model.finish());
+    r.cases.push_back(model_f32.finish());
     r.cases.push_back(ideal.finish());
   }
-  settle(r);
+  settle(r, {"fixed8", "float32"});
   return r;
 }
 

@@ -26,8 +26,8 @@ float unfused(float a, float b, float c) {
 
 }  // namespace
 
-ProbeResult probe_fp32(GlContext&, const ProbeOptions& opt) {
-  ProbeResult r{"fp32", "fp32 a*b + c in a fragment shader: fused or not", {}, {}, false};
+ProbeResult probe_fp32(GlContext& ctx, const ProbeOptions& opt) {
+  ProbeResult r = new_result("fp32", "fp32 a*b + c in a fragment shader: fused or not", "fp32");
   std::mt19937_64 rng(opt.seed + 7);
   std::uniform_real_distribution<float> u(-4.0f, 4.0f);
   std::vector<std::array<float, 4>> inputs;
@@ -46,14 +46,18 @@ ProbeResult probe_fp32(GlContext&, const ProbeOptions& opt) {
       {"fma(a, b, c)", "precise float v = fma(in0.x, in0.y, in0.z);", false},
   };
   for (const auto& var : variants) {
+    if (!ctx.info().features.precise && std::string_view(var.name).rfind("fma", 0) == 0) {
+      r.notes.push_back("fma() needs GLSL 4.00 or ARB_gpu_shader5, which this context lacks: not run");
+      continue;
+    }
     SamplePass pass;
     pass.body = std::string("  ") + var.expr +
                 "\n  uint bits = floatBitsToUint(v);\n"
                 "  o_color = vec4(uvec4(bits & 255u, (bits >> 8) & 255u, (bits >> 16) & 255u, bits >> 24)) / 255.0;";
     pass.inputs = inputs;
     const auto got = run_sample_pass(pass);
-    CaseRecorder vs_unfused(std::string(var.name) + " vs unfused", var.must_match);
-    CaseRecorder vs_fused(std::string(var.name) + " vs fused", false);
+    CaseRecorder vs_unfused(std::string(var.name) + " vs unfused", var.must_match ? "unfused" : "");
+    CaseRecorder vs_fused(std::string(var.name) + " vs fused", var.must_match ? "fused" : "");
     for (size_t i = 0; i < inputs.size(); ++i) {
       const auto& x = inputs[i];
       const auto describe = [&] {
@@ -68,7 +72,7 @@ ProbeResult probe_fp32(GlContext&, const ProbeOptions& opt) {
     r.cases.push_back(vs_fused.finish());
   }
   r.notes.push_back("max |diff| is in bytes of the float's bit pattern; any mismatch means a different rounding");
-  settle(r);
+  settle(r, {"unfused", "fused"});
   return r;
 }
 

@@ -16,7 +16,7 @@ reference::Texel layer_colour(uint32_t k) { return {uint8_t(k * 29 + 3), uint8_t
 }  // namespace
 
 ProbeResult probe_layer(GlContext&, const ProbeOptions& opt) {
-  ProbeResult r{"layer", "GL_TEXTURE_2D_ARRAY layer selection", {}, {}, false};
+  ProbeResult r = new_result("layer", "GL_TEXTURE_2D_ARRAY layer selection", "layer");
   constexpr uint32_t kSize = 4, kLayers = 8;
   std::vector<uint8_t> texels;
   for (uint32_t k = 0; k < kLayers; ++k)
@@ -25,10 +25,10 @@ ProbeResult probe_layer(GlContext&, const ProbeOptions& opt) {
       texels.insert(texels.end(), c.begin(), c.end());
     }
   Texture tex = create_texture(GL_TEXTURE_2D_ARRAY);
-  PVTC_GL(glTextureStorage3D(tex.get(), 1, GL_RGBA8, kSize, kSize, kLayers));
+  texture_storage(tex.get(), GL_TEXTURE_2D_ARRAY, GL_RGBA8, kSize, kSize, kLayers);
   PVTC_GL(glPixelStorei(GL_UNPACK_ALIGNMENT, 1));
-  PVTC_GL(glTextureSubImage3D(tex.get(), 0, 0, 0, 0, kSize, kSize, kLayers, GL_RGBA, GL_UNSIGNED_BYTE, texels.data()));
-  PVTC_GL(glTextureParameteri(tex.get(), GL_TEXTURE_MAX_LEVEL, 0));
+  texture_image(tex.get(), GL_TEXTURE_2D_ARRAY, kSize, kSize, kLayers, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+  texture_parameter(tex.get(), GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0);
 
   // Exact halves from −1.5 to layers + 0.5, their neighbours one ulp away, then random layers.
   std::vector<float> layers;
@@ -41,17 +41,17 @@ ProbeResult probe_layer(GlContext&, const ProbeOptions& opt) {
   for (uint32_t i = 0; i < opt.samples / 16; ++i) layers.push_back(u(rng));
 
   for (GLenum filter : {GL_NEAREST, GL_LINEAR}) {
-    PVTC_GL(glTextureParameteri(tex.get(), GL_TEXTURE_MIN_FILTER, GLint(filter)));
-    PVTC_GL(glTextureParameteri(tex.get(), GL_TEXTURE_MAG_FILTER, GLint(filter)));
+    texture_parameter(tex.get(), GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GLint(filter));
+    texture_parameter(tex.get(), GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GLint(filter));
     SamplePass pass;
-    pass.declarations = "layout(binding = 0) uniform sampler2DArray u_tex;\n";
+    pass.declarations = "uniform sampler2DArray u_tex;\n";
     pass.body = "  o_color = textureLod(u_tex, vec3(0.5, 0.5, in0.x), 0.0);";
     for (float l : layers) pass.inputs.push_back({l, 0, 0, 0});
-    pass.bind = [&](GLuint) { PVTC_GL(glBindTextureUnit(0, tex.get())); };
+    pass.bind = [&](GLuint) { bind_texture_unit(0, tex.get(), GL_TEXTURE_2D_ARRAY); };
     const auto got = run_sample_pass(pass);
     const std::string f = filter == GL_LINEAR ? "linear" : "nearest";
-    CaseRecorder rne(f + " vs RNE(r)");
-    CaseRecorder spec(f + " vs floor(r + 0.5) (GL spec)", false);
+    CaseRecorder rne(f + " vs RNE(r)", "rne");
+    CaseRecorder spec(f + " vs floor(r + 0.5) (GL spec)", "half-up");
     for (size_t i = 0; i < layers.size(); ++i) {
       const auto describe = [&] {
         char buf[48];
@@ -64,7 +64,7 @@ ProbeResult probe_layer(GlContext&, const ProbeOptions& opt) {
     r.cases.push_back(rne.finish());
     r.cases.push_back(spec.finish());
   }
-  settle(r);
+  settle(r, {"rne", "half-up"});
   return r;
 }
 

@@ -97,11 +97,8 @@ std::string where(size_t idx) {
 }  // namespace
 
 ProbeResult probe_s3tc(GlContext& ctx, const ProbeOptions& opt) {
-  ProbeResult r{"s3tc", "DXT1/DXT3 decode on GL_TEXTURE_2D_ARRAY", {}, {}, false};
+  ProbeResult r = new_result("s3tc", "DXT1/DXT3 decode on GL_TEXTURE_2D_ARRAY", "decode");
   ctx.require_extension("GL_EXT_texture_compression_s3tc", "the S3TC decode probe");
-  bool any_exact_everywhere = false;
-  std::vector<std::string> exact_profiles;
-  std::vector<bool> profile_exact(std::size(kProfiles), true);
   uint64_t outside_bound = 0, channels_checked = 0;
   int worst_vs_ideal = 0;
 
@@ -112,24 +109,24 @@ ProbeResult probe_s3tc(GlContext& ctx, const ProbeOptions& opt) {
     PVTC_GL(glBindTexture(GL_TEXTURE_2D_ARRAY, tex.get()));
     PVTC_GL(glCompressedTexImage3D(GL_TEXTURE_2D_ARRAY, 0, dxt3 ? kDxt3 : kDxt1, kSide, kSide, kLayers, 0,
                                    GLsizei(blocks.size()), blocks.data()));
-    PVTC_GL(glTextureParameteri(tex.get(), GL_TEXTURE_MAX_LEVEL, 0));
-    PVTC_GL(glTextureParameteri(tex.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST));
-    PVTC_GL(glTextureParameteri(tex.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST));
+    PVTC_GL(glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0));
+    PVTC_GL(glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST));
+    PVTC_GL(glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST));
     PVTC_GL(glBindTexture(GL_TEXTURE_2D_ARRAY, 0));
 
     // Path 1: texelFetch in a fragment shader.
     SamplePass pass;
-    pass.declarations = "layout(binding = 0) uniform sampler2DArray u_tex;\n";
+    pass.declarations = "uniform sampler2DArray u_tex;\n";
     pass.body = "  o_color = texelFetch(u_tex, ivec3(in0.xyz), 0);";
     for (uint32_t l = 0; l < kLayers; ++l)
       for (uint32_t y = 0; y < kSide; ++y)
         for (uint32_t x = 0; x < kSide; ++x) pass.inputs.push_back({float(x), float(y), float(l), 0});
-    pass.bind = [&](GLuint) { PVTC_GL(glBindTextureUnit(0, tex.get())); };
+    pass.bind = [&](GLuint) { bind_texture_unit(0, tex.get(), GL_TEXTURE_2D_ARRAY); };
     const std::vector<Texel> fetched = run_sample_pass(pass);
     // Path 2: glGetTexImage (Mesa decodes with a blit through texelFetch).
     std::vector<uint8_t> image(size_t(kSide) * kSide * kLayers * 4);
     PVTC_GL(glPixelStorei(GL_PACK_ALIGNMENT, 1));
-    PVTC_GL(glGetTextureImage(tex.get(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(image.size()), image.data()));
+    read_texture_image(tex.get(), GL_TEXTURE_2D_ARRAY, GL_RGBA, GL_UNSIGNED_BYTE, image.size(), image.data());
     std::vector<Texel> got_image(fetched.size());
     for (size_t i = 0; i < got_image.size(); ++i)
       got_image[i] = {image[4 * i], image[4 * i + 1], image[4 * i + 2], image[4 * i + 3]};
@@ -139,11 +136,10 @@ ProbeResult probe_s3tc(GlContext& ctx, const ProbeOptions& opt) {
       const Decoded want = decode_all(blocks, dxt3, prof.profile);
       for (int path = 0; path < 2; ++path) {
         const auto& got = path == 0 ? fetched : got_image;
-        CaseRecorder rec(fmt + (path == 0 ? " texelFetch" : " glGetTexImage") + " vs " + std::string(prof.name), false);
+        CaseRecorder rec(fmt + (path == 0 ? " texelFetch" : " glGetTexImage") + " vs " + std::string(prof.name),
+                         std::string(prof.name));
         for (size_t i = 0; i < got.size(); ++i) rec.add(got[i], want.texels[i], [&] { return where(i); });
-        ProbeCase c = rec.finish();
-        if (!c.exact()) profile_exact[pi] = false;
-        r.cases.push_back(std::move(c));
+        r.cases.push_back(rec.finish());
         if (prof.profile == DecodeProfile::Ideal) {  // the D3D11 bound is around the exact palette
           for (size_t i = 0; i < got.size(); ++i) {
             for (int ch = 0; ch < 3; ++ch) {
@@ -159,23 +155,14 @@ ProbeResult probe_s3tc(GlContext& ctx, const ProbeOptions& opt) {
       }
     }
   }
-  for (size_t pi = 0; pi < std::size(kProfiles); ++pi)
-    if (profile_exact[pi]) {
-      exact_profiles.emplace_back(kProfiles[pi].name);
-      any_exact_everywhere = true;
-    }
-  if (any_exact_everywhere) {
-    std::string names;
-    for (const auto& n : exact_profiles) names += (names.empty() ? "" : ", ") + n;
-    r.notes.push_back("decode profile matched exactly (DXT1 and DXT3, texelFetch and glGetTexImage): " + names);
-  } else {
-    r.notes.push_back("no decode profile matches exactly; see the cases for each profile's largest deviation");
-  }
+  std::vector<std::string> names;
+  for (const auto& p : kProfiles) names.emplace_back(p.name);
+  settle(r, names);  // the profiles matched exactly, DXT1 and DXT3, texelFetch and glGetTexImage
   char buf[160];
   std::snprintf(buf, sizeof buf, "vs ideal: max deviation %d LSB; %llu of %llu channel values outside the D3D11 bound",
                 worst_vs_ideal, (unsigned long long)outside_bound, (unsigned long long)channels_checked);
   r.notes.push_back(buf);
-  r.passed = any_exact_everywhere || outside_bound == 0;
+  r.passed = r.passed || outside_bound == 0;  // an unknown decoder still passes within the D3D11 bound
   return r;
 }
 

@@ -1,4 +1,5 @@
-// The reference renderer (reference/renderer.h) against the GL slice renderer on llvmpipe: whole frames,
+// The reference renderer (reference/renderer.h), under the driver model of the test context, against the GL
+// slice renderer on that driver (llvmpipe; softpipe in the second run): whole frames,
 // zero differing bytes, over formats, CCC formulas, layer interpolations, views (axis-aligned and
 // oblique), slice counts, viewport sizes and volume sizes that are not multiples of 4.
 #include <random>
@@ -8,7 +9,7 @@
 #include "tests/support/noisy_blob.h"
 #include "codec/block_decode.h"
 #include "codec/group_codec.h"
-#include "gpu/llvmpipe_context_test.h"
+#include "gpu/gl_test_context.h"
 #include "gpu/slice_renderer.h"
 #include "reference/renderer.h"
 #include "reference/transfer_function.h"
@@ -40,8 +41,10 @@ size_t visible_pixels(const std::vector<uint8_t>& a) {
 
 }  // namespace
 
-TEST_CASE("reference frames equal GL frames byte for byte on llvmpipe", "[gl][render][reference]") {
-  gpu::GlContext& ctx = gpu::test::llvmpipe_context();
+TEST_CASE("reference frames equal GL frames byte for byte under the driver's model", "[gl][render][reference][softpipe]") {
+  gpu::GlContext& ctx = gpu::test::gl_context();
+  RenderOptions ro;
+  ro.model = gpu::test::context_model();
   const View views[] = {
       {{0, 0, 0}, 1.0, 32, 24, 0},           // axis-aligned, default slice count
       {{20, 35, 10}, 1.2, 37, 29, 23},       // oblique
@@ -69,7 +72,7 @@ TEST_CASE("reference frames equal GL frames byte for byte on llvmpipe", "[gl][re
         gpu::GroupTexture tex(ctx, f, e);
         tex.upload(payload);
         const std::vector<Rgba8> texels =
-            f == Format::Raw ? std::vector<Rgba8>{} : decode_group_texels(f, e, payload, DecodeProfile::Llvmpipe);
+            f == Format::Raw ? std::vector<Rgba8>{} : decode_group_texels(f, e, payload, ro.model.decode);
         for (LayerInterpolation layers : {LayerInterpolation::Fixed8, LayerInterpolation::Float}) {
           if (f == Format::Raw && layers == LayerInterpolation::Float) continue;
           for (size_t vi = 0; vi < std::size(views); ++vi) {
@@ -88,7 +91,7 @@ TEST_CASE("reference frames equal GL frames byte for byte on llvmpipe", "[gl][re
                                                      : frame_volume_texels(f, e, texels, channel);
             gpu::SliceRenderer renderer(ctx, s);
             const auto gl = renderer.render(tex, channel);
-            const auto ref = render_frame(s, vol);
+            const auto ref = render_frame(s, vol, ro);
             INFO(to_string(f) << " channel " << channel << ": " << s.to_string());
             CHECK(visible_pixels(gl) > 50);
             CHECK(differing_bytes(gl, ref) == 0);

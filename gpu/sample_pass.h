@@ -1,6 +1,7 @@
 // The probes' one way of asking the driver a question: draw one full-screen triangle into an RGBA8
-// target where pixel p evaluates a fragment shader on the p-th input vec4 (read from an SSBO, so its float
-// bits are exact and no varying interpolation is involved) and writes one RGBA8 result.
+// target where pixel p evaluates a fragment shader on the p-th input vec4 (texelFetch from an RGBA32F buffer
+// texture, so its float bits are exact and no varying interpolation is involved) and writes one RGBA8 result.
+// A sampler uniform named u_tex is bound to texture unit 0.
 #pragma once
 
 #include <array>
@@ -22,7 +23,7 @@ struct SamplePass {
   // `o_color` (vec4).
   std::string body;
   std::vector<std::array<float, 4>> inputs;  // one per sample
-  // Binds textures and sets uniforms after the program is in use (program id given).
+  // Binds textures (bind_texture_unit) and sets uniforms after the program is in use (program id given).
   std::function<void(GLuint program)> bind;
   // Blending: the target first holds `destination` (one RGBA8 texel per sample), then the pass draws
   // with glBlendFunc(src_factor, dst_factor).

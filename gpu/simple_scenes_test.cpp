@@ -8,7 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "codec/group_codec.h"
-#include "gpu/llvmpipe_context_test.h"
+#include "gpu/gl_test_context.h"
 #include "gpu/slice_renderer.h"
 #include "reference/scene.h"
 #include "reference/transfer_function.h"
@@ -40,7 +40,7 @@ struct Frame {
 
 // Renders `steps` (three equal steps for PVTC/E-PVTC) of a 16³ volume, step 0, with rotation `rot`.
 Frame render(Format f, const std::vector<uint8_t>& voxels, std::array<double, 3> rot) {
-  gpu::GlContext& ctx = gpu::test::llvmpipe_context();
+  gpu::GlContext& ctx = gpu::test::gl_context();
   SceneParams p;
   p.rotation_deg = rot;
   p.width = p.height = kSize;

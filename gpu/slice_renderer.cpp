@@ -3,12 +3,13 @@
 #include <string>
 
 #include "gpu/gl_error.h"
+#include "gpu/gl_features.h"
 #include "util/error.h"
 
 namespace pvtc::gpu {
 namespace {
 
-const char* kVertexShader = R"(#version 450 core
+const char* kVertexShader = R"(
 // One triangle covering the viewport per instance (= slice); the slice index reaches the fragment flat.
 flat out int v_slice;
 void main() {
@@ -20,9 +21,9 @@ void main() {
 
 // The common part: the volume coordinate from gl_FragCoord (unfused, in the order of
 // reference::volume_coordinate), the inside test, the transfer-function lookup.
-const char* kFragmentHead = R"(#version 450 core
-layout(std430, binding = 0) readonly buffer Slices { vec4 u_base[]; };
-layout(binding = 1) uniform sampler1D u_transfer;
+const char* kFragmentHead = R"(
+uniform samplerBuffer u_slices;   // RGBA32F: slice k's base point in xyz (exact floats)
+uniform sampler1D u_transfer;
 uniform vec3 u_du;
 uniform vec3 u_dv;
 uniform float u_inv255;   // fp32(1/255): an 8-bit value k as the filter returns it, k * fp32(1/255)
@@ -32,7 +33,7 @@ layout(location = 0) out vec4 o_color;
 vec3 volume_coordinate() {
   precise vec3 x = gl_FragCoord.x * u_du;
   precise vec3 y = gl_FragCoord.y * u_dv;
-  precise vec3 s = u_base[v_slice].xyz + x;
+  precise vec3 s = texelFetch(u_slices, v_slice).xyz + x;
   precise vec3 v = s + y;
   return v;
 }
@@ -44,7 +45,7 @@ void shade(float value) {   // value: an 8-bit value as k * fp32(1/255) (or the 
 
 // Raw groups: hardware trilinear on the R8 3D texture.
 const char* kRawMain = R"(
-layout(binding = 0) uniform sampler3D u_volume;
+uniform sampler3D u_volume;
 void main() {
   precise vec3 v = volume_coordinate();
   if (any(lessThan(v, vec3(0.0))) || any(greaterThan(v, vec3(1.0)))) discard;
@@ -55,7 +56,7 @@ void main() {
 // PVTC / E-PVTC groups: bilinear within a layer (hardware), between layers the 8-bit fixed-point weight of
 // hardware trilinear, in integers (SPEC §6, §7). CHANNEL selects the step (one program per channel).
 const char* kArrayMain = R"(
-layout(binding = 0) uniform sampler2DArray u_volume;
+uniform sampler2DArray u_volume;
 uniform vec2 u_xy_scale;    // true / padded size along x and y
 uniform float u_z_scale;    // fp32(Z * 256)
 uniform int u_layers;       // Z
@@ -116,7 +117,7 @@ void main() {
 // directions, so the layer-interpolation mode does not apply and E-PVTC corrects after filtering with
 // codec/ccc.h's float form. The reference renderer does not model this path (docs/gpu.md).
 const char* kVtcMain = R"(
-layout(binding = 0) uniform sampler3D u_volume;
+uniform sampler3D u_volume;
 uniform vec2 u_xy_scale;    // true / padded size along x and y
 uniform float u_ccc_scale;  // E-PVTC: fp32(15/255) (exact formula) or 1/16 (thesis), per unit of alpha
 uniform float u_ccc_bias;   // E-PVTC: fp32(7/255)
@@ -143,32 +144,31 @@ SliceRenderer::SliceRenderer(GlContext& ctx, const reference::Scene& scene)
       geometry_(reference::slice_geometry(scene)),
       transfer_(create_texture(GL_TEXTURE_1D)),
       slices_(create_buffer()),
-      target_(scene.width, scene.height) {
+      target_(scene.width, scene.height),
+      vao_(create_vertex_array()) {
   if (scene.framebuffer != reference::FramebufferFormat::RGBA8)
     throw UnsupportedError("the GL slice renderer writes RGBA8 framebuffers only (asked for " +
                            std::string(reference::to_string(scene.framebuffer)) + ")");
-  PVTC_GL(glTextureStorage1D(transfer_.get(), 1, GL_RGBA8, GLsizei(reference::kTransferTableSize)));
+  const GLuint tf = transfer_.get();
+  texture_storage(tf, GL_TEXTURE_1D, GL_RGBA8, reference::kTransferTableSize);
   PVTC_GL(glPixelStorei(GL_UNPACK_ALIGNMENT, 1));
-  PVTC_GL(glTextureSubImage1D(transfer_.get(), 0, 0, GLsizei(reference::kTransferTableSize), GL_RGBA,
-                              GL_UNSIGNED_BYTE, scene.transfer.data()->data()));
-  PVTC_GL(glTextureParameteri(transfer_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR));
-  PVTC_GL(glTextureParameteri(transfer_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR));
-  PVTC_GL(glTextureParameteri(transfer_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE));
-  PVTC_GL(glTextureParameteri(transfer_.get(), GL_TEXTURE_MAX_LEVEL, 0));
+  texture_image(tf, GL_TEXTURE_1D, reference::kTransferTableSize, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                scene.transfer.data()->data());
+  texture_parameter(tf, GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  texture_parameter(tf, GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  texture_parameter(tf, GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  texture_parameter(tf, GL_TEXTURE_1D, GL_TEXTURE_MAX_LEVEL, 0);
   // The slice count does not depend on the view, so one allocation serves every set_rotation().
-  PVTC_GL(glNamedBufferStorage(slices_.get(), GLsizeiptr(geometry_.slices.size() * 4 * sizeof(float)), nullptr,
-                               GL_DYNAMIC_STORAGE_BIT));
+  buffer_storage(slices_.get(), geometry_.slices.size() * 4 * sizeof(float), nullptr, true);
+  slice_texture_ = buffer_texture_rgba32f(slices_);
   upload_slices();
-  GLuint vao = 0;
-  PVTC_GL(glCreateVertexArrays(1, &vao));
-  vao_ = VertexArray(vao);
 }
 
 void SliceRenderer::upload_slices() {
   std::vector<float> bases;
   bases.reserve(geometry_.slices.size() * 4);
   for (const auto& s : geometry_.slices) bases.insert(bases.end(), {s.base[0], s.base[1], s.base[2], 0.0f});
-  PVTC_GL(glNamedBufferSubData(slices_.get(), 0, GLsizeiptr(bases.size() * sizeof(float)), bases.data()));
+  buffer_sub_data(slices_.get(), 0, bases.size() * sizeof(float), bases.data());
 }
 
 void SliceRenderer::set_rotation(const std::array<double, 3>& rotation_deg) {
@@ -181,15 +181,16 @@ const Program& SliceRenderer::program_for(Format format, Layout layout, uint32_t
   const bool vtc = layout == Layout::VtcBricks;
   Program& p = programs_[vtc][int(format)][format == Format::Raw ? 0 : channel];
   if (!p.get()) {
-    std::string fs = kFragmentHead;
+    const std::string prologue = current_features().glsl_prologue();
+    std::string fs = prologue + kFragmentHead;
     if (format == Format::Raw) {
       fs += kRawMain;
     } else {
-      fs.insert(fs.find('\n') + 1, "#define CHANNEL " + std::to_string(channel) + "\n#define EPVTC " +
-                                       (format == Format::EPVTC ? "1" : "0") + "\n");
+      fs.insert(prologue.size(), "#define CHANNEL " + std::to_string(channel) + "\n#define EPVTC " +
+                                     (format == Format::EPVTC ? "1" : "0") + "\n");
       fs += vtc ? kVtcMain : kArrayMain;
     }
-    p = build_program(kVertexShader, fs);
+    p = build_program(prologue + kVertexShader, fs);
   }
   return p;
 }
@@ -216,9 +217,12 @@ void SliceRenderer::draw(const GroupTexture& texture, uint32_t channel) {
   PVTC_GL(glEnable(GL_BLEND));
   PVTC_GL(glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
   PVTC_GL(glUseProgram(prog));
-  PVTC_GL(glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, slices_.get()));
-  PVTC_GL(glBindTextureUnit(0, texture.id()));
-  PVTC_GL(glBindTextureUnit(1, transfer_.get()));
+  bind_texture_unit(0, texture.id(), texture.target());
+  bind_texture_unit(1, transfer_.get(), GL_TEXTURE_1D);
+  bind_texture_unit(2, slice_texture_.get(), GL_TEXTURE_BUFFER);
+  bind_sampler_uniform(prog, "u_volume", 0);
+  bind_sampler_uniform(prog, "u_transfer", 1);
+  bind_sampler_uniform(prog, "u_slices", 2);
   PVTC_GL(glUniform3f(glGetUniformLocation(prog, "u_du"), geometry_.du[0], geometry_.du[1], geometry_.du[2]));
   PVTC_GL(glUniform3f(glGetUniformLocation(prog, "u_dv"), geometry_.dv[0], geometry_.dv[1], geometry_.dv[2]));
   PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_inv255"), 1.0f / 255.0f));

@@ -46,7 +46,8 @@ private:
   reference::Scene scene_;
   reference::SliceGeometry geometry_;
   Texture transfer_;
-  Buffer slices_;
+  Buffer slices_;           // the slices' base points, RGBA32F
+  Texture slice_texture_;   // slices_ as a buffer texture
   RenderTarget target_;
   VertexArray vao_;
   Program programs_[2][3][3];  // [VTC texture][format][channel], built on first use

@@ -9,7 +9,7 @@
 
 #include "codec/block_decode.h"
 #include "codec/group_codec.h"
-#include "gpu/llvmpipe_context_test.h"
+#include "gpu/gl_test_context.h"
 #include "reference/blend.h"
 #include "reference/fixed_point_filter.h"
 #include "reference/output_conversion.h"
@@ -63,7 +63,7 @@ size_t visible_pixels(const std::vector<uint8_t>& a) {
 }  // namespace
 
 TEST_CASE("GL raw-volume rendering equals the reference stages pixel for pixel", "[gl][render]") {
-  gpu::GlContext& ctx = gpu::test::llvmpipe_context();
+  gpu::GlContext& ctx = gpu::test::gl_context();
   const Extent3 e{12, 10, 7};
   const auto voxels = test_volume(e, 1);
   const Scene s = test_scene(e);
@@ -80,7 +80,7 @@ TEST_CASE("GL raw-volume rendering equals the reference stages pixel for pixel",
 }
 
 TEST_CASE("GL PVTC and E-PVTC rendering equals the reference stages pixel for pixel", "[gl][render]") {
-  gpu::GlContext& ctx = gpu::test::llvmpipe_context();
+  gpu::GlContext& ctx = gpu::test::gl_context();
   const Extent3 e{10, 9, 6};  // x and y padded to 12
   std::vector<std::vector<uint8_t>> steps = {test_volume(e, 2), test_volume(e, 3), test_volume(e, 4)};
   std::vector<std::span<const uint8_t>> spans(steps.begin(), steps.end());

@@ -45,16 +45,16 @@ GroupTexture::GroupTexture(GlContext& ctx, Format format, Extent3 extent, Layout
     layout_ = info_->compressed ? Layout::BlockArray : Layout::Linear;  // the portable layout of the format
   }
   texture_ = create_texture(target_);
-  PVTC_GL(glTextureStorage3D(texture_.get(), 1, info_->internal_format, GLsizei(padded_.x), GLsizei(padded_.y),
-                             GLsizei(padded_.z)));
-  PVTC_GL(glTextureParameteri(texture_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR));
-  PVTC_GL(glTextureParameteri(texture_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR));
+  const GLuint tex = texture_.get();
+  texture_storage(tex, target_, info_->internal_format, padded_.x, padded_.y, padded_.z);
+  texture_parameter(tex, target_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  texture_parameter(tex, target_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-    PVTC_GL(glTextureParameteri(texture_.get(), wrap, GL_CLAMP_TO_EDGE));
-  PVTC_GL(glTextureParameteri(texture_.get(), GL_TEXTURE_MAX_LEVEL, 0));
+    texture_parameter(tex, target_, wrap, GL_CLAMP_TO_EDGE);
+  texture_parameter(tex, target_, GL_TEXTURE_MAX_LEVEL, 0);
   for (auto& pbo : pbo_) {
     pbo = create_buffer();
-    PVTC_GL(glNamedBufferStorage(pbo.get(), GLsizeiptr(bytes_), nullptr, GL_DYNAMIC_STORAGE_BIT));
+    buffer_storage(pbo.get(), size_t(bytes_), nullptr, true);
   }
 }
 
@@ -69,15 +69,14 @@ void GroupTexture::upload(std::span<const uint8_t> payload) {
     block_array_to_vtc(info_->format, extent_, payload, retiled_);
     payload = retiled_;
   }
-  PVTC_GL(glNamedBufferSubData(pbo, 0, GLsizeiptr(bytes_), payload.data()));
+  buffer_sub_data(pbo, 0, size_t(bytes_), payload.data());
   PVTC_GL(glBindBuffer(GL_PIXEL_UNPACK_BUFFER, pbo));
   PVTC_GL(glPixelStorei(GL_UNPACK_ALIGNMENT, 1));
   if (info_->compressed)
-    PVTC_GL(glCompressedTextureSubImage3D(texture_.get(), 0, 0, 0, 0, GLsizei(padded_.x), GLsizei(padded_.y),
-                                          GLsizei(padded_.z), info_->internal_format, GLsizei(bytes_), nullptr));
+    compressed_texture_image(texture_.get(), target_, padded_.x, padded_.y, padded_.z, info_->internal_format,
+                             size_t(bytes_), nullptr);
   else
-    PVTC_GL(glTextureSubImage3D(texture_.get(), 0, 0, 0, 0, GLsizei(padded_.x), GLsizei(padded_.y),
-                                GLsizei(padded_.z), GL_RED, GL_UNSIGNED_BYTE, nullptr));
+    texture_image(texture_.get(), target_, padded_.x, padded_.y, padded_.z, GL_RED, GL_UNSIGNED_BYTE, nullptr);
   PVTC_GL(glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0));
 }
 
@@ -85,9 +84,9 @@ std::vector<uint8_t> GroupTexture::read_back() const {
   std::vector<uint8_t> out(static_cast<size_t>(bytes_));
   PVTC_GL(glPixelStorei(GL_PACK_ALIGNMENT, 1));
   if (info_->compressed)
-    PVTC_GL(glGetCompressedTextureImage(texture_.get(), 0, GLsizei(out.size()), out.data()));
+    read_compressed_texture_image(texture_.get(), target_, out.size(), out.data());
   else
-    PVTC_GL(glGetTextureImage(texture_.get(), 0, GL_RED, GL_UNSIGNED_BYTE, GLsizei(out.size()), out.data()));
+    read_texture_image(texture_.get(), target_, GL_RED, GL_UNSIGNED_BYTE, out.size(), out.data());
   if (layout_ == Layout::VtcBricks) {
     std::vector<uint8_t> array(out.size());
     vtc_to_block_array(info_->format, extent_, out, array);

@@ -4,13 +4,13 @@
 
 #include <catch2/catch.hpp>
 
-#include "gpu/llvmpipe_context_test.h"
+#include "gpu/gl_test_context.h"
 #include "util/error.h"
 
 using namespace pvtc;
 
 TEST_CASE("group payloads reach the texture byte for byte through the PBOs", "[gl][texture]") {
-  gpu::GlContext& ctx = gpu::test::llvmpipe_context();
+  gpu::GlContext& ctx = gpu::test::gl_context();
   const Extent3 e{10, 7, 5};
   std::mt19937 rng(3);
   for (Format f : {Format::Raw, Format::PVTC, Format::EPVTC}) {
@@ -28,7 +28,7 @@ TEST_CASE("group payloads reach the texture byte for byte through the PBOs", "[g
 }
 
 TEST_CASE("VTC 3D textures: refused with the extension named where it is not exposed, else exact", "[gl][texture][vtc]") {
-  gpu::GlContext& ctx = gpu::test::llvmpipe_context();
+  gpu::GlContext& ctx = gpu::test::gl_context();
   const Extent3 e{10, 7, 6};  // odd x, y and a last brick layer of depth 2
   if (!gpu::vtc_supported(ctx)) {
     // Mesa implements neither VTC nor S3TC on GL_TEXTURE_3D (SPEC §6): the request must fail clearly.

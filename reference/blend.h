@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "reference/float_sampler.h"
 #include "reference/texel.h"
 
 namespace pvtc::reference {
@@ -27,6 +28,37 @@ inline Texel blend_alpha_over(const Texel& src, const Texel& dst) {
   Texel out;
   for (int c = 0; c < 4; ++c)
     out[c] = uint8_t(std::min(255, blend_mul(src[c], src[3]) + blend_mul(dst[c], uint8_t(255 - src[3]))));
+  return out;
+}
+
+// The float32 blend (BlendModel::Float32, softpipe): the destination is a float framebuffer tile (cleared
+// to the float clear colour, converted to 8 bits only when the tile is written back); per channel
+// out = clamp01(s + D · (1 − s.a)) with s = clamp01(source), 1 − s.a computed once, two fp32 roundings.
+inline float clamp01(float x) { return x > 0.0f ? (x > 1.0f ? 1.0f : x) : 0.0f; }
+
+inline ColorF blend_premultiplied_over_f32(const ColorF& src, const ColorF& dst) {
+  const float sa = clamp01(src[3]);
+  const float one_minus = 1.0f - sa;
+  ColorF out;
+  for (int c = 0; c < 4; ++c) {
+    const float s = c == 3 ? sa : clamp01(src[c]);
+    const float d = dst[c] * one_minus;
+    out[c] = clamp01(s + d);
+  }
+  return out;
+}
+
+// (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) on the float tile: s.c · s.a + D.c · (1 − s.a), alpha likewise.
+inline ColorF blend_alpha_over_f32(const ColorF& src, const ColorF& dst) {
+  ColorF s;
+  for (int c = 0; c < 4; ++c) s[c] = clamp01(src[c]);
+  const float one_minus = 1.0f - s[3];
+  ColorF out;
+  for (int c = 0; c < 4; ++c) {
+    const float a = s[c] * s[3];
+    const float d = dst[c] * one_minus;
+    out[c] = clamp01(a + d);
+  }
   return out;
 }
 

@@ -98,11 +98,38 @@ SliceRange AnalyticSliceRanges::operator()(uint32_t px, uint32_t py) const {
 
 namespace {
 
-template <Format F, typename Ranges>
-void render_tiles(const Scene& scene, const SliceGeometry& g, const SampleFetch& fetch, const EmptySpace* empty,
-                  const Ranges& ranges, std::vector<uint8_t>& img, RenderStats* stats) {
+// The arithmetic after the coordinate, per driver model: the fetch, the transfer lookup, the blend and the
+// framebuffer's colour type. Fixed8: llvmpipe (8-bit source and destination between blends). Float32:
+// softpipe (float fetch and lookup, a float framebuffer tile, converted once when it is read back).
+struct Fixed8Pipeline {
+  using Fetch = SampleFetch;
+  using Color = Texel;
+  static constexpr bool kSkipsEmpty = true;
+  static Color clear() { return {0, 0, 0, 0}; }
+  static Color over(const Texel* table, float value, const Color& dst) {
+    return blend_premultiplied_over(transfer_lookup_fast(table, value), dst);
+  }
+  static Texel store(const Color& c) { return c; }
+};
+
+struct Float32Pipeline {
+  using Fetch = FloatSampleFetch;
+  using Color = ColorF;
+  // The empty-space jumps are proven for the fixed-point taps; this model renders every inside sample.
+  static constexpr bool kSkipsEmpty = false;
+  static Color clear() { return {0, 0, 0, 0}; }
+  static Color over(const Texel* table, float value, const Color& dst) {
+    return blend_premultiplied_over_f32(transfer_lookup_f32(table, int32_t(kTransferTableSize), value), dst);
+  }
+  static Texel store(const Color& c) { return to_unorm8_two_step(c); }
+};
+
+template <Format F, typename Pipeline, typename Ranges>
+void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pipeline::Fetch& fetch,
+                  const EmptySpace* empty, const Ranges& ranges, std::vector<uint8_t>& img, RenderStats* stats) {
   const Texel* table = scene.transfer.data();
-  const std::array<double, 3> texel_scale = fetch.texel_scale(F);
+  std::array<double, 3> texel_scale{};
+  if constexpr (Pipeline::kSkipsEmpty) texel_scale = fetch.texel_scale(F);
   std::mutex stats_mutex;
   tbb::parallel_for(tbb::blocked_range2d<uint32_t>(0, scene.height, 16, 0, scene.width, 16),
                     [&](const tbb::blocked_range2d<uint32_t>& r) {
@@ -115,7 +142,7 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const SampleFetch&
         const Vec3f xu{fx * g.du[0], fx * g.du[1], fx * g.du[2]};
         const Vec3f yv{fy * g.dv[0], fy * g.dv[1], fy * g.dv[2]};
         const BrickRay ray = empty ? BrickRay(g, fx, fy, texel_scale) : BrickRay();
-        Texel dst{0, 0, 0, 0};
+        typename Pipeline::Color dst = Pipeline::clear();
         uint64_t tested = 0, filtered = 0;
         for (uint32_t k = range.first; k < range.last; ++k) {
           const Vec3f& b = g.slices[k].base;
@@ -126,8 +153,8 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const SampleFetch&
           }
           if (!inside_volume(v)) continue;
           ++tested;
-          const SampleTaps t = fetch.taps<F>(v);
-          if (empty) {
+          const auto t = fetch.template taps<F>(v);
+          if constexpr (Pipeline::kSkipsEmpty) if (empty) {
             const int level = empty->coarsest_empty(t.x.i0, t.y.i0, t.z.i0);
             if (level >= 0) {  // src (0, 0, 0, 0): dst unchanged; so are the next slices in the same brick
               ++local.jumps[size_t(level)];
@@ -136,11 +163,12 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const SampleFetch&
             }
           }
           ++filtered;
-          dst = blend_premultiplied_over(transfer_lookup_fast(table, fetch.value<F>(t)), dst);
+          dst = Pipeline::over(table, fetch.template value<F>(t), dst);
         }
         local.samples_tested += tested;
         local.samples_filtered += filtered;
-        std::copy(dst.begin(), dst.end(), img.begin() + (size_t(py) * scene.width + px) * 4);
+        const Texel out = Pipeline::store(dst);
+        std::copy(out.begin(), out.end(), img.begin() + (size_t(py) * scene.width + px) * 4);
       }
     if (stats) {
       const std::lock_guard<std::mutex> lock(stats_mutex);
@@ -156,17 +184,60 @@ struct AllSlices {
   SliceRange operator()(uint32_t, uint32_t) const { return {0, n}; }
 };
 
-template <typename Ranges>
-void render_format(const Scene& scene, Format f, const SliceGeometry& g, const SampleFetch& fetch,
+template <typename Pipeline, typename Ranges>
+void render_format(const Scene& scene, Format f, const SliceGeometry& g, const typename Pipeline::Fetch& fetch,
                    const EmptySpace* empty, const Ranges& ranges, std::vector<uint8_t>& img, RenderStats* stats) {
   switch (f) {
-    case Format::Raw: return render_tiles<Format::Raw>(scene, g, fetch, empty, ranges, img, stats);
-    case Format::PVTC: return render_tiles<Format::PVTC>(scene, g, fetch, empty, ranges, img, stats);
-    case Format::EPVTC: return render_tiles<Format::EPVTC>(scene, g, fetch, empty, ranges, img, stats);
+    case Format::Raw: return render_tiles<Format::Raw, Pipeline>(scene, g, fetch, empty, ranges, img, stats);
+    case Format::PVTC: return render_tiles<Format::PVTC, Pipeline>(scene, g, fetch, empty, ranges, img, stats);
+    case Format::EPVTC: return render_tiles<Format::EPVTC, Pipeline>(scene, g, fetch, empty, ranges, img, stats);
+  }
+}
+
+template <typename Pipeline>
+void render_with(const Scene& scene, const FrameVolume& volume, const SliceGeometry& g, const EmptySpace* skip,
+                 const RenderOptions& opt, std::vector<uint8_t>& img) {
+  const typename Pipeline::Fetch fetch(scene, volume);
+  const Format f = volume.format;
+  switch (opt.range) {
+    case SliceRangeMethod::All:
+      render_format<Pipeline>(scene, f, g, fetch, skip, AllSlices{uint32_t(g.slices.size())}, img, opt.stats);
+      break;
+    case SliceRangeMethod::Analytic:
+      render_format<Pipeline>(scene, f, g, fetch, skip, AnalyticSliceRanges(g), img, opt.stats);
+      break;
+    case SliceRangeMethod::Embree:
+      render_format<Pipeline>(scene, f, g, fetch, skip, EmbreeSliceRanges(g), img, opt.stats);
+      break;
   }
 }
 
 }  // namespace
+
+bool float_tiles_resident(uint32_t width, uint32_t height) {
+  // softpipe's colour cache: 64×64-pixel float tiles in 50 slots, tile (tx, ty) in slot (tx + 5·ty) mod 50.
+  const uint32_t tw = (width + 63) / 64, th = (height + 63) / 64;
+  std::vector<bool> used(50, false);
+  for (uint32_t ty = 0; ty < th; ++ty)
+    for (uint32_t tx = 0; tx < tw; ++tx) {
+      const uint32_t slot = (tx + 5 * ty) % 50;
+      if (used[slot]) return false;
+      used[slot] = true;
+    }
+  return true;
+}
+
+void check_renders(const DriverModel& model, uint32_t width, uint32_t height) {
+  if (!model.renders())
+    throw UnsupportedError("the reference cannot draw frames under driver model '" + std::string(model.name) +
+                           "': its filter, layer, blend, output or fp32 arithmetic is not known (" +
+                           std::string(model.source) + "); compare such a driver within bounds (pvtc probe)");
+  if (model.float_framebuffer() && !float_tiles_resident(width, height))
+    throw UnsupportedError("driver model '" + std::string(model.name) + "' is exact for framebuffers whose 64x64 "
+                           "colour tiles all stay in its 50-slot tile cache (up to 320x640 pixels); " +
+                           std::to_string(width) + "x" + std::to_string(height) + " evicts tiles mid-frame, which "
+                           "rounds the float framebuffer at points the model does not follow");
+}
 
 std::vector<uint8_t> render_frame(const Scene& scene, const FrameVolume& volume, const RenderOptions& opt) {
   if (scene.framebuffer != FramebufferFormat::RGBA8)
@@ -178,20 +249,17 @@ std::vector<uint8_t> render_frame(const Scene& scene, const FrameVolume& volume,
   if (volume.texels.size() != volume.texture.voxels() * volume.channels ||
       volume.channels != (volume.format == Format::EPVTC ? 2u : 1u))
     throw std::invalid_argument("render_frame: the frame volume's texel count does not match its size");
+  check_renders(opt.model, scene.width, scene.height);
   const SliceGeometry g = slice_geometry(scene);
+  std::vector<uint8_t> img(size_t(scene.width) * scene.height * 4, 0);
+  if (opt.model.filter == FilterModel::Float32) {
+    render_with<Float32Pipeline>(scene, volume, g, nullptr, opt, img);
+    return img;
+  }
   std::optional<EmptySpace> empty;
   if (opt.skip_empty) empty.emplace(scene, volume);
   const EmptySpace* skip = empty && empty->any() ? &*empty : nullptr;
-  const SampleFetch fetch(scene, volume);
-  std::vector<uint8_t> img(size_t(scene.width) * scene.height * 4, 0);
-  const Format f = volume.format;
-  switch (opt.range) {
-    case SliceRangeMethod::All:
-      render_format(scene, f, g, fetch, skip, AllSlices{uint32_t(g.slices.size())}, img, opt.stats);
-      break;
-    case SliceRangeMethod::Analytic: render_format(scene, f, g, fetch, skip, AnalyticSliceRanges(g), img, opt.stats); break;
-    case SliceRangeMethod::Embree: render_format(scene, f, g, fetch, skip, EmbreeSliceRanges(g), img, opt.stats); break;
-  }
+  render_with<Fixed8Pipeline>(scene, volume, g, skip, opt, img);
   return img;
 }
 

@@ -16,6 +16,7 @@
 #include "codec/profile.h"
 #include "codec/rgba8.h"
 #include "codec/volume.h"
+#include "reference/driver_model.h"
 #include "reference/scene.h"
 #include "reference/slice_geometry.h"
 
@@ -61,6 +62,9 @@ struct RenderOptions {
   // (reference/empty_space.h).
   bool skip_empty = true;
   RenderStats* stats = nullptr;  // if set, filled in (for tests and the benchmark)
+  // Whose arithmetic the frame follows after the decode (the texels are decoded under model.decode by
+  // frame_volume_group's caller): filter, blend and output conversion (driver_model.h).
+  DriverModel model = kDriverModels[0];
 };
 
 // A slice index range [first, last) of scene slices (back to front).
@@ -79,6 +83,12 @@ private:
   std::array<double, 3> base_, dk_, du_, dv_, margin_;
   uint32_t slices_;
 };
+
+// Whether softpipe's colour tile cache holds every tile of a width × height framebuffer at once (no two
+// tiles share a slot), the condition under which the float32 blend model is exact.
+bool float_tiles_resident(uint32_t width, uint32_t height);
+// UnsupportedError unless render_frame can draw frames of this size under `model` bit for bit.
+void check_renders(const DriverModel& model, uint32_t width, uint32_t height);
 
 // width × height RGBA8 pixels, row 0 at the bottom (as SliceRenderer::render returns them). The volume's
 // extent must be the scene's; only FramebufferFormat::RGBA8 is offered (UnsupportedError otherwise).

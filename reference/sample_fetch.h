@@ -11,6 +11,7 @@
 #include "codec/ccc.h"
 #include "codec/format.h"
 #include "reference/fast_taps.h"
+#include "reference/float_sampler.h"
 #include "reference/output_conversion.h"
 #include "reference/renderer.h"
 #include "reference/scene.h"
@@ -122,6 +123,98 @@ private:
   bool fixed_layers_;
   int32_t tx_, ty_, tz_;
   float xs_, ys_, zs_, sx_, sy_, ccc_scale_;
+};
+
+// The same shader under the float32 filter model (driver model softpipe, FilterModel::Float32): the taps and
+// weights of float_sampler.h for the hardware filters; the shader's own arithmetic (coordinates, the 8-bit
+// layer weights, to8 = RNE(fp32(x · 255)), the CCC) unchanged, since it is the same GLSL.
+struct FloatSampleTaps {
+  FloatTaps x, y;  // hardware bilinear
+  FloatTaps z;     // raw: hardware trilinear along z
+  Taps layer;      // PVTC / E-PVTC: the shader's 8-bit layer interpolation
+};
+
+class FloatSampleFetch {
+public:
+  FloatSampleFetch(const Scene& scene, const FrameVolume& vol)
+      : texels_(vol.texels.data()), ccc_(scene.ccc), fixed_layers_(scene.layers == LayerInterpolation::Fixed8) {
+    tx_ = int32_t(vol.texture.x);
+    ty_ = int32_t(vol.texture.y);
+    tz_ = int32_t(vol.texture.z);
+    zs_ = float(vol.texture.z) * 256.0f;
+    sx_ = float(double(vol.extent.x) / vol.texture.x);
+    sy_ = float(double(vol.extent.y) / vol.texture.y);
+    ccc_scale_ = scene.ccc == CccFormula::Exact ? float(15.0 / 255.0) : 1.0f / 16.0f;
+  }
+
+  template <Format F>
+  FloatSampleTaps taps(const Vec3f& v) const {
+    FloatSampleTaps t;
+    if constexpr (F == Format::Raw) {
+      t.x = float_taps_clamp(v[0], tx_);
+      t.y = float_taps_clamp(v[1], ty_);
+      t.z = float_taps_clamp(v[2], tz_);
+    } else {
+      const float st0 = v[0] * sx_, st1 = v[1] * sy_;
+      t.x = float_taps_clamp(st0, tx_);
+      t.y = float_taps_clamp(st1, ty_);
+      t.layer = clamp_taps(v[2], zs_, tz_);
+    }
+    return t;
+  }
+
+  template <Format F>
+  float value(const FloatSampleTaps& t) const {
+    constexpr uint32_t C = F == Format::EPVTC ? 2 : 1;
+    if constexpr (F == Format::Raw) {
+      return lerp_f32(t.z.w, bilinear<C>(t.x, t.y, t.z.i0, 0), bilinear<C>(t.x, t.y, t.z.i1, 0));
+    } else {
+      const float a = bilinear<C>(t.x, t.y, t.layer.i0, 0), b = bilinear<C>(t.x, t.y, t.layer.i1, 0);
+      const uint32_t w = t.layer.w;
+      if (fixed_layers_) {
+        const int c = lerp8(w, to8(a), to8(b));
+        if constexpr (F == Format::PVTC) {
+          return float(c) * (1.0f / 255.0f);
+        } else {
+          const float ka = bilinear<C>(t.x, t.y, t.layer.i0, 1), kb = bilinear<C>(t.x, t.y, t.layer.i1, 1);
+          const int k = lerp8(w, to8(ka), to8(kb));
+          const float corr = float(k) * ccc_scale_;
+          const float sum = float(c) + corr;
+          const float shifted = sum - 7.0f;
+          return shifted * (1.0f / 255.0f);
+        }
+      }
+      const float wf = float(w) * (1.0f / 256.0f);
+      const float c = lerp_f32(wf, a, b);
+      if constexpr (F == Format::PVTC) {
+        return c;
+      } else {
+        const float ka = bilinear<C>(t.x, t.y, t.layer.i0, 1), kb = bilinear<C>(t.x, t.y, t.layer.i1, 1);
+        return ccc_correct_float(ccc_, c, lerp_f32(wf, ka, kb));
+      }
+    }
+  }
+
+private:
+  // The shader's to8(x) = int(round(x · 255.0)); GLSL round() is roundEven in Mesa.
+  static int to8(float x) { return round_even(x * 255.0f); }
+
+  template <uint32_t C>
+  float texel(int32_t i, int32_t j, int32_t k, uint32_t ch) const {
+    return unorm8_to_float(texels_[((size_t(k) * uint32_t(ty_) + uint32_t(j)) * uint32_t(tx_) + uint32_t(i)) * C + ch]);
+  }
+  template <uint32_t C>
+  float bilinear(const FloatTaps& x, const FloatTaps& y, int32_t k, uint32_t ch) const {
+    const float r0 = lerp_f32(x.w, texel<C>(x.i0, y.i0, k, ch), texel<C>(x.i1, y.i0, k, ch));
+    const float r1 = lerp_f32(x.w, texel<C>(x.i0, y.i1, k, ch), texel<C>(x.i1, y.i1, k, ch));
+    return lerp_f32(y.w, r0, r1);
+  }
+
+  const uint8_t* texels_;
+  CccFormula ccc_;
+  bool fixed_layers_;
+  int32_t tx_, ty_, tz_;
+  float zs_, sx_, sy_, ccc_scale_;
 };
 
 }  // namespace pvtc::reference

@@ -1,0 +1,30 @@
+#include "reference/float_sampler.h"
+
+namespace pvtc::reference {
+namespace {
+
+ColorF texel_f(const TextureView& t, int32_t i, int32_t j, uint32_t k) {
+  return to_float(t.texel(uint32_t(i), uint32_t(j), k));
+}
+
+}  // namespace
+
+ColorF sample_linear_1d_f32(const TextureView& t, float s) {
+  const FloatTaps x = float_taps_clamp(s, int32_t(t.width));
+  return lerp_f32(x.w, texel_f(t, x.i0, 0, 0), texel_f(t, x.i1, 0, 0));
+}
+
+ColorF sample_bilinear_f32(const TextureView& t, float s, float tc, uint32_t layer) {
+  const FloatTaps x = float_taps_clamp(s, int32_t(t.width));
+  const FloatTaps y = float_taps_clamp(tc, int32_t(t.height));
+  const ColorF r0 = lerp_f32(x.w, texel_f(t, x.i0, y.i0, layer), texel_f(t, x.i1, y.i0, layer));
+  const ColorF r1 = lerp_f32(x.w, texel_f(t, x.i0, y.i1, layer), texel_f(t, x.i1, y.i1, layer));
+  return lerp_f32(y.w, r0, r1);
+}
+
+ColorF sample_trilinear_f32(const TextureView& t, float s, float tc, float r) {
+  const FloatTaps z = float_taps_clamp(r, int32_t(t.depth));
+  return lerp_f32(z.w, sample_bilinear_f32(t, s, tc, uint32_t(z.i0)), sample_bilinear_f32(t, s, tc, uint32_t(z.i1)));
+}
+
+}  // namespace pvtc::reference
