@@ -20,7 +20,7 @@ pvtc_add_library(reference
   PRIVATE_DEPS nlohmann_json::nlohmann_json TBB::tbb embree)
 
 pvtc_add_tests(reference_tests
-  SOURCES fixed_point_filter_test.cpp float_filter_test.cpp filter_bounds_test.cpp layer_select_test.cpp output_conversion_test.cpp
+  SOURCES driver_model_test.cpp fixed_point_filter_test.cpp float_filter_test.cpp float_sampler_test.cpp filter_bounds_test.cpp layer_select_test.cpp output_conversion_test.cpp
           blend_test.cpp transfer_table_test.cpp transfer_function_test.cpp scene_test.cpp slice_geometry_test.cpp
           renderer_test.cpp empty_space_test.cpp ideal_renderer_test.cpp linearity_test.cpp trace_test.cpp
   LIBS pvtc::reference)

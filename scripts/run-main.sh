@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Set-up (packages, configure, build) and then the main job on the built-in data:
-#  1. the default conformance suite on this machine's OpenGL driver (llvmpipe everywhere): driver probes and
-#     frames rendered by the GL path and the CPU reference, compared, reported (JSON, JUnit XML, HTML);
+#  1. the default conformance suite on this machine's OpenGL driver (llvmpipe everywhere) and on Mesa's
+#     softpipe: driver probes that identify the driver model, and frames rendered by the GL path and the CPU
+#     reference under that model, compared, reported (JSON, JUnit XML, HTML);
 #  2. the codec chain on the vortex data set: generate -> encode raw+LZO, PVTC, E-PVTC -> verify every
 #     checksum -> per-step quality against the original -> one frame rendered through GL and the reference,
 #     compared bit for bit.
@@ -18,6 +19,8 @@ mkdir -p "$out"
 step() { printf '\n== %s\n' "$*"; }
 step "conformance suite 'default' on $("$pvtc" gpuinfo 2>/dev/null | grep -i -m1 renderer || echo 'the default EGL device')"
 "$pvtc" conform --suite default --report "$out/conformance"
+step "conformance suite 'default' on softpipe (Mesa's second software driver, OpenGL 3.3)"
+"$pvtc" conform --suite default --driver softpipe --report "$out/conformance-softpipe"
 
 step "generate vortex ${size} x ${steps} steps"
 "$pvtc" generate vortex --size "$size" --steps "$steps" -o "$out/vortex.nrrd"
@@ -41,5 +44,5 @@ view=(--step 1 --rotate 20 30 0 --size 512x512)
 "$pvtc" compare "$out/frame-gl.png" "$out/frame-reference.png" --diff "$out/frame-diff.png"
 
 step "done"
-echo "conformance report: $out/conformance/report.html"
+echo "conformance report: $out/conformance/report.html (softpipe: $out/conformance-softpipe/report.html)"
 echo "all outputs:        $out"

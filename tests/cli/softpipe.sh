@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# ctest-labels: gl;softpipe;conformance
+# End to end on the second driver (SPEC §11): the GL path runs on softpipe's OpenGL 3.3 core context; the
+# probes name each stage's model and the row (softpipe: ideal decode, float32 filtering; llvmpipe: llvmpipe,
+# fixed8); the default suite is bit-exact on both drivers under the identified model, and fails at the
+# decode stage when the other driver's model is forced; `pvtc render` through GL and through the reference
+# with the softpipe model writes the same PNG for raw, PVTC and E-PVTC (both CCC formulas, both layer
+# modes) on odd sizes and oblique views; the baseline GL path (no optional features) renders llvmpipe's
+# bytes; unknown drivers and a driver below 3.3 are exit 5 naming what there is.
+# Usage: softpipe.sh PATH/TO/pvtc
+set -uo pipefail
+source "$(dirname "$0")/lib.sh" "$@"
+count_failures
+require_tools python3
+
+json_field() { python3 -c "import json,sys; d=json.load(open('$1')); print(eval('d' + sys.argv[1]))" "$2"; }
+
+run 0 gpuinfo --driver softpipe
+grep -q "renderer: *softpipe" out.txt || fail "gpuinfo --driver softpipe: $(head -3 out.txt)"
+grep -q "GL path: *OpenGL 3.3 core" out.txt || fail "softpipe's GL path is not 3.3: $(grep 'GL path' out.txt)"
+
+for d in softpipe llvmpipe; do
+  run 0 probe --driver $d --json --samples 2048
+  mv out.txt probe_$d.json
+done
+[[ $(json_field probe_softpipe.json '["stages"]["decode"]') == ideal ]] || fail "softpipe decode: $(json_field probe_softpipe.json '["stages"]')"
+[[ $(json_field probe_softpipe.json '["stages"]["filter"]') == float32 ]] || fail "softpipe filter"
+[[ $(json_field probe_softpipe.json '["stages"]["blend"]') == float32 ]] || fail "softpipe blend"
+[[ $(json_field probe_softpipe.json '["stages"]["layer"]') == half-up ]] || fail "softpipe layer"
+[[ $(json_field probe_softpipe.json '["driver_model"]') == softpipe ]] || fail "softpipe row: $(json_field probe_softpipe.json '["identification"]')"
+[[ $(json_field probe_llvmpipe.json '["stages"]["decode"]') == llvmpipe ]] || fail "llvmpipe decode"
+[[ $(json_field probe_llvmpipe.json '["stages"]["filter"]') == fixed8 ]] || fail "llvmpipe filter"
+[[ $(json_field probe_llvmpipe.json '["driver_model"]') == llvmpipe ]] || fail "llvmpipe row"
+
+for d in softpipe llvmpipe; do
+  run 0 conform --driver $d --report rep_$d
+  grep -q "13 cases: 13 bit-exact" out.txt || fail "conform --driver $d: $(cat out.txt)"
+  grep -q "reference: driver model $d" err.txt || fail "conform --driver $d did not follow model $d: $(grep reference: err.txt)"
+  for f in result.json junit.xml report.html; do [[ -s rep_$d/$f ]] || fail "conform --driver $d wrote no $f"; done
+done
+# Each driver against the other's model: the first differing stage is the decode.
+run 2 conform --driver softpipe --reference-model llvmpipe --filter frame-pvtc
+grep -q "FAILED frame-pvtc at decode" out.txt || fail "llvmpipe model on softpipe: $(cat out.txt)"
+run 2 conform --driver llvmpipe --reference-model softpipe --filter frame-epvtc
+grep -q "FAILED frame-epvtc at decode" out.txt || fail "softpipe model on llvmpipe: $(cat out.txt)"
+
+"$pvtc" generate jet --size 23x17x9 --steps 4 -o j.nrrd > /dev/null
+"$pvtc" encode j.nrrd -f raw -o raw.pvtc > /dev/null
+"$pvtc" encode j.nrrd -f pvtc --quality fast -o pvtc.pvtc > /dev/null
+"$pvtc" encode j.nrrd -f epvtc --quality fast -o exact.pvtc > /dev/null
+"$pvtc" encode j.nrrd -f epvtc --quality fast --ccc thesis -o thesis.pvtc > /dev/null
+for f in raw pvtc exact thesis; do
+  for layers in fixed8 float; do
+    [[ $f == raw && $layers == float ]] && continue
+    view=(--step 3 --rotate 33 -51 17 --size 67x45 --layers "$layers")
+    run 0 render $f.pvtc --driver softpipe "${view[@]}" -o gl.png
+    run 0 render $f.pvtc --driver softpipe --renderer reference "${view[@]}" -o ref.png
+    grep -q "driver model softpipe" err.txt || fail "the reference did not take the softpipe model: $(cat err.txt)"
+    cmp -s gl.png ref.png || fail "$f $layers: softpipe and its reference model write different PNGs"
+    run 0 render $f.pvtc --renderer reference "${view[@]}" -o ref_llvmpipe.png
+    [[ $f == raw || $layers == float ]] || ! cmp -s gl.png ref_llvmpipe.png || fail "$f: softpipe equals the llvmpipe model (the test cannot tell them apart)"
+  done
+done
+# Frames the float framebuffer model does not cover are refused, not guessed.
+run 5 render pvtc.pvtc --driver softpipe --renderer reference --size 400x400 -o big.png
+grep -q "tile cache" err.txt || fail "a 400x400 softpipe reference frame: $(cat err.txt)"
+
+# One code path: with every optional GL feature off, llvmpipe renders the same bytes.
+run 0 render exact.pvtc --step 1 --rotate 10 20 30 --size 50x40 -o all.png
+PVTC_GL_FEATURES=baseline run 0 render exact.pvtc --step 1 --rotate 10 20 30 --size 50x40 -o baseline.png
+cmp -s all.png baseline.png || fail "the baseline GL path renders other bytes than the full one"
+PVTC_GL_FEATURES=baseline run 0 gpuinfo
+grep -q "direct state access *not offered" out.txt || fail "baseline gpuinfo: $(grep 'state access' out.txt)"
+
+run 5 gpuinfo --driver nosuch
+grep -q "softpipe" err.txt || fail "an unknown driver does not list what there is: $(cat err.txt)"
+MESA_GL_VERSION_OVERRIDE=3.1 run 5 gpuinfo
+grep -q "OpenGL 3.1" err.txt || fail "a 3.1 driver's refusal does not name its version: $(cat err.txt)"
+run 64 render pvtc.pvtc --driver softpipe --device 0 -o x.png
+
+finish
+echo "softpipe: 3.3 core path, probes name the rows, default suite bit-exact on both drivers, renders identical"
