@@ -12,8 +12,14 @@ pvtc_add_tests(conform_tests
   SOURCES block_inspect_test.cpp suite_test.cpp
   LIBS pvtc::conform pvtc::container pvtc::io)
 
-# Needs a GL 4.5 context (llvmpipe): fails, never skips, without one (docs/gpu.md).
+# Needs a GL context (llvmpipe): fails, never skips, without one (docs/gpu.md). The [softpipe] cases run a
+# second time on softpipe.
 pvtc_add_tests(conform_gl_tests
   SOURCES conform_gl_test.cpp
   LIBS pvtc::conform
   LABELS gl conformance)
+if(PVTC_BUILD_TESTS)
+  add_test(NAME conform_gl_tests:softpipe COMMAND conform_gl_tests "[softpipe]")
+  set_tests_properties(conform_gl_tests:softpipe PROPERTIES ENVIRONMENT "PVTC_TEST_DRIVER=softpipe"
+                       LABELS "gl;conformance;softpipe" TIMEOUT 600)
+endif()

@@ -1,6 +1,11 @@
-// The conformance runner on llvmpipe (label gl, conformance): the reference models llvmpipe, so frame cases
-// are bit-exact; told to decode with profile `ideal` instead, the compressed cases must fail at "decode"
-// while the raw case (no decode stage) stays bit-exact. This is what shows the suite can fail.
+// The conformance runner on llvmpipe, and on softpipe in the second run (label gl, conformance; PVTC_TEST_DRIVER
+// as in gpu/gl_test_context.h): the probes identify the driver's model and the reference follows it, so frame
+// cases are bit-exact; told to decode with the other software driver's profile instead, the compressed cases
+// must fail at "decode" while the raw case (no decode stage) stays bit-exact. This is what shows the suite
+// can fail.
+#include <cstdlib>
+#include <string_view>
+
 #include <catch2/catch.hpp>
 
 #include "conform/report.h"
@@ -31,12 +36,19 @@ const CaseResult& find(const SuiteResult& r, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("conformance on llvmpipe: bit-exact, and failing at decode under profile ideal", "[conform][gl]") {
+TEST_CASE("conformance under the identified model: bit-exact, and failing at decode under another profile",
+          "[conform][gl][softpipe]") {
+  const char* env = std::getenv("PVTC_TEST_DRIVER");
+  const bool softpipe = env && std::string_view(env) == "softpipe";
+  const std::string want = softpipe ? "softpipe" : "llvmpipe";
   const Suite suite = parse_suite(kSuite, "gl-test.json");
-  const auto driver = make_gl_driver();
-  REQUIRE(driver->description().find("llvmpipe") != std::string::npos);
+  gpu::ContextOptions copt;
+  copt.driver = softpipe ? gpu::MesaDriver::Softpipe : gpu::MesaDriver::Llvmpipe;
+  const auto driver = make_gl_driver(copt);
+  REQUIRE(driver->description().find(want) != std::string::npos);
 
   const SuiteResult exact = run_suite(suite, *driver);
+  CHECK(exact.reference_model == want);
   REQUIRE(exact.cases.size() == 5);
   for (const auto& c : exact.cases) {
     INFO(c.name << ": " << c.message);
@@ -45,7 +57,7 @@ TEST_CASE("conformance on llvmpipe: bit-exact, and failing at decode under profi
   CHECK(exact.passed());
 
   RunOptions opt;
-  opt.reference_profile = DecodeProfile::Ideal;
+  opt.reference_profile = softpipe ? DecodeProfile::Llvmpipe : DecodeProfile::Ideal;
   opt.filter = "frame-*";
   const SuiteResult ideal = run_suite(suite, *driver, opt);
   REQUIRE(ideal.cases.size() == 4);
