@@ -138,6 +138,10 @@ std::function<int()> setup(CLI::App& app) {
     const bool shot = !a->screenshot.empty();
     if (shot && a->no_render) throw UsageError("--screenshot needs rendered frames (drop --no-render)");
     if (a->window == "on" && a->no_render) throw UsageError("--window on shows nothing with --no-render");
+    // A window's context comes from the display's GL (GLFW), not from the surfaceless platform --driver picks.
+    const bool software_driver = a->gl.driver != "auto";
+    if (a->window == "on" && software_driver)
+      throw UsageError("--driver " + a->gl.driver + " renders headless (surfaceless platform); drop --window on");
 
     // The window, when asked for and possible; its context replaces the headless one.
     const auto cycle = tf_cycle(a->tf, opt.tf);
@@ -146,7 +150,7 @@ std::function<int()> setup(CLI::App& app) {
     const auto set = [](const char* v) { const char* s = std::getenv(v); return s && *s; };
     const bool display = set("DISPLAY") || set("WAYLAND_DISPLAY");
     // auto without any display is plain headless use (scripts, CI, ssh): nothing to try and nothing to say.
-    if (a->window == "on" || (a->window == "auto" && display && !a->no_render)) {
+    if (a->window == "on" || (a->window == "auto" && display && !a->no_render && !software_driver)) {
       std::string why;
       window = PlayWindow::open(width, height, "pvtc play " + a->input, controls, &why);
       if (!window && a->window == "on")

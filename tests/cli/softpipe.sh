@@ -61,6 +61,12 @@ for f in raw pvtc exact thesis; do
     [[ $f == raw || $layers == float ]] || ! cmp -s gl.png ref_llvmpipe.png || fail "$f: softpipe equals the llvmpipe model (the test cannot tell them apart)"
   done
 done
+# The player on softpipe: every step once, headless, with a screenshot; a window cannot take --driver.
+run 0 play pvtc.pvtc --driver softpipe --size 40x30 --json play.json --screenshot shot.png
+grep -q '"renderer": "softpipe"' play.json || fail "pvtc play --driver softpipe did not play on softpipe: $(head -c 300 play.json)"
+[[ -s shot.png ]] || fail "pvtc play --driver softpipe wrote no screenshot"
+run 64 play pvtc.pvtc --driver softpipe --window on
+
 # Frames the float framebuffer model does not cover are refused, not guessed.
 run 5 render pvtc.pvtc --driver softpipe --renderer reference --size 400x400 -o big.png
 grep -q "tile cache" err.txt || fail "a 400x400 softpipe reference frame: $(cat err.txt)"
