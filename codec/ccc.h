@@ -23,9 +23,25 @@
 
 namespace pvtc {
 
+// The bias of both formulas in 8-bit units: 7/255.
+inline constexpr int kCccBias8 = 7;
+
+// The scale per unit of alpha in exact arithmetic: 15/255 (exact) or 1/16 (thesis). Applied to an 8-bit
+// alpha value a8 = 17k it gives the correction in 8-bit units (a8 · scale = k for the exact formula).
+constexpr double ccc_scale(CccFormula f) { return f == CccFormula::Exact ? 15.0 / 255.0 : 1.0 / 16.0; }
+
+// The float form's constants, rounded to fp32 once: what the shader's uniforms hold.
+struct CccFloatConstants {
+  float scale;  // fp32(ccc_scale(f))
+  float bias;   // fp32(7/255)
+};
+constexpr CccFloatConstants ccc_float_constants(CccFormula f) {
+  return {float(ccc_scale(f)), float(double(kCccBias8) / 255.0)};
+}
+
 // Corrected-minus-fetched value of code k in 8-bit units (the 8-bit form above).
 constexpr int ccc_offset(CccFormula f, int k) {
-  return f == CccFormula::Exact ? k - 7 : (17 * k + 8) / 16 - 7;
+  return f == CccFormula::Exact ? k - kCccBias8 : (17 * k + 8) / 16 - kCccBias8;
 }
 
 // The corrected 8-bit value of a decoded 8-bit channel v under code k.
@@ -35,10 +51,19 @@ constexpr uint8_t ccc_correct8(CccFormula f, int v, int k) {
 
 // The float form: v and a are the fetched channel and alpha in [0, 1].
 inline float ccc_correct_float(CccFormula f, float v, float a) {
-  const float scale = f == CccFormula::Exact ? float(15.0 / 255.0) : 1.0f / 16.0f;
-  const float bias = float(7.0 / 255.0);
-  const float corrected = v + a * scale;
-  return corrected - bias;
+  const CccFloatConstants k = ccc_float_constants(f);
+  const float corrected = v + a * k.scale;
+  return corrected - k.bias;
+}
+
+// The fixed-point form of the shader's 8-bit layer path (gpu/slice_renderer.cpp, reference/sample_fetch.h):
+// c and a8 are the 8-bit filtered channel and alpha; ((c + a8 · scale) − 7) · fp32(1/255) in fp32, unfused,
+// in this order of operations.
+inline float ccc_correct_fixed8(CccFormula f, int c, int a8) {
+  const float corr = float(a8) * ccc_float_constants(f).scale;
+  const float sum = float(c) + corr;
+  const float shifted = sum - float(kCccBias8);
+  return shifted * (1.0f / 255.0f);
 }
 
 }  // namespace pvtc

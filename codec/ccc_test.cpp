@@ -39,3 +39,15 @@ TEST_CASE("float forms agree with the 8-bit forms after rounding to 8 bits (exce
         }
       }
 }
+
+TEST_CASE("the CCC constants and the fixed-point form come from one definition", "[ccc]") {
+  CHECK(pvtc::ccc_float_constants(pvtc::CccFormula::Exact).scale == float(15.0 / 255.0));
+  CHECK(pvtc::ccc_float_constants(pvtc::CccFormula::Thesis).scale == 1.0f / 16.0f);
+  CHECK(pvtc::ccc_float_constants(pvtc::CccFormula::Exact).bias == float(7.0 / 255.0));
+  // Exact formula, 8-bit alpha 17k: the correction is k − 7 LSB, so the value is (c + k − 7)/255 up to fp32.
+  for (int c = 0; c < 256; c += 15)
+    for (int k = 0; k < 16; ++k) {
+      const float v = pvtc::ccc_correct_fixed8(pvtc::CccFormula::Exact, c, 17 * k);
+      CHECK(std::abs(double(v) * 255.0 - (c + pvtc::ccc_offset(pvtc::CccFormula::Exact, k))) < 1e-3);
+    }
+}

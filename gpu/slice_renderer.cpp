@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "codec/ccc.h"
 #include "gpu/gl_error.h"
 #include "gpu/gl_features.h"
 #include "util/error.h"
@@ -84,9 +85,9 @@ void main() {
 #if EPVTC
     int aa = to8(a.a), ab = to8(b.a);
     int k = aa + ((w * (ab - aa) + 128) >> 8);
-    precise float corr = float(k) * u_ccc_scale;
+    precise float corr = float(k) * u_ccc_scale;   // codec/ccc.h ccc_correct_fixed8, in its order
     precise float sum = float(c) + corr;
-    precise float shifted = sum - 7.0;
+    precise float shifted = sum - CCC_BIAS8;
     value = shifted * u_inv255;
 #else
     value = float(c) * u_inv255;
@@ -186,8 +187,10 @@ const Program& SliceRenderer::program_for(Format format, Layout layout, uint32_t
     if (format == Format::Raw) {
       fs += kRawMain;
     } else {
+      // The CCC's 8-bit bias comes from codec/ccc.h, the one definition of the formulas.
       fs.insert(prologue.size(), "#define CHANNEL " + std::to_string(channel) + "\n#define EPVTC " +
-                                     (format == Format::EPVTC ? "1" : "0") + "\n");
+                                     (format == Format::EPVTC ? "1" : "0") + "\n#define CCC_BIAS8 " +
+                                     std::to_string(kCccBias8) + ".0\n");
       fs += vtc ? kVtcMain : kArrayMain;
     }
     p = build_program(prologue + kVertexShader, fs);
@@ -235,10 +238,10 @@ void SliceRenderer::draw(const GroupTexture& texture, uint32_t channel) {
       PVTC_GL(glUniform1i(glGetUniformLocation(prog, "u_fixed_layers"),
                           scene_.layers == reference::LayerInterpolation::Fixed8 ? 1 : 0));
     }
-    const float ccc = scene_.ccc == CccFormula::Exact ? float(15.0 / 255.0) : 1.0f / 16.0f;
     if (f == Format::EPVTC) {
-      PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_ccc_scale"), ccc));
-      PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_ccc_bias"), float(7.0 / 255.0)));
+      const CccFloatConstants ccc = ccc_float_constants(scene_.ccc);
+      PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_ccc_scale"), ccc.scale));
+      PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_ccc_bias"), ccc.bias));
     }
   }
   PVTC_GL(glBindVertexArray(vao_.get()));

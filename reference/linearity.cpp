@@ -44,7 +44,7 @@ LinearityReport measure_linearity(const Scene& scene, Extent3 extent, std::span<
   }
   const TextureView raw{&texels.data()->r, 4, p.x, p.y, p.z};
   const TextureView cor{&corrected.data()->r, 4, p.x, p.y, p.z};
-  const double scale = scene.ccc == CccFormula::Exact ? 15.0 / 255.0 : 1.0 / 16.0;  // LSB per 8-bit alpha unit
+  const double scale = ccc_scale(scene.ccc);  // LSB per 8-bit alpha unit
   const float sx = float(double(extent.x) / p.x), sy = float(double(extent.y) / p.y);
   const SliceGeometry g = slice_geometry(scene);
 
@@ -63,14 +63,14 @@ LinearityReport measure_linearity(const Scene& scene, Extent3 extent, std::span<
         // The transfer function's CLAMP_TO_EDGE clamps a filtered-then-corrected value to [0, 255] LSB, so
         // it is compared after that clamp (else background texels at 0 with k < 7 dominate).
         const double ftc8 =
-            std::clamp(lerp_fixed(z.w, a[channel], b[channel]) + lerp_fixed(z.w, a[3], b[3]) * scale - 7, 0.0, 255.0);
+            std::clamp(lerp_fixed(z.w, a[channel], b[channel]) + lerp_fixed(z.w, a[3], b[3]) * scale - kCccBias8, 0.0, 255.0);
         const Texel ca = sample_bilinear(cor, st0, st1, uint32_t(z.i0), Wrap::ClampToEdge);
         const Texel cb = sample_bilinear(cor, st0, st1, uint32_t(z.i1), Wrap::ClampToEdge);
         const double ctf8 = lerp_fixed(z.w, ca[channel], cb[channel]);
         f8.add(std::abs(ftc8 - ctf8));
         const FloatTexel fr = sample_trilinear_float(raw, st0, st1, v[2], Wrap::ClampToEdge);
         const FloatTexel fc = sample_trilinear_float(cor, st0, st1, v[2], Wrap::ClampToEdge);
-        ff.add(std::abs(std::clamp(fr[channel] + fr[3] * scale - 7, 0.0, 255.0) - fc[channel]));
+        ff.add(std::abs(std::clamp(fr[channel] + fr[3] * scale - kCccBias8, 0.0, 255.0) - fc[channel]));
       }
     std::lock_guard<std::mutex> lock(m);
     rep.fixed8.merge(f8);

@@ -36,7 +36,6 @@ public:
     zs_ = float(vol.texture.z) * 256.0f;
     sx_ = float(double(vol.extent.x) / vol.texture.x);
     sy_ = float(double(vol.extent.y) / vol.texture.y);
-    ccc_scale_ = scene.ccc == CccFormula::Exact ? float(15.0 / 255.0) : 1.0f / 16.0f;
   }
 
   // Texture coordinate × size per unit of v along each axis, in double: v → taps' t·size (for brick jumps).
@@ -76,11 +75,7 @@ public:
     } else {
       const uint8_t ka = bilinear<C>(t.x, t.y, t.z.i0, 1), kb = bilinear<C>(t.x, t.y, t.z.i1, 1);
       if (fixed_layers_) {
-        const int c = lerp8(t.z.w, a, b), k = lerp8(t.z.w, ka, kb);
-        const float corr = float(k) * ccc_scale_;
-        const float sum = float(c) + corr;
-        const float shifted = sum - 7.0f;
-        return shifted * (1.0f / 255.0f);
+        return ccc_correct_fixed8(ccc_, lerp8(t.z.w, a, b), lerp8(t.z.w, ka, kb));
       }
       const float wf = float(t.z.w) * (1.0f / 256.0f);
       const float fa = unorm8_to_float(a), fb = unorm8_to_float(b);
@@ -122,7 +117,7 @@ private:
   CccFormula ccc_;
   bool fixed_layers_;
   int32_t tx_, ty_, tz_;
-  float xs_, ys_, zs_, sx_, sy_, ccc_scale_;
+  float xs_, ys_, zs_, sx_, sy_;
 };
 
 // The same shader under the float32 filter model (driver model softpipe, FilterModel::Float32): the taps and
@@ -144,7 +139,6 @@ public:
     zs_ = float(vol.texture.z) * 256.0f;
     sx_ = float(double(vol.extent.x) / vol.texture.x);
     sy_ = float(double(vol.extent.y) / vol.texture.y);
-    ccc_scale_ = scene.ccc == CccFormula::Exact ? float(15.0 / 255.0) : 1.0f / 16.0f;
   }
 
   template <Format F>
@@ -177,11 +171,7 @@ public:
           return float(c) * (1.0f / 255.0f);
         } else {
           const float ka = bilinear<C>(t.x, t.y, t.layer.i0, 1), kb = bilinear<C>(t.x, t.y, t.layer.i1, 1);
-          const int k = lerp8(w, to8(ka), to8(kb));
-          const float corr = float(k) * ccc_scale_;
-          const float sum = float(c) + corr;
-          const float shifted = sum - 7.0f;
-          return shifted * (1.0f / 255.0f);
+          return ccc_correct_fixed8(ccc_, c, lerp8(w, to8(ka), to8(kb)));
         }
       }
       const float wf = float(w) * (1.0f / 256.0f);
@@ -214,7 +204,7 @@ private:
   CccFormula ccc_;
   bool fixed_layers_;
   int32_t tx_, ty_, tz_;
-  float zs_, sx_, sy_, ccc_scale_;
+  float zs_, sx_, sy_;
 };
 
 }  // namespace pvtc::reference
