@@ -1,6 +1,6 @@
 pvtc_add_library(codec
   SOURCES volume.cpp format.cpp profile.cpp palette.cpp block_decode.cpp block_encode.cpp group_codec.cpp
-          metrics.cpp vtc_layout.cpp
+          metrics.cpp vtc_layout.cpp packed_palette.cpp fast_decode.cpp fast_decode_avx2.cpp
   PUBLIC_DEPS pvtc::util
   PRIVATE_DEPS TBB::tbb)
 # The block encoder's inner loops (palette errors, partition scans) are written to vectorise; -O3 lets GCC
@@ -8,5 +8,5 @@ pvtc_add_library(codec
 set_source_files_properties(block_encode.cpp PROPERTIES COMPILE_OPTIONS -O3)
 pvtc_add_tests(codec_tests
   SOURCES format_test.cpp volume_test.cpp palette_test.cpp block_decode_test.cpp ccc_test.cpp
-          block_encode_test.cpp group_codec_test.cpp metrics_test.cpp vtc_layout_test.cpp
+          block_encode_test.cpp group_codec_test.cpp metrics_test.cpp vtc_layout_test.cpp fast_decode_test.cpp
   LIBS pvtc::codec)

@@ -3,8 +3,10 @@
 #include <stdexcept>
 #include <string>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "codec/fast_decode.h"
 #include "codec/palette.h"
 #include "util/endian.h"
 
@@ -30,29 +32,28 @@ void decode_bc2_block(const uint8_t* block16, DecodeProfile p, Rgba8 out[16]) {
 
 std::vector<Rgba8> decode_group_texels(Format f, Extent3 extent, std::span<const uint8_t> payload,
                                        DecodeProfile p) {
+  return decode_group_texels(f, extent, payload, p, DecodeKernel::Best);
+}
+
+std::vector<Rgba8> decode_group_texels(Format f, Extent3 extent, std::span<const uint8_t> payload, DecodeProfile p,
+                                       DecodeKernel kernel) {
   auto expected = group_bytes(f, extent);
   if (!expected || payload.size() != *expected)
     throw std::invalid_argument("a " + std::string(to_string(f)) + " group of extent " + extent.to_string() +
                                 " needs " + (expected ? std::to_string(*expected) : std::string("too many")) +
                                 " bytes, got " + std::to_string(payload.size()));
+  const DecodeKernel k = resolve_kernel(kernel);
+  if (!kernel_available(k))
+    throw std::invalid_argument("decode kernel " + std::string(to_string(k)) + " is not available on this CPU");
   const Extent3 pe = padded_extent(f, extent);
   std::vector<Rgba8> out(pe.voxels());
   if (f == Format::Raw) {
     for (size_t i = 0; i < out.size(); ++i) out[i] = {payload[i], 0, 0, 255};
     return out;
   }
-  const uint32_t bx = blocks_x(f, extent), by = blocks_y(f, extent);
-  const size_t bb = format_info(f).block_bytes;
-  const bool bc2 = f == Format::EPVTC;
-  tbb::parallel_for(uint32_t(0), pe.z, [&](uint32_t z) {
-    Rgba8 t[16];
-    for (uint32_t j = 0; j < by; ++j)
-      for (uint32_t i = 0; i < bx; ++i) {
-        const uint8_t* b = payload.data() + ((uint64_t(z) * by + j) * bx + i) * bb;
-        bc2 ? decode_bc2_block(b, p, t) : decode_bc1_block(b, p, t);
-        for (uint32_t r = 0; r < 4; ++r)
-          for (uint32_t c = 0; c < 4; ++c) out[pe.index(4 * i + c, 4 * j + r, z)] = t[4 * r + c];
-      }
+  const uint64_t rows = uint64_t(blocks_y(f, extent)) * extent.z;
+  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, rows, 4), [&](const tbb::blocked_range<uint64_t>& r) {
+    decode_rgba_rows(k, f, extent, payload.data(), p, out.data(), r.begin(), r.end());
   });
   return out;
 }

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "codec/decode_kernel.h"
 #include "codec/format.h"
 #include "codec/profile.h"
 #include "codec/rgba8.h"
@@ -19,8 +20,11 @@ void decode_bc1_block(const uint8_t* block8, DecodeProfile p, Rgba8 out[16]);
 void decode_bc2_block(const uint8_t* block16, DecodeProfile p, Rgba8 out[16]);
 
 // The texels of one group payload at padded_extent(f, extent), x fastest, then y, then z: what the GPU
-// samples. Raw: r = voxel, g = b = 0, a = 255. Parallel over layers (TBB); throws std::invalid_argument
+// samples. Raw: r = voxel, g = b = 0, a = 255. Parallel over block rows (TBB); throws std::invalid_argument
 // if the payload is not group_bytes(f, extent) long.
 std::vector<Rgba8> decode_group_texels(Format f, Extent3 extent, std::span<const uint8_t> payload, DecodeProfile p);
+// The same with a chosen implementation (codec/decode_kernel.h); every kernel gives the same texels.
+std::vector<Rgba8> decode_group_texels(Format f, Extent3 extent, std::span<const uint8_t> payload, DecodeProfile p,
+                                       DecodeKernel kernel);
 
 }  // namespace pvtc

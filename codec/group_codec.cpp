@@ -11,6 +11,7 @@
 #include "codec/block_decode.h"
 #include "codec/block_encode.h"
 #include "codec/ccc.h"
+#include "codec/fast_decode.h"
 
 namespace pvtc {
 
@@ -95,7 +96,7 @@ void check_payload(Format format, Extent3 extent, std::span<const uint8_t> paylo
 }  // namespace
 
 void decode_group_into(Format format, Extent3 extent, std::span<const uint8_t> payload, const DecodeOptions& opt,
-                       std::span<const std::span<uint8_t>> out) {
+                       std::span<const std::span<uint8_t>> out, DecodeKernel kernel) {
   check_payload(format, extent, payload);
   if (out.size() != format_info(format).steps_per_group)
     throw std::invalid_argument("decode_group_into: " + std::to_string(out.size()) + " output steps for a " +
@@ -108,38 +109,22 @@ void decode_group_into(Format format, Extent3 extent, std::span<const uint8_t> p
     std::copy(payload.begin(), payload.end(), out[0].begin());
     return;
   }
-  const uint32_t bx = blocks_x(format, extent), by = blocks_y(format, extent);
-  const size_t bb = format_info(format).block_bytes;
-  const bool bc2 = format == Format::EPVTC;
-  const bool correct = bc2 && opt.apply_ccc;
-  uint8_t* const o0 = out[0].data();
-  uint8_t* const o1 = out[1].data();
-  uint8_t* const o2 = out[2].data();
-  tbb::parallel_for(uint32_t(0), extent.z, [&](uint32_t z) {
-    Rgba8 t[16];
-    for (uint32_t j = 0; j < by; ++j) {
-      const uint32_t rows = std::min(4u, extent.y - 4 * j);
-      for (uint32_t i = 0; i < bx; ++i) {
-        const uint8_t* b = payload.data() + ((uint64_t(z) * by + j) * bx + i) * bb;
-        bc2 ? decode_bc2_block(b, opt.profile, t) : decode_bc1_block(b, opt.profile, t);
-        const uint32_t cols = std::min(4u, extent.x - 4 * i);
-        for (uint32_t r = 0; r < rows; ++r) {
-          const uint64_t v = extent.index(4 * i, 4 * j + r, z);
-          for (uint32_t c = 0; c < cols; ++c) {
-            const Rgba8& x = t[4 * r + c];
-            if (correct) {
-              const int k = x.a / 17;
-              o0[v + c] = ccc_correct8(opt.ccc, x.r, k);
-              o1[v + c] = ccc_correct8(opt.ccc, x.g, k);
-              o2[v + c] = ccc_correct8(opt.ccc, x.b, k);
-            } else {
-              o0[v + c] = x.r, o1[v + c] = x.g, o2[v + c] = x.b;
-            }
-          }
-        }
-      }
-    }
+  const bool correct = format == Format::EPVTC && opt.apply_ccc;
+  const CccMode ccc = !correct ? CccMode::None : opt.ccc == CccFormula::Thesis ? CccMode::Thesis : CccMode::Exact;
+  const DecodeKernel k = resolve_kernel(kernel);
+  if (!kernel_available(k))
+    throw std::invalid_argument("decode kernel " + std::string(to_string(k)) + " is not available on this CPU");
+  uint8_t* const o[3] = {out[0].data(), out[1].data(), out[2].data()};
+  const uint64_t rows = uint64_t(blocks_y(format, extent)) * extent.z;
+  // Block rows are independent; a grain of 4 rows (at least 16 texel rows) keeps TBB's overhead small.
+  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, rows, 4), [&](const tbb::blocked_range<uint64_t>& r) {
+    decode_planar_rows(k, format, extent, payload.data(), opt.profile, ccc, o, r.begin(), r.end());
   });
+}
+
+void decode_group_into(Format format, Extent3 extent, std::span<const uint8_t> payload, const DecodeOptions& opt,
+                       std::span<const std::span<uint8_t>> out) {
+  decode_group_into(format, extent, payload, opt, out, DecodeKernel::Best);
 }
 
 std::vector<std::vector<uint8_t>> decode_group(Format format, Extent3 extent, std::span<const uint8_t> payload,

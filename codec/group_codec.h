@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "codec/decode_kernel.h"
 #include "codec/format.h"
 #include "codec/profile.h"
 #include "codec/quality.h"
@@ -40,8 +41,13 @@ std::vector<std::vector<uint8_t>> decode_group(Format format, Extent3 extent, st
                                                const DecodeOptions& opt);
 
 // The same into caller-owned buffers: `out` holds steps_per_group spans of extent.voxels() bytes each
-// (no allocation; the player's and the benchmark's path). Parallel over z (TBB).
+// (no allocation; the player's and the benchmark's path). Parallel over block rows (TBB), with the
+// fastest kernel this CPU runs.
 void decode_group_into(Format format, Extent3 extent, std::span<const uint8_t> payload, const DecodeOptions& opt,
                        std::span<const std::span<uint8_t>> out);
+// The same with a chosen implementation (codec/decode_kernel.h; tests and benchmarks): every kernel gives
+// the same bytes. Throws std::invalid_argument for a kernel this CPU cannot run.
+void decode_group_into(Format format, Extent3 extent, std::span<const uint8_t> payload, const DecodeOptions& opt,
+                       std::span<const std::span<uint8_t>> out, DecodeKernel kernel);
 
 }  // namespace pvtc

@@ -1,0 +1,45 @@
+// The group decoders behind decode_group_into() and decode_group_texels(), one function per output
+// shape, each for any DecodeKernel (codec/decode_kernel.h). Work is given as a range of block rows
+// (row = z · blocks_y + j) so callers can split a group over threads; every row is independent.
+#pragma once
+
+#include <cstdint>
+
+#include "codec/decode_kernel.h"
+#include "codec/format.h"
+#include "codec/packed_palette.h"
+#include "codec/profile.h"
+#include "codec/rgba8.h"
+#include "codec/volume.h"
+
+namespace pvtc {
+
+// How E-PVTC texels are corrected on the way out (ccc.h); None for PVTC and for uncorrected E-PVTC.
+enum class CccMode : uint8_t { None, Exact, Thesis };
+
+// Block rows [row0, row1) of a PVTC (BC1) or E-PVTC (BC2) payload into three planar steps of extent e
+// (padding texels dropped). k must be a concrete kernel that kernel_available() accepts.
+void decode_planar_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p, CccMode ccc,
+                        uint8_t* const out[3], uint64_t row0, uint64_t row1);
+
+// Block rows [row0, row1) into RGBA texels at padded_extent(f, e) (decode_group_texels' layout).
+void decode_rgba_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p, Rgba8* out,
+                      uint64_t row0, uint64_t row1);
+
+namespace detail {
+// `strips` runs of four whole blocks of one block row, side by side (16 texels wide, 4 rows): blocks
+// are read from `blocks` on, texel row r of the run goes to out[c] + r · stride (16 bytes).
+struct StripJob {
+  const uint8_t* blocks;
+  uint32_t strips;
+  uint8_t* out[3];
+  uint64_t stride;
+  const PackedPalettes* pal;
+  bool bc2;
+  CccMode ccc;
+};
+void decode_strips_sse2(const StripJob& job);
+void decode_strips_avx2(const StripJob& job);  // only where the CPU has AVX2
+}  // namespace detail
+
+}  // namespace pvtc
