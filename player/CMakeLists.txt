@@ -7,7 +7,8 @@ pvtc_add_library(player
 
 pvtc_add_tests(player_tests
   SOURCES buffer_pool_test.cpp staging_ring_test.cpp play_schedule_test.cpp page_cache_test.cpp play_controls_test.cpp
-  LIBS pvtc::player)
+          play_stats_test.cpp
+  LIBS pvtc::player nlohmann_json::nlohmann_json)
 
 # Tests that play files through a GL context (llvmpipe on CI): they fail, never skip, without EGL / GL 4.5.
 pvtc_add_tests(player_gl_tests

@@ -50,6 +50,7 @@ python3 -c "import json; c = json.load(open('c.json'))['cache']; assert c['mode'
 # The data path alone.
 expect_status 0 "${without_leak_check[@]}" "$pvtc" play v-epvtc-fast.pvtc --no-render --frames 21
 grep -q "21 frames (9 uploads)" out.txt || fail "--no-render: $(cat out.txt)"
+! grep -q "median" out.txt || fail "--no-render prints an fps median: $(cat out.txt)"
 
 # Direct reads (O_DIRECT): the same groups, reported as direct; where the file system refuses them, exit 5
 # naming the problem.
