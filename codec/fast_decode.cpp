@@ -189,6 +189,10 @@ void decode_rgba_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payloa
     const uint32_t z = uint32_t(row / by), j = uint32_t(row % by);
     const uint8_t* blocks = payload + row * bx * bb;
     Rgba8* dst = out + pe.index(0, 4 * j, z);
+    if (k == DecodeKernel::Avx2) {
+      detail::decode_rgba_blocks_avx2(blocks, bx, t, bc2, dst, pe.x);
+      continue;
+    }
     for (uint32_t i = 0; i < bx; ++i) {
       const uint8_t* b = blocks + uint64_t(i) * bb;
       if (k == DecodeKernel::Plain) {
@@ -197,7 +201,7 @@ void decode_rgba_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payloa
         for (uint32_t r = 0; r < 4; ++r)
           for (uint32_t c = 0; c < 4; ++c) dst[uint64_t(r) * pe.x + 4 * i + c] = tex[4 * r + c];
       } else {
-        // The SIMD kernels have no RGBA form yet: the table kernel is theirs.
+        // SSE2 has no byte shuffle to look the palette up with: it shares the table kernel here.
         table_block_rgba(b, bc2, t, dst + 4 * i, pe.x);
       }
     }

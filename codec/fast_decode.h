@@ -40,6 +40,10 @@ struct StripJob {
 };
 void decode_strips_sse2(const StripJob& job);
 void decode_strips_avx2(const StripJob& job);  // only where the CPU has AVX2
+// `count` whole blocks of one block row into RGBA texels: block i's row r at out + r · stride + 4i
+// (stride in texels). AVX2 only.
+void decode_rgba_blocks_avx2(const uint8_t* blocks, uint32_t count, const PackedPalettes& pal, bool bc2, Rgba8* out,
+                             uint64_t stride);
 }  // namespace detail
 
 }  // namespace pvtc

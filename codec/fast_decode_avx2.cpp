@@ -35,10 +35,6 @@ PVTC_AVX2 inline __m256i row_pair_codes(__m256i alpha) {
   return _mm256_and_si256(_mm256_or_si256(x, _mm256_slli_epi32(x, 4)), _mm256_set1_epi32(0x0F0F0F0F));
 }
 
-PVTC_AVX2 inline __m256i lanes(uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
-  return _mm256_broadcastsi128_si256(_mm_set_epi32(int(d), int(c), int(b), int(a)));
-}
-
 PVTC_AVX2 inline void store_rows(uint8_t* dst, uint64_t stride, __m256i v) {
   _mm_storeu_si128(reinterpret_cast<__m128i*>(dst), _mm256_castsi256_si128(v));
   _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + stride), _mm256_extracti128_si256(v, 1));
@@ -47,26 +43,50 @@ PVTC_AVX2 inline void store_rows(uint8_t* dst, uint64_t stride, __m256i v) {
 
 // The CCC as in the SSE2 kernel: a saturating add of max(offset, 0), a saturating subtract of max(7 - k, 0).
 PVTC_AVX2 void decode_strips_avx2(const StripJob& job) {
-  const uint32_t bb = job.bc2 ? 16 : 8, co = job.bc2 ? 8 : 0;
+  const uint32_t bb = job.bc2 ? 16 : 8;
   const __m256i one = _mm256_set1_epi8(1), seven = _mm256_set1_epi8(7);
+  const int* rb = reinterpret_cast<const int*>(&job.pal->rb[0][0]);  // [three, four] x 1024 words
+  const int* g = reinterpret_cast<const int*>(&job.pal->g[0][0]);    // [three, four] x 4096 words
+  const __m128i m5 = _mm_set1_epi32(31), m6 = _mm_set1_epi32(63), m16 = _mm_set1_epi32(0xFFFF);
+  const __m128i always_four = _mm_set1_epi32(job.bc2 ? -1 : 0);
   for (uint32_t s = 0; s < job.strips; ++s) {
     const uint8_t* b = job.blocks + uint64_t(s) * 4 * bb;
-    uint32_t pal[4][3], codes[4], alo[4] = {}, ahi[4] = {};
-    for (int q = 0; q < 4; ++q) {
-      const uint8_t* c = b + q * bb + co;
-      block_palettes(*job.pal, load_le32(c), job.bc2, pal[q]);
-      codes[q] = load_le32(c + 4);
-      if (job.bc2) alo[q] = load_le32(b + q * bb), ahi[q] = load_le32(b + q * bb + 4);
+    // The four blocks' endpoint words, index words and (BC2) the two halves of their alpha, one block a lane.
+    __m128i c01, codes, alpha[2] = {_mm_setzero_si128(), _mm_setzero_si128()};
+    if (!job.bc2) {
+      const __m256i y = _mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(b)),
+                                                    _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7));
+      c01 = _mm256_castsi256_si128(y);
+      codes = _mm256_extracti128_si256(y, 1);
+    } else {
+      __m128i x[4];
+      for (int q = 0; q < 4; ++q) x[q] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + 16 * q));
+      const __m128i t0 = _mm_unpacklo_epi32(x[0], x[1]), t1 = _mm_unpacklo_epi32(x[2], x[3]);
+      const __m128i t2 = _mm_unpackhi_epi32(x[0], x[1]), t3 = _mm_unpackhi_epi32(x[2], x[3]);
+      alpha[0] = _mm_unpacklo_epi64(t0, t1);
+      alpha[1] = _mm_unpackhi_epi64(t0, t1);
+      c01 = _mm_unpacklo_epi64(t2, t3);
+      codes = _mm_unpackhi_epi64(t2, t3);
     }
-    const __m256i C = lanes(codes[0], codes[1], codes[2], codes[3]);
-    __m256i T[3];
-    for (int ch = 0; ch < 3; ++ch) T[ch] = lanes(pal[0][ch], pal[1][ch], pal[2][ch], pal[3][ch]);
-    const uint32_t* half[2] = {alo, ahi};
+    // Palette words gathered from the packed tables (packed_palette.h's block_palettes, four lanes at once).
+    const __m128i c0 = _mm_and_si128(c01, m16), c1 = _mm_srli_epi32(c01, 16);
+    const __m128i four = _mm_or_si128(always_four, _mm_cmpgt_epi32(c0, c1));
+    const __m128i ri = _mm_add_epi32(_mm_or_si128(_mm_slli_epi32(_mm_srli_epi32(c0, 11), 5), _mm_srli_epi32(c1, 11)),
+                                     _mm_and_si128(four, _mm_set1_epi32(1024)));
+    const __m128i gi = _mm_add_epi32(
+        _mm_or_si128(_mm_slli_epi32(_mm_and_si128(_mm_srli_epi32(c0, 5), m6), 6), _mm_and_si128(_mm_srli_epi32(c1, 5), m6)),
+        _mm_and_si128(four, _mm_set1_epi32(4096)));
+    const __m128i bi = _mm_add_epi32(_mm_or_si128(_mm_slli_epi32(_mm_and_si128(c0, m5), 5), _mm_and_si128(c1, m5)),
+                                     _mm_and_si128(four, _mm_set1_epi32(1024)));
+    const __m256i C = _mm256_broadcastsi128_si256(codes);
+    const __m256i T[3] = {_mm256_broadcastsi128_si256(_mm_i32gather_epi32(rb, ri, 4)),
+                          _mm256_broadcastsi128_si256(_mm_i32gather_epi32(g, gi, 4)),
+                          _mm256_broadcastsi128_si256(_mm_i32gather_epi32(rb, bi, 4))};
     for (int h = 0; h < 2; ++h) {
       const __m256i idx = row_pair_indices(C, h);
       __m256i pos = _mm256_setzero_si256(), neg = _mm256_setzero_si256();
       if (job.ccc != CccMode::None) {
-        const __m256i k = row_pair_codes(lanes(half[h][0], half[h][1], half[h][2], half[h][3]));
+        const __m256i k = row_pair_codes(_mm256_broadcastsi128_si256(alpha[h]));
         __m256i kp = k;
         if (job.ccc == CccMode::Thesis) kp = _mm256_add_epi8(k, _mm256_and_si256(_mm256_srli_epi16(k, 3), one));
         pos = _mm256_subs_epu8(kp, seven);
@@ -81,9 +101,52 @@ PVTC_AVX2 void decode_strips_avx2(const StripJob& job) {
   }
 }
 
+// RGBA texels, one block at a time, two texel rows a register. The block's palette as one 16-byte table
+// (entry e's R, G, B, A at bytes 4e..4e+3: the three packed channel words transposed by a shuffle), and
+// per texel the byte offsets 4·index + 0..3 into it. BC2: the table's alpha is 0 and 17·a4 is or-ed in.
+PVTC_AVX2 void decode_rgba_blocks_avx2(const uint8_t* blocks, uint32_t count, const PackedPalettes& pal, bool bc2,
+                                       Rgba8* out, uint64_t stride) {
+  const uint32_t bb = bc2 ? 16 : 8, co = bc2 ? 8 : 0;
+  const __m128i transpose = _mm_setr_epi8(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
+  const __m256i byte0 = _mm256_setr_epi8(0, 0, 0, 0, 4, 4, 4, 4, 8, 8, 8, 8, 12, 12, 12, 12, 0, 0, 0, 0, 4, 4, 4, 4, 8,
+                                         8, 8, 8, 12, 12, 12, 12);
+  const __m256i lane_bytes = _mm256_set1_epi32(0x03020100);
+  const __m256i three = _mm256_set1_epi32(3), fifteen = _mm256_set1_epi32(15);
+  const __m256i index_shift[2] = {_mm256_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14),
+                                  _mm256_setr_epi32(16, 18, 20, 22, 24, 26, 28, 30)};
+  const __m256i alpha_shift = _mm256_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28);
+  uint8_t* const base = reinterpret_cast<uint8_t*>(out);
+  const uint64_t row_bytes = 4 * stride;
+  for (uint32_t i = 0; i < count; ++i) {
+    const uint8_t* b = blocks + uint64_t(i) * bb;
+    const uint8_t* c = b + co;
+    uint32_t p[3];
+    block_palettes(pal, load_le32(c), bc2, p);
+    const __m128i table128 =
+        _mm_shuffle_epi8(_mm_set_epi32(bc2 ? 0 : -1, int(p[2]), int(p[1]), int(p[0])), transpose);
+    const __m256i table = _mm256_broadcastsi128_si256(table128);
+    const __m256i codes = _mm256_set1_epi32(int(load_le32(c + 4)));
+    uint8_t* dst = base + 16 * uint64_t(i);
+    for (int h = 0; h < 2; ++h) {
+      const __m256i idx = _mm256_and_si256(_mm256_srlv_epi32(codes, index_shift[h]), three);
+      const __m256i offs = _mm256_or_si256(_mm256_shuffle_epi8(_mm256_slli_epi32(idx, 2), byte0), lane_bytes);
+      __m256i v = _mm256_shuffle_epi8(table, offs);
+      if (bc2) {
+        const __m256i a4 = _mm256_and_si256(
+            _mm256_srlv_epi32(_mm256_set1_epi32(int(load_le32(b + 4 * h))), alpha_shift), fifteen);
+        v = _mm256_or_si256(v, _mm256_slli_epi32(_mm256_or_si256(a4, _mm256_slli_epi32(a4, 4)), 24));
+      }
+      store_rows(dst + uint64_t(2 * h) * row_bytes, row_bytes, v);
+    }
+  }
+}
+
 }  // namespace pvtc::detail
 #else
 namespace pvtc::detail {
 void decode_strips_avx2(const StripJob&) { throw std::logic_error("decode_strips_avx2: not an x86-64 build"); }
+void decode_rgba_blocks_avx2(const uint8_t*, uint32_t, const PackedPalettes&, bool, Rgba8*, uint64_t) {
+  throw std::logic_error("decode_rgba_blocks_avx2: not an x86-64 build");
+}
 }  // namespace pvtc::detail
 #endif
