@@ -11,10 +11,12 @@ namespace {
 PlayStats three_frames(bool rendered) {
   PlayStats s;
   s.file = "f.pvtc", s.format = "pvtc", s.rendered = rendered, s.loaders = 1;
-  s.frames = 3, s.uploads = 1, s.total_ms = 2.004, s.read_ms = 1.0;
-  s.per_frame = {{0, 0, 0, 0, true, 1.0, 0, 0.5, 1.5, rendered ? 3.0 : 0.0, 2.0},
-                 {1, 1, 0, 1, false, 0, 0, 0, 0, rendered ? 3.0 : 0.0, 0.002},
-                 {2, 2, 0, 2, false, 0, 0, 0, 0, rendered ? 3.0 : 0.0, 0.002}};
+  // Rendered: each frame also draws for 3 ms (wall 5, 3.1, 3.1 ms).
+  const double render = rendered ? 3.0 : 0.0, other = rendered ? 3.1 : 0.002;
+  s.frames = 3, s.uploads = 1, s.total_ms = 2.0 + render + 2 * other, s.read_ms = 1.0;
+  s.per_frame = {{0, 0, 0, 0, true, 1.0, 0, 0.5, 1.5, render, 2.0 + render},
+                 {1, 1, 0, 1, false, 0, 0, 0, 0, render, other},
+                 {2, 2, 0, 2, false, 0, 0, 0, 0, render, other}};
   return s;
 }
 }  // namespace
@@ -42,6 +44,6 @@ TEST_CASE("play statistics of rendered frames keep the fps figures", "[player][s
   CHECK(text.find("median") != std::string::npos);
   CHECK(text.find("render 3.00 ms") != std::string::npos);
   const auto j = nlohmann::json::parse(s.to_json());
-  CHECK(j["fps"]["median"].get<double>() == Approx(500.0));
+  CHECK(j["fps"]["median"].get<double>() == Approx(1000.0 / 3.1));
   CHECK(j["per_frame_ms"]["render"].get<double>() == Approx(3.0));
 }
