@@ -58,4 +58,28 @@ std::vector<Rgba8> decode_group_texels(Format f, Extent3 extent, std::span<const
   return out;
 }
 
+void decode_group_channel(Format f, Extent3 extent, std::span<const uint8_t> payload, DecodeProfile p,
+                          uint32_t channel, std::span<uint8_t> out, DecodeKernel kernel) {
+  auto expected = group_bytes(f, extent);
+  if (!expected || payload.size() != *expected)
+    throw std::invalid_argument("a " + std::string(to_string(f)) + " group of extent " + extent.to_string() +
+                                " needs " + (expected ? std::to_string(*expected) : std::string("too many")) +
+                                " bytes, got " + std::to_string(payload.size()));
+  if (f == Format::Raw) throw std::invalid_argument("decode_group_channel: a raw group has no block texels");
+  if (channel >= format_info(f).steps_per_group)
+    throw std::invalid_argument("decode_group_channel: channel " + std::to_string(channel) + " of a " +
+                                std::string(to_string(f)) + " group");
+  const uint64_t want = padded_extent(f, extent).voxels() * (f == Format::EPVTC ? 2 : 1);
+  if (out.size() != want)
+    throw std::invalid_argument("decode_group_channel: " + std::to_string(out.size()) + " bytes for " +
+                                std::to_string(want));
+  const DecodeKernel k = resolve_kernel(kernel);
+  if (!kernel_available(k))
+    throw std::invalid_argument("decode kernel " + std::string(to_string(k)) + " is not available on this CPU");
+  const uint64_t rows = uint64_t(blocks_y(f, extent)) * extent.z;
+  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, rows, 4), [&](const tbb::blocked_range<uint64_t>& r) {
+    decode_channel_rows(k, f, extent, payload.data(), p, channel, out.data(), r.begin(), r.end());
+  });
+}
+
 }  // namespace pvtc

@@ -141,6 +141,24 @@ void table_block_rgba(const uint8_t* b, bool bc2, const PackedPalettes& t, Rgba8
     }
 }
 
+// One channel of a block (and for BC2 its 17·a4 after each value) at out, rows `stride` texels apart.
+void table_block_channel(const uint8_t* b, bool bc2, const PackedPalettes& t, uint32_t ch, uint8_t* out,
+                         uint64_t stride) {
+  const uint8_t* colour = bc2 ? b + 8 : b;
+  uint32_t pal[3];
+  block_palettes(t, load_le32(colour), bc2, pal);
+  const uint32_t codes = load_le32(colour + 4);
+  const uint64_t alpha = bc2 ? load_le64(b) : 0;
+  const uint32_t n = bc2 ? 2 : 1;
+  for (uint32_t r = 0; r < 4; ++r)
+    for (uint32_t c = 0; c < 4; ++c) {
+      const uint32_t i = 4 * r + c;
+      uint8_t* dst = out + (uint64_t(r) * stride + c) * n;
+      dst[0] = uint8_t(pal[ch] >> (8 * ((codes >> (2 * i)) & 3)));
+      if (bc2) dst[1] = uint8_t(17 * ((alpha >> (4 * i)) & 15));
+    }
+}
+
 }  // namespace
 
 void decode_planar_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p, CccMode ccc,
@@ -203,6 +221,45 @@ void decode_rgba_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payloa
       } else {
         // SSE2 has no byte shuffle to look the palette up with: it shares the table kernel here.
         table_block_rgba(b, bc2, t, dst + 4 * i, pe.x);
+      }
+    }
+  }
+}
+
+void decode_channel_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p,
+                         uint32_t channel, uint8_t* out, uint64_t row0, uint64_t row1) {
+  if (f == Format::Raw || !kernel_available(k) || k == DecodeKernel::Best || channel > 2)
+    throw std::invalid_argument("decode_channel_rows: kernel " + std::string(to_string(k)) + " for " +
+                                std::string(to_string(f)) + ", channel " + std::to_string(channel));
+  const Extent3 pe = padded_extent(f, e);
+  const uint32_t bx = blocks_x(f, e), by = blocks_y(f, e);
+  const uint32_t bb = format_info(f).block_bytes;
+  const bool bc2 = f == Format::EPVTC;
+  const uint32_t n = bc2 ? 2 : 1;
+  const PackedPalettes& t = packed_palettes(p);
+  for (uint64_t row = row0; row < row1; ++row) {
+    const uint32_t z = uint32_t(row / by), j = uint32_t(row % by);
+    const uint8_t* blocks = payload + row * bx * bb;
+    uint8_t* dst = out + pe.index(0, 4 * j, z) * n;
+    uint32_t i = 0;
+    if (k == DecodeKernel::Avx2) {
+      detail::decode_channel_strips_avx2(blocks, bx / 4, t, bc2, channel, dst, pe.x);
+      i = 4 * (bx / 4);
+    }
+    for (; i < bx; ++i) {
+      const uint8_t* b = blocks + uint64_t(i) * bb;
+      if (k == DecodeKernel::Plain) {
+        Rgba8 tex[16];
+        bc2 ? decode_bc2_block(b, p, tex) : decode_bc1_block(b, p, tex);
+        for (uint32_t r = 0; r < 4; ++r)
+          for (uint32_t c = 0; c < 4; ++c) {
+            const Rgba8& x = tex[4 * r + c];
+            uint8_t* d = dst + (uint64_t(r) * pe.x + 4 * i + c) * n;
+            d[0] = channel == 0 ? x.r : channel == 1 ? x.g : x.b;
+            if (bc2) d[1] = x.a;
+          }
+      } else {
+        table_block_channel(b, bc2, t, channel, dst + uint64_t(4 * i) * n, pe.x);
       }
     }
   }

@@ -26,6 +26,11 @@ void decode_planar_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payl
 void decode_rgba_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p, Rgba8* out,
                       uint64_t row0, uint64_t row1);
 
+// Block rows [row0, row1) into one step (channel) of the texels at padded_extent(f, e): PVTC one byte a
+// texel, E-PVTC two (the channel, then 17·a4) — decode_group_channel()'s layout.
+void decode_channel_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p,
+                         uint32_t channel, uint8_t* out, uint64_t row0, uint64_t row1);
+
 namespace detail {
 // `strips` runs of four whole blocks of one block row, side by side (16 texels wide, 4 rows): blocks
 // are read from `blocks` on, texel row r of the run goes to out[c] + r · stride (16 bytes).
@@ -42,6 +47,10 @@ void decode_strips_sse2(const StripJob& job);
 void decode_strips_avx2(const StripJob& job);  // only where the CPU has AVX2
 // `count` whole blocks of one block row into RGBA texels: block i's row r at out + r · stride + 4i
 // (stride in texels). AVX2 only.
+// `strips` runs of four blocks into one channel (and for BC2 the interleaved 17·a4): texel row r of run s
+// at out + (r · stride + 16 s) · (bc2 ? 2 : 1) bytes (stride in texels). AVX2 only.
+void decode_channel_strips_avx2(const uint8_t* blocks, uint32_t strips, const PackedPalettes& pal, bool bc2,
+                                uint32_t channel, uint8_t* out, uint64_t stride);
 void decode_rgba_blocks_avx2(const uint8_t* blocks, uint32_t count, const PackedPalettes& pal, bool bc2, Rgba8* out,
                              uint64_t stride);
 }  // namespace detail

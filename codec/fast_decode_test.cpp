@@ -114,6 +114,41 @@ TEST_CASE("every decode kernel equals the plain decoder on every profile, block 
     }
 }
 
+TEST_CASE("one channel of the texels, every kernel, is decode_group_texels' channel and alpha", "[codec][decode]") {
+  uint32_t seed = 50;
+  for (Format f : {Format::PVTC, Format::EPVTC})
+    for (const Extent3& e : kExtents) {
+      const auto payload = make_payload(f, e, seed++);
+      const uint32_t n = f == Format::EPVTC ? 2 : 1;
+      for (const auto& prof : kProfiles) {
+        const auto rgba = decode_group_texels(f, e, payload, prof.profile, DecodeKernel::Plain);
+        for (uint32_t ch = 0; ch < 3; ++ch) {
+          std::vector<uint8_t> want(rgba.size() * n);
+          for (size_t i = 0; i < rgba.size(); ++i) {
+            want[i * n] = ch == 0 ? rgba[i].r : ch == 1 ? rgba[i].g : rgba[i].b;
+            if (n == 2) want[i * n + 1] = rgba[i].a;
+          }
+          for (DecodeKernel k : available_kernels()) {
+            INFO(to_string(f) << " " << e.to_string() << " " << prof.name << " channel " << ch << " kernel "
+                              << to_string(k));
+            std::vector<uint8_t> got(want.size(), 0xAB);
+            decode_group_channel(f, e, payload, prof.profile, ch, got, k);
+            REQUIRE(got == want);
+          }
+        }
+      }
+    }
+  std::vector<uint8_t> out(16);
+  const Extent3 e{4, 4, 1};
+  CHECK_THROWS_AS(decode_group_channel(Format::PVTC, e, std::vector<uint8_t>(8), DecodeProfile::Ideal, 3, out),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(decode_group_channel(Format::PVTC, e, std::vector<uint8_t>(8), DecodeProfile::Ideal, 0,
+                                       std::span<uint8_t>(out).first(15)),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(decode_group_channel(Format::PVTC, e, std::vector<uint8_t>(7), DecodeProfile::Ideal, 0, out),
+                  std::invalid_argument);
+}
+
 TEST_CASE("the plain planar decoder is the block decoders plus the CCC of ccc.h", "[codec][decode]") {
   // The model the fast kernels are held to, itself held to decode_bc2_block and ccc_correct8 texel by texel.
   const Extent3 e{9, 6, 2};

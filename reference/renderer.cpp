@@ -59,8 +59,15 @@ FrameVolume frame_volume_group(Format format, Extent3 extent, std::span<const ui
     if (channel != 0) throw std::invalid_argument("frame_volume_group: raw groups hold one step");
     return frame_volume_raw(extent, payload);
   }
-  const std::vector<Rgba8> texels = decode_group_texels(format, extent, payload, profile);
-  return frame_volume_texels(format, extent, texels, channel);
+  // Straight into the frame's layout: the same bytes as frame_volume_texels(decode_group_texels()).
+  FrameVolume f;
+  f.format = format;
+  f.extent = extent;
+  f.texture = padded_extent(format, extent);
+  f.channels = format == Format::EPVTC ? 2 : 1;
+  f.texels.resize(f.texture.voxels() * f.channels);
+  decode_group_channel(format, extent, payload, profile, channel, f.texels);
+  return f;
 }
 
 // The fp32 samples of v = (base_k + x) + y differ from the affine function of k computed here in double by
