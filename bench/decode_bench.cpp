@@ -2,7 +2,7 @@
 // (BC2) groups under every decode profile, every kernel (codec/decode_kernel.h) and every CCC mode, in
 // decoded bytes per second against memcpy of the same number of bytes in the same run, single-threaded
 // (thread CPU time, best of --repeat, decode and memcpy interleaved); then the RGBA texels the reference
-// renderer decodes (decode_group_texels), and multi-thread scaling of the fastest kernel (wall clock).
+// renderer used to decode (decode_group_texels) and one step as it decodes now (decode_group_channel), and multi-thread scaling of the fastest kernel (wall clock).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -173,6 +173,34 @@ int main(int argc, char** argv) {
       results.push_back({{"test", "rgba-1t"}, {"format", to_string(f)}, {"profile", "llvmpipe"},
                          {"kernel", to_string(k)}, {"decode_gbps", gd}, {"memcpy_gbps", gc}, {"ratio", gd / gc},
                          {"sink", sink % 2}});
+    }
+  }
+
+  // What the reference renderer decodes since decode_group_channel: one step (and E-PVTC's alpha) into a
+  // caller's buffer, llvmpipe profile.
+  std::printf("\nsingle thread, one step of the texels (decode_group_channel, llvmpipe profile) against memcpy\n");
+  for (Format f : {Format::PVTC, Format::EPVTC}) {
+    EncodeOptions eo;
+    eo.format = f;
+    eo.quality = Quality::Fast;
+    const std::vector<uint8_t> payload = encode_group(eo, e, steps);
+    const size_t bytes = padded_extent(f, e).voxels() * (f == Format::EPVTC ? 2 : 1);
+    std::vector<uint8_t> s2(bytes, 3), d2(bytes, 1), texels(bytes, 1);
+    auto copy2 = [&] {
+      std::memcpy(d2.data(), s2.data(), bytes);
+      ++s2[d2[bytes / 2] % bytes];
+    };
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    for (DecodeKernel k : kernels) {
+      double tc = 0;
+      const double td = best_of(
+          repeat, min_s, thread_cpu_seconds,
+          [&] { decode_group_channel(f, e, payload, DecodeProfile::Llvmpipe, 1, texels, k); }, copy2, &tc);
+      const double gd = double(bytes) / td * 1e-9, gc = double(bytes) / tc * 1e-9;
+      std::printf("  %-6s %-6s %10.3f GB/s  memcpy %8.3f GB/s  %6.1f%%\n", std::string(to_string(f)).c_str(),
+                  std::string(to_string(k)).c_str(), gd, gc, 100 * gd / gc);
+      results.push_back({{"test", "channel-1t"}, {"format", to_string(f)}, {"profile", "llvmpipe"},
+                         {"kernel", to_string(k)}, {"decode_gbps", gd}, {"memcpy_gbps", gc}, {"ratio", gd / gc}});
     }
   }
 
