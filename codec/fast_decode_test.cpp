@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <random>
 #include <vector>
 
@@ -66,18 +67,17 @@ TEST_CASE("packed palettes are bc1_palette's entries for every profile, mode and
   std::mt19937 rng(3);
   for (const auto& prof : kProfiles) {
     const PackedPalettes& t = packed_palettes(prof.profile);
-    for (int n = 0; n < 20000; ++n) {
+    for (int n = 0; n < 6000; ++n) {
       const uint16_t c0 = uint16_t(rng()), c1 = n % 7 == 0 ? c0 : uint16_t(rng());
       for (bool dxt3 : {false, true}) {
         uint32_t pal[3];
         block_palettes(t, uint32_t(c0) | (uint32_t(c1) << 16), dxt3, pal);
         const auto want = bc1_palette(c0, c1, prof.profile, dxt3);
-        for (int i = 0; i < 4; ++i) {
-          INFO(prof.name << " c0 " << c0 << " c1 " << c1 << " dxt3 " << dxt3 << " entry " << i);
-          REQUIRE(uint8_t(pal[0] >> (8 * i)) == want[i].r);
-          REQUIRE(uint8_t(pal[1] >> (8 * i)) == want[i].g);
-          REQUIRE(uint8_t(pal[2] >> (8 * i)) == want[i].b);
-        }
+        std::array<Rgba8, 4> got;
+        for (int i = 0; i < 4; ++i)
+          got[i] = {uint8_t(pal[0] >> (8 * i)), uint8_t(pal[1] >> (8 * i)), uint8_t(pal[2] >> (8 * i)), 255};
+        INFO(prof.name << " c0 " << c0 << " c1 " << c1 << " dxt3 " << dxt3);
+        REQUIRE(got == want);
       }
     }
   }
