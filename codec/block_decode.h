@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "codec/decode_kernel.h"
 #include "codec/format.h"
 #include "codec/profile.h"
 #include "codec/rgba8.h"
@@ -19,8 +20,19 @@ void decode_bc1_block(const uint8_t* block8, DecodeProfile p, Rgba8 out[16]);
 void decode_bc2_block(const uint8_t* block16, DecodeProfile p, Rgba8 out[16]);
 
 // The texels of one group payload at padded_extent(f, extent), x fastest, then y, then z: what the GPU
-// samples. Raw: r = voxel, g = b = 0, a = 255. Parallel over layers (TBB); throws std::invalid_argument
+// samples. Raw: r = voxel, g = b = 0, a = 255. Parallel over block rows (TBB); throws std::invalid_argument
 // if the payload is not group_bytes(f, extent) long.
 std::vector<Rgba8> decode_group_texels(Format f, Extent3 extent, std::span<const uint8_t> payload, DecodeProfile p);
+// The same with a chosen implementation (codec/decode_kernel.h); every kernel gives the same texels.
+std::vector<Rgba8> decode_group_texels(Format f, Extent3 extent, std::span<const uint8_t> payload, DecodeProfile p,
+                                       DecodeKernel kernel);
+
+// One step (channel 0..2) of a group's texels at padded_extent(f, extent), x fastest, what the reference
+// renderer samples: PVTC one byte a texel, E-PVTC two (the channel, then the alpha 17·a4, uncorrected).
+// The bytes of decode_group_texels()' channel and alpha without the RGBA texels in between. `out` holds
+// padded_extent(f, extent).voxels() · (1 or 2) bytes. Throws std::invalid_argument on a size mismatch,
+// a channel past 2 or a raw group. Parallel over block rows (TBB).
+void decode_group_channel(Format f, Extent3 extent, std::span<const uint8_t> payload, DecodeProfile p,
+                          uint32_t channel, std::span<uint8_t> out, DecodeKernel kernel = DecodeKernel::Best);
 
 }  // namespace pvtc
