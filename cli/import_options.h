@@ -1,0 +1,54 @@
+// The reader options `pvtc import` and `pvtc encode` share (fill policy, NetCDF/HDF5 variable and
+// dimensions, OpenVDB grid, DICOM frames): one definition of their names and help, and of how they reach
+// io::LoadOptions. Header-only, so that the commands' own files are all that links it.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <string>
+
+#include "io/fill.h"
+#include "io/load.h"
+#include "util/error.h"
+
+namespace pvtc::cli {
+
+struct ImportOptions {
+  std::string fill = "min";
+  std::string var, time_dim, dims, grid = "density";
+  int component = -1;
+  uint32_t frames_per_step = 0;
+};
+
+inline void add_import_options(CLI::App& app, ImportOptions& o) {
+  app.add_option("--fill", o.fill,
+                 "What NaN, +-Inf and the file's own fill values become: error, min, max, zero or a number; "
+                 "they are left out of the normalisation range")
+      ->capture_default_str();
+  app.add_option("--var", o.var, "NetCDF/HDF5: the variable (HDF5: a dataset path such as /fields/density)");
+  app.add_option("--time-dim", o.time_dim, "NetCDF/HDF5: the dimension that is time (default: CF time, else unlimited)");
+  app.add_option("--dims", o.dims, "NetCDF/HDF5: the dimensions as T,Z,Y,X (or Z,Y,X) names, slowest first");
+  app.add_option("--grid", o.grid, "OpenVDB: the grid's name")->capture_default_str();
+  app.add_option("--component", o.component, "OpenVDB vector grids: component 0, 1 or 2")->check(CLI::Range(0, 2));
+  app.add_option("--frames-per-step", o.frames_per_step, "DICOM multi-frame: frames per time step");
+}
+
+// Fills the options' part of `lo`; UsageError for a bad --fill.
+inline void apply_import_options(const ImportOptions& o, io::LoadOptions& lo) {
+  auto fill = io::parse_fill(o.fill);
+  if (!fill) throw UsageError("--fill '" + o.fill + "' is not error, min, max, zero or a finite number");
+  lo.fill = *fill;
+  lo.variable = o.var;
+  lo.time_dim = o.time_dim;
+  lo.dims = o.dims;
+  lo.grid = o.grid;
+  if (o.component >= 0) lo.component = o.component;
+  lo.frames_per_step = o.frames_per_step;
+}
+
+// The import report's fill line, on stdout, when there were any.
+inline void print_fill(const io::LoadReport& report, const io::LoadOptions& lo) {
+  if (report.fill.count.total() > 0) std::printf("  %s\n", io::describe_fill(report.fill, lo.fill).c_str());
+}
+
+}  // namespace pvtc::cli
