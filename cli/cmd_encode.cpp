@@ -5,6 +5,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/import_options.h"
 #include "cli/progress_bar.h"
 #include "codec/format.h"
 #include "codec/profile.h"
@@ -26,6 +27,7 @@ struct Args {
   uint32_t raw_steps = 1;
   uint64_t raw_header = 0;
   bool raw_big_endian = false;
+  ImportOptions import;
 };
 
 Extent3 parse_extent(const std::string& s) {
@@ -92,7 +94,9 @@ int run(const Args& a, bool raw_given) {
     raw.big_endian = a.raw_big_endian;
     load.raw = raw;
   }
-  Animation anim = io::load_animation(a.input, load);
+  apply_import_options(a.import, load);
+  io::LoadReport report;
+  Animation anim = io::load_animation(a.input, load, &report);
   if (anim.step_count() == 0) throw FileError(a.input, "holds no time steps");
 
   // An input whose values the container cannot hold (say a NaN spacing) is the input's fault, not a bug.
@@ -105,6 +109,7 @@ int run(const Args& a, bool raw_given) {
               a.output.c_str(), std::string(to_string(opt.format)).c_str(), anim.extent.to_string().c_str(),
               anim.step_count(), written.group_count(), std::string(to_string(*stage1)).c_str(),
               (unsigned long long)written.file_size(), raw_bytes / double(written.file_size()));
+  print_fill(report, load);
   return kOk;
 }
 
@@ -121,6 +126,7 @@ std::function<int()> setup(CLI::App& app) {
   app.add_flag("--even-precision", a->even_precision, "Even out the 5/6/5-bit precision of the three steps");
   app.add_option("--lzo", a->lzo, "Stage-1 compression of each group: none, fast (LZO1X-1) or best (LZO1X-999)")
       ->capture_default_str();
+  add_import_options(app, a->import);
   auto* raw = app.add_option_group("raw input", "For headerless raw files");
   std::vector<CLI::Option*> raw_options;
   raw_options.push_back(raw->add_option("--raw-extent", a->raw_extent, "Volume size XxYxZ"));

@@ -1,9 +1,11 @@
-// pvtc import: any supported input (raw, NRRD, NIfTI-1, numbered sequence, container) to NRRD.
+// pvtc import: any supported input (raw, NRRD, NIfTI-1, NetCDF, HDF5, OpenVDB, numbered sequence,
+// container) to NRRD; --list shows what a file holds.
 #include <cstdio>
 #include <string>
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/import_options.h"
 #include "cli/progress_bar.h"
 #include "io/load.h"
 #include "io/options.h"
@@ -18,7 +20,8 @@ struct Options {
   std::string raw_size, raw_type = "uint8", raw_endian = "little", spacing;
   uint32_t raw_steps = 1;
   uint64_t raw_header = 0;
-  bool keep_float = false;
+  bool keep_float = false, list = false;
+  ImportOptions import;
   CLI::Option* raw_type_opt = nullptr;
   CLI::Option* raw_endian_opt = nullptr;
   CLI::Option* raw_steps_opt = nullptr;
@@ -48,26 +51,34 @@ io::LoadOptions load_options(const Options& o) {
 }
 
 int run(const Options& o) {
-  if (o.output.empty()) throw UsageError("give the output file with -o OUT.nrrd");
   io::LoadOptions lo = load_options(o);
+  if (o.list) {
+    for (const std::string& line : io::list_input(o.input, lo)) std::printf("%s\n", line.c_str());
+    return kOk;
+  }
+  if (o.output.empty()) throw UsageError("give the output file with -o OUT.nrrd (or --list to see what IN holds)");
+  apply_import_options(o.import, lo);
+  io::LoadReport report;
   std::optional<Spacing3> spacing;
   if (!o.spacing.empty()) {
     spacing = io::parse_spacing(o.spacing);
     if (!spacing) throw UsageError("--spacing '" + o.spacing + "' is not three positive numbers X,Y,Z");
   }
   if (o.keep_float) {
-    FloatAnimation f = io::load_float(o.input, lo);
+    FloatAnimation f = io::load_float(o.input, lo, &report);
     if (spacing) f.spacing = *spacing;
     io::save_nrrd(o.output, f);
     std::printf("%s: %s x %u steps, float32 (source %s)\n", o.output.c_str(), f.extent.to_string().c_str(),
                 f.step_count(), std::string(to_string(f.source_type)).c_str());
+    print_fill(report, lo);
   } else {
-    Animation a = io::load_animation(o.input, lo);
+    Animation a = io::load_animation(o.input, lo, &report);
     if (spacing) a.spacing = *spacing;
     io::save_nrrd(o.output, a);
     std::printf("%s: %s x %u steps, uint8 (source %s, range %.6g .. %.6g)\n", o.output.c_str(),
                 a.extent.to_string().c_str(), a.step_count(), std::string(to_string(a.range.source_type)).c_str(),
                 a.range.min, a.range.max);
+    print_fill(report, lo);
   }
   return kOk;
 }
@@ -76,13 +87,16 @@ std::function<int()> setup(CLI::App& app) {
   auto o = std::make_shared<Options>();
   app.footer(
       "Inputs: NRRD (.nrrd/.nhdr, 3D or 4D with time as the 4th axis), NIfTI-1 (.nii, .nii.gz; dim[4] = time), "
+      "NetCDF 3/4 and HDF5 (a 3D/4D variable: --var, --time-dim, --dims), OpenVDB (--grid, --component; a "
+      "file or a sequence of them), "
       "headerless raw files (give --raw-size and the other --raw-* options), a PVTC container (decoded), a "
       "directory of one-step files (natural order) or a printf pattern such as 'step%03d.nrrd'.\n"
       "Output: a uint8 NRRD; wider data are normalised linearly over the whole animation and the original range "
       "is recorded; 8-bit data are kept as they are. --float writes the original values as float32 instead.\n"
       "This command writes NRRD only: to make a container, use 'pvtc encode -f raw' (or another format).");
   app.add_option("IN", o->input, "input file, directory or pattern")->required();
-  app.add_option("-o,--output", o->output, "output NRRD file (written atomically)")->required();
+  app.add_option("-o,--output", o->output, "output NRRD file (written atomically)");
+  app.add_flag("--list", o->list, "show what IN holds (variables, datasets, grids, files) without reading it");
   app.add_option("--raw-size,--raw-extent", o->raw_size, "raw input: volume size XxYxZ (x fastest)");
   o->raw_type_opt = app.add_option("--raw-type", o->raw_type, "raw input: uint8, int16, uint16, float32, float64")
                         ->capture_default_str();
@@ -96,10 +110,12 @@ std::function<int()> setup(CLI::App& app) {
       app.add_option("--raw-header", o->raw_header, "raw input: bytes to skip at the start")->capture_default_str();
   app.add_option("--spacing", o->spacing, "voxel spacing X,Y,Z (default: from the file; 1,1,1 for raw)");
   app.add_flag("--float", o->keep_float, "write the original values as float32 instead of normalised uint8");
+  add_import_options(app, o->import);
   return [o] { return run(*o); };
 }
 
-PVTC_COMMAND(import, "import", "Convert raw, NRRD, NIfTI-1, sequences or a container to NRRD", setup);
+PVTC_COMMAND(import, "import", "Convert raw, NRRD, NIfTI, NetCDF, HDF5, OpenVDB, sequences or a container to NRRD",
+             setup);
 
 }  // namespace
 }  // namespace pvtc::cli

@@ -19,6 +19,45 @@ if(NOT TARGET pvtc_teem)
   target_include_directories(pvtc_teem INTERFACE ${PVTC_TEEM_INCLUDE_DIR})
   target_link_libraries(pvtc_teem INTERFACE ${PVTC_TEEM_LIBRARY})
 endif()
+#  - NetCDF and HDF5 (io/ importers): found directly, so consumers need neither netCDF's CMake package nor
+#    FindHDF5 (which asks for h5cc); Debian's serial HDF5 lives under hdf5/serial.
+if(NOT TARGET pvtc_netcdf)
+  find_path(PVTC_NETCDF_INCLUDE_DIR netcdf.h REQUIRED)
+  find_library(PVTC_NETCDF_LIBRARY netcdf REQUIRED)
+  add_library(pvtc_netcdf INTERFACE IMPORTED)
+  target_include_directories(pvtc_netcdf INTERFACE ${PVTC_NETCDF_INCLUDE_DIR})
+  target_link_libraries(pvtc_netcdf INTERFACE ${PVTC_NETCDF_LIBRARY})
+endif()
+if(NOT TARGET pvtc_hdf5)
+  find_path(PVTC_HDF5_INCLUDE_DIR hdf5.h PATH_SUFFIXES hdf5/serial REQUIRED)
+  find_library(PVTC_HDF5_LIBRARY NAMES hdf5_serial hdf5 PATH_SUFFIXES hdf5/serial REQUIRED)
+  find_library(PVTC_HDF5_HL_LIBRARY NAMES hdf5_serial_hl hdf5_hl PATH_SUFFIXES hdf5/serial REQUIRED)
+  add_library(pvtc_hdf5 INTERFACE IMPORTED)
+  target_include_directories(pvtc_hdf5 INTERFACE ${PVTC_HDF5_INCLUDE_DIR})
+  target_link_libraries(pvtc_hdf5 INTERFACE ${PVTC_HDF5_HL_LIBRARY} ${PVTC_HDF5_LIBRARY})
+endif()
+#  - OpenVDB: Debian ships only FindOpenVDB.cmake, which wants its own module path; the library and its
+#    headers' dependencies (TBB, Imath's half) are named here instead.
+if(NOT TARGET pvtc_openvdb)
+  find_package(TBB REQUIRED)
+  find_path(PVTC_OPENVDB_INCLUDE_DIR openvdb/openvdb.h REQUIRED)
+  find_library(PVTC_OPENVDB_LIBRARY openvdb REQUIRED)
+  find_library(PVTC_IMATH_LIBRARY NAMES Imath-3_1 Imath REQUIRED)  # half, used by the headers' inline code
+  add_library(pvtc_openvdb INTERFACE IMPORTED)
+  target_include_directories(pvtc_openvdb INTERFACE ${PVTC_OPENVDB_INCLUDE_DIR})
+  target_link_libraries(pvtc_openvdb INTERFACE ${PVTC_OPENVDB_LIBRARY} ${PVTC_IMATH_LIBRARY} TBB::tbb)
+endif()
+#  - GDCM: found directly as well, the three libraries io/ uses (GDCM's own CMake package also describes its
+#    VTK and Python modules).
+if(NOT TARGET pvtc_gdcm)
+  find_path(PVTC_GDCM_INCLUDE_DIR gdcmReader.h PATH_SUFFIXES gdcm-3.0 REQUIRED)
+  find_library(PVTC_GDCM_MSFF_LIBRARY gdcmMSFF REQUIRED)
+  find_library(PVTC_GDCM_DSED_LIBRARY gdcmDSED REQUIRED)
+  find_library(PVTC_GDCM_COMMON_LIBRARY gdcmCommon REQUIRED)
+  add_library(pvtc_gdcm INTERFACE IMPORTED)
+  target_include_directories(pvtc_gdcm INTERFACE ${PVTC_GDCM_INCLUDE_DIR})
+  target_link_libraries(pvtc_gdcm INTERFACE ${PVTC_GDCM_MSFF_LIBRARY} ${PVTC_GDCM_DSED_LIBRARY} ${PVTC_GDCM_COMMON_LIBRARY})
+endif()
 #  - OpenImageIO: OpenImageIO::OpenImageIO names /usr/include/opencv4 among its include directories, which only
 #    libopencv-dev provides; CMake refuses a missing path, so it is dropped (OIIO's headers need no OpenCV).
 if(TARGET OpenImageIO::OpenImageIO)

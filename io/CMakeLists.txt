@@ -1,10 +1,20 @@
-# io/: importers (raw, NRRD, NIfTI-1, numbered sequences, the container) and NRRD output; see load.h.
+# io/: importers (raw, NRRD, NIfTI-1, NetCDF, HDF5, OpenVDB, DICOM, numbered sequences, the container) and NRRD output; see load.h.
 
 pvtc_add_library(io
   SOURCES load.cpp detect.cpp sequence.cpp raw_reader.cpp nrrd_reader.cpp nrrd_writer.cpp nifti_reader.cpp
-          container_input.cpp teem_support.cpp voxel_convert.cpp options.cpp
+          container_input.cpp teem_support.cpp voxel_convert.cpp options.cpp fill.cpp stderr_capture.cpp
+          array_source.cpp netcdf_reader.cpp hdf5_reader.cpp vdb_reader.cpp dicom_reader.cpp list.cpp
   PUBLIC_DEPS pvtc::codec pvtc::util
-  PRIVATE_DEPS pvtc::container pvtc_teem pvtc_nifti2 ZLIB::ZLIB BZip2::BZip2)
+  PRIVATE_DEPS pvtc::container pvtc_teem pvtc_nifti2 pvtc_netcdf pvtc_hdf5 pvtc_openvdb pvtc_gdcm ZLIB::ZLIB BZip2::BZip2)
 pvtc_add_tests(io_tests
-  SOURCES raw_reader_test.cpp nrrd_test.cpp nifti_test.cpp sequence_test.cpp load_test.cpp options_test.cpp container_input_test.cpp
-  LIBS pvtc::io pvtc::container ZLIB::ZLIB BZip2::BZip2)
+  SOURCES raw_reader_test.cpp nrrd_test.cpp nifti_test.cpp sequence_test.cpp load_test.cpp options_test.cpp fill_test.cpp netcdf_test.cpp hdf5_test.cpp vdb_test.cpp dicom_test.cpp list_test.cpp container_input_test.cpp
+  LIBS pvtc::io pvtc_io_samples pvtc::container pvtc_netcdf pvtc_hdf5 ZLIB::ZLIB BZip2::BZip2)
+
+# Sample files written by the format libraries' own writers (io/samples.h): for io_tests, the fuzz seeds,
+# and, through the pvtc_io_samples tool, the CLI tests.
+add_library(pvtc_io_samples STATIC samples.cpp)
+target_include_directories(pvtc_io_samples PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pvtc_io_samples PRIVATE pvtc_netcdf pvtc_hdf5 pvtc_openvdb pvtc_gdcm)
+add_executable(pvtc_io_samples_tool samples_main.cpp)
+set_target_properties(pvtc_io_samples_tool PROPERTIES OUTPUT_NAME pvtc_io_samples)
+target_link_libraries(pvtc_io_samples_tool PRIVATE pvtc_io_samples)

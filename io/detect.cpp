@@ -49,6 +49,15 @@ InputKind detect_input(const std::filesystem::path& path, const LoadOptions& opt
   const std::string name = lower(path.filename().string());
   if (got >= 7 && std::memcmp(head, "NRRD000", 7) == 0) return InputKind::Nrrd;
   if (got >= 4 && std::memcmp(head, "PVTC", 4) == 0) return InputKind::Container;
+  // NetCDF-3: "CDF" and the version (1 classic, 2 64-bit offset, 5 CDF-5); HDF5 (and so netCDF-4): its
+  // 8-byte signature at the start (files with a user block before it are not recognised).
+  if (got >= 4 && std::memcmp(head, "CDF", 3) == 0 && (head[3] == 1 || head[3] == 2 || head[3] == 5))
+    return InputKind::NetCdf;
+  if (got >= 8 && std::memcmp(head, "\x89HDF\r\n\x1a\n", 8) == 0) return InputKind::Hdf5;
+  // DICOM Part 10: a 128-byte preamble, then "DICM".
+  if (got >= 132 && std::memcmp(head + 128, "DICM", 4) == 0) return InputKind::Dicom;
+  // OpenVDB: its magic number 0x56444220 ("VDB ") as a little-endian 64-bit integer.
+  if (got >= 8 && std::memcmp(head, "\x20\x42\x44\x56\0\0\0\0", 8) == 0) return InputKind::Vdb;
   if (got >= 2 && head[0] == 0x1f && head[1] == 0x8b) {
     if (ends_with(name, ".nii.gz")) return InputKind::Nifti;
     throw FileError(path, "a gzip-compressed file; of compressed inputs only NIfTI (.nii.gz) is read");
@@ -62,9 +71,15 @@ InputKind detect_input(const std::filesystem::path& path, const LoadOptions& opt
   if (ends_with(name, ".nrrd") || ends_with(name, ".nhdr")) return InputKind::Nrrd;
   if (ends_with(name, ".nii") || ends_with(name, ".hdr")) return InputKind::Nifti;
   if (ends_with(name, ".pvtc")) return InputKind::Container;
+  if (ends_with(name, ".dcm")) throw FileError(path, "not a DICOM file (no 'DICM' after the 128-byte preamble)");
+  if (ends_with(name, ".vdb")) throw FileError(path, "not an OpenVDB file (no OpenVDB magic number at its start)");
+  if (ends_with(name, ".nc") || ends_with(name, ".nc4") || ends_with(name, ".cdf"))
+    throw FileError(path, "not a NetCDF file (neither the netCDF-3 'CDF' nor the HDF5 signature)");
+  if (ends_with(name, ".h5") || ends_with(name, ".hdf5") || ends_with(name, ".he5"))
+    throw FileError(path, "not an HDF5 file (no HDF5 signature at its start)");
   if (ends_with(name, ".raw"))
     throw UsageError(path.string() + ": a headerless raw file; give its layout (--raw-size, --raw-type, ...)");
-  throw FileError(path, "not a recognised format (NRRD, NIfTI-1, PVTC container); for a headerless raw file "
+  throw FileError(path, "not a recognised format (NRRD, NIfTI-1, NetCDF, HDF5, OpenVDB, DICOM, PVTC container); for a headerless raw file "
                         "give its layout (--raw-size, --raw-type, ...)");
 }
 

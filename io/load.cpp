@@ -18,15 +18,42 @@ Loaded read_single(const std::filesystem::path& path, InputKind kind, const Load
     case InputKind::Raw: return read_raw(path, *opt.raw, progress);
     case InputKind::Nrrd: return read_nrrd(path, progress);
     case InputKind::Nifti: return read_nifti(path, progress);
+    case InputKind::NetCdf: {
+      LoadOptions o = opt;
+      o.progress = progress;
+      return read_netcdf(path, o);
+    }
+    case InputKind::Hdf5: {
+      LoadOptions o = opt;
+      o.progress = progress;
+      return read_hdf5(path, o);
+    }
+    case InputKind::Vdb: {
+      LoadOptions o = opt;
+      o.progress = progress;
+      return read_vdb({path}, o);
+    }
+    case InputKind::Dicom: {
+      LoadOptions o = opt;
+      o.progress = progress;
+      return read_dicom({path}, o);
+    }
     case InputKind::Container:
     case InputKind::Sequence: break;
   }
-  throw FileError(path, "a sequence's files must each be a raw, NRRD or NIfTI volume");
+  throw FileError(path, "a sequence's files must each be a raw, NRRD, NIfTI, NetCDF or HDF5 volume (or all OpenVDB files, or a DICOM series)");
 }
 
 Loaded read_sequence(const std::filesystem::path& path, const LoadOptions& opt) {
   std::vector<std::filesystem::path> files = sequence_files(path);
   check_step_count(path, files.size());
+  // OpenVDB steps are sparse: they share the union of their bounding boxes, so they are read together.
+  // So are a DICOM series' slices, sorted by position and temporal position rather than by name.
+  if (!files.empty() && !opt.raw) {
+    const InputKind first = detect_input(files[0], opt);
+    if (first == InputKind::Vdb) return read_vdb(files, opt);
+    if (first == InputKind::Dicom) return read_dicom(files, opt);
+  }
   LoadOptions per_file = opt;
   if (per_file.raw) {
     if (per_file.raw->steps != 1 && per_file.raw->steps != files.size())
@@ -52,6 +79,7 @@ Loaded read_sequence(const std::filesystem::path& path, const LoadOptions& opt) 
                                       files[0].filename().string() + " is " + out.data.extent.to_string());
       if (one.recorded_range != common_range) common_range.reset();
     }
+    out.file_fill += one.file_fill;
     out.data.steps.push_back(std::move(one.data.steps[0]));
     report(opt.progress, "reading files", i + 1, files.size());
   }
@@ -73,7 +101,7 @@ void check_step_count(const std::filesystem::path& path, uint64_t steps) {
                               " can be loaded (split the animation, or encode it in parts)");
 }
 
-FloatAnimation load_float(const std::filesystem::path& path, const LoadOptions& opt) {
+FloatAnimation load_float(const std::filesystem::path& path, const LoadOptions& opt, LoadReport* report) {
   if (detect_input(path, opt) == InputKind::Container) {
     // A container holds 8-bit codes only: return them in the original units of its recorded range.
     Animation a = read_container(path, opt.progress);
@@ -88,10 +116,13 @@ FloatAnimation load_float(const std::filesystem::path& path, const LoadOptions& 
     }
     return f;
   }
-  return read_any(path, opt).data;
+  Loaded l = read_any(path, opt);
+  FillResult fill = apply_fill(l.data, opt.fill, l.file_fill, path);
+  if (report) report->fill = fill;
+  return std::move(l.data);
 }
 
-Animation load_animation(const std::filesystem::path& path, const LoadOptions& opt) {
+Animation load_animation(const std::filesystem::path& path, const LoadOptions& opt, LoadReport* report) {
   if (detect_input(path, opt) == InputKind::Container) return read_container(path, opt.progress);
   Loaded l = read_any(path, opt);
   if (l.data.steps.empty()) throw FileError(path, "holds no steps");
@@ -115,10 +146,20 @@ Animation load_animation(const std::filesystem::path& path, const LoadOptions& o
     }
     return a;
   }
-  for (const auto& s : l.data.steps)
-    for (float v : s)
-      if (!std::isfinite(v)) throw FileError(path, "holds a NaN or infinite value, which cannot be normalised");
-  return quantize(l.data);
+  // Fill voxels first (they are NaN until then), then the range of the valid ones.
+  const FillResult fill = apply_fill(l.data, opt.fill, l.file_fill, path);
+  if (report) report->fill = fill;
+  l.data.validate();
+  Animation a;
+  a.extent = l.data.extent;
+  a.spacing = l.data.spacing;
+  a.range = {fill.valid_min, fill.valid_max, l.data.source_type};
+  a.steps.resize(l.data.steps.size());
+  for (size_t t = 0; t < l.data.steps.size(); ++t) {
+    a.steps[t].resize(l.data.steps[t].size());
+    for (size_t i = 0; i < l.data.steps[t].size(); ++i) a.steps[t][i] = quantize_value(l.data.steps[t][i], a.range);
+  }
+  return a;
 }
 
 }  // namespace pvtc::io

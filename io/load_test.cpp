@@ -36,11 +36,13 @@ TEST_CASE("load_animation keeps 8-bit input as it is") {
   CHECK(a.range == ValueRange{0, 255, VoxelType::U8});
 }
 
-TEST_CASE("NaN in the data cannot be normalised") {
+TEST_CASE("NaN in the data becomes the minimum by default, and is an error with --fill error") {
   pvtc::test::TempDir dir;
-  pvtc::test::write_bytes(dir / "n.raw", bytes_of(std::vector<float>{1, NAN}));
+  pvtc::test::write_bytes(dir / "n.raw", bytes_of(std::vector<float>{1, NAN, 3}));
   LoadOptions o;
-  o.raw = RawLayout{{2, 1, 1}, VoxelType::F32, false, 1, {}, 0};
+  o.raw = RawLayout{{3, 1, 1}, VoxelType::F32, false, 1, {}, 0};
+  CHECK(load_animation(dir / "n.raw", o).steps[0] == std::vector<uint8_t>{0, 0, 255});
+  o.fill = {FillMode::Error};
   CHECK_THAT(file_error_of([&] { load_animation(dir / "n.raw", o); }), Contains("n.raw") && Contains("NaN"));
 }
 

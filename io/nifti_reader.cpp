@@ -13,6 +13,7 @@
 #include <zlib.h>
 
 #include "io/readers.h"
+#include "io/stderr_capture.h"
 #include "io/voxel_convert.h"
 #include "util/checked.h"
 #include "util/error.h"
@@ -85,8 +86,17 @@ void precheck_header(const std::filesystem::path& path) {
 Loaded read_nifti(const std::filesystem::path& path, const Progress& progress) {
   nifti_set_debug_level(0);
   precheck_header(path);
-  NiftiImage im(nifti_image_read(path.c_str(), 0));
-  if (!im) throw FileError(path, "not a readable NIfTI file (the header is invalid or the name lacks .nii/.nii.gz)");
+  // libnifti prints its reasons to stderr ("** ERROR: ..."); they go into the error message instead.
+  NiftiImage im;
+  std::string said;
+  {
+    StderrCapture capture;
+    im.reset(nifti_image_read(path.c_str(), 0));
+    said = capture.text();
+  }
+  if (!im)
+    throw FileError(path, "not a readable NIfTI file (the header is invalid or the name lacks .nii/.nii.gz)" +
+                              library_said("libnifti", said));
   auto type = voxel_type(im->datatype);
   if (!type)
     throw FileError(path, std::string("NIfTI datatype ") + nifti_datatype_string(im->datatype) + " (" +
@@ -131,8 +141,15 @@ Loaded read_nifti(const std::filesystem::path& path, const Progress& progress) {
     if (size < 0 || !needed || !most || *needed > *most)
       throw FileError(im->iname, described + "more than the " + std::to_string(size) + " compressed bytes can hold");
   }
-  if (nifti_image_load(im.get()) != 0 || im->data == nullptr)
-    throw FileError(im->iname, "reading the voxels failed (the file is shorter than its header says, or corrupt)");
+  int loaded;
+  {
+    StderrCapture capture;
+    loaded = nifti_image_load(im.get());
+    said = capture.text();
+  }
+  if (loaded != 0 || im->data == nullptr)
+    throw FileError(im->iname, "reading the voxels failed (the file is shorter than its header says, or corrupt)" +
+                                   library_said("libnifti", said));
 
   Loaded out;
   FloatAnimation& a = out.data;

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "codec/volume.h"
 #include "io/load.h"
@@ -17,11 +19,24 @@ namespace pvtc::io {
 struct Loaded {
   FloatAnimation data;
   std::optional<ValueRange> recorded_range;
+  // How many voxels held the file's own fill values (already NaN in `data`; io/fill.h).
+  uint64_t file_fill = 0;
 };
 
 Loaded read_raw(const std::filesystem::path& path, const RawLayout& layout, const Progress& progress);
 Loaded read_nrrd(const std::filesystem::path& path, const Progress& progress);
 Loaded read_nifti(const std::filesystem::path& path, const Progress& progress);
+// NetCDF-3 files (io/netcdf_reader.cpp) and HDF5 files (netCDF-4 through libnetcdf, others through
+// libhdf5), through io/array_source.h.
+Loaded read_netcdf(const std::filesystem::path& path, const LoadOptions& opt);
+Loaded read_hdf5(const std::filesystem::path& path, const LoadOptions& opt);
+bool is_netcdf4(const std::filesystem::path& path);  // an HDF5 file written by netCDF-4 (hdf5_reader.cpp)
+// OpenVDB files, one step each (io/vdb_reader.cpp), and the grids of one (for --list).
+Loaded read_vdb(const std::vector<std::filesystem::path>& files, const LoadOptions& opt);
+std::vector<std::string> list_vdb(const std::filesystem::path& path);
+// DICOM (io/dicom_reader.cpp): one file (single or multi-frame), or a series of single-slice files.
+Loaded read_dicom(const std::vector<std::filesystem::path>& files, const LoadOptions& opt);
+std::vector<std::string> list_dicom_series(const std::vector<std::filesystem::path>& files);  // headers only
 // A container file decoded with the ideal profile (and the CCC formula it was encoded for).
 Animation read_container(const std::filesystem::path& path, const Progress& progress);
 
@@ -38,7 +53,7 @@ struct FileCloser {
 void check_step_count(const std::filesystem::path& path, uint64_t steps);
 
 // The kinds of input load_float() tells apart.
-enum class InputKind { Raw, Nrrd, Nifti, Container, Sequence };
+enum class InputKind { Raw, Nrrd, Nifti, Container, Sequence, NetCdf, Hdf5, Vdb, Dicom };
 
 // Decides by content (magic numbers), then by name; a directory or a name with one printf-style
 // integer conversion that is not itself a file is a sequence. Throws FileError for a missing file.
