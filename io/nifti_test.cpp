@@ -201,3 +201,14 @@ TEST_CASE("a NIfTI header whose dim[0] is not 1..7, or that is cut short, is rej
   CHECK_THAT(file_error_of([&] { load_float(dir / "short.nii"); }),
              Contains("short.nii") && Contains("holds 300 bytes") && Contains("540-byte"));
 }
+
+// libnifti prints its reasons to stderr ("** ERROR: ..."); the importer puts them into its message instead.
+TEST_CASE("libnifti's own error lines are part of the FileError") {
+  pvtc::test::TempDir dir;
+  NiftiFields f;
+  f.dim[1] = 2, f.dim[2] = 2, f.dim[3] = 1;
+  f.datatype = 9999;  // no such datatype: libnifti refuses the header
+  pvtc::test::write_bytes(dir / "dt.nii", nifti1_file(f, {1, 2, 3, 4}));
+  CHECK_THAT(file_error_of([&] { load_float(dir / "dt.nii"); }),
+             Contains("dt.nii") && Contains("(libnifti: ** ERROR") && Contains("bad datatype"));
+}
