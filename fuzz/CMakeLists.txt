@@ -5,7 +5,7 @@
 #    seed corpora and every input in regressions/<name>/, so a crash once found stays a test.
 option(PVTC_FUZZ "Build the libFuzzer targets with sanitizers (clang only)" OFF)
 
-set(PVTC_FUZZ_TARGETS container nrrd nifti raw transfer_function suite)
+set(PVTC_FUZZ_TARGETS container nrrd nifti raw transfer_function suite netcdf hdf5 vdb dicom)
 
 add_library(pvtc_fuzz_support OBJECT fuzz_support.cpp)
 target_include_directories(pvtc_fuzz_support PUBLIC ${PROJECT_SOURCE_DIR})
@@ -42,6 +42,10 @@ pvtc_fuzz_target(nrrd SOURCES ${PROJECT_SOURCE_DIR}/tests/support/files.cpp LIBS
 pvtc_fuzz_target(nifti LIBS pvtc::io)
 pvtc_fuzz_target(raw LIBS pvtc::io)
 pvtc_fuzz_target(transfer_function LIBS pvtc::reference)
+pvtc_fuzz_target(netcdf LIBS pvtc::io)
+pvtc_fuzz_target(hdf5 LIBS pvtc::io)
+pvtc_fuzz_target(vdb LIBS pvtc::io)
+pvtc_fuzz_target(dicom LIBS pvtc::io)
 if(PVTC_FUZZ)
   # The suite reader alone: pvtc::conform would bring the whole GL path (gpu, compare, data) into the
   # sanitizer build for one source file that needs none of it.
@@ -54,7 +58,7 @@ endif()
 
 # The seed corpora (scripts/fuzz.sh and the replay tests make them with this).
 add_executable(pvtc_fuzz_seeds make_seeds.cpp ${PROJECT_SOURCE_DIR}/tests/support/files.cpp)
-target_link_libraries(pvtc_fuzz_seeds PRIVATE pvtc::container pvtc::io ZLIB::ZLIB)
+target_link_libraries(pvtc_fuzz_seeds PRIVATE pvtc::container pvtc::io pvtc_io_samples ZLIB::ZLIB)
 target_include_directories(pvtc_fuzz_seeds PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(pvtc_fuzz_seeds PRIVATE PVTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,6 +1,7 @@
 // pvtc_fuzz_seeds OUTDIR: writes the seed corpora, one folder per fuzz target, as small valid files made
 // by the project's own writers (containers, NRRD) and its built-in data (transfer-function presets,
-// suites); NIfTI files are assembled field by field (io/fixtures_test.h), as the importer's tests do.
+// suites); NIfTI files are assembled field by field (io/fixtures_test.h), as the importer's tests do;
+// NetCDF, HDF5, OpenVDB and DICOM files by their libraries' own writers (io/samples.h).
 // Everything is deterministic, so the seeds are regenerated instead of committed.
 
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "container/write.h"
 #include "io/fixtures_test.h"
 #include "io/load.h"
+#include "io/samples.h"
 #include "tests/support/files.h"
 
 namespace fs = std::filesystem;
@@ -128,6 +130,27 @@ void raws(const fs::path& dir) {
   seed("i16-short", "3x3x3\nint16\nlittle\n1\n0\n\n", 53);  // one byte short: an error, not a crash
 }
 
+// Written by each library's own writer (io/samples.h).
+void arrays(const fs::path& netcdf, const fs::path& hdf5) {
+  namespace samples = pvtc::io::samples;
+  samples::netcdf_ocean(netcdf / "ocean.nc", false);
+  samples::netcdf_ocean(hdf5 / "ocean4.nc", true);
+  samples::hdf5_fields(hdf5 / "fields.h5");
+}
+
+void vdbs(const fs::path& dir) {
+  pvtc::io::samples::vdb_smoke_step(dir / "smoke_1.vdb", 1);
+  pvtc::io::samples::vdb_far(dir / "far.vdb");
+}
+
+void dicoms(const fs::path& dir) {
+  pvtc::io::samples::dicom_multiframe(dir / "multiframe.dcm", 3);
+  const fs::path series = dir / "series.tmp";
+  pvtc::io::samples::dicom_series(series, 1, 1, true);
+  for (const auto& e : fs::directory_iterator(series)) fs::copy_file(e.path(), dir / "slice.dcm", fs::copy_options::overwrite_existing);
+  fs::remove_all(series);
+}
+
 void copy_json(const fs::path& from, const fs::path& to) {
   for (const auto& e : fs::directory_iterator(from))
     if (e.path().extension() == ".json") fs::copy_file(e.path(), to / e.path().filename(), fs::copy_options::overwrite_existing);
@@ -142,12 +165,15 @@ int main(int argc, char** argv) {
   }
   const fs::path out = argv[1];
   const fs::path source = PVTC_SOURCE_DIR;
-  for (const char* t : {"container", "nrrd", "nifti", "raw", "transfer_function", "suite"})
+  for (const char* t : {"container", "nrrd", "nifti", "raw", "transfer_function", "suite", "netcdf", "hdf5", "vdb", "dicom"})
     fs::create_directories(out / t);
   containers(out / "container");
   nrrds(out / "nrrd");
   niftis(out / "nifti");
   raws(out / "raw");
+  arrays(out / "netcdf", out / "hdf5");
+  vdbs(out / "vdb");
+  dicoms(out / "dicom");
   copy_json(source / "data/tf", out / "transfer_function");
   write_bytes(out / "transfer_function" / "step.json",
               text_bytes(R"({"name": "step", "points": [{"value": 10, "color": [1, 0.5, 0], "alpha": 0.25},)"
