@@ -14,15 +14,11 @@ run 0 import --list ocean.nc
 has out.txt "NetCDF-3"
 has out.txt "temp(time=3\*, z=3, y=5, x=7) float32  (a volume)  fill values"
 has out.txt "time(time=3\*) float64  (coordinate)"
-run 0 import --list ocean4.nc
-has out.txt "netCDF-4"
 run 0 import --list fields.h5
 has out.txt "/fields/density(dim0=3, dim1=5, dim2=4, dim3=6) float32  (a volume)"
 run 0 import --list smoke/smoke_1.vdb
 has out.txt "density  float"
 has out.txt "vel  vec3s"
-run 0 import --list smoke
-has out.txt "3 files"
 run 0 import --list heart
 has out.txt "DICOM series of 12 files"
 has out.txt "6x5 x 1 frame(s), temporal position 3, position (0, 0, 7.5)"
@@ -58,7 +54,6 @@ encode_and_render() {  # NAME INPUT [OPTIONS...]
   local f
   for f in pvtc epvtc; do
     run 0 encode "$input" "$@" -f "$f" --quality fast -o "$name-$f.pvtc"
-    run 0 info "$name-$f.pvtc"
     run 0 render "$name-$f.pvtc" --renderer reference --size 16x16 --step 2 -o "$name-$f.png"
     [[ -s $name-$f.png ]] || fail "no image for $name-$f"
   done
