@@ -88,11 +88,13 @@ std::function<int()> setup(CLI::App& app) {
   app.footer(
       "Inputs: NRRD (.nrrd/.nhdr, 3D or 4D with time as the 4th axis), NIfTI-1 (.nii, .nii.gz; dim[4] = time), "
       "NetCDF 3/4 and HDF5 (a 3D/4D variable: --var, --time-dim, --dims), OpenVDB (--grid, --component; a "
-      "file or a sequence of them), "
+      "file or a sequence of them), DICOM (a series in a folder or a multi-frame file; --frames-per-step), "
       "headerless raw files (give --raw-size and the other --raw-* options), a PVTC container (decoded), a "
       "directory of one-step files (natural order) or a printf pattern such as 'step%03d.nrrd'.\n"
       "Output: a uint8 NRRD; wider data are normalised linearly over the whole animation and the original range "
       "is recorded; 8-bit data are kept as they are. --float writes the original values as float32 instead.\n"
+      "NaN, +-Inf and the file's own fill values (_FillValue, missing_value, valid_range) become what --fill says "
+      "(default min), are left out of the range and are counted in the report.\n"
       "This command writes NRRD only: to make a container, use 'pvtc encode -f raw' (or another format).");
   app.add_option("IN", o->input, "input file, directory or pattern")->required();
   app.add_option("-o,--output", o->output, "output NRRD file (written atomically)");

@@ -43,7 +43,7 @@ struct LoadOptions {
   // OpenVDB: the most voxels the dense copy of a sparse animation may have (all steps together); a grid's
   // bounding box costs nothing in its file, so it is not held to the file's size as other claims are.
   uint64_t max_dense_voxels = uint64_t(1) << 30;
-  uint32_t frames_per_step = 0;    // DICOM multi-frame: frames per time step (0: from the file)
+  uint32_t frames_per_step = 0;    // DICOM: frames (or a series' slices) per time step (0: from the file)
   Progress progress;
 };
 
