@@ -3,7 +3,6 @@
 // (0 PASS, 1 WARNING, 2 FAILURE, 3 size mismatch, 4 file error, 64 usage).
 #include <cstdio>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli/command.h"
@@ -18,7 +17,6 @@ namespace pvtc::cli {
 namespace {
 
 using namespace pvtc::compare;
-using json = nlohmann::ordered_json;  // keeps the report order
 
 struct Options {
   std::string a, b;
@@ -30,64 +28,9 @@ struct Options {
   bool json = false;
 };
 
-json image_json(const ImageInfo& i) {
-  return {{"path", i.path},
-          {"width", i.width},
-          {"height", i.height},
-          {"channels", i.channels},
-          {"type", sample_type_name(i.type)}};
-}
-
-json worst_json(const WorstSample& w, int channels) {
-  return {{"value", w.error}, {"x", w.x}, {"y", w.y}, {"channel", channel_name(channels, w.channel)},
-          {"a", w.a},         {"b", w.b}};
-}
-
-// The report's fields as JSON; +inf (PSNR of identical images, an unset hard limit) and NaN (SSIM of an
-// image smaller than its window) become null, as nlohmann-json writes them.
-json report_json(const ReportInput& r, const Thresholds& t) {
-  const Metrics& m = r.metrics;
-  json channels = json::array();
-  for (const ChannelMetrics& c : m.channel)
-    channels.push_back({{"name", channel_name(m.channels, c.max.channel)},
-                        {"max_error", worst_json(c.max, m.channels)},
-                        {"mean_error", c.mean_error},
-                        {"rms_error", c.rmse},
-                        {"psnr", c.psnr},
-                        {"ssim", c.ssim}});
-  json blocks = json::array();
-  for (const BlockRank& b : r.worst_blocks)
-    blocks.push_back({{"x", b.bx * r.block}, {"y", b.by * r.block}, {"max", b.max}, {"rms", b.rmse}});
-  auto count = [](const ThresholdCount& c) {
-    return json{{"threshold", c.threshold}, {"pixels", c.pixels}, {"percent", c.percent}};
-  };
-  return {{"a", image_json(r.a)},
-          {"b", image_json(r.b)},
-          {"unit", "1/255 of full scale"},
-          {"mean_error", m.mean_error},
-          {"rms_error", m.rmse},
-          {"psnr", m.psnr},
-          {"ssim", m.ssim},
-          {"max_error", worst_json(m.max, m.channels)},
-          {"channels", channels},
-          {"warn", count(m.warn)},
-          {"fail", count(m.fail)},
-          {"thresholds",
-           {{"fail", t.fail},
-            {"failpercent", t.fail_percent},
-            {"hardfail", t.hard_fail},
-            {"warn", t.warn},
-            {"warnpercent", t.warn_percent},
-            {"hardwarn", t.hard_warn}}},
-          {"block", r.block},
-          {"worst_blocks", blocks},
-          {"verdict", verdict_name(m.verdict)}};
-}
-
 int size_mismatch(const Options& o, const ImageInfo& a, const ImageInfo& b) {
   if (o.json) {
-    json j = {{"a", image_json(a)}, {"b", image_json(b)}, {"verdict", "FAILURE"}, {"size_mismatch", true}};
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", size_mismatch_json(a, b).c_str());
   } else {
     std::printf("Comparing \"%s\" and \"%s\"\n", a.path.c_str(), b.path.c_str());
     std::printf("  Images differ in size: %d x %d, %d channels vs %d x %d, %d channels\nFAILURE\n", a.width, a.height,
@@ -117,7 +60,7 @@ int run(const Options& o) {
                                       o.block_metric == "rmse" ? BlockMetric::rmse : BlockMetric::max));
 
   if (o.json)
-    std::printf("%s\n", report_json(r, o.t).dump(2).c_str());
+    std::printf("%s\n", json_report(r, o.t).c_str());
   else
     std::fputs(text_report(r).c_str(), stdout);
   switch (r.metrics.verdict) {

@@ -1,12 +1,12 @@
 // pvtc info: a container's header, its groups' stored and decoded sizes, and the compression ratios.
 #include <cstdio>
-#include <nlohmann/json.hpp>
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
 #include "codec/format.h"
 #include "codec/profile.h"
 #include "container/container.h"
+#include "container/json_report.h"
 
 namespace pvtc::cli {
 namespace {
@@ -27,38 +27,7 @@ int run(const Args& a) {
   double voxels = double(h.extent.voxels()) * h.steps;
 
   if (a.json) {
-    nlohmann::json j;
-    j["file"] = a.file;
-    j["file_bytes"] = r.file_size();
-    j["format"] = to_string(h.format);
-    j["layout"] = to_string(h.layout);
-    j["stage1"] = to_string(h.stage1);
-    j["extent"] = {h.extent.x, h.extent.y, h.extent.z};
-    j["spacing"] = {h.spacing.x, h.spacing.y, h.spacing.z};
-    j["steps"] = h.steps;
-    j["range"] = {{"min", h.range.min}, {"max", h.range.max}, {"source_type", to_string(h.range.source_type)}};
-    j["encoding"] = {{"quality", to_string(h.encoding.quality)},
-                     {"profile", to_string(h.encoding.profile)},
-                     {"ccc", to_string(h.encoding.ccc)},
-                     {"even_precision", h.encoding.even_precision}};
-    nlohmann::json groups = nlohmann::json::array();
-    for (uint32_t g = 0; g < r.group_count(); ++g) {
-      const GroupEntry& e = r.entry(g);
-      groups.push_back({{"group", g},
-                        {"first_step", group_step(h.format, g, 0, h.steps)},
-                        {"offset", e.offset},
-                        {"stored_bytes", e.stored_size},
-                        {"decoded_bytes", e.decoded_size},
-                        {"stage1_ratio", ratio(double(e.decoded_size), double(e.stored_size))},
-                        {"checksum", e.checksum}});
-    }
-    j["groups"] = groups;
-    j["totals"] = {{"stored_bytes", stored},
-                   {"decoded_bytes", decoded},
-                   {"stage1_ratio", ratio(double(decoded), double(stored))},
-                   {"voxel_bytes", uint64_t(voxels)},
-                   {"overall_ratio", ratio(voxels, double(r.file_size()))}};
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", info_json(r, a.file).c_str());
     return kOk;
   }
 

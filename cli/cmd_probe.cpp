@@ -2,29 +2,15 @@
 // sample against the CPU models of reference/. Exit 0 when every probe passes, 2 otherwise.
 #include <cstdio>
 
-#include <nlohmann/json.hpp>
-
 #include "cli/command.h"
 #include "cli/exit_status.h"
 #include "cli/progress_bar.h"
 #include "gpu/probe.h"
+#include "gpu/probe_report.h"
 #include "util/error.h"
 
 namespace pvtc::cli {
 namespace {
-
-nlohmann::json to_json(const gpu::ProbeResult& r) {
-  nlohmann::json j{{"name", r.name}, {"summary", r.summary}, {"passed", r.passed}, {"notes", r.notes}};
-  j["cases"] = nlohmann::json::array();
-  for (const auto& c : r.cases)
-    j["cases"].push_back({{"name", c.name},
-                          {"must_match", c.must_match},
-                          {"samples", c.samples},
-                          {"mismatches", c.mismatches},
-                          {"max_abs_diff", c.max_abs_diff},
-                          {"worst", c.worst}});
-  return j;
-}
 
 void print(const gpu::ProbeResult& r) {
   std::printf("%s: %s\n", r.name.c_str(), r.summary.c_str());
@@ -74,18 +60,16 @@ std::function<int()> setup(CLI::App& app) {
     po.samples = a->samples;
     po.seed = a->seed;
     bool all_passed = true;
-    nlohmann::json out{{"renderer", ctx.info().renderer}, {"version", ctx.info().version},
-                       {"platform", ctx.info().platform}, {"probes", nlohmann::json::array()}};
+    std::vector<gpu::ProbeResult> results;
     for (size_t i = 0; i < chosen.size(); ++i) {
       report(progress, "probe " + std::string(chosen[i]->name), i, chosen.size());
       const gpu::ProbeResult r = chosen[i]->run(ctx, po);
       all_passed = all_passed && r.passed;
-      if (a->json) out["probes"].push_back(to_json(r));
+      if (a->json) results.push_back(r);
       else print(r);
     }
     report(progress, "probes", chosen.size(), chosen.size());
-    out["passed"] = all_passed;
-    if (a->json) std::printf("%s\n", out.dump(2).c_str());
+    if (a->json) std::printf("%s\n", gpu::probe_report_json(ctx.info(), results).c_str());
     else std::printf("%s\n", all_passed ? "all probes PASS" : "some probes FAILED");
     return int(all_passed ? kOk : kFailure);
   };

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include <nlohmann/json.hpp>
-
 #include "cli/command.h"
 #include "cli/exit_status.h"
 #include "cli/progress_bar.h"
@@ -13,6 +11,7 @@
 #include "codec/metrics.h"
 #include "container/container.h"
 #include "container/decode.h"
+#include "container/quality.h"
 #include "io/load.h"
 #include "util/error.h"
 
@@ -25,13 +24,6 @@ struct Args {
   bool no_ccc = false;
   bool json = false;
 };
-
-// JSON has no infinity: identical data report a PSNR of null.
-nlohmann::json psnr_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-nlohmann::json stats_json(const ErrorStats& s) {
-  return {{"max_abs", s.max_abs}, {"rmse", s.rmse()}, {"psnr", psnr_json(s.psnr())}, {"voxels", s.count}};
-}
 
 int run(const Args& a) {
   ContainerReader r = ContainerReader::open(a.input);
@@ -48,52 +40,15 @@ int run(const Args& a) {
     return kSizeMismatch;
   }
 
-  const uint32_t per_group = format_info(h.format).steps_per_group;
-  AnimationStats st;
-  ErrorStats channel[3];
-  const Progress progress = terminal_progress();
-  for (uint32_t g = 0; g < r.group_count(); ++g) {
-    const std::vector<uint8_t> payload = r.read_group(g);
-    std::vector<std::vector<uint8_t>> steps;
-    try {
-      steps = decode_group(h.format, h.extent, payload, d);
-    } catch (const std::invalid_argument& e) {
-      throw FileError(a.input, "group " + std::to_string(g) + ": " + e.what());
-    }
-    for (uint32_t c = 0; c < per_group; ++c) {
-      const uint32_t t = g * per_group + c;
-      if (t >= h.steps) break;  // padding channels repeat the last step
-      st.steps.push_back(compare_voxels(orig.step(t), steps[c]));
-      st.overall += st.steps.back();
-      channel[c] += st.steps.back();
-    }
-    report(progress, "comparing", g + 1, r.group_count());
-  }
-
-  const char* names[3] = {"R", "G", "B"};
+  const ContainerQuality q = measure_quality(r, orig, d, terminal_progress());
   if (a.json) {
-    nlohmann::json j;
-    j["file"] = a.input;
-    j["original"] = a.original;
-    j["format"] = to_string(h.format);
-    j["profile"] = to_string(d.profile);
-    if (h.format == Format::EPVTC) j["ccc"] = d.apply_ccc ? std::string(to_string(d.ccc)) : std::string("none");
-    j["overall"] = stats_json(st.overall);
-    j["steps"] = nlohmann::json::array();
-    for (uint32_t t = 0; t < st.steps.size(); ++t) {
-      auto s = stats_json(st.steps[t]);
-      s["step"] = t;
-      if (per_group == 3) s["channel"] = names[t % 3];
-      j["steps"].push_back(s);
-    }
-    if (per_group == 3)
-      for (int c = 0; c < 3; ++c) j["channels"][names[c]] = stats_json(channel[c]);
-    j["flicker"] = {{"psnr_spread_db", st.psnr_spread()},
-                    {"psnr_stddev_db", st.psnr_stddev()},
-                    {"psnr_jitter_db", st.psnr_jitter()}};
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", quality_json(h, q, a.input, a.original).c_str());
     return kOk;
   }
+  const uint32_t per_group = q.steps_per_group;
+  const AnimationStats& st = q.stats;
+  const ErrorStats* channel = q.channel;
+  const char* names[3] = {"R", "G", "B"};
   std::printf("%s against %s: %s, profile %s%s\n", a.input.c_str(), a.original.c_str(),
               std::string(to_string(h.format)).c_str(), std::string(to_string(d.profile)).c_str(),
               h.format == Format::EPVTC ? (d.apply_ccc ? (", CCC " + std::string(to_string(d.ccc))).c_str()

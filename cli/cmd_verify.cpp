@@ -1,11 +1,11 @@
 // pvtc verify: every checksum (header, index, each group) and every LZO stream of a container.
 // Exit 0 when all is good, 2 when the container is damaged, 4 when the file is not a container at all.
 #include <cstdio>
-#include <nlohmann/json.hpp>
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
 #include "cli/progress_bar.h"
+#include "container/json_report.h"
 #include "container/verify.h"
 
 namespace pvtc::cli {
@@ -18,29 +18,15 @@ struct Args {
 
 int run(const Args& a) {
   VerifyReport r = verify_container(a.file, a.json ? Progress{} : terminal_progress());
-  const char* verdict = r.status == VerifyReport::Status::Ok        ? "OK"
-                        : r.status == VerifyReport::Status::Damaged ? "DAMAGED"
-                                                                    : "NOT A CONTAINER";
+  const std::string verdict(verify_verdict(r));
   if (a.json) {
-    nlohmann::json j;
-    j["file"] = a.file;
-    j["result"] = verdict;
-    j["groups"] = r.groups;
-    j["groups_good"] = r.groups_good;
-    nlohmann::json problems = nlohmann::json::array();
-    for (const auto& p : r.problems) {
-      nlohmann::json q = {{"problem", p.problem}};
-      q["group"] = p.group ? nlohmann::json(*p.group) : nlohmann::json(nullptr);
-      problems.push_back(q);
-    }
-    j["problems"] = problems;
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", verify_json(r, a.file).c_str());
   } else {
     for (const auto& p : r.problems) std::printf("%s: %s\n", a.file.c_str(), p.problem.c_str());
     if (r.header)
-      std::printf("%s: %s, %u of %u groups good\n", a.file.c_str(), verdict, r.groups_good, r.groups);
+      std::printf("%s: %s, %u of %u groups good\n", a.file.c_str(), verdict.c_str(), r.groups_good, r.groups);
     else
-      std::printf("%s: %s\n", a.file.c_str(), verdict);
+      std::printf("%s: %s\n", a.file.c_str(), verdict.c_str());
   }
   switch (r.status) {
     case VerifyReport::Status::Ok:

@@ -1,8 +1,8 @@
 # compare/: images and image metrics only (SPEC §9). Depends on util/ and OpenImageIO, nothing else.
 pvtc_add_library(compare
-  SOURCES image.cpp image_io.cpp thresholds.cpp metrics.cpp ssim.cpp error_maps.cpp report.cpp
+  SOURCES image.cpp image_io.cpp thresholds.cpp metrics.cpp ssim.cpp error_maps.cpp report.cpp json_report.cpp
   PUBLIC_DEPS pvtc::util
-  PRIVATE_DEPS OpenImageIO::OpenImageIO)
+  PRIVATE_DEPS OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 
 pvtc_add_tests(compare_tests
   SOURCES image_test.cpp metrics_test.cpp ssim_test.cpp error_maps_test.cpp oiio_agreement_test.cpp

@@ -28,6 +28,13 @@ struct ReportInput {
 
 std::string text_report(const ReportInput& r);
 
+// The same fields as JSON (`pvtc compare --json`, the Python module's compare()), in the report's order,
+// two-space indent; +inf (PSNR of identical images, an unset hard limit) and NaN (SSIM of an image smaller
+// than its window) become null.
+std::string json_report(const ReportInput& r, const Thresholds& t);
+// The JSON of two images that differ in size: both described, verdict FAILURE, size_mismatch true.
+std::string size_mismatch_json(const ImageInfo& a, const ImageInfo& b);
+
 // "%g"-style text of a number with `digits` significant digits; "inf" and "n/a" (NaN) spelled out.
 std::string format_number(double v, int digits = 6);
 

@@ -22,11 +22,17 @@ DecodeOptions decode_options_for(const ContainerHeader& h, std::string_view prof
   return d;
 }
 
-Animation decode_container(const ContainerReader& reader, const DecodeOptions& opt, const Progress& progress) {
-  const ContainerHeader& h = reader.header();
-  if (h.layout == Layout::VtcBricks)
+namespace {
+void require_block_layout(const ContainerReader& reader) {
+  if (reader.header().layout == Layout::VtcBricks)
     throw FileError(reader.path(), "holds groups in the VTC brick layout, which is decoded on the GPU only; "
                                    "re-encode it with the block-array layout");
+}
+}  // namespace
+
+Animation decode_container(const ContainerReader& reader, const DecodeOptions& opt, const Progress& progress) {
+  const ContainerHeader& h = reader.header();
+  require_block_layout(reader);
   Animation a;
   a.extent = h.extent;
   a.spacing = h.spacing;
@@ -47,6 +53,22 @@ Animation decode_container(const ContainerReader& reader, const DecodeOptions& o
     throw FileError(reader.path(), "its groups hold " + std::to_string(a.steps.size()) + " steps, the header says " +
                                        std::to_string(h.steps));
   return a;
+}
+
+std::vector<uint8_t> decode_step(const ContainerReader& reader, uint32_t step, const DecodeOptions& opt) {
+  const ContainerHeader& h = reader.header();
+  if (step >= h.steps)
+    throw UsageError("step " + std::to_string(step) + ": " + reader.path().string() + " has " +
+                     std::to_string(h.steps) + " steps");
+  require_block_layout(reader);
+  const uint32_t g = group_of_step(h.format, step);
+  std::vector<std::vector<uint8_t>> steps;
+  try {
+    steps = decode_group(h.format, h.extent, reader.read_group(g), opt);
+  } catch (const std::invalid_argument& e) {
+    throw FileError(reader.path(), describe_group(h, g) + " cannot be decoded: " + e.what());
+  }
+  return std::move(steps[channel_of_step(h.format, step)]);
 }
 
 }  // namespace pvtc

@@ -20,4 +20,8 @@ DecodeOptions decode_options_for(const ContainerHeader& h, std::string_view prof
 // (including a VTC-layout file, which only the GPU decodes).
 Animation decode_container(const ContainerReader& reader, const DecodeOptions& opt, const Progress& progress = {});
 
+// One real step of the file (its group decoded, the other channels dropped): UsageError for a step the file
+// lacks, FileError as decode_container().
+std::vector<uint8_t> decode_step(const ContainerReader& reader, uint32_t step, const DecodeOptions& opt);
+
 }  // namespace pvtc

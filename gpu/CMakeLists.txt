@@ -2,8 +2,9 @@
 pvtc_add_library(gpu
   SOURCES context.cpp gl_error.cpp gl_objects.cpp sample_pass.cpp probe.cpp probe_inputs.cpp probe_filter.cpp
           probe_layer.cpp probe_blend.cpp probe_s3tc.cpp probe_fp32.cpp mesa_encoder.cpp volume_texture.cpp slice_renderer.cpp
+          probe_report.cpp
   PUBLIC_DEPS pvtc::reference pvtc::codec pvtc::util PkgConfig::EPOXY
-  PRIVATE_DEPS PkgConfig::EGL)
+  PRIVATE_DEPS PkgConfig::EGL nlohmann_json::nlohmann_json)
 
 # Tests that need a GL context (label gl): on llvmpipe they assert the SPEC §7 models bit for bit. They fail,
 # never skip, where EGL or GL 4.5 is missing.
