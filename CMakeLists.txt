@@ -56,6 +56,7 @@ add_subdirectory(fuzz)     # the libFuzzer targets, or their replay tests (docs/
 set(PVTC_ALL_LIBRARIES pvtc::util pvtc::codec pvtc::container pvtc::io pvtc::data pvtc::reference pvtc::gpu
     pvtc::compare pvtc::conform pvtc::player)
 add_subdirectory(cli)
+add_subdirectory(python)   # the Python module, where python3-dev and pybind11-dev are found (docs/python.md)
 if(PVTC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

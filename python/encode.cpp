@@ -1,0 +1,84 @@
+// pvtc.encode(): an array (or any file `pvtc encode` reads) into a container, through container/write.h as
+// `pvtc encode` does, so the same input and options give the same file, byte for byte.
+#include <filesystem>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "codec/format.h"
+#include "codec/profile.h"
+#include "container/header_bytes.h"
+#include "container/write.h"
+#include "io/load.h"
+#include "python/arrays.h"
+#include "python/bindings.h"
+#include "util/error.h"
+
+namespace pvtc::python {
+namespace {
+
+EncodeOptions encode_options(const std::string& format, const std::string& quality, const std::string& profile,
+                             const std::string& ccc, bool even_precision) {
+  EncodeOptions o;
+  const auto f = parse_format(format);
+  if (!f) throw UsageError("format must be raw, pvtc or epvtc, not '" + format + "'");
+  o.format = *f;
+  const auto q = parse_quality(quality);
+  if (!q) throw UsageError("quality must be fast, high or max, not '" + quality + "'");
+  o.quality = *q;
+  const auto p = parse_profile(profile);
+  if (!p) throw UsageError("profile must be one of ideal, llvmpipe, nvidia, amd, intel, not '" + profile + "'");
+  o.profile = *p;
+  const auto c = parse_ccc(ccc);
+  if (!c) throw UsageError("ccc must be exact or thesis, not '" + ccc + "'");
+  o.ccc = *c;
+  o.even_precision = even_precision;
+  return o;
+}
+
+
+Container encode(const py::object& data, const py::object& path, const std::string& format,
+                 const std::string& quality, const std::string& lzo, const std::string& profile,
+                 const std::string& ccc, bool even_precision, const std::array<double, 3>& spacing) {
+  const EncodeOptions opt = encode_options(format, quality, profile, ccc, even_precision);
+  const auto stage1 = parse_stage1(lzo);
+  if (!stage1) throw UsageError("lzo must be none, fast or best, not '" + lzo + "'");
+  const std::string output = fspath(path);
+  Animation anim;
+  std::string input = "the array";
+  if (is_path(data)) {
+    input = fspath(data);
+    std::error_code ec;
+    if (std::filesystem::equivalent(input, output, ec))
+      throw UsageError("the output " + output + " is the input itself; choose another name");
+    py::gil_scoped_release unlocked;
+    anim = io::load_animation(input);
+  } else {
+    anim = animation_from_array(py::array::ensure(data), Spacing3{spacing[0], spacing[1], spacing[2]});
+  }
+  {
+    py::gil_scoped_release unlocked;
+    if (anim.step_count() == 0) throw FileError(input, "holds no time steps");
+    if (std::string problem = container_layout::header_problem(header_for(anim, opt, *stage1)); !problem.empty())
+      throw UsageError(input + " cannot be stored in a container: " + problem);
+    write_animation(output, anim, opt, *stage1);
+  }
+  Container c;
+  c.reader = reader_of(path, &c.name);
+  return c;
+}
+
+}  // namespace
+
+void register_encode(py::module_& m) {
+  m.def("encode", &encode, py::arg("data"), py::arg("path"), py::arg("format") = "pvtc", py::arg("quality") = "high",
+        py::arg("lzo") = "none", py::arg("profile") = "ideal", py::arg("ccc") = "exact",
+        py::arg("even_precision") = false, py::arg("spacing") = std::array<double, 3>{1, 1, 1},
+        "Encodes an animation into a container file and returns it opened, as `pvtc encode`: data is a "
+        "(T, Z, Y, X) or (Z, Y, X) array (uint8 kept as it is; int16, uint16, float32, float64 normalised to "
+        "0..255 over the whole animation, SPEC §1) or the path of any file pvtc encode reads. format raw, pvtc "
+        "or epvtc; quality fast, high or max; lzo none, fast or best; profile: the decoder the encoder optimises "
+        "for; ccc exact or thesis (E-PVTC); spacing (x, y, z) for an array. The file is written atomically.");
+}
+
+}  // namespace pvtc::python
