@@ -1,0 +1,88 @@
+# pvtc.render against `pvtc render`: the same pixels as its PNG for gl, reference and ideal; gl equal to the
+# reference on llvmpipe; two renders at once in two threads. Small images: llvmpipe is slow.
+import threading
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import pvtc
+from conftest import animation, run_cli, write_nrrd
+
+SIZE = (40, 32)  # width, height: not square, so a swapped axis would show
+
+
+@pytest.fixture(scope="module")
+def files(tmp_path_factory):
+    d = tmp_path_factory.mktemp("render")
+    data = animation(steps=4, z=12, y=14, x=17)
+    write_nrrd(d / "orig.nrrd", data)
+    for fmt in ["raw", "pvtc", "epvtc"]:
+        pvtc.encode(data, d / f"{fmt}.pvtc", format=fmt, quality="fast")
+    return d, data
+
+
+def png(path):
+    return np.asarray(Image.open(path).convert("RGBA"))
+
+
+@pytest.mark.parametrize("renderer", ["gl", "reference"])
+@pytest.mark.parametrize("fmt", ["raw", "epvtc"])
+def test_render_gives_the_tools_png(files, renderer, fmt):
+    d, _ = files
+    out = d / f"cli-{renderer}-{fmt}.png"
+    run_cli("render", d / f"{fmt}.pvtc", "--renderer", renderer, "--step", 1, "--rotate", 20, -35, 5, "--size",
+            f"{SIZE[0]}x{SIZE[1]}", "--tf", "fire", "-o", out)
+    img = pvtc.render(pvtc.open(d / f"{fmt}.pvtc"), step=1, renderer=renderer, rotate=(20, -35, 5), size=SIZE,
+                      tf="fire")
+    assert img.shape == (SIZE[1], SIZE[0], 4) and img.dtype == np.uint8
+    assert np.array_equal(img, png(out))
+    assert img[..., 3].max() > 0  # something was drawn
+
+
+def test_ideal_gives_the_tools_png(files):
+    d, data = files
+    out = d / "cli-ideal.png"
+    run_cli("render", d / "pvtc.pvtc", "--renderer", "ideal", "--original", d / "orig.nrrd", "--step", 2, "--size",
+            f"{SIZE[0]}x{SIZE[1]}", "--slices", 24, "-o", out)
+    from_path = pvtc.render(d / "pvtc.pvtc", step=2, renderer="ideal", original=d / "orig.nrrd", size=SIZE, slices=24)
+    from_array = pvtc.render(d / "pvtc.pvtc", step=2, renderer="ideal", original=data, size=SIZE, slices=24)
+    one_step = pvtc.render(d / "pvtc.pvtc", step=2, renderer="ideal", original=data[2], size=SIZE, slices=24)
+    expected = png(out)
+    assert np.array_equal(from_path, expected)
+    assert np.array_equal(from_array, expected)
+    assert np.array_equal(one_step, expected)
+
+
+def test_gl_equals_the_reference_on_llvmpipe(files):
+    d, _ = files
+    args = dict(step=3, rotate=(-30, 60, 0), size=SIZE)
+    gl = pvtc.render(d / "pvtc.pvtc", renderer="gl", **args)
+    ref = pvtc.render(d / "pvtc.pvtc", renderer="reference", **args)
+    assert np.array_equal(gl, ref)
+
+
+def test_renders_in_several_threads_at_once(files):
+    d, _ = files
+    c = pvtc.open(d / "epvtc.pvtc")
+    jobs = {"gl0": dict(renderer="gl", step=0), "gl1": dict(renderer="gl", step=1),
+            "reference": dict(renderer="reference", step=2)}
+    alone = {k: pvtc.render(c, size=SIZE, rotate=(10, 20, 30), **a) for k, a in jobs.items()}
+    results, errors = {}, []
+    barrier = threading.Barrier(len(jobs))
+
+    def work(name):
+        try:
+            barrier.wait()
+            results[name] = pvtc.render(c, size=SIZE, rotate=(10, 20, 30), **jobs[name])
+        except Exception as e:  # reported below, in the test's thread
+            errors.append(e)
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in jobs]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors
+    for k in jobs:
+        assert np.array_equal(results[k], alone[k])
