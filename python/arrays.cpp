@@ -76,6 +76,14 @@ void dispatch(const py::array& a, char kind, py::ssize_t size, F f) {
 
 }  // namespace
 
+py::array as_array(const py::object& o, const char* what) {
+  py::array a = py::array::ensure(o);
+  if (!a)
+    throw py::type_error(std::string(what) + " must be a numpy array (or convertible to one) or a path, not " +
+                         std::string(py::str(o.get_type().attr("__name__"))));
+  return a;
+}
+
 FloatAnimation float_animation_from_array(const py::array& in, const Spacing3& spacing) {
   const py::array a = native_order(in);
   const VolumeShape s = volume_shape(a);

@@ -16,6 +16,9 @@ namespace pvtc::python {
 
 namespace py = pybind11;
 
+// `o` as a numpy array (a list or anything numpy converts), TypeError naming `what` otherwise.
+py::array as_array(const py::object& o, const char* what);
+
 // (T, Z, Y, X) or (Z, Y, X) voxels as an animation, normalised as `pvtc encode` normalises a file of that
 // type (SPEC §1): uint8 kept as codes (range 0..255), int16, uint16, float32 and float64 mapped linearly
 // from the animation's min and max. ValueError for another dtype or shape, a NaN or an infinity.

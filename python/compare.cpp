@@ -28,7 +28,7 @@ compare::Image image_of(const py::object& o, std::string& name) {
     return compare::read_image(name);
   }
   name = "<array>";
-  return image_from_array(py::array::ensure(o));
+  return image_from_array(as_array(o, "an image"));
 }
 
 void check_lsb(const char* what, double v) {
@@ -83,7 +83,7 @@ py::object quality(const py::object& container, const py::object& original, cons
     py::gil_scoped_release unlocked;
     orig = io::load_animation(original_name);
   } else {
-    orig = animation_from_array(py::array::ensure(original), Spacing3{spacing[0], spacing[1], spacing[2]});
+    orig = animation_from_array(as_array(original, "original"), Spacing3{spacing[0], spacing[1], spacing[2]});
   }
   std::string report;
   {

@@ -46,7 +46,8 @@ Container encode(const py::object& data, const py::object& path, const std::stri
   const std::string output = fspath(path);
   Animation anim;
   std::string input = "the array";
-  if (is_path(data)) {
+  const bool from_file = is_path(data);
+  if (from_file) {
     input = fspath(data);
     std::error_code ec;
     if (std::filesystem::equivalent(input, output, ec))
@@ -54,13 +55,16 @@ Container encode(const py::object& data, const py::object& path, const std::stri
     py::gil_scoped_release unlocked;
     anim = io::load_animation(input);
   } else {
-    anim = animation_from_array(py::array::ensure(data), Spacing3{spacing[0], spacing[1], spacing[2]});
+    anim = animation_from_array(as_array(data, "data"), Spacing3{spacing[0], spacing[1], spacing[2]});
   }
   {
     py::gil_scoped_release unlocked;
     if (anim.step_count() == 0) throw FileError(input, "holds no time steps");
-    if (std::string problem = container_layout::header_problem(header_for(anim, opt, *stage1)); !problem.empty())
+    // As `pvtc encode`: a file's values the container cannot hold are the file's fault, an array's the caller's.
+    if (std::string problem = container_layout::header_problem(header_for(anim, opt, *stage1)); !problem.empty()) {
+      if (from_file) throw FileError(input, "cannot be stored in a container: " + problem);
       throw UsageError(input + " cannot be stored in a container: " + problem);
+    }
     write_animation(output, anim, opt, *stage1);
   }
   Container c;

@@ -144,7 +144,7 @@ py::array_t<uint8_t> render(const py::object& container, uint32_t step, const st
       py::gil_scoped_release unlocked;
       orig = io::load_float(what);
     } else {
-      const py::array array = py::array::ensure(original);
+      const py::array array = as_array(original, "original");
       one_step = array.ndim() == 3;
       orig = float_animation_from_array(array, h.spacing);
     }

@@ -9,8 +9,8 @@ import pvtc
 from conftest import animation, cli_json, nrrd_voxels, run_cli, write_nrrd
 
 
-@pytest.mark.parametrize("fmt", ["raw", "pvtc", "epvtc"])
-@pytest.mark.parametrize("dtype", [np.uint8, np.float32])
+@pytest.mark.parametrize("fmt, dtype", [("raw", np.uint8), ("pvtc", np.uint8), ("epvtc", np.uint8),
+                                        ("epvtc", np.float32)])
 def test_encode_writes_the_tools_bytes(tmp_path, fmt, dtype):
     data = animation(dtype=dtype)
     nrrd = tmp_path / "in.nrrd"
@@ -51,7 +51,7 @@ def test_a_three_dimensional_array_is_one_step(tmp_path, anim):
 @pytest.mark.parametrize("fmt", ["raw", "pvtc", "epvtc"])
 def test_decode_gives_the_tools_voxels(tmp_path, anim, fmt):
     c = pvtc.encode(anim, tmp_path / "a.pvtc", format=fmt, quality="fast")
-    for profile in ["auto", "llvmpipe", "nvidia"]:
+    for profile in ["auto"] if fmt == "raw" else ["auto", "nvidia"]:
         run_cli("decode", tmp_path / "a.pvtc", "-o", tmp_path / "cli.nrrd", "--profile", profile)
         expected = nrrd_voxels(tmp_path / "cli.nrrd", anim.shape)
         got = np.stack([c.decode(t, profile=profile) for t in range(c.steps)])

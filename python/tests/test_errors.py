@@ -78,3 +78,13 @@ def test_a_missing_feature_is_an_unsupported_error(tmp_path):
         pvtc.render(c, driver="softpipe")
     with pytest.raises(RuntimeError):
         pvtc.render(c, driver="softpipe")
+
+
+def test_arguments_of_the_wrong_type(tmp_path):
+    # numpy makes a 0-d array of anything: the shape is then what is wrong.
+    with pytest.raises(pvtc.UsageError, match="0 dimensions"):
+        pvtc.encode(object(), tmp_path / "a.pvtc")
+    with pytest.raises(pvtc.UsageError, match="0 dimensions"):
+        pvtc.compare(object(), np.zeros((2, 2), np.uint8))
+    with pytest.raises(TypeError):
+        pvtc.encode(np.zeros((1, 4, 4, 4), np.uint8), 42)
