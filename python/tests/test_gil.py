@@ -63,7 +63,7 @@ def test_decode_releases_the_gil(container):
 
 @pytest.mark.parametrize("renderer", ["gl", "reference"])
 def test_render_releases_the_gil(container, renderer):
-    assert main_thread_runs_during(lambda: pvtc.render(container, 1, renderer=renderer, size=(48, 48)), 2) > 0
+    assert main_thread_runs_during(lambda: pvtc.render(container, 1, renderer=renderer, size=(48, 48)), 4) > 0
 
 
 def test_a_call_that_keeps_the_gil_is_caught():

@@ -54,10 +54,10 @@ def test_a_loop_does_not_grow(tmp_path):
     py1, _ = tracemalloc.get_traced_memory()
     tracemalloc.stop()
     growth = rss_bytes() - rss0
-    # Each round allocates ~1 MB of voxels and payloads that must all come back: a leak of one buffer per
-    # round would be 25 rounds x 64 KB..200 KB at least.
+    # Each round decodes three 64 KB steps that must all come back: keeping them would be 25 x 196 KB = 4.9 MB
+    # (measured growth without a leak: 4 KB of RSS, 9 KB of Python objects).
     assert py1 - py0 < 64 * 1024, f"Python objects grew by {py1 - py0} bytes"
-    assert growth < 4 * 1024 * 1024, f"RSS grew by {growth} bytes over 25 rounds"
+    assert growth < 2 * 1024 * 1024, f"RSS grew by {growth} bytes over 25 rounds"
 
 
 def test_decoded_buffers_are_freed(tmp_path):
