@@ -44,8 +44,10 @@ if(PVTC_BUILD_TESTS)
   file(GLOB pvtc_python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py")
   foreach(test ${pvtc_python_tests})
     get_filename_component(name ${test} NAME_WE)
+    # Its own temporary directory each: pytest sessions running at once must not clean up each other's.
     add_test(NAME python:${name}
-             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test})
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-tmp-${name} ${test})
     set_tests_properties(python:${name} PROPERTIES LABELS "python" TIMEOUT 300
       ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;PVTC_CLI=$<TARGET_FILE:pvtc>;PVTC_BUILD_DIR=${PROJECT_BINARY_DIR};DISPLAY=;WAYLAND_DISPLAY=")
   endforeach()
