@@ -2,33 +2,16 @@
 // sample against the CPU models of reference/. Exit 0 when every probe passes, 2 otherwise.
 #include <cstdio>
 
-#include <nlohmann/json.hpp>
-
 #include "cli/command.h"
 #include "cli/exit_status.h"
 #include "cli/gl_options.h"
 #include "cli/progress_bar.h"
 #include "gpu/probe.h"
+#include "gpu/probe_report.h"
 #include "util/error.h"
 
 namespace pvtc::cli {
 namespace {
-
-nlohmann::json to_json(const gpu::ProbeResult& r) {
-  nlohmann::json j{{"name", r.name},       {"summary", r.summary}, {"passed", r.passed},
-                   {"notes", r.notes},     {"stage", r.stage},     {"matched", r.matched},
-                   {"closest", r.closest}, {"closest_mismatches", r.closest_mismatches}};
-  j["cases"] = nlohmann::json::array();
-  for (const auto& c : r.cases)
-    j["cases"].push_back({{"name", c.name},
-                          {"model", c.model},
-                          {"must_match", c.must_match},
-                          {"samples", c.samples},
-                          {"mismatches", c.mismatches},
-                          {"max_abs_diff", c.max_abs_diff},
-                          {"worst", c.worst}});
-  return j;
-}
 
 void print(const gpu::ProbeResult& r) {
   std::printf("%s: %s\n", r.name.c_str(), r.summary.c_str());
@@ -75,32 +58,20 @@ std::function<int()> setup(CLI::App& app) {
     po.samples = a->samples;
     po.seed = a->seed;
     bool all_passed = true;
-    nlohmann::json out{{"renderer", ctx.info().renderer}, {"version", ctx.info().version},
-                       {"platform", ctx.info().platform}, {"probes", nlohmann::json::array()}};
     std::vector<gpu::ProbeResult> results;
     for (size_t i = 0; i < chosen.size(); ++i) {
       report(progress, "probe " + std::string(chosen[i]->name), i, chosen.size());
       results.push_back(chosen[i]->run(ctx, po));
       const gpu::ProbeResult& r = results.back();
       all_passed = all_passed && r.passed;
-      if (a->json) out["probes"].push_back(to_json(r));
-      else print(r);
+      if (!a->json) print(r);
     }
     report(progress, "probes", chosen.size(), chosen.size());
-    // Per stage the model that matched, then the row of the driver-model table they add up to.
-    const gpu::DriverIdentification id = gpu::identify_driver(results);
-    nlohmann::json stages = nlohmann::json::object();
-    for (const auto& st : id.stages)
-      stages[st.stage] = st.matched.empty() ? nlohmann::json(nullptr) : nlohmann::json(st.matched.front());
-    out["stages"] = stages;
-    out["driver_model"] = id.model ? nlohmann::json(std::string(id.model->name)) : nlohmann::json(nullptr);
-    out["closest_model"] = id.closest ? nlohmann::json(std::string(id.closest->name)) : nlohmann::json(nullptr);
-    out["differing_stages"] = id.differing_stages;
-    out["identification"] = id.summary();
-    out["passed"] = all_passed;
     if (a->json) {
-      std::printf("%s\n", out.dump(2).c_str());
+      std::printf("%s\n", gpu::probe_report_json(ctx.info(), results).c_str());
     } else {
+      // Per stage the model that matched, then the row of the driver-model table they add up to.
+      const gpu::DriverIdentification id = gpu::identify_driver(results);
       for (const auto& st : id.stages)
         std::printf("%-10s %s\n", (st.stage + ":").c_str(),
                     st.matched.empty() ? ("no model matches (closest " + st.closest + ")").c_str()

@@ -1,5 +1,6 @@
 #include "cli/gl_options.h"
 
+#include "gpu/probe.h"
 #include "util/error.h"
 
 namespace pvtc::cli {
@@ -24,8 +25,7 @@ gpu::ContextOptions context_options(const GlOptions& o, bool debug) {
 
 const reference::DriverModel& reference_model_for(const GlOptions& o, const std::string& name) {
   if (!name.empty()) return reference::driver_model(name);
-  const gpu::MesaDriver d = gpu::parse_mesa_driver(o.driver);
-  return reference::driver_model(d == gpu::MesaDriver::Softpipe ? "softpipe" : "llvmpipe");
+  return gpu::default_model(gpu::parse_mesa_driver(o.driver));
 }
 
 }  // namespace pvtc::cli

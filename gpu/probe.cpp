@@ -122,6 +122,10 @@ void settle(ProbeResult& r, const std::vector<std::string>& candidates) {
   }
 }
 
+const reference::DriverModel& default_model(MesaDriver driver) {
+  return reference::driver_model(driver == MesaDriver::Softpipe ? "softpipe" : "llvmpipe");
+}
+
 std::string stage_model(const reference::DriverModel& m, std::string_view stage) {
   if (stage == "decode") return std::string(pvtc::to_string(m.decode));
   if (stage == "filter" || stage == "transfer") return std::string(reference::to_string(m.filter));

@@ -99,6 +99,9 @@ struct DriverIdentification {
   std::string summary() const;              // one sentence
 };
 DriverIdentification identify_driver(const std::vector<ProbeResult>& results);
+// The row the reference follows for a --driver when no probe says otherwise: softpipe's for softpipe,
+// llvmpipe's for llvmpipe and for auto (what Mesa gives where there is no GPU).
+const reference::DriverModel& default_model(MesaDriver driver);
 // The model name a driver model row gives `stage` ("" where the row has nothing to say about it).
 std::string stage_model(const reference::DriverModel& m, std::string_view stage);
 
