@@ -10,7 +10,7 @@ pvtc_add_tests(player_tests
           play_stats_test.cpp
   LIBS pvtc::player nlohmann_json::nlohmann_json)
 
-# Tests that play files through a GL context (llvmpipe on CI): they fail, never skip, without EGL / GL 4.5.
+# Tests that play files through a GL context (llvmpipe on CI): they fail, never skip, without EGL / GL.
 pvtc_add_tests(player_gl_tests
   SOURCES player_test.cpp
   LIBS pvtc::player PkgConfig::XXHASH
@@ -21,3 +21,15 @@ pvtc_add_tests(player_fault_tests
   SOURCES player_fault_test.cpp
   LIBS pvtc::player PkgConfig::XXHASH
   LABELS gl fault)
+
+# Sanitizer builds: LeakSanitizer's tracer crashes ("Tracer caught signal 11", docs/robustness.md) at the
+# exit of this one test when CTest runs it, every time in this session (2026-12-17; not when it is run by
+# hand, 16 of 16); use_registers=0, use_stacks=0 and use_tls=0 do not help. Its leak check is off; ASan and
+# UBSan stay on, and the rest of player_gl_tests keeps leak checking.
+if(PVTC_SANITIZE AND PVTC_BUILD_TESTS)
+  set(lsan_script "${CMAKE_CURRENT_BINARY_DIR}/player_lsan_options.cmake")
+  file(WRITE "${lsan_script}"
+       "set_tests_properties(\"player_gl_tests:a player frame is SliceRenderer's image of the same view\"\n"
+       "  PROPERTIES ENVIRONMENT_MODIFICATION \"ASAN_OPTIONS=string_append::detect_leaks=0\")\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${lsan_script}")
+endif()
