@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <system_error>
 
@@ -43,6 +44,15 @@ std::filesystem::path write_scratch(std::string_view name, const uint8_t* data, 
     std::abort();  // the harness itself failed, not the code under test
   }
   return p;
+}
+
+bool for_another_library(const uint8_t* data, size_t size) {
+  const auto starts = [&](size_t at, std::string_view magic) {
+    return size >= at + magic.size() && std::memcmp(data + at, magic.data(), magic.size()) == 0;
+  };
+  return (starts(0, "CDF") && size >= 4 && (data[3] == 1 || data[3] == 2 || data[3] == 5)) ||
+         starts(0, std::string_view("\x89HDF\r\n\x1a\n", 8)) || starts(128, "DICM") ||
+         starts(0, std::string_view("\x20\x42\x44\x56\0\0\0\0", 8));
 }
 
 }  // namespace pvtc::fuzz

@@ -16,6 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return true;
   }();
   (void)ready;
+  if (pvtc::fuzz::for_another_library(data, size)) return 0;
   const char* name = "input.nii";
   if (size >= 2 && data[0] == 0x1f && data[1] == 0x8b)
     name = "input.nii.gz";

@@ -27,6 +27,7 @@ void write_data_files() {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const bool ready = (write_data_files(), true);
   (void)ready;
+  if (pvtc::fuzz::for_another_library(data, size)) return 0;
   auto path = pvtc::fuzz::write_scratch("input.nrrd", data, size);
   pvtc::fuzz::expect_clean([&] { pvtc::io::load_animation(path); });
   return 0;
