@@ -59,6 +59,20 @@ double best_of(int repeat, double min_s, double (*clock)(), Fn&& fn, Peer&& peer
   return best;
 }
 
+// The peer of every row: memcpy of as many bytes as the decoder writes, each copy used (a byte of it feeds
+// the next source) so that it is not optimised away.
+class MemcpyPeer {
+public:
+  explicit MemcpyPeer(size_t bytes, uint8_t fill = 7) : src_(bytes, fill), dst_(bytes, 1) {}
+  void operator()() {
+    std::memcpy(dst_.data(), src_.data(), src_.size());
+    ++src_[dst_[src_.size() / 2] % src_.size()];
+  }
+
+private:
+  std::vector<uint8_t> src_, dst_;
+};
+
 std::string ccc_name(Format f, int mode) {
   if (f == Format::PVTC) return "-";
   return mode == 0 ? "off" : mode == 1 ? "exact" : "thesis";
@@ -108,11 +122,7 @@ int main(int argc, char** argv) {
   const size_t decoded = 3 * e.voxels();
   std::vector<std::vector<uint8_t>> out(3, std::vector<uint8_t>(e.voxels(), 1));
   std::vector<std::span<uint8_t>> spans(out.begin(), out.end());
-  std::vector<uint8_t> src(decoded, 7), dst(decoded, 1);
-  auto copy = [&] {
-    std::memcpy(dst.data(), src.data(), decoded);
-    ++src[dst[decoded / 2] % decoded];  // the copy is used, so it is not optimised away
-  };
+  MemcpyPeer copy(decoded);
 
   std::printf("\nsingle thread (thread CPU time), decoded bytes per second against memcpy of %zu bytes\n", decoded);
   std::printf("  %-6s %-9s %-6s %-6s %10s %12s %8s\n", "format", "profile", "ccc", "kernel", "dec GB/s", "memcpy GB/s",
@@ -147,7 +157,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  // The reference renderer's decode: RGBA texels of the padded extent (4 bytes a texel), ideal profile.
+  // RGBA texels of the padded extent (4 bytes a texel), llvmpipe profile.
   std::printf("\nsingle thread, RGBA texels (decode_group_texels, llvmpipe profile) against memcpy of as many bytes\n");
   for (Format f : {Format::PVTC, Format::EPVTC}) {
     EncodeOptions eo;
@@ -155,11 +165,7 @@ int main(int argc, char** argv) {
     eo.quality = Quality::Fast;
     const std::vector<uint8_t> payload = encode_group(eo, e, steps);
     const size_t bytes = 4 * padded_extent(f, e).voxels();
-    std::vector<uint8_t> s2(bytes, 3), d2(bytes, 1);
-    auto copy2 = [&] {
-      std::memcpy(d2.data(), s2.data(), bytes);
-      ++s2[d2[bytes / 2] % bytes];
-    };
+    MemcpyPeer copy2(bytes, 3);
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     for (DecodeKernel k : kernels) {
       double tc = 0;
@@ -185,11 +191,8 @@ int main(int argc, char** argv) {
     eo.quality = Quality::Fast;
     const std::vector<uint8_t> payload = encode_group(eo, e, steps);
     const size_t bytes = padded_extent(f, e).voxels() * (f == Format::EPVTC ? 2 : 1);
-    std::vector<uint8_t> s2(bytes, 3), d2(bytes, 1), texels(bytes, 1);
-    auto copy2 = [&] {
-      std::memcpy(d2.data(), s2.data(), bytes);
-      ++s2[d2[bytes / 2] % bytes];
-    };
+    std::vector<uint8_t> texels(bytes, 1);
+    MemcpyPeer copy2(bytes, 3);
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     for (DecodeKernel k : kernels) {
       double tc = 0;
