@@ -77,7 +77,7 @@ std::function<int()> setup(CLI::App& app) {
                   r.count(conform::CaseVerdict::Failed), compare::format_number(r.seconds, 3).c_str());
       for (const auto& c : r.cases)
         if (c.verdict == conform::CaseVerdict::Failed)
-          std::printf("  FAILED %s at %s: %s\n", c.name.c_str(), c.first_stage.c_str(), c.message.c_str());
+          std::printf("  FAILED %s at %s: %s\n", c.name.c_str(), std::string(reference::to_string(c.first_stage)).c_str(), c.message.c_str());
       if (!a->report.empty()) std::printf("report: %s/report.html\n", a->report.c_str());
       std::printf("%s\n", r.passed() ? "PASS" : "FAILURE");
     }

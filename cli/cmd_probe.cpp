@@ -73,7 +73,7 @@ std::function<int()> setup(CLI::App& app) {
       // Per stage the model that matched, then the row of the driver-model table they add up to.
       const gpu::DriverIdentification id = gpu::identify_driver(results);
       for (const auto& st : id.stages)
-        std::printf("%-10s %s\n", (st.stage + ":").c_str(),
+        std::printf("%-10s %s\n", (std::string(reference::to_string(st.stage)) + ":").c_str(),
                     st.matched.empty() ? ("no model matches (closest " + st.closest + ")").c_str()
                                        : st.matched.front().c_str());
       std::printf("%s\n%s\n", id.summary().c_str(), all_passed ? "all probes PASS" : "some probes FAILED");

@@ -67,7 +67,7 @@ TEST_CASE("conformance under the identified model: bit-exact, and failing at dec
     const CaseResult& c = find(ideal, name);
     INFO(name << ": " << c.message);
     CHECK(c.verdict == CaseVerdict::Failed);
-    CHECK(c.first_stage == "decode");
+    CHECK(c.first_stage == reference::Stage::Decode);
     REQUIRE(!c.stages.empty());
     CHECK(!c.stages[0].exact);
     for (size_t i = 1; i < c.stages.size(); ++i) CHECK(c.stages[i].exact);  // only the decode stage differs
@@ -78,7 +78,7 @@ TEST_CASE("conformance under the identified model: bit-exact, and failing at dec
   const CaseResult& bounded = find(ideal, "frame-pvtc-bounds");
   INFO(bounded.message);
   CHECK(bounded.verdict == CaseVerdict::WithinBounds);
-  CHECK(bounded.first_stage == "decode");
+  CHECK(bounded.first_stage == reference::Stage::Decode);
 
   // The reports carry the verdicts and stages.
   const std::string junit = to_junit(ideal), html = to_html(ideal), json = to_json(ideal);

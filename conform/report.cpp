@@ -109,7 +109,7 @@ std::string to_json(const SuiteResult& r) {
   json cases = json::array();
   for (const CaseResult& c : r.cases) {
     json o{{"name", c.name}, {"kind", kind_name(c.kind)}, {"verdict", std::string(to_string(c.verdict))},
-           {"first_stage", c.first_stage.empty() ? json(nullptr) : json(c.first_stage)}, {"message", c.message},
+           {"first_stage", c.first_stage == reference::Stage::None ? json(nullptr) : json(std::string(reference::to_string(c.first_stage)))}, {"message", c.message},
            {"seconds", c.seconds}};
     if (!c.steps.empty()) {
       json steps = json::array();
@@ -123,7 +123,7 @@ std::string to_json(const SuiteResult& r) {
     if (!c.stages.empty()) {
       json st = json::array();
       for (const StageCheck& s : c.stages)
-        st.push_back({{"stage", s.stage}, {"probe", s.probe}, {"exact", s.exact}, {"within_bounds", s.within_bounds},
+        st.push_back({{"stage", std::string(reference::to_string(s.stage))}, {"probe", s.probe}, {"exact", s.exact}, {"within_bounds", s.within_bounds},
                       {"detail", s.detail}});
       o["stages"] = st;
     }
@@ -156,7 +156,7 @@ std::string to_junit(const SuiteResult& r) {
     o << "    <testcase classname=\"" << xml_escape(r.suite + "." + kind_name(c.kind)) << "\" name=\""
       << xml_escape(c.name) << "\" time=\"" << t << "\">\n";
     if (c.verdict == CaseVerdict::Failed)
-      o << "      <failure type=\"" << xml_escape(c.first_stage) << "\" message=\"" << xml_escape(c.message)
+      o << "      <failure type=\"" << xml_escape(std::string(reference::to_string(c.first_stage))) << "\" message=\"" << xml_escape(c.message)
         << "\"/>\n";
     o << "      <system-out>" << xml_escape(std::string(to_string(c.verdict)) + ": " + c.message) << "</system-out>\n";
     o << "    </testcase>\n";
@@ -189,7 +189,7 @@ std::string to_html(const SuiteResult& r) {
       if (i == 0) {
         o << "<td rowspan=\"" << rows << "\"><b>" << esc(c.name) << "</b><br><small>" << esc(c.description)
           << "</small></td><td rowspan=\"" << rows << "\">" << v << "</td><td rowspan=\"" << rows << "\">"
-          << esc(c.first_stage.empty() ? "-" : c.first_stage) << "</td>";
+          << esc(c.first_stage == reference::Stage::None ? "-" : std::string(reference::to_string(c.first_stage))) << "</td>";
       }
       o << "<td>";
       if (i == 0) o << esc(c.message);
@@ -202,7 +202,7 @@ std::string to_html(const SuiteResult& r) {
       if (i == 0 && !c.stages.empty()) {
         o << "<ul>";
         for (const StageCheck& s : c.stages)
-          o << "<li>" << esc(s.stage) << " (probe " << esc(s.probe) << "): "
+          o << "<li>" << esc(std::string(reference::to_string(s.stage))) << " (probe " << esc(s.probe) << "): "
             << (s.exact ? "matches" : s.within_bounds ? "differs, within bounds" : "differs") << " <small>"
             << esc(s.detail) << "</small></li>";
         o << "</ul>";

@@ -70,7 +70,7 @@ compare::Image to_image(const std::vector<uint8_t>& rgba, uint32_t w, uint32_t h
 
 // A stage's probe against the model's entry for that stage: exact if every case holding the driver to that
 // entry is; within bounds if exact or the probe's bound cases are exact.
-StageCheck judge_probe(const std::string& stage, const gpu::ProbeResult& r, const reference::DriverModel& model) {
+StageCheck judge_probe(reference::Stage stage, const gpu::ProbeResult& r, const reference::DriverModel& model) {
   StageCheck s;
   s.stage = stage;
   s.probe = r.name;
@@ -129,7 +129,7 @@ std::vector<StageCheck> check_stages(const FrameCase& c, Driver& driver, const r
     const gpu::ProbeResult r = driver.probe("s3tc", po);
     const std::string want(to_string(c.reference_profile.value_or(model.decode)));
     StageCheck s;
-    s.stage = "decode";
+    s.stage = reference::Stage::Decode;
     s.probe = "s3tc";
     s.exact = r.model_matches(want);
     s.within_bounds = r.passed;  // a profile matched exactly or every value is within the D3D11 bound
@@ -142,12 +142,12 @@ std::vector<StageCheck> check_stages(const FrameCase& c, Driver& driver, const r
     for (const auto& n : r.notes) s.detail += (s.detail.empty() ? "" : "; ") + n;
     out.push_back(s);
   }
-  out.push_back(judge_probe("coordinates", driver.probe("fp32", po), model));
-  out.push_back(judge_probe("filter", driver.probe(blocks ? "bilinear" : "trilinear", po), model));
-  if (blocks) out.push_back(judge_probe("layer", driver.probe("layer", po), model));
-  out.push_back(judge_probe("transfer", driver.probe("transfer", po), model));
-  out.push_back(judge_probe("blend", driver.probe("blend", po), model));
-  out.push_back(judge_probe("output", driver.probe("output", po), model));
+  out.push_back(judge_probe(reference::Stage::Coordinates, driver.probe("fp32", po), model));
+  out.push_back(judge_probe(reference::Stage::Filter, driver.probe(blocks ? "bilinear" : "trilinear", po), model));
+  if (blocks) out.push_back(judge_probe(reference::Stage::Layer, driver.probe("layer", po), model));
+  out.push_back(judge_probe(reference::Stage::Transfer, driver.probe("transfer", po), model));
+  out.push_back(judge_probe(reference::Stage::Blend, driver.probe("blend", po), model));
+  out.push_back(judge_probe(reference::Stage::Output, driver.probe("output", po), model));
   return out;
 }
 
@@ -208,12 +208,12 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
   res.stages = check_stages(c, driver, model);
   bool bounded = worst <= c.tolerance_lsb;
   for (const StageCheck& s : res.stages) {
-    if (!s.exact && res.first_stage.empty()) res.first_stage = s.stage;
+    if (!s.exact && res.first_stage == reference::Stage::None) res.first_stage = s.stage;
     bounded = bounded && s.within_bounds;
   }
-  if (res.first_stage.empty()) res.first_stage = "composite";  // every stage probe matches: their combination
+  if (res.first_stage == reference::Stage::None) res.first_stage = reference::Stage::Composite;  // every stage probe matches: their combination
   res.verdict = c.expect == Expectation::Bounds && bounded ? CaseVerdict::WithinBounds : CaseVerdict::Failed;
-  res.message = what + ": " + buf + "; first differing stage: " + res.first_stage;
+  res.message = what + ": " + buf + "; first differing stage: " + std::string(reference::to_string(res.first_stage));
   if (c.expect == Expectation::Exact) res.message += " (the case expects bit-exact)";
   else if (!bounded) res.message += " (outside the bounds)";
 }
@@ -297,7 +297,7 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
       }
     } catch (const std::exception& e) {
       res.verdict = CaseVerdict::Failed;
-      res.first_stage = "setup";
+      res.first_stage = reference::Stage::Setup;
       res.message = e.what();
     }
     res.seconds = std::chrono::duration<double>(clock::now() - t0).count();

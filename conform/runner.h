@@ -18,6 +18,7 @@
 #include "gpu/probe.h"
 #include "reference/driver_model.h"
 #include "reference/scene.h"
+#include "reference/stage.h"
 #include "util/progress.h"
 
 namespace pvtc::conform {
@@ -41,7 +42,7 @@ std::string_view to_string(CaseVerdict v);  // "bit-exact", "within-bounds", "fa
 
 // One stage check behind a differing frame: the probe run and what it showed.
 struct StageCheck {
-  std::string stage;   // "decode", "coordinates", "filter", "layer", "transfer", "blend"
+  reference::Stage stage = reference::Stage::None;
   std::string probe;   // the probe that checks it
   bool exact = true;   // the driver matches the reference's model of this stage
   bool within_bounds = true;  // ... or at least the stage's bounds (D3D11 decode, dEQP-style filter)
@@ -59,7 +60,7 @@ struct CaseResult {
   std::string name, description;
   Case::Kind kind = Case::Kind::Frame;
   CaseVerdict verdict = CaseVerdict::Failed;
-  std::string first_stage;  // the first differing stage ("" when none differs; "setup" for an error)
+  reference::Stage first_stage = reference::Stage::None;  // the first differing stage (Setup: an error)
   std::string message;      // one sentence: what was compared and what came out
   double seconds = 0;
   std::vector<StepResult> steps;   // frame cases

@@ -77,11 +77,11 @@ void CaseRecorder::add(const reference::Texel& driver, const reference::Texel& m
   }
 }
 
-ProbeResult new_result(std::string name, std::string summary, std::string stage) {
+ProbeResult new_result(std::string name, std::string summary, reference::Stage stage) {
   ProbeResult r;
   r.name = std::move(name);
   r.summary = std::move(summary);
-  r.stage = std::move(stage);
+  r.stage = stage;
   return r;
 }
 
@@ -115,9 +115,9 @@ void settle(ProbeResult& r, const std::vector<std::string>& candidates) {
   if (r.passed) {
     std::string names;
     for (const auto& m : r.matched) names += (names.empty() ? "" : ", ") + m;
-    r.notes.push_back(r.stage + " model matched bit for bit: " + names);
+    r.notes.push_back(std::string(reference::to_string(r.stage)) + " model matched bit for bit: " + names);
   } else if (!r.closest.empty()) {
-    r.notes.push_back("no " + r.stage + " model matches; closest: " + r.closest + " (" +
+    r.notes.push_back("no " + std::string(reference::to_string(r.stage)) + " model matches; closest: " + r.closest + " (" +
                       std::to_string(r.closest_mismatches) + " mismatching samples)");
   }
 }
@@ -126,20 +126,24 @@ const reference::DriverModel& default_model(MesaDriver driver) {
   return reference::driver_model(driver == MesaDriver::Softpipe ? "softpipe" : "llvmpipe");
 }
 
-std::string stage_model(const reference::DriverModel& m, std::string_view stage) {
-  if (stage == "decode") return std::string(pvtc::to_string(m.decode));
-  if (stage == "filter" || stage == "transfer") return std::string(reference::to_string(m.filter));
-  if (stage == "layer") return std::string(reference::to_string(m.layer));
-  if (stage == "blend") return std::string(reference::to_string(m.blend));
-  if (stage == "output") return std::string(reference::to_string(m.output));
-  if (stage == "fp32") return std::string(reference::to_string(m.fp32));
-  return "";
+std::string stage_model(const reference::DriverModel& m, reference::Stage stage) {
+  using reference::Stage;
+  switch (stage) {
+    case Stage::Decode: return std::string(pvtc::to_string(m.decode));
+    case Stage::Filter:
+    case Stage::Transfer: return std::string(reference::to_string(m.filter));
+    case Stage::Layer: return std::string(reference::to_string(m.layer));
+    case Stage::Blend: return std::string(reference::to_string(m.blend));
+    case Stage::Output: return std::string(reference::to_string(m.output));
+    case Stage::Fp32: return std::string(reference::to_string(m.fp32));
+    default: return "";
+  }
 }
 
 DriverIdentification identify_driver(const std::vector<ProbeResult>& results) {
   DriverIdentification id;
   for (const auto& r : results) {
-    if (r.stage.empty()) continue;
+    if (r.stage == reference::Stage::None) continue;
     auto it = std::find_if(id.stages.begin(), id.stages.end(), [&](const StageMatch& s) { return s.stage == r.stage; });
     if (it == id.stages.end()) {
       id.stages.push_back({r.stage, r.matched, r.closest, r.closest_mismatches});
@@ -162,7 +166,7 @@ DriverIdentification identify_driver(const std::vector<ProbeResult>& results) {
       const std::string want = stage_model(row, s.stage);
       if (std::find(s.matched.begin(), s.matched.end(), want) == s.matched.end()) {
         ++differ;
-        names += (names.empty() ? "" : ", ") + s.stage;
+        names += (names.empty() ? "" : ", ") + std::string(reference::to_string(s.stage));
       }
     }
     if (!id.closest || differ < id.differing_stages) {

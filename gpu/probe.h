@@ -14,6 +14,7 @@
 
 #include "gpu/context.h"
 #include "reference/driver_model.h"
+#include "reference/stage.h"
 #include "reference/texel.h"
 
 namespace pvtc::gpu {
@@ -38,7 +39,7 @@ struct ProbeResult {
   std::vector<ProbeCase> cases;
   std::vector<std::string> notes;  // conclusions (e.g. which decode profile matches)
   bool passed = false;             // a candidate model matched (decode: a profile, or the D3D11 bound)
-  std::string stage;               // what it measures: "decode", "filter", "layer", "transfer", "blend", ...
+  reference::Stage stage = reference::Stage::None;  // what it measures (decode, filter, layer, ...)
   std::vector<std::string> matched;  // the candidate models every decisive case of which is exact
   std::string closest;             // the candidate with the fewest mismatching samples (= matched[0] if any)
   uint64_t closest_mismatches = 0;
@@ -77,7 +78,7 @@ private:
   int channels_;
 };
 
-ProbeResult new_result(std::string name, std::string summary, std::string stage);
+ProbeResult new_result(std::string name, std::string summary, reference::Stage stage);
 std::string to_string(const reference::Texel& t);
 // The verdict of a result: which of the `candidates` match, the closest, passed = one matched.
 void settle(ProbeResult& r, const std::vector<std::string>& candidates);
@@ -85,7 +86,7 @@ void settle(ProbeResult& r, const std::vector<std::string>& candidates);
 // The stage models the probes measured, put together: the row of reference::kDriverModels whose every
 // measured stage matches (nullptr if none does), else the closest row and how many stages differ.
 struct StageMatch {
-  std::string stage;
+  reference::Stage stage = reference::Stage::None;
   std::vector<std::string> matched;  // the stage's models that matched
   std::string closest;
   uint64_t closest_mismatches = 0;
@@ -103,6 +104,6 @@ DriverIdentification identify_driver(const std::vector<ProbeResult>& results);
 // llvmpipe's for llvmpipe and for auto (what Mesa gives where there is no GPU).
 const reference::DriverModel& default_model(MesaDriver driver);
 // The model name a driver model row gives `stage` ("" where the row has nothing to say about it).
-std::string stage_model(const reference::DriverModel& m, std::string_view stage);
+std::string stage_model(const reference::DriverModel& m, reference::Stage stage);
 
 }  // namespace pvtc::gpu

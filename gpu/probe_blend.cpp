@@ -30,7 +30,7 @@ uint8_t mul_rounded(uint8_t a, uint8_t b) { return uint8_t((2 * a * b + 255) / 5
 }  // namespace
 
 ProbeResult probe_output(GlContext&, const ProbeOptions& opt) {
-  ProbeResult r = new_result("output", "fragment output conversion to RGBA8, blending off", "output");
+  ProbeResult r = new_result("output", "fragment output conversion to RGBA8, blending off", reference::Stage::Output);
   std::mt19937_64 rng(opt.seed + 8);
   {
     SamplePass pass;
@@ -64,7 +64,7 @@ ProbeResult probe_output(GlContext&, const ProbeOptions& opt) {
 }
 
 ProbeResult probe_blend(GlContext&, const ProbeOptions& opt) {
-  ProbeResult r = new_result("blend", "RGBA8 blending", "blend");
+  ProbeResult r = new_result("blend", "RGBA8 blending", reference::Stage::Blend);
   std::mt19937_64 rng(opt.seed + 4);
 
   for (bool premultiplied : {true, false}) {

@@ -155,7 +155,7 @@ void s3tc_bilinear_case(ProbeResult& result, bool dxt3, const ProbeOptions& opt,
 }  // namespace
 
 ProbeResult probe_bilinear(GlContext& ctx, const ProbeOptions& opt) {
-  ProbeResult r = new_result("bilinear", "RGBA8 GL_TEXTURE_2D via textureLod into an RGBA8 FBO", "filter");
+  ProbeResult r = new_result("bilinear", "RGBA8 GL_TEXTURE_2D via textureLod into an RGBA8 FBO", reference::Stage::Filter);
   std::mt19937_64 rng(opt.seed);
   bilinear_case(r, 13, 7, GL_LINEAR, Wrap::ClampToEdge, opt, rng, true);
   bilinear_case(r, 16, 8, GL_LINEAR, Wrap::Repeat, opt, rng, false);
@@ -173,7 +173,7 @@ ProbeResult probe_bilinear(GlContext& ctx, const ProbeOptions& opt) {
 }
 
 ProbeResult probe_trilinear(GlContext&, const ProbeOptions& opt) {
-  ProbeResult r = new_result("trilinear", "R8 GL_TEXTURE_3D via textureLod, GL_LINEAR", "filter");
+  ProbeResult r = new_result("trilinear", "R8 GL_TEXTURE_3D via textureLod, GL_LINEAR", reference::Stage::Filter);
   std::mt19937_64 rng(opt.seed + 1);
   struct Shape {
     uint32_t w, h, d;
@@ -221,7 +221,7 @@ ProbeResult probe_trilinear(GlContext&, const ProbeOptions& opt) {
 }
 
 ProbeResult probe_transfer(GlContext&, const ProbeOptions& opt) {
-  ProbeResult r = new_result("transfer", "256-entry RGBA8 GL_TEXTURE_1D, GL_LINEAR, CLAMP_TO_EDGE", "transfer");
+  ProbeResult r = new_result("transfer", "256-entry RGBA8 GL_TEXTURE_1D, GL_LINEAR, CLAMP_TO_EDGE", reference::Stage::Transfer);
   std::mt19937_64 rng(opt.seed + 2);
   reference::TransferTable table;
   for (auto& e : table)

@@ -27,7 +27,7 @@ float unfused(float a, float b, float c) {
 }  // namespace
 
 ProbeResult probe_fp32(GlContext& ctx, const ProbeOptions& opt) {
-  ProbeResult r = new_result("fp32", "fp32 a*b + c in a fragment shader: fused or not", "fp32");
+  ProbeResult r = new_result("fp32", "fp32 a*b + c in a fragment shader: fused or not", reference::Stage::Fp32);
   std::mt19937_64 rng(opt.seed + 7);
   std::uniform_real_distribution<float> u(-4.0f, 4.0f);
   std::vector<std::array<float, 4>> inputs;

@@ -16,7 +16,7 @@ reference::Texel layer_colour(uint32_t k) { return {uint8_t(k * 29 + 3), uint8_t
 }  // namespace
 
 ProbeResult probe_layer(GlContext&, const ProbeOptions& opt) {
-  ProbeResult r = new_result("layer", "GL_TEXTURE_2D_ARRAY layer selection", "layer");
+  ProbeResult r = new_result("layer", "GL_TEXTURE_2D_ARRAY layer selection", reference::Stage::Layer);
   constexpr uint32_t kSize = 4, kLayers = 8;
   std::vector<uint8_t> texels;
   for (uint32_t k = 0; k < kLayers; ++k)

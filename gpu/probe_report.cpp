@@ -7,7 +7,7 @@ namespace {
 
 nlohmann::json to_json(const ProbeResult& r) {
   nlohmann::json j{{"name", r.name},       {"summary", r.summary}, {"passed", r.passed},
-                   {"notes", r.notes},     {"stage", r.stage},     {"matched", r.matched},
+                   {"notes", r.notes},     {"stage", std::string(reference::to_string(r.stage))},     {"matched", r.matched},
                    {"closest", r.closest}, {"closest_mismatches", r.closest_mismatches}};
   j["cases"] = nlohmann::json::array();
   for (const auto& c : r.cases)
@@ -35,7 +35,7 @@ std::string probe_report_json(const GlInfo& context, const std::vector<ProbeResu
   const DriverIdentification id = identify_driver(results);
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& st : id.stages)
-    stages[st.stage] = st.matched.empty() ? nlohmann::json(nullptr) : nlohmann::json(st.matched.front());
+    stages[std::string(reference::to_string(st.stage))] = st.matched.empty() ? nlohmann::json(nullptr) : nlohmann::json(st.matched.front());
   out["stages"] = stages;
   out["driver_model"] = id.model ? nlohmann::json(std::string(id.model->name)) : nlohmann::json(nullptr);
   out["closest_model"] = id.closest ? nlohmann::json(std::string(id.closest->name)) : nlohmann::json(nullptr);

@@ -97,7 +97,7 @@ std::string where(size_t idx) {
 }  // namespace
 
 ProbeResult probe_s3tc(GlContext& ctx, const ProbeOptions& opt) {
-  ProbeResult r = new_result("s3tc", "DXT1/DXT3 decode on GL_TEXTURE_2D_ARRAY", "decode");
+  ProbeResult r = new_result("s3tc", "DXT1/DXT3 decode on GL_TEXTURE_2D_ARRAY", reference::Stage::Decode);
   ctx.require_extension("GL_EXT_texture_compression_s3tc", "the S3TC decode probe");
   uint64_t outside_bound = 0, channels_checked = 0;
   int worst_vs_ideal = 0;

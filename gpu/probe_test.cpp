@@ -33,7 +33,7 @@ bool matched(const ProbeResult& r, const std::string& model) {
 void check_stage(const ProbeResult& r) {
   const std::string want = stage_model(test::context_model(), r.stage);
   const std::string other = stage_model(other_model(), r.stage);
-  INFO("probe " << r.name << " (stage " << r.stage << "): want " << want << ", closest " << r.closest);
+  INFO("probe " << r.name << " (stage " << pvtc::reference::to_string(r.stage) << "): want " << want << ", closest " << r.closest);
   for (const auto& c : r.cases)
     if (c.must_match && c.model == want) {
       INFO(c.name << ": " << c.mismatches << " of " << c.samples << " differ; worst: " << c.worst);
