@@ -167,7 +167,7 @@ reference::SceneParams scene_params(const FrameCase& c) {
 }
 
 void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
-                    CaseResult& res) {
+                    const std::filesystem::path& case_files, CaseResult& res) {
   const Animation& a = cache.animation(c);
   const auto& groups = cache.groups(c);
   reference::SceneParams p = scene_params(c);
@@ -190,6 +190,8 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
     s.metrics = compare::compare_images(s.reference, s.driver, compare::Thresholds{});
     s.differing_pixels = s.metrics.fail.pixels;
     s.difference = compare::heat_map(s.reference, s.driver);
+    if (s.differing_pixels)
+      s.diagnosis = diagnose(scene, volume, a.step(t), group_of_step(c.format, t), s.reference, s.driver);
     differing += s.differing_pixels;
     worst = std::max(worst, s.metrics.max.error);
     res.steps.push_back(std::move(s));
@@ -216,6 +218,16 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
   res.message = what + ": " + buf + "; first differing stage: " + std::string(reference::to_string(res.first_stage));
   if (c.expect == Expectation::Exact) res.message += " (the case expects bit-exact)";
   else if (!bounded) res.message += " (outside the bounds)";
+  if (!case_files.empty() && c.format != Format::Raw) {
+    const std::filesystem::path file = case_files / (res.name + ".pvtc");
+    try {
+      write_case_container(file, c, a, groups);
+      for (StepResult& s : res.steps)
+        if (s.diagnosis) set_container(*s.diagnosis, file.string(), c.reference_profile.value_or(model.decode));
+    } catch (const std::exception& e) {
+      res.message += std::string("; the case's container was not written: ") + e.what();
+    }
+  }
 }
 
 }  // namespace
@@ -259,6 +271,7 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
     if (id.model && id.model->renders()) model = *id.model;
   }
   out.reference_model = std::string(model.name);
+  if (opt.reference_profile) out.reference_profile = std::string(to_string(*opt.reference_profile));
   std::vector<const Case*> cases;
   for (const Case& c : suite.cases)
     if (matches(opt.filter, c.name)) cases.push_back(&c);
@@ -293,7 +306,8 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
       } else {
         FrameCase fc = c.frame;
         if (opt.reference_profile) fc.reference_profile = *opt.reference_profile;
-        run_frame_case(fc, driver, cache, model, res);
+        res.frame = fc;
+        run_frame_case(fc, driver, cache, model, opt.case_files, res);
       }
     } catch (const std::exception& e) {
       res.verdict = CaseVerdict::Failed;

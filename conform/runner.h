@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -13,6 +14,7 @@
 
 #include "compare/image.h"
 #include "compare/metrics.h"
+#include "conform/diagnosis.h"
 #include "conform/suite.h"
 #include "gpu/context.h"
 #include "gpu/probe.h"
@@ -54,6 +56,7 @@ struct StepResult {
   compare::Metrics metrics;
   uint64_t differing_pixels = 0;
   compare::Image reference, driver, difference;  // row 0 at the top; difference: compare/ heat map
+  std::optional<PixelDiagnosis> diagnosis;        // a differing step: its worst pixel traced (diagnosis.h)
 };
 
 struct CaseResult {
@@ -66,12 +69,14 @@ struct CaseResult {
   std::vector<StepResult> steps;   // frame cases
   std::vector<StageCheck> stages;  // frame cases that differ: the stages checked, in order
   std::optional<gpu::ProbeResult> probe;  // probe cases
+  std::optional<FrameCase> frame;         // frame cases: the case as run (--reference-profile applied)
 };
 
 struct SuiteResult {
   std::string suite, description, driver;
   std::string reference_model;  // the driver model the reference followed
   std::string identification;   // what the probes said of the driver (gpu::DriverIdentification::summary)
+  std::string reference_profile;  // RunOptions::reference_profile's name, empty when not forced
   std::vector<CaseResult> cases;
   double seconds = 0;
   size_t count(CaseVerdict v) const;
@@ -83,6 +88,9 @@ struct RunOptions {
   // The driver model the reference follows; unset: the one the probes identify (llvmpipe's if none does).
   std::optional<reference::DriverModel> reference_model;
   std::optional<DecodeProfile> reference_profile;    // overrides every frame case's
+  // Where a PVTC / E-PVTC frame case differs, its encoded animation is written to case_files/NAME.pvtc
+  // (write_case_container) and the diagnoses name the `pvtc block` command on it. Empty: nothing written.
+  std::filesystem::path case_files;
   Progress progress;                                 // "conformance", cases done of total
   std::function<void(const CaseResult&)> on_case;    // called after each case (the CLI prints a line)
 };
