@@ -57,6 +57,7 @@ std::function<int()> setup(CLI::App& app) {
     }
     if (!a->reference_model.empty()) opt.reference_model = reference::driver_model(a->reference_model);
     opt.progress = terminal_progress();
+    if (!a->report.empty()) opt.case_files = std::filesystem::path(a->report) / "cases";  // for `pvtc block`
     const bool tty = isatty(STDERR_FILENO);
     opt.on_case = [tty](const conform::CaseResult& c) {
       std::fprintf(stderr, "%s%-28s %-13s %5.2f s  %s\n", tty ? "\r\033[K" : "", c.name.c_str(),

@@ -1,5 +1,6 @@
 #include "conform/report.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -33,6 +34,49 @@ json metrics_json(const compare::Metrics& m) {
 }
 
 std::string kind_name(Case::Kind k) { return k == Case::Kind::Probe ? "probe" : "frame"; }
+
+json block_json(const BlockRef& b) { return json::array({b.group, b.bx, b.by, b.z}); }
+
+json diagnosis_json(const PixelDiagnosis& d) {
+  json j{{"pixel", {d.pixel.x, d.pixel.y}}, {"channel", d.pixel.channel}, {"difference", d.pixel.difference},
+         {"reference", d.reference}, {"driver", d.driver}, {"final", d.final_colour},
+         {"original_final", d.original_colour}};
+  json samples = json::array();
+  for (const DiagnosisSample& s : d.samples)
+    samples.push_back({{"slice", s.slice}, {"v", s.v}, {"block", block_json(s.block)}, {"value", s.value},
+                       {"original_value", s.original_value}, {"tf", s.tf}, {"dst", s.dst},
+                       {"contribution", s.contribution}});
+  j["samples"] = samples;
+  json blocks = json::array();
+  for (const DiagnosisBlock& b : d.blocks)
+    blocks.push_back({{"block", block_json(b.block)}, {"samples", b.samples}, {"weight", b.weight}});
+  j["blocks"] = blocks;
+  j["container"] = d.container.empty() ? json(nullptr) : json(d.container);
+  j["block_command"] = d.block_command.empty() ? json(nullptr) : json(d.block_command);
+  return j;
+}
+
+json frame_json(const FrameCase& c) {
+  return {{"dataset", c.dataset},
+          {"size", {c.size.x, c.size.y, c.size.z}},
+          {"steps", c.steps},
+          {"seed", c.seed},
+          {"render_steps", c.render_steps},
+          {"format", std::string(to_string(c.format))},
+          {"quality", std::string(to_string(c.quality))},
+          {"encode_profile", std::string(to_string(c.encode_profile))},
+          {"reference_profile", c.reference_profile ? json(std::string(to_string(*c.reference_profile))) : json(nullptr)},
+          {"ccc", std::string(to_string(c.ccc))},
+          {"rotate", c.rotate},
+          {"scale", c.scale},
+          {"slices", c.slices},
+          {"image", {c.width, c.height}},
+          {"tf", c.tf},
+          {"framebuffer", std::string(reference::to_string(c.framebuffer))},
+          {"layers", std::string(reference::to_string(c.layers))},
+          {"expect", std::string(to_string(c.expect))},
+          {"tolerance_lsb", c.tolerance_lsb}};
+}
 
 void write_text(const std::filesystem::path& p, const std::string& s) {
   write_file_atomic(p, {reinterpret_cast<const uint8_t*>(s.data()), s.size()});
@@ -94,13 +138,20 @@ std::string png_data_uri(const compare::ConstImageView& image) {
   return "data:image/png;base64," + base64(bytes);
 }
 
-std::string to_json(const SuiteResult& r) {
+std::string image_file(const std::string& case_name, uint32_t step, std::string_view kind) {
+  std::string safe;
+  for (char c : case_name) safe += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
+  return "images/" + safe + "-step" + std::to_string(step) + "-" + std::string(kind) + ".png";
+}
+
+std::string to_json(const SuiteResult& r, bool with_images) {
   json j;
   j["suite"] = r.suite;
   j["description"] = r.description;
   j["driver"] = r.driver;
   j["reference_model"] = r.reference_model;
   j["identification"] = r.identification;
+  j["reference_profile"] = r.reference_profile.empty() ? json(nullptr) : json(r.reference_profile);
   j["seconds"] = r.seconds;
   j["passed"] = r.passed();
   j["counts"] = {{"bit-exact", r.count(CaseVerdict::BitExact)},
@@ -110,12 +161,18 @@ std::string to_json(const SuiteResult& r) {
   for (const CaseResult& c : r.cases) {
     json o{{"name", c.name}, {"kind", kind_name(c.kind)}, {"verdict", std::string(to_string(c.verdict))},
            {"first_stage", c.first_stage == reference::Stage::None ? json(nullptr) : json(std::string(reference::to_string(c.first_stage)))}, {"message", c.message},
-           {"seconds", c.seconds}};
+           {"seconds", c.seconds}, {"description", c.description}};
+    if (c.frame) o["frame"] = frame_json(*c.frame);
     if (!c.steps.empty()) {
       json steps = json::array();
       for (const StepResult& s : c.steps) {
         json m = metrics_json(s.metrics);
         m["step"] = s.step;
+        if (with_images && s.differing_pixels && !s.reference.empty())
+          m["images"] = {{"reference", image_file(c.name, s.step, "reference")},
+                         {"driver", image_file(c.name, s.step, "driver")},
+                         {"difference", image_file(c.name, s.step, "difference")}};
+        if (s.diagnosis) m["diagnosis"] = diagnosis_json(*s.diagnosis);
         steps.push_back(m);
       }
       o["steps"] = steps;
@@ -165,76 +222,21 @@ std::string to_junit(const SuiteResult& r) {
   return o.str();
 }
 
-std::string to_html(const SuiteResult& r) {
-  std::ostringstream o;
-  const auto esc = [](std::string_view s) { return xml_escape(s); };
-  o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pvtc conformance: " << esc(r.suite)
-    << "</title>\n<style>body{font-family:sans-serif;margin:1.5em}table{border-collapse:collapse}"
-       "td,th{border:1px solid #ccc;padding:4px 8px;vertical-align:top;text-align:left}"
-       ".bit-exact{background:#cfc}.within-bounds{background:#ffc}.failed{background:#fcc}"
-       "img{image-rendering:pixelated;width:144px;border:1px solid #888}small{color:#555}</style></head><body>\n";
-  o << "<h1>Conformance: " << esc(r.suite) << "</h1>\n<p>" << esc(r.description) << "</p>\n";
-  o << "<p>Driver: <b>" << esc(r.driver) << "</b><br>Reference: driver model <b>" << esc(r.reference_model)
-    << "</b> (" << esc(r.identification) << ")<br>" << r.cases.size() << " cases: "
-    << r.count(CaseVerdict::BitExact) << " bit-exact, " << r.count(CaseVerdict::WithinBounds) << " within bounds, "
-    << r.count(CaseVerdict::Failed) << " failed; " << compare::format_number(r.seconds, 3) << " s. Verdict: <b>"
-    << (r.passed() ? "PASS" : "FAILURE") << "</b></p>\n";
-  o << "<table><tr><th>case</th><th>verdict</th><th>first differing stage</th><th>details</th><th>reference</th>"
-       "<th>driver</th><th>difference</th></tr>\n";
-  for (const CaseResult& c : r.cases) {
-    const std::string v(to_string(c.verdict));
-    const size_t rows = std::max<size_t>(1, c.steps.size());
-    for (size_t i = 0; i < rows; ++i) {
-      o << "<tr class=\"" << v << "\">";
-      if (i == 0) {
-        o << "<td rowspan=\"" << rows << "\"><b>" << esc(c.name) << "</b><br><small>" << esc(c.description)
-          << "</small></td><td rowspan=\"" << rows << "\">" << v << "</td><td rowspan=\"" << rows << "\">"
-          << esc(c.first_stage == reference::Stage::None ? "-" : std::string(reference::to_string(c.first_stage))) << "</td>";
-      }
-      o << "<td>";
-      if (i == 0) o << esc(c.message);
-      if (i < c.steps.size()) {
-        const StepResult& s = c.steps[i];
-        o << "<br>step " << s.step << ": max " << compare::format_number(s.metrics.max.error) << " LSB, RMSE "
-          << compare::format_number(s.metrics.rmse) << ", PSNR " << compare::format_number(s.metrics.psnr)
-          << " dB, " << s.differing_pixels << " differing pixels";
-      }
-      if (i == 0 && !c.stages.empty()) {
-        o << "<ul>";
-        for (const StageCheck& s : c.stages)
-          o << "<li>" << esc(std::string(reference::to_string(s.stage))) << " (probe " << esc(s.probe) << "): "
-            << (s.exact ? "matches" : s.within_bounds ? "differs, within bounds" : "differs") << " <small>"
-            << esc(s.detail) << "</small></li>";
-        o << "</ul>";
-      }
-      if (i == 0 && c.probe) {
-        o << "<ul>";
-        for (const gpu::ProbeCase& p : c.probe->cases)
-          o << "<li>" << (p.must_match ? "[model] " : "[info] ") << esc(p.name) << ": " << p.mismatches << " of "
-            << p.samples << " differ, max " << p.max_abs_diff << " LSB</li>";
-        o << "</ul>";
-      }
-      o << "</td>";
-      if (i < c.steps.size()) {
-        const StepResult& s = c.steps[i];
-        for (const compare::Image* img : {&s.reference, &s.driver, &s.difference})
-          o << "<td><img alt=\"\" src=\"" << png_data_uri(*img) << "\"></td>";
-      } else {
-        o << "<td></td><td></td><td></td>";
-      }
-      o << "</tr>\n";
-    }
-  }
-  o << "</table>\n<p><small>Difference: compare/ heat map, black = identical, blue &le; 1 LSB, cyan &le; 2, green "
-       "&le; 4, yellow &le; 8, orange &le; 16, red &le; 32, white above.</small></p>\n</body></html>\n";
-  return o.str();
-}
-
 void write_reports(const std::filesystem::path& dir, const SuiteResult& r) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw FileError(dir, "cannot create the report directory: " + ec.message());
-  write_text(dir / "result.json", to_json(r));
+  // The differing steps' images beside the report, so that `pvtc report` can combine runs from result.json.
+  for (const CaseResult& c : r.cases)
+    for (const StepResult& s : c.steps)
+      if (s.differing_pixels && !s.reference.empty()) {
+        std::filesystem::create_directories(dir / "images", ec);
+        if (ec) throw FileError(dir / "images", "cannot create the directory: " + ec.message());
+        compare::write_image(dir / image_file(c.name, s.step, "reference"), s.reference);
+        compare::write_image(dir / image_file(c.name, s.step, "driver"), s.driver);
+        compare::write_image(dir / image_file(c.name, s.step, "difference"), s.difference);
+      }
+  write_text(dir / "result.json", to_json(r, true));
   write_text(dir / "junit.xml", to_junit(r));
   write_text(dir / "report.html", to_html(r));
 }

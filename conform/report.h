@@ -1,21 +1,43 @@
-// The outputs of a conformance run (docs/conformance.md): a JSON result, JUnit XML for CI, and one
-// self-contained HTML page (reference, driver and difference thumbnails embedded as data: URIs of PNGs;
-// verdict, metrics and first differing stage per case).
+// The outputs of a conformance run (docs/conformance.md, "Reports"): a JSON result, JUnit XML for CI, and one
+// HTML page a person reads: a summary matrix (format × parameter rows, one column per run, cells coloured by
+// verdict), the failing cases first, and for each differing frame the worst pixel, its trace, the blocks its
+// samples read and the `pvtc block` command (diagnosis.h). Thumbnails are embedded as data: URIs of PNGs;
+// write_reports also stores the differing frames' images beside the report so that read_result() can bring
+// a run back and `pvtc report` can combine the runs of several drivers into one page.
 #pragma once
 
 #include <filesystem>
+#include <span>
 #include <string>
 
 #include "conform/runner.h"
 
 namespace pvtc::conform {
 
-std::string to_json(const SuiteResult& r);
+// `with_images`: the differing steps name their images (images/CASE-stepT-{reference,driver,difference}.png,
+// as write_reports writes them).
+std::string to_json(const SuiteResult& r, bool with_images = false);
 std::string to_junit(const SuiteResult& r);
+// One run, or several (one column of the summary matrix each, e.g. one per driver).
 std::string to_html(const SuiteResult& r);
+std::string to_html(std::span<const SuiteResult> runs);
 
-// Writes result.json, junit.xml and report.html into `dir` (created if missing), each atomically.
+// Writes result.json, junit.xml, report.html and images/ (the differing steps) into `dir` (created if
+// missing), each file atomically.
 void write_reports(const std::filesystem::path& dir, const SuiteResult& r);
+
+// A result.json written by write_reports, back as a SuiteResult: verdicts, stages, metrics, diagnoses, the
+// frame cases' fields and, where listed, the images (read from beside the file). What the JSON does not carry
+// (probe cases' worst samples, per-channel metrics) stays empty. Throws FileError for a missing or malformed
+// file.
+SuiteResult read_result(const std::filesystem::path& result_json);
+
+// The rows of the summary matrix: "raw", "pvtc", "epvtc", "epvtc-thesis" (E-PVTC with the thesis CCC) or
+// "probe"; and the parameter, "DATASET XxYxZ" for frame cases, the probe's name for probe cases.
+std::string matrix_format(const CaseResult& c);
+std::string matrix_parameter(const CaseResult& c);
+// The column of a run: the driver's short name ("llvmpipe"), with the reference profile when forced.
+std::string matrix_column(const SuiteResult& r);
 
 // Helpers, exposed for tests.
 std::string base64(std::span<const uint8_t> bytes);
