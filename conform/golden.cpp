@@ -33,9 +33,19 @@ size_t generate_golden(const std::filesystem::path& suite_file, const std::files
                        const std::string& filter, const Progress& progress) {
   const std::string text = read_text(suite_file);
   const Suite suite = parse_suite(text, suite_file);
+  // The set is written whole into a temporary directory beside `dir` and renamed into its place at the end:
+  // a run that fails or is killed half-way leaves the earlier set as it was. An existing directory that is
+  // not a set is not replaced.
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw FileError(dir, "cannot create the directory: " + ec.message());
+  if (std::filesystem::is_directory(dir, ec) && !std::filesystem::is_empty(dir, ec) &&
+      !std::filesystem::exists(dir / "manifest.json", ec))
+    throw FileError(dir, "is not a golden set (no manifest.json) and not empty; it is not replaced");
+  if (!dir.parent_path().empty()) {
+    std::filesystem::create_directories(dir.parent_path(), ec);
+    if (ec) throw FileError(dir.parent_path(), "cannot create the directory: " + ec.message());
+  }
+  AtomicDirectory set(dir);
+  const std::filesystem::path& out = set.path();
   nlohmann::ordered_json manifest;
   manifest["suite"] = suite.name;
   auto images = nlohmann::ordered_json::array();
@@ -48,14 +58,15 @@ size_t generate_golden(const std::filesystem::path& suite_file, const std::files
     const auto frames = reference_frames(c.frame);
     for (size_t k = 0; k < frames.size(); ++k) {
       const std::string file = c.name + "-step" + std::to_string(c.frame.render_steps[k]) + ".png";
-      compare::write_image(dir / file, frames[k]);
+      compare::write_image(out / file, frames[k]);
       images.push_back({{"case", c.name}, {"step", c.frame.render_steps[k]}, {"file", file}});
     }
   }
   report(progress, "golden", cases.size(), cases.size());
   manifest["images"] = images;
-  write_text(dir / "suite.json", text);
-  write_text(dir / "manifest.json", manifest.dump(2) + "\n");
+  write_text(out / "suite.json", text);
+  write_text(out / "manifest.json", manifest.dump(2) + "\n");
+  if (!images.empty()) set.commit();  // no image: nothing replaces an earlier set
   return images.size();
 }
 

@@ -13,7 +13,9 @@
 namespace pvtc::conform {
 
 // Writes DIR/suite.json (the suite's text), DIR/CASE-stepT.png per rendered step of every frame case
-// matching `filter`, and DIR/manifest.json listing them; every file atomically. Returns the images written.
+// matching `filter`, and DIR/manifest.json listing them; the set as a whole, atomically (util/atomic_file.h
+// AtomicDirectory): an earlier set in DIR is replaced only once the new one is complete. FileError for a DIR
+// that is neither empty nor a set. Returns the images written (0: nothing written).
 size_t generate_golden(const std::filesystem::path& suite_file, const std::filesystem::path& dir,
                        const std::string& filter, const Progress& progress = {});
 

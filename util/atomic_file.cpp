@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -42,7 +43,16 @@ void remove_stale_temporaries(const std::filesystem::path& dir, const std::strin
     const pid_t pid = pid_t(std::stol(pid_text));
     if (pid <= 0 || pid == ::getpid()) continue;
     if (::kill(pid, 0) == 0 || errno != ESRCH) continue;  // running, or not ours to signal (EPERM): alive
-    ::unlink(it->path().c_str());
+    std::filesystem::remove_all(it->path(), ec);  // an AtomicDirectory's temporary is a directory
+    ec.clear();
+  }
+}
+
+void fsync_directory(const std::filesystem::path& dir) {
+  int dfd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
   }
 }
 }  // namespace
@@ -123,6 +133,62 @@ void write_file_atomic(const std::filesystem::path& target, std::span<const uint
   AtomicFile f(target);
   f.write(bytes);
   f.commit();
+}
+
+}  // namespace pvtc
+
+namespace pvtc {
+
+AtomicDirectory::AtomicDirectory(std::filesystem::path target) : target_(std::move(target)) {
+  target_ = target_.lexically_normal();
+  if (target_.filename().empty()) target_ = target_.parent_path();  // "set/"
+  std::filesystem::path dir = target_.parent_path();
+  if (dir.empty()) dir = ".";
+  const std::string prefix = "." + target_.filename().string() + ".tmp-" + host_name() + "-";
+  remove_stale_temporaries(dir, prefix);
+  std::string pattern = (dir / (prefix + std::to_string(::getpid()) + "-XXXXXX")).string();
+  if (!::mkdtemp(pattern.data()))
+    throw FileError(target_, "cannot create a temporary directory beside it: " + errno_text());
+  temp_ = pattern;
+  ::chmod(temp_.c_str(), 0755);
+  open_ = true;
+}
+
+AtomicDirectory::~AtomicDirectory() {
+  if (open_) {
+    std::error_code ec;
+    std::filesystem::remove_all(temp_, ec);
+  }
+}
+
+void AtomicDirectory::commit() {
+  if (!open_) throw FileError(target_, "commit after the directory was committed");
+  fsync_directory(temp_);
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(std::filesystem::symlink_status(target_, ec));
+  if (exists && !std::filesystem::is_directory(std::filesystem::symlink_status(target_, ec)))
+    throw FileError(target_, "is not a directory; nothing was written under this name");
+  if (!exists) {
+    if (::rename(temp_.c_str(), target_.c_str()) != 0)
+      throw FileError(target_, "cannot rename the finished temporary directory into place: " + errno_text());
+  } else if (::renameat2(AT_FDCWD, temp_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
+    if (errno != EINVAL && errno != ENOSYS)
+      throw FileError(target_, "cannot exchange the finished temporary directory with it: " + errno_text());
+    // No exchange on this file system: the earlier directory aside, then the new one in place.
+    const std::filesystem::path old = temp_.string() + ".old";
+    if (::rename(target_.c_str(), old.c_str()) != 0)
+      throw FileError(target_, "cannot move the earlier directory aside: " + errno_text());
+    if (::rename(temp_.c_str(), target_.c_str()) != 0) {
+      const std::string msg = errno_text();
+      ::rename(old.c_str(), target_.c_str());
+      throw FileError(target_, "cannot rename the finished temporary directory into place: " + msg);
+    }
+    temp_ = old;
+  }
+  // temp_ now names the earlier directory (or nothing): removed.
+  std::filesystem::remove_all(temp_, ec);
+  open_ = false;
+  fsync_directory(target_.parent_path());
 }
 
 }  // namespace pvtc

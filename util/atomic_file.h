@@ -42,4 +42,27 @@ private:
 // Convenience for small outputs: the whole content at once.
 void write_file_atomic(const std::filesystem::path& target, std::span<const uint8_t> bytes);
 
+// A directory written as a whole (a golden set): its files go into a temporary directory beside the target,
+// ".NAME.tmp-HOST-PID-XXXXXX", and commit() puts that in the target's place with one rename (exchanged with
+// an earlier directory of the name, which is then removed; renameat2 RENAME_EXCHANGE, or two renames where
+// the file system lacks it). Destroyed without commit(), the temporary is removed and the earlier directory
+// is untouched; a writer killed before that leaves it, and the next AtomicDirectory of the same target on
+// this host removes those whose PID no longer runs, as AtomicFile does.
+class AtomicDirectory {
+public:
+  explicit AtomicDirectory(std::filesystem::path target);
+  ~AtomicDirectory();
+  AtomicDirectory(const AtomicDirectory&) = delete;
+  AtomicDirectory& operator=(const AtomicDirectory&) = delete;
+
+  const std::filesystem::path& path() const { return temp_; }  // where to write, until commit()
+  const std::filesystem::path& target() const { return target_; }
+  void commit();
+
+private:
+  std::filesystem::path target_;
+  std::filesystem::path temp_;
+  bool open_ = false;
+};
+
 }  // namespace pvtc

@@ -89,3 +89,51 @@ TEST_CASE("AtomicFile removes a killed writer's temporary of the same target, no
   f.commit();
   CHECK(test::read_bytes(target) == std::vector<uint8_t>{4});
 }
+
+TEST_CASE("AtomicDirectory: the set appears whole on commit; abandoned, the earlier one stays", "[util]") {
+  test::TempDir dir;
+  const auto target = dir / "set";
+  const auto entries = [&] {
+    size_t n = 0;
+    for (auto& e : std::filesystem::directory_iterator(dir.path())) (void)e, ++n;
+    return n;
+  };
+  {
+    AtomicDirectory d(target);
+    CHECK(!std::filesystem::exists(target));
+    write_file_atomic(d.path() / "a", std::vector<uint8_t>{1});
+    d.commit();  // no earlier directory: a plain rename
+  }
+  CHECK(test::read_bytes(target / "a") == std::vector<uint8_t>{1});
+  {
+    AtomicDirectory d(target / "");  // "set/" names the same directory
+    write_file_atomic(d.path() / "b", std::vector<uint8_t>{2});
+    // destroyed without commit: a failure half-way
+  }
+  CHECK(std::filesystem::exists(target / "a"));
+  CHECK(!std::filesystem::exists(target / "b"));
+  CHECK(entries() == 1);
+  {
+    AtomicDirectory d(target);
+    write_file_atomic(d.path() / "b", std::vector<uint8_t>{2});
+    d.commit();  // replaces the earlier directory as a whole
+  }
+  CHECK(!std::filesystem::exists(target / "a"));
+  CHECK(test::read_bytes(target / "b") == std::vector<uint8_t>{2});
+  CHECK(entries() == 1);
+  // A killed writer's temporary directory (a PID that no longer runs) is removed by the next writer.
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  waitpid(child, nullptr, 0);
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  std::string h;
+  for (const char* c = host; *c && h.size() < 32; ++c) h += std::isalnum((unsigned char)*c) || *c == '.' ? *c : '_';
+  const auto stale = dir / (".set.tmp-" + h + "-" + std::to_string(child) + "-abcdef");
+  std::filesystem::create_directories(stale / "sub");
+  {
+    AtomicDirectory d(target);
+    CHECK(!std::filesystem::exists(stale));
+  }
+  CHECK(entries() == 1);
+}

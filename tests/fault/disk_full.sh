@@ -22,8 +22,8 @@ for format in pvtc raw; do
 done
 "$pvtc" verify out.pvtc > /dev/null || fail "the earlier out.pvtc no longer verifies"
 
-# --- golden generate: the suite's one PNG is ~11 KiB, the limit 8 KiB; suite.json and manifest.json are
-# written after the images, so a failed image leaves the earlier ones of the set as they were.
+# --- golden generate: the suite's one PNG is ~11 KiB, the limit 8 KiB. The set is written into a temporary
+# directory beside it and renamed into place at the end, so a failed image leaves the earlier set whole.
 suite="$here/fault_suite.json"
 "$pvtc" golden generate --suite "$suite" -o set > /dev/null
 png=set/frame-raw-step0.png
@@ -35,6 +35,7 @@ run_status rc with_file_limit 8 "$pvtc" golden generate --suite "$suite" -o set
 grep -q "frame-raw-step0.png" err.txt || fail "golden generate: the message does not name the file: $(cat err.txt)"
 grep -q "File too large" err.txt || fail "golden generate: the message does not give the error: $(cat err.txt)"
 diff -r set earlier-set > /dev/null || fail "golden generate into a full disk changed the earlier set"
-[[ -z $(temporaries set) ]] || fail "golden generate left a temporary: $(temporaries set)"
+[[ -z $(temporaries set) && -z $(temporaries .) ]] ||
+  fail "golden generate left a temporary: $(temporaries set) $(temporaries .)"
 
 echo "full disk: encode and golden generate exit 4 naming the file, earlier files intact, no temporaries"

@@ -32,6 +32,7 @@ run_status rc faulty "$pvtc" golden generate --suite "$suite" -o out/set
 grep -q "frame-raw-step0.png: fsync failed: No space left on device" err.txt ||
   fail "golden generate: the message: $(cat err.txt)"
 diff -r out/set earlier-set > /dev/null || fail "golden generate with a failing fsync changed the earlier set"
-[[ -z $(temporaries out/set) ]] || fail "golden generate left a temporary: $(temporaries out/set)"
+[[ -z $(temporaries out/set) && -z $(temporaries out) ]] ||
+  fail "golden generate left a temporary: $(temporaries out/set) $(temporaries out)"
 
 echo "failing fsync: encode and golden generate exit 4 naming the file, earlier files intact, no temporaries"

@@ -39,17 +39,20 @@ cmp -s out.pvtc earlier.pvtc || fail "an encode killed in a write changed the ea
 [[ -z $(temporaries .) ]] || fail "the next encode left the stale temporaries: $(temporaries .)"
 "$pvtc" verify out.pvtc > /dev/null || fail "the next encode's out.pvtc does not verify"
 
-# --- golden generate, killed inside the PNG's write (its image is ~11 KiB, the limit 8 KiB).
+# --- golden generate, killed inside the PNG's write (its image is ~11 KiB, the limit 8 KiB). The set is
+# written into a temporary directory beside it (".set.tmp-HOST-PID-XXXXXX") and renamed into place at the end
+# (util/atomic_file.h AtomicDirectory): the earlier set is untouched, the killed writer's directory is left.
 suite="$here/fault_suite.json"
 "$pvtc" golden generate --suite "$suite" -o set > /dev/null
 echo "an earlier image" > set/frame-raw-step0.png
 cp -r set earlier-set
 run_status rc dies_at_file_limit 8 "$pvtc" golden generate --suite "$suite" -o set
 [[ $rc == 153 ]] || fail "golden generate at the file-size limit exited $rc, expected 153 (SIGXFSZ)"
-diff -r -x '.*.tmp-*' set earlier-set > /dev/null || fail "a killed golden generate changed the earlier set"
-[[ $(temporaries set) == .frame-raw-step0.png.tmp-* ]] || fail "expected the PNG's temporary, found: $(temporaries set)"
+diff -r set earlier-set > /dev/null || fail "a killed golden generate changed the earlier set"
+[[ $(temporaries .) == .set.tmp-* ]] || fail "expected the set's temporary directory, found: $(temporaries .)"
+[[ -n $(find "$(temporaries .)" -name 'frame-raw-step0.png*') ]] || fail "the killed set's temporary lacks its image"
 "$pvtc" golden generate --suite "$suite" -o set > /dev/null
-[[ -z $(temporaries set) ]] || fail "the next golden generate left the stale temporary: $(temporaries set)"
+[[ -z $(temporaries .) ]] || fail "the next golden generate left the stale temporary: $(temporaries .)"
 "$pvtc" golden check set > /dev/null || fail "the regenerated set does not check"
 
 echo "killed writers: earlier files intact, the stale temporary removed by the next run"
