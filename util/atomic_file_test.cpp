@@ -90,7 +90,7 @@ TEST_CASE("AtomicFile removes a killed writer's temporary of the same target, no
   CHECK(test::read_bytes(target) == std::vector<uint8_t>{4});
 }
 
-TEST_CASE("AtomicDirectory: the set appears whole on commit; abandoned, the earlier one stays", "[util]") {
+TEST_CASE("AtomicDirectory: the set appears whole on commit, an abandoned one leaves the earlier set", "[util]") {
   test::TempDir dir;
   const auto target = dir / "set";
   const auto entries = [&] {

@@ -39,6 +39,31 @@ assert len(f) == len(v) - 1 and all(x.get('type') == 'decode' for x in f)
 assert json.load(open('out.txt'))['passed'] is False
 " || fail "profile ideal must fail the compressed frame cases at decode"
 
+# the failing run's report: summary matrix first, failing cases with the worst pixel, its trace and a
+# `pvtc block` command that opens the block in the case's container written beside the report
+py "
+import json
+d = json.load(open('bad/result.json'))
+h = open('bad/report.html').read()
+assert h.index('class=\"matrix\"') < h.index('Failing cases') < h.index('All cases'), 'order'
+c = next(c for c in d['cases'] if c['name'] == 'frame-pvtc')
+assert c['frame']['format'] == 'pvtc' and c['frame']['reference_profile'] == 'ideal'
+s = next(s for s in c['steps'] if s['differing_pixels'])
+g = s['diagnosis']
+assert g['samples'] and g['blocks'] and g['block_command'].startswith('pvtc block bad/cases/frame-pvtc.pvtc ')
+assert 'Worst pixel (%d, %d)' % tuple(g['pixel']) in h and g['block_command'] in h
+open('block_args', 'w').write(' '.join(g['block_command'].split()[2:]))
+" || fail "the failing run's report lacks the matrix or a diagnosis"
+read -r -a block_args < block_args
+run 0 block "${block_args[@]}"
+grep -q "decoding with this profile" out.txt || fail "the report's pvtc block command does not open the block"
+run 0 report rep/result.json bad/result.json -o both
+py "
+h = open('both/report.html').read()
+assert h.count('<th>llvmpipe<br>') == 1 and h.count('<th>llvmpipe, decode ideal<br>') == 1, 'two columns'
+assert 'frame-pvtc <small>on llvmpipe, decode ideal</small>' in h
+" || fail "pvtc report does not combine the two runs"
+
 # golden: the reference's frames stored, then checked; a changed image is found
 run 0 golden generate --filter 'frame-*pvtc' -o gold
 [[ -s gold/manifest.json && -s gold/suite.json && -s gold/frame-pvtc-step0.png ]] || fail "golden generate wrote no set"

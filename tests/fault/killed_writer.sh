@@ -50,7 +50,7 @@ run_status rc dies_at_file_limit 8 "$pvtc" golden generate --suite "$suite" -o s
 [[ $rc == 153 ]] || fail "golden generate at the file-size limit exited $rc, expected 153 (SIGXFSZ)"
 diff -r set earlier-set > /dev/null || fail "a killed golden generate changed the earlier set"
 [[ $(temporaries .) == .set.tmp-* ]] || fail "expected the set's temporary directory, found: $(temporaries .)"
-[[ -n $(find "$(temporaries .)" -name 'frame-raw-step0.png*') ]] || fail "the killed set's temporary lacks its image"
+[[ -n $(find "$(temporaries .)" -name '*frame-raw-step0.png*') ]] || fail "the killed set's temporary lacks its image"
 "$pvtc" golden generate --suite "$suite" -o set > /dev/null
 [[ -z $(temporaries .) ]] || fail "the next golden generate left the stale temporary: $(temporaries .)"
 "$pvtc" golden check set > /dev/null || fail "the regenerated set does not check"
