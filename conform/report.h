@@ -33,7 +33,7 @@ void write_reports(const std::filesystem::path& dir, const SuiteResult& r);
 SuiteResult read_result(const std::filesystem::path& result_json);
 
 // The rows of the summary matrix: "raw", "pvtc", "epvtc", "epvtc-thesis" (E-PVTC with the thesis CCC) or
-// "probe"; and the parameter, "DATASET XxYxZ" for frame cases, the probe's name for probe cases.
+// "probe"; and the parameter, "DATASET XxYxZ" for frame cases, "stage probes" for every probe case (one row).
 std::string matrix_format(const CaseResult& c);
 std::string matrix_parameter(const CaseResult& c);
 // The column of a run: the driver's short name ("llvmpipe"), with the reference profile when forced.

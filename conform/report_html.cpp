@@ -46,12 +46,15 @@ const char* kStyle =
     "td,th{border:1px solid #ccc;padding:3px 7px;vertical-align:top;text-align:left}th{background:#eee}"
     ".bit-exact{background:#cfc}.within-bounds{background:#ffc}.failed{background:#f9b4b4}.none{background:#f4f4f4;color:#999}"
     "table.matrix td.cell{text-align:center;min-width:9em}table.matrix a{color:inherit}"
-    "img{image-rendering:pixelated;width:144px;border:1px solid #888}"
-    ".shot{position:relative;display:inline-block;margin-right:6px}.shot img{display:block;width:240px}"
+    "img{image-rendering:pixelated;width:144px;border:1px solid #888;background:#fff}"
+    ".diag{display:flex;gap:1em;align-items:flex-start}.diag>div:first-child{flex:none;white-space:nowrap}.side{flex:1}.side p{margin:0 0 0.5em}"
+    ".shot{position:relative;display:inline-block;margin-right:6px}.shot img{display:block;width:200px}"
     ".mark{position:absolute;outline:2px solid #f0f;box-sizing:border-box}"
-    ".case{border:2px solid #d66;border-radius:4px;padding:0.3em 1em;margin:1em 0}"
+    ".case{border:2px solid #d66;border-radius:4px;padding:0 1em 0.5em;margin:0.8em 0}.case h3{margin:0.5em 0 0}"
+    ".case p{margin:0.3em 0}.chip{font-size:80%;padding:1px 6px;border-radius:3px;font-weight:normal}h4{margin:0.6em 0 0.2em}"
+    "ul.stages{columns:2;margin:0.2em 0;font-size:90%}h1{margin:0.2em 0}"
     "table.trace td{font-family:monospace;font-size:12px;padding:1px 6px}table.trace tr.hit td{background:#fde2e2}"
-    "code{background:#f2f2f2;padding:2px 5px;border-radius:3px}small{color:#555}h2{margin-top:1.2em}";
+    "code{background:#f2f2f2;padding:2px 5px;border-radius:3px;white-space:nowrap;font-size:90%}small{color:#555}h2{margin:0.8em 0 0.3em}ul{margin:0.3em 0}";
 
 // One image with the worst pixel outlined.
 void marked_image(std::ostringstream& o, const compare::Image& img, const WorstPixel& p, const char* caption) {
@@ -62,19 +65,19 @@ void marked_image(std::ostringstream& o, const compare::Image& img, const WorstP
     << style << "\"></span><small>" << caption << "</small></div>";
 }
 
-void diagnosis_html(std::ostringstream& o, const StepResult& s) {
+void diagnosis_html(std::ostringstream& o, const StepResult& s, bool open) {
   const PixelDiagnosis& d = *s.diagnosis;
   static const char* kChannel[] = {"R", "G", "B", "A"};
-  o << "<p><b>Worst pixel (" << d.pixel.x << ", " << d.pixel.y << ")</b> <small>(row 0 at the top)</small>, channel "
-    << kChannel[d.pixel.channel & 3] << ": reference " << rgba(d.reference) << ", driver " << rgba(d.driver)
-    << ", difference <b>" << d.pixel.difference << " LSB</b>.</p>\n";
+  o << "<div class=\"diag\"><div>";
   if (!s.reference.empty()) {
-    o << "<div>";
     marked_image(o, s.reference, d.pixel, "reference");
     marked_image(o, s.driver, d.pixel, "driver");
     marked_image(o, s.difference, d.pixel, "difference");
-    o << "</div>\n";
   }
+  o << "</div><div class=\"side\">";
+  o << "<p><b>Worst pixel (" << d.pixel.x << ", " << d.pixel.y << ")</b> <small>(row 0 at the top)</small>, channel "
+    << kChannel[d.pixel.channel & 3] << ": reference " << rgba(d.reference) << ", driver " << rgba(d.driver)
+    << ", difference <b>" << d.pixel.difference << " LSB</b>.</p>\n";
   if (!d.blocks.empty()) {
     o << "<p>Blocks the pixel's samples read, by their share of the error: ";
     for (size_t i = 0; i < std::min<size_t>(d.blocks.size(), 4); ++i)
@@ -83,47 +86,52 @@ void diagnosis_html(std::ostringstream& o, const StepResult& s) {
         << compare::format_number(d.blocks[i].weight, 2) << ")</small>";
     if (d.blocks.size() > 4) o << " and " << d.blocks.size() - 4 << " more";
     o << ".";
-    if (!d.block_command.empty()) o << "<br>Open it: <code>" << esc(d.block_command) << "</code>";
+    if (!d.block_command.empty()) o << "</p><p>Open it: <code>" << esc(d.block_command) << "</code>";
     o << "</p>\n";
   }
-  o << "<details open><summary>Trace of the reference pixel: " << d.samples.size()
+  o << "</div></div>\n";
+  o << "<details" << (open ? " open" : "") << "><summary>Trace of the reference pixel: " << d.samples.size()
     << " samples back to front; final " << rgba(d.final_colour) << ", from the original voxels "
     << rgba(d.original_colour) << "</summary>\n<table class=\"trace\"><tr><th>slice</th><th>v (x, y, z)</th>"
        "<th>block</th><th>value</th><th>original</th><th>TF RGBA</th><th>dst RGBA</th><th>contribution</th></tr>\n";
   for (const DiagnosisSample& r : d.samples) {
     const bool hit = r.contribution != std::array<int32_t, 4>{};
+    const bool named = !d.blocks.empty() && r.block.bx == d.blocks[0].block.bx && r.block.by == d.blocks[0].block.by &&
+                       r.block.z == d.blocks[0].block.z;
     char v[64], val[32], ov[32];
     std::snprintf(v, sizeof v, "%.4f %.4f %.4f", r.v[0], r.v[1], r.v[2]);
     std::snprintf(val, sizeof val, "%.2f", r.value);
     std::snprintf(ov, sizeof ov, "%.2f", r.original_value);
     o << "<tr" << (hit ? " class=\"hit\"" : "") << "><td>" << r.slice << "</td><td>" << v << "</td><td>"
-      << block_text(r.block) << "</td><td>" << val << "</td><td>" << ov << "</td><td>" << rgba(r.tf) << "</td><td>"
+      << (named ? "<b>" : "") << block_text(r.block) << (named ? "</b>" : "") << "</td><td>" << val << "</td><td>" << ov << "</td><td>" << rgba(r.tf) << "</td><td>"
       << rgba(r.dst) << "</td><td>" << signed_rgba(r.contribution) << "</td></tr>\n";
   }
   o << "</table><small>value, original: what the transfer function is looked up at (0..255), from the rendered "
        "texels and from the original voxels; contribution: the final colour minus the final colour with this sample "
-       "alone original.</small></details>\n";
+       "alone original; bold: the first block named above.</small></details>\n";
 }
 
 void failing_case_html(std::ostringstream& o, const SuiteResult& r, size_t run, const CaseResult& c, bool many) {
   o << "<div class=\"case\" id=\"" << anchor(run, c.name) << "\"><h3>" << esc(c.name)
-    << (many ? " <small>on " + esc(matrix_column(r)) + "</small>" : "") << "</h3>\n<p class=\"" << to_string(c.verdict)
-    << "\">" << to_string(c.verdict) << " at <b>" << esc(stage_name(c.first_stage)) << "</b>: " << esc(c.message)
-    << "</p>\n";
+    << (many ? " <small>on " + esc(matrix_column(r)) + "</small>" : "") << " <span class=\"chip " << to_string(c.verdict)
+    << "\">" << to_string(c.verdict) << " at " << esc(stage_name(c.first_stage)) << "</span></h3>\n<p><small>"
+    << esc(c.message) << "</small></p>\n";
   if (!c.stages.empty()) {
-    o << "<ul>";
+    o << "<ul class=\"stages\">";
     for (const StageCheck& s : c.stages)
       o << "<li>" << esc(stage_name(s.stage)) << " (probe " << esc(s.probe) << "): "
         << (s.exact ? "matches" : s.within_bounds ? "<b>differs, within bounds</b>" : "<b>differs</b>") << " <small>"
         << esc(s.detail) << "</small></li>";
     o << "</ul>\n";
   }
+  bool first = true;
   for (const StepResult& s : c.steps) {
     if (!s.differing_pixels) continue;
     o << "<h4>Step " << s.step << ": " << s.differing_pixels << " differing pixels, max "
       << compare::format_number(s.metrics.max.error) << " LSB, RMSE " << compare::format_number(s.metrics.rmse)
       << ", PSNR " << compare::format_number(s.metrics.psnr) << " dB</h4>\n";
-    if (s.diagnosis) diagnosis_html(o, s);
+    if (s.diagnosis) diagnosis_html(o, s, first);
+    first = false;
   }
   o << "</div>\n";
 }
@@ -200,7 +208,7 @@ std::string matrix_format(const CaseResult& c) {
 }
 
 std::string matrix_parameter(const CaseResult& c) {
-  if (c.kind == Case::Kind::Probe) return c.probe ? c.probe->name : c.name;
+  if (c.kind == Case::Kind::Probe) return "stage probes";  // one row: the cell's title names them
   if (!c.frame) return c.name;
   return c.frame->dataset + " " + c.frame->size.to_string();
 }
@@ -234,10 +242,11 @@ std::string to_html(std::span<const SuiteResult> runs) {
   o << "<p>" << total << " cases in " << runs.size() << " run" << (many ? "s" : "") << ": " << total - failed - bounded
     << " bit-exact, " << bounded << " within bounds, <b>" << failed << " failed</b>.</p>\n<ul>";
   for (const SuiteResult& r : runs)
-    o << "<li><b>" << esc(matrix_column(r)) << "</b>: " << esc(r.driver) << "; reference: driver model <b>"
-      << esc(r.reference_model) << "</b>" << (r.reference_profile.empty() ? "" : ", decode profile " + esc(r.reference_profile) + " forced")
-      << " <small>(" << esc(r.identification) << ")</small>; " << r.count(CaseVerdict::Failed) << " of "
-      << r.cases.size() << " failed, " << compare::format_number(r.seconds, 3) << " s</li>";
+    o << "<li title=\"" << esc(r.identification) << "\"><b>" << esc(matrix_column(r)) << "</b>: " << esc(r.driver)
+      << "; reference: driver model <b>" << esc(r.reference_model) << "</b>"
+      << (r.reference_profile.empty() ? "" : ", decode profile <b>" + esc(r.reference_profile) + "</b> forced") << "; "
+      << r.count(CaseVerdict::Failed) << " of " << r.cases.size() << " failed, "
+      << compare::format_number(r.seconds, 3) << " s</li>";
   o << "</ul>\n<h2>Summary</h2>\n";
   matrix_html(o, runs);
   if (runs.size() == 1 && !runs[0].description.empty()) o << "<p><small>" << esc(runs[0].description) << "</small></p>\n";

@@ -83,7 +83,7 @@ TEST_CASE("report: the summary matrix first, then the failing cases with the wor
   CHECK(html.find("<td class=\"cell bit-exact\"", matrix) < failing);
   // The failing case's section: worst pixel, trace row, block and command.
   CHECK(html.find("Worst pixel (2, 1)", failing) < all);
-  CHECK(html.find("<td>3,2,5</td>", failing) < all);
+  CHECK(html.find("<td><b>3,2,5</b></td>", failing) < all);  // the trace row of the block named first
   CHECK(html.find("pvtc block rep/cases/frame-pvtc.pvtc --group 0 --block 3,2,5 --profile ideal", failing) < all);
   // In the table of every case, the failed one comes first.
   CHECK(html.find(">frame-pvtc<", all) < html.find(">frame-raw<", all));
