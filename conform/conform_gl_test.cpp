@@ -71,6 +71,14 @@ TEST_CASE("conformance under the identified model: bit-exact, and failing at dec
     REQUIRE(!c.stages.empty());
     CHECK(!c.stages[0].exact);
     for (size_t i = 1; i < c.stages.size(); ++i) CHECK(c.stages[i].exact);  // only the decode stage differs
+    for (const StepResult& st : c.steps) {  // each differing step is diagnosed at its worst pixel
+      CHECK(bool(st.diagnosis) == (st.differing_pixels > 0));
+      if (!st.diagnosis) continue;
+      CHECK(st.diagnosis->pixel.difference == int(st.metrics.max.error));
+      CHECK(!st.diagnosis->samples.empty());
+      CHECK(!st.diagnosis->blocks.empty());
+      CHECK(st.diagnosis->block_command.empty());  // no RunOptions::case_files, no container to open
+    }
   }
 
   // A case that asks only for bounds passes: ideal and llvmpipe differ by at most 1 LSB per texel, inside the
