@@ -48,7 +48,8 @@ PixelDiagnosis diagnose(const reference::Scene& scene, const reference::FrameVol
     d.driver[size_t(c)] = int(drv.at(int(worst->x), int(worst->y), c));
   }
   // The trace's row 0 is the bottom one (GL's), the image's the top one.
-  const reference::PixelTrace t = reference::trace_pixel(scene, volume, worst->x, scene.height - 1 - worst->y, original);
+  const reference::PixelTrace t =
+      reference::trace_pixel(scene, volume, worst->x, scene.height - 1 - worst->y, original);
   d.final_colour = t.final_colour;
   d.original_colour = t.original_colour;
   std::map<std::tuple<uint32_t, uint32_t, uint32_t>, DiagnosisBlock> blocks;

@@ -35,11 +35,11 @@ std::optional<WorstPixel> worst_pixel(const compare::ConstImageView& reference, 
 // One row of the trace table: one sample of the pixel's ray, back to front (reference::TraceSample).
 struct DiagnosisSample {
   uint32_t slice = 0;
-  std::array<float, 3> v{};        // normalised volume coordinate
-  BlockRef block;                  // the block of the sample's largest-weight tap
-  float value = 0;                 // what the TF is looked up at, 0..255
-  float original_value = 0;        // the same sample from the original 8-bit voxels (raw model), 0..255
-  std::array<uint8_t, 4> tf{}, dst{};  // TF entry; destination after blending this sample
+  std::array<float, 3> v{};               // normalised volume coordinate
+  BlockRef block;                         // the block of the sample's largest-weight tap
+  float value = 0;                        // what the TF is looked up at, 0..255
+  float original_value = 0;               // the same sample from the original 8-bit voxels (raw model), 0..255
+  std::array<uint8_t, 4> tf{}, dst{};     // TF entry; destination after blending this sample
   std::array<int32_t, 4> contribution{};  // final colour minus the final colour with this sample original
 };
 
@@ -53,10 +53,10 @@ struct DiagnosisBlock {
 
 struct PixelDiagnosis {
   WorstPixel pixel;
-  std::array<int, 4> reference{}, driver{};  // the pixel's RGBA in both images
-  std::vector<DiagnosisSample> samples;       // back to front
+  std::array<int, 4> reference{}, driver{};                  // the pixel's RGBA in both images
+  std::vector<DiagnosisSample> samples;                      // back to front
   std::array<uint8_t, 4> final_colour{}, original_colour{};  // the reference's pixel; all samples original
-  std::vector<DiagnosisBlock> blocks;          // largest weight first (then most samples, then block order)
+  std::vector<DiagnosisBlock> blocks;  // largest weight first (then most samples, then block order)
   // PVTC / E-PVTC with the case's container written (RunOptions::case_files): the file, and
   // `pvtc block FILE --group G --block BX,BY,Z --profile P` for blocks[0]. Empty otherwise.
   std::string container, block_command;

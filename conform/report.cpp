@@ -65,7 +65,8 @@ json frame_json(const FrameCase& c) {
           {"format", std::string(to_string(c.format))},
           {"quality", std::string(to_string(c.quality))},
           {"encode_profile", std::string(to_string(c.encode_profile))},
-          {"reference_profile", c.reference_profile ? json(std::string(to_string(*c.reference_profile))) : json(nullptr)},
+          {"reference_profile",
+           c.reference_profile ? json(std::string(to_string(*c.reference_profile))) : json(nullptr)},
           {"ccc", std::string(to_string(c.ccc))},
           {"rotate", c.rotate},
           {"scale", c.scale},
@@ -140,7 +141,8 @@ std::string png_data_uri(const compare::ConstImageView& image) {
 
 std::string image_file(const std::string& case_name, uint32_t step, std::string_view kind) {
   std::string safe;
-  for (char c : case_name) safe += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
+  for (char c : case_name)
+    safe += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
   return "images/" + safe + "-step" + std::to_string(step) + "-" + std::string(kind) + ".png";
 }
 

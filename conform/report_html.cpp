@@ -44,25 +44,30 @@ std::string block_text(const BlockRef& b) {
 const char* kStyle =
     "body{font-family:sans-serif;margin:1.5em;color:#222}table{border-collapse:collapse;margin:0.5em 0}"
     "td,th{border:1px solid #ccc;padding:3px 7px;vertical-align:top;text-align:left}th{background:#eee}"
-    ".bit-exact{background:#cfc}.within-bounds{background:#ffc}.failed{background:#f9b4b4}.none{background:#f4f4f4;color:#999}"
+    ".bit-exact{background:#cfc}.within-bounds{background:#ffc}.failed{background:#f9b4b4}.none{background:#f4f4f4;"
+    "color:#999}"
     "table.matrix td.cell{text-align:center;min-width:9em}table.matrix a{color:inherit}"
     "img{image-rendering:pixelated;width:144px;border:1px solid #888;background:#fff}"
-    ".diag{display:flex;gap:1em;align-items:flex-start}.diag>div:first-child{flex:none;white-space:nowrap}.side{flex:1}.side p{margin:0 0 0.5em}"
+    ".diag{display:flex;gap:1em;align-items:flex-start}.diag>div:first-child{flex:none;white-space:nowrap}.side{flex:1}"
+    ".side p{margin:0 0 0.5em}"
     ".shot{position:relative;display:inline-block;margin-right:6px}.shot img{display:block;width:200px}"
     ".mark{position:absolute;outline:2px solid #f0f;box-sizing:border-box}"
     ".case{border:2px solid #d66;border-radius:4px;padding:0 1em 0.5em;margin:0.8em 0}.case h3{margin:0.5em 0 0}"
-    ".case p{margin:0.3em 0}.chip{font-size:80%;padding:1px 6px;border-radius:3px;font-weight:normal}h4{margin:0.6em 0 0.2em}"
+    ".case p{margin:0.3em 0}.chip{font-size:80%;padding:1px 6px;border-radius:3px;font-weight:normal}h4{margin:0.6em 0 "
+    "0.2em}"
     "ul.stages{columns:2;margin:0.2em 0;font-size:90%}h1{margin:0.2em 0}"
     "table.trace td{font-family:monospace;font-size:12px;padding:1px 6px}table.trace tr.hit td{background:#fde2e2}"
-    "code{background:#f2f2f2;padding:2px 5px;border-radius:3px;white-space:nowrap;font-size:90%}small{color:#555}h2{margin:0.8em 0 0.3em}ul{margin:0.3em 0}";
+    "code{background:#f2f2f2;padding:2px "
+    "5px;border-radius:3px;white-space:nowrap;font-size:90%}small{color:#555}h2{margin:0.8em 0 0.3em}ul{margin:0.3em "
+    "0}";
 
 // One image with the worst pixel outlined.
 void marked_image(std::ostringstream& o, const compare::Image& img, const WorstPixel& p, const char* caption) {
   const double w = 100.0 / img.width(), h = 100.0 / img.height();
   char style[160];
   std::snprintf(style, sizeof style, "left:%.3f%%;top:%.3f%%;width:%.3f%%;height:%.3f%%", p.x * w, p.y * h, w, h);
-  o << "<div class=\"shot\"><img alt=\"" << caption << "\" src=\"" << png_data_uri(img) << "\"><span class=\"mark\" style=\""
-    << style << "\"></span><small>" << caption << "</small></div>";
+  o << "<div class=\"shot\"><img alt=\"" << caption << "\" src=\"" << png_data_uri(img)
+    << "\"><span class=\"mark\" style=\"" << style << "\"></span><small>" << caption << "</small></div>";
 }
 
 void diagnosis_html(std::ostringstream& o, const StepResult& s, bool open) {
@@ -90,9 +95,15 @@ void diagnosis_html(std::ostringstream& o, const StepResult& s, bool open) {
     o << "</p>\n";
   }
   o << "</div></div>\n";
+  if (d.final_colour[0] != d.reference[0] || d.final_colour[1] != d.reference[1] ||
+      d.final_colour[2] != d.reference[2] || d.final_colour[3] != d.reference[3])
+    o << "<p><small>The trace follows llvmpipe's arithmetic (reference/trace.h); this run's reference model "
+         "rendered the pixel as "
+      << rgba(d.reference) << ", the trace as " << rgba(d.final_colour) << ".</small></p>\n";
   o << "<details" << (open ? " open" : "") << "><summary>Trace of the reference pixel: " << d.samples.size()
     << " samples back to front; final " << rgba(d.final_colour) << ", from the original voxels "
-    << rgba(d.original_colour) << "</summary>\n<table class=\"trace\"><tr><th>slice</th><th>v (x, y, z)</th>"
+    << rgba(d.original_colour)
+    << "</summary>\n<table class=\"trace\"><tr><th>slice</th><th>v (x, y, z)</th>"
        "<th>block</th><th>value</th><th>original</th><th>TF RGBA</th><th>dst RGBA</th><th>contribution</th></tr>\n";
   for (const DiagnosisSample& r : d.samples) {
     const bool hit = r.contribution != std::array<int32_t, 4>{};
@@ -103,8 +114,9 @@ void diagnosis_html(std::ostringstream& o, const StepResult& s, bool open) {
     std::snprintf(val, sizeof val, "%.2f", r.value);
     std::snprintf(ov, sizeof ov, "%.2f", r.original_value);
     o << "<tr" << (hit ? " class=\"hit\"" : "") << "><td>" << r.slice << "</td><td>" << v << "</td><td>"
-      << (named ? "<b>" : "") << block_text(r.block) << (named ? "</b>" : "") << "</td><td>" << val << "</td><td>" << ov << "</td><td>" << rgba(r.tf) << "</td><td>"
-      << rgba(r.dst) << "</td><td>" << signed_rgba(r.contribution) << "</td></tr>\n";
+      << (named ? "<b>" : "") << block_text(r.block) << (named ? "</b>" : "") << "</td><td>" << val << "</td><td>" << ov
+      << "</td><td>" << rgba(r.tf) << "</td><td>" << rgba(r.dst) << "</td><td>" << signed_rgba(r.contribution)
+      << "</td></tr>\n";
   }
   o << "</table><small>value, original: what the transfer function is looked up at (0..255), from the rendered "
        "texels and from the original voxels; contribution: the final colour minus the final colour with this sample "
@@ -113,15 +125,17 @@ void diagnosis_html(std::ostringstream& o, const StepResult& s, bool open) {
 
 void failing_case_html(std::ostringstream& o, const SuiteResult& r, size_t run, const CaseResult& c, bool many) {
   o << "<div class=\"case\" id=\"" << anchor(run, c.name) << "\"><h3>" << esc(c.name)
-    << (many ? " <small>on " + esc(matrix_column(r)) + "</small>" : "") << " <span class=\"chip " << to_string(c.verdict)
-    << "\">" << to_string(c.verdict) << " at " << esc(stage_name(c.first_stage)) << "</span></h3>\n<p><small>"
-    << esc(c.message) << "</small></p>\n";
+    << (many ? " <small>on " + esc(matrix_column(r)) + "</small>" : "") << " <span class=\"chip "
+    << to_string(c.verdict) << "\">" << to_string(c.verdict) << " at " << esc(stage_name(c.first_stage))
+    << "</span></h3>\n<p><small>" << esc(c.message) << "</small></p>\n";
   if (!c.stages.empty()) {
     o << "<ul class=\"stages\">";
     for (const StageCheck& s : c.stages)
       o << "<li>" << esc(stage_name(s.stage)) << " (probe " << esc(s.probe) << "): "
-        << (s.exact ? "matches" : s.within_bounds ? "<b>differs, within bounds</b>" : "<b>differs</b>") << " <small>"
-        << esc(s.detail) << "</small></li>";
+        << (s.exact           ? "matches"
+            : s.within_bounds ? "<b>differs, within bounds</b>"
+                              : "<b>differs</b>")
+        << " <small>" << esc(s.detail) << "</small></li>";
     o << "</ul>\n";
   }
   bool first = true;
@@ -156,7 +170,8 @@ void matrix_html(std::ostringstream& o, std::span<const SuiteResult> runs) {
       if (f == kOrder[i]) return int(i);
     return f == "probe" ? 5 : 4;
   };
-  std::stable_sort(rows.begin(), rows.end(), [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
+  std::stable_sort(rows.begin(), rows.end(),
+                   [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
   o << "<table class=\"matrix\"><tr><th>format</th><th>parameter</th>";
   for (const SuiteResult& r : runs)
     o << "<th>" << esc(matrix_column(r)) << "<br><small>reference " << esc(r.reference_model) << "</small></th>";
@@ -245,11 +260,12 @@ std::string to_html(std::span<const SuiteResult> runs) {
     o << "<li title=\"" << esc(r.identification) << "\"><b>" << esc(matrix_column(r)) << "</b>: " << esc(r.driver)
       << "; reference: driver model <b>" << esc(r.reference_model) << "</b>"
       << (r.reference_profile.empty() ? "" : ", decode profile <b>" + esc(r.reference_profile) + "</b> forced") << "; "
-      << r.count(CaseVerdict::Failed) << " of " << r.cases.size() << " failed, "
-      << compare::format_number(r.seconds, 3) << " s</li>";
+      << r.count(CaseVerdict::Failed) << " of " << r.cases.size() << " failed, " << compare::format_number(r.seconds, 3)
+      << " s</li>";
   o << "</ul>\n<h2>Summary</h2>\n";
   matrix_html(o, runs);
-  if (runs.size() == 1 && !runs[0].description.empty()) o << "<p><small>" << esc(runs[0].description) << "</small></p>\n";
+  if (runs.size() == 1 && !runs[0].description.empty())
+    o << "<p><small>" << esc(runs[0].description) << "</small></p>\n";
 
   if (failed) {
     o << "<h2>Failing cases</h2>\n";
@@ -263,8 +279,9 @@ std::string to_html(std::span<const SuiteResult> runs) {
   std::vector<std::pair<size_t, const CaseResult*>> order;
   for (size_t k = 0; k < runs.size(); ++k)
     for (const CaseResult& c : runs[k].cases) order.push_back({k, &c});
-  std::stable_sort(order.begin(), order.end(),
-                   [](const auto& a, const auto& b) { return severity(a.second->verdict) > severity(b.second->verdict); });
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
+    return severity(a.second->verdict) > severity(b.second->verdict);
+  });
   for (const auto& [k, cp] : order) {
     const CaseResult& c = *cp;
     const std::string v(to_string(c.verdict));
@@ -284,8 +301,8 @@ std::string to_html(std::span<const SuiteResult> runs) {
       if (i < c.steps.size()) {
         const StepResult& s = c.steps[i];
         o << "<br>step " << s.step << ": max " << compare::format_number(s.metrics.max.error) << " LSB, RMSE "
-          << compare::format_number(s.metrics.rmse) << ", PSNR " << compare::format_number(s.metrics.psnr)
-          << " dB, " << s.differing_pixels << " differing pixels";
+          << compare::format_number(s.metrics.rmse) << ", PSNR " << compare::format_number(s.metrics.psnr) << " dB, "
+          << s.differing_pixels << " differing pixels";
         if (s.diagnosis)
           o << "; worst pixel (" << s.diagnosis->pixel.x << ", " << s.diagnosis->pixel.y << ")"
             << (s.diagnosis->blocks.empty() ? "" : ", block " + block_text(s.diagnosis->blocks[0].block));

@@ -1,5 +1,6 @@
 // read_result(): a result.json back as a SuiteResult, for `pvtc report` (several runs on one page).
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -16,7 +17,9 @@ using json = nlohmann::json;
 double num(const json& j, const char* k, double fallback = 0) {
   return j.contains(k) && j[k].is_number() ? j[k].get<double>() : fallback;
 }
-std::string str(const json& j, const char* k) { return j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : ""; }
+std::string str(const json& j, const char* k) {
+  return j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : "";
+}
 
 BlockRef block_of(const json& j) {
   const auto v = j.get<std::array<uint32_t, 4>>();
@@ -109,8 +112,9 @@ SuiteResult read_result(const std::filesystem::path& path) {
       c.description = str(jc, "description");
       c.kind = str(jc, "kind") == "probe" ? Case::Kind::Probe : Case::Kind::Frame;
       const std::string v = jc.at("verdict").get<std::string>();
-      c.verdict = v == "bit-exact" ? CaseVerdict::BitExact : v == "within-bounds" ? CaseVerdict::WithinBounds
-                                                                                   : CaseVerdict::Failed;
+      c.verdict = v == "bit-exact"       ? CaseVerdict::BitExact
+                  : v == "within-bounds" ? CaseVerdict::WithinBounds
+                                         : CaseVerdict::Failed;
       c.first_stage = stage_of(jc.at("first_stage"));
       c.message = str(jc, "message");
       c.seconds = num(jc, "seconds");

@@ -46,7 +46,8 @@ SuiteResult sample_run(const std::string& driver, bool fail) {
     d.pixel = {2, 1, 0, 2};
     d.reference = {10, 10, 10, 10};
     d.driver = {12, 12, 12, 12};
-    d.samples.push_back({7, {0.5f, 0.25f, 0.75f}, {0, 3, 2, 5}, 100.5f, 99.0f, {1, 2, 3, 4}, {5, 6, 7, 8}, {2, 0, 0, 0}});
+    d.samples.push_back(
+        {7, {0.5f, 0.25f, 0.75f}, {0, 3, 2, 5}, 100.5f, 99.0f, {1, 2, 3, 4}, {5, 6, 7, 8}, {2, 0, 0, 0}});
     d.blocks.push_back({{0, 3, 2, 5}, 1, 2.0});
     set_container(d, "rep/cases/frame-pvtc.pvtc", DecodeProfile::Ideal);
     s.diagnosis = d;

@@ -73,6 +73,12 @@ cp gold/frame-pvtc-step1.png gold/frame-pvtc-step0.png
 run 2 golden check gold
 grep -q "DIFFERS frame-pvtc-step0.png" out.txt || fail "golden check misses a changed image"
 run 64 golden generate --filter 'no-such*' -o gold2
+# a directory that is not a set is not replaced; a filter that matches nothing leaves the set as it was
+mkdir notaset && echo keep > notaset/keep
+run 4 golden generate --filter 'frame-*pvtc' -o notaset
+[[ -f notaset/keep ]] || fail "golden generate replaced a directory that is not a set"
+run 64 golden generate --filter 'no-such*' -o gold
+[[ -s gold/manifest.json && -s gold/frame-pvtc-step0.png ]] || fail "a golden generate that matched nothing changed the set"
 
 # bad input
 run 64 conform --suite no-such-suite
