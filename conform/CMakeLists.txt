@@ -1,7 +1,7 @@
 # conform/: the per-block artefact debugger and the conformance suite framework (SPEC §3, §7, §9):
 # cases from data/suites/*.json, run through the reference and the GL renderer, judged and reported.
 pvtc_add_library(conform
-  SOURCES block_inspect.cpp block_map.cpp suite.cpp runner.cpp gl_driver.cpp report.cpp golden.cpp
+  SOURCES attribution.cpp block_inspect.cpp block_map.cpp suite.cpp runner.cpp gl_driver.cpp report.cpp golden.cpp
   PUBLIC_DEPS pvtc::gpu pvtc::reference pvtc::compare pvtc::codec pvtc::util
   PRIVATE_DEPS pvtc::data nlohmann_json::nlohmann_json)
 # The built-in suites: $PVTC_SUITE_DIR, else the source tree, else the installed copy (suite.cpp).

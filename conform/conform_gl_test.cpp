@@ -70,7 +70,13 @@ TEST_CASE("conformance under the identified model: bit-exact, and failing at dec
     CHECK(c.first_stage == reference::Stage::Decode);
     REQUIRE(!c.stages.empty());
     CHECK(!c.stages[0].exact);
-    for (size_t i = 1; i < c.stages.size(); ++i) CHECK(c.stages[i].exact);  // only the decode stage differs
+    // Of the driver's stages only decode differs; the frame's readout at the worst pixel then differs
+    // downstream of it (the reference filters texels it decoded otherwise), never upstream.
+    for (size_t i = 1; i < c.stages.size(); ++i) {
+      INFO(reference::to_string(c.stages[i].stage) << " (" << c.stages[i].probe << "): " << c.stages[i].detail);
+      if (c.stages[i].probe == "readout") CHECK(c.stages[i].stage > reference::Stage::Decode);
+      else CHECK(c.stages[i].exact);
+    }
   }
 
   // A case that asks only for bounds passes: ideal and llvmpipe differ by at most 1 LSB per texel, inside the

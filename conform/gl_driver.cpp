@@ -28,6 +28,23 @@ public:
     return renderer.render(texture, channel);
   }
 
+  std::vector<uint8_t> uploaded(Format format, Extent3 extent, std::span<const uint8_t> payload) override {
+    ctx_.make_current();
+    gpu::GroupTexture texture(ctx_, format, extent);
+    texture.upload(payload);
+    return texture.read_back();
+  }
+
+  std::vector<gpu::SliceReadout> readout(const reference::Scene& scene, Format format, Extent3 extent,
+                                         std::span<const uint8_t> payload, uint32_t channel, uint32_t px,
+                                         uint32_t py) override {
+    ctx_.make_current();
+    gpu::GroupTexture texture(ctx_, format, extent);
+    texture.upload(payload);
+    gpu::SliceRenderer renderer(ctx_, scene);
+    return renderer.readout(texture, channel, px, py);
+  }
+
   gpu::ProbeResult probe(const std::string& name, const gpu::ProbeOptions& opt) override {
     const gpu::ProbeInfo* p = gpu::find_probe(name);
     if (!p) {

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "codec/group_codec.h"
+#include "conform/attribution.h"
 #include "compare/error_maps.h"
 #include "data/generators/datasets.h"
 #include "reference/renderer.h"
@@ -174,6 +175,10 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
   const reference::TransferFunction tf = reference::resolve_transfer_function(c.tf);
   uint64_t differing = 0;
   double worst = 0;
+  // The first differing step, kept for the attribution below.
+  std::optional<uint32_t> first_step;
+  std::optional<reference::Scene> first_scene;
+  std::optional<reference::FrameVolume> first_volume;
   for (uint32_t t : c.render_steps) {
     p.step = t;
     const reference::Scene scene = reference::make_scene(a.extent, a.spacing, tf, p);
@@ -192,6 +197,11 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
     s.difference = compare::heat_map(s.reference, s.driver);
     differing += s.differing_pixels;
     worst = std::max(worst, s.metrics.max.error);
+    if (s.differing_pixels && !first_step) {
+      first_step = uint32_t(res.steps.size());
+      first_scene = scene;
+      first_volume = volume;
+    }
     res.steps.push_back(std::move(s));
   }
   const std::string what = std::to_string(c.render_steps.size()) + " frame(s) of " + c.dataset + " " +
@@ -206,9 +216,31 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
     return;
   }
   res.stages = check_stages(c, driver, model);
+  // The frame's own evidence: the driver's copy of the blocks, then the shader's values at the worst pixel.
+  const StepResult& fs = res.steps[*first_step];
+  const uint32_t group = group_of_step(c.format, fs.step);
+  const auto& payload = groups[group];
+  const uint32_t channel = channel_of_step(c.format, fs.step);
+  auto add = [&](const std::optional<Finding>& f, const char* probe, bool bounded_stage) {
+    if (!f) return;
+    StageCheck s;
+    s.stage = f->stage;
+    s.probe = probe;
+    s.exact = false;
+    s.within_bounds = bounded_stage;
+    s.detail = f->detail;
+    s.block = f->block;
+    res.stages.push_back(s);
+  };
+  add(check_upload(c.format, a.extent, group, payload, driver.uploaded(c.format, a.extent, payload)), "upload", false);
+  const auto [px, py] = worst_pixel_gl(fs.reference, fs.driver);
+  const auto finding = check_readout(*first_scene, *first_volume, model, c.format,
+                                     driver.readout(*first_scene, c.format, a.extent, payload, channel, px, py), px, py);
+  add(finding, "readout", finding && (finding->stage == reference::Stage::Filter ||
+                                      finding->stage == reference::Stage::Transfer));
   bool bounded = worst <= c.tolerance_lsb;
   for (const StageCheck& s : res.stages) {
-    if (!s.exact && res.first_stage == reference::Stage::None) res.first_stage = s.stage;
+    if (!s.exact && (res.first_stage == reference::Stage::None || s.stage < res.first_stage)) res.first_stage = s.stage;
     bounded = bounded && s.within_bounds;
   }
   if (res.first_stage == reference::Stage::None) res.first_stage = reference::Stage::Composite;  // every stage probe matches: their combination

@@ -15,7 +15,9 @@
 #include "compare/metrics.h"
 #include "conform/suite.h"
 #include "gpu/context.h"
+#include "conform/block_inspect.h"
 #include "gpu/probe.h"
+#include "gpu/slice_renderer.h"
 #include "reference/driver_model.h"
 #include "reference/scene.h"
 #include "reference/stage.h"
@@ -32,6 +34,14 @@ public:
   virtual std::vector<uint8_t> render(const reference::Scene& scene, Format format, Extent3 extent,
                                       std::span<const uint8_t> payload, uint32_t channel) = 0;
   virtual gpu::ProbeResult probe(const std::string& name, const gpu::ProbeOptions& opt) = 0;
+  // What the driver holds after uploading `payload` (the texture read back in the payload's layout), for
+  // the frame's own decode check; empty where the driver cannot say.
+  virtual std::vector<uint8_t> uploaded(Format format, Extent3 extent, std::span<const uint8_t> payload) = 0;
+  // The slice shader's intermediate values at pixel (px, py) (row 0 at the bottom) of the frame render()
+  // draws with the same arguments; empty where the driver cannot say.
+  virtual std::vector<gpu::SliceReadout> readout(const reference::Scene& scene, Format format, Extent3 extent,
+                                                 std::span<const uint8_t> payload, uint32_t channel, uint32_t px,
+                                                 uint32_t py) = 0;
 };
 
 // The OpenGL slice renderer and probes on an EGL context.
@@ -47,6 +57,7 @@ struct StageCheck {
   bool exact = true;   // the driver matches the reference's model of this stage
   bool within_bounds = true;  // ... or at least the stage's bounds (D3D11 decode, dEQP-style filter)
   std::string detail;  // the first mismatching case, or the probe's note
+  std::optional<BlockRef> block;  // the frame's decode check: the first block the driver holds otherwise
 };
 
 struct StepResult {

@@ -22,6 +22,11 @@ void main() {
 
 // The common part: the volume coordinate from gl_FragCoord (unfused, in the order of
 // reference::volume_coordinate), the inside test, the transfer-function lookup.
+//
+// With READOUT defined the same code runs for one pixel u_pixel of every slice at once (fragment x = the
+// slice) and writes, instead of a colour, the intermediate value u_readout names (ReadoutValue, as four
+// bytes of its bits), so a differing frame can be attributed stage by stage (readout()). PVTC_READ(k, x)
+// marks where each value is final; it is empty in the renderer's own programs.
 const char* kFragmentHead = R"(
 uniform samplerBuffer u_slices;   // RGBA32F: slice k's base point in xyz (exact floats)
 uniform sampler1D u_transfer;
@@ -31,15 +36,37 @@ uniform float u_inv255;   // fp32(1/255): an 8-bit value k as the filter returns
 flat in int v_slice;
 layout(location = 0) out vec4 o_color;
 
+#if READOUT
+uniform int u_readout;
+uniform vec2 u_pixel;
+#define SLICE int(gl_FragCoord.x)
+#define FRAG_XY u_pixel
+// Bytes as (k + 0.25) / 255, which a conversion to 8 bits returns as k whether it rounds or truncates.
+void emit(uint bits) {
+  o_color = (vec4(uvec4(bits & 255u, (bits >> 8) & 255u, (bits >> 16) & 255u, bits >> 24)) + 0.25) / 255.0;
+}
+#define PVTC_READ(k, bits) if (u_readout == k) { emit(bits); return; }
+#else
+#define SLICE v_slice
+#define FRAG_XY gl_FragCoord.xy
+#define PVTC_READ(k, bits)
+#endif
+#define F2U(x) floatBitsToUint(x)
+
 vec3 volume_coordinate() {
-  precise vec3 x = gl_FragCoord.x * u_du;
-  precise vec3 y = gl_FragCoord.y * u_dv;
-  precise vec3 s = texelFetch(u_slices, v_slice).xyz + x;
+  precise vec3 x = FRAG_XY.x * u_du;
+  precise vec3 y = FRAG_XY.y * u_dv;
+  precise vec3 s = texelFetch(u_slices, SLICE).xyz + x;
   precise vec3 v = s + y;
   return v;
 }
 
+bool outside(vec3 v) { return any(lessThan(v, vec3(0.0))) || any(greaterThan(v, vec3(1.0))); }
+// v's readouts come before the inside test (a discarded fragment leaves the readout's clear value).
+#define PVTC_READ_V(v) PVTC_READ(0, F2U(v.x)) PVTC_READ(1, F2U(v.y)) PVTC_READ(2, F2U(v.z))
+
 void shade(float value) {   // value: an 8-bit value as k * fp32(1/255) (or the float layer variant)
+  PVTC_READ(9, F2U(value))
   o_color = textureLod(u_transfer, value, 0.0);
 }
 )";
@@ -49,8 +76,11 @@ const char* kRawMain = R"(
 uniform sampler3D u_volume;
 void main() {
   precise vec3 v = volume_coordinate();
-  if (any(lessThan(v, vec3(0.0))) || any(greaterThan(v, vec3(1.0)))) discard;
-  shade(textureLod(u_volume, v, 0.0).r);
+  PVTC_READ_V(v)
+  if (outside(v)) discard;
+  vec3 tc = v;
+  PVTC_READ(3, 1u) PVTC_READ(4, F2U(tc.x)) PVTC_READ(5, F2U(tc.y)) PVTC_READ(6, F2U(tc.z))
+  shade(textureLod(u_volume, tc, 0.0).r);
 }
 )";
 
@@ -69,19 +99,24 @@ int to8(float x) { return int(round(x * 255.0)); }   // exact: x = k * fp32(1/25
 
 void main() {
   precise vec3 v = volume_coordinate();
-  if (any(lessThan(v, vec3(0.0))) || any(greaterThan(v, vec3(1.0)))) discard;
+  PVTC_READ_V(v)
+  if (outside(v)) discard;
   precise vec2 st = v.xy * u_xy_scale;
   precise float zs = v.z * u_z_scale;
+  PVTC_READ(3, 1u) PVTC_READ(4, F2U(st.x)) PVTC_READ(5, F2U(st.y)) PVTC_READ(6, F2U(zs))
   int u = int(roundEven(zs)) - 128;
   int i0 = clamp(u >> 8, 0, u_layers - 1);
   int i1 = clamp((u >> 8) + 1, 0, u_layers - 1);
   int w = u & 255;
+  PVTC_READ(7, uint(i0) | (uint(i1) << 11) | (uint(w) << 22))
   vec4 a = textureLod(u_volume, vec3(st, float(i0)), 0.0);
   vec4 b = textureLod(u_volume, vec3(st, float(i1)), 0.0);
+  PVTC_READ(8, uint(to8(a[CHANNEL])) | (uint(to8(b[CHANNEL])) << 8) | (uint(to8(a.a)) << 16) | (uint(to8(b.a)) << 24))
   float value;
   if (u_fixed_layers == 1) {
     int ca = to8(a[CHANNEL]), cb = to8(b[CHANNEL]);
     int c = ca + ((w * (cb - ca) + 128) >> 8);
+    PVTC_READ(10, uint(c))
 #if EPVTC
     int aa = to8(a.a), ab = to8(b.a);
     int k = aa + ((w * (ab - aa) + 128) >> 8);
@@ -99,6 +134,7 @@ void main() {
     precise float d = b[CHANNEL] - a[CHANNEL];
     precise float m = wf * d;
     precise float c = a[CHANNEL] + m;
+    PVTC_READ(10, F2U(c))
 #if EPVTC
     precise float e = b.a - a.a;
     precise float n = wf * e;
@@ -124,7 +160,8 @@ uniform float u_ccc_scale;  // E-PVTC: fp32(15/255) (exact formula) or 1/16 (the
 uniform float u_ccc_bias;   // E-PVTC: fp32(7/255)
 void main() {
   precise vec3 v = volume_coordinate();
-  if (any(lessThan(v, vec3(0.0))) || any(greaterThan(v, vec3(1.0)))) discard;
+  PVTC_READ_V(v)
+  if (outside(v)) discard;
   precise vec2 st = v.xy * u_xy_scale;
   vec4 t = textureLod(u_volume, vec3(st, v.z), 0.0);
 #if EPVTC
@@ -178,21 +215,22 @@ void SliceRenderer::set_rotation(const std::array<double, 3>& rotation_deg) {
   upload_slices();
 }
 
-const Program& SliceRenderer::program_for(Format format, Layout layout, uint32_t channel) {
+const Program& SliceRenderer::program_for(Format format, Layout layout, uint32_t channel, bool readout) {
   const bool vtc = layout == Layout::VtcBricks;
-  Program& p = programs_[vtc][int(format)][format == Format::Raw ? 0 : channel];
+  Program& p = programs_[readout][vtc][int(format)][format == Format::Raw ? 0 : channel];
   if (!p.get()) {
     const std::string prologue = current_features().glsl_prologue();
     std::string fs = prologue + kFragmentHead;
+    std::string defines = std::string("#define READOUT ") + (readout ? "1" : "0") + "\n";
     if (format == Format::Raw) {
       fs += kRawMain;
     } else {
       // The CCC's 8-bit bias comes from codec/ccc.h, the one definition of the formulas.
-      fs.insert(prologue.size(), "#define CHANNEL " + std::to_string(channel) + "\n#define EPVTC " +
-                                     (format == Format::EPVTC ? "1" : "0") + "\n#define CCC_BIAS8 " +
-                                     std::to_string(kCccBias8) + ".0\n");
+      defines += "#define CHANNEL " + std::to_string(channel) + "\n#define EPVTC " +
+                 (format == Format::EPVTC ? "1" : "0") + "\n#define CCC_BIAS8 " + std::to_string(kCccBias8) + ".0\n";
       fs += vtc ? kVtcMain : kArrayMain;
     }
+    fs.insert(prologue.size(), defines);
     p = build_program(prologue + kVertexShader, fs);
   }
   return p;
@@ -204,14 +242,7 @@ std::vector<uint8_t> SliceRenderer::render(const GroupTexture& texture, uint32_t
 }
 
 void SliceRenderer::draw(const GroupTexture& texture, uint32_t channel) {
-  const Format f = texture.format();
-  if (channel >= format_info(f).steps_per_group)
-    throw std::invalid_argument("SliceRenderer::render: channel " + std::to_string(channel) + " of a " +
-                                std::string(to_string(f)) + " group");
-  if (texture.extent() != scene_.volume)
-    throw std::invalid_argument("SliceRenderer::render: the texture is " + texture.extent().to_string() +
-                                ", the scene's volume " + scene_.volume.to_string());
-  const GLuint prog = program_for(f, texture.layout(), channel).get();
+  const GLuint prog = use_program(texture, channel, false);
   target_.bind();
   PVTC_GL(glDisable(GL_DEPTH_TEST));
   PVTC_GL(glDisable(GL_DITHER));
@@ -219,6 +250,56 @@ void SliceRenderer::draw(const GroupTexture& texture, uint32_t channel) {
   PVTC_GL(glClear(GL_COLOR_BUFFER_BIT));
   PVTC_GL(glEnable(GL_BLEND));
   PVTC_GL(glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA));
+  PVTC_GL(glBindVertexArray(vao_.get()));
+  PVTC_GL(glDrawArraysInstanced(GL_TRIANGLES, 0, 3, GLsizei(geometry_.slices.size())));
+  PVTC_GL(glBindVertexArray(0));
+  PVTC_GL(glUseProgram(0));
+  PVTC_GL(glDisable(GL_BLEND));
+}
+
+std::vector<SliceReadout> SliceRenderer::readout(const GroupTexture& texture, uint32_t channel, uint32_t px,
+                                                 uint32_t py) {
+  if (px >= scene_.width || py >= scene_.height)
+    throw std::invalid_argument("SliceRenderer::readout: pixel (" + std::to_string(px) + ", " + std::to_string(py) +
+                                ") outside the " + std::to_string(scene_.width) + "x" +
+                                std::to_string(scene_.height) + " viewport");
+  const uint32_t n = uint32_t(geometry_.slices.size());
+  const GLuint prog = use_program(texture, channel, true);
+  // The pixel's centre, as gl_FragCoord has it.
+  PVTC_GL(glUniform2f(glGetUniformLocation(prog, "u_pixel"), float(px) + 0.5f, float(py) + 0.5f));
+  RenderTarget strip(n, 1);
+  strip.bind();
+  PVTC_GL(glDisable(GL_DEPTH_TEST));
+  PVTC_GL(glDisable(GL_DITHER));
+  PVTC_GL(glDisable(GL_BLEND));
+  PVTC_GL(glClearColor(1, 1, 1, 1));  // all bits set: "no fragment" (no readout is a NaN)
+  PVTC_GL(glBindVertexArray(vao_.get()));
+  std::vector<SliceReadout> out(n);
+  for (int k = 0; k < kReadoutValues + 1; ++k) {
+    PVTC_GL(glClear(GL_COLOR_BUFFER_BIT));
+    PVTC_GL(glUniform1i(glGetUniformLocation(prog, "u_readout"), k));
+    PVTC_GL(glDrawArrays(GL_TRIANGLES, 0, 3));
+    const std::vector<uint8_t> rgba = strip.read_rgba8();
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint8_t* b = rgba.data() + 4 * i;
+      if (k == kReadoutValues) std::copy(b, b + 4, out[i].tf.begin());
+      else out[i].bits[k] = uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24;
+    }
+  }
+  PVTC_GL(glBindVertexArray(0));
+  PVTC_GL(glUseProgram(0));
+  return out;
+}
+
+GLuint SliceRenderer::use_program(const GroupTexture& texture, uint32_t channel, bool readout) {
+  const Format f = texture.format();
+  if (channel >= format_info(f).steps_per_group)
+    throw std::invalid_argument("SliceRenderer::render: channel " + std::to_string(channel) + " of a " +
+                                std::string(to_string(f)) + " group");
+  if (texture.extent() != scene_.volume)
+    throw std::invalid_argument("SliceRenderer::render: the texture is " + texture.extent().to_string() +
+                                ", the scene's volume " + scene_.volume.to_string());
+  const GLuint prog = program_for(f, texture.layout(), channel, readout).get();
   PVTC_GL(glUseProgram(prog));
   bind_texture_unit(0, texture.id(), texture.target());
   bind_texture_unit(1, transfer_.get(), GL_TEXTURE_1D);
@@ -244,11 +325,7 @@ void SliceRenderer::draw(const GroupTexture& texture, uint32_t channel) {
       PVTC_GL(glUniform1f(glGetUniformLocation(prog, "u_ccc_bias"), ccc.bias));
     }
   }
-  PVTC_GL(glBindVertexArray(vao_.get()));
-  PVTC_GL(glDrawArraysInstanced(GL_TRIANGLES, 0, 3, GLsizei(geometry_.slices.size())));
-  PVTC_GL(glBindVertexArray(0));
-  PVTC_GL(glUseProgram(0));
-  PVTC_GL(glDisable(GL_BLEND));
+  return prog;
 }
 
 }  // namespace pvtc::gpu

@@ -18,6 +18,27 @@
 
 namespace pvtc::gpu {
 
+// What the slice shader computed for one slice at one pixel (SliceRenderer::readout), each value as the
+// bits the shader holds; all bits set where the slice ran no fragment (or discarded it before the value).
+enum ReadoutValue : int {
+  kReadVx = 0, kReadVy, kReadVz,  // the volume coordinate (fp32 bits)
+  kReadInside,                    // 1 once the sample passed the inside test
+  kReadTx, kReadTy, kReadTz,      // the texture coordinate: raw v; PVTC / E-PVTC st.x, st.y and zs = v.z·Z·256
+  kReadLayer,                     // PVTC / E-PVTC: i0 | i1 << 11 | w << 22 (the layers and the 8-bit weight)
+  kReadFiltered,                  // PVTC / E-PVTC: to8 of layer i0's and i1's filtered channel, then alpha
+  kReadValue,                     // what the transfer function is looked up at (fp32 bits)
+  kReadInterpolated,              // PVTC / E-PVTC: the channel after the layer interpolation, before the CCC
+  kReadoutValues
+};
+constexpr uint32_t kNoFragment = 0xFFFFFFFFu;
+
+struct SliceReadout {
+  std::array<uint32_t, kReadoutValues> bits{};
+  std::array<uint8_t, 4> tf{};  // the transfer-function colour, as the output conversion writes it
+  bool drawn() const { return bits[kReadVx] != kNoFragment; }
+  bool inside() const { return bits[kReadInside] == 1; }
+};
+
 class SliceRenderer {
 public:
   // Only FramebufferFormat::RGBA8 is offered for now (UnsupportedError otherwise).
@@ -28,6 +49,11 @@ public:
   // The same without waiting for the GPU or reading back (the player's per-frame path); read_rgba8() reads.
   void draw(const GroupTexture& texture, uint32_t channel);
   std::vector<uint8_t> read_rgba8() const { return target_.read_rgba8(); }
+  // The intermediate values of every slice (index 0: farthest) at pixel (px, py) (row 0 at the bottom),
+  // from the same shader code as draw() compiled with READOUT (docs/gpu.md, "Readouts"). Slice k is fragment
+  // k of an n × 1 target, its coordinate computed from (px, py)'s centre, so each value is the one the
+  // frame's fragment computes.
+  std::vector<SliceReadout> readout(const GroupTexture& texture, uint32_t channel, uint32_t px, uint32_t py);
   // The framebuffer object draw() renders into (the player blits it into its window).
   GLuint framebuffer() const { return target_.framebuffer(); }
 
@@ -39,7 +65,9 @@ public:
   const reference::SliceGeometry& geometry() const { return geometry_; }
 
 private:
-  const Program& program_for(Format format, Layout layout, uint32_t channel);
+  const Program& program_for(Format format, Layout layout, uint32_t channel, bool readout);
+  // Binds the program, the textures and every uniform of a draw; returns the program.
+  GLuint use_program(const GroupTexture& texture, uint32_t channel, bool readout);
   void upload_slices();
 
   GlContext& ctx_;
@@ -50,7 +78,7 @@ private:
   Texture slice_texture_;   // slices_ as a buffer texture
   RenderTarget target_;
   VertexArray vao_;
-  Program programs_[2][3][3];  // [VTC texture][format][channel], built on first use
+  Program programs_[2][2][3][3];  // [readout][VTC texture][format][channel], built on first use
 };
 
 }  // namespace pvtc::gpu

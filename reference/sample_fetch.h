@@ -6,6 +6,7 @@
 // filtering. The format is a template parameter so the renderer's inner loop has no branch on it.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "codec/ccc.h"
@@ -85,6 +86,29 @@ public:
       const float c = fa + m, k = ga + n;
       return ccc_correct_float(ccc_, c, k);
     }
+  }
+
+  // The coordinate the shader hands the texture unit: raw v; PVTC / E-PVTC (st.x, st.y, zs = v.z·Z·256).
+  std::array<float, 3> texture_coordinate(Format f, const Vec3f& v) const {
+    if (f == Format::Raw) return {v[0], v[1], v[2]};
+    return {v[0] * sx_, v[1] * sy_, v[2] * zs_};
+  }
+
+  // PVTC / E-PVTC: the 8-bit bilinear results of layers i0 and i1 for the channel, then for alpha (255 for
+  // PVTC, whose DXT1 texels are opaque), and their layer interpolation lerp8 (the fixed8 path's c).
+  struct LayerValues {
+    uint8_t a = 0, b = 0, alpha_a = 255, alpha_b = 255, interpolated = 0;
+  };
+  LayerValues layer_values(Format f, const SampleTaps& t) const {
+    LayerValues l;
+    if (f == Format::EPVTC) {
+      l.a = bilinear<2>(t.x, t.y, t.z.i0, 0), l.b = bilinear<2>(t.x, t.y, t.z.i1, 0);
+      l.alpha_a = bilinear<2>(t.x, t.y, t.z.i0, 1), l.alpha_b = bilinear<2>(t.x, t.y, t.z.i1, 1);
+    } else {
+      l.a = bilinear<1>(t.x, t.y, t.z.i0, 0), l.b = bilinear<1>(t.x, t.y, t.z.i1, 0);
+    }
+    l.interpolated = lerp8(t.z.w, l.a, l.b);
+    return l;
   }
 
   // The same with the format chosen at run time (trace_pixel).

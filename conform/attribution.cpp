@@ -1,0 +1,174 @@
+#include "conform/attribution.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "reference/sample_fetch.h"
+#include "reference/slice_geometry.h"
+#include "reference/trace.h"
+
+namespace pvtc::conform {
+namespace {
+
+using reference::Stage;
+
+uint32_t bits_of(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return u;
+}
+
+std::string hex_float(uint32_t bits) {
+  float f;
+  std::memcpy(&f, &bits, 4);
+  char buf[48];
+  if (bits == gpu::kNoFragment) return "no fragment";
+  std::snprintf(buf, sizeof buf, "%.9g (0x%08x)", double(f), bits);
+  return buf;
+}
+
+std::string layer_text(uint32_t bits) {
+  if (bits == gpu::kNoFragment) return "no fragment";
+  return "i0 " + std::to_string(bits & 2047) + ", i1 " + std::to_string((bits >> 11) & 2047) + ", w " +
+         std::to_string(bits >> 22);
+}
+
+}  // namespace
+
+std::optional<Finding> check_upload(Format format, Extent3 extent, uint32_t group, std::span<const uint8_t> payload,
+                                    std::span<const uint8_t> held) {
+  if (held.empty()) return std::nullopt;
+  Finding f;
+  f.stage = Stage::Decode;
+  if (held.size() != payload.size()) {
+    f.detail = "the driver holds " + std::to_string(held.size()) + " bytes of a " + std::to_string(payload.size()) +
+               "-byte group";
+    return f;
+  }
+  if (format == Format::Raw) {
+    for (size_t i = 0; i < payload.size(); ++i)
+      if (payload[i] != held[i]) {
+        f.detail = "group " + std::to_string(group) + ": voxel " + std::to_string(i) + " is " +
+                   std::to_string(held[i]) + " on the driver, " + std::to_string(payload[i]) + " in the file";
+        return f;
+      }
+    return std::nullopt;
+  }
+  const Extent3 blocks{(extent.x + 3) / 4, (extent.y + 3) / 4, extent.z};
+  const size_t bb = format_info(format).block_bytes;
+  uint64_t differing = 0;
+  for (uint32_t z = 0; z < blocks.z; ++z)
+    for (uint32_t by = 0; by < blocks.y; ++by)
+      for (uint32_t bx = 0; bx < blocks.x; ++bx) {
+        const uint64_t at = block_offset(format, extent, bx, by, z);
+        if (std::memcmp(payload.data() + at, held.data() + at, bb) == 0) continue;
+        if (differing++ == 0) f.block = BlockRef{group, bx, by, z};
+      }
+  if (differing == 0) return std::nullopt;
+  const BlockRef& b = *f.block;
+  f.detail = "the driver holds " + std::to_string(differing) + " block(s) of group " + std::to_string(group) +
+             " otherwise than the file; the first: block " + std::to_string(b.bx) + "," + std::to_string(b.by) +
+             "," + std::to_string(b.z) + " (pvtc block FILE --group " + std::to_string(group) + " --block " +
+             std::to_string(b.bx) + "," + std::to_string(b.by) + "," + std::to_string(b.z) + ")";
+  return f;
+}
+
+std::optional<Finding> check_readout(const reference::Scene& scene, const reference::FrameVolume& volume,
+                                     const reference::DriverModel& model, Format format,
+                                     const std::vector<gpu::SliceReadout>& readout, uint32_t px, uint32_t py) {
+  if (readout.empty()) return std::nullopt;
+  const reference::SliceGeometry geo = reference::slice_geometry(scene);
+  const reference::SampleFetch fetch(scene, volume);
+  const bool filtered_model = model.filter == reference::FilterModel::Fixed8;
+  const reference::PixelTrace trace = filtered_model ? reference::trace_pixel(scene, volume, px, py)
+                                                     : reference::PixelTrace{};
+  size_t next_sample = 0;
+  const bool array = format != Format::Raw;
+  auto finding = [&](Stage s, uint32_t slice, const std::string& what) {
+    Finding f;
+    f.stage = s;
+    f.detail = "pixel (" + std::to_string(px) + ", " + std::to_string(py) + "), slice " + std::to_string(slice) +
+               " of " + std::to_string(readout.size()) + ": " + what;
+    return f;
+  };
+  if (readout.size() != geo.slices.size())
+    return finding(Stage::Composite, 0, std::to_string(readout.size()) + " slices read out, the scene has " +
+                                            std::to_string(geo.slices.size()));
+  for (uint32_t k = 0; k < readout.size(); ++k) {
+    const gpu::SliceReadout& r = readout[k];
+    const reference::Vec3f v = reference::volume_coordinate(geo.slices[k], geo.du, geo.dv, px, py);
+    if (!r.drawn()) return finding(Stage::Composite, k, "the slice ran no fragment");
+    static const char* axis[] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a)
+      if (r.bits[gpu::kReadVx + a] != bits_of(v[a]))
+        return finding(Stage::Coordinates, k, std::string("volume coordinate v.") + axis[a] + " is " +
+                                                  hex_float(r.bits[gpu::kReadVx + a]) + ", the reference's " +
+                                                  hex_float(bits_of(v[a])));
+    const bool inside = reference::inside_volume(v);
+    if (inside != r.inside())
+      return finding(Stage::Coordinates, k, std::string("the sample is ") + (r.inside() ? "inside" : "outside") +
+                                                " the volume on the driver, " + (inside ? "inside" : "outside") +
+                                                " in the reference");
+    if (!inside) continue;
+    const std::array<float, 3> tc = fetch.texture_coordinate(format, v);
+    static const char* tc_name[] = {array ? "st.x" : "v.x", array ? "st.y" : "v.y", array ? "zs" : "v.z"};
+    for (int a = 0; a < 3; ++a)
+      if (r.bits[gpu::kReadTx + a] != bits_of(tc[a]))
+        return finding(Stage::Coordinates, k, std::string("texture coordinate ") + tc_name[a] + " is " +
+                                                  hex_float(r.bits[gpu::kReadTx + a]) + ", the reference's " +
+                                                  hex_float(bits_of(tc[a])));
+    const reference::SampleTaps taps = fetch.taps(format, v);
+    if (array) {
+      const uint32_t want = uint32_t(taps.z.i0) | uint32_t(taps.z.i1) << 11 | uint32_t(taps.z.w) << 22;
+      if (r.bits[gpu::kReadLayer] != want)
+        return finding(Stage::Layer, k, "layers " + layer_text(r.bits[gpu::kReadLayer]) + ", the reference's " +
+                                            layer_text(want));
+    }
+    if (!filtered_model) continue;
+    // The trace lists the inside samples back to front: this slice's is the next one.
+    while (next_sample < trace.samples.size() && trace.samples[next_sample].slice < k) ++next_sample;
+    if (next_sample >= trace.samples.size() || trace.samples[next_sample].slice != k) continue;
+    const reference::TraceSample& s = trace.samples[next_sample];
+    if (array) {
+      const auto l = fetch.layer_values(format, taps);
+      const uint32_t want = uint32_t(l.a) | uint32_t(l.b) << 8 | uint32_t(l.alpha_a) << 16 | uint32_t(l.alpha_b) << 24;
+      const uint32_t got = r.bits[gpu::kReadFiltered];
+      if (got != want) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "filtered layers (channel %u, %u; alpha %u, %u), the reference's (%u, %u; %u, %u)",
+                      got & 255, (got >> 8) & 255, (got >> 16) & 255, got >> 24, l.a, l.b, l.alpha_a, l.alpha_b);
+        return finding(Stage::Filter, k, buf);
+      }
+      if (scene.layers == reference::LayerInterpolation::Fixed8 && r.bits[gpu::kReadInterpolated] != l.interpolated)
+        return finding(Stage::Layer, k, "layer interpolation " + std::to_string(r.bits[gpu::kReadInterpolated]) +
+                                            ", the reference's " + std::to_string(l.interpolated));
+    }
+    if (r.bits[gpu::kReadValue] != bits_of(s.value)) {
+      const Stage st = format == Format::EPVTC ? Stage::Ccc : array ? Stage::Layer : Stage::Filter;
+      return finding(st, k, "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) +
+                                ", the reference's " + hex_float(bits_of(s.value)));
+    }
+    if (r.tf != s.tf) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "transfer-function colour (%d, %d, %d, %d), the reference's (%d, %d, %d, %d)",
+                    r.tf[0], r.tf[1], r.tf[2], r.tf[3], s.tf[0], s.tf[1], s.tf[2], s.tf[3]);
+      return finding(Stage::Transfer, k, buf);
+    }
+  }
+  return std::nullopt;
+}
+
+std::array<uint32_t, 2> worst_pixel_gl(const compare::Image& reference, const compare::Image& driver) {
+  float worst = -1;
+  std::array<uint32_t, 2> at{0, 0};
+  for (int y = 0; y < reference.height(); ++y)
+    for (int x = 0; x < reference.width(); ++x) {
+      float d = 0;
+      for (int c = 0; c < reference.channels(); ++c) d = std::max(d, std::abs(reference.at(x, y, c) - driver.at(x, y, c)));
+      if (d > worst) worst = d, at = {uint32_t(x), uint32_t(reference.height() - 1 - y)};
+    }
+  return at;
+}
+
+}  // namespace pvtc::conform
