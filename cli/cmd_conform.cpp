@@ -18,7 +18,7 @@ namespace {
 struct Args {
   std::string suite = "default", filter, report, renderer = "gl", reference_profile, reference_model;
   GlOptions gl;
-  bool list = false, json = false;
+  bool list = false, json = false, fail_fast = false;
 };
 
 std::function<int()> setup(CLI::App& app) {
@@ -39,6 +39,9 @@ std::function<int()> setup(CLI::App& app) {
                  "Decode profile of the reference for every frame case (default: each case's, else the model's)");
   app.add_flag("--list", a->list, "List the suite's cases and exit");
   app.add_flag("--json", a->json, "Print the JSON result on stdout instead of the summary");
+  app.add_flag("--fail-fast", a->fail_fast,
+               "Stop at the first failed case (the rest are not run or reported): for a quick verdict, e.g. "
+               "whether a seeded fault is caught");
   return [a] {
     const conform::Suite suite = conform::resolve_suite(a->suite, conform::default_suite_dir());
     if (a->list) {
@@ -50,6 +53,7 @@ std::function<int()> setup(CLI::App& app) {
     }
     conform::RunOptions opt;
     opt.filter = a->filter;
+    opt.fail_fast = a->fail_fast;
     if (!a->reference_profile.empty()) {
       const auto p = parse_profile(a->reference_profile);
       if (!p) throw UsageError("--reference-profile: unknown decode profile '" + a->reference_profile + "'");

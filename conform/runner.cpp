@@ -334,7 +334,9 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
     }
     res.seconds = std::chrono::duration<double>(clock::now() - t0).count();
     if (opt.on_case) opt.on_case(res);
+    const bool stop = opt.fail_fast && res.verdict == CaseVerdict::Failed;
     out.cases.push_back(std::move(res));
+    if (stop) break;
   }
   report(opt.progress, "conformance", cases.size(), cases.size());
   out.seconds = std::chrono::duration<double>(clock::now() - t_suite).count();

@@ -96,6 +96,7 @@ struct RunOptions {
   std::optional<DecodeProfile> reference_profile;    // overrides every frame case's
   Progress progress;                                 // "conformance", cases done of total
   std::function<void(const CaseResult&)> on_case;    // called after each case (the CLI prints a line)
+  bool fail_fast = false;                            // stop after the first failed case
 };
 
 // Runs the matching cases in order; a case that throws is recorded as failed at stage "setup" with the

@@ -119,7 +119,10 @@ void GLAPIENTRY shader_source(GLuint shader, GLsizei count, const GLchar* const*
   for (GLsizei i = 0; i < count; ++i)
     text += lengths && lengths[i] >= 0 ? std::string(strings[i], size_t(lengths[i])) : std::string(strings[i]);
   // output-truncate rewrites fragment shaders only (those that declare o_color): only_if.
-  if (g_fault->only_if.empty() || text.find(g_fault->only_if) != std::string::npos) {
+  // fma() needs GLSL 4.00: on a 3.3 context (softpipe) the fault does not apply.
+  const bool glsl4 = text.find("#version 4") != std::string::npos;
+  if ((g_fault->only_if.empty() || text.find(g_fault->only_if) != std::string::npos) &&
+      (glsl4 || !is("fma-coordinates"))) {
     unsigned long n = 0;
     for (const Replacement& r : g_fault->shader) text = replace_all(std::move(text), r.from, r.to, n);
     g_applied += n > 0;
