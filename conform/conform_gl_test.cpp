@@ -8,10 +8,16 @@
 
 #include <catch2/catch.hpp>
 
+#include "codec/group_codec.h"
+#include "conform/attribution.h"
 #include "conform/report.h"
 #include "conform/runner.h"
 #include "conform/suite.h"
+#include "data/generators/datasets.h"
 #include "gpu/context.h"
+#include "reference/renderer.h"
+#include "reference/slice_geometry.h"
+#include "reference/transfer_function.h"
 
 namespace pvtc::conform {
 namespace {
@@ -92,6 +98,74 @@ TEST_CASE("conformance under the identified model: bit-exact, and failing at dec
   CHECK(junit.find("<failure type=\"decode\"") != std::string::npos);
   CHECK(html.find("data:image/png;base64,iVBORw0KGgo") != std::string::npos);  // PNG signature, base64
   CHECK(json.find("\"first_stage\": \"decode\"") != std::string::npos);
+}
+
+// The frame's own evidence on an unfaulted driver: the upload reads back as the file's bytes, and the slice
+// shader's values at a pixel are the reference's, slice for slice — so a finding always means a difference.
+// Each value then altered by one bit must be named at its stage (tests/fault/gl_faults.sh does the same
+// through real faults).
+TEST_CASE("the frame's upload and slice readouts agree with the reference; an altered value names its stage",
+          "[conform][gl][softpipe]") {
+  const char* env = std::getenv("PVTC_TEST_DRIVER");
+  const bool softpipe = env && std::string_view(env) == "softpipe";
+  gpu::ContextOptions copt;
+  copt.driver = softpipe ? gpu::MesaDriver::Softpipe : gpu::MesaDriver::Llvmpipe;
+  const auto driver = make_gl_driver(copt);
+  const reference::DriverModel& model = reference::driver_model(softpipe ? "softpipe" : "llvmpipe");
+  data::GenerateOptions g;
+  g.size = {21, 18, 7};
+  g.steps = 3;
+  const Animation a = quantize(data::generate("jet", g));
+  for (Format f : {Format::Raw, Format::PVTC, Format::EPVTC})
+    for (auto layers : {reference::LayerInterpolation::Fixed8, reference::LayerInterpolation::Float}) {
+      if (f == Format::Raw && layers == reference::LayerInterpolation::Float) continue;
+      EncodeOptions eo;
+      eo.format = f;
+      eo.profile = model.decode;
+      std::vector<std::span<const uint8_t>> steps;
+      for (uint32_t ch = 0; ch < format_info(f).steps_per_group; ++ch) steps.push_back(a.step(ch));
+      const std::vector<uint8_t> payload = encode_group(eo, a.extent, steps);
+      reference::SceneParams p;
+      p.rotation_deg = {25, 40, 5};
+      p.width = 40, p.height = 32;
+      p.layers = layers;
+      p.step = f == Format::Raw ? 0 : 1;
+      const uint32_t channel = f == Format::Raw ? 0 : 1;
+      const reference::Scene scene =
+          reference::make_scene(a.extent, a.spacing, reference::resolve_transfer_function("fire"), p);
+      const auto volume = reference::frame_volume_group(f, a.extent, payload, channel, model.decode);
+      INFO(to_string(f) << ", layers " << reference::to_string(layers));
+      CHECK(!check_upload(f, a.extent, 0, payload, driver->uploaded(f, a.extent, payload)));
+      for (auto [px, py] : {std::pair<uint32_t, uint32_t>{20, 16}, {13, 21}, {0, 0}}) {
+        auto readout = driver->readout(scene, f, a.extent, payload, channel, px, py);
+        REQUIRE(readout.size() == reference::slice_geometry(scene).slices.size());
+        const auto none = check_readout(scene, volume, model, f, readout, px, py);
+        CHECK(!none);
+        if (none) UNSCOPED_INFO(none->detail);
+        if (px != 20) continue;
+        // Alter one value of the first slice inside the volume.
+        size_t k = 0;
+        while (k < readout.size() && !readout[k].inside()) ++k;
+        REQUIRE(k < readout.size());
+        auto altered = [&](int value, reference::Stage want) {
+          auto r = readout;
+          r[k].bits[value] ^= 1u << 23;  // a bit of every value's mantissa or index fields
+          const auto found = check_readout(scene, volume, model, f, r, px, py);
+          REQUIRE(found);
+          INFO(found->detail);
+          CHECK(found->stage == want);
+        };
+        altered(gpu::kReadVy, reference::Stage::Coordinates);
+        altered(gpu::kReadTz, reference::Stage::Coordinates);
+        if (f != Format::Raw) altered(gpu::kReadLayer, reference::Stage::Layer);
+        if (model.filter == reference::FilterModel::Fixed8) {
+          if (f != Format::Raw) altered(gpu::kReadFiltered, reference::Stage::Filter);
+          altered(gpu::kReadValue, f == Format::EPVTC ? reference::Stage::Ccc
+                                   : f == Format::PVTC ? reference::Stage::Layer
+                                                       : reference::Stage::Filter);
+        }
+      }
+    }
 }
 
 }  // namespace pvtc::conform
