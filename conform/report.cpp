@@ -182,8 +182,12 @@ std::string to_json(const SuiteResult& r, bool with_images) {
     if (!c.stages.empty()) {
       json st = json::array();
       for (const StageCheck& s : c.stages)
-        st.push_back({{"stage", std::string(reference::to_string(s.stage))}, {"probe", s.probe}, {"exact", s.exact}, {"within_bounds", s.within_bounds},
-                      {"detail", s.detail}});
+      {
+        json e{{"stage", std::string(reference::to_string(s.stage))}, {"probe", s.probe}, {"exact", s.exact},
+               {"within_bounds", s.within_bounds}, {"detail", s.detail}};
+        if (s.block) e["block"] = block_json(*s.block);
+        st.push_back(e);
+      }
       o["stages"] = st;
     }
     if (c.probe) {

@@ -80,7 +80,10 @@ void diagnosis_html(std::ostringstream& o, const StepResult& s, bool open) {
     marked_image(o, s.difference, d.pixel, "difference");
   }
   o << "</div><div class=\"side\">";
-  o << "<p><b>Worst pixel (" << d.pixel.x << ", " << d.pixel.y << ")</b> <small>(row 0 at the top)</small>, channel "
+  const int gl_y = s.reference.empty() ? -1 : s.reference.height() - 1 - int(d.pixel.y);
+  o << "<p><b>Worst pixel (" << d.pixel.x << ", " << d.pixel.y << ")</b> <small>(row 0 at the top"
+    << (gl_y >= 0 ? "; GL (" + std::to_string(d.pixel.x) + ", " + std::to_string(gl_y) + ")" : std::string())
+    << ")</small>, channel "
     << kChannel[d.pixel.channel & 3] << ": reference " << rgba(d.reference) << ", driver " << rgba(d.driver)
     << ", difference <b>" << d.pixel.difference << " LSB</b>.</p>\n";
   if (!d.blocks.empty()) {
@@ -123,6 +126,25 @@ void diagnosis_html(std::ostringstream& o, const StepResult& s, bool open) {
        "alone original; bold: the first block named above.</small></details>\n";
 }
 
+// A stage check's block (the frame's decode check names the first block the driver holds otherwise), with
+// the command that opens it in the case's container when one was written.
+std::string stage_block(const SuiteResult& r, const CaseResult& c, const StageCheck& s) {
+  if (!s.block) return "";
+  std::string out = "<br>block " + std::to_string(s.block->group) + " " + block_text(*s.block);
+  std::string file;
+  for (const StepResult& st : c.steps)
+    if (st.diagnosis && !st.diagnosis->container.empty()) file = st.diagnosis->container;
+  if (!file.empty() && c.frame) {
+    DecodeProfile profile = c.frame->encode_profile;
+    if (c.frame->reference_profile) profile = *c.frame->reference_profile;
+    else
+      for (const reference::DriverModel& m : reference::kDriverModels)
+        if (m.name == r.reference_model) profile = m.decode;
+    out += ": <code>" + esc(block_command(file, *s.block, profile)) + "</code>";
+  }
+  return out;
+}
+
 void failing_case_html(std::ostringstream& o, const SuiteResult& r, size_t run, const CaseResult& c, bool many) {
   o << "<div class=\"case\" id=\"" << anchor(run, c.name) << "\"><h3>" << esc(c.name)
     << (many ? " <small>on " + esc(matrix_column(r)) + "</small>" : "") << " <span class=\"chip "
@@ -135,7 +157,7 @@ void failing_case_html(std::ostringstream& o, const SuiteResult& r, size_t run, 
         << (s.exact           ? "matches"
             : s.within_bounds ? "<b>differs, within bounds</b>"
                               : "<b>differs</b>")
-        << " <small>" << esc(s.detail) << "</small></li>";
+        << " <small>" << esc(s.detail) << "</small>" << stage_block(r, c, s) << "</li>";
     o << "</ul>\n";
   }
   bool first = true;

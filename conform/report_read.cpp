@@ -143,9 +143,16 @@ SuiteResult read_result(const std::filesystem::path& path) {
           c.steps.push_back(std::move(s));
         }
       if (jc.contains("stages"))
-        for (const json& st : jc["stages"])
-          c.stages.push_back({stage_of(st.at("stage")), str(st, "probe"), st.at("exact").get<bool>(),
-                              st.at("within_bounds").get<bool>(), str(st, "detail")});
+        for (const json& st : jc["stages"]) {
+          StageCheck k;
+          k.stage = stage_of(st.at("stage"));
+          k.probe = str(st, "probe");
+          k.exact = st.at("exact").get<bool>();
+          k.within_bounds = st.at("within_bounds").get<bool>();
+          k.detail = str(st, "detail");
+          if (st.contains("block")) k.block = block_of(st["block"]);
+          c.stages.push_back(std::move(k));
+        }
       if (jc.contains("probe")) {
         gpu::ProbeResult p;
         const json& jp = jc["probe"];

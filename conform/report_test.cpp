@@ -51,6 +51,12 @@ SuiteResult sample_run(const std::string& driver, bool fail) {
     d.blocks.push_back({{0, 3, 2, 5}, 1, 2.0});
     set_container(d, "rep/cases/frame-pvtc.pvtc", DecodeProfile::Ideal);
     s.diagnosis = d;
+    StageCheck up;  // the frame's decode check names the block the driver holds otherwise
+    up.stage = reference::Stage::Decode;
+    up.probe = "upload";
+    up.exact = up.within_bounds = false;
+    up.block = BlockRef{0, 1, 1, 2};
+    pv.stages.push_back(up);
   }
   pv.steps.push_back(std::move(s));
   CaseResult probe;
@@ -86,6 +92,7 @@ TEST_CASE("report: the summary matrix first, then the failing cases with the wor
   CHECK(html.find("Worst pixel (2, 1)", failing) < all);
   CHECK(html.find("<td><b>3,2,5</b></td>", failing) < all);  // the trace row of the block named first
   CHECK(html.find("pvtc block rep/cases/frame-pvtc.pvtc --group 0 --block 3,2,5 --profile ideal", failing) < all);
+  CHECK(html.find("pvtc block rep/cases/frame-pvtc.pvtc --group 0 --block 1,1,2 --profile llvmpipe", failing) < all);
   // In the table of every case, the failed one comes first.
   CHECK(html.find(">frame-pvtc<", all) < html.find(">frame-raw<", all));
 }
@@ -113,6 +120,10 @@ TEST_CASE("report: result.json read back, and two runs combined into one matrix"
         "pvtc block rep/cases/frame-pvtc.pvtc --group 0 --block 3,2,5 --profile ideal");
   CHECK(c.steps[0].diagnosis->samples.at(0).block.bx == 3);
   CHECK(a.cases[2].probe->name == "s3tc");
+  REQUIRE(c.stages.size() == 1);
+  REQUIRE(c.stages[0].block);
+  CHECK(c.stages[0].block->z == 2);
+  CHECK(c.stages[0].probe == "upload");
 
   const std::vector<SuiteResult> runs{a, b};
   const std::string html = to_html(runs);
