@@ -34,7 +34,7 @@ std::function<int()> setup(CLI::App& app) {
   add_gl_options(app, a->gl);
   app.add_option("--reference-model", a->reference_model,
                  "Driver model the reference follows (" + reference::driver_model_names() +
-                     "; default: the one the probes identify, llvmpipe's if none matches)");
+                     "; default: the one the probes identify, else the closest that draws frames, else llvmpipe)");
   app.add_option("--reference-profile", a->reference_profile,
                  "Decode profile of the reference for every frame case (default: each case's, else the model's)");
   app.add_flag("--list", a->list, "List the suite's cases and exit");

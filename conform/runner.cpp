@@ -280,7 +280,8 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
   out.description = suite.description;
   out.driver = driver.description();
   // The reference follows the forced model, else the one the probes identify; a driver no row explains
-  // bit for bit is compared with llvmpipe's arithmetic and fails where it differs.
+  // bit for bit is compared with the closest row that renders (a driver with one broken stage is its own
+  // row but that stage, so the stage is what fails), else with llvmpipe's arithmetic.
   reference::DriverModel model = reference::kDriverModels[0];
   if (opt.reference_model) {
     model = *opt.reference_model;
@@ -289,6 +290,7 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
     const gpu::DriverIdentification id = identify(driver);
     out.identification = id.summary();
     if (id.model && id.model->renders()) model = *id.model;
+    else if (id.closest && id.closest->renders()) model = *id.closest;
   }
   out.reference_model = std::string(model.name);
   std::vector<const Case*> cases;

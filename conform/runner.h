@@ -91,7 +91,8 @@ struct SuiteResult {
 
 struct RunOptions {
   std::string filter;                                // glob on case names
-  // The driver model the reference follows; unset: the one the probes identify (llvmpipe's if none does).
+  // The driver model the reference follows; unset: the one the probes identify, else the
+  // closest row that renders, else llvmpipe's.
   std::optional<reference::DriverModel> reference_model;
   std::optional<DecodeProfile> reference_profile;    // overrides every frame case's
   Progress progress;                                 // "conformance", cases done of total

@@ -342,12 +342,16 @@ GLint nearest(GLenum pname, GLint value) {
 void GLAPIENTRY create_textures(GLenum target, GLsizei n, GLuint* ids) {
   static auto next = real<PFNGLCREATETEXTURESPROC>("glCreateTextures");
   next(target, n, ids);
-  if (target == filter_target()) g_targeted.insert(ids, ids + n);
+  // Names are reused after glDeleteTextures: a name created for another target is no longer one of ours.
+  for (GLsizei i = 0; i < n; ++i)
+    if (target == filter_target()) g_targeted.insert(ids[i]);
+    else g_targeted.erase(ids[i]);
 }
 void GLAPIENTRY bind_texture(GLenum target, GLuint id) {
   static auto next = real<PFNGLBINDTEXTUREPROC>("glBindTexture");
   next(target, id);
   if (target == filter_target() && id) g_targeted.insert(id);
+  else if (id) g_targeted.erase(id);
 }
 void GLAPIENTRY texture_parameteri(GLuint tex, GLenum pname, GLint value) {
   static auto next = real<PFNGLTEXTUREPARAMETERIPROC>("glTextureParameteri");
