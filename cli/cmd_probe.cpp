@@ -16,7 +16,7 @@ namespace {
 void print(const gpu::ProbeResult& r) {
   std::printf("%s: %s\n", r.name.c_str(), r.summary.c_str());
   for (const auto& c : r.cases) {
-    const std::string tag = c.must_match ? "[" + c.model + "]" : "[info]";
+    const std::string tag = c.must_match() ? "[" + c.model + "]" : "[info]";
     std::printf("  %-10s %-66s %8llu samples, %8llu mismatches, max |diff| %d LSB\n", tag.c_str(), c.name.c_str(),
                 (unsigned long long)c.samples, (unsigned long long)c.mismatches, c.max_abs_diff);
   }

@@ -130,7 +130,7 @@ std::string to_json(const SuiteResult& r) {
     if (c.probe) {
       json pc = json::array();
       for (const gpu::ProbeCase& p : c.probe->cases)
-        pc.push_back({{"name", p.name}, {"must_match", p.must_match}, {"samples", p.samples},
+        pc.push_back({{"name", p.name}, {"must_match", p.must_match()}, {"role", std::string(gpu::to_string(p.role))}, {"samples", p.samples},
                       {"mismatches", p.mismatches}, {"max_abs_diff", p.max_abs_diff}});
       o["probe"] = {{"name", c.probe->name}, {"passed", c.probe->passed}, {"cases", pc}, {"notes", c.probe->notes}};
     }
@@ -210,7 +210,7 @@ std::string to_html(const SuiteResult& r) {
       if (i == 0 && c.probe) {
         o << "<ul>";
         for (const gpu::ProbeCase& p : c.probe->cases)
-          o << "<li>" << (p.must_match ? "[model] " : "[info] ") << esc(p.name) << ": " << p.mismatches << " of "
+          o << "<li>" << ("[" + std::string(gpu::to_string(p.role)) + "] ") << esc(p.name) << ": " << p.mismatches << " of "
             << p.samples << " differ, max " << p.max_abs_diff << " LSB</li>";
         o << "</ul>";
       }

@@ -77,11 +77,11 @@ StageCheck judge_probe(reference::Stage stage, const gpu::ProbeResult& r, const 
   s.probe = r.name;
   const std::string want = gpu::stage_model(model, r.stage);
   s.exact = r.model_matches(want);
-  s.within_bounds = s.exact || r.model_matches("bounds");
+  s.within_bounds = s.exact || r.bounds_match();
   if (!s.exact) {
     s.detail = "the driver is not " + want + " here";
     for (const gpu::ProbeCase& c : r.cases)
-      if (c.must_match && c.model == want && !c.exact()) {
+      if (c.role == gpu::CaseRole::Model && c.model == want && !c.exact()) {
         s.detail = c.name + ": " + std::to_string(c.mismatches) + " of " + std::to_string(c.samples) +
                    " samples differ, max " + std::to_string(c.max_abs_diff) + " LSB; worst " + c.worst;
         break;

@@ -6,6 +6,11 @@ pvtc_add_library(gpu
   PUBLIC_DEPS pvtc::reference pvtc::codec pvtc::util PkgConfig::EPOXY
   PRIVATE_DEPS PkgConfig::EGL nlohmann_json::nlohmann_json)
 
+# Probe verdicts and the driver identification, without a GL context.
+pvtc_add_tests(gpu_tests
+  SOURCES probe_verdict_test.cpp
+  LIBS pvtc::gpu)
+
 # Tests that need a GL context (label gl): on llvmpipe they assert the SPEC §7 models bit for bit. They fail,
 # never skip, where EGL or GL is missing. Those tagged [softpipe] run a second time on Mesa's softpipe
 # (label softpipe; SPEC §11), where they assert the softpipe driver model (gpu/gl_test_context.h).

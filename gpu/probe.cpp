@@ -50,14 +50,33 @@ const ProbeCase* ProbeResult::find(std::string_view case_name) const {
 
 CaseRecorder::CaseRecorder(std::string name, std::string model, int channels) : channels_(channels) {
   c_.name = std::move(name);
-  c_.must_match = !model.empty();
+  c_.role = model.empty() ? CaseRole::Info : model == kBoundsModel ? CaseRole::Bound : CaseRole::Model;
   c_.model = std::move(model);
+}
+
+std::string_view to_string(CaseRole r) {
+  switch (r) {
+    case CaseRole::Model: return "model";
+    case CaseRole::Bound: return "bound";
+    case CaseRole::Info: break;
+  }
+  return "info";
 }
 
 bool ProbeResult::model_matches(std::string_view model) const {
   bool any = false;
   for (const auto& c : cases)
-    if (c.must_match && c.model == model) {
+    if (c.role == CaseRole::Model && c.model == model) {
+      if (!c.exact()) return false;
+      any = true;
+    }
+  return any;
+}
+
+bool ProbeResult::bounds_match() const {
+  bool any = false;
+  for (const auto& c : cases)
+    if (c.role == CaseRole::Bound) {
       if (!c.exact()) return false;
       any = true;
     }
@@ -99,7 +118,7 @@ void settle(ProbeResult& r, const std::vector<std::string>& candidates) {
     uint64_t mismatches = 0;
     bool any = false;
     for (const auto& c : r.cases)
-      if (c.must_match && c.model == m) {
+      if (c.role == CaseRole::Model && c.model == m) {
         mismatches += c.mismatches;
         any = true;
       }

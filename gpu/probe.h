@@ -19,13 +19,24 @@
 
 namespace pvtc::gpu {
 
+// What a probe case decides, whatever its display name says: verdicts read the role and the model, never
+// the name, so renaming a case changes no verdict.
+enum class CaseRole : uint8_t {
+  Model,  // decides whether the driver is `model` (every Model case of a model exact: it matches)
+  Bound,  // decides whether the driver stays within the stage's bounds (dEQP-style, D3D11)
+  Info,   // shown for contrast; decides nothing
+};
+std::string_view to_string(CaseRole r);  // "model", "bound", "info"
+inline constexpr std::string_view kBoundsModel = "bounds";  // ProbeCase::model of a Bound case
+
 // One comparison: a driver path against one model on one set of inputs.
 struct ProbeCase {
   std::string name;          // e.g. "rgba8 13x7 linear clamp_to_edge vs fixed8 model"
   // The stage model this case holds the driver to (e.g. "fixed8", "float32", "rne", a decode profile's
-  // name; "bounds" for a bound check); empty: informational, shown for contrast.
+  // name; kBoundsModel for a bound check); empty: informational, shown for contrast.
   std::string model;
-  bool must_match = true;    // the case decides whether `model` matches (false: informational)
+  CaseRole role = CaseRole::Model;
+  bool must_match() const { return role != CaseRole::Info; }  // the case decides something
   uint64_t samples = 0;
   uint64_t mismatches = 0;   // samples with any channel different
   int max_abs_diff = 0;      // over all channels, in LSB
@@ -46,6 +57,8 @@ struct ProbeResult {
   const ProbeCase* find(std::string_view case_name) const;
   // Whether every decisive case of `model` is exact (false when the probe has none for it).
   bool model_matches(std::string_view model) const;
+  // Whether every Bound case is exact (false when the probe has none).
+  bool bounds_match() const;
 };
 
 struct ProbeOptions {
@@ -67,7 +80,8 @@ const ProbeInfo* find_probe(std::string_view name);
 // Accumulates one case: compare a driver texel with the model's over the first `channels` channels.
 class CaseRecorder {
 public:
-  // `model`: the stage model compared against (ProbeCase::model); empty: informational.
+  // `model`: the stage model compared against (ProbeCase::model, role Model; kBoundsModel: role Bound);
+  // empty: informational (role Info).
   CaseRecorder(std::string name, std::string model, int channels = 4);
   // `describe` is called only when this sample becomes the worst one.
   void add(const reference::Texel& driver, const reference::Texel& model, const std::function<std::string()>& describe);

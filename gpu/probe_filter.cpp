@@ -84,7 +84,7 @@ void bilinear_case(ProbeResult& result, uint32_t w, uint32_t h, GLenum filter, W
   CaseRecorder model(base + " vs fixed8 model", "fixed8");
   CaseRecorder model_f32(base + " vs float32 model", "float32");
   CaseRecorder contrast(base + " vs exact float, rounded", "");
-  CaseRecorder bounds(base + " vs d3d11-minimum bounds", "bounds");
+  CaseRecorder bounds(base + " vs d3d11-minimum bounds", std::string(kBoundsModel));
   for (uint32_t i = 0; i < opt.samples; ++i) {
     const auto describe = [&] { return coord_text(pass.inputs[i], 2); };
     if (filter == GL_LINEAR) {
@@ -208,7 +208,7 @@ ProbeResult probe_trilinear(GlContext&, const ProbeOptions& opt) {
       model.add(got[i], reference::sample_trilinear(view, s[i], t[i], q[i], wrap), describe);
       if (float_model) model_f32.add(got[i], read_back(reference::sample_trilinear_f32(view, s[i], t[i], q[i])), describe);
     }
-    CaseRecorder bounds(base + " vs d3d11-minimum bounds", "bounds");
+    CaseRecorder bounds(base + " vs d3d11-minimum bounds", std::string(kBoundsModel));
     for (uint32_t i = 0; i < opt.samples; ++i)
       bounds.add(got[i], reference::linear_filter_bounds(view, 3, s[i], t[i], q[i], 0, wrap).clamp(got[i]),
                  [&] { return coord_text(pass.inputs[i], 3); });

@@ -13,7 +13,7 @@ nlohmann::json to_json(const ProbeResult& r) {
   for (const auto& c : r.cases)
     j["cases"].push_back({{"name", c.name},
                           {"model", c.model},
-                          {"must_match", c.must_match},
+                          {"must_match", c.must_match()}, {"role", std::string(to_string(c.role))},
                           {"samples", c.samples},
                           {"mismatches", c.mismatches},
                           {"max_abs_diff", c.max_abs_diff},

@@ -35,7 +35,7 @@ void check_stage(const ProbeResult& r) {
   const std::string other = stage_model(other_model(), r.stage);
   INFO("probe " << r.name << " (stage " << pvtc::reference::to_string(r.stage) << "): want " << want << ", closest " << r.closest);
   for (const auto& c : r.cases)
-    if (c.must_match && c.model == want) {
+    if (c.role == CaseRole::Model && c.model == want) {
       INFO(c.name << ": " << c.mismatches << " of " << c.samples << " differ; worst: " << c.worst);
       CHECK(c.samples > 0);
       CHECK(c.exact());
