@@ -193,7 +193,7 @@ std::string to_json(const SuiteResult& r, bool with_images) {
     if (c.probe) {
       json pc = json::array();
       for (const gpu::ProbeCase& p : c.probe->cases)
-        pc.push_back({{"name", p.name}, {"must_match", p.must_match}, {"samples", p.samples},
+        pc.push_back({{"name", p.name}, {"must_match", p.must_match()}, {"role", std::string(gpu::to_string(p.role))}, {"samples", p.samples},
                       {"mismatches", p.mismatches}, {"max_abs_diff", p.max_abs_diff}});
       o["probe"] = {{"name", c.probe->name}, {"passed", c.probe->passed}, {"cases", pc}, {"notes", c.probe->notes}};
     }

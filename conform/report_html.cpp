@@ -332,7 +332,7 @@ std::string to_html(std::span<const SuiteResult> runs) {
       if (i == 0 && c.probe) {
         o << "<ul>";
         for (const gpu::ProbeCase& p : c.probe->cases)
-          o << "<li>" << (p.must_match ? "[model] " : "[info] ") << esc(p.name) << ": " << p.mismatches << " of "
+          o << "<li>" << ("[" + std::string(gpu::to_string(p.role)) + "] ") << esc(p.name) << ": " << p.mismatches << " of "
             << p.samples << " differ, max " << p.max_abs_diff << " LSB</li>";
         o << "</ul>";
       }

@@ -77,11 +77,11 @@ StageCheck judge_probe(reference::Stage stage, const gpu::ProbeResult& r, const 
   s.probe = r.name;
   const std::string want = gpu::stage_model(model, r.stage);
   s.exact = r.model_matches(want);
-  s.within_bounds = s.exact || r.model_matches("bounds");
+  s.within_bounds = s.exact || r.bounds_match();
   if (!s.exact) {
     s.detail = "the driver is not " + want + " here";
     for (const gpu::ProbeCase& c : r.cases)
-      if (c.must_match && c.model == want && !c.exact()) {
+      if (c.role == gpu::CaseRole::Model && c.model == want && !c.exact()) {
         s.detail = c.name + ": " + std::to_string(c.mismatches) + " of " + std::to_string(c.samples) +
                    " samples differ, max " + std::to_string(c.max_abs_diff) + " LSB; worst " + c.worst;
         break;
@@ -292,7 +292,8 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
   out.description = suite.description;
   out.driver = driver.description();
   // The reference follows the forced model, else the one the probes identify; a driver no row explains
-  // bit for bit is compared with llvmpipe's arithmetic and fails where it differs.
+  // bit for bit is compared with the closest row that renders (a driver with one broken stage is its own
+  // row but that stage, so the stage is what fails), else with llvmpipe's arithmetic.
   reference::DriverModel model = reference::kDriverModels[0];
   if (opt.reference_model) {
     model = *opt.reference_model;
@@ -301,6 +302,7 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
     const gpu::DriverIdentification id = identify(driver);
     out.identification = id.summary();
     if (id.model && id.model->renders()) model = *id.model;
+    else if (id.closest && id.closest->renders()) model = *id.closest;
   }
   out.reference_model = std::string(model.name);
   if (opt.reference_profile) out.reference_profile = std::string(to_string(*opt.reference_profile));
