@@ -261,7 +261,10 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
   out.reference_model = std::string(model.name);
   std::vector<const Case*> cases;
   for (const Case& c : suite.cases)
-    if (matches(opt.filter, c.name)) cases.push_back(&c);
+    if (matches(opt.filter, c.name) && (!opt.shard || in_shard(*opt.shard, c.name))) {
+      if (runs_under(c, model.name)) cases.push_back(&c);
+      else out.skipped.push_back(c.name);
+    }
   DataCache cache;
   for (size_t i = 0; i < cases.size(); ++i) {
     const Case& c = *cases[i];

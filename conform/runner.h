@@ -73,6 +73,7 @@ struct SuiteResult {
   std::string reference_model;  // the driver model the reference followed
   std::string identification;   // what the probes said of the driver (gpu::DriverIdentification::summary)
   std::vector<CaseResult> cases;
+  std::vector<std::string> skipped;  // matching cases whose "models" leaves out reference_model: not run
   double seconds = 0;
   size_t count(CaseVerdict v) const;
   bool passed() const { return count(CaseVerdict::Failed) == 0; }
@@ -80,6 +81,7 @@ struct SuiteResult {
 
 struct RunOptions {
   std::string filter;                                // glob on case names
+  std::optional<Shard> shard;                        // only the cases of this shard (suite.h in_shard)
   // The driver model the reference follows; unset: the one the probes identify (llvmpipe's if none does).
   std::optional<reference::DriverModel> reference_model;
   std::optional<DecodeProfile> reference_profile;    // overrides every frame case's

@@ -1,14 +1,19 @@
 #include "conform/suite.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <type_traits>
 
 #include <nlohmann/json.hpp>
 
+#include "reference/driver_model.h"
+#include "reference/transfer_function.h"
 #include "util/error.h"
 
 namespace pvtc::conform {
@@ -26,6 +31,7 @@ public:
     throw FileError(source_, where_ + ": \"" + field + "\": " + problem);
   }
   bool has(const char* k) const { return j_.contains(k); }
+  const std::filesystem::path& source() const { return source_; }
   template <class T>
   void get(const char* k, T& out) const {
     if (!has(k)) return;
@@ -111,12 +117,140 @@ FrameCase parse_frame(const Fields& f) {
     c.width = s[0], c.height = s[1];
   }
   f.get("tf", c.tf);
+  // A transfer-function file named relative to the suite file (not to the working directory), so a suite
+  // runs from anywhere; a preset name or an absolute path stays as it is.
+  if (const auto names = reference::transfer_preset_names();
+      std::find(names.begin(), names.end(), c.tf) == names.end() && std::filesystem::path(c.tf).is_relative()) {
+    const auto beside = f.source().parent_path() / c.tf;
+    if (std::filesystem::exists(beside)) c.tf = beside.string();
+  }
   f.parse("framebuffer", c.framebuffer, reference::parse_framebuffer_format, "rgba8, rgba16f, rgba32f");
   f.parse("layers", c.layers, reference::parse_layer_interpolation, "fixed8, float");
   f.parse("expect", c.expect, parse_expectation, "exact, bounds");
   f.get("tolerance_lsb", c.tolerance_lsb);
   if (!(c.tolerance_lsb >= 0)) f.fail("tolerance_lsb", "must be >= 0");
   return c;
+}
+
+
+// One case before parsing: its name, its own fields (merged over the defaults later) and where it came from.
+struct RawCase {
+  std::string name;
+  json fields;
+  std::string origin;  // "" for "cases", else "matrix 'M'"
+};
+
+// A name fragment: letters, digits and . _ + - only, so that names stay readable, shell-safe and free of
+// the glob characters of --filter ('/' joins the fragments).
+bool valid_fragment(const std::string& s) {
+  return std::all_of(s.begin(), s.end(), [](unsigned char ch) {
+    return std::isalnum(ch) || ch == '.' || ch == '_' || ch == '+' || ch == '-';
+  });
+}
+
+// Expands matrix `m` (docs/conformance.md, "Case matrices") by cartesian product of its axes, the first
+// axis varying slowest; a case is named NAME-FRAG1/FRAG2/... from its entries' non-empty "name"s.
+void expand_matrix(const json& m, size_t index, const json& named_axes, const json& defaults,
+                   const std::filesystem::path& source, std::vector<RawCase>& out,
+                   std::vector<ExcludedCase>& excluded) {
+  if (!m.is_object() || !m.contains("name") || !m["name"].is_string() || m["name"].get<std::string>().empty())
+    throw FileError(source, "matrix " + std::to_string(index) + " needs a non-empty \"name\" string");
+  const std::string mname = m["name"].get<std::string>();
+  const std::string where = "matrix '" + mname + "'";
+  const auto fail = [&](const std::string& field, const std::string& problem) {
+    throw FileError(source, where + ": \"" + field + "\": " + problem);
+  };
+  if (!valid_fragment(mname)) fail("name", "use letters, digits and . _ + - only");
+  for (const auto& [k, v] : m.items())
+    if (k != "name" && k != "description" && k != "base" && k != "axes" && k != "exclude")
+      fail(k, "not a matrix field (name, description, base, axes, exclude)");
+  if (m.contains("description") && !m["description"].is_string()) fail("description", "must be a string");
+  const json base = m.value("base", json::object());
+  if (!base.is_object()) fail("base", "must be an object of case fields");
+  if (base.contains("name")) fail("base", "cannot set \"name\" (the axes name the cases)");
+  if (!m.contains("axes") || !m["axes"].is_array() || m["axes"].empty())
+    fail("axes", "must be a non-empty array of axes (arrays of entries, or names of the suite's \"axes\")");
+
+  // Each axis: a list of entries, an entry an object with a "name" fragment and case fields.
+  struct Axis {
+    std::string label;  // for errors: the axis's name or its position
+    const json* entries;
+  };
+  std::vector<Axis> axes;
+  for (size_t a = 0; a < m["axes"].size(); ++a) {
+    const json& ax = m["axes"][a];
+    Axis axis{"axis " + std::to_string(a), &ax};
+    if (ax.is_string()) {
+      const std::string n = ax.get<std::string>();
+      if (!named_axes.contains(n)) fail("axes", "axis '" + n + "' is not in the suite's \"axes\"");
+      axis = {"axis '" + n + "'", &named_axes[n]};
+    }
+    const json& entries = *axis.entries;
+    if (!entries.is_array() || entries.empty()) fail("axes", axis.label + " must be a non-empty array of entries");
+    std::set<std::string> fragments;
+    for (size_t e = 0; e < entries.size(); ++e) {
+      const json& en = entries[e];
+      const std::string at = axis.label + " entry " + std::to_string(e);
+      if (!en.is_object() || !en.contains("name") || !en["name"].is_string())
+        fail("axes", at + " needs a \"name\" string (its part of the case names; may be empty)");
+      const std::string frag = en["name"].get<std::string>();
+      if (!valid_fragment(frag)) fail("axes", at + " '" + frag + "': use letters, digits and . _ + - only");
+      if (!fragments.insert(frag).second) fail("axes", at + ": the name '" + frag + "' appears twice in " + axis.label);
+      if (en.contains("description") && !en["description"].is_string()) fail("axes", at + ": \"description\" must be a string");
+    }
+    axes.push_back(axis);
+  }
+  const json exclude = m.value("exclude", json::array());
+  if (!exclude.is_array()) fail("exclude", "must be an array of {fields..., \"reason\"}");
+  for (const json& x : exclude) {
+    if (!x.is_object() || !x.contains("reason") || !x["reason"].is_string() || x["reason"].get<std::string>().empty())
+      fail("exclude", "every entry needs a \"reason\" string (say why the combination is not run)");
+    if (x.size() < 2) fail("exclude", "an entry names at least one field (or \"match\", a glob on the case name)");
+    if (x.contains("match") && !x["match"].is_string()) fail("exclude", "\"match\" must be a glob string");
+  }
+
+  std::vector<size_t> at(axes.size(), 0);
+  for (;;) {
+    json fields = base;
+    std::map<std::string, std::string> set_by;  // field -> the axis entry that set it
+    std::string name = mname, description;
+    bool first = true;
+    for (size_t a = 0; a < axes.size(); ++a) {
+      const json& en = (*axes[a].entries)[at[a]];
+      const std::string frag = en["name"].get<std::string>();
+      if (!frag.empty()) name += (first ? "-" : "/") + frag, first = false;
+      if (en.contains("description"))
+        description += (description.empty() ? "" : "; ") + en["description"].get<std::string>();
+      for (const auto& [k, v] : en.items()) {
+        if (k == "name" || k == "description") continue;
+        const std::string who = axes[a].label + " entry '" + frag + "'";
+        if (const auto it = set_by.find(k); it != set_by.end())
+          fail(k, "set by " + it->second + " and by " + who + " (one axis per field)");
+        set_by.emplace(k, who);
+        fields[k] = v;
+      }
+    }
+    if (description.empty()) description = m.value("description", "");
+    fields["description"] = description;
+    json merged = defaults;
+    merged.update(fields);
+    const json* why = nullptr;
+    for (const json& x : exclude) {
+      bool hit = !x.contains("match") || matches(x["match"].get<std::string>(), name);
+      for (const auto& [k, v] : x.items())
+        if (k != "reason" && k != "match") hit = hit && merged.contains(k) && merged[k] == v;
+      if (hit) {
+        why = &x;
+        break;
+      }
+    }
+    if (why) excluded.push_back({name, (*why)["reason"].get<std::string>()});
+    else out.push_back({name, std::move(fields), where});
+    // Next combination: the last axis varies fastest.
+    size_t a = axes.size();
+    while (a > 0 && ++at[a - 1] == axes[a - 1].entries->size()) at[--a] = 0;
+    if (a == 0) break;
+  }
 }
 
 }  // namespace
@@ -130,8 +264,9 @@ Suite parse_suite(std::string_view text, const std::filesystem::path& source) {
   } catch (const json::exception& e) {
     throw FileError(source, std::string("not valid JSON: ") + e.what());
   }
-  if (!j.is_object() || !j.contains("cases") || !j["cases"].is_array())
-    throw FileError(source, "a suite is an object with a \"cases\" array");
+  if (!j.is_object() || (!j.contains("cases") && !j.contains("matrix")) ||
+      (j.contains("cases") && !j["cases"].is_array()) || (j.contains("matrix") && !j["matrix"].is_array()))
+    throw FileError(source, "a suite is an object with a \"cases\" array, a \"matrix\" array or both");
   Suite s;
   s.source = source;
   // json::value() throws type_error for a field of another type (found by fuzz/suite_fuzz).
@@ -141,18 +276,35 @@ Suite parse_suite(std::string_view text, const std::filesystem::path& source) {
   s.description = j.value("description", "");
   const json defaults = j.value("defaults", json::object());
   if (!defaults.is_object()) throw FileError(source, "\"defaults\" must be an object");
-  std::set<std::string> names;
-  for (size_t i = 0; i < j["cases"].size(); ++i) {
-    const json& cj = j["cases"][i];
+  const json named_axes = j.value("axes", json::object());
+  if (!named_axes.is_object()) throw FileError(source, "\"axes\" must be an object of named axes");
+
+  std::vector<RawCase> raw;
+  const json cases = j.value("cases", json::array());
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const json& cj = cases[i];
     if (!cj.is_object() || !cj.contains("name") || !cj["name"].is_string())
       throw FileError(source, "case " + std::to_string(i) + " needs a \"name\" string");
+    raw.push_back({cj["name"].get<std::string>(), cj, ""});
+  }
+  const json matrices = j.value("matrix", json::array());
+  for (size_t i = 0; i < matrices.size(); ++i) expand_matrix(matrices[i], i, named_axes, defaults, source, raw, s.excluded);
+
+  std::set<std::string> names;
+  for (const ExcludedCase& x : s.excluded) names.insert(x.name);
+  for (const RawCase& rc : raw) {
     Case c;
-    c.name = cj["name"].get<std::string>();
-    if (!names.insert(c.name).second) throw FileError(source, "case name '" + c.name + "' appears twice");
+    c.name = rc.name;
+    if (!names.insert(c.name).second)
+      throw FileError(source, "case name '" + c.name + "' appears twice" + (rc.origin.empty() ? "" : " (" + rc.origin + ")"));
     json merged = defaults;
-    merged.update(cj);
-    const Fields f(merged, source, "case '" + c.name + "'");
+    merged.update(rc.fields);
+    const Fields f(merged, source, "case '" + c.name + "'" + (rc.origin.empty() ? "" : " (" + rc.origin + ")"));
     f.get("description", c.description);
+    f.get("models", c.models);
+    for (const std::string& m : c.models)
+      if (!reference::find_driver_model(m))
+        f.fail("models", "'" + m + "' is not a driver model (" + reference::driver_model_names() + ")");
     std::string type = "frame";
     f.get("type", type);
     if (type == "probe") {
@@ -202,6 +354,38 @@ Suite resolve_suite(const std::string& name_or_path, const std::filesystem::path
     return load_suite(named);
   }
   return load_suite(name_or_path);
+}
+
+bool runs_under(const Case& c, std::string_view model) {
+  return c.models.empty() || std::find(c.models.begin(), c.models.end(), model) != c.models.end();
+}
+
+std::string Shard::to_string() const { return std::to_string(index) + "/" + std::to_string(count); }
+
+Shard parse_shard(std::string_view text) {
+  const auto bad = [&] {
+    return UsageError("--shard: '" + std::string(text) + "' is not K/N with 1 <= K <= N (e.g. 2/4)");
+  };
+  const size_t slash = text.find('/');
+  if (slash == std::string_view::npos) throw bad();
+  const auto number = [&](std::string_view d) {
+    if (d.empty() || d.size() > 9 || !std::all_of(d.begin(), d.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
+      throw bad();
+    return uint32_t(std::stoul(std::string(d)));
+  };
+  Shard sh{number(text.substr(0, slash)), number(text.substr(slash + 1))};
+  if (sh.index < 1 || sh.index > sh.count) throw bad();
+  return sh;
+}
+
+bool in_shard(const Shard& shard, std::string_view case_name) {
+  uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
+  for (unsigned char ch : case_name) h = (h ^ ch) * 1099511628211ull;
+  // FNV's low bits mix poorly (bit 0 is the parity of the characters' bit 0): MurmurHash3's finaliser.
+  h = (h ^ (h >> 33)) * 0xff51afd7ed558ccdull;
+  h = (h ^ (h >> 33)) * 0xc4ceb9fe1a85ec53ull;
+  h ^= h >> 33;
+  return h % shard.count == shard.index - 1;
 }
 
 bool matches(std::string_view pattern, std::string_view name) {

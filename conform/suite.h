@@ -59,13 +59,24 @@ struct Case {
   std::string description;
   ProbeCaseSpec probe;
   FrameCase frame;
+  // The driver models (reference/driver_model.h) under which the case runs; empty: every one. A case left
+  // out under the reference's model is skipped and listed as such (e.g. softpipe frames larger than its
+  // float tiles allow, which the reference cannot draw under that model).
+  std::vector<std::string> models;
+};
+
+// A combination of a matrix that the suite names as not run, with the reason ("exclude" in a matrix).
+struct ExcludedCase {
+  std::string name;
+  std::string reason;
 };
 
 struct Suite {
   std::string name;
   std::string description;
   std::filesystem::path source;
-  std::vector<Case> cases;
+  std::vector<Case> cases;          // the "cases" in order, then each matrix's expansion
+  std::vector<ExcludedCase> excluded;
 };
 
 // Parses a suite; `source` names it in errors (FileError naming the case and the field at fault).
@@ -81,5 +92,20 @@ std::filesystem::path default_suite_dir();
 bool matches(std::string_view pattern, std::string_view name);
 
 std::string_view to_string(Expectation e);
+
+// Whether case `c` runs under the driver model named `model` (its "models" list, empty: any).
+bool runs_under(const Case& c, std::string_view model);
+
+// Part K of N of a suite, for a farm: a case is in shard K when hash(name) mod N = K − 1 (FNV-1a-64, Murmur3's
+// finaliser). It depends on
+// the name and N alone, so every case is in exactly one shard, whatever the order of the cases, the other
+// cases and the filter (a shard of a filtered suite is the filter of the shard).
+struct Shard {
+  uint32_t index = 1, count = 1;  // 1 <= index <= count
+  std::string to_string() const;  // "K/N"
+};
+// "K/N" with 1 <= K <= N; UsageError otherwise.
+Shard parse_shard(std::string_view text);
+bool in_shard(const Shard& shard, std::string_view case_name);
 
 }  // namespace pvtc::conform
