@@ -1,4 +1,5 @@
 // pvtc conform: run a conformance suite (docs/conformance.md) on a driver against the CPU reference.
+#include <algorithm>
 #include <cstdio>
 #include <unistd.h>
 
@@ -16,7 +17,7 @@ namespace pvtc::cli {
 namespace {
 
 struct Args {
-  std::string suite = "default", filter, report, renderer = "gl", reference_profile, reference_model;
+  std::string suite = "default", filter, shard, report, renderer = "gl", reference_profile, reference_model;
   GlOptions gl;
   bool list = false, json = false;
 };
@@ -27,6 +28,9 @@ std::function<int()> setup(CLI::App& app) {
                                           " ($PVTC_SUITE_DIR) or a JSON file")
       ->capture_default_str();
   app.add_option("--filter", a->filter, "Run only cases whose name matches this glob (* and ?)");
+  app.add_option("--shard", a->shard,
+                 "Run only part K of N (K/N, 1 <= K <= N) of the cases --filter selects: every case is in exactly "
+                 "one shard, by a hash of its name (for a farm; docs/conformance.md)");
   app.add_option("--report", a->report, "Directory for result.json, junit.xml and report.html");
   app.add_option("--renderer", a->renderer, "Implementation under test: gl (the OpenGL slice renderer and probes)")
       ->capture_default_str()
@@ -41,15 +45,29 @@ std::function<int()> setup(CLI::App& app) {
   app.add_flag("--json", a->json, "Print the JSON result on stdout instead of the summary");
   return [a] {
     const conform::Suite suite = conform::resolve_suite(a->suite, conform::default_suite_dir());
+    std::optional<conform::Shard> shard;
+    if (!a->shard.empty()) shard = conform::parse_shard(a->shard);
+    const auto selected = [&](const std::string& name) {
+      return conform::matches(a->filter, name) && (!shard || conform::in_shard(*shard, name));
+    };
     if (a->list) {
       for (const auto& c : suite.cases)
-        if (conform::matches(a->filter, c.name))
-          std::printf("%-28s %-5s %s\n", c.name.c_str(), c.kind == conform::Case::Kind::Probe ? "probe" : "frame",
-                      c.description.c_str());
+        if (selected(c.name)) {
+          std::string models;
+          for (const auto& m : c.models) models += (models.empty() ? " (driver models: " : ", ") + m;
+          std::printf("%-28s %-8s %s%s\n", c.name.c_str(), c.kind == conform::Case::Kind::Probe ? "probe" : "frame",
+                      c.description.c_str(), models.empty() ? "" : (models + ")").c_str());
+        }
+      for (const auto& x : suite.excluded)
+        if (selected(x.name)) std::printf("%-28s %-8s %s\n", x.name.c_str(), "excluded", x.reason.c_str());
       return int(kOk);
     }
+    size_t matching = 0;
+    for (const auto& c : suite.cases) matching += conform::matches(a->filter, c.name);
+    if (matching == 0) throw UsageError("--filter '" + a->filter + "' matches no case of suite " + suite.name);
     conform::RunOptions opt;
     opt.filter = a->filter;
+    opt.shard = shard;
     if (!a->reference_profile.empty()) {
       const auto p = parse_profile(a->reference_profile);
       if (!p) throw UsageError("--reference-profile: unknown decode profile '" + a->reference_profile + "'");
@@ -66,7 +84,8 @@ std::function<int()> setup(CLI::App& app) {
     std::fprintf(stderr, "suite %s on %s\n", suite.name.c_str(), driver->description().c_str());
     const conform::SuiteResult r = conform::run_suite(suite, *driver, opt);
     std::fprintf(stderr, "reference: driver model %s (%s)\n", r.reference_model.c_str(), r.identification.c_str());
-    if (r.cases.empty()) throw UsageError("--filter '" + a->filter + "' matches no case of suite " + suite.name);
+    if (shard) std::fprintf(stderr, "shard %s: %zu of the %zu cases --filter selects\n", shard->to_string().c_str(),
+                            r.cases.size() + r.skipped.size(), matching);
     if (!a->report.empty()) conform::write_reports(a->report, r);
     if (a->json) {
       const std::string j = conform::to_json(r);
@@ -75,6 +94,12 @@ std::function<int()> setup(CLI::App& app) {
       std::printf("%zu cases: %zu bit-exact, %zu within bounds, %zu failed (%s s)\n", r.cases.size(),
                   r.count(conform::CaseVerdict::BitExact), r.count(conform::CaseVerdict::WithinBounds),
                   r.count(conform::CaseVerdict::Failed), compare::format_number(r.seconds, 3).c_str());
+      if (!r.skipped.empty())
+        std::printf("%zu cases skipped: not for driver model %s (their \"models\"; --list shows them)\n",
+                    r.skipped.size(), r.reference_model.c_str());
+      if (const size_t n = size_t(std::count_if(suite.excluded.begin(), suite.excluded.end(),
+                                                 [&](const auto& x) { return selected(x.name); })))
+        std::printf("%zu combinations of the suite's matrices excluded (--list shows why)\n", n);
       for (const auto& c : r.cases)
         if (c.verdict == conform::CaseVerdict::Failed)
           std::printf("  FAILED %s at %s: %s\n", c.name.c_str(), std::string(reference::to_string(c.first_stage)).c_str(), c.message.c_str());
