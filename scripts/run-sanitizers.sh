@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole CTest suite built with AddressSanitizer (LeakSanitizer on) and UndefinedBehaviorSanitizer
-# (docs/robustness.md). Configures build-asan (benchmarks off), builds, runs ctest; extra arguments go to
-# ctest (e.g. -L fault, -R util). Any finding aborts the test it happens in, so the suite fails.
+# (docs/robustness.md). Configures build-asan (benchmarks off), builds, runs ctest without the full
+# conformance suite (label conform-full); extra arguments go to ctest (e.g. -L fault, -R util). Any finding
+# aborts the test it happens in, so the suite fails.
 # Environment: PVTC_ASAN_BUILD_DIR (default build-asan), PVTC_JOBS.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -28,7 +29,9 @@ fi
 cmake --build "$build" -j "$jobs" >&2
 cd "$build"
 status=0
-ctest --output-on-failure -j "$jobs" "$@" || status=$?
+# The full conformance suite (label conform-full, minutes of frames per driver) runs in the normal test stage
+# only: under the sanitizers it would take hours and test the same code as the default suite's cases.
+ctest --output-on-failure -j "$jobs" -LE conform-full "$@" || status=$?
 if compgen -G "$logs/report*" >/dev/null; then
   echo "run-sanitizers: sanitizer reports (in $logs):" >&2
   cat "$logs"/report* >&2

@@ -15,3 +15,26 @@ foreach(script ${cli_tests})
   # play_window.sh starts its own X server.
   set_tests_properties(cli:${name} PROPERTIES LABELS "${labels}" TIMEOUT 600 ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=")
 endforeach()
+
+# The full conformance suite (data/suites/full.json) as PVTC_CONFORM_FULL_SHARDS shards per driver, so that a
+# farm runs them on several machines (`ctest -L conform-full -I K,,N`, docs/conformance.md "Sharding"). Each
+# shard writes its JUnit file to conform-full/DRIVER-KofN/junit.xml in the build tree. Label conform-full
+# (and conform-full-DRIVER, softpipe): the sanitizer build leaves it out (scripts/run-sanitizers.sh).
+set(PVTC_CONFORM_FULL_SHARDS 4 CACHE STRING "Shards per driver of the full conformance suite (CTest conform-full)")
+set(shards ${PVTC_CONFORM_FULL_SHARDS})
+foreach(driver llvmpipe softpipe)
+  set(labels gl conformance conform-full conform-full-${driver})
+  if(driver STREQUAL "softpipe")
+    list(APPEND labels softpipe)
+  endif()
+  foreach(k RANGE 1 ${shards})
+    set(name conform-full:${driver}:${k}of${shards})
+    add_test(NAME ${name}
+             COMMAND $<TARGET_FILE:pvtc> conform --suite full --driver ${driver} --shard ${k}/${shards}
+                     --report ${CMAKE_BINARY_DIR}/conform-full/${driver}-${k}of${shards})
+    set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 900 ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=")
+  endforeach()
+endforeach()
+# conform_shards.sh checks that these shards' cases add up to the suite's, each once.
+set_property(TEST cli:conform_shards APPEND PROPERTY ENVIRONMENT
+             "PVTC_CTEST_DIR=${CMAKE_BINARY_DIR}" "PVTC_CONFORM_FULL_SHARDS=${shards}")
