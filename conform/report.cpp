@@ -145,10 +145,13 @@ std::string to_junit(const SuiteResult& r) {
   char t[32];
   std::snprintf(t, sizeof t, "%.3f", r.seconds);
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  o << "<testsuites name=\"pvtc conformance\" tests=\"" << r.cases.size() << "\" failures=\""
+  // Cases skipped for the driver model (their "models") count as JUnit skipped tests, so that a farm's
+  // merged files still hold every case of the suite.
+  const size_t tests = r.cases.size() + r.skipped.size();
+  o << "<testsuites name=\"pvtc conformance\" tests=\"" << tests << "\" failures=\""
     << r.count(CaseVerdict::Failed) << "\" time=\"" << t << "\">\n";
-  o << "  <testsuite name=\"" << xml_escape(r.suite) << "\" tests=\"" << r.cases.size() << "\" failures=\""
-    << r.count(CaseVerdict::Failed) << "\" errors=\"0\" skipped=\"0\" time=\"" << t << "\">\n";
+  o << "  <testsuite name=\"" << xml_escape(r.suite) << "\" tests=\"" << tests << "\" failures=\""
+    << r.count(CaseVerdict::Failed) << "\" errors=\"0\" skipped=\"" << r.skipped.size() << "\" time=\"" << t << "\">\n";
   o << "    <properties><property name=\"driver\" value=\"" << xml_escape(r.driver)
     << "\"/><property name=\"reference_model\" value=\"" << xml_escape(r.reference_model) << "\"/></properties>\n";
   for (const CaseResult& c : r.cases) {
@@ -161,6 +164,10 @@ std::string to_junit(const SuiteResult& r) {
     o << "      <system-out>" << xml_escape(std::string(to_string(c.verdict)) + ": " + c.message) << "</system-out>\n";
     o << "    </testcase>\n";
   }
+  for (const std::string& name : r.skipped)
+    o << "    <testcase classname=\"" << xml_escape(r.suite) << ".skipped\" name=\"" << xml_escape(name)
+      << "\" time=\"0.000\">\n      <skipped message=\"not for driver model " << xml_escape(r.reference_model)
+      << " (the case's &quot;models&quot;)\"/>\n    </testcase>\n";
   o << "  </testsuite>\n</testsuites>\n";
   return o.str();
 }
