@@ -200,6 +200,12 @@ void expand_matrix(const json& m, size_t index, const json& named_axes, const js
     }
     axes.push_back(axis);
   }
+  // A product explodes quickly (and suite files are untrusted input, fuzz/suite_fuzz): cap the expansion.
+  constexpr size_t kMaxCases = 100000;
+  size_t product = 1;
+  for (const Axis& axis : axes)
+    if ((product *= axis.entries->size()) > kMaxCases)
+      fail("axes", "expands to more than " + std::to_string(kMaxCases) + " cases");
   const json exclude = m.value("exclude", json::array());
   if (!exclude.is_array()) fail("exclude", "must be an array of {fields..., \"reason\"}");
   for (const json& x : exclude) {

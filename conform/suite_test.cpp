@@ -154,6 +154,12 @@ TEST_CASE("matrix errors name the matrix and the field", "[conform][suite][matri
   // Two matrices may not name the same case.
   CHECK_THAT(error_of(R"({"name": "m", "axes": ["a"]}, {"name": "m", "axes": ["a"]})"),
              Catch::Contains("'m-x' appears twice"));
+  // 10^6 combinations: refused before expanding.
+  std::string ten = "[";
+  for (int i = 0; i < 10; ++i) ten += std::string(i ? ", " : "") + R"({"name": "e)" + std::to_string(i) + R"("})";
+  ten += "]";
+  CHECK_THAT(error_of(R"({"name": "m", "axes": [)" + ten + "," + ten + "," + ten + "," + ten + "," + ten + "," + ten + "]}"),
+             Catch::Contains("more than 100000 cases"));
   CHECK(error_of(R"({"name": "m", "axes": ["a"]})").empty());
 }
 
