@@ -105,7 +105,9 @@ std::string to_json(const SuiteResult& r) {
   j["passed"] = r.passed();
   j["counts"] = {{"bit-exact", r.count(CaseVerdict::BitExact)},
                  {"within-bounds", r.count(CaseVerdict::WithinBounds)},
-                 {"failed", r.count(CaseVerdict::Failed)}};
+                 {"failed", r.count(CaseVerdict::Failed)},
+                 {"skipped", r.skipped.size()}};
+  j["skipped"] = r.skipped;  // not run: not for the reference's driver model (the cases' "models")
   json cases = json::array();
   for (const CaseResult& c : r.cases) {
     json o{{"name", c.name}, {"kind", kind_name(c.kind)}, {"verdict", std::string(to_string(c.verdict))},

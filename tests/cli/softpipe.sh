@@ -78,6 +78,19 @@ cmp -s all.png baseline.png || fail "the baseline GL path renders other bytes th
 PVTC_GL_FEATURES=baseline run 0 gpuinfo
 grep -q "direct state access *not offered" out.txt || fail "baseline gpuinfo: $(grep 'state access' out.txt)"
 
+# The full suite's frames that softpipe's float tiles cannot hold are "models": ["llvmpipe"]: skipped on
+# softpipe, not failed, and reported as skipped (docs/conformance.md, "The full suite").
+run 0 conform --suite full --driver softpipe --filter 'frame-viewport-*/1024x1024' --report skip
+grep -q "^0 cases: .* 0 failed" out.txt && grep -q "^3 cases skipped: not for driver model softpipe" out.txt ||
+  fail "softpipe does not skip the full suite's 1024x1024 frames: $(cat out.txt)"
+python3 -c "
+import json, xml.etree.ElementTree as ET
+d = json.load(open('skip/result.json'))
+assert d['counts']['skipped'] == 3 and len(d['skipped']) == 3 and d['passed'], d['counts']
+s = ET.parse('skip/junit.xml').getroot().find('testsuite')
+assert s.get('tests') == '3' and s.get('skipped') == '3' and len(s.findall('testcase/skipped')) == 3
+" || fail "the skipped cases are not in result.json and junit.xml"
+
 run 5 gpuinfo --driver nosuch
 grep -q "softpipe" err.txt || fail "an unknown driver does not list what there is: $(cat err.txt)"
 MESA_GL_VERSION_OVERRIDE=3.1 run 5 gpuinfo
