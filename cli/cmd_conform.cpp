@@ -84,8 +84,9 @@ std::function<int()> setup(CLI::App& app) {
     std::fprintf(stderr, "suite %s on %s\n", suite.name.c_str(), driver->description().c_str());
     const conform::SuiteResult r = conform::run_suite(suite, *driver, opt);
     std::fprintf(stderr, "reference: driver model %s (%s)\n", r.reference_model.c_str(), r.identification.c_str());
-    if (shard) std::fprintf(stderr, "shard %s: %zu of the %zu cases --filter selects\n", shard->to_string().c_str(),
-                            r.cases.size() + r.skipped.size(), matching);
+    if (shard)
+      std::fprintf(stderr, "shard %s: %zu of the %zu cases --filter selects\n", shard->to_string().c_str(),
+                   r.cases.size() + r.skipped.size(), matching);
     if (!a->report.empty()) conform::write_reports(a->report, r);
     if (a->json) {
       const std::string j = conform::to_json(r);
@@ -98,7 +99,7 @@ std::function<int()> setup(CLI::App& app) {
         std::printf("%zu cases skipped: not for driver model %s (their \"models\"; --list shows them)\n",
                     r.skipped.size(), r.reference_model.c_str());
       if (const size_t n = size_t(std::count_if(suite.excluded.begin(), suite.excluded.end(),
-                                                 [&](const auto& x) { return selected(x.name); })))
+                                                [&](const auto& x) { return selected(x.name); })))
         std::printf("%zu combinations of the suite's matrices excluded (--list shows why)\n", n);
       for (const auto& c : r.cases)
         if (c.verdict == conform::CaseVerdict::Failed)

@@ -132,7 +132,6 @@ FrameCase parse_frame(const Fields& f) {
   return c;
 }
 
-
 // One case before parsing: its name, its own fields (merged over the defaults later) and where it came from.
 struct RawCase {
   std::string name;
@@ -196,7 +195,8 @@ void expand_matrix(const json& m, size_t index, const json& named_axes, const js
       const std::string frag = en["name"].get<std::string>();
       if (!valid_fragment(frag)) fail("axes", at + " '" + frag + "': use letters, digits and . _ + - only");
       if (!fragments.insert(frag).second) fail("axes", at + ": the name '" + frag + "' appears twice in " + axis.label);
-      if (en.contains("description") && !en["description"].is_string()) fail("axes", at + ": \"description\" must be a string");
+      if (en.contains("description") && !en["description"].is_string())
+        fail("axes", at + ": \"description\" must be a string");
     }
     axes.push_back(axis);
   }
@@ -250,8 +250,10 @@ void expand_matrix(const json& m, size_t index, const json& named_axes, const js
         break;
       }
     }
-    if (why) excluded.push_back({name, (*why)["reason"].get<std::string>()});
-    else out.push_back({name, std::move(fields), where});
+    if (why)
+      excluded.push_back({name, (*why)["reason"].get<std::string>()});
+    else
+      out.push_back({name, std::move(fields), where});
     // Next combination: the last axis varies fastest.
     size_t a = axes.size();
     while (a > 0 && ++at[a - 1] == axes[a - 1].entries->size()) at[--a] = 0;
@@ -294,7 +296,8 @@ Suite parse_suite(std::string_view text, const std::filesystem::path& source) {
     raw.push_back({cj["name"].get<std::string>(), cj, ""});
   }
   const json matrices = j.value("matrix", json::array());
-  for (size_t i = 0; i < matrices.size(); ++i) expand_matrix(matrices[i], i, named_axes, defaults, source, raw, s.excluded);
+  for (size_t i = 0; i < matrices.size(); ++i)
+    expand_matrix(matrices[i], i, named_axes, defaults, source, raw, s.excluded);
 
   std::set<std::string> names;
   for (const ExcludedCase& x : s.excluded) names.insert(x.name);
@@ -302,7 +305,8 @@ Suite parse_suite(std::string_view text, const std::filesystem::path& source) {
     Case c;
     c.name = rc.name;
     if (!names.insert(c.name).second)
-      throw FileError(source, "case name '" + c.name + "' appears twice" + (rc.origin.empty() ? "" : " (" + rc.origin + ")"));
+      throw FileError(source,
+                      "case name '" + c.name + "' appears twice" + (rc.origin.empty() ? "" : " (" + rc.origin + ")"));
     json merged = defaults;
     merged.update(rc.fields);
     const Fields f(merged, source, "case '" + c.name + "'" + (rc.origin.empty() ? "" : " (" + rc.origin + ")"));

@@ -150,7 +150,8 @@ TEST_CASE("matrix errors name the matrix and the field", "[conform][suite][matri
              Catch::Contains("\"models\"") && Catch::Contains("nosuch"));
   CHECK_THAT(error_of(R"({"name": "m", "axes": ["a"], "exclude": [{"image": [8, 8]}]})"),
              Catch::Contains("matrix 'm'") && Catch::Contains("\"exclude\"") && Catch::Contains("reason"));
-  CHECK_THAT(error_of(R"({"name": "m", "axes": ["a"], "cases": []})"), Catch::Contains("\"cases\": not a matrix field"));
+  CHECK_THAT(error_of(R"({"name": "m", "axes": ["a"], "cases": []})"),
+             Catch::Contains("\"cases\": not a matrix field"));
   // Two matrices may not name the same case.
   CHECK_THAT(error_of(R"({"name": "m", "axes": ["a"]}, {"name": "m", "axes": ["a"]})"),
              Catch::Contains("'m-x' appears twice"));
@@ -158,8 +159,8 @@ TEST_CASE("matrix errors name the matrix and the field", "[conform][suite][matri
   std::string ten = "[";
   for (int i = 0; i < 10; ++i) ten += std::string(i ? ", " : "") + R"({"name": "e)" + std::to_string(i) + R"("})";
   ten += "]";
-  CHECK_THAT(error_of(R"({"name": "m", "axes": [)" + ten + "," + ten + "," + ten + "," + ten + "," + ten + "," + ten + "]}"),
-             Catch::Contains("more than 100000 cases"));
+  const std::string six = ten + "," + ten + "," + ten + "," + ten + "," + ten + "," + ten;
+  CHECK_THAT(error_of(R"({"name": "m", "axes": [)" + six + "]}"), Catch::Contains("more than 100000 cases"));
   CHECK(error_of(R"({"name": "m", "axes": ["a"]})").empty());
 }
 
