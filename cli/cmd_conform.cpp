@@ -51,15 +51,20 @@ std::function<int()> setup(CLI::App& app) {
       return conform::matches(a->filter, name) && (!shard || conform::in_shard(*shard, name));
     };
     if (a->list) {
+      // The names' column: as wide as the suite's longest name, the same for every filter and shard (so the
+      // shards' lists add up to the suite's, line for line).
+      int width = 28;
+      for (const auto& c : suite.cases) width = std::max(width, int(c.name.size()));
+      for (const auto& x : suite.excluded) width = std::max(width, int(x.name.size()));
       for (const auto& c : suite.cases)
         if (selected(c.name)) {
           std::string models;
           for (const auto& m : c.models) models += (models.empty() ? " (driver models: " : ", ") + m;
-          std::printf("%-28s %-8s %s%s\n", c.name.c_str(), c.kind == conform::Case::Kind::Probe ? "probe" : "frame",
+          std::printf("%-*s %-8s %s%s\n", width, c.name.c_str(), c.kind == conform::Case::Kind::Probe ? "probe" : "frame",
                       c.description.c_str(), models.empty() ? "" : (models + ")").c_str());
         }
       for (const auto& x : suite.excluded)
-        if (selected(x.name)) std::printf("%-28s %-8s %s\n", x.name.c_str(), "excluded", x.reason.c_str());
+        if (selected(x.name)) std::printf("%-*s %-8s %s\n", width, x.name.c_str(), "excluded", x.reason.c_str());
       return int(kOk);
     }
     size_t matching = 0;
