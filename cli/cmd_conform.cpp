@@ -19,7 +19,7 @@ namespace {
 struct Args {
   std::string suite = "default", filter, shard, report, renderer = "gl", reference_profile, reference_model;
   GlOptions gl;
-  bool list = false, json = false;
+  bool list = false, json = false, fail_fast = false;
 };
 
 std::function<int()> setup(CLI::App& app) {
@@ -38,11 +38,14 @@ std::function<int()> setup(CLI::App& app) {
   add_gl_options(app, a->gl);
   app.add_option("--reference-model", a->reference_model,
                  "Driver model the reference follows (" + reference::driver_model_names() +
-                     "; default: the one the probes identify, llvmpipe's if none matches)");
+                     "; default: the one the probes identify, else the closest that draws frames, else llvmpipe)");
   app.add_option("--reference-profile", a->reference_profile,
                  "Decode profile of the reference for every frame case (default: each case's, else the model's)");
   app.add_flag("--list", a->list, "List the suite's cases and exit");
   app.add_flag("--json", a->json, "Print the JSON result on stdout instead of the summary");
+  app.add_flag("--fail-fast", a->fail_fast,
+               "Stop at the first failed case (the rest are not run or reported): for a quick verdict, e.g. "
+               "whether a seeded fault is caught");
   return [a] {
     const conform::Suite suite = conform::resolve_suite(a->suite, conform::default_suite_dir());
     std::optional<conform::Shard> shard;
@@ -73,6 +76,7 @@ std::function<int()> setup(CLI::App& app) {
     conform::RunOptions opt;
     opt.filter = a->filter;
     opt.shard = shard;
+    opt.fail_fast = a->fail_fast;
     if (!a->reference_profile.empty()) {
       const auto p = parse_profile(a->reference_profile);
       if (!p) throw UsageError("--reference-profile: unknown decode profile '" + a->reference_profile + "'");

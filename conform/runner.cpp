@@ -5,6 +5,7 @@
 #include <map>
 
 #include "codec/group_codec.h"
+#include "conform/attribution.h"
 #include "compare/error_maps.h"
 #include "data/generators/datasets.h"
 #include "reference/renderer.h"
@@ -76,11 +77,11 @@ StageCheck judge_probe(reference::Stage stage, const gpu::ProbeResult& r, const 
   s.probe = r.name;
   const std::string want = gpu::stage_model(model, r.stage);
   s.exact = r.model_matches(want);
-  s.within_bounds = s.exact || r.model_matches("bounds");
+  s.within_bounds = s.exact || r.bounds_match();
   if (!s.exact) {
     s.detail = "the driver is not " + want + " here";
     for (const gpu::ProbeCase& c : r.cases)
-      if (c.must_match && c.model == want && !c.exact()) {
+      if (c.role == gpu::CaseRole::Model && c.model == want && !c.exact()) {
         s.detail = c.name + ": " + std::to_string(c.mismatches) + " of " + std::to_string(c.samples) +
                    " samples differ, max " + std::to_string(c.max_abs_diff) + " LSB; worst " + c.worst;
         break;
@@ -174,6 +175,10 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
   const reference::TransferFunction tf = reference::resolve_transfer_function(c.tf);
   uint64_t differing = 0;
   double worst = 0;
+  // The first differing step, kept for the attribution below.
+  std::optional<uint32_t> first_step;
+  std::optional<reference::Scene> first_scene;
+  std::optional<reference::FrameVolume> first_volume;
   for (uint32_t t : c.render_steps) {
     p.step = t;
     const reference::Scene scene = reference::make_scene(a.extent, a.spacing, tf, p);
@@ -192,6 +197,11 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
     s.difference = compare::heat_map(s.reference, s.driver);
     differing += s.differing_pixels;
     worst = std::max(worst, s.metrics.max.error);
+    if (s.differing_pixels && !first_step) {
+      first_step = uint32_t(res.steps.size());
+      first_scene = scene;
+      first_volume = volume;
+    }
     res.steps.push_back(std::move(s));
   }
   const std::string what = std::to_string(c.render_steps.size()) + " frame(s) of " + c.dataset + " " +
@@ -206,9 +216,31 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
     return;
   }
   res.stages = check_stages(c, driver, model);
+  // The frame's own evidence: the driver's copy of the blocks, then the shader's values at the worst pixel.
+  const StepResult& fs = res.steps[*first_step];
+  const uint32_t group = group_of_step(c.format, fs.step);
+  const auto& payload = groups[group];
+  const uint32_t channel = channel_of_step(c.format, fs.step);
+  auto add = [&](const std::optional<Finding>& f, const char* probe, bool bounded_stage) {
+    if (!f) return;
+    StageCheck s;
+    s.stage = f->stage;
+    s.probe = probe;
+    s.exact = false;
+    s.within_bounds = bounded_stage;
+    s.detail = f->detail;
+    s.block = f->block;
+    res.stages.push_back(s);
+  };
+  add(check_upload(c.format, a.extent, group, payload, driver.uploaded(c.format, a.extent, payload)), "upload", false);
+  const auto [px, py] = worst_pixel_gl(fs.reference, fs.driver);
+  const auto finding = check_readout(*first_scene, *first_volume, model, c.format,
+                                     driver.readout(*first_scene, c.format, a.extent, payload, channel, px, py), px, py);
+  add(finding, "readout", finding && (finding->stage == reference::Stage::Filter ||
+                                      finding->stage == reference::Stage::Transfer));
   bool bounded = worst <= c.tolerance_lsb;
   for (const StageCheck& s : res.stages) {
-    if (!s.exact && res.first_stage == reference::Stage::None) res.first_stage = s.stage;
+    if (!s.exact && (res.first_stage == reference::Stage::None || s.stage < res.first_stage)) res.first_stage = s.stage;
     bounded = bounded && s.within_bounds;
   }
   if (res.first_stage == reference::Stage::None) res.first_stage = reference::Stage::Composite;  // every stage probe matches: their combination
@@ -248,7 +280,8 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
   out.description = suite.description;
   out.driver = driver.description();
   // The reference follows the forced model, else the one the probes identify; a driver no row explains
-  // bit for bit is compared with llvmpipe's arithmetic and fails where it differs.
+  // bit for bit is compared with the closest row that renders (a driver with one broken stage is its own
+  // row but that stage, so the stage is what fails), else with llvmpipe's arithmetic.
   reference::DriverModel model = reference::kDriverModels[0];
   if (opt.reference_model) {
     model = *opt.reference_model;
@@ -257,6 +290,7 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
     const gpu::DriverIdentification id = identify(driver);
     out.identification = id.summary();
     if (id.model && id.model->renders()) model = *id.model;
+    else if (id.closest && id.closest->renders()) model = *id.closest;
   }
   out.reference_model = std::string(model.name);
   std::vector<const Case*> cases;
@@ -305,7 +339,9 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
     }
     res.seconds = std::chrono::duration<double>(clock::now() - t0).count();
     if (opt.on_case) opt.on_case(res);
+    const bool stop = opt.fail_fast && res.verdict == CaseVerdict::Failed;
     out.cases.push_back(std::move(res));
+    if (stop) break;
   }
   report(opt.progress, "conformance", cases.size(), cases.size());
   out.seconds = std::chrono::duration<double>(clock::now() - t_suite).count();
