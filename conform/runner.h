@@ -89,6 +89,7 @@ struct SuiteResult {
   std::string identification;   // what the probes said of the driver (gpu::DriverIdentification::summary)
   std::string reference_profile;  // RunOptions::reference_profile's name, empty when not forced
   std::vector<CaseResult> cases;
+  std::vector<std::string> skipped;  // matching cases whose "models" leaves out reference_model: not run
   double seconds = 0;
   size_t count(CaseVerdict v) const;
   bool passed() const { return count(CaseVerdict::Failed) == 0; }
@@ -96,6 +97,7 @@ struct SuiteResult {
 
 struct RunOptions {
   std::string filter;                                // glob on case names
+  std::optional<Shard> shard;                        // only the cases of this shard (suite.h in_shard)
   // The driver model the reference follows; unset: the one the probes identify, else the
   // closest row that renders, else llvmpipe's.
   std::optional<reference::DriverModel> reference_model;
