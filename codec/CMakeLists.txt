@@ -7,6 +7,6 @@ pvtc_add_library(codec
 # do it (fp contraction stays off globally, so results do not depend on this).
 set_source_files_properties(block_encode.cpp PROPERTIES COMPILE_OPTIONS -O3)
 pvtc_add_tests(codec_tests
-  SOURCES format_test.cpp volume_test.cpp palette_test.cpp block_decode_test.cpp ccc_test.cpp
+  SOURCES format_test.cpp profile_test.cpp volume_test.cpp palette_test.cpp block_decode_test.cpp ccc_test.cpp
           block_encode_test.cpp group_codec_test.cpp metrics_test.cpp vtc_layout_test.cpp fast_decode_test.cpp
   LIBS pvtc::codec)

@@ -4,6 +4,7 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "codec/ccc.h"
 #include "codec/palette.h"
@@ -73,12 +74,13 @@ struct SingleColour {
     }
   }
 };
+template <size_t... P>
+std::array<SingleColour, sizeof...(P)> single_colour_tables(std::index_sequence<P...>) {
+  return {SingleColour(DecodeProfile(P))...};
+}
 const SingleColour& single_colour(DecodeProfile p) {
-  static const SingleColour t[] = {SingleColour(DecodeProfile(0)), SingleColour(DecodeProfile(1)),
-                                   SingleColour(DecodeProfile(2)), SingleColour(DecodeProfile(3)),
-                                   SingleColour(DecodeProfile(4))};
-  static_assert(std::size(kProfiles) == 5);
-  return t[int(p)];
+  static const auto t = single_colour_tables(std::make_index_sequence<kProfileCount>());
+  return t[size_t(p)];
 }
 
 struct Fields {
@@ -262,16 +264,10 @@ private:
   }
 
   // ---- error of a palette -------------------------------------------------------------------------------
+  // The decoder's palette (palette.h; BC2 is always 4-colour), by channel.
   void palette(uint16_t c0, uint16_t c1, int pal[3][4]) const {
-    const bool four = epvtc_ || c0 > c1;
-    const Fields f = Fields::of(c0, c1);
-    for (int c = 0; c < 3; ++c) {
-      const ChannelEntries& e = channel_entries_lut(p_.profile, f.f[0][c], f.f[1][c], kBits[c]);
-      pal[c][0] = expand_bits(f.f[0][c], kBits[c]);
-      pal[c][1] = expand_bits(f.f[1][c], kBits[c]);
-      pal[c][2] = four ? e.p2 : e.mid;
-      pal[c][3] = four ? e.p3 : 0;
-    }
+    const std::array<Rgba8, 4> rgba = bc1_palette(c0, c1, p_.profile, epvtc_);
+    for (int e = 0; e < 4; ++e) pal[0][e] = rgba[e].r, pal[1][e] = rgba[e].g, pal[2][e] = rgba[e].b;
   }
 
   // Weighted squared error of the best code (and for E-PVTC the best CCC) of every texel.
@@ -782,11 +778,9 @@ private:
       const int bhi = window < 0 ? maxf : std::min(maxf, cur.f[1][c] + window);
       for (int o = 0; o < 3; ++o) bestc[c][o] = INFINITY;
       for (int a = alo; a <= ahi; ++a) {
-        const float ea = float(expand_bits(a, kBits[c]));
         for (int b = blo; b <= bhi; ++b) {
-          const ChannelEntries& en = channel_entries_lut(p_.profile, a, b, kBits[c]);
-          const float v[4] = {ea, float(expand_bits(b, kBits[c])), float(four ? en.p2 : en.mid),
-                              float(four ? en.p3 : 0)};
+          const std::array<uint8_t, 4> pal = channel_palette(p_.profile, a, b, kBits[c], four);
+          const float v[4] = {float(pal[0]), float(pal[1]), float(pal[2]), float(pal[3])};
           float err = 0;
           for (int e = 0; e < 4; ++e) err += v[e] * (n[e] * v[e] - 2.0f * sum[e]);
           const int o = a > b ? 0 : a == b ? 1 : 2;
@@ -850,10 +844,8 @@ private:
     const bool same_order = mode == Mode::Four ? a > b && best.c0 > best.c1 : a < b && best.c0 < best.c1;
     if (epvtc_ || !same_order) return try_words(a, b, mode, best);
     if (!cc.valid || cc.c0 != best.c0 || cc.c1 != best.c1) fill_cache(best, cc);
-    const bool four = mode == Mode::Four;
-    const ChannelEntries& en = channel_entries_lut(p_.profile, f.f[0][c], f.f[1][c], kBits[c]);
-    const float p[4] = {float(expand_bits(f.f[0][c], kBits[c])), float(expand_bits(f.f[1][c], kBits[c])),
-                        float(four ? en.p2 : en.mid), float(four ? en.p3 : 0)};
+    const std::array<uint8_t, 4> pal = channel_palette(p_.profile, f.f[0][c], f.f[1][c], kBits[c], mode == Mode::Four);
+    const float p[4] = {float(pal[0]), float(pal[1]), float(pal[2]), float(pal[3])};
     V4f bestv[4];
     for (int v = 0; v < 4; ++v) bestv[v] = V4f{} + INFINITY;
     for (int e = 0; e < 4; ++e)

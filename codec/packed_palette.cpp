@@ -8,23 +8,21 @@
 namespace pvtc {
 
 namespace {
-uint32_t pack(int e0, int e1, int p2, int p3) {
-  return uint32_t(e0) | (uint32_t(e1) << 8) | (uint32_t(p2) << 16) | (uint32_t(p3) << 24);
+uint32_t pack(const std::array<uint8_t, 4>& e) {
+  return uint32_t(e[0]) | (uint32_t(e[1]) << 8) | (uint32_t(e[2]) << 16) | (uint32_t(e[3]) << 24);
 }
 
 void fill(DecodeProfile p, int bits, uint32_t* four, uint32_t* three) {
   const int n = 1 << bits;
   for (int a = 0; a < n; ++a)
     for (int b = 0; b < n; ++b) {
-      const ChannelEntries e = channel_entries_lut(p, a, b, bits);
-      const int e0 = expand_bits(a, bits), e1 = expand_bits(b, bits);
-      four[a * n + b] = pack(e0, e1, e.p2, e.p3);
-      three[a * n + b] = pack(e0, e1, e.mid, 0);  // 3-colour mode: entry 3 is black
+      four[a * n + b] = pack(channel_palette(p, a, b, bits, true));
+      three[a * n + b] = pack(channel_palette(p, a, b, bits, false));
     }
 }
 
 struct AllTables {
-  std::array<PackedPalettes, std::size(kProfiles)> t;
+  std::array<PackedPalettes, kProfileCount> t;
   AllTables() {
     for (size_t i = 0; i < t.size(); ++i) {
       fill(DecodeProfile(i), 5, t[i].rb[1], t[i].rb[0]);

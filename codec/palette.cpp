@@ -1,6 +1,8 @@
 #include "codec/palette.h"
 
 #include <cstdlib>
+#include <stdexcept>
+#include <string>
 
 namespace pvtc {
 
@@ -45,19 +47,16 @@ constexpr ProfileFn profile_fn(DecodeProfile p) {
     case DecodeProfile::Amd: return amd;
     case DecodeProfile::Intel: return intel;
   }
-  return ideal;  // unreachable for valid enum values; profile_info() rejects others at parse time
+  throw std::invalid_argument("unknown decode profile code " + std::to_string(int(p)));
 }
 
-constexpr int exp_bits(int v, int bits) { return bits == 5 ? (v << 3) | (v >> 2) : (v << 2) | (v >> 4); }
-
 constexpr ChannelEntries entries(DecodeProfile p, int v0, int v1, int bits) {
-  return profile_fn(p)(v0, v1, exp_bits(v0, bits), exp_bits(v1, bits), bits);
+  return profile_fn(p)(v0, v1, expand_bits(v0, bits), expand_bits(v1, bits), bits);
 }
 
 constexpr detail::EntryTables make_tables() {
   detail::EntryTables t{};
-  static_assert(std::size(kProfiles) == 5);
-  for (int p = 0; p < 5; ++p) {
+  for (int p = 0; p < int(kProfileCount); ++p) {
     for (int a = 0; a < 32; ++a)
       for (int b = 0; b < 32; ++b) t.t5[p][a * 32 + b] = entries(DecodeProfile(p), a, b, 5);
     for (int a = 0; a < 64; ++a)
@@ -74,20 +73,12 @@ constexpr detail::EntryTables detail::kEntryTables = make_tables();
 ChannelEntries channel_entries(DecodeProfile p, int v0, int v1, int bits) { return entries(p, v0, v1, bits); }
 
 std::array<Rgba8, 4> bc1_palette(uint16_t c0, uint16_t c1, DecodeProfile p, bool dxt3) {
-  const int f0[3] = {r5_of(c0), g6_of(c0), b5_of(c0)};
-  const int f1[3] = {r5_of(c1), g6_of(c1), b5_of(c1)};
-  const int bits[3] = {5, 6, 5};
   const bool four = dxt3 || c0 > c1;
-  uint8_t ch[3][4];
-  for (int c = 0; c < 3; ++c) {
-    ChannelEntries e = channel_entries_lut(p, f0[c], f1[c], bits[c]);
-    ch[c][0] = uint8_t(expand_bits(f0[c], bits[c]));
-    ch[c][1] = uint8_t(expand_bits(f1[c], bits[c]));
-    ch[c][2] = four ? e.p2 : e.mid;
-    ch[c][3] = four ? e.p3 : 0;  // 3-colour mode: entry 3 is black
-  }
+  const std::array<uint8_t, 4> r = channel_palette(p, r5_of(c0), r5_of(c1), 5, four);
+  const std::array<uint8_t, 4> g = channel_palette(p, g6_of(c0), g6_of(c1), 6, four);
+  const std::array<uint8_t, 4> b = channel_palette(p, b5_of(c0), b5_of(c1), 5, four);
   std::array<Rgba8, 4> out;
-  for (int i = 0; i < 4; ++i) out[i] = {ch[0][i], ch[1][i], ch[2][i], 255};
+  for (int i = 0; i < 4; ++i) out[i] = {r[i], g[i], b[i], 255};
   return out;
 }
 

@@ -18,9 +18,9 @@ inline int b5_of(uint16_t c) { return c & 31; }
 inline uint16_t pack565(int r5, int g6, int b5) { return uint16_t((r5 << 11) | (g6 << 5) | b5); }
 
 // Endpoint expansion by bit replication, identical in every decoder (SPEC §2).
-inline int expand5(int v5) { return (v5 << 3) | (v5 >> 2); }
-inline int expand6(int v6) { return (v6 << 2) | (v6 >> 4); }
-inline int expand_bits(int v, int bits) { return bits == 5 ? expand5(v) : expand6(v); }
+constexpr int expand5(int v5) { return (v5 << 3) | (v5 >> 2); }
+constexpr int expand6(int v6) { return (v6 << 2) | (v6 >> 4); }
+constexpr int expand_bits(int v, int bits) { return bits == 5 ? expand5(v) : expand6(v); }
 
 // The interpolated entries of one channel: P2, P3 of 4-colour mode and the 3-colour midpoint.
 struct ChannelEntries {
@@ -34,13 +34,21 @@ ChannelEntries channel_entries(DecodeProfile p, int v0, int v1, int bits);
 // The same as a table lookup (built at compile time for every profile and pair); the hot path.
 namespace detail {
 struct EntryTables {
-  ChannelEntries t5[5][32 * 32];  // [profile][v0 * 32 + v1]
-  ChannelEntries t6[5][64 * 64];
+  ChannelEntries t5[kProfileCount][32 * 32];  // [profile][v0 * 32 + v1]
+  ChannelEntries t6[kProfileCount][64 * 64];
 };
 extern const EntryTables kEntryTables;
 }  // namespace detail
 inline const ChannelEntries& channel_entries_lut(DecodeProfile p, int v0, int v1, int bits) {
   return bits == 5 ? detail::kEntryTables.t5[int(p)][v0 * 32 + v1] : detail::kEntryTables.t6[int(p)][v0 * 64 + v1];
+}
+
+// The 4 palette entries of one channel from its raw fields v0, v1: E0, E1, then P2, P3 in 4-colour mode
+// (`four`) or the midpoint and black in 3-colour mode. Every palette of the tree is built from this one.
+inline std::array<uint8_t, 4> channel_palette(DecodeProfile p, int v0, int v1, int bits, bool four) {
+  const ChannelEntries& e = channel_entries_lut(p, v0, v1, bits);
+  return {uint8_t(expand_bits(v0, bits)), uint8_t(expand_bits(v1, bits)), four ? e.p2 : e.mid,
+          four ? e.p3 : uint8_t(0)};
 }
 
 // The 4 palette entries (RGBA8, alpha 255) of a BC1 colour block. 4-colour mode if c0 > c1 or `dxt3`

@@ -2,8 +2,12 @@
 // interpolated palette entries. E0, E1 and alpha are identical in every profile.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <optional>
+#include <span>
+#include <string>
 #include <string_view>
 
 namespace pvtc {
@@ -23,10 +27,24 @@ inline constexpr ProfileInfo kProfiles[] = {
     {DecodeProfile::Amd, "amd", "rgbcx / icbc, read back from an RX 580"},
     {DecodeProfile::Intel, "intel", "icbc"},
 };
+// Every per-profile array is sized from the table, and row i is DecodeProfile(i): tables indexed by
+// int(profile) (palette.h, the encoder's single-colour tables) and kProfiles[int(p)] rely on it.
+inline constexpr size_t kProfileCount = std::size(kProfiles);
+
+// Whether row i of `rows` is the profile of code i, for every row (profile_test.cpp checks the checker).
+constexpr bool rows_in_enum_order(std::span<const ProfileInfo> rows) {
+  for (size_t i = 0; i < rows.size(); ++i)
+    if (size_t(rows[i].profile) != i) return false;
+  return true;
+}
+static_assert(rows_in_enum_order(kProfiles), "kProfiles: row i must be DecodeProfile(i)");
 
 const ProfileInfo& profile_info(DecodeProfile p);
 std::optional<DecodeProfile> parse_profile(std::string_view name);
 inline std::string_view to_string(DecodeProfile p) { return profile_info(p).name; }
+// The profile names in table order for help texts and messages: "ideal, llvmpipe, nvidia, amd, intel", the
+// last one joined by `last_separator` (" or " gives "..., amd or intel").
+std::string profile_names(std::string_view last_separator = ", ");
 
 // E-PVTC correction formula (SPEC §4).
 enum class CccFormula : uint8_t {
