@@ -3,6 +3,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "codec/profile.h"
 #include "conform/block_inspect.h"
 #include "container/container.h"
 #include "io/load.h"
@@ -27,12 +28,10 @@ conform::BlockRef parse_block(const std::string& s, uint32_t group) {
 
 std::function<int()> setup(CLI::App& app) {
   auto a = std::make_shared<Args>();
-  std::string profiles;
-  for (const auto& p : kProfiles) profiles += (profiles.empty() ? "" : ", ") + std::string(p.name);
   app.add_option("FILE", a->input, "PVTC or E-PVTC container file")->required()->check(CLI::ExistingFile);
   app.add_option("--group", a->group, "Group (steps 3G..3G+2)")->capture_default_str();
   app.add_option("--block", a->block, "Block BX,BY,Z: block column, block row (4 texels each), layer")->required();
-  app.add_option("--profile", a->profile, "Decode profile for the decoded values (" + profiles +
+  app.add_option("--profile", a->profile, "Decode profile for the decoded values (" + profile_names() +
                                               "; default: the one the file was encoded for)");
   app.add_option("--ccc", a->ccc, "E-PVTC correction formula: exact or thesis (default: the file's)")
       ->check(CLI::IsMember({"exact", "thesis"}));

@@ -6,6 +6,7 @@
 #include "cli/exit_status.h"
 #include "cli/progress_bar.h"
 #include "codec/group_codec.h"
+#include "codec/profile.h"
 #include "container/container.h"
 #include "container/decode.h"
 #include "io/load.h"
@@ -39,7 +40,7 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("input", a->input, "Container file (.pvtc)")->required();
   app.add_option("-o,--output", a->output, "Output NRRD (3D for one step, 4D with time slowest)")->required();
   app.add_option("--profile", a->profile,
-                 "Decode profile: ideal, llvmpipe, nvidia, amd, intel, or auto (the one the file was encoded for)")
+                 "Decode profile: " + profile_names() + ", or auto (the one the file was encoded for)")
       ->capture_default_str();
   app.add_flag("--no-ccc", a->no_ccc, "E-PVTC: write the plain colour channels, without the CCC correction");
   return [a] { return run(*a); };

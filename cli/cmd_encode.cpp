@@ -64,7 +64,7 @@ EncodeOptions encode_options(const Args& a) {
   o.quality = *quality;
   auto profile = parse_profile(a.profile);
   if (!profile)
-    throw UsageError("--profile must be one of ideal, llvmpipe, nvidia, amd, intel, not '" + a.profile + "'");
+    throw UsageError("--profile must be one of " + profile_names() + ", not '" + a.profile + "'");
   o.profile = *profile;
   auto ccc = parse_ccc(a.ccc);
   if (!ccc) throw UsageError("--ccc must be exact or thesis, not '" + a.ccc + "'");

@@ -8,6 +8,7 @@
 #include "cli/exit_status.h"
 #include "cli/progress_bar.h"
 #include "codec/group_codec.h"
+#include "codec/profile.h"
 #include "codec/metrics.h"
 #include "container/container.h"
 #include "container/decode.h"
@@ -75,7 +76,7 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("input", a->input, "Container file (.pvtc)")->required();
   app.add_option("--original", a->original, "The original animation (any input 'pvtc encode' reads)")->required();
   app.add_option("--profile", a->profile,
-                 "Decode profile: ideal, llvmpipe, nvidia, amd, intel, or auto (the one the file was encoded for)")
+                 "Decode profile: " + profile_names() + ", or auto (the one the file was encoded for)")
       ->capture_default_str();
   app.add_flag("--no-ccc", a->no_ccc, "E-PVTC: measure the plain colour channels, without the CCC correction");
   app.add_flag("--json", a->json, "Print the report as JSON");

@@ -93,8 +93,8 @@ FrameCase parse_frame(const Fields& f) {
     if (t >= c.steps) f.fail("render_steps", "step " + std::to_string(t) + " >= steps " + std::to_string(c.steps));
   f.parse("format", c.format, parse_format, "raw, pvtc, epvtc");
   f.parse("quality", c.quality, parse_quality, "fast, high, max");
-  f.parse("encode_profile", c.encode_profile, parse_profile, "ideal, llvmpipe, nvidia, amd, intel");
-  f.parse("reference_profile", c.reference_profile, parse_profile, "ideal, llvmpipe, nvidia, amd, intel");
+  f.parse("encode_profile", c.encode_profile, parse_profile, profile_names().c_str());
+  f.parse("reference_profile", c.reference_profile, parse_profile, profile_names().c_str());
   f.parse("ccc", c.ccc, parse_ccc, "exact, thesis");
   if (f.has("rotate")) {
     std::vector<double> r;

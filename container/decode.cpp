@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "codec/profile.h"
 #include "util/error.h"
 
 namespace pvtc {
@@ -13,8 +14,7 @@ DecodeOptions decode_options_for(const ContainerHeader& h, std::string_view prof
   } else {
     auto p = parse_profile(profile);
     if (!p)
-      throw UsageError("--profile must be auto, ideal, llvmpipe, nvidia, amd or intel, not '" + std::string(profile) +
-                       "'");
+      throw UsageError("--profile must be auto, " + profile_names(" or ") + ", not '" + std::string(profile) + "'");
     d.profile = *p;
   }
   d.ccc = h.encoding.ccc;

@@ -1,8 +1,11 @@
 // pvtc.open() and the Container: `pvtc info --json`, `pvtc decode` of one step, a group's payload and
 // `pvtc verify --json`, each a call into container/.
+#include <string>
+
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "codec/profile.h"
 #include "container/decode.h"
 #include "container/json_report.h"
 #include "container/verify.h"
@@ -79,6 +82,11 @@ py::object verify(const Container& c) {
 }  // namespace
 
 void register_container(py::module_& m) {
+  // pybind11 copies docstrings; the profile names come from the table (codec/profile.h).
+  const std::string decode_doc =
+      "One step decoded under a decode profile (auto: the one the file was encoded for; " + profile_names() +
+      ") as a (Z, Y, X) uint8 array; E-PVTC values are CCC-corrected unless ccc=False (pvtc decode --no-ccc). The "
+      "array holds the decoder's buffer itself: no copy.";
   py::class_<Container>(m, "Container",
                         "An open container file (pvtc.open). Its methods read the file; close() or a with block "
                         "ends the use of it.")
@@ -101,9 +109,7 @@ void register_container(py::module_& m) {
           "raw, pvtc or epvtc")
       .def_property_readonly("path", [](const Container& c) { return c.name; })
       .def("decode", &decode, py::arg("step"), py::arg("profile") = "auto", py::arg("ccc") = true,
-           "One step decoded under a decode profile (auto: the one the file was encoded for; ideal, llvmpipe, "
-           "nvidia, amd, intel) as a (Z, Y, X) uint8 array; E-PVTC values are CCC-corrected unless ccc=False "
-           "(pvtc decode --no-ccc). The array holds the decoder's buffer itself: no copy.")
+           decode_doc.c_str())
       .def("group_bytes", &group_payload, py::arg("group"),
            "The payload of a group after stage 1 (checksum verified, LZO undone) as a 1-D uint8 array")
       .def("verify", &verify,

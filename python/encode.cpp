@@ -27,7 +27,7 @@ EncodeOptions encode_options(const std::string& format, const std::string& quali
   if (!q) throw UsageError("quality must be fast, high or max, not '" + quality + "'");
   o.quality = *q;
   const auto p = parse_profile(profile);
-  if (!p) throw UsageError("profile must be one of ideal, llvmpipe, nvidia, amd, intel, not '" + profile + "'");
+  if (!p) throw UsageError("profile must be one of " + profile_names() + ", not '" + profile + "'");
   o.profile = *p;
   const auto c = parse_ccc(ccc);
   if (!c) throw UsageError("ccc must be exact or thesis, not '" + ccc + "'");
