@@ -51,12 +51,7 @@ std::pair<uint32_t, uint32_t> parse_size(const std::string& s) {
 
 // GL's RGBA8 rows (row 0 at the bottom) as a PNG with row 0 at the top, like pvtc render writes.
 void write_screenshot(const std::string& path, const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height) {
-  compare::Image image(int(width), int(height), 4, compare::SampleType::u8);
-  for (uint32_t y = 0; y < height; ++y)
-    for (uint32_t x = 0; x < width; ++x)
-      for (int c = 0; c < 4; ++c)
-        image.at(int(x), int(height - 1 - y), c) = float(rgba[(size_t(y) * width + x) * 4 + c]);
-  compare::write_image(path, image);
+  compare::write_image(path, compare::image_from_gl_rgba8(rgba, int(width), int(height)));
 }
 
 // The transfer functions T cycles through: the one asked for first, then every other preset.

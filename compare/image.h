@@ -89,4 +89,12 @@ class Image {
   std::vector<float> samples_;
 };
 
+// GL reads pixels back bottom row first; images and image files hold the top row first. These two are the
+// one place that turns the one order into the other.
+// Reverses the order of the rows (each `row_bytes` long) of `pixels` in place.
+void flip_rows(std::span<uint8_t> pixels, size_t row_bytes);
+// An 8-bit RGBA image, row 0 at the top, from width x height RGBA8 pixels read back from GL (row 0 at the
+// bottom). Throws std::invalid_argument if `rgba` does not hold exactly width x height pixels.
+Image image_from_gl_rgba8(std::span<const uint8_t> rgba, int width, int height);
+
 }  // namespace pvtc::compare

@@ -4,7 +4,9 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "compare/image_io.h"
 #include "compare/synthetic_test.h"
@@ -49,6 +51,30 @@ TEST_CASE("views address pixels and regions of an image") {
   CHECK_THROWS_AS(Image(2, 2, 5, SampleType::u8), std::invalid_argument);
   CHECK(channel_name(4, 3) == "A");
   CHECK(channel_name(1, 0) == "Y");
+}
+
+TEST_CASE("GL's bottom-up RGBA8 rows become an image with row 0 at the top") {
+  // 3 x 3 pixels, each sample 16·(GL row) + 4·x + channel, so every value says where it came from
+  const int w = 3, h = 3;
+  std::vector<uint8_t> gl(size_t(w * h * 4));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 4; ++c) gl[size_t((y * w + x) * 4 + c)] = uint8_t(16 * y + 4 * x + c);
+  const Image img = image_from_gl_rgba8(gl, w, h);
+  CHECK(img.type() == SampleType::u8);
+  CHECK(img.channels() == 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 4; ++c) CHECK(img.at(x, y, c) == float(16 * (h - 1 - y) + 4 * x + c));
+  CHECK_THROWS_AS(image_from_gl_rgba8(std::span(gl).first(gl.size() - 1), w, h), std::invalid_argument);
+
+  std::vector<uint8_t> flipped = gl;
+  flip_rows(flipped, size_t(w) * 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 4; ++c) CHECK(flipped[size_t((y * w + x) * 4 + c)] == img.at(x, y, c));
+  flip_rows(flipped, size_t(w) * 4);
+  CHECK(flipped == gl);  // an involution; the middle row of an odd height stays
 }
 
 TEST_CASE("units: every sample type maps full scale to 255 LSB") {

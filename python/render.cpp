@@ -9,6 +9,7 @@
 #include <pybind11/stl.h>
 
 #include "codec/profile.h"
+#include "compare/image.h"
 #include "container/container.h"
 #include "gpu/probe.h"
 #include "gpu/slice_renderer.h"
@@ -43,14 +44,6 @@ void require_one_of(const std::string& what, const std::string& value, std::init
     list += (list.empty() ? "" : ", ") + std::string(a);
   }
   throw UsageError(what + " must be one of " + list + ", not '" + value + "'");
-}
-
-// Row 0 at the top, as the image file `pvtc render` writes (GL's row 0 is the bottom one): rows swapped in place.
-void flip_rows(std::vector<uint8_t>& rgba, uint32_t width, uint32_t height) {
-  const size_t row = size_t(width) * 4;
-  for (uint32_t y = 0; y < height / 2; ++y)
-    std::swap_ranges(rgba.begin() + ptrdiff_t(y * row), rgba.begin() + ptrdiff_t((y + 1) * row),
-                     rgba.begin() + ptrdiff_t((height - 1 - y) * row));
 }
 
 // `original`: the ideal renderer's step of the uncompressed data.
@@ -160,7 +153,7 @@ py::array_t<uint8_t> render(const py::object& container, uint32_t step, const st
     py::gil_scoped_release unlocked;
     reference::Scene scene;
     rgba = render_rgba8(*reader, a, original_step, scene);
-    flip_rows(rgba, scene.width, scene.height);
+    compare::flip_rows(rgba, size_t(scene.width) * 4);  // row 0 at the top, as the image file `pvtc render` writes
   }
   return to_numpy(std::move(rgba), {py::ssize_t(size[1]), py::ssize_t(size[0]), 4});
 }
