@@ -8,7 +8,7 @@
 namespace pvtc {
 
 namespace {
-uint32_t pack(const std::array<uint8_t, 4>& e) {
+uint32_t pack(const std::array<int, 4>& e) {
   return uint32_t(e[0]) | (uint32_t(e[1]) << 8) | (uint32_t(e[2]) << 16) | (uint32_t(e[3]) << 24);
 }
 

@@ -74,11 +74,11 @@ ChannelEntries channel_entries(DecodeProfile p, int v0, int v1, int bits) { retu
 
 std::array<Rgba8, 4> bc1_palette(uint16_t c0, uint16_t c1, DecodeProfile p, bool dxt3) {
   const bool four = dxt3 || c0 > c1;
-  const std::array<uint8_t, 4> r = channel_palette(p, r5_of(c0), r5_of(c1), 5, four);
-  const std::array<uint8_t, 4> g = channel_palette(p, g6_of(c0), g6_of(c1), 6, four);
-  const std::array<uint8_t, 4> b = channel_palette(p, b5_of(c0), b5_of(c1), 5, four);
+  const std::array<int, 4> r = channel_palette(p, r5_of(c0), r5_of(c1), 5, four);
+  const std::array<int, 4> g = channel_palette(p, g6_of(c0), g6_of(c1), 6, four);
+  const std::array<int, 4> b = channel_palette(p, b5_of(c0), b5_of(c1), 5, four);
   std::array<Rgba8, 4> out;
-  for (int i = 0; i < 4; ++i) out[i] = {r[i], g[i], b[i], 255};
+  for (int i = 0; i < 4; ++i) out[i] = {uint8_t(r[i]), uint8_t(g[i]), uint8_t(b[i]), 255};
   return out;
 }
 

@@ -45,10 +45,10 @@ inline const ChannelEntries& channel_entries_lut(DecodeProfile p, int v0, int v1
 
 // The 4 palette entries of one channel from its raw fields v0, v1: E0, E1, then P2, P3 in 4-colour mode
 // (`four`) or the midpoint and black in 3-colour mode. Every palette of the tree is built from this one.
-inline std::array<uint8_t, 4> channel_palette(DecodeProfile p, int v0, int v1, int bits, bool four) {
+// (8-bit values as int: the encoder's inner loops use them as numbers, and byte packing costs there.)
+inline std::array<int, 4> channel_palette(DecodeProfile p, int v0, int v1, int bits, bool four) {
   const ChannelEntries& e = channel_entries_lut(p, v0, v1, bits);
-  return {uint8_t(expand_bits(v0, bits)), uint8_t(expand_bits(v1, bits)), four ? e.p2 : e.mid,
-          four ? e.p3 : uint8_t(0)};
+  return {expand_bits(v0, bits), expand_bits(v1, bits), four ? e.p2 : e.mid, four ? e.p3 : 0};
 }
 
 // The 4 palette entries (RGBA8, alpha 255) of a BC1 colour block. 4-colour mode if c0 > c1 or `dxt3`
