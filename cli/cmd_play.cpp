@@ -2,10 +2,15 @@
 // in a window: loader threads read and decompress groups into a bounded ring, the GL thread uploads and
 // renders a view that turns 2° about X and Y per frame; prints fps and the time per stage, optionally as
 // JSON. A damaged group stops the play (exit 4) or, with --on-error skip, is skipped (exit 1).
-#include <cstdlib>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <memory>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
@@ -63,173 +68,214 @@ std::vector<std::pair<std::string, reference::TransferFunction>> tf_cycle(const 
   return out;
 }
 
-std::function<int()> setup(CLI::App& app) {
-  auto a = std::make_shared<Args>();
+void add_options(CLI::App& app, Args& a) {
   std::string presets;
   for (const auto& n : reference::transfer_preset_names()) presets += (presets.empty() ? "" : ", ") + n;
-  app.add_option("FILE", a->input, "Container file (pvtc encode/import)")->required()->check(CLI::ExistingFile);
-  auto* frames = app.add_option("--frames", a->frames,
+  app.add_option("FILE", a.input, "Container file (pvtc encode/import)")->required()->check(CLI::ExistingFile);
+  auto* frames = app.add_option("--frames", a.frames,
                                 "Frames to play (0: every step once; in a window: until quit); frame f shows step "
                                 "f mod T")
                      ->capture_default_str();
-  app.add_flag("--loop", a->loop, "Play until interrupted (Ctrl-C), then print the statistics")->excludes(frames);
-  app.add_option("--size", a->size, "Viewport WIDTHxHEIGHT in pixels (SPEC §10: 256x256 for 128³ data)")
+  app.add_flag("--loop", a.loop, "Play until interrupted (Ctrl-C), then print the statistics")->excludes(frames);
+  app.add_option("--size", a.size, "Viewport WIDTHxHEIGHT in pixels (SPEC §10: 256x256 for 128³ data)")
       ->capture_default_str();
-  app.add_option("--slices", a->slices, "View-aligned slices (0: the volume's diagonal in voxels)")->capture_default_str();
-  app.add_option("--tf", a->tf, "Transfer function: a preset (" + presets + ") or a JSON file")->capture_default_str();
-  app.add_option("--pipeline", a->pipeline,
+  app.add_option("--slices", a.slices, "View-aligned slices (0: the volume's diagonal in voxels)")
+      ->capture_default_str();
+  app.add_option("--tf", a.tf, "Transfer function: a preset (" + presets + ") or a JSON file")->capture_default_str();
+  app.add_option("--pipeline", a.pipeline,
                  "threaded: loader threads read and decompress ahead of the GL thread; serial: one stage after another")
       ->capture_default_str()
       ->check(CLI::IsMember({"serial", "threaded"}));
-  app.add_option("--loaders", a->loaders, "Loader threads (threaded pipeline)")->capture_default_str()->check(CLI::Range(1, 64));
-  app.add_option("--ring", a->ring, "Decoded groups staged at most (threaded pipeline)")
+  app.add_option("--loaders", a.loaders, "Loader threads (threaded pipeline)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  app.add_option("--ring", a.ring, "Decoded groups staged at most (threaded pipeline)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));
-  app.add_option("--cache", a->cache,
-                 "cold: drop the file from the OS cache first (posix_fadvise DONTNEED; checked with mincore); warm: leave it")
+  app.add_option(
+         "--cache", a.cache,
+         "cold: drop the file from the OS cache first (posix_fadvise DONTNEED; checked with mincore); warm: leave it")
       ->capture_default_str()
       ->check(CLI::IsMember({"cold", "warm"}));
-  app.add_option("--io", a->io,
+  app.add_option("--io", a.io,
                  "How groups are read: cached, through the OS page cache; direct, with O_DIRECT (every read comes from "
                  "the disk and fills no cache, whatever --cache says; the file system must support it)")
       ->capture_default_str()
       ->check(CLI::IsMember({"cached", "direct"}));
-  app.add_flag("--no-render", a->no_render, "Time the data path alone: load and upload every group, render nothing");
-  app.add_option("--json", a->json, "Write the statistics, every frame's timings included, as JSON to this file");
-  add_gl_options(app, a->gl);
-  app.add_option("--window", a->window,
+  app.add_flag("--no-render", a.no_render, "Time the data path alone: load and upload every group, render nothing");
+  app.add_option("--json", a.json, "Write the statistics, every frame's timings included, as JSON to this file");
+  add_gl_options(app, a.gl);
+  app.add_option("--window", a.window,
                  "on: show the frames in a window (GLFW; exit 5 without a display); auto: a window if DISPLAY or "
                  "WAYLAND_DISPLAY is set and one opens, else headless; off: headless. Controls: drag turns the view, "
                  "space play/pause, left/right step, T transfer function, R reset view, Esc/Q quit")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "on", "off"}));
-  app.add_option("--screenshot", a->screenshot,
+  app.add_option("--screenshot", a.screenshot,
                  "Write frame --screenshot-frame as PNG: read from the window's framebuffer in a window, from the "
                  "renderer's framebuffer headless (the two are equal byte for byte)");
-  app.add_option("--screenshot-frame", a->screenshot_frame, "The frame --screenshot saves")->capture_default_str();
-  app.add_option("--on-error", a->on_error,
+  app.add_option("--screenshot-frame", a.screenshot_frame, "The frame --screenshot saves")->capture_default_str();
+  app.add_option("--on-error", a.on_error,
                  "A group that cannot be played (checksum mismatch, short read, bad LZO stream): stop (exit 4), or "
                  "skip its frames, report each skipped group and exit 1 at the end")
       ->capture_default_str()
       ->check(CLI::IsMember({"stop", "skip"}));
-  return [a] {
-    const auto [width, height] = parse_size(a->size);
-    player::PlayOptions opt;
-    opt.frames = a->frames;
-    opt.loop = a->loop;
-    opt.stop = &g_stop;
-    opt.width = width;
-    opt.height = height;
-    opt.slices = a->slices;
-    opt.tf = reference::resolve_transfer_function(a->tf);
-    opt.pipeline = a->pipeline == "serial" ? player::Pipeline::Serial : player::Pipeline::Threaded;
-    opt.cache = a->cache == "cold" ? player::CacheMode::Cold : player::CacheMode::Warm;
-    opt.io = a->io == "direct" ? IoMode::Direct : IoMode::Cached;
-    opt.loaders = a->loaders;
-    opt.ring_slots = a->ring;
-    opt.render = !a->no_render;
-    opt.on_error = a->on_error == "skip" ? player::OnError::Skip : player::OnError::Stop;
-    opt.on_skip = [](const std::string& message) { std::fprintf(stderr, "pvtc: warning: %s\n", message.c_str()); };
-    const bool shot = !a->screenshot.empty();
-    if (shot && a->no_render) throw UsageError("--screenshot needs rendered frames (drop --no-render)");
-    if (a->window == "on" && a->no_render) throw UsageError("--window on shows nothing with --no-render");
-    // A window's context comes from the display's GL (GLFW), not from the surfaceless platform --driver picks.
-    const bool software_driver = a->gl.driver != "auto";
-    if (a->window == "on" && software_driver)
-      throw UsageError("--driver " + a->gl.driver + " renders headless (surfaceless platform); drop --window on");
+}
 
-    // The window, when asked for and possible; its context replaces the headless one.
-    const auto cycle = tf_cycle(a->tf, opt.tf);
-    player::PlayControls controls(uint32_t(cycle.size()));
-    std::unique_ptr<PlayWindow> window;
-    const auto set = [](const char* v) { const char* s = std::getenv(v); return s && *s; };
-    const bool display = set("DISPLAY") || set("WAYLAND_DISPLAY");
-    // auto without any display is plain headless use (scripts, CI, ssh): nothing to try and nothing to say.
-    if (a->window == "on" || (a->window == "auto" && display && !a->no_render && !software_driver)) {
-      std::string why;
-      window = PlayWindow::open(width, height, "pvtc play " + a->input, controls, &why);
-      if (!window && a->window == "on")
-        throw UnsupportedError("--window on: " + why +
-                               " (run on a desktop, or under a virtual X server: apt-get install xvfb xauth, then "
-                               "xvfb-run -a pvtc play ...)");
-      if (!window) std::fprintf(stderr, "pvtc play: %s; playing headless\n", why.c_str());
-    }
-    const uint64_t last_frame = window ? (a->frames ? a->frames : UINT64_MAX) : (a->loop ? UINT64_MAX : 0);
-    if (shot && !a->loop && a->frames && a->screenshot_frame >= a->frames)
-      throw UsageError("--screenshot-frame " + std::to_string(a->screenshot_frame) + " is never shown (--frames " +
-                       std::to_string(a->frames) + ")");
+// The player's options from the command line (the callbacks are set by run()).
+player::PlayOptions play_options(const Args& a, uint32_t width, uint32_t height) {
+  player::PlayOptions opt;
+  opt.frames = a.frames;
+  opt.loop = a.loop;
+  opt.stop = &g_stop;
+  opt.width = width;
+  opt.height = height;
+  opt.slices = a.slices;
+  opt.tf = reference::resolve_transfer_function(a.tf);
+  opt.pipeline = a.pipeline == "serial" ? player::Pipeline::Serial : player::Pipeline::Threaded;
+  opt.cache = a.cache == "cold" ? player::CacheMode::Cold : player::CacheMode::Warm;
+  opt.io = a.io == "direct" ? IoMode::Direct : IoMode::Cached;
+  opt.loaders = a.loaders;
+  opt.ring_slots = a.ring;
+  opt.render = !a.no_render;
+  opt.on_error = a.on_error == "skip" ? player::OnError::Skip : player::OnError::Stop;
+  opt.on_skip = [](const std::string& message) { std::fprintf(stderr, "pvtc: warning: %s\n", message.c_str()); };
+  return opt;
+}
 
-    std::optional<gpu::GlContext> headless;
-    if (!window) {
-      headless.emplace(context_options(a->gl));
-    }
-    gpu::GlContext& ctx = window ? window->context() : *headless;
+// A window's context comes from the display's GL (GLFW), not from the surfaceless platform --driver picks.
+bool software_driver(const Args& a) { return a.gl.driver != "auto"; }
 
-    bool shot_written = false;
-    uint64_t shown = 0;
-    opt.on_frame = [&](const player::FrameTiming& ft, const gpu::SliceRenderer* r) {
-      ++shown;
-      if (a->loop && shown == 1) std::fprintf(stderr, "pvtc play: first frame shown, playing until Ctrl-C\n");
-      const bool want = shot && ft.frame == a->screenshot_frame && r;
-      if (window && r) {
-        uint32_t fw = 0, fh = 0;
-        std::vector<uint8_t> pixels = window->present(*r, want, &fw, &fh);
-        if (want) write_screenshot(a->screenshot, pixels, fw, fh);
-        shot_written |= want;
-      } else if (want) {
-        write_screenshot(a->screenshot, r->read_rgba8(), width, height);
-        shot_written = true;
-      }
-    };
-    if (window) {
-      std::fprintf(stderr, "pvtc play: a window on %s (%d alpha bits)\n%s", ctx.info().renderer.c_str(),
-                   window->alpha_bits(), kControls);
-      // Paused, it waits for events (0.1 s at a time, so Ctrl-C is seen) instead of rendering.
-      opt.next_frame = [&, preset = uint32_t(0), requests = uint64_t(0),
-                        title = std::string()](player::FrameRequest& req) mutable {
-        if (requests >= last_frame) return false;
-        for (bool first = true;; first = false) {
-          if (g_stop.load() || !window->poll(first ? 0 : 0.1) || controls.quit()) return false;
-          if (controls.next_frame()) break;
-        }
-        ++requests;
-        req.position = controls.position();
-        req.rotation_deg = controls.rotation_deg();
-        if (controls.preset() != preset) {
-          preset = controls.preset();
-          req.tf = &cycle[preset].second;
-        }
-        const std::string t = "pvtc play " + a->input + " - frame " + std::to_string(req.position) + ", " +
-                              cycle[preset].first + (controls.playing() ? "" : " (paused)");
-        if (t != title) window->set_title(title = t);
-        return true;
-      };
-    } else if (!a->loop) {
-      opt.progress = terminal_progress();
+void check_window_args(const Args& a) {
+  if (!a.screenshot.empty() && a.no_render) throw UsageError("--screenshot needs rendered frames (drop --no-render)");
+  if (a.window == "on" && a.no_render) throw UsageError("--window on shows nothing with --no-render");
+  if (a.window == "on" && software_driver(a))
+    throw UsageError("--driver " + a.gl.driver + " renders headless (surfaceless platform); drop --window on");
+}
+
+// The window, when asked for and possible (null: play headless); its context replaces the headless one.
+std::unique_ptr<PlayWindow> open_window(const Args& a, uint32_t width, uint32_t height,
+                                        player::PlayControls& controls) {
+  const auto set = [](const char* v) {
+    const char* s = std::getenv(v);
+    return s && *s;
+  };
+  const bool display = set("DISPLAY") || set("WAYLAND_DISPLAY");
+  // auto without any display is plain headless use (scripts, CI, ssh): nothing to try and nothing to say.
+  if (!(a.window == "on" || (a.window == "auto" && display && !a.no_render && !software_driver(a)))) return nullptr;
+  std::string why;
+  std::unique_ptr<PlayWindow> window = PlayWindow::open(width, height, "pvtc play " + a.input, controls, &why);
+  if (!window && a.window == "on")
+    throw UnsupportedError("--window on: " + why +
+                           " (run on a desktop, or under a virtual X server: apt-get install xvfb xauth, then "
+                           "xvfb-run -a pvtc play ...)");
+  if (!window) std::fprintf(stderr, "pvtc play: %s; playing headless\n", why.c_str());
+  return window;
+}
+
+using TfCycle = std::vector<std::pair<std::string, reference::TransferFunction>>;
+
+// The window's frames: what the controls ask for, until quit, Ctrl-C or the last frame. Paused, it waits
+// for events (0.1 s at a time, so Ctrl-C is seen) instead of rendering.
+std::function<bool(player::FrameRequest&)> window_frames(const Args& a, PlayWindow& window,
+                                                         player::PlayControls& controls, const TfCycle& cycle,
+                                                         uint64_t last_frame) {
+  return [&a, &window, &controls, &cycle, last_frame, preset = uint32_t(0), requests = uint64_t(0),
+          title = std::string()](player::FrameRequest& req) mutable {
+    if (requests >= last_frame) return false;
+    for (bool first = true;; first = false) {
+      if (g_stop.load() || !window.poll(first ? 0 : 0.1) || controls.quit()) return false;
+      if (controls.next_frame()) break;
     }
-    if (a->loop || window) std::signal(SIGINT, on_interrupt);  // in a window, Ctrl-C quits like Q
-    player::PlayStats stats;
-    try {
-      stats = player::play(ctx, a->input, opt);
-    } catch (const FileError&) {
-      std::fprintf(stderr, "pvtc play: stopped after %llu frames\n", (unsigned long long)shown);
-      throw;
+    ++requests;
+    req.position = controls.position();
+    req.rotation_deg = controls.rotation_deg();
+    if (controls.preset() != preset) {
+      preset = controls.preset();
+      req.tf = &cycle[preset].second;
     }
-    std::signal(SIGINT, SIG_DFL);
-    std::fputs(stats.to_text().c_str(), stdout);
-    if (!a->json.empty()) {
-      const std::string j = stats.to_json();
-      write_file_atomic(a->json, {reinterpret_cast<const uint8_t*>(j.data()), j.size()});
-    }
-    if (shot && !shot_written)
-      throw FileError(a->screenshot, "not written: frame " + std::to_string(a->screenshot_frame) +
-                                         " was never rendered (" + std::to_string(stats.frames) + " frames shown)");
-    return int(stats.skipped_groups ? kWarning : kOk);
+    const std::string t = "pvtc play " + a.input + " - frame " + std::to_string(req.position) + ", " +
+                          cycle[preset].first + (controls.playing() ? "" : " (paused)");
+    if (t != title) window.set_title(title = t);
+    return true;
   };
 }
 
-PVTC_COMMAND(play, "play", "Play a container file out of core through the OpenGL renderer (headless or in a window), "
-             "with timings", setup);
+void write_outputs(const Args& a, const player::PlayStats& stats, bool shot_written) {
+  std::fputs(stats.to_text().c_str(), stdout);
+  if (!a.json.empty()) {
+    const std::string j = stats.to_json();
+    write_file_atomic(a.json, {reinterpret_cast<const uint8_t*>(j.data()), j.size()});
+  }
+  if (!a.screenshot.empty() && !shot_written)
+    throw FileError(a.screenshot, "not written: frame " + std::to_string(a.screenshot_frame) + " was never rendered (" +
+                                      std::to_string(stats.frames) + " frames shown)");
+}
+
+int run(const Args& a) {
+  const auto [width, height] = parse_size(a.size);
+  player::PlayOptions opt = play_options(a, width, height);
+  const bool shot = !a.screenshot.empty();
+  check_window_args(a);
+
+  const TfCycle cycle = tf_cycle(a.tf, opt.tf);
+  player::PlayControls controls(uint32_t(cycle.size()));
+  std::unique_ptr<PlayWindow> window = open_window(a, width, height, controls);
+  const uint64_t last_frame = window ? (a.frames ? a.frames : UINT64_MAX) : (a.loop ? UINT64_MAX : 0);
+  if (shot && !a.loop && a.frames && a.screenshot_frame >= a.frames)
+    throw UsageError("--screenshot-frame " + std::to_string(a.screenshot_frame) + " is never shown (--frames " +
+                     std::to_string(a.frames) + ")");
+
+  std::optional<gpu::GlContext> headless;
+  if (!window) headless.emplace(context_options(a.gl));
+  gpu::GlContext& ctx = window ? window->context() : *headless;
+
+  bool shot_written = false;
+  uint64_t shown = 0;
+  opt.on_frame = [&](const player::FrameTiming& ft, const gpu::SliceRenderer* r) {
+    ++shown;
+    if (a.loop && shown == 1) std::fprintf(stderr, "pvtc play: first frame shown, playing until Ctrl-C\n");
+    const bool want = shot && ft.frame == a.screenshot_frame && r;
+    if (window && r) {
+      uint32_t fw = 0, fh = 0;
+      std::vector<uint8_t> pixels = window->present(*r, want, &fw, &fh);
+      if (want) write_screenshot(a.screenshot, pixels, fw, fh);
+      shot_written |= want;
+    } else if (want) {
+      write_screenshot(a.screenshot, r->read_rgba8(), width, height);
+      shot_written = true;
+    }
+  };
+  if (window) {
+    std::fprintf(stderr, "pvtc play: a window on %s (%d alpha bits)\n%s", ctx.info().renderer.c_str(),
+                 window->alpha_bits(), kControls);
+    opt.next_frame = window_frames(a, *window, controls, cycle, last_frame);
+  } else if (!a.loop) {
+    opt.progress = terminal_progress();
+  }
+  if (a.loop || window) std::signal(SIGINT, on_interrupt);  // in a window, Ctrl-C quits like Q
+  player::PlayStats stats;
+  try {
+    stats = player::play(ctx, a.input, opt);
+  } catch (const FileError&) {
+    std::fprintf(stderr, "pvtc play: stopped after %llu frames\n", (unsigned long long)shown);
+    throw;
+  }
+  std::signal(SIGINT, SIG_DFL);
+  write_outputs(a, stats, shot_written);
+  return int(stats.skipped_groups ? kWarning : kOk);
+}
+
+std::function<int()> setup(CLI::App& app) {
+  auto a = std::make_shared<Args>();
+  add_options(app, *a);
+  return [a] { return run(*a); };
+}
+
+PVTC_COMMAND(play, "play",
+             "Play a container file out of core through the OpenGL renderer (headless or in a window), "
+             "with timings",
+             setup);
 
 }  // namespace
 }  // namespace pvtc::cli
