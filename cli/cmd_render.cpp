@@ -2,6 +2,9 @@
 // renderer (SPEC §8, bit-exact with GL on llvmpipe) into an RGBA8 image. Both take the same Scene.
 #include <chrono>
 #include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
@@ -29,6 +32,121 @@ struct Args {
   std::string range = "analytic", original, ideal = "slices", texture = "array", reference_model;
   double march_step = 0.25;
 };
+
+// What one run tells the user: the frame, the device that drew it and each stage's wall-clock time, printed
+// in order by write_frame() as "NAME X ms, ..." and then `note`.
+struct Frame {
+  std::vector<uint8_t> rgba;  // width × height RGBA8, row 0 at the bottom (as both renderers return it)
+  std::string device;
+  std::vector<std::pair<const char*, double>> stages;  // name, ms
+  std::string note;
+};
+
+// Wall-clock laps: each call to lap() returns the milliseconds since the previous one (or construction).
+class Laps {
+public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+
+private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+// The group payload of the scene's step: the "load" stage of every renderer.
+std::vector<uint8_t> load_group(const Args& a, const ContainerReader& reader) {
+  return reader.read_group(group_of_step(reader.header().format, a.scene.step));
+}
+
+Frame render_ideal(const Args& a, const ContainerReader& reader, const reference::Scene& scene) {
+  const ContainerHeader& h = reader.header();
+  load_group(a, reader);  // read (and checksum-verified) as before, though the ideal renderer draws the original
+  Laps laps;
+  if (a.original.empty()) throw UsageError("--renderer ideal needs --original FILE (the uncompressed data)");
+  const FloatAnimation orig = io::load_float(a.original);
+  if (orig.extent != h.extent)
+    throw FileError(a.original, "is " + orig.extent.to_string() + ", " + a.input + " is " + h.extent.to_string());
+  if (a.scene.step >= orig.step_count())
+    throw FileError(a.original, "has " + std::to_string(orig.step_count()) + " steps, --step is " +
+                                    std::to_string(a.scene.step));
+  Frame f;
+  f.stages.emplace_back("load", laps.lap());
+  reference::IdealOptions io;
+  io.integration = a.ideal == "march" ? reference::IdealIntegration::RayMarch : reference::IdealIntegration::Slices;
+  io.march_step = a.march_step;
+  f.rgba = reference::to_rgba8(reference::render_ideal(scene, reference::resolve_transfer_function(a.scene.tf),
+                                                       orig.steps[a.scene.step], h.range, io));
+  f.stages.emplace_back("render", laps.lap());
+  f.device = "ideal (double precision, " + a.ideal + ", from " + a.original + ")";
+  return f;
+}
+
+Frame render_reference(const Args& a, const ContainerReader& reader, const reference::Scene& scene) {
+  const ContainerHeader& h = reader.header();
+  Laps laps;
+  const std::vector<uint8_t> payload = load_group(a, reader);
+  Frame f;
+  f.stages.emplace_back("load", laps.lap());
+  // The driver's whole arithmetic, its S3TC decoder included, so the image equals that driver's.
+  reference::RenderOptions ro;
+  ro.model = reference_model_for(a.gl, a.reference_model);
+  reference::check_renders(ro.model, scene.width, scene.height);
+  const reference::FrameVolume volume = reference::frame_volume_group(
+      h.format, h.extent, payload, channel_of_step(h.format, a.scene.step), ro.model.decode);
+  f.stages.emplace_back("decode", laps.lap());
+  ro.range = a.range == "embree" ? reference::SliceRangeMethod::Embree
+             : a.range == "all"  ? reference::SliceRangeMethod::All
+                                 : reference::SliceRangeMethod::Analytic;
+  f.rgba = reference::render_frame(scene, volume, ro);
+  f.stages.emplace_back("render", laps.lap());
+  f.device = "reference (CPU, driver model " + std::string(ro.model.name) + ", texels decoded under profile " +
+             std::string(to_string(ro.model.decode)) + ")";
+  return f;
+}
+
+Frame render_gl(const Args& a, const ContainerReader& reader, const reference::Scene& scene) {
+  const ContainerHeader& h = reader.header();
+  Laps laps;
+  const std::vector<uint8_t> payload = load_group(a, reader);
+  Frame f;
+  f.stages.emplace_back("load", laps.lap());
+  gpu::GlContext ctx(context_options(a.gl));
+  if (a.texture == "vtc" && h.format == Format::Raw)
+    throw UsageError("--texture vtc is for PVTC/E-PVTC files; " + a.input + " is raw");
+  gpu::GroupTexture texture(ctx, h.format, h.extent, a.texture == "vtc" ? Layout::VtcBricks : Layout::BlockArray);
+  gpu::SliceRenderer renderer(ctx, scene);
+  laps.lap();  // context, texture and shader set-up: not a stage of its own
+  texture.upload(payload);
+  glFinish();  // stage times cross the GPU (SPEC §10)
+  f.stages.emplace_back("upload", laps.lap());
+  f.rgba = renderer.render(texture, channel_of_step(h.format, a.scene.step));
+  f.stages.emplace_back("render", laps.lap());
+  f.note = " (first frame: shader compilation and readback included)";
+  f.device = ctx.info().renderer;
+  return f;
+}
+
+// Writes the frame as an image (top row first) and prints what was drawn, by what, and the stage times.
+void write_frame(const Args& a, const reference::Scene& scene, const Frame& f) {
+  const uint32_t width = scene.width, height = scene.height;
+  compare::Image image(int(width), int(height), 4, compare::SampleType::u8);
+  for (uint32_t y = 0; y < height; ++y)  // GL's row 0 is the bottom one
+    for (uint32_t x = 0; x < width; ++x)
+      for (int c = 0; c < 4; ++c)
+        image.at(int(x), int(height - 1 - y), c) = float(f.rgba[(size_t(y) * width + x) * 4 + c]);
+  compare::write_image(a.output, image);
+  std::string timing;
+  for (const auto& [name, ms] : f.stages) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s%s %.1f ms", timing.empty() ? "" : ", ", name, ms);
+    timing += buf;
+  }
+  std::fprintf(stderr, "%s: step %u, %s, %s\n  %s%s\n", a.output.c_str(), a.scene.step, scene.to_string().c_str(),
+               f.device.c_str(), timing.c_str(), f.note.c_str());
+}
 
 std::function<int()> setup(CLI::App& app) {
   auto a = std::make_shared<Args>();
@@ -64,86 +182,11 @@ std::function<int()> setup(CLI::App& app) {
     if (a->texture == "vtc" && a->renderer != "gl")
       throw UsageError("--texture vtc applies to --renderer gl only (the reference models the 2D-array path)");
     const ContainerReader reader = ContainerReader::open(a->input);
-    const ContainerHeader& h = reader.header();
-    const reference::Scene scene = make_scene(a->scene, h, a->input);
-    const uint32_t width = scene.width, height = scene.height;
-
-    using clock = std::chrono::steady_clock;
-    const auto ms = [](clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
-    const uint32_t channel = channel_of_step(h.format, a->scene.step);
-    std::vector<uint8_t> rgba;
-    std::string device, timing;
-    const auto t0 = clock::now();
-    const std::vector<uint8_t> payload = reader.read_group(group_of_step(h.format, a->scene.step));
-    const auto t1 = clock::now();
-    if (a->renderer == "ideal") {
-      if (a->original.empty()) throw UsageError("--renderer ideal needs --original FILE (the uncompressed data)");
-      const FloatAnimation orig = io::load_float(a->original);
-      if (orig.extent != h.extent)
-        throw FileError(a->original, "is " + orig.extent.to_string() + ", " + a->input + " is " + h.extent.to_string());
-      if (a->scene.step >= orig.step_count())
-        throw FileError(a->original, "has " + std::to_string(orig.step_count()) + " steps, --step is " +
-                                         std::to_string(a->scene.step));
-      const auto t2 = clock::now();
-      reference::IdealOptions io;
-      io.integration = a->ideal == "march" ? reference::IdealIntegration::RayMarch : reference::IdealIntegration::Slices;
-      io.march_step = a->march_step;
-      rgba = reference::to_rgba8(reference::render_ideal(scene, reference::resolve_transfer_function(a->scene.tf),
-                                                         orig.steps[a->scene.step], h.range, io));
-      const auto t3 = clock::now();
-      device = "ideal (double precision, " + a->ideal + ", from " + a->original + ")";
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "load %.1f ms, render %.1f ms", ms(t2 - t1), ms(t3 - t2));
-      timing = buf;
-    } else if (a->renderer == "reference") {
-      // The driver's whole arithmetic, its S3TC decoder included, so the image equals that driver's.
-      reference::RenderOptions ro;
-      ro.model = reference_model_for(a->gl, a->reference_model);
-      reference::check_renders(ro.model, width, height);
-      const reference::FrameVolume volume =
-          reference::frame_volume_group(h.format, h.extent, payload, channel, ro.model.decode);
-      const auto t2 = clock::now();
-      ro.range = a->range == "embree" ? reference::SliceRangeMethod::Embree
-                 : a->range == "all"  ? reference::SliceRangeMethod::All
-                                      : reference::SliceRangeMethod::Analytic;
-      rgba = reference::render_frame(scene, volume, ro);
-      const auto t3 = clock::now();
-      device = "reference (CPU, driver model " + std::string(ro.model.name) + ", texels decoded under profile " +
-               std::string(to_string(ro.model.decode)) + ")";
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "load %.1f ms, decode %.1f ms, render %.1f ms", ms(t1 - t0), ms(t2 - t1),
-                    ms(t3 - t2));
-      timing = buf;
-    } else {
-      gpu::GlContext ctx(context_options(a->gl));
-      if (a->texture == "vtc" && h.format == Format::Raw)
-        throw UsageError("--texture vtc is for PVTC/E-PVTC files; " + a->input + " is raw");
-      gpu::GroupTexture texture(ctx, h.format, h.extent,
-                                a->texture == "vtc" ? Layout::VtcBricks : Layout::BlockArray);
-      gpu::SliceRenderer renderer(ctx, scene);
-      const auto t2 = clock::now();
-      texture.upload(payload);
-      glFinish();  // stage times cross the GPU (SPEC §10)
-      const auto t3 = clock::now();
-      rgba = renderer.render(texture, channel);
-      const auto t4 = clock::now();
-      device = ctx.info().renderer;
-      char buf[200];
-      std::snprintf(buf, sizeof buf,
-                    "load %.1f ms, upload %.1f ms, render %.1f ms (first frame: shader compilation and readback "
-                    "included)",
-                    ms(t1 - t0), ms(t3 - t2), ms(t4 - t3));
-      timing = buf;
-    }
-
-    compare::Image image(int(width), int(height), 4, compare::SampleType::u8);
-    for (uint32_t y = 0; y < height; ++y)  // GL's row 0 is the bottom one
-      for (uint32_t x = 0; x < width; ++x)
-        for (int c = 0; c < 4; ++c)
-          image.at(int(x), int(height - 1 - y), c) = float(rgba[(size_t(y) * width + x) * 4 + c]);
-    compare::write_image(a->output, image);
-    std::fprintf(stderr, "%s: step %u, %s, %s\n  %s\n", a->output.c_str(), a->scene.step, scene.to_string().c_str(),
-                 device.c_str(), timing.c_str());
+    const reference::Scene scene = make_scene(a->scene, reader.header(), a->input);
+    const Frame frame = a->renderer == "ideal"       ? render_ideal(*a, reader, scene)
+                        : a->renderer == "reference" ? render_reference(*a, reader, scene)
+                                                     : render_gl(*a, reader, scene);
+    write_frame(*a, scene, frame);
     return int(kOk);
   };
 }
