@@ -9,4 +9,5 @@ set_source_files_properties(block_encode.cpp PROPERTIES COMPILE_OPTIONS -O3)
 pvtc_add_tests(codec_tests
   SOURCES format_test.cpp volume_test.cpp palette_test.cpp block_decode_test.cpp ccc_test.cpp
           block_encode_test.cpp group_codec_test.cpp metrics_test.cpp vtc_layout_test.cpp fast_decode_test.cpp
+          block_range_test.cpp
   LIBS pvtc::codec)

@@ -226,43 +226,66 @@ void decode_rgba_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payloa
   }
 }
 
-void decode_channel_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p,
-                         uint32_t channel, uint8_t* out, uint64_t row0, uint64_t row1) {
-  if (f == Format::Raw || !kernel_available(k) || k == DecodeKernel::Best || channel > 2)
-    throw std::invalid_argument("decode_channel_rows: kernel " + std::string(to_string(k)) + " for " +
-                                std::string(to_string(f)) + ", channel " + std::to_string(channel));
-  const Extent3 pe = padded_extent(f, e);
-  const uint32_t bx = blocks_x(f, e), by = blocks_y(f, e);
+namespace {
+// Blocks [i0, i1) of block row `row` into one step of the texels (decode_channel_rows' layout).
+void channel_span(DecodeKernel k, Format f, Extent3 pe, uint32_t bx, uint32_t by, const uint8_t* payload,
+                  DecodeProfile p, const PackedPalettes& t, uint32_t channel, uint8_t* out, uint64_t row, uint32_t i0,
+                  uint32_t i1) {
   const uint32_t bb = format_info(f).block_bytes;
   const bool bc2 = f == Format::EPVTC;
   const uint32_t n = bc2 ? 2 : 1;
-  const PackedPalettes& t = packed_palettes(p);
-  for (uint64_t row = row0; row < row1; ++row) {
-    const uint32_t z = uint32_t(row / by), j = uint32_t(row % by);
-    const uint8_t* blocks = payload + row * bx * bb;
-    uint8_t* dst = out + pe.index(0, 4 * j, z) * n;
-    uint32_t i = 0;
-    if (k == DecodeKernel::Avx2) {
-      detail::decode_channel_strips_avx2(blocks, bx / 4, t, bc2, channel, dst, pe.x);
-      i = 4 * (bx / 4);
-    }
-    for (; i < bx; ++i) {
-      const uint8_t* b = blocks + uint64_t(i) * bb;
-      if (k == DecodeKernel::Plain) {
-        Rgba8 tex[16];
-        bc2 ? decode_bc2_block(b, p, tex) : decode_bc1_block(b, p, tex);
-        for (uint32_t r = 0; r < 4; ++r)
-          for (uint32_t c = 0; c < 4; ++c) {
-            const Rgba8& x = tex[4 * r + c];
-            uint8_t* d = dst + (uint64_t(r) * pe.x + 4 * i + c) * n;
-            d[0] = channel == 0 ? x.r : channel == 1 ? x.g : x.b;
-            if (bc2) d[1] = x.a;
-          }
-      } else {
-        table_block_channel(b, bc2, t, channel, dst + uint64_t(4 * i) * n, pe.x);
-      }
+  const uint32_t z = uint32_t(row / by), j = uint32_t(row % by);
+  const uint8_t* blocks = payload + row * bx * bb;
+  uint8_t* dst = out + pe.index(0, 4 * j, z) * n;
+  uint32_t i = i0;
+  if (k == DecodeKernel::Avx2) {
+    const uint32_t strips = (i1 - i0) / 4;
+    detail::decode_channel_strips_avx2(blocks + uint64_t(i0) * bb, strips, t, bc2, channel,
+                                       dst + uint64_t(4 * i0) * n, pe.x);
+    i = i0 + 4 * strips;
+  }
+  for (; i < i1; ++i) {
+    const uint8_t* b = blocks + uint64_t(i) * bb;
+    if (k == DecodeKernel::Plain) {
+      Rgba8 tex[16];
+      bc2 ? decode_bc2_block(b, p, tex) : decode_bc1_block(b, p, tex);
+      for (uint32_t r = 0; r < 4; ++r)
+        for (uint32_t c = 0; c < 4; ++c) {
+          const Rgba8& x = tex[4 * r + c];
+          uint8_t* d = dst + (uint64_t(r) * pe.x + 4 * i + c) * n;
+          d[0] = channel == 0 ? x.r : channel == 1 ? x.g : x.b;
+          if (bc2) d[1] = x.a;
+        }
+    } else {
+      table_block_channel(b, bc2, t, channel, dst + uint64_t(4 * i) * n, pe.x);
     }
   }
+}
+
+void check_channel_args(const char* what, DecodeKernel k, Format f, uint32_t channel) {
+  if (f == Format::Raw || !kernel_available(k) || k == DecodeKernel::Best || channel > 2)
+    throw std::invalid_argument(std::string(what) + ": kernel " + std::string(to_string(k)) + " for " +
+                                std::string(to_string(f)) + ", channel " + std::to_string(channel));
+}
+}  // namespace
+
+void decode_channel_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p,
+                         uint32_t channel, uint8_t* out, uint64_t row0, uint64_t row1) {
+  check_channel_args("decode_channel_rows", k, f, channel);
+  const PackedPalettes& t = packed_palettes(p);
+  const uint32_t bx = blocks_x(f, e), by = blocks_y(f, e);
+  for (uint64_t row = row0; row < row1; ++row)
+    channel_span(k, f, padded_extent(f, e), bx, by, payload, p, t, channel, out, row, 0, bx);
+}
+
+void decode_channel_blocks(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p,
+                           uint32_t channel, uint8_t* out, uint64_t row, uint32_t i0, uint32_t i1) {
+  check_channel_args("decode_channel_blocks", k, f, channel);
+  const uint32_t bx = blocks_x(f, e), by = blocks_y(f, e);
+  if (i0 > i1 || i1 > bx || row >= uint64_t(by) * e.z)
+    throw std::invalid_argument("decode_channel_blocks: blocks " + std::to_string(i0) + ".." + std::to_string(i1) +
+                                " of row " + std::to_string(row));
+  channel_span(k, f, padded_extent(f, e), bx, by, payload, p, packed_palettes(p), channel, out, row, i0, i1);
 }
 
 #if defined(__SSE2__)

@@ -30,6 +30,10 @@ void decode_rgba_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payloa
 // texel, E-PVTC two (the channel, then 17·a4) — decode_group_channel()'s layout.
 void decode_channel_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p,
                          uint32_t channel, uint8_t* out, uint64_t row0, uint64_t row1);
+// Blocks [i0, i1) of block row `row` only, into the same layout (the rest of `out` is not written): the
+// reference renderer's decode on demand. Throws std::invalid_argument for blocks outside the row.
+void decode_channel_blocks(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p,
+                           uint32_t channel, uint8_t* out, uint64_t row, uint32_t i0, uint32_t i1);
 
 namespace detail {
 // `strips` runs of four whole blocks of one block row, side by side (16 texels wide, 4 rows): blocks

@@ -179,3 +179,37 @@ TEST_CASE("decode kernels: names, and Best resolves to one this CPU runs", "[cod
   for (DecodeKernel k : available_kernels()) CHECK(parse_decode_kernel(to_string(k)) == k);
   CHECK(!parse_decode_kernel("mmx"));
 }
+
+TEST_CASE("every decode kernel equals the plain decoder on payloads of one block kind each", "[codec][decode]") {
+  // The random payloads above mix the kinds; here each kind fills a whole payload, so none can be missed.
+  const Extent3 e{37, 22, 2};
+  uint32_t seed = 200;
+  for (Format f : {Format::PVTC, Format::EPVTC})
+    for (Kind kind : kKinds) {
+      std::mt19937 rng(seed++);
+      const uint32_t bb = format_info(f).block_bytes;
+      std::vector<uint8_t> payload(*group_bytes(f, e));
+      for (size_t b = 0; b < payload.size() / bb; ++b) make_block(kind, f == Format::EPVTC, rng, &payload[b * bb]);
+      for (const auto& prof : kProfiles) {
+        const auto want = decode_group_texels(f, e, payload, prof.profile, DecodeKernel::Plain);
+        DecodeOptions opt;
+        opt.profile = prof.profile;
+        std::vector<std::vector<uint8_t>> planar(3, std::vector<uint8_t>(e.voxels()));
+        std::vector<std::span<uint8_t>> ps(planar.begin(), planar.end());
+        decode_group_into(f, e, payload, opt, ps, DecodeKernel::Plain);
+        std::vector<uint8_t> channel(want.size() * (f == Format::EPVTC ? 2 : 1));
+        decode_group_channel(f, e, payload, prof.profile, 2, channel, DecodeKernel::Plain);
+        for (DecodeKernel k : available_kernels()) {
+          INFO(to_string(f) << " kind " << int(kind) << " " << prof.name << " kernel " << to_string(k));
+          REQUIRE(decode_group_texels(f, e, payload, prof.profile, k) == want);
+          std::vector<std::vector<uint8_t>> got(3, std::vector<uint8_t>(e.voxels(), 0xAB));
+          std::vector<std::span<uint8_t>> gs(got.begin(), got.end());
+          decode_group_into(f, e, payload, opt, gs, k);
+          REQUIRE(got == planar);
+          std::vector<uint8_t> ch(channel.size(), 0xAB);
+          decode_group_channel(f, e, payload, prof.profile, 2, ch, k);
+          REQUIRE(ch == channel);
+        }
+      }
+    }
+}

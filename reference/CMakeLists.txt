@@ -22,5 +22,5 @@ pvtc_add_library(reference
 pvtc_add_tests(reference_tests
   SOURCES driver_model_test.cpp fixed_point_filter_test.cpp float_filter_test.cpp float_sampler_test.cpp filter_bounds_test.cpp layer_select_test.cpp output_conversion_test.cpp
           blend_test.cpp transfer_table_test.cpp transfer_function_test.cpp scene_test.cpp slice_geometry_test.cpp
-          renderer_test.cpp empty_space_test.cpp ideal_renderer_test.cpp linearity_test.cpp trace_test.cpp
+          renderer_test.cpp empty_space_test.cpp frame_group_test.cpp ideal_renderer_test.cpp linearity_test.cpp trace_test.cpp
   LIBS pvtc::reference)

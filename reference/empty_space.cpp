@@ -5,6 +5,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "codec/block_range.h"
 #include "reference/transfer_table.h"
 
 namespace pvtc::reference {
@@ -35,8 +36,9 @@ void merge_ranges(const uint8_t* mn, const uint8_t* mx, size_t n, uint8_t* out_m
 
 }  // namespace
 
-EmptySpace::EmptySpace(const Scene& scene, const FrameVolume& vol) {
-  const Extent3 t = vol.texture;
+template <typename Planes>
+void EmptySpace::build(const Scene& scene, Format format, Extent3 t, const Planes& planes) {
+  texture_ = t;
   for (uint32_t l = 0; l < kEmptyLevels; ++l) {
     Level& L = levels_[l];
     L.shift = kBrickShift[l];
@@ -53,36 +55,17 @@ EmptySpace::EmptySpace(const Scene& scene, const FrameVolume& vol) {
     nonzero[i + 1] = nonzero[i] + (e[0] | e[1] | e[2] | e[3] ? 1 : 0);
   }
   // The CCC offset in 8-bit units: k·15/255·255 − 7 ∈ [−7, 8] (exact), k/16·255 − 7 ≤ 8.94 (thesis).
-  const bool epvtc = vol.format == Format::EPVTC;
+  const bool epvtc = format == Format::EPVTC;
   const double max_offset = !epvtc ? 0 : scene.ccc == CccFormula::Exact ? 8.0 : 255.0 / 16 - 7;
   const double min_offset = !epvtc ? 0 : -7.0;
-  const uint32_t ch = vol.channels;
 
-  // The finest level from the texels: per brick the min/max of the channel over the brick and the next texel
-  // along each axis, separably (along x per row, then y per plane, then z).
+  // The finest level: per brick the min/max of the channel over the brick and the next texel along each
+  // axis, separably (per plane along x and y, then along z).
   Level& f = levels_[0];
   const uint32_t B = 1u << f.shift;
   const size_t plane = size_t(f.nx) * f.ny;
   std::vector<uint8_t> pmn(plane * t.z), pmx(plane * t.z);  // per texel plane z and brick (bx, by)
-  tbb::parallel_for(uint32_t(0), t.z, [&](uint32_t z) {
-    std::vector<uint8_t> rmn(size_t(t.y) * f.nx), rmx(size_t(t.y) * f.nx);  // per row y and brick bx
-    for (uint32_t y = 0; y < t.y; ++y) {
-      const uint8_t* row = vol.texels.data() + (size_t(z) * t.y + y) * t.x * ch;
-      if (ch == 1)
-        row_ranges<1>(row, t.x, B, f.nx, &rmn[size_t(y) * f.nx], &rmx[size_t(y) * f.nx]);
-      else
-        row_ranges<2>(row, t.x, B, f.nx, &rmn[size_t(y) * f.nx], &rmx[size_t(y) * f.nx]);
-    }
-    uint8_t* mn = &pmn[plane * z];
-    uint8_t* mx = &pmx[plane * z];
-    for (uint32_t by = 0; by < f.ny; ++by) {
-      std::fill_n(mn + size_t(by) * f.nx, f.nx, uint8_t(255));
-      std::fill_n(mx + size_t(by) * f.nx, f.nx, uint8_t(0));
-      for (uint32_t y = by * B; y <= std::min(by * B + B, t.y - 1); ++y)
-        merge_ranges(&rmn[size_t(y) * f.nx], &rmx[size_t(y) * f.nx], f.nx, mn + size_t(by) * f.nx,
-                     mx + size_t(by) * f.nx);
-    }
-  });
+  tbb::parallel_for(uint32_t(0), t.z, [&](uint32_t z) { planes(z, &pmn[plane * z], &pmx[plane * z]); });
   tbb::parallel_for(uint32_t(0), f.nz, [&](uint32_t bz) {
     std::vector<uint8_t> mn(plane, 255), mx(plane, 0);
     for (uint32_t z = bz * B; z <= std::min(bz * B + B, t.z - 1); ++z)
@@ -101,7 +84,7 @@ EmptySpace::EmptySpace(const Scene& scene, const FrameVolume& vol) {
     const Level& fine = levels_[l - 1];
     Level& c = levels_[l];
     const uint32_t r = 1u << (c.shift - fine.shift);
-    for (uint32_t bz = 0; bz < c.nz; ++bz)
+    tbb::parallel_for(uint32_t(0), c.nz, [&](uint32_t bz) {
       for (uint32_t by = 0; by < c.ny; ++by)
         for (uint32_t bx = 0; bx < c.nx; ++bx) {
           bool empty = true;
@@ -111,8 +94,87 @@ EmptySpace::EmptySpace(const Scene& scene, const FrameVolume& vol) {
                 empty = fine.empty[(size_t(z) * fine.ny + y) * fine.nx + x] != 0;
           c.empty[(size_t(bz) * c.ny + by) * c.nx + bx] = empty;
         }
+    });
   }
   any_ = empty_bricks(0) > 0;
+}
+
+EmptySpace::EmptySpace(const Scene& scene, const FrameTexels& vol) {
+  const Extent3 t = vol.texture;
+  const uint32_t ch = vol.channels;
+  const uint32_t B = 1u << kBrickShift[0];
+  const uint32_t nx = (t.x + B - 1) / B, ny = (t.y + B - 1) / B;
+  build(scene, vol.format, t, [&](uint32_t z, uint8_t* mn, uint8_t* mx) {
+    std::vector<uint8_t> rmn(size_t(t.y) * nx), rmx(size_t(t.y) * nx);  // per row y and brick bx
+    for (uint32_t y = 0; y < t.y; ++y) {
+      const uint8_t* row = vol.data + (size_t(z) * t.y + y) * t.x * ch;
+      if (ch == 1)
+        row_ranges<1>(row, t.x, B, nx, &rmn[size_t(y) * nx], &rmx[size_t(y) * nx]);
+      else
+        row_ranges<2>(row, t.x, B, nx, &rmn[size_t(y) * nx], &rmx[size_t(y) * nx]);
+    }
+    for (uint32_t by = 0; by < ny; ++by) {
+      std::fill_n(mn + size_t(by) * nx, nx, uint8_t(255));
+      std::fill_n(mx + size_t(by) * nx, nx, uint8_t(0));
+      for (uint32_t y = by * B; y <= std::min(by * B + B, t.y - 1); ++y)
+        merge_ranges(&rmn[size_t(y) * nx], &rmx[size_t(y) * nx], nx, mn + size_t(by) * nx, mx + size_t(by) * nx);
+    }
+  });
+}
+
+EmptySpace::EmptySpace(const Scene& scene, const FrameGroup& group) {
+  if (group.format == Format::Raw) {
+    *this = EmptySpace(scene, FrameTexels{Format::Raw, group.extent, group.extent, 1, group.payload.data()});
+    return;
+  }
+  static_assert(kBrickShift[0] == 2, "the finest bricks are one block wide and high");
+  const Format fmt = group.format;
+  const Extent3 t = padded_extent(fmt, group.extent);
+  const uint32_t bx = blocks_x(fmt, group.extent), by = blocks_y(fmt, group.extent);
+  const uint32_t bb = format_info(fmt).block_bytes;
+  const PackedPalettes& pal = packed_palettes(group.profile);
+  const uint8_t* payload = group.payload.data();
+  // Brick (i, j) of plane z covers block (i, j), column 0 of block (i + 1, j), row 0 of block (i, j + 1) and
+  // texel 0 of block (i + 1, j + 1) — those past the texture's edge left out, as the texel rows clamp.
+  build(scene, fmt, t, [&](uint32_t z, uint8_t* mn, uint8_t* mx) {
+    const uint8_t* layer = payload + uint64_t(z) * by * bx * bb;
+    const auto block = [&](uint32_t i, uint32_t j) {
+      return BlockChannel::of(pal, fmt, layer + (uint64_t(j) * bx + i) * bb, group.channel);
+    };
+    for (uint32_t j = 0; j < by; ++j)
+      for (uint32_t i = 0; i < bx; ++i) {
+        ChannelRange r = block(i, j).range(kBlockAll);
+        const auto add = [&r](ChannelRange q) {
+          r.lo = std::min(r.lo, q.lo);
+          r.hi = std::max(r.hi, q.hi);
+        };
+        if (i + 1 < bx) add(block(i + 1, j).range(kBlockCol0));
+        if (j + 1 < by) add(block(i, j + 1).range(kBlockRow0));
+        if (i + 1 < bx && j + 1 < by) add(block(i + 1, j + 1).range(kBlockTexel0));
+        mn[size_t(j) * bx + i] = r.lo;
+        mx[size_t(j) * bx + i] = r.hi;
+      }
+  });
+}
+
+std::vector<uint8_t> EmptySpace::blocks_read() const {
+  static_assert(kBrickShift[0] == 2, "the finest bricks are one block wide and high");
+  const Level& f = levels_[0];
+  const uint32_t bx = f.nx, by = f.ny, tz = texture_.z;
+  std::vector<uint8_t> read(size_t(bx) * by * tz, 0);
+  // Layer z holds texels of bricks z / 4 and, for z a multiple of 4 past 0, the next texel of brick z / 4 − 1.
+  tbb::parallel_for(uint32_t(0), tz, [&](uint32_t z) {
+    uint8_t* out = &read[size_t(z) * by * bx];
+    for (uint32_t bz = (z % 4 == 0 && z > 0 ? z / 4 - 1 : z / 4); bz <= z / 4; ++bz)
+      for (uint32_t j = 0; j < by; ++j)
+        for (uint32_t i = 0; i < bx; ++i)
+          if (!f.empty[(size_t(bz) * by + j) * bx + i]) {
+            const uint32_t i1 = std::min(i + 1, bx - 1), j1 = std::min(j + 1, by - 1);
+            out[size_t(j) * bx + i] = out[size_t(j) * bx + i1] = 1;
+            out[size_t(j1) * bx + i] = out[size_t(j1) * bx + i1] = 1;
+          }
+  });
+  return read;
 }
 
 size_t EmptySpace::empty_bricks(uint32_t level) const {

@@ -29,7 +29,13 @@ inline constexpr std::array<uint32_t, kEmptyLevels> kBrickShift = {2, 4, 6};
 
 class EmptySpace {
 public:
-  EmptySpace(const Scene& scene, const FrameVolume& vol);
+  // From decoded texels (the channel, the first of vol.channels bytes a texel), parallel over z.
+  EmptySpace(const Scene& scene, const FrameTexels& vol);
+  EmptySpace(const Scene& scene, const FrameVolume& vol) : EmptySpace(scene, vol.view()) {}
+  // From a PVTC / E-PVTC group's blocks without decoding a texel (codec/block_range.h: the exact range of
+  // each block's and each block column's and row's values), parallel over layers: the same tables as from
+  // the decoded texels. Raw groups: from the payload's voxels.
+  EmptySpace(const Scene& scene, const FrameGroup& group);
 
   bool any() const { return any_; }
   // The coarsest level whose brick holding texel (i, j, k) is empty, or −1 when not even the finest is.
@@ -41,6 +47,13 @@ public:
   }
   // Empty bricks per level (for tests and the benchmark).
   size_t empty_bricks(uint32_t level) const;
+  // Level `level`'s table, one byte per brick (1: empty), x fastest (for tests).
+  const std::vector<uint8_t>& empty_table(uint32_t level) const { return levels_.at(level).empty; }
+  // Per block of the texture (4×4 texels of one layer; index (z · blocks_y + j) · blocks_x + i): 1 where a
+  // sample whose first taps are in a brick that is not empty at the finest level can read a texel — such a
+  // brick and the next texel along each axis. The renderer decodes these blocks only; every other texel is
+  // read by no sample that is not skipped. For a PVTC / E-PVTC texture (x and y multiples of 4).
+  std::vector<uint8_t> blocks_read() const;
 
 private:
   struct Level {
@@ -50,7 +63,14 @@ private:
       return empty[(size_t(uint32_t(k) >> shift) * ny + (uint32_t(j) >> shift)) * nx + (uint32_t(i) >> shift)];
     }
   };
+  // Per texel plane z, the min and max of each finest brick's row of bricks (bx, by) over that plane (the
+  // brick's texels and the next one along x and y): planes(z, mn, mx) fills levels_[0].nx · ny entries of
+  // each. Defined and used in empty_space.cpp only.
+  template <typename Planes>
+  void build(const Scene& scene, Format format, Extent3 texture, const Planes& planes);
+
   std::array<Level, kEmptyLevels> levels_;
+  Extent3 texture_;
   bool any_ = false;
 };
 

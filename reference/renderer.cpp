@@ -1,16 +1,21 @@
 #include "reference/renderer.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <memory>
 #include <cmath>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
+#include <tbb/blocked_range.h>
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 
 #include "codec/block_decode.h"
+#include "codec/fast_decode.h"
 #include "reference/blend.h"
 #include "reference/embree_range.h"
 #include "reference/empty_space.h"
@@ -202,7 +207,7 @@ void render_format(const Scene& scene, Format f, const SliceGeometry& g, const t
 }
 
 template <typename Pipeline>
-void render_with(const Scene& scene, const FrameVolume& volume, const SliceGeometry& g, const EmptySpace* skip,
+void render_with(const Scene& scene, const FrameTexels& volume, const SliceGeometry& g, const EmptySpace* skip,
                  const RenderOptions& opt, std::vector<uint8_t>& img) {
   const typename Pipeline::Fetch fetch(scene, volume);
   const Format f = volume.format;
@@ -246,28 +251,118 @@ void check_renders(const DriverModel& model, uint32_t width, uint32_t height) {
                            "rounds the float framebuffer at points the model does not follow");
 }
 
-std::vector<uint8_t> render_frame(const Scene& scene, const FrameVolume& volume, const RenderOptions& opt) {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+void check_frame(const Scene& scene, Extent3 extent) {
   if (scene.framebuffer != FramebufferFormat::RGBA8)
     throw UnsupportedError("the reference renderer writes RGBA8 framebuffers only (asked for " +
                            std::string(to_string(scene.framebuffer)) + ")");
-  if (volume.extent != scene.volume)
-    throw std::invalid_argument("render_frame: the volume is " + volume.extent.to_string() + ", the scene's " +
+  if (extent != scene.volume)
+    throw std::invalid_argument("render_frame: the volume is " + extent.to_string() + ", the scene's " +
                                 scene.volume.to_string());
+}
+
+// The pixel loop over texels that hold every value a sample outside `empty`'s empty bricks reads.
+std::vector<uint8_t> render_texels(const Scene& scene, const FrameTexels& volume, const EmptySpace* empty,
+                                   const RenderOptions& opt) {
+  const auto t0 = Clock::now();
+  const SliceGeometry g = slice_geometry(scene);
+  std::vector<uint8_t> img(size_t(scene.width) * scene.height * 4, 0);
+  if (opt.model.filter == FilterModel::Float32)
+    render_with<Float32Pipeline>(scene, volume, g, nullptr, opt, img);
+  else
+    render_with<Fixed8Pipeline>(scene, volume, g, empty && empty->any() ? empty : nullptr, opt, img);
+  if (opt.timings) opt.timings->render_ms = ms_since(t0);
+  return img;
+}
+
+bool skips_empty(const RenderOptions& opt) { return opt.skip_empty && opt.model.filter != FilterModel::Float32; }
+
+}  // namespace
+
+std::vector<uint8_t> render_frame(const Scene& scene, const FrameVolume& volume, const RenderOptions& opt) {
+  check_frame(scene, volume.extent);
   if (volume.texels.size() != volume.texture.voxels() * volume.channels ||
       volume.channels != (volume.format == Format::EPVTC ? 2u : 1u))
     throw std::invalid_argument("render_frame: the frame volume's texel count does not match its size");
   check_renders(opt.model, scene.width, scene.height);
-  const SliceGeometry g = slice_geometry(scene);
-  std::vector<uint8_t> img(size_t(scene.width) * scene.height * 4, 0);
-  if (opt.model.filter == FilterModel::Float32) {
-    render_with<Float32Pipeline>(scene, volume, g, nullptr, opt, img);
-    return img;
-  }
   std::optional<EmptySpace> empty;
-  if (opt.skip_empty) empty.emplace(scene, volume);
-  const EmptySpace* skip = empty && empty->any() ? &*empty : nullptr;
-  render_with<Fixed8Pipeline>(scene, volume, g, skip, opt, img);
-  return img;
+  if (skips_empty(opt)) {
+    const auto t0 = Clock::now();
+    empty.emplace(scene, volume);
+    if (opt.timings) opt.timings->empty_space_ms = ms_since(t0);
+  }
+  return render_texels(scene, volume.view(), empty ? &*empty : nullptr, opt);
+}
+
+std::vector<uint8_t> render_frame(const Scene& scene, const FrameGroup& group, const RenderOptions& opt) {
+  check_frame(scene, group.extent);
+  const auto bytes = group_bytes(group.format, group.extent);
+  if (!bytes || group.payload.size() != *bytes)
+    throw std::invalid_argument("render_frame: a " + std::string(to_string(group.format)) + " group of extent " +
+                                group.extent.to_string() + " needs " +
+                                (bytes ? std::to_string(*bytes) : std::string("too many")) + " bytes, got " +
+                                std::to_string(group.payload.size()));
+  if (group.channel >= format_info(group.format).steps_per_group)
+    throw std::invalid_argument("render_frame: channel " + std::to_string(group.channel) + " of a " +
+                                std::string(to_string(group.format)) + " group");
+  check_renders(opt.model, scene.width, scene.height);
+  std::optional<EmptySpace> empty;
+  if (skips_empty(opt)) {
+    const auto t0 = Clock::now();
+    empty.emplace(scene, group);
+    if (opt.timings) opt.timings->empty_space_ms = ms_since(t0);
+  }
+  if (group.format == Format::Raw)  // sampled in place
+    return render_texels(scene, FrameTexels{Format::Raw, group.extent, group.extent, 1, group.payload.data()},
+                         empty ? &*empty : nullptr, opt);
+
+  const auto t0 = Clock::now();
+  const Format f = group.format;
+  FrameTexels view{f, group.extent, padded_extent(f, group.extent), f == Format::EPVTC ? 2u : 1u, nullptr};
+  // Not value-initialised: the pages of blocks no sample reads are never touched.
+  const std::unique_ptr<uint8_t[]> texels(new uint8_t[view.texture.voxels() * view.channels]);
+  view.data = texels.get();
+  const uint32_t bx = blocks_x(f, group.extent);
+  const uint64_t rows = uint64_t(blocks_y(f, group.extent)) * group.extent.z;
+  uint64_t decoded = rows * bx;
+  if (!empty || !empty->any()) {
+    decode_group_channel(f, group.extent, group.payload, group.profile, group.channel,
+                         std::span<uint8_t>(texels.get(), view.texture.voxels() * view.channels));
+  } else {
+    const std::vector<uint8_t> read = empty->blocks_read();
+    const DecodeKernel k = resolve_kernel(DecodeKernel::Best);
+    std::atomic<uint64_t> count{0};
+    tbb::parallel_for(tbb::blocked_range<uint64_t>(0, rows, 16), [&](const tbb::blocked_range<uint64_t>& r) {
+      uint64_t n = 0;
+      for (uint64_t row = r.begin(); row < r.end(); ++row) {
+        const uint8_t* need = &read[row * bx];
+        for (uint32_t i = 0; i < bx;) {  // each run of blocks to read in one call
+          if (!need[i]) {
+            ++i;
+            continue;
+          }
+          uint32_t end = i + 1;
+          while (end < bx && need[end]) ++end;
+          decode_channel_blocks(k, f, group.extent, group.payload.data(), group.profile, group.channel,
+                                texels.get(), row, i, end);
+          n += end - i;
+          i = end;
+        }
+      }
+      count += n;
+    });
+    decoded = count;
+  }
+  if (opt.stats) {
+    opt.stats->blocks_decoded = decoded;
+    opt.stats->blocks = rows * bx;
+  }
+  if (opt.timings) opt.timings->decode_ms = ms_since(t0);
+  return render_texels(scene, view, empty ? &*empty : nullptr, opt);
 }
 
 }  // namespace pvtc::reference

@@ -22,14 +22,37 @@
 
 namespace pvtc::reference {
 
-// The texels one frame samples, decoded once: raw voxels (one byte per voxel at the true extent), or for
-// PVTC / E-PVTC the step's channel and the CCC alpha of every texel at the padded extent, interleaved.
+// The texels the per-sample code reads (sample_fetch.h), not owned: raw voxels (one byte per voxel at the
+// true extent), or for PVTC / E-PVTC the step's channel and the CCC alpha of every texel at the padded
+// extent, interleaved. A view of FrameVolume::texels, of a raw payload, or of the buffer render_frame
+// decodes a FrameGroup into (where only the blocks the frame reads hold texels).
+struct FrameTexels {
+  Format format = Format::Raw;
+  Extent3 extent;   // true size
+  Extent3 texture;  // the texture's size: extent for raw, padded_extent() otherwise
+  uint32_t channels = 1;  // bytes per texel: 1 (raw, PVTC) or 2 (E-PVTC: channel, alpha)
+  const uint8_t* data = nullptr;
+};
+
+// The texels one frame samples, every one decoded.
 struct FrameVolume {
   Format format = Format::Raw;
   Extent3 extent;   // true size
   Extent3 texture;  // the texture's size: extent for raw, padded_extent() otherwise
   uint32_t channels = 1;  // bytes per texel in `texels`: 1 (raw, PVTC) or 2 (E-PVTC: channel, alpha)
   std::vector<uint8_t> texels;
+
+  FrameTexels view() const { return {format, extent, texture, channels, texels.data()}; }
+};
+
+// One group's payload as read from the file and the step to draw, for render_frame to decode only what the
+// frame reads (docs/reference.md, "Decode on demand"): the same image as render_frame(frame_volume_group(...)).
+struct FrameGroup {
+  Format format = Format::Raw;
+  Extent3 extent;
+  std::span<const uint8_t> payload;  // group_bytes(format, extent) bytes
+  uint32_t channel = 0;              // the step within the group
+  DecodeProfile profile = DecodeProfile::Llvmpipe;  // the driver's S3TC decoder
 };
 
 // A raw volume (extent.voxels() bytes).
@@ -53,6 +76,14 @@ struct RenderStats {
   uint64_t samples_tested = 0;    // samples inside the volume that were looked at (not those jumped over)
   uint64_t samples_filtered = 0;  // of those, filtered, looked up and blended
   std::array<uint64_t, 3> jumps{};  // of those, found in an empty brick of each level (empty_space.h)
+  // render_frame(FrameGroup) of PVTC / E-PVTC: the blocks (4×4 texels of one layer) it decoded, of all.
+  uint64_t blocks_decoded = 0, blocks = 0;
+};
+
+// Wall-clock milliseconds of render_frame's stages (RenderOptions::timings): the empty-space tables, the
+// texel decode (render_frame(FrameGroup) only) and the pixel loop.
+struct RenderTimings {
+  double empty_space_ms = 0, decode_ms = 0, render_ms = 0;
 };
 
 struct RenderOptions {
@@ -65,6 +96,7 @@ struct RenderOptions {
   // Whose arithmetic the frame follows after the decode (the texels are decoded under model.decode by
   // frame_volume_group's caller): filter, blend and output conversion (driver_model.h).
   DriverModel model = kDriverModels[0];
+  RenderTimings* timings = nullptr;  // if set, filled in
 };
 
 // A slice index range [first, last) of scene slices (back to front).
@@ -93,5 +125,11 @@ void check_renders(const DriverModel& model, uint32_t width, uint32_t height);
 // width × height RGBA8 pixels, row 0 at the bottom (as SliceRenderer::render returns them). The volume's
 // extent must be the scene's; only FramebufferFormat::RGBA8 is offered (UnsupportedError otherwise).
 std::vector<uint8_t> render_frame(const Scene& scene, const FrameVolume& volume, const RenderOptions& opt = {});
+// The same frame from a group's payload. Raw: the payload is sampled in place. PVTC / E-PVTC: the
+// empty-space tables are built from the blocks' palettes and codes (codec/block_range.h), and only the blocks
+// that a sample outside the empty bricks can read are decoded (in parallel), under group.profile; with
+// skipping off or a model that does not skip (Float32), every block. The bytes equal
+// render_frame(scene, frame_volume_group(group...), opt).
+std::vector<uint8_t> render_frame(const Scene& scene, const FrameGroup& group, const RenderOptions& opt = {});
 
 }  // namespace pvtc::reference

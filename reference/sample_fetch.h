@@ -25,8 +25,9 @@ struct SampleTaps {
 
 class SampleFetch {
 public:
-  SampleFetch(const Scene& scene, const FrameVolume& vol)
-      : texels_(vol.texels.data()), ccc_(scene.ccc),
+  SampleFetch(const Scene& scene, const FrameVolume& vol) : SampleFetch(scene, vol.view()) {}
+  SampleFetch(const Scene& scene, const FrameTexels& vol)
+      : texels_(vol.data), ccc_(scene.ccc),
         fixed_layers_(scene.layers == LayerInterpolation::Fixed8) {
     tx_ = int32_t(vol.texture.x);
     ty_ = int32_t(vol.texture.y);
@@ -131,8 +132,9 @@ struct FloatSampleTaps {
 
 class FloatSampleFetch {
 public:
-  FloatSampleFetch(const Scene& scene, const FrameVolume& vol)
-      : texels_(vol.texels.data()), ccc_(scene.ccc), fixed_layers_(scene.layers == LayerInterpolation::Fixed8) {
+  FloatSampleFetch(const Scene& scene, const FrameVolume& vol) : FloatSampleFetch(scene, vol.view()) {}
+  FloatSampleFetch(const Scene& scene, const FrameTexels& vol)
+      : texels_(vol.data), ccc_(scene.ccc), fixed_layers_(scene.layers == LayerInterpolation::Fixed8) {
     tx_ = int32_t(vol.texture.x);
     ty_ = int32_t(vol.texture.y);
     tz_ = int32_t(vol.texture.z);
