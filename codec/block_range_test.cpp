@@ -57,6 +57,12 @@ TEST_CASE("a block's channel range over a texel subset is the min and max of its
             REQUIRE(got.lo == want.lo);
             REQUIRE(got.hi == want.hi);
           }
+          const auto four = bc.ranges4();
+          const uint32_t order[4] = {kBlockAll, kBlockCol0, kBlockRow0, kBlockTexel0};
+          for (int q = 0; q < 4; ++q) {
+            REQUIRE(four[q].lo == bc.range(order[q]).lo);
+            REQUIRE(four[q].hi == bc.range(order[q]).hi);
+          }
         }
       }
   }

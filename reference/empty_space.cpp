@@ -137,22 +137,27 @@ EmptySpace::EmptySpace(const Scene& scene, const FrameGroup& group) {
   // Brick (i, j) of plane z covers block (i, j), column 0 of block (i + 1, j), row 0 of block (i, j + 1) and
   // texel 0 of block (i + 1, j + 1) — those past the texture's edge left out, as the texel rows clamp.
   build(scene, fmt, t, [&](uint32_t z, uint8_t* mn, uint8_t* mx) {
-    const uint8_t* layer = payload + uint64_t(z) * by * bx * bb;
-    const auto block = [&](uint32_t i, uint32_t j) {
-      return BlockChannel::of(pal, fmt, layer + (uint64_t(j) * bx + i) * bb, group.channel);
-    };
+    // Per block of the layer: the range over all texels, column 0, row 0 and texel 0.
+    thread_local std::vector<std::array<ChannelRange, 4>> ranges;
+    ranges.resize(size_t(bx) * by);
+    const uint8_t* block = payload + uint64_t(z) * by * bx * bb;
+    for (size_t b = 0; b < ranges.size(); ++b, block += bb) {
+      const BlockChannel c = BlockChannel::of(pal, fmt, block, group.channel);
+      ranges[b] = c.ranges4();
+    }
     for (uint32_t j = 0; j < by; ++j)
       for (uint32_t i = 0; i < bx; ++i) {
-        ChannelRange r = block(i, j).range(kBlockAll);
+        const size_t b = size_t(j) * bx + i;
+        ChannelRange r = ranges[b][0];
         const auto add = [&r](ChannelRange q) {
           r.lo = std::min(r.lo, q.lo);
           r.hi = std::max(r.hi, q.hi);
         };
-        if (i + 1 < bx) add(block(i + 1, j).range(kBlockCol0));
-        if (j + 1 < by) add(block(i, j + 1).range(kBlockRow0));
-        if (i + 1 < bx && j + 1 < by) add(block(i + 1, j + 1).range(kBlockTexel0));
-        mn[size_t(j) * bx + i] = r.lo;
-        mx[size_t(j) * bx + i] = r.hi;
+        if (i + 1 < bx) add(ranges[b + 1][1]);
+        if (j + 1 < by) add(ranges[b + bx][2]);
+        if (i + 1 < bx && j + 1 < by) add(ranges[b + bx + 1][3]);
+        mn[b] = r.lo;
+        mx[b] = r.hi;
       }
   });
 }

@@ -1,8 +1,11 @@
 #include "reference/renderer.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <memory>
 #include <cmath>
 #include <mutex>
@@ -279,6 +282,30 @@ std::vector<uint8_t> render_texels(const Scene& scene, const FrameTexels& volume
   return img;
 }
 
+// An uninitialised buffer of n bytes for the texels of decode on demand. Only the blocks a frame reads are
+// written, scattered over the whole texture, so with 4 KiB pages most of the decode's time went to first-touch
+// faults (one per page); the buffer is 2 MiB-aligned and offered to transparent huge pages (Linux, THP
+// in "madvise" or "always" mode), where a few faults map it all. Elsewhere it is plain memory.
+class TexelBuffer {
+public:
+  explicit TexelBuffer(size_t n) {
+    constexpr size_t kHuge = size_t(2) << 20;
+    const size_t bytes = std::max(kHuge, (n + kHuge - 1) / kHuge * kHuge);
+    data_.reset(static_cast<uint8_t*>(std::aligned_alloc(kHuge, bytes)));
+    if (!data_) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    ::madvise(data_.get(), bytes, MADV_HUGEPAGE);  // a hint: where refused, 4 KiB pages as before
+#endif
+  }
+  uint8_t* data() const { return data_.get(); }
+
+private:
+  struct Free {
+    void operator()(uint8_t* p) const { std::free(p); }
+  };
+  std::unique_ptr<uint8_t, Free> data_;
+};
+
 bool skips_empty(const RenderOptions& opt) { return opt.skip_empty && opt.model.filter != FilterModel::Float32; }
 
 }  // namespace
@@ -323,15 +350,14 @@ std::vector<uint8_t> render_frame(const Scene& scene, const FrameGroup& group, c
   const auto t0 = Clock::now();
   const Format f = group.format;
   FrameTexels view{f, group.extent, padded_extent(f, group.extent), f == Format::EPVTC ? 2u : 1u, nullptr};
-  // Not value-initialised: the pages of blocks no sample reads are never touched.
-  const std::unique_ptr<uint8_t[]> texels(new uint8_t[view.texture.voxels() * view.channels]);
-  view.data = texels.get();
+  const TexelBuffer texels(view.texture.voxels() * view.channels);  // only the blocks read are written
+  view.data = texels.data();
   const uint32_t bx = blocks_x(f, group.extent);
   const uint64_t rows = uint64_t(blocks_y(f, group.extent)) * group.extent.z;
   uint64_t decoded = rows * bx;
   if (!empty || !empty->any()) {
     decode_group_channel(f, group.extent, group.payload, group.profile, group.channel,
-                         std::span<uint8_t>(texels.get(), view.texture.voxels() * view.channels));
+                         std::span<uint8_t>(texels.data(), view.texture.voxels() * view.channels));
   } else {
     const std::vector<uint8_t> read = empty->blocks_read();
     const DecodeKernel k = resolve_kernel(DecodeKernel::Best);
@@ -348,7 +374,7 @@ std::vector<uint8_t> render_frame(const Scene& scene, const FrameGroup& group, c
           uint32_t end = i + 1;
           while (end < bx && need[end]) ++end;
           decode_channel_blocks(k, f, group.extent, group.payload.data(), group.profile, group.channel,
-                                texels.get(), row, i, end);
+                                texels.data(), row, i, end);
           n += end - i;
           i = end;
         }
