@@ -94,14 +94,23 @@ Frame render_reference(const Args& a, const ContainerReader& reader, const refer
   reference::RenderOptions ro;
   ro.model = reference_model_for(a.gl, a.reference_model);
   reference::check_renders(ro.model, scene.width, scene.height);
-  const reference::FrameVolume volume = reference::frame_volume_group(
-      h.format, h.extent, payload, channel_of_step(h.format, a.scene.step), ro.model.decode);
-  f.stages.emplace_back("decode", laps.lap());
   ro.range = a.range == "embree" ? reference::SliceRangeMethod::Embree
              : a.range == "all"  ? reference::SliceRangeMethod::All
                                  : reference::SliceRangeMethod::Analytic;
-  f.rgba = reference::render_frame(scene, volume, ro);
-  f.stages.emplace_back("render", laps.lap());
+  reference::RenderTimings t;
+  reference::RenderStats stats;
+  ro.timings = &t;
+  ro.stats = &stats;
+  // Decoded on demand: only the blocks that samples outside the empty bricks read (docs/reference.md).
+  const reference::FrameGroup group{h.format, h.extent, payload, channel_of_step(h.format, a.scene.step),
+                                    ro.model.decode};
+  f.rgba = reference::render_frame(scene, group, ro);
+  laps.lap();
+  f.stages.emplace_back("empty space", t.empty_space_ms);
+  f.stages.emplace_back("decode", t.decode_ms);
+  f.stages.emplace_back("render", t.render_ms);
+  if (stats.blocks > 0)
+    f.note = "; " + std::to_string(stats.blocks_decoded) + " of " + std::to_string(stats.blocks) + " blocks decoded";
   f.device = "reference (CPU, driver model " + std::string(ro.model.name) + ", texels decoded under profile " +
              std::string(to_string(ro.model.decode)) + ")";
   return f;
@@ -129,8 +138,10 @@ Frame render_gl(const Args& a, const ContainerReader& reader, const reference::S
   return f;
 }
 
-// Writes the frame as an image (top row first) and prints what was drawn, by what, and the stage times.
-void write_frame(const Args& a, const reference::Scene& scene, const Frame& f) {
+// Writes the frame as an image (top row first) and prints what was drawn, by what, and the stage times
+// (the write's included).
+void write_frame(const Args& a, const reference::Scene& scene, Frame f) {
+  Laps laps;
   const uint32_t width = scene.width, height = scene.height;
   compare::Image image(int(width), int(height), 4, compare::SampleType::u8);
   for (uint32_t y = 0; y < height; ++y)  // GL's row 0 is the bottom one
@@ -138,6 +149,7 @@ void write_frame(const Args& a, const reference::Scene& scene, const Frame& f) {
       for (int c = 0; c < 4; ++c)
         image.at(int(x), int(height - 1 - y), c) = float(f.rgba[(size_t(y) * width + x) * 4 + c]);
   compare::write_image(a.output, image);
+  f.stages.emplace_back("write", laps.lap());
   std::string timing;
   for (const auto& [name, ms] : f.stages) {
     char buf[64];
@@ -181,11 +193,14 @@ std::function<int()> setup(CLI::App& app) {
   return [a] {
     if (a->texture == "vtc" && a->renderer != "gl")
       throw UsageError("--texture vtc applies to --renderer gl only (the reference models the 2D-array path)");
+    Laps laps;
     const ContainerReader reader = ContainerReader::open(a->input);
     const reference::Scene scene = make_scene(a->scene, reader.header(), a->input);
-    const Frame frame = a->renderer == "ideal"       ? render_ideal(*a, reader, scene)
-                        : a->renderer == "reference" ? render_reference(*a, reader, scene)
-                                                     : render_gl(*a, reader, scene);
+    const double scene_ms = laps.lap();
+    Frame frame = a->renderer == "ideal"       ? render_ideal(*a, reader, scene)
+                  : a->renderer == "reference" ? render_reference(*a, reader, scene)
+                                               : render_gl(*a, reader, scene);
+    frame.stages.insert(frame.stages.begin(), {"open", scene_ms});
     write_frame(*a, scene, frame);
     return int(kOk);
   };

@@ -62,6 +62,12 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
+// A caller's buffers for ContainerReader::read_group_into(), kept between calls so that reading group after
+// group reuses their memory instead of allocating (and faulting in, page by page) a new one each time.
+struct GroupBuffers {
+  std::vector<uint8_t> stored, payload;
+};
+
 // How a reader reads the groups' stored bytes. Cached: through the OS page cache. Direct: with O_DIRECT,
 // whole aligned blocks straight from the disk into an aligned buffer; the page cache is neither filled
 // nor consulted, so every read is a cold read of just the bytes asked for (SPEC §10's other cold-cache
@@ -98,6 +104,9 @@ public:
   std::span<const uint8_t> read_stored_into(uint32_t group, std::vector<uint8_t>& buffer) const;
   // The decoded payload of a group: read, verified, stage-1 decompressed (safe decoder), size checked.
   std::vector<uint8_t> read_group(uint32_t group) const;
+  // The same into `b` (grown as needed), returning where the payload lies: without stage 1 the stored bytes
+  // as read into b.stored (no copy), else b.payload, which stage 1 decompresses straight into.
+  std::span<const uint8_t> read_group_into(uint32_t group, GroupBuffers& b) const;
 
 private:
   struct Impl;

@@ -42,6 +42,11 @@ TEST_CASE("raw animation round trip through the container, every stage-1 codec",
         CHECK(r.entry(g).decoded_size == a.extent.voxels());
         CHECK(r.read_group(g) == a.steps[g]);
       }
+      GroupBuffers b;  // reused group after group, in any order
+      for (uint32_t g : {2u, 0u, 3u, 1u, 1u}) {
+        const std::span<const uint8_t> p = r.read_group_into(g, b);
+        CHECK(std::vector<uint8_t>(p.begin(), p.end()) == a.steps[g]);
+      }
       if (s == Stage1::None) CHECK(r.entry(0).stored_size == r.entry(0).decoded_size);
     }
   }

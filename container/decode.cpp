@@ -38,10 +38,11 @@ Animation decode_container(const ContainerReader& reader, const DecodeOptions& o
   a.spacing = h.spacing;
   a.range = h.range;
   a.steps.reserve(h.steps);
+  GroupBuffers buffers;  // one read buffer for every group
   for (uint32_t g = 0; g < reader.group_count(); ++g) {
     std::vector<std::vector<uint8_t>> steps;
     try {
-      steps = decode_group(h.format, h.extent, reader.read_group(g), opt);
+      steps = decode_group(h.format, h.extent, reader.read_group_into(g, buffers), opt);
     } catch (const std::invalid_argument& e) {
       throw FileError(reader.path(), describe_group(h, g) + " cannot be decoded: " + e.what());
     }

@@ -28,11 +28,13 @@ ContainerQuality measure_quality(const ContainerReader& r, const Animation& orig
   ContainerQuality q;
   q.decode = opt;
   q.steps_per_group = format_info(h.format).steps_per_group;
+  // One read buffer and one set of decoded steps for every group.
+  GroupBuffers buffers;
+  std::vector<std::vector<uint8_t>> steps(q.steps_per_group, std::vector<uint8_t>(h.extent.voxels()));
+  const std::vector<std::span<uint8_t>> out(steps.begin(), steps.end());
   for (uint32_t g = 0; g < r.group_count(); ++g) {
-    const std::vector<uint8_t> payload = r.read_group(g);
-    std::vector<std::vector<uint8_t>> steps;
     try {
-      steps = decode_group(h.format, h.extent, payload, opt);
+      decode_group_into(h.format, h.extent, r.read_group_into(g, buffers), opt, out);
     } catch (const std::invalid_argument& e) {
       throw FileError(r.path(), "group " + std::to_string(g) + ": " + e.what());
     }

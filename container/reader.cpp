@@ -237,4 +237,15 @@ std::vector<uint8_t> ContainerReader::read_group(uint32_t group) const {
   }
 }
 
+std::span<const uint8_t> ContainerReader::read_group_into(uint32_t group, GroupBuffers& b) const {
+  const std::span<const uint8_t> stored = read_stored_into(group, b.stored);
+  if (impl_->header.stage1 == Stage1::None) return stored;  // sizes were checked when the index was read
+  try {
+    stage1_decompress_into(impl_->header.stage1, stored, impl_->entries[group].decoded_size, b.payload);
+  } catch (const Stage1Error& err) {
+    impl_->fail(describe_group(impl_->header, group) + ": " + err.what());
+  }
+  return b.payload;
+}
+
 }  // namespace pvtc
