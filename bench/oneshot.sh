@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# One-shot commands as a user runs them (issue 15), each a whole process, wall clock, the median of RUNS runs
+# taken interleaved (A B A B ...) so that both sides see the same machine; results for docs/bench-render.md.
+#
+#   1. `pvtc render --renderer reference` against `--renderer gl` (llvmpipe) on the same file and view: 256³
+#      raw, PVTC and E-PVTC at 512×512 with 443 slices, 128³ at 256×256 (default slices, 222); the two PNG
+#      files must be identical in every run (cmp), else the script stops. `pvtc --version` is timed in the
+#      same rounds: the process start-up (dynamic linking) that every command pays before main().
+#   2. With BASE_PVTC=/path/to/earlier/pvtc: that build's `pvtc render --renderer reference`, `pvtc decode`
+#      and `pvtc quality` interleaved with this build's (the outputs compared with cmp).
+#
+# Usage: [BASE_PVTC=...] bench/oneshot.sh BUILD_DIR [OUT_DIR] [RUNS]
+# Data: pvtc generate vortex (3 steps at 256³ and 128³; 30 steps at 128³ for decode and quality), encoded
+# with pvtc encode -f raw|pvtc|epvtc --quality fast --profile llvmpipe, written once into OUT_DIR.
+set -euo pipefail
+BUILD=${1:?usage: bench/oneshot.sh BUILD_DIR [OUT_DIR] [RUNS]}
+OUT=${2:-/tmp/pvtc-oneshot}
+RUNS=${3:-5}
+PVTC=$(realpath "$BUILD/cli/pvtc")
+mkdir -p "$OUT"
+cd "$OUT"
+
+make_data() {
+  [ -f v256.nrrd ] || "$PVTC" generate vortex --steps 3 --size 256x256x256 -o v256.nrrd >/dev/null
+  [ -f v128.nrrd ] || "$PVTC" generate vortex --steps 3 -o v128.nrrd >/dev/null
+  [ -f v128x30.nrrd ] || "$PVTC" generate vortex --steps 30 -o v128x30.nrrd >/dev/null
+  for n in v256 v128 v128x30; do
+    for f in raw pvtc epvtc; do
+      [ "$n" = v128x30 ] && [ "$f" = raw ] && continue
+      [ -f "$n-$f.pvtc" ] || "$PVTC" encode "$n.nrrd" -o "$n-$f.pvtc" -f "$f" --quality fast --profile llvmpipe >/dev/null
+    done
+  done
+}
+
+# Seconds of wall clock of one command (stdout to ${LOG:-last.log}, stderr to last.err).
+wall() {
+  local t0=$EPOCHREALTIME
+  "$@" >"${LOG:-last.log}" 2>last.err || { cat last.err >&2; echo "failed: $*" >&2; exit 1; }
+  local t1=$EPOCHREALTIME
+  awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f\n", b - a }'
+}
+median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+
+make_data
+echo "# bench/oneshot.sh $BUILD $OUT $RUNS  ($(date -u '+%Y-%m-%d %H:%M UTC'); $(nproc) cores; load: $(cut -d' ' -f1-3 /proc/loadavg))"
+echo "# pvtc: $PVTC${BASE_PVTC:+; BASE_PVTC: $BASE_PVTC}"
+
+echo
+echo "| case | reference s | gl s | gl / reference | pvtc --version s | images |"
+echo "|---|---:|---:|---:|---:|---|"
+for c in "v256-raw 512x512 443" "v256-pvtc 512x512 443" "v256-epvtc 512x512 443" \
+         "v128-raw 256x256 0" "v128-pvtc 256x256 0" "v128-epvtc 256x256 0"; do
+  set -- $c
+  file=$1.pvtc size=$2 slices=$3
+  view=(--step 0 --rotate 30 20 0 --size "$size")
+  [ "$slices" != 0 ] && view+=(--slices "$slices")
+  : >ref.t; : >gl.t; : >ver.t
+  for ((i = 0; i < RUNS; ++i)); do
+    wall "$PVTC" render "$file" --renderer reference "${view[@]}" -o ref.png >>ref.t
+    wall "$PVTC" render "$file" --renderer gl "${view[@]}" -o gl.png >>gl.t
+    wall "$PVTC" --version >>ver.t
+    cmp -s ref.png gl.png || { echo "$file: the reference and GL images differ" >&2; exit 1; }
+  done
+  r=$(median <ref.t) g=$(median <gl.t) v=$(median <ver.t)
+  echo "| $1 ${size} $( [ "$slices" = 0 ] && echo "222" || echo "$slices") slices | $r | $g | $(awk -v g="$g" -v r="$r" 'BEGIN { printf "%.1f×", g / r }') | $v | identical ($RUNS of $RUNS) |"
+done
+echo "# load after the render cases: $(cut -d' ' -f1-3 /proc/loadavg)"
+
+if [ -n "${BASE_PVTC:-}" ]; then
+  echo
+  echo "| command | before s | after s | before / after | outputs |"
+  echo "|---|---:|---:|---:|---|"
+  cmds=("render v256-epvtc.pvtc --renderer reference --step 0 --rotate 30 20 0 --slices 443 --size 512x512 -o OUT.png"
+        "render v256-pvtc.pvtc --renderer reference --step 0 --rotate 30 20 0 --slices 443 --size 512x512 -o OUT.png"
+        "render v256-raw.pvtc --renderer reference --step 0 --rotate 30 20 0 --slices 443 --size 512x512 -o OUT.png"
+        "render v128-epvtc.pvtc --renderer reference --step 0 --rotate 30 20 0 --size 256x256 -o OUT.png"
+        "decode v128x30-epvtc.pvtc -o OUT.nrrd"
+        "decode v128x30-pvtc.pvtc -o OUT.nrrd"
+        "quality v128x30-epvtc.pvtc --original v128x30.nrrd --json"
+        "quality v128x30-pvtc.pvtc --original v128x30.nrrd --json")
+  for cmd in "${cmds[@]}"; do
+    ext=log
+    [[ $cmd == *OUT.* ]] && ext=${cmd##*OUT.}
+    : >before.t; : >after.t
+    for ((i = 0; i < RUNS; ++i)); do
+      LOG=before.log wall "$BASE_PVTC" ${cmd//OUT/before} >>before.t
+      LOG=after.log wall "$PVTC" ${cmd//OUT/after} >>after.t
+    done
+    same=identical
+    cmp -s "before.$ext" "after.$ext" || same=DIFFER
+    b=$(median <before.t) a=$(median <after.t)
+    echo "| \`pvtc ${cmd//OUT/out}\` | $b | $a | $(awk -v b="$b" -v a="$a" 'BEGIN { printf "%.2f", b / a }') | $same |"
+  done
+  echo "# load at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
+fi
