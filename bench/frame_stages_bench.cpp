@@ -1,7 +1,8 @@
 // The reference renderer's stages on one step of a container file, in process and repeated (best of
 // --reps), as process CPU time and wall clock: the empty-space tables, the texel decode and the pixel loop of
 // render_frame(FrameGroup) (decode on demand), against the full decode (frame_volume_group) and
-// render_frame(FrameVolume) that `pvtc render` ran before. Both images must be byte-identical (exit 1
+// render_frame(FrameVolume) that `pvtc render` ran before. The first repetition is printed apart: later ones
+// reuse memory the allocator kept, which a one-shot process does not have. Both images must be byte-identical (exit 1
 // otherwise). docs/bench-render.md, "One-shot frame".
 #include <sys/resource.h>
 
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
                                     DecodeProfile::Llvmpipe};
 
   Times best_old_decode{1e30, 1e30}, best_old_render{1e30, 1e30}, best_new{1e30, 1e30};
+  Times first_old{}, first_new{};  // the first repetition: what a one-shot process pays (pages not yet touched)
   reference::RenderTimings best_t{1e30, 1e30, 1e30};
   reference::RenderStats stats;
   std::vector<uint8_t> old_img, new_img;
@@ -82,6 +84,10 @@ int main(int argc, char** argv) {
     ro.stats = &stats;
     const Times n = timed([&] { new_img = reference::render_frame(scene, group, ro); });
     const auto keep = [](Times& b, const Times& x) { b = {std::min(b.wall_ms, x.wall_ms), std::min(b.cpu_ms, x.cpu_ms)}; };
+    if (r == 0) {
+      first_old = {d.wall_ms + o.wall_ms, d.cpu_ms + o.cpu_ms};
+      first_new = n;
+    }
     keep(best_old_decode, d);
     keep(best_old_render, o);
     keep(best_new, n);
@@ -97,6 +103,8 @@ int main(int argc, char** argv) {
               "%.1f ms; total %.1f ms (CPU %.1f); %llu of %llu blocks decoded\n",
               best_t.empty_space_ms, best_t.decode_ms, best_t.render_ms, best_new.wall_ms, best_new.cpu_ms,
               (unsigned long long)stats.blocks_decoded, (unsigned long long)stats.blocks);
+  std::printf("  first repetition: before %.1f ms (CPU %.1f), after %.1f ms (CPU %.1f)\n", first_old.wall_ms,
+              first_old.cpu_ms, first_new.wall_ms, first_new.cpu_ms);
   const bool same = old_img == new_img;
   std::printf("  images %s (best of %d)\n", same ? "byte-identical" : "DIFFER", reps);
   return same ? 0 : 1;

@@ -32,22 +32,25 @@ make_data() {
   done
 }
 
-# Seconds of wall clock of one command (stdout to ${LOG:-last.log}, stderr to last.err).
+# "WALL CPU" seconds of one command: wall clock, and user + system CPU time of the process and its threads
+# (GNU time), which the other processes of a shared machine disturb far less. stdout to ${LOG:-last.log}.
 wall() {
   local t0=$EPOCHREALTIME
-  "$@" >"${LOG:-last.log}" 2>last.err || { cat last.err >&2; echo "failed: $*" >&2; exit 1; }
+  /usr/bin/time -f "%U %S" -o cpu.t "$@" >"${LOG:-last.log}" 2>last.err ||
+    { cat last.err >&2; echo "failed: $*" >&2; exit 1; }
   local t1=$EPOCHREALTIME
-  awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f\n", b - a }'
+  awk -v a="$t0" -v b="$t1" '{ printf "%.3f %.2f\n", b - a, $1 + $2 }' cpu.t
 }
-median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+# The median of column $1 (1: wall, 2: CPU).
+median() { awk -v k="$1" '{ print $k }' | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
 make_data
 echo "# bench/oneshot.sh $BUILD $OUT $RUNS  ($(date -u '+%Y-%m-%d %H:%M UTC'); $(nproc) cores; load: $(cut -d' ' -f1-3 /proc/loadavg))"
 echo "# pvtc: $PVTC${BASE_PVTC:+; BASE_PVTC: $BASE_PVTC}"
 
 echo
-echo "| case | reference s | gl s | gl / reference | pvtc --version s | images |"
-echo "|---|---:|---:|---:|---:|---|"
+echo "| case | reference s | gl s | gl / reference | pvtc --version s | reference CPU s | gl CPU s | images |"
+echo "|---|---:|---:|---:|---:|---:|---:|---|"
 for c in "v256-raw 512x512 443" "v256-pvtc 512x512 443" "v256-epvtc 512x512 443" \
          "v128-raw 256x256 0" "v128-pvtc 256x256 0" "v128-epvtc 256x256 0"; do
   set -- $c
@@ -61,15 +64,15 @@ for c in "v256-raw 512x512 443" "v256-pvtc 512x512 443" "v256-epvtc 512x512 443"
     wall "$PVTC" --version >>ver.t
     cmp -s ref.png gl.png || { echo "$file: the reference and GL images differ" >&2; exit 1; }
   done
-  r=$(median <ref.t) g=$(median <gl.t) v=$(median <ver.t)
-  echo "| $1 ${size} $( [ "$slices" = 0 ] && echo "222" || echo "$slices") slices | $r | $g | $(awk -v g="$g" -v r="$r" 'BEGIN { printf "%.1f×", g / r }') | $v | identical ($RUNS of $RUNS) |"
+  r=$(median 1 <ref.t) g=$(median 1 <gl.t) v=$(median 1 <ver.t) rc=$(median 2 <ref.t) gc=$(median 2 <gl.t)
+  echo "| $1 ${size} $( [ "$slices" = 0 ] && echo "222" || echo "$slices") slices | $r | $g | $(awk -v g="$g" -v r="$r" 'BEGIN { printf "%.1f×", g / r }') | $v | $rc | $gc | identical ($RUNS of $RUNS) |"
 done
 echo "# load after the render cases: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 if [ -n "${BASE_PVTC:-}" ]; then
   echo
-  echo "| command | before s | after s | before / after | outputs |"
-  echo "|---|---:|---:|---:|---|"
+  echo "| command | before s | after s | before / after | before CPU s | after CPU s | outputs |"
+  echo "|---|---:|---:|---:|---:|---:|---|"
   cmds=("render v256-epvtc.pvtc --renderer reference --step 0 --rotate 30 20 0 --slices 443 --size 512x512 -o OUT.png"
         "render v256-pvtc.pvtc --renderer reference --step 0 --rotate 30 20 0 --slices 443 --size 512x512 -o OUT.png"
         "render v256-raw.pvtc --renderer reference --step 0 --rotate 30 20 0 --slices 443 --size 512x512 -o OUT.png"
@@ -88,8 +91,8 @@ if [ -n "${BASE_PVTC:-}" ]; then
     done
     same=identical
     cmp -s "before.$ext" "after.$ext" || same=DIFFER
-    b=$(median <before.t) a=$(median <after.t)
-    echo "| \`pvtc ${cmd//OUT/out}\` | $b | $a | $(awk -v b="$b" -v a="$a" 'BEGIN { printf "%.2f", b / a }') | $same |"
+    b=$(median 1 <before.t) a=$(median 1 <after.t) bc=$(median 2 <before.t) ac=$(median 2 <after.t)
+    echo "| \`pvtc ${cmd//OUT/out}\` | $b | $a | $(awk -v b="$b" -v a="$a" 'BEGIN { printf "%.2f", b / a }') | $bc | $ac | $same |"
   done
   echo "# load at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
 fi
