@@ -105,7 +105,6 @@ Frame render_reference(const Args& a, const ContainerReader& reader, const refer
   const reference::FrameGroup group{h.format, h.extent, payload, channel_of_step(h.format, a.scene.step),
                                     ro.model.decode};
   f.rgba = reference::render_frame(scene, group, ro);
-  laps.lap();
   f.stages.emplace_back("empty space", t.empty_space_ms);
   f.stages.emplace_back("decode", t.decode_ms);
   f.stages.emplace_back("render", t.render_ms);
@@ -127,13 +126,13 @@ Frame render_gl(const Args& a, const ContainerReader& reader, const reference::S
     throw UsageError("--texture vtc is for PVTC/E-PVTC files; " + a.input + " is raw");
   gpu::GroupTexture texture(ctx, h.format, h.extent, a.texture == "vtc" ? Layout::VtcBricks : Layout::BlockArray);
   gpu::SliceRenderer renderer(ctx, scene);
-  laps.lap();  // context, texture and shader set-up: not a stage of its own
+  f.stages.emplace_back("context", laps.lap());  // EGL context, texture and shader set-up
   texture.upload(payload);
   glFinish();  // stage times cross the GPU (SPEC §10)
   f.stages.emplace_back("upload", laps.lap());
   f.rgba = renderer.render(texture, channel_of_step(h.format, a.scene.step));
   f.stages.emplace_back("render", laps.lap());
-  f.note = " (first frame: shader compilation and readback included)";
+  f.note = " (render: the first frame, shader compilation and readback included)";
   f.device = ctx.info().renderer;
   return f;
 }
