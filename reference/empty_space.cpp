@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include <tbb/parallel_for.h>
 
@@ -123,6 +125,11 @@ EmptySpace::EmptySpace(const Scene& scene, const FrameTexels& vol) {
 }
 
 EmptySpace::EmptySpace(const Scene& scene, const FrameGroup& group) {
+  const auto bytes = group_bytes(group.format, group.extent);
+  if (!bytes || group.payload.size() != *bytes || group.channel >= format_info(group.format).steps_per_group)
+    throw std::invalid_argument("EmptySpace: a " + std::string(to_string(group.format)) + " group of extent " +
+                                group.extent.to_string() + ", channel " + std::to_string(group.channel) + ", with " +
+                                std::to_string(group.payload.size()) + " payload bytes");
   if (group.format == Format::Raw) {
     *this = EmptySpace(scene, FrameTexels{Format::Raw, group.extent, group.extent, 1, group.payload.data()});
     return;
