@@ -142,12 +142,7 @@ Frame render_gl(const Args& a, const ContainerReader& reader, const reference::S
 void write_frame(const Args& a, const reference::Scene& scene, Frame f) {
   Laps laps;
   const uint32_t width = scene.width, height = scene.height;
-  compare::Image image(int(width), int(height), 4, compare::SampleType::u8);
-  for (uint32_t y = 0; y < height; ++y)  // GL's row 0 is the bottom one
-    for (uint32_t x = 0; x < width; ++x)
-      for (int c = 0; c < 4; ++c)
-        image.at(int(x), int(height - 1 - y), c) = float(f.rgba[(size_t(y) * width + x) * 4 + c]);
-  compare::write_image(a.output, image);
+  compare::write_image(a.output, compare::image_from_gl_rgba8(f.rgba, int(width), int(height)));
   f.stages.emplace_back("write", laps.lap());
   std::string timing;
   for (const auto& [name, ms] : f.stages) {

@@ -4,7 +4,7 @@ pvtc_add_library(conform
   SOURCES attribution.cpp block_inspect.cpp block_map.cpp diagnosis.cpp suite.cpp runner.cpp gl_driver.cpp report.cpp
           report_html.cpp report_read.cpp golden.cpp
   PUBLIC_DEPS pvtc::gpu pvtc::reference pvtc::compare pvtc::codec pvtc::util
-  PRIVATE_DEPS pvtc::data pvtc::container nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS pvtc::data pvtc::container nlohmann_json::nlohmann_json TBB::tbb)
 # The built-in suites: $PVTC_SUITE_DIR, else the source tree, else the installed copy (suite.cpp).
 target_compile_definitions(pvtc_conform PRIVATE PVTC_SUITE_DIR="${PROJECT_SOURCE_DIR}/data/suites")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/suites/ DESTINATION share/pvtc/suites FILES_MATCHING PATTERN "*.json")

@@ -159,16 +159,4 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
   return std::nullopt;
 }
 
-std::array<uint32_t, 2> worst_pixel_gl(const compare::Image& reference, const compare::Image& driver) {
-  float worst = -1;
-  std::array<uint32_t, 2> at{0, 0};
-  for (int y = 0; y < reference.height(); ++y)
-    for (int x = 0; x < reference.width(); ++x) {
-      float d = 0;
-      for (int c = 0; c < reference.channels(); ++c) d = std::max(d, std::abs(reference.at(x, y, c) - driver.at(x, y, c)));
-      if (d > worst) worst = d, at = {uint32_t(x), uint32_t(reference.height() - 1 - y)};
-    }
-  return at;
-}
-
 }  // namespace pvtc::conform

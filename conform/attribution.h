@@ -43,8 +43,4 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
                                      const reference::DriverModel& model, Format format,
                                      const std::vector<gpu::SliceReadout>& readout, uint32_t px, uint32_t py);
 
-// The pixel with the largest channel difference between two same-sized images (row 0 at the top; the
-// first in row order among equals), as (x, y) with row 0 at the bottom, GL's order.
-std::array<uint32_t, 2> worst_pixel_gl(const compare::Image& reference, const compare::Image& driver);
-
 }  // namespace pvtc::conform

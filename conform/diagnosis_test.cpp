@@ -12,11 +12,7 @@ namespace {
 
 // render_frame's pixels (row 0 at the bottom) as an image with row 0 at the top.
 compare::Image image_of(const std::vector<uint8_t>& rgba, uint32_t w, uint32_t h) {
-  compare::Image img(int(w), int(h), 4, compare::SampleType::u8);
-  for (uint32_t y = 0; y < h; ++y)
-    for (uint32_t x = 0; x < w; ++x)
-      for (int c = 0; c < 4; ++c) img.at(int(x), int(h - 1 - y), c) = float(rgba[(size_t(y) * w + x) * 4 + c]);
-  return img;
+  return compare::image_from_gl_rgba8(rgba, int(w), int(h));
 }
 
 }  // namespace

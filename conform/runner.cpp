@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <map>
 
+#include <tbb/task_group.h>
+
 #include "codec/group_codec.h"
 #include "conform/attribution.h"
 #include "compare/error_maps.h"
@@ -15,12 +17,22 @@
 namespace pvtc::conform {
 namespace {
 
-// Generated and encoded data, kept for the whole run: cases that share a data set generate it once.
+// The one description of the data a frame case draws: what generates it, and what encodes it.
+std::string data_key(const FrameCase& c) {
+  return c.dataset + " " + c.size.to_string() + " " + std::to_string(c.steps) + " " + std::to_string(c.seed);
+}
+std::string encoding_key(const FrameCase& c) {
+  return data_key(c) + " " + std::string(to_string(c.format)) + " " + std::string(to_string(c.quality)) + " " +
+         std::string(to_string(c.encode_profile)) + " " + std::string(to_string(c.ccc));
+}
+
+// Generated, encoded and decoded data, kept for the whole run: cases that share a data set generate it once,
+// cases that share an encoding encode it once, and cases that draw the same step of it under the same
+// decode profile (other views, viewports, transfer functions) decode it once.
 class DataCache {
 public:
   const Animation& animation(const FrameCase& c) {
-    const std::string key = c.dataset + " " + c.size.to_string() + " " + std::to_string(c.steps) + " " +
-                            std::to_string(c.seed);
+    const std::string key = data_key(c);
     auto it = animations_.find(key);
     if (it == animations_.end()) {
       data::GenerateOptions g;
@@ -33,10 +45,7 @@ public:
   }
 
   const std::vector<std::vector<uint8_t>>& groups(const FrameCase& c) {
-    const std::string key = c.dataset + " " + c.size.to_string() + " " + std::to_string(c.steps) + " " +
-                            std::to_string(c.seed) + " " + std::string(to_string(c.format)) + " " +
-                            std::string(to_string(c.quality)) + " " + std::string(to_string(c.encode_profile)) + " " +
-                            std::string(to_string(c.ccc));
+    const std::string key = encoding_key(c);
     auto it = groups_.find(key);
     if (it != groups_.end()) return it->second;
     const Animation& a = animation(c);
@@ -55,18 +64,93 @@ public:
     return groups_.emplace(key, std::move(out)).first->second;
   }
 
+  // Step t of the case's encoding decoded for the reference under `profile`.
+  const reference::FrameVolume& volume(const FrameCase& c, uint32_t t, DecodeProfile profile) {
+    const uint32_t g = group_of_step(c.format, t), ch = channel_of_step(c.format, t);
+    const std::string key = encoding_key(c) + " " + std::to_string(g) + " " + std::to_string(ch) + " " +
+                            std::string(to_string(profile));
+    auto it = volumes_.find(key);
+    if (it != volumes_.end()) return it->second;
+    const Animation& a = animation(c);
+    reference::FrameVolume v = reference::frame_volume_group(c.format, a.extent, groups(c)[g], ch, profile);
+    volume_bytes_ += v.texels.size();
+    return volumes_.emplace(key, std::move(v)).first->second;
+  }
+
+  // Between cases (references into the cache stay valid during one): the decoded volumes are dropped once
+  // they pass a budget, since a suite's later cases rarely return to an earlier case's data.
+  void trim() {
+    if (volume_bytes_ <= kVolumeBudget) return;
+    volumes_.clear();
+    volume_bytes_ = 0;
+  }
+
 private:
+  static constexpr size_t kVolumeBudget = size_t(512) << 20;
   std::map<std::string, Animation> animations_;
   std::map<std::string, std::vector<std::vector<uint8_t>>> groups_;
+  std::map<std::string, reference::FrameVolume> volumes_;
+  size_t volume_bytes_ = 0;
 };
 
-// Row 0 at the bottom (GL) to an image with row 0 at the top.
-compare::Image to_image(const std::vector<uint8_t>& rgba, uint32_t w, uint32_t h) {
-  compare::Image img(int(w), int(h), 4, compare::SampleType::u8);
-  for (uint32_t y = 0; y < h; ++y)
-    for (uint32_t x = 0; x < w; ++x)
-      for (int c = 0; c < 4; ++c) img.at(int(x), int(h - 1 - y), c) = float(rgba[(size_t(y) * w + x) * 4 + c]);
-  return img;
+reference::SceneParams scene_params(const FrameCase& c) {
+  reference::SceneParams p;
+  p.rotation_deg = c.rotate;
+  p.scale = c.scale;
+  p.width = c.width;
+  p.height = c.height;
+  p.slices = c.slices;
+  p.framebuffer = c.framebuffer;
+  p.layers = c.layers;
+  p.ccc = c.ccc;
+  return p;
+}
+
+// One rendered step of a frame case as the reference draws it, with what the driver needs to draw the same.
+struct CaseStep {
+  uint32_t step = 0, group = 0, channel = 0;
+  const reference::Scene* scene = nullptr;
+  const reference::FrameVolume* volume = nullptr;
+  std::span<const uint8_t> payload;
+  compare::Image reference;  // row 0 at the top
+};
+
+// The one loop over a frame case's steps (run_frame_case, reference_frames): `driver_side(step)` runs while
+// the reference renders the step, so the two use the cores together where the driver leaves some idle
+// (softpipe draws on one); `done(step)` runs once both are finished.
+template <typename DriverSide, typename Done>
+void for_each_step(const FrameCase& c, DataCache& cache, const reference::DriverModel& model, DriverSide&& driver_side,
+                   Done&& done) {
+  const Animation& a = cache.animation(c);
+  const auto& groups = cache.groups(c);
+  reference::SceneParams p = scene_params(c);
+  const reference::TransferFunction tf = reference::resolve_transfer_function(c.tf);
+  reference::RenderOptions ro;
+  ro.model = model;
+  for (uint32_t t : c.render_steps) {
+    p.step = t;
+    const reference::Scene scene = reference::make_scene(a.extent, a.spacing, tf, p);
+    CaseStep s;
+    s.step = t;
+    s.group = group_of_step(c.format, t);
+    s.channel = channel_of_step(c.format, t);
+    s.scene = &scene;
+    s.volume = &cache.volume(c, t, c.reference_profile.value_or(model.decode));
+    s.payload = groups[s.group];
+    tbb::task_group reference_side;
+    reference_side.run([&] {
+      s.reference = compare::image_from_gl_rgba8(reference::render_frame(scene, *s.volume, ro), int(c.width),
+                                                 int(c.height));
+    });
+    try {
+      driver_side(s);
+    } catch (...) {
+      reference_side.wait();
+      throw;
+    }
+    reference_side.wait();
+    done(s);
+  }
 }
 
 // A stage's probe against the model's entry for that stage: exact if every case holding the driver to that
@@ -154,58 +238,42 @@ std::vector<StageCheck> check_stages(const FrameCase& c, Driver& driver, const r
 
 namespace {
 
-reference::SceneParams scene_params(const FrameCase& c) {
-  reference::SceneParams p;
-  p.rotation_deg = c.rotate;
-  p.scale = c.scale;
-  p.width = c.width;
-  p.height = c.height;
-  p.slices = c.slices;
-  p.framebuffer = c.framebuffer;
-  p.layers = c.layers;
-  p.ccc = c.ccc;
-  return p;
-}
-
 void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
                     const std::filesystem::path& case_files, CaseResult& res) {
   const Animation& a = cache.animation(c);
   const auto& groups = cache.groups(c);
-  reference::SceneParams p = scene_params(c);
-  const reference::TransferFunction tf = reference::resolve_transfer_function(c.tf);
   uint64_t differing = 0;
   double worst = 0;
   // The first differing step, kept for the attribution below.
   std::optional<uint32_t> first_step;
   std::optional<reference::Scene> first_scene;
-  std::optional<reference::FrameVolume> first_volume;
-  for (uint32_t t : c.render_steps) {
-    p.step = t;
-    const reference::Scene scene = reference::make_scene(a.extent, a.spacing, tf, p);
-    const auto& payload = groups[group_of_step(c.format, t)];
-    const uint32_t channel = channel_of_step(c.format, t);
-    const auto volume =
-        reference::frame_volume_group(c.format, a.extent, payload, channel, c.reference_profile.value_or(model.decode));
-    StepResult s;
-    s.step = t;
-    reference::RenderOptions ro;
-    ro.model = model;
-    s.reference = to_image(reference::render_frame(scene, volume, ro), c.width, c.height);
-    s.driver = to_image(driver.render(scene, c.format, a.extent, payload, channel), c.width, c.height);
-    s.metrics = compare::compare_images(s.reference, s.driver, compare::Thresholds{});
-    s.differing_pixels = s.metrics.fail.pixels;
-    s.difference = compare::heat_map(s.reference, s.driver);
-    if (s.differing_pixels)
-      s.diagnosis = diagnose(scene, volume, a.step(t), group_of_step(c.format, t), s.reference, s.driver);
-    differing += s.differing_pixels;
-    worst = std::max(worst, s.metrics.max.error);
-    if (s.differing_pixels && !first_step) {
-      first_step = uint32_t(res.steps.size());
-      first_scene = scene;
-      first_volume = volume;
-    }
-    res.steps.push_back(std::move(s));
-  }
+  const reference::FrameVolume* first_volume = nullptr;
+  compare::Image driver_image;
+  for_each_step(
+      c, cache, model,
+      [&](const CaseStep& cs) {
+        driver_image = compare::image_from_gl_rgba8(
+            driver.render(*cs.scene, c.format, a.extent, cs.payload, cs.channel), int(c.width), int(c.height));
+      },
+      [&](CaseStep& cs) {
+        StepResult s;
+        s.step = cs.step;
+        s.reference = std::move(cs.reference);
+        s.driver = std::move(driver_image);
+        s.metrics = compare::compare_images(s.reference, s.driver, compare::Thresholds{});
+        s.differing_pixels = s.metrics.fail.pixels;
+        s.difference = compare::heat_map(s.reference, s.driver);
+        if (s.differing_pixels)
+          s.diagnosis = diagnose(*cs.scene, *cs.volume, a.step(cs.step), cs.group, s.reference, s.driver);
+        differing += s.differing_pixels;
+        worst = std::max(worst, s.metrics.max.error);
+        if (s.differing_pixels && !first_step) {
+          first_step = uint32_t(res.steps.size());
+          first_scene = *cs.scene;
+          first_volume = cs.volume;
+        }
+        res.steps.push_back(std::move(s));
+      });
   const std::string what = std::to_string(c.render_steps.size()) + " frame(s) of " + c.dataset + " " +
                            c.size.to_string() + " " + std::string(to_string(c.format)) + ", reference model " +
                            std::string(model.name) + ", decode profile " +
@@ -235,7 +303,9 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
     res.stages.push_back(s);
   };
   add(check_upload(c.format, a.extent, group, payload, driver.uploaded(c.format, a.extent, payload)), "upload", false);
-  const auto [px, py] = worst_pixel_gl(fs.reference, fs.driver);
+  // The diagnosis's pixel (diagnosis.h worst_pixel), in GL's row order.
+  const WorstPixel wp = *worst_pixel(fs.reference, fs.driver);
+  const uint32_t px = wp.x, py = uint32_t(fs.reference.height()) - 1 - wp.y;
   const auto finding = check_readout(*first_scene, *first_volume, model, c.format,
                                      driver.readout(*first_scene, c.format, a.extent, payload, channel, px, py), px, py);
   add(finding, "readout", finding && (finding->stage == reference::Stage::Filter ||
@@ -266,21 +336,9 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
 
 std::vector<compare::Image> reference_frames(const FrameCase& c, const reference::DriverModel& model) {
   DataCache cache;
-  const Animation& a = cache.animation(c);
-  const auto& groups = cache.groups(c);
-  reference::SceneParams p = scene_params(c);
-  const reference::TransferFunction tf = reference::resolve_transfer_function(c.tf);
   std::vector<compare::Image> out;
-  for (uint32_t t : c.render_steps) {
-    p.step = t;
-    const reference::Scene scene = reference::make_scene(a.extent, a.spacing, tf, p);
-    const auto volume =
-        reference::frame_volume_group(c.format, a.extent, groups[group_of_step(c.format, t)],
-                                      channel_of_step(c.format, t), c.reference_profile.value_or(model.decode));
-    reference::RenderOptions ro;
-    ro.model = model;
-    out.push_back(to_image(reference::render_frame(scene, volume, ro), c.width, c.height));
-  }
+  for_each_step(
+      c, cache, model, [](const CaseStep&) {}, [&](CaseStep& s) { out.push_back(std::move(s.reference)); });
   return out;
 }
 
@@ -314,6 +372,7 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
     }
   DataCache cache;
   for (size_t i = 0; i < cases.size(); ++i) {
+    cache.trim();
     const Case& c = *cases[i];
     report(opt.progress, "conformance", i, cases.size());
     CaseResult res;
