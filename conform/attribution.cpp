@@ -125,7 +125,16 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
         return finding(Stage::Layer, k, "layers " + layer_text(r.bits[gpu::kReadLayer]) + ", the reference's " +
                                             layer_text(want));
     }
-    if (!filtered_model) continue;
+    const Stage value_stage = format == Format::EPVTC ? Stage::Ccc : array ? Stage::Layer : Stage::Filter;
+    if (!filtered_model) {
+      // Float filters (softpipe): the value the transfer function is looked up at, from float_sampler.h's
+      // taps; the filtered layers are not compared (the readout holds them to 8 bits only).
+      const float want = reference::FloatSampleFetch(scene, volume).value(format, v);
+      if (model.filter == reference::FilterModel::Float32 && r.bits[gpu::kReadValue] != bits_of(want))
+        return finding(value_stage, k, "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) +
+                                           ", the reference's " + hex_float(bits_of(want)));
+      continue;
+    }
     // The trace lists the inside samples back to front: this slice's is the next one.
     while (next_sample < trace.samples.size() && trace.samples[next_sample].slice < k) ++next_sample;
     if (next_sample >= trace.samples.size() || trace.samples[next_sample].slice != k) continue;
@@ -145,8 +154,7 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
                                             ", the reference's " + std::to_string(l.interpolated));
     }
     if (r.bits[gpu::kReadValue] != bits_of(s.value)) {
-      const Stage st = format == Format::EPVTC ? Stage::Ccc : array ? Stage::Layer : Stage::Filter;
-      return finding(st, k, "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) +
+      return finding(value_stage, k, "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) +
                                 ", the reference's " + hex_float(bits_of(s.value)));
     }
     if (r.tf != s.tf) {

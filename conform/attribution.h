@@ -36,9 +36,10 @@ std::optional<Finding> check_upload(Format format, Extent3 extent, uint32_t grou
 
 // The slice readouts of pixel (px, py) (row 0 at the bottom) against the reference's values for the same
 // fragments, back to front: the first slice and value that differ, or nullopt when every one matches.
-// Values after the texture unit's filter (filtered, layer interpolation, CCC, transfer) are compared only
-// under a fixed8 filter model (the reference's trace models that); the shader's own arithmetic before it
-// (coordinates, inside test, layer selection) under every model.
+// Values after the texture unit's filter (filtered, layer interpolation, CCC, transfer) are compared under a
+// fixed8 filter model (the reference's trace models that); under float32 (softpipe) the transfer-function
+// coordinate only; the shader's own arithmetic before it (coordinates, inside test, layer selection) under
+// every model.
 std::optional<Finding> check_readout(const reference::Scene& scene, const reference::FrameVolume& volume,
                                      const reference::DriverModel& model, Format format,
                                      const std::vector<gpu::SliceReadout>& readout, uint32_t px, uint32_t py);

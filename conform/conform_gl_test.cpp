@@ -166,12 +166,11 @@ TEST_CASE("the frame's upload and slice readouts agree with the reference; an al
         altered(gpu::kReadVy, reference::Stage::Coordinates);
         altered(gpu::kReadTz, reference::Stage::Coordinates);
         if (f != Format::Raw) altered(gpu::kReadLayer, reference::Stage::Layer);
-        if (model.filter == reference::FilterModel::Fixed8) {
-          if (f != Format::Raw) altered(gpu::kReadFiltered, reference::Stage::Filter);
-          altered(gpu::kReadValue, f == Format::EPVTC ? reference::Stage::Ccc
-                                   : f == Format::PVTC ? reference::Stage::Layer
-                                                       : reference::Stage::Filter);
-        }
+        if (model.filter == reference::FilterModel::Fixed8 && f != Format::Raw)
+          altered(gpu::kReadFiltered, reference::Stage::Filter);
+        altered(gpu::kReadValue, f == Format::EPVTC ? reference::Stage::Ccc
+                                 : f == Format::PVTC ? reference::Stage::Layer
+                                                     : reference::Stage::Filter);
       }
     }
 }

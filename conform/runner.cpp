@@ -308,7 +308,12 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
   const uint32_t px = wp.x, py = uint32_t(fs.reference.height()) - 1 - wp.y;
   const auto finding = check_readout(*first_scene, *first_volume, model, c.format,
                                      driver.readout(*first_scene, c.format, a.extent, payload, channel, px, py), px, py);
-  add(finding, "readout", finding && (finding->stage == reference::Stage::Filter ||
+  // A readout difference is bounded where the stage is the driver's (filter, transfer: the probes' bounds
+  // decide) or where it lies downstream of a stage already found differing (that stage's bound decides; the
+  // frame's own tolerance still applies).
+  bool upstream = false;
+  for (const StageCheck& s : res.stages) upstream = upstream || (!s.exact && finding && s.stage < finding->stage);
+  add(finding, "readout", finding && (upstream || finding->stage == reference::Stage::Filter ||
                                       finding->stage == reference::Stage::Transfer));
   bool bounded = worst <= c.tolerance_lsb;
   for (const StageCheck& s : res.stages) {
@@ -394,11 +399,26 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
         res.verdict = exact ? CaseVerdict::BitExact
                       : (!model.renders() && known) ? CaseVerdict::WithinBounds
                                                     : CaseVerdict::Failed;
-        if (res.verdict == CaseVerdict::Failed) res.first_stage = res.probe->stage;
+        std::string blame;
+        if (res.verdict == CaseVerdict::Failed) {
+          res.first_stage = res.probe->stage;
+          // Every probe reads its result through the output conversion: where that differs from the model,
+          // it is the stage to blame (reference/stage.h).
+          if (res.probe->stage != reference::Stage::Output) {
+            gpu::ProbeOptions so;
+            so.samples = kStageSamples;
+            const gpu::ProbeResult out = driver.probe("output", so);
+            if (!out.model_matches(gpu::stage_model(model, reference::Stage::Output))) {
+              res.first_stage = reference::Stage::Output;
+              blame = "; the output probe differs too, and every probe reads its result through the output conversion";
+            }
+          }
+        }
         res.message = "probe " + c.probe.probe + ": " +
                       (exact ? "the driver is " + want + ", as model " + std::string(model.name) + " says"
                              : "model " + std::string(model.name) + " says " + want + ", the driver is not");
         for (const auto& n : res.probe->notes) res.message += "; " + n;
+        res.message += blame;
       } else {
         FrameCase fc = c.frame;
         if (opt.reference_profile) fc.reference_profile = *opt.reference_profile;

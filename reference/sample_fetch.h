@@ -211,6 +211,16 @@ public:
     }
   }
 
+  // The value at volume coordinate v with the format chosen at run time (the conformance readout check).
+  float value(Format f, const Vec3f& v) const {
+    switch (f) {
+      case Format::Raw: return value<Format::Raw>(taps<Format::Raw>(v));
+      case Format::PVTC: return value<Format::PVTC>(taps<Format::PVTC>(v));
+      case Format::EPVTC: return value<Format::EPVTC>(taps<Format::EPVTC>(v));
+    }
+    return 0;
+  }
+
 private:
   // The shader's to8(x) = int(round(x · 255.0)); GLSL round() is roundEven in Mesa.
   static int to8(float x) { return round_even(x * 255.0f); }
