@@ -2,6 +2,7 @@
 // renderer (SPEC §8, bit-exact with GL on llvmpipe) into an RGBA8 image. Both take the same Scene.
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,11 +26,31 @@
 namespace pvtc::cli {
 namespace {
 
+enum class Renderer : uint8_t { Gl, Reference, Ideal };
+
+// The options' words and what they mean: the words are checked by CLI11 and turned into enums once, before
+// the command runs; the code below compares enums, never the words.
+const std::map<std::string, Renderer> kRenderers{
+    {"gl", Renderer::Gl}, {"reference", Renderer::Reference}, {"ideal", Renderer::Ideal}};
+enum class Texture : uint8_t { Array, Vtc };
+const std::map<std::string, Texture> kTextures{{"array", Texture::Array}, {"vtc", Texture::Vtc}};
+const std::map<std::string, reference::SliceRangeMethod> kSliceRanges{
+    {"analytic", reference::SliceRangeMethod::Analytic},
+    {"embree", reference::SliceRangeMethod::Embree},
+    {"all", reference::SliceRangeMethod::All}};
+const std::map<std::string, reference::IdealIntegration> kIntegrations{
+    {"slices", reference::IdealIntegration::Slices}, {"march", reference::IdealIntegration::RayMarch}};
+
 struct Args {
-  std::string input, output = "render.png", renderer = "gl";
+  std::string input, output = "render.png";
+  std::string renderer_word = "gl", range_word = "analytic", ideal_word = "slices", texture_word = "array";
+  Renderer renderer = Renderer::Gl;
   SceneOptions scene;
   GlOptions gl;
-  std::string range = "analytic", original, ideal = "slices", texture = "array", reference_model;
+  reference::SliceRangeMethod range = reference::SliceRangeMethod::Analytic;
+  reference::IdealIntegration ideal = reference::IdealIntegration::Slices;
+  Texture texture = Texture::Array;
+  std::string original, reference_model;
   double march_step = 0.25;
 };
 
@@ -75,12 +96,12 @@ Frame render_ideal(const Args& a, const ContainerReader& reader, const reference
   Frame f;
   f.stages.emplace_back("load", laps.lap());
   reference::IdealOptions io;
-  io.integration = a.ideal == "march" ? reference::IdealIntegration::RayMarch : reference::IdealIntegration::Slices;
+  io.integration = a.ideal;
   io.march_step = a.march_step;
   f.rgba = reference::to_rgba8(reference::render_ideal(scene, reference::resolve_transfer_function(a.scene.tf),
                                                        orig.steps[a.scene.step], h.range, io));
   f.stages.emplace_back("render", laps.lap());
-  f.device = "ideal (double precision, " + a.ideal + ", from " + a.original + ")";
+  f.device = "ideal (double precision, " + a.ideal_word + ", from " + a.original + ")";
   return f;
 }
 
@@ -94,9 +115,7 @@ Frame render_reference(const Args& a, const ContainerReader& reader, const refer
   reference::RenderOptions ro;
   ro.model = reference_model_for(a.gl, a.reference_model);
   reference::check_renders(ro.model, scene.width, scene.height);
-  ro.range = a.range == "embree" ? reference::SliceRangeMethod::Embree
-             : a.range == "all"  ? reference::SliceRangeMethod::All
-                                 : reference::SliceRangeMethod::Analytic;
+  ro.range = a.range;
   reference::RenderTimings t;
   reference::RenderStats stats;
   ro.timings = &t;
@@ -122,9 +141,9 @@ Frame render_gl(const Args& a, const ContainerReader& reader, const reference::S
   Frame f;
   f.stages.emplace_back("load", laps.lap());
   gpu::GlContext ctx(context_options(a.gl));
-  if (a.texture == "vtc" && h.format == Format::Raw)
+  if (a.texture == Texture::Vtc && h.format == Format::Raw)
     throw UsageError("--texture vtc is for PVTC/E-PVTC files; " + a.input + " is raw");
-  gpu::GroupTexture texture(ctx, h.format, h.extent, a.texture == "vtc" ? Layout::VtcBricks : Layout::BlockArray);
+  gpu::GroupTexture texture(ctx, h.format, h.extent, a.texture == Texture::Vtc ? Layout::VtcBricks : Layout::BlockArray);
   gpu::SliceRenderer renderer(ctx, scene);
   f.stages.emplace_back("context", laps.lap());  // EGL context, texture and shader set-up
   texture.upload(payload);
@@ -158,42 +177,46 @@ std::function<int()> setup(CLI::App& app) {
   auto a = std::make_shared<Args>();
   app.add_option("FILE", a->input, "Container file (pvtc encode/import)")->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", a->output, "Output image (PNG, EXR, ...; written atomically)")->capture_default_str();
-  app.add_option("--renderer", a->renderer,
+  app.add_option("--renderer", a->renderer_word,
                  "Renderer: gl (the OpenGL slice renderer), reference (the CPU renderer; equals gl on llvmpipe) or "
                  "ideal (double precision from --original, no quantisation)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"gl", "reference", "ideal"}));
+      ->check(CLI::IsMember(kRenderers));
   add_scene_options(app, a->scene);
   add_gl_options(app, a->gl);
-  app.add_option("--texture", a->texture,
+  app.add_option("--texture", a->texture_word,
                  "gl, PVTC/E-PVTC: array (GL_TEXTURE_2D_ARRAY, every driver; bit-exact with the reference on "
                  "llvmpipe) or vtc (GL_TEXTURE_3D in NV_texture_compression_vtc's brick order, where exposed)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"array", "vtc"}));
+      ->check(CLI::IsMember(kTextures));
   app.add_option("--reference-model", a->reference_model,
                  "reference: the driver model whose arithmetic it follows (" + reference::driver_model_names() +
                      "; default: the --driver's, llvmpipe for auto)");
-  app.add_option("--slice-range", a->range,
+  app.add_option("--slice-range", a->range_word,
                  "reference: how each pixel finds its slices: analytic, embree or all (the same image; speed only)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"analytic", "embree", "all"}));
+      ->check(CLI::IsMember(kSliceRanges));
   app.add_option("--original", a->original,
                  "ideal: the original (uncompressed, e.g. float NRRD) data the container was made from")
       ->check(CLI::ExistingPath);
-  app.add_option("--ideal", a->ideal, "ideal: slices (the scene's slices, in double) or march (ray marching)")
+  app.add_option("--ideal", a->ideal_word, "ideal: slices (the scene's slices, in double) or march (ray marching)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"slices", "march"}));
+      ->check(CLI::IsMember(kIntegrations));
   app.add_option("--march-step", a->march_step, "ideal march: step in voxel spacings")->capture_default_str();
   return [a] {
-    if (a->texture == "vtc" && a->renderer != "gl")
+    a->renderer = kRenderers.at(a->renderer_word);
+    a->texture = kTextures.at(a->texture_word);
+    a->range = kSliceRanges.at(a->range_word);
+    a->ideal = kIntegrations.at(a->ideal_word);
+    if (a->texture == Texture::Vtc && a->renderer != Renderer::Gl)
       throw UsageError("--texture vtc applies to --renderer gl only (the reference models the 2D-array path)");
     Laps laps;
     const ContainerReader reader = ContainerReader::open(a->input);
     const reference::Scene scene = make_scene(a->scene, reader.header(), a->input);
     const double scene_ms = laps.lap();
-    Frame frame = a->renderer == "ideal"       ? render_ideal(*a, reader, scene)
-                  : a->renderer == "reference" ? render_reference(*a, reader, scene)
-                                               : render_gl(*a, reader, scene);
+    Frame frame = a->renderer == Renderer::Ideal       ? render_ideal(*a, reader, scene)
+                  : a->renderer == Renderer::Reference ? render_reference(*a, reader, scene)
+                                                       : render_gl(*a, reader, scene);
     frame.stages.insert(frame.stages.begin(), {"open", scene_ms});
     write_frame(*a, scene, frame);
     return int(kOk);
