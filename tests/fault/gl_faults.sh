@@ -8,6 +8,9 @@
 # ctest-labels: gl;conformance
 source "$(dirname "$0")/lib.sh"
 faults=$(realpath "${4:?the seeded-fault library}")
+# Under the sanitizers (scripts/run-sanitizers.sh) the uninstrumented library is preloaded before ASan's
+# runtime, which ASan refuses unless told that the order is intended.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0"
 
 # expect FAULT STAGE [FILTER]: the first failed case of the suite fails at STAGE.
 expect() {
