@@ -80,6 +80,7 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
   if (readout.empty()) return std::nullopt;
   const reference::SliceGeometry geo = reference::slice_geometry(scene);
   const reference::SampleFetch fetch(scene, volume);
+  const reference::FloatSampleFetch float_fetch(scene, volume);
   const bool filtered_model = model.filter == reference::FilterModel::Fixed8;
   const reference::PixelTrace trace = filtered_model ? reference::trace_pixel(scene, volume, px, py)
                                                      : reference::PixelTrace{};
@@ -129,7 +130,7 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
     if (!filtered_model) {
       // Float filters (softpipe): the value the transfer function is looked up at, from float_sampler.h's
       // taps; the filtered layers are not compared (the readout holds them to 8 bits only).
-      const float want = reference::FloatSampleFetch(scene, volume).value(format, v);
+      const float want = float_fetch.value(format, v);
       if (model.filter == reference::FilterModel::Float32 && r.bits[gpu::kReadValue] != bits_of(want))
         return finding(value_stage, k, "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) +
                                            ", the reference's " + hex_float(bits_of(want)));

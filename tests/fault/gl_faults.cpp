@@ -268,7 +268,7 @@ const void* alter_bytes(GLenum format, GLsizei w, GLsizei h, GLsizei d, GLsizei 
 
 // Frame data arrives through the 3D sub-image calls (gpu/gl_objects.cpp compressed_texture_image); the
 // decoder fault also reaches the probes' 2D and full-image uploads.
-bool data_fault_applies(bool frame_upload) { return is("dxt1-4colour") || frame_upload; }
+bool probe_uploads_too() { return is("dxt1-4colour"); }
 
 void GLAPIENTRY compressed_texture_sub_image_3d(GLuint t, GLint l, GLint x, GLint y, GLint z, GLsizei w, GLsizei h,
                                                 GLsizei d, GLenum f, GLsizei n, const void* data) {
@@ -291,7 +291,7 @@ void GLAPIENTRY compressed_texture_sub_image_2d(GLuint t, GLint l, GLint x, GLin
   static auto next = real<PFNGLCOMPRESSEDTEXTURESUBIMAGE2DPROC>("glCompressedTextureSubImage2D");
   std::vector<uint8_t> copy;
   GLuint pbo = 0;
-  next(t, l, x, y, w, h, f, n, data_fault_applies(false) ? alter(f, w, h, 1, n, data, copy, &pbo) : data);
+  next(t, l, x, y, w, h, f, n, probe_uploads_too() ? alter(f, w, h, 1, n, data, copy, &pbo) : data);
   rebind(pbo);
 }
 void GLAPIENTRY compressed_tex_sub_image_2d(GLenum t, GLint l, GLint x, GLint y, GLsizei w, GLsizei h, GLenum f,
@@ -299,7 +299,7 @@ void GLAPIENTRY compressed_tex_sub_image_2d(GLenum t, GLint l, GLint x, GLint y,
   static auto next = real<PFNGLCOMPRESSEDTEXSUBIMAGE2DPROC>("glCompressedTexSubImage2D");
   std::vector<uint8_t> copy;
   GLuint pbo = 0;
-  next(t, l, x, y, w, h, f, n, data_fault_applies(false) ? alter(f, w, h, 1, n, data, copy, &pbo) : data);
+  next(t, l, x, y, w, h, f, n, probe_uploads_too() ? alter(f, w, h, 1, n, data, copy, &pbo) : data);
   rebind(pbo);
 }
 void GLAPIENTRY compressed_tex_image_3d(GLenum t, GLint l, GLenum f, GLsizei w, GLsizei h, GLsizei d, GLint b,
@@ -307,7 +307,7 @@ void GLAPIENTRY compressed_tex_image_3d(GLenum t, GLint l, GLenum f, GLsizei w, 
   static auto next = real<PFNGLCOMPRESSEDTEXIMAGE3DPROC>("glCompressedTexImage3D");
   std::vector<uint8_t> copy;
   GLuint pbo = 0;
-  next(t, l, f, w, h, d, b, n, data_fault_applies(false) ? alter(f, w, h, d, n, data, copy, &pbo) : data);
+  next(t, l, f, w, h, d, b, n, probe_uploads_too() ? alter(f, w, h, d, n, data, copy, &pbo) : data);
   rebind(pbo);
 }
 void GLAPIENTRY compressed_tex_image_2d(GLenum t, GLint l, GLenum f, GLsizei w, GLsizei h, GLint b, GLsizei n,
@@ -315,7 +315,7 @@ void GLAPIENTRY compressed_tex_image_2d(GLenum t, GLint l, GLenum f, GLsizei w, 
   static auto next = real<PFNGLCOMPRESSEDTEXIMAGE2DPROC>("glCompressedTexImage2D");
   std::vector<uint8_t> copy;
   GLuint pbo = 0;
-  next(t, l, f, w, h, b, n, data_fault_applies(false) ? alter(f, w, h, 1, n, data, copy, &pbo) : data);
+  next(t, l, f, w, h, b, n, probe_uploads_too() ? alter(f, w, h, 1, n, data, copy, &pbo) : data);
   rebind(pbo);
 }
 
