@@ -1,6 +1,7 @@
 // Codec benchmark (docs/bench-codec.md): PSNR per format and quality level, encode speed single- and
-// multi-threaded, decode speed against memcpy, for PVTC/E-PVTC and the peer encoders (libsquish, Mesa's own encoder through GL), on
-// the synthetic vortex, jet and head data sets (pvtc::data). Results are printed as a table and as JSON.
+// multi-threaded, decode speed against memcpy, for PVTC/E-PVTC and the peer encoders (libsquish, Mesa's own encoder
+// through GL), on the synthetic vortex, jet and head data sets (pvtc::data). Results are printed as a table and as
+// JSON.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <squish.h>
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "bench/codec_peer.h"
 #include "codec/block_decode.h"
@@ -119,7 +120,9 @@ PeerEncoder mesa_peer(std::string name, Format f) {
 
 PeerEncoder pvtc_peer(Format f, Quality q, CccFormula ccc) {
   PeerEncoder p;
-  p.name = std::string(f == Format::PVTC ? "pvtc-" : ccc == CccFormula::Exact ? "epvtc-" : "epvtc-thesis-") +
+  p.name = std::string(f == Format::PVTC          ? "pvtc-"
+                       : ccc == CccFormula::Exact ? "epvtc-"
+                                                  : "epvtc-thesis-") +
            std::string(to_string(q));
   p.format = f;
   p.parallel = true;
@@ -136,7 +139,8 @@ PeerEncoder pvtc_peer(Format f, Quality q, CccFormula ccc) {
 // The columns of the benchmark. Add peers here (see bench/codec_peer.h).
 std::vector<PeerEncoder> peer_encoders() {
   std::vector<PeerEncoder> v;
-  for (Quality q : {Quality::Fast, Quality::High, Quality::Max}) v.push_back(pvtc_peer(Format::PVTC, q, CccFormula::Exact));
+  for (Quality q : {Quality::Fast, Quality::High, Quality::Max})
+    v.push_back(pvtc_peer(Format::PVTC, q, CccFormula::Exact));
   v.push_back(squish_peer("squish-cluster", Format::PVTC, squish::kDxt1 | squish::kColourClusterFit));
   v.push_back(squish_peer("squish-iterative", Format::PVTC, squish::kDxt1 | squish::kColourIterativeClusterFit));
   v.push_back(mesa_peer("mesa-dxt1", Format::PVTC));
@@ -198,7 +202,8 @@ Groups make_data(const std::string& name, double scale, uint32_t steps) {
   Groups out{name, a.extent, {}};
   for (uint32_t gi = 0; gi < group_count(Format::PVTC, a.step_count()); ++gi) {
     out.groups.emplace_back();
-    for (uint32_t c = 0; c < 3; ++c) out.groups.back().push_back(a.steps[group_step(Format::PVTC, gi, c, a.step_count())]);
+    for (uint32_t c = 0; c < 3; ++c)
+      out.groups.back().push_back(a.steps[group_step(Format::PVTC, gi, c, a.step_count())]);
   }
   return out;
 }
@@ -229,7 +234,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> weights{"1,1,1", "2,1,2", "1,2,1", "even"};
   bool precision = false;
   app.add_flag("--precision", precision, "run the uneven-precision study instead (per-step PSNR, PVTC high)");
-  app.add_option("--weights", weights, "R,G,B weights of the precision study ('even': even_precision)")->capture_default_str();
+  app.add_option("--weights", weights, "R,G,B weights of the precision study ('even': even_precision)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   if (precision) {
@@ -249,7 +255,8 @@ int main(int argc, char** argv) {
         auto t0 = std::chrono::steady_clock::now();
         for (const auto& g : d.groups) {
           std::vector<std::span<const uint8_t>> s(g.begin(), g.end());
-          const auto dec = decode_group(Format::PVTC, d.extent, encode_weighted(d.extent, s, Quality::High, w, even), {});
+          const auto dec =
+              decode_group(Format::PVTC, d.extent, encode_weighted(d.extent, s, Quality::High, w, even), {});
           for (int c = 0; c < 3; ++c) {
             st.steps.push_back(compare_voxels(g[c], dec[c]));
             st.overall += st.steps.back();
@@ -257,10 +264,9 @@ int main(int argc, char** argv) {
           }
         }
         const double te = seconds_since(t0);
-        std::printf("  %-8s %8.3f %8.3f %8.3f %8.3f %8.3f %10.3f %10.3f %10.3f %10.2f\n", ws.c_str(),
-                    st.overall.psnr(), ch[0].psnr(), ch[1].psnr(), ch[2].psnr(),
-                    ch[1].psnr() - 0.5 * (ch[0].psnr() + ch[2].psnr()), st.psnr_spread(), st.psnr_stddev(),
-                    st.psnr_jitter(), te);
+        std::printf("  %-8s %8.3f %8.3f %8.3f %8.3f %8.3f %10.3f %10.3f %10.3f %10.2f\n", ws.c_str(), st.overall.psnr(),
+                    ch[0].psnr(), ch[1].psnr(), ch[2].psnr(), ch[1].psnr() - 0.5 * (ch[0].psnr() + ch[2].psnr()),
+                    st.psnr_spread(), st.psnr_stddev(), st.psnr_jitter(), te);
         std::printf("    per-step PSNR:");
         for (const auto& s : st.steps) std::printf(" %.2f", s.psnr());
         std::printf("\n");
@@ -275,8 +281,8 @@ int main(int argc, char** argv) {
   std::printf("threads available: %d\n", hw);
   for (const auto& set : sets) {
     const Groups d = make_data(set, scale, steps);
-    const uint64_t blocks = uint64_t(blocks_x(Format::PVTC, d.extent)) * blocks_y(Format::PVTC, d.extent) *
-                            d.extent.z * d.groups.size();
+    const uint64_t blocks =
+        uint64_t(blocks_x(Format::PVTC, d.extent)) * blocks_y(Format::PVTC, d.extent) * d.extent.z * d.groups.size();
     std::printf("\n%s %s x %zu groups (%llu blocks)\n", set.c_str(), d.extent.to_string().c_str(), d.groups.size(),
                 (unsigned long long)blocks);
     std::printf("  %-26s %8s %8s %8s %8s %12s %12s %10s %10s\n", "encoder", "PSNR", "PSNR-R", "PSNR-G", "PSNR-B",
@@ -326,7 +332,8 @@ int main(int argc, char** argv) {
       int reps = 0;
       auto t2 = std::chrono::steady_clock::now();
       do {
-        for (size_t gi = 0; gi < d.groups.size(); ++gi) decode_group_into(peer.format, d.extent, payloads[gi], dopt, dspans);
+        for (size_t gi = 0; gi < d.groups.size(); ++gi)
+          decode_group_into(peer.format, d.extent, payloads[gi], dopt, dspans);
         ++reps;
       } while (seconds_since(t2) < 0.3);
       const double tdec = seconds_since(t2) / reps;

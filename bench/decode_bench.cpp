@@ -2,7 +2,8 @@
 // (BC2) groups under every decode profile, every kernel (codec/decode_kernel.h) and every CCC mode, in
 // decoded bytes per second against memcpy of the same number of bytes in the same run, single-threaded
 // (thread CPU time, best of --repeat, decode and memcpy interleaved); then the RGBA texels the reference
-// renderer used to decode (decode_group_texels) and one step as it decodes now (decode_group_channel), and multi-thread scaling of the fastest kernel (wall clock).
+// renderer used to decode (decode_group_texels) and one step as it decodes now (decode_group_channel), and multi-thread
+// scaling of the fastest kernel (wall clock).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "codec/block_decode.h"
 #include "codec/decode_kernel.h"
@@ -62,14 +63,14 @@ double best_of(int repeat, double min_s, double (*clock)(), Fn&& fn, Peer&& peer
 // The peer of every row: memcpy of as many bytes as the decoder writes, each copy used (a byte of it feeds
 // the next source) so that it is not optimised away.
 class MemcpyPeer {
-public:
+ public:
   explicit MemcpyPeer(size_t bytes, uint8_t fill = 7) : src_(bytes, fill), dst_(bytes, 1) {}
   void operator()() {
     std::memcpy(dst_.data(), src_.data(), src_.size());
     ++src_[dst_[src_.size() / 2] % src_.size()];
   }
 
-private:
+ private:
   std::vector<uint8_t> src_, dst_;
 };
 
@@ -149,9 +150,14 @@ int main(int argc, char** argv) {
                       std::string(prof.name).c_str(), ccc_name(f, mode).c_str(), std::string(to_string(k)).c_str(), gd,
                       gc, 100 * gd / gc);
           std::fflush(stdout);
-          results.push_back({{"test", "planar-1t"}, {"format", to_string(f)}, {"profile", prof.name},
-                             {"ccc", ccc_name(f, mode)}, {"kernel", to_string(k)}, {"decode_gbps", gd},
-                             {"memcpy_gbps", gc}, {"ratio", gd / gc}});
+          results.push_back({{"test", "planar-1t"},
+                             {"format", to_string(f)},
+                             {"profile", prof.name},
+                             {"ccc", ccc_name(f, mode)},
+                             {"kernel", to_string(k)},
+                             {"decode_gbps", gd},
+                             {"memcpy_gbps", gc},
+                             {"ratio", gd / gc}});
         }
       }
     }
@@ -176,8 +182,13 @@ int main(int argc, char** argv) {
       const double gd = double(bytes) / td * 1e-9, gc = double(bytes) / tc * 1e-9;
       std::printf("  %-6s %-6s %10.3f GB/s  memcpy %8.3f GB/s  %6.1f%%  (allocation included)\n",
                   std::string(to_string(f)).c_str(), std::string(to_string(k)).c_str(), gd, gc, 100 * gd / gc);
-      results.push_back({{"test", "rgba-1t"}, {"format", to_string(f)}, {"profile", "llvmpipe"},
-                         {"kernel", to_string(k)}, {"decode_gbps", gd}, {"memcpy_gbps", gc}, {"ratio", gd / gc},
+      results.push_back({{"test", "rgba-1t"},
+                         {"format", to_string(f)},
+                         {"profile", "llvmpipe"},
+                         {"kernel", to_string(k)},
+                         {"decode_gbps", gd},
+                         {"memcpy_gbps", gc},
+                         {"ratio", gd / gc},
                          {"sink", sink % 2}});
     }
   }
@@ -202,8 +213,13 @@ int main(int argc, char** argv) {
       const double gd = double(bytes) / td * 1e-9, gc = double(bytes) / tc * 1e-9;
       std::printf("  %-6s %-6s %10.3f GB/s  memcpy %8.3f GB/s  %6.1f%%\n", std::string(to_string(f)).c_str(),
                   std::string(to_string(k)).c_str(), gd, gc, 100 * gd / gc);
-      results.push_back({{"test", "channel-1t"}, {"format", to_string(f)}, {"profile", "llvmpipe"},
-                         {"kernel", to_string(k)}, {"decode_gbps", gd}, {"memcpy_gbps", gc}, {"ratio", gd / gc}});
+      results.push_back({{"test", "channel-1t"},
+                         {"format", to_string(f)},
+                         {"profile", "llvmpipe"},
+                         {"kernel", to_string(k)},
+                         {"decode_gbps", gd},
+                         {"memcpy_gbps", gc},
+                         {"ratio", gd / gc}});
     }
   }
 
@@ -220,11 +236,14 @@ int main(int argc, char** argv) {
     for (int threads = 1; threads <= std::min(2, tbb::info::default_concurrency()); ++threads) {
       tbb::global_control c(tbb::global_control::max_allowed_parallelism, size_t(threads));
       double tc = 0;
-      t[threads] = best_of(repeat, min_s, wall_seconds, [&] { decode_group_into(f, e, payload, opt, spans); }, copy, &tc);
+      t[threads] = best_of(
+          repeat, min_s, wall_seconds, [&] { decode_group_into(f, e, payload, opt, spans); }, copy, &tc);
       std::printf("  %-6s %d thread(s): %8.3f GB/s decoded (memcpy, one thread, %8.3f GB/s)%s\n",
                   std::string(to_string(f)).c_str(), threads, double(decoded) / t[threads] * 1e-9,
                   double(decoded) / tc * 1e-9, threads > 1 ? "" : "");
-      results.push_back({{"test", "planar-mt"}, {"format", to_string(f)}, {"threads", threads},
+      results.push_back({{"test", "planar-mt"},
+                         {"format", to_string(f)},
+                         {"threads", threads},
                          {"decode_gbps", double(decoded) / t[threads] * 1e-9}});
     }
     if (t[2] > 0) std::printf("  %-6s scaling 1 -> 2 threads: %.2fx\n", std::string(to_string(f)).c_str(), t[1] / t[2]);

@@ -75,15 +75,18 @@ int main(int argc, char** argv) {
   std::vector<uint8_t> old_img, new_img;
   for (int r = 0; r < reps; ++r) {
     reference::FrameVolume vol;
-    const Times d = timed([&] { vol = reference::frame_volume_group(h.format, h.extent, payload, group.channel,
-                                                                     DecodeProfile::Llvmpipe); });
+    const Times d = timed([&] {
+      vol = reference::frame_volume_group(h.format, h.extent, payload, group.channel, DecodeProfile::Llvmpipe);
+    });
     const Times o = timed([&] { old_img = reference::render_frame(scene, vol); });
     reference::RenderTimings t;
     reference::RenderOptions ro;
     ro.timings = &t;
     ro.stats = &stats;
     const Times n = timed([&] { new_img = reference::render_frame(scene, group, ro); });
-    const auto keep = [](Times& b, const Times& x) { b = {std::min(b.wall_ms, x.wall_ms), std::min(b.cpu_ms, x.cpu_ms)}; };
+    const auto keep = [](Times& b, const Times& x) {
+      b = {std::min(b.wall_ms, x.wall_ms), std::min(b.cpu_ms, x.cpu_ms)};
+    };
     if (r == 0) {
       first_old = {d.wall_ms + o.wall_ms, d.cpu_ms + o.cpu_ms};
       first_new = n;
@@ -95,14 +98,16 @@ int main(int argc, char** argv) {
               std::min(best_t.render_ms, t.render_ms)};
   }
   std::printf("%s step %u, %ux%u, %s\n", input.c_str(), step, width, height, scene.to_string().c_str());
-  std::printf("  before (full decode, then render_frame(FrameVolume)): decode %.1f ms (CPU %.1f), render %.1f ms "
-              "(CPU %.1f), total %.1f ms (CPU %.1f)\n",
-              best_old_decode.wall_ms, best_old_decode.cpu_ms, best_old_render.wall_ms, best_old_render.cpu_ms,
-              best_old_decode.wall_ms + best_old_render.wall_ms, best_old_decode.cpu_ms + best_old_render.cpu_ms);
-  std::printf("  after (render_frame(FrameGroup), decode on demand): empty space %.1f ms, decode %.1f ms, render "
-              "%.1f ms; total %.1f ms (CPU %.1f); %llu of %llu blocks decoded\n",
-              best_t.empty_space_ms, best_t.decode_ms, best_t.render_ms, best_new.wall_ms, best_new.cpu_ms,
-              (unsigned long long)stats.blocks_decoded, (unsigned long long)stats.blocks);
+  std::printf(
+      "  before (full decode, then render_frame(FrameVolume)): decode %.1f ms (CPU %.1f), render %.1f ms "
+      "(CPU %.1f), total %.1f ms (CPU %.1f)\n",
+      best_old_decode.wall_ms, best_old_decode.cpu_ms, best_old_render.wall_ms, best_old_render.cpu_ms,
+      best_old_decode.wall_ms + best_old_render.wall_ms, best_old_decode.cpu_ms + best_old_render.cpu_ms);
+  std::printf(
+      "  after (render_frame(FrameGroup), decode on demand): empty space %.1f ms, decode %.1f ms, render "
+      "%.1f ms; total %.1f ms (CPU %.1f); %llu of %llu blocks decoded\n",
+      best_t.empty_space_ms, best_t.decode_ms, best_t.render_ms, best_new.wall_ms, best_new.cpu_ms,
+      (unsigned long long)stats.blocks_decoded, (unsigned long long)stats.blocks);
   std::printf("  first repetition: before %.1f ms (CPU %.1f), after %.1f ms (CPU %.1f)\n", first_old.wall_ms,
               first_old.cpu_ms, first_new.wall_ms, first_new.cpu_ms);
   const bool same = old_img == new_img;

@@ -1,7 +1,7 @@
 // The C++ side of bench/python.py (docs/python.md): the work pvtc.encode() and pvtc.render() do, called on
-// the libraries directly, timed per call in the same way (wall clock and process CPU time around the call), so the Python
-// module's overhead shows as the ratio of the two in the same run. Prints one JSON object of milliseconds
-// per call (ms: wall, cpu_ms: CPU time of the process).
+// the libraries directly, timed per call in the same way (wall clock and process CPU time around the call), so the
+// Python module's overhead shows as the ratio of the two in the same run. Prints one JSON object of milliseconds per
+// call (ms: wall, cpu_ms: CPU time of the process).
 //   python_peer_bench encode INPUT OUTPUT --format F --quality Q --repeat N
 //   python_peer_bench render CONTAINER --renderer gl|reference --step S --size WxH --repeat N
 #include <chrono>

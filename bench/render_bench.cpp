@@ -3,11 +3,11 @@
 // reports the reference's speed-up. Sweeps of image size, slice count and volume size with --sweep.
 // bench/render.sh runs it for docs/bench-render.md.
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <cstdlib>
+#include <ctime>
 #include <map>
 #include <string>
 #include <thread>
@@ -122,7 +122,8 @@ double reference_only(const Group& grp, const reference::Scene& scene, int reps,
     stats = {};
     const auto t = clock_type::now();
     const std::clock_t c = std::clock();  // CPU time of all threads: less sensitive to other load than wall time
-    const std::vector<uint8_t> img = reference::render_frame(scene, vol, {reference::SliceRangeMethod::Analytic, true, &stats});
+    const std::vector<uint8_t> img =
+        reference::render_frame(scene, vol, {reference::SliceRangeMethod::Analytic, true, &stats});
     best_cpu = std::min(best_cpu, double(std::clock() - c) / CLOCKS_PER_SEC);
     best = std::min(best, seconds_since(t));
   }
@@ -143,7 +144,9 @@ int main(int argc, char** argv) {
   bool sweep = false, sweep_512 = false, ref_only = false;
   std::vector<double> rotate{20, 30, 0};
   app.add_option("--dataset", dataset, "Generated data set (pvtc generate --list)")->capture_default_str();
-  app.add_option("--format", format_name, "raw, pvtc or epvtc")->capture_default_str()->check(CLI::IsMember({"raw", "pvtc", "epvtc"}));
+  app.add_option("--format", format_name, "raw, pvtc or epvtc")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"raw", "pvtc", "epvtc"}));
   app.add_option("--volume", volume, "Cubic volume size N (N³ voxels)")->capture_default_str();
   app.add_option("--size", size, "Square image size in pixels")->capture_default_str();
   app.add_option("--slices", slices, "Slices")->capture_default_str();
@@ -206,11 +209,18 @@ int main(int argc, char** argv) {
                   r.ref_noskip_s * 1e3, r.gl_s / r.ref_noskip_s, r.decode_s * 1e3);
     std::fflush(stdout);
     failures += r.differing_bytes + r.embree_differing_bytes != 0;
-    out.push_back({{"volume", n}, {"format", format_name}, {"image", img}, {"slices", sl}, {"gl_s", r.gl_s},
-                   {"reference_s", r.ref_s}, {"reference_embree_s", embree ? r.ref_embree_s : -1.0},
+    out.push_back({{"volume", n},
+                   {"format", format_name},
+                   {"image", img},
+                   {"slices", sl},
+                   {"gl_s", r.gl_s},
+                   {"reference_s", r.ref_s},
+                   {"reference_embree_s", embree ? r.ref_embree_s : -1.0},
                    {"reference_no_skip_s", embree ? r.ref_noskip_s : -1.0},
-                   {"texel_decode_s", r.decode_s}, {"speedup", r.gl_s / r.ref_s},
-                   {"differing_bytes", r.differing_bytes}, {"embree_differing_bytes", r.embree_differing_bytes},
+                   {"texel_decode_s", r.decode_s},
+                   {"speedup", r.gl_s / r.ref_s},
+                   {"differing_bytes", r.differing_bytes},
+                   {"embree_differing_bytes", r.embree_differing_bytes},
                    {"covered_pixels", r.visible}});
   };
   one(volume, size, slices, true);

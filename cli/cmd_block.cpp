@@ -31,8 +31,9 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("FILE", a->input, "PVTC or E-PVTC container file")->required()->check(CLI::ExistingFile);
   app.add_option("--group", a->group, "Group (steps 3G..3G+2)")->capture_default_str();
   app.add_option("--block", a->block, "Block BX,BY,Z: block column, block row (4 texels each), layer")->required();
-  app.add_option("--profile", a->profile, "Decode profile for the decoded values (" + profile_names() +
-                                              "; default: the one the file was encoded for)");
+  app.add_option(
+      "--profile", a->profile,
+      "Decode profile for the decoded values (" + profile_names() + "; default: the one the file was encoded for)");
   app.add_option("--ccc", a->ccc, "E-PVTC correction formula: exact or thesis (default: the file's)")
       ->check(CLI::IsMember({"exact", "thesis"}));
   app.add_option("--original", a->original, "The animation the file was encoded from (any input pvtc encode takes)")

@@ -90,7 +90,11 @@ std::function<int()> setup(CLI::App& app) {
       j["max_abs_error"] = max_all;
       auto list = nlohmann::ordered_json::array();
       for (const auto& r : worst)
-        list.push_back({{"bx", r.bx}, {"by", r.by}, {"z", z}, {"max_abs_error", r.max}, {"rmse", r.rmse},
+        list.push_back({{"bx", r.bx},
+                        {"by", r.by},
+                        {"z", z},
+                        {"max_abs_error", r.max},
+                        {"rmse", r.rmse},
                         {"command", command(r)}});
       j["worst"] = list;
       std::printf("%s\n", j.dump(2).c_str());
@@ -98,7 +102,8 @@ std::function<int()> setup(CLI::App& app) {
       std::printf("%s: step %u (group %u), slice %u, %dx%d blocks, profile %s, max |error| %g\n", a->output.c_str(),
                   a->step, group, z, m.errors.blocks_x, m.errors.blocks_y, to_string(opt.profile).data(), max_all);
       std::printf("worst blocks (bx,by: max |error|, RMSE):\n");
-      for (const auto& r : worst) std::printf("  %3d,%-3d %4g  %7.3f   %s\n", r.bx, r.by, r.max, r.rmse, command(r).c_str());
+      for (const auto& r : worst)
+        std::printf("  %3d,%-3d %4g  %7.3f   %s\n", r.bx, r.by, r.max, r.rmse, command(r).c_str());
       if (worst.empty()) std::printf("  none: the slice decodes exactly\n");
     }
     return int(kOk);

@@ -1,7 +1,7 @@
 // pvtc conform: run a conformance suite (docs/conformance.md) on a driver against the CPU reference.
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
-#include <unistd.h>
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
@@ -24,8 +24,8 @@ struct Args {
 
 std::function<int()> setup(CLI::App& app) {
   auto a = std::make_shared<Args>();
-  app.add_option("--suite", a->suite, "Suite: a name in " + conform::default_suite_dir().string() +
-                                          " ($PVTC_SUITE_DIR) or a JSON file")
+  app.add_option("--suite", a->suite,
+                 "Suite: a name in " + conform::default_suite_dir().string() + " ($PVTC_SUITE_DIR) or a JSON file")
       ->capture_default_str();
   app.add_option("--filter", a->filter, "Run only cases whose name matches this glob (* and ?)");
   app.add_option("--shard", a->shard,
@@ -63,8 +63,9 @@ std::function<int()> setup(CLI::App& app) {
         if (selected(c.name)) {
           std::string models;
           for (const auto& m : c.models) models += (models.empty() ? " (driver models: " : ", ") + m;
-          std::printf("%-*s %-8s %s%s\n", width, c.name.c_str(), c.kind == conform::Case::Kind::Probe ? "probe" : "frame",
-                      c.description.c_str(), models.empty() ? "" : (models + ")").c_str());
+          std::printf("%-*s %-8s %s%s\n", width, c.name.c_str(),
+                      c.kind == conform::Case::Kind::Probe ? "probe" : "frame", c.description.c_str(),
+                      models.empty() ? "" : (models + ")").c_str());
         }
       for (const auto& x : suite.excluded)
         if (selected(x.name)) std::printf("%-*s %-8s %s\n", width, x.name.c_str(), "excluded", x.reason.c_str());
@@ -113,7 +114,8 @@ std::function<int()> setup(CLI::App& app) {
         std::printf("%zu combinations of the suite's matrices excluded (--list shows why)\n", n);
       for (const auto& c : r.cases)
         if (c.verdict == conform::CaseVerdict::Failed)
-          std::printf("  FAILED %s at %s: %s\n", c.name.c_str(), std::string(reference::to_string(c.first_stage)).c_str(), c.message.c_str());
+          std::printf("  FAILED %s at %s: %s\n", c.name.c_str(),
+                      std::string(reference::to_string(c.first_stage)).c_str(), c.message.c_str());
       if (!a->report.empty()) std::printf("report: %s/report.html\n", a->report.c_str());
       std::printf("%s\n", r.passed() ? "PASS" : "FAILURE");
     }
@@ -121,8 +123,7 @@ std::function<int()> setup(CLI::App& app) {
   };
 }
 
-PVTC_COMMAND(conform, "conform", "Run a conformance suite: driver probes and frames against the CPU reference",
-             setup);
+PVTC_COMMAND(conform, "conform", "Run a conformance suite: driver probes and frames against the CPU reference", setup);
 
 }  // namespace
 }  // namespace pvtc::cli

@@ -29,9 +29,9 @@ int run(const Args& a) {
   io::save_nrrd(a.output, out);
   std::printf("%s: %u steps of %s decoded under the %s profile%s\n", a.output.c_str(), out.step_count(),
               h.extent.to_string().c_str(), std::string(to_string(d.profile)).c_str(),
-              h.format == Format::EPVTC ? (d.apply_ccc ? (", CCC " + std::string(to_string(d.ccc))).c_str()
-                                                       : ", CCC not applied")
-                                        : "");
+              h.format == Format::EPVTC
+                  ? (d.apply_ccc ? (", CCC " + std::string(to_string(d.ccc))).c_str() : ", CCC not applied")
+                  : "");
   return kOk;
 }
 

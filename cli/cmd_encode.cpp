@@ -63,8 +63,7 @@ EncodeOptions encode_options(const Args& a) {
   if (!quality) throw UsageError("--quality must be fast, high or max, not '" + a.quality + "'");
   o.quality = *quality;
   auto profile = parse_profile(a.profile);
-  if (!profile)
-    throw UsageError("--profile must be one of " + profile_names() + ", not '" + a.profile + "'");
+  if (!profile) throw UsageError("--profile must be one of " + profile_names() + ", not '" + a.profile + "'");
   o.profile = *profile;
   auto ccc = parse_ccc(a.ccc);
   if (!ccc) throw UsageError("--ccc must be exact or thesis, not '" + a.ccc + "'");

@@ -24,7 +24,9 @@ std::function<int()> setup(CLI::App& app) {
   gen->add_option("-o,--output", a->output, "Directory for suite.json, manifest.json and the PNGs")->required();
   gen->add_option("--filter", a->filter, "Only frame cases whose name matches this glob");
   CLI::App* check = app.add_subcommand("check", "Re-render DIR's images with this build's reference and compare");
-  check->add_option("DIR", a->dir, "A directory written by 'pvtc golden generate'")->required()->check(CLI::ExistingDirectory);
+  check->add_option("DIR", a->dir, "A directory written by 'pvtc golden generate'")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   return [a, gen] {
     if (gen->parsed()) {
       std::filesystem::path file = a->suite;
@@ -45,8 +47,7 @@ std::function<int()> setup(CLI::App& app) {
   };
 }
 
-PVTC_COMMAND(golden, "golden", "Golden reference images of a suite: generate, or check this build against them",
-             setup);
+PVTC_COMMAND(golden, "golden", "Golden reference images of a suite: generate, or check this build against them", setup);
 
 }  // namespace
 }  // namespace pvtc::cli

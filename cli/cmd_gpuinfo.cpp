@@ -19,24 +19,27 @@ constexpr const char* kRelevant[] = {
     "GL_ARB_direct_state_access",
     "GL_ARB_texture_storage",
     "GL_ARB_buffer_storage",
-    "GL_ARB_gpu_shader5",               // precise on a 3.3 context
+    "GL_ARB_gpu_shader5",  // precise on a 3.3 context
     "GL_ARB_timer_query",
 };
 
 void print_context(const gpu::GlInfo& info) {
-  std::printf("platform:    %s (EGL %s, %s)\n", info.platform.c_str(), info.egl_version.c_str(), info.egl_vendor.c_str());
+  std::printf("platform:    %s (EGL %s, %s)\n", info.platform.c_str(), info.egl_version.c_str(),
+              info.egl_vendor.c_str());
   std::printf("vendor:      %s\n", info.vendor.c_str());
   std::printf("renderer:    %s\n", info.renderer.c_str());
   std::printf("version:     %s\n", info.version.c_str());
   std::printf("GLSL:        %s\n", info.glsl_version.c_str());
   std::printf("GL path:     OpenGL %d.%d core, shaders in GLSL %d, optional features:\n", info.features.version / 10,
               info.features.version % 10, info.features.glsl_version);
-  for (const auto& [name, used] : info.features.list()) std::printf("  %-34s %s\n", std::string(name).c_str(), used ? "used" : "not offered");
+  for (const auto& [name, used] : info.features.list())
+    std::printf("  %-34s %s\n", std::string(name).c_str(), used ? "used" : "not offered");
   std::printf("extensions:  %zu, of which:\n", info.extensions.size());
   for (const char* e : kRelevant) std::printf("  %-34s %s\n", e, info.has_extension(e) ? "yes" : "no");
   if (info.is_llvmpipe()) {
     const char* threads = std::getenv("LP_NUM_THREADS");
-    std::printf("llvmpipe:    LP_NUM_THREADS=%s (rasteriser threads; default: one per CPU)\n", threads ? threads : "unset");
+    std::printf("llvmpipe:    LP_NUM_THREADS=%s (rasteriser threads; default: one per CPU)\n",
+                threads ? threads : "unset");
   }
 }
 

@@ -29,7 +29,9 @@ nlohmann::json to_json(const reference::DifferenceStats& s) {
   nlohmann::json bins = nlohmann::json::array();
   const auto& e = reference::DifferenceStats::kEdges;
   for (size_t i = 0; i < s.bins.size(); ++i) {
-    const std::string label = i == 0 ? "0" : i < std::size(e) ? "<=" + nlohmann::json(e[i]).dump() : ">" + nlohmann::json(e[std::size(e) - 1]).dump();
+    const std::string label = i == 0             ? "0"
+                              : i < std::size(e) ? "<=" + nlohmann::json(e[i]).dump()
+                                                 : ">" + nlohmann::json(e[std::size(e) - 1]).dump();
     bins.push_back({{"lsb", label}, {"samples", s.bins[i]}});
   }
   return {{"samples", s.samples}, {"max_lsb", s.max}, {"mean_lsb", s.mean()}, {"distribution", bins}};
@@ -40,9 +42,12 @@ void print(const char* name, const reference::DifferenceStats& s) {
   const auto& e = reference::DifferenceStats::kEdges;
   for (size_t i = 0; i < s.bins.size(); ++i) {
     char label[32];
-    if (i == 0) std::snprintf(label, sizeof label, "= 0");
-    else if (i < std::size(e)) std::snprintf(label, sizeof label, "(%g, %g]", e[i - 1], e[i]);
-    else std::snprintf(label, sizeof label, "> %g", e[std::size(e) - 1]);
+    if (i == 0)
+      std::snprintf(label, sizeof label, "= 0");
+    else if (i < std::size(e))
+      std::snprintf(label, sizeof label, "(%g, %g]", e[i - 1], e[i]);
+    else
+      std::snprintf(label, sizeof label, "> %g", e[std::size(e) - 1]);
     std::printf("  %-12s %12llu  %6.2f%%\n", label, (unsigned long long)s.bins[i],
                 s.samples ? 100.0 * double(s.bins[i]) / double(s.samples) : 0.0);
   }
@@ -55,8 +60,10 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--rotate", a->rotate, "View rotation about X, Y, Z in degrees")->expected(3)->capture_default_str();
   app.add_option("--scale", a->scale, "Orthographic zoom")->capture_default_str();
   app.add_option("--size", a->size, "Viewport WIDTHxHEIGHT in pixels")->capture_default_str();
-  app.add_option("--slices", a->slices, "View-aligned slices (0: the volume's diagonal in voxels)")->capture_default_str();
-  app.add_option("--tf", a->tf, "Transfer function preset or JSON file (for the image comparison)")->capture_default_str();
+  app.add_option("--slices", a->slices, "View-aligned slices (0: the volume's diagonal in voxels)")
+      ->capture_default_str();
+  app.add_option("--tf", a->tf, "Transfer function preset or JSON file (for the image comparison)")
+      ->capture_default_str();
   app.add_option("--ccc", a->ccc, "Correction formula: exact or thesis (default: the file's)")
       ->check(CLI::IsMember({"exact", "thesis"}));
   app.add_flag("--json", a->json, "Print the report as JSON");
@@ -66,7 +73,8 @@ std::function<int()> setup(CLI::App& app) {
     if (h.format != Format::EPVTC)
       throw UsageError(a->input + " is " + std::string(to_string(h.format)) + "; linearity needs an E-PVTC file");
     if (a->step >= h.steps)
-      throw UsageError("--step " + std::to_string(a->step) + ": " + a->input + " has " + std::to_string(h.steps) + " steps");
+      throw UsageError("--step " + std::to_string(a->step) + ": " + a->input + " has " + std::to_string(h.steps) +
+                       " steps");
     unsigned w = 0, hgt = 0;
     char extra = 0;
     if (std::sscanf(a->size.c_str(), "%ux%u%c", &w, &hgt, &extra) != 2 || w == 0 || hgt == 0)
@@ -85,16 +93,18 @@ std::function<int()> setup(CLI::App& app) {
     const auto texels = decode_group_texels(h.format, h.extent, payload, DecodeProfile::Llvmpipe);
     const auto r = reference::measure_linearity(scene, h.extent, texels, channel_of_step(h.format, a->step));
     if (a->json) {
-      nlohmann::json j{{"file", a->input},
-                       {"scene", scene.to_string()},
-                       {"fixed8", to_json(r.fixed8)},
-                       {"float", to_json(r.float_model)},
-                       {"image", {{"pixels", r.pixels}, {"differing_pixels", r.differing_pixels},
-                                  {"max_channel_diff", r.max_channel_diff}}}};
+      nlohmann::json j{
+          {"file", a->input},
+          {"scene", scene.to_string()},
+          {"fixed8", to_json(r.fixed8)},
+          {"float", to_json(r.float_model)},
+          {"image",
+           {{"pixels", r.pixels}, {"differing_pixels", r.differing_pixels}, {"max_channel_diff", r.max_channel_diff}}}};
       std::printf("%s\n", j.dump(2).c_str());
     } else {
-      std::printf("%s: %s\n|filter-then-correct - correct-then-filter| per sample (texels decoded under profile llvmpipe)\n",
-                  a->input.c_str(), scene.to_string().c_str());
+      std::printf(
+          "%s: %s\n|filter-then-correct - correct-then-filter| per sample (texels decoded under profile llvmpipe)\n",
+          a->input.c_str(), scene.to_string().c_str());
       print("8-bit fixed-point filter", r.fixed8);
       print("float filter", r.float_model);
       std::printf("final image (filter then correct vs correct then filter): %llu of %llu pixels differ, max %d LSB\n",

@@ -38,7 +38,9 @@ std::function<int()> setup(CLI::App& app) {
   app.add_flag("--json", a->json, "Print the results as JSON on stdout");
   add_gl_options(app, a->gl);
   app.add_option("--probe", a->names, "Run only these probes (repeatable): " + names);
-  app.add_option("--samples", a->samples, "Random samples per case")->capture_default_str()->check(CLI::Range(1u, 1u << 22));
+  app.add_option("--samples", a->samples, "Random samples per case")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 1u << 22));
   app.add_option("--seed", a->seed, "Seed of the random inputs")->capture_default_str();
   return [a, names] {
     std::vector<const gpu::ProbeInfo*> chosen;
@@ -82,8 +84,8 @@ std::function<int()> setup(CLI::App& app) {
   };
 }
 
-PVTC_COMMAND(probe, "probe", "Compare the GL driver's filtering, layer selection, blending and S3TC decode with the CPU models",
-             setup);
+PVTC_COMMAND(probe, "probe",
+             "Compare the GL driver's filtering, layer selection, blending and S3TC decode with the CPU models", setup);
 
 }  // namespace
 }  // namespace pvtc::cli

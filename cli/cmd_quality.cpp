@@ -8,8 +8,8 @@
 #include "cli/exit_status.h"
 #include "cli/progress_bar.h"
 #include "codec/group_codec.h"
-#include "codec/profile.h"
 #include "codec/metrics.h"
+#include "codec/profile.h"
 #include "container/container.h"
 #include "container/decode.h"
 #include "container/quality.h"
@@ -52,9 +52,9 @@ int run(const Args& a) {
   const char* names[3] = {"R", "G", "B"};
   std::printf("%s against %s: %s, profile %s%s\n", a.input.c_str(), a.original.c_str(),
               std::string(to_string(h.format)).c_str(), std::string(to_string(d.profile)).c_str(),
-              h.format == Format::EPVTC ? (d.apply_ccc ? (", CCC " + std::string(to_string(d.ccc))).c_str()
-                                                       : ", CCC not applied")
-                                        : "");
+              h.format == Format::EPVTC
+                  ? (d.apply_ccc ? (", CCC " + std::string(to_string(d.ccc))).c_str() : ", CCC not applied")
+                  : "");
   std::printf("  %6s %4s %8s %9s %9s\n", "step", "ch", "max abs", "RMSE", "PSNR dB");
   for (uint32_t t = 0; t < st.steps.size(); ++t)
     std::printf("  %6u %4s %8d %9.4f %9.3f\n", t, per_group == 3 ? names[t % 3] : "-", st.steps[t].max_abs,
@@ -65,9 +65,10 @@ int run(const Args& a) {
                   channel[c].rmse(), channel[c].psnr());
   std::printf("  overall: max abs %d, RMSE %.4f, PSNR %.3f dB\n", st.overall.max_abs, st.overall.rmse(),
               st.overall.psnr());
-  std::printf("  flicker: per-step PSNR spread %.3f dB, standard deviation %.3f dB, jitter %.3f dB "
-              "(RMS of PSNR_t - (PSNR_t-1 + PSNR_t+1)/2)\n",
-              st.psnr_spread(), st.psnr_stddev(), st.psnr_jitter());
+  std::printf(
+      "  flicker: per-step PSNR spread %.3f dB, standard deviation %.3f dB, jitter %.3f dB "
+      "(RMS of PSNR_t - (PSNR_t-1 + PSNR_t+1)/2)\n",
+      st.psnr_spread(), st.psnr_stddev(), st.psnr_jitter());
   return kOk;
 }
 

@@ -65,7 +65,7 @@ struct Frame {
 
 // Wall-clock laps: each call to lap() returns the milliseconds since the previous one (or construction).
 class Laps {
-public:
+ public:
   double lap() {
     const auto now = std::chrono::steady_clock::now();
     const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
@@ -73,7 +73,7 @@ public:
     return ms;
   }
 
-private:
+ private:
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
@@ -91,8 +91,8 @@ Frame render_ideal(const Args& a, const ContainerReader& reader, const reference
   if (orig.extent != h.extent)
     throw FileError(a.original, "is " + orig.extent.to_string() + ", " + a.input + " is " + h.extent.to_string());
   if (a.scene.step >= orig.step_count())
-    throw FileError(a.original, "has " + std::to_string(orig.step_count()) + " steps, --step is " +
-                                    std::to_string(a.scene.step));
+    throw FileError(a.original,
+                    "has " + std::to_string(orig.step_count()) + " steps, --step is " + std::to_string(a.scene.step));
   Frame f;
   f.stages.emplace_back("load", laps.lap());
   reference::IdealOptions io;
@@ -143,7 +143,8 @@ Frame render_gl(const Args& a, const ContainerReader& reader, const reference::S
   gpu::GlContext ctx(context_options(a.gl));
   if (a.texture == Texture::Vtc && h.format == Format::Raw)
     throw UsageError("--texture vtc is for PVTC/E-PVTC files; " + a.input + " is raw");
-  gpu::GroupTexture texture(ctx, h.format, h.extent, a.texture == Texture::Vtc ? Layout::VtcBricks : Layout::BlockArray);
+  gpu::GroupTexture texture(ctx, h.format, h.extent,
+                            a.texture == Texture::Vtc ? Layout::VtcBricks : Layout::BlockArray);
   gpu::SliceRenderer renderer(ctx, scene);
   f.stages.emplace_back("context", laps.lap());  // EGL context, texture and shader set-up
   texture.upload(payload);

@@ -30,6 +30,6 @@ struct CommandRegistration {
 };
 
 #define PVTC_COMMAND(ident, name, summary, setup) \
-  static const ::pvtc::cli::CommandRegistration pvtc_command_##ident{name, summary, setup}
+  static const ::pvtc::cli::CommandRegistration pvtc_command_##ident { name, summary, setup }
 
 }  // namespace pvtc::cli

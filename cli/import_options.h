@@ -26,11 +26,13 @@ inline void add_import_options(CLI::App& app, ImportOptions& o) {
                  "they are left out of the normalisation range")
       ->capture_default_str();
   app.add_option("--var", o.var, "NetCDF/HDF5: the variable (HDF5: a dataset path such as /fields/density)");
-  app.add_option("--time-dim", o.time_dim, "NetCDF/HDF5: the dimension that is time (default: CF time, else unlimited)");
+  app.add_option("--time-dim", o.time_dim,
+                 "NetCDF/HDF5: the dimension that is time (default: CF time, else unlimited)");
   app.add_option("--dims", o.dims, "NetCDF/HDF5: the dimensions as T,Z,Y,X (or Z,Y,X) names, slowest first");
   app.add_option("--grid", o.grid, "OpenVDB: the grid's name")->capture_default_str();
   app.add_option("--component", o.component, "OpenVDB vector grids: component 0, 1 or 2")->check(CLI::Range(0, 2));
-  app.add_option("--frames-per-step", o.frames_per_step, "DICOM: frames (multi-frame file) or slices (series, in file order) per time step");
+  app.add_option("--frames-per-step", o.frames_per_step,
+                 "DICOM: frames (multi-frame file) or slices (series, in file order) per time step");
 }
 
 // Fills the options' part of `lo`; UsageError for a bad --fill.

@@ -19,9 +19,10 @@ std::vector<Command>& command_registry() {
 
 int main(int argc, char** argv) {
   using namespace pvtc::cli;
-  CLI::App app{"pvtc: animated volume compression (PVTC, E-PVTC), an OpenGL renderer and a bit-exact CPU "
-               "reference to validate it.\nRun 'pvtc COMMAND --help' for a command's options.",
-               "pvtc"};
+  CLI::App app{
+      "pvtc: animated volume compression (PVTC, E-PVTC), an OpenGL renderer and a bit-exact CPU "
+      "reference to validate it.\nRun 'pvtc COMMAND --help' for a command's options.",
+      "pvtc"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "pvtc " PVTC_VERSION);
 

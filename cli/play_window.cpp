@@ -18,13 +18,20 @@ void on_glfw_error(int, const char* description) { g_glfw_error = description ? 
 
 player::ControlKey control_key(int key) {
   switch (key) {
-    case GLFW_KEY_SPACE: return player::ControlKey::Space;
-    case GLFW_KEY_LEFT: return player::ControlKey::Left;
-    case GLFW_KEY_RIGHT: return player::ControlKey::Right;
-    case GLFW_KEY_T: return player::ControlKey::T;
-    case GLFW_KEY_R: return player::ControlKey::R;
-    case GLFW_KEY_ESCAPE: return player::ControlKey::Escape;
-    case GLFW_KEY_Q: return player::ControlKey::Q;
+    case GLFW_KEY_SPACE:
+      return player::ControlKey::Space;
+    case GLFW_KEY_LEFT:
+      return player::ControlKey::Left;
+    case GLFW_KEY_RIGHT:
+      return player::ControlKey::Right;
+    case GLFW_KEY_T:
+      return player::ControlKey::T;
+    case GLFW_KEY_R:
+      return player::ControlKey::R;
+    case GLFW_KEY_ESCAPE:
+      return player::ControlKey::Escape;
+    case GLFW_KEY_Q:
+      return player::ControlKey::Q;
   }
   return player::ControlKey::Other;
 }

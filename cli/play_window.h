@@ -18,7 +18,7 @@ struct GLFWwindow;
 namespace pvtc::cli {
 
 class PlayWindow {
-public:
+ public:
   // Opens a width × height window (not resizable) whose context is current on this thread. Returns null
   // and sets *why_not when there is no display (neither DISPLAY nor WAYLAND_DISPLAY set), GLFW cannot
   // initialise, or the window or an OpenGL 4.5 core context cannot be made.
@@ -38,7 +38,7 @@ public:
                                uint32_t* fb_height);
   int alpha_bits() const { return alpha_bits_; }
 
-private:
+ private:
   PlayWindow() = default;
   GLFWwindow* window_ = nullptr;
   std::unique_ptr<gpu::GlContext> ctx_;  // destroyed before the window it wraps

@@ -1,11 +1,11 @@
 #include "cli/progress_bar.h"
 
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <unistd.h>
 
 namespace pvtc::cli {
 

@@ -20,9 +20,7 @@ void decode_colour(const uint8_t* b, DecodeProfile p, bool dxt3, Rgba8 out[16]) 
 }
 }  // namespace
 
-void decode_bc1_block(const uint8_t* block8, DecodeProfile p, Rgba8 out[16]) {
-  decode_colour(block8, p, false, out);
-}
+void decode_bc1_block(const uint8_t* block8, DecodeProfile p, Rgba8 out[16]) { decode_colour(block8, p, false, out); }
 
 void decode_bc2_block(const uint8_t* block16, DecodeProfile p, Rgba8 out[16]) {
   decode_colour(block16 + 8, p, true, out);
@@ -30,8 +28,7 @@ void decode_bc2_block(const uint8_t* block16, DecodeProfile p, Rgba8 out[16]) {
   for (int i = 0; i < 16; ++i) out[i].a = uint8_t(17 * ((alpha >> (4 * i)) & 15));
 }
 
-std::vector<Rgba8> decode_group_texels(Format f, Extent3 extent, std::span<const uint8_t> payload,
-                                       DecodeProfile p) {
+std::vector<Rgba8> decode_group_texels(Format f, Extent3 extent, std::span<const uint8_t> payload, DecodeProfile p) {
   return decode_group_texels(f, extent, payload, p, DecodeKernel::Best);
 }
 
@@ -58,8 +55,8 @@ std::vector<Rgba8> decode_group_texels(Format f, Extent3 extent, std::span<const
   return out;
 }
 
-void decode_group_channel(Format f, Extent3 extent, std::span<const uint8_t> payload, DecodeProfile p,
-                          uint32_t channel, std::span<uint8_t> out, DecodeKernel kernel) {
+void decode_group_channel(Format f, Extent3 extent, std::span<const uint8_t> payload, DecodeProfile p, uint32_t channel,
+                          std::span<uint8_t> out, DecodeKernel kernel) {
   auto expected = group_bytes(f, extent);
   if (!expected || payload.size() != *expected)
     throw std::invalid_argument("a " + std::string(to_string(f)) + " group of extent " + extent.to_string() +

@@ -32,7 +32,7 @@ std::vector<Rgba8> decode_group_texels(Format f, Extent3 extent, std::span<const
 // The bytes of decode_group_texels()' channel and alpha without the RGBA texels in between. `out` holds
 // padded_extent(f, extent).voxels() · (1 or 2) bytes. Throws std::invalid_argument on a size mismatch,
 // a channel past 2 or a raw group. Parallel over block rows (TBB).
-void decode_group_channel(Format f, Extent3 extent, std::span<const uint8_t> payload, DecodeProfile p,
-                          uint32_t channel, std::span<uint8_t> out, DecodeKernel kernel = DecodeKernel::Best);
+void decode_group_channel(Format f, Extent3 extent, std::span<const uint8_t> payload, DecodeProfile p, uint32_t channel,
+                          std::span<uint8_t> out, DecodeKernel kernel = DecodeKernel::Best);
 
 }  // namespace pvtc

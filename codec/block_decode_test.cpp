@@ -23,25 +23,34 @@ struct Bc1Case {
 // c0 = 0x001F < c1 = 0xF800: 3-colour; midpoint ideal (255 + 0)/2 = 127, llvmpipe (255 + 0 + 1) >> 1 = 128,
 // nvidia ((31 + 0)·33)/8 = 127; code 3 black.
 const Bc1Case kBc1Cases[] = {
-    {DecodeProfile::Ideal, {0x00, 0xF8, 0x1F, 0x00, 0xE4, 0xE4, 0xE4, 0xE4},
+    {DecodeProfile::Ideal,
+     {0x00, 0xF8, 0x1F, 0x00, 0xE4, 0xE4, 0xE4, 0xE4},
      {{255, 0, 0, 255}, {0, 0, 255, 255}, {170, 0, 85, 255}, {85, 0, 170, 255}}},
-    {DecodeProfile::Llvmpipe, {0x00, 0xF8, 0x1F, 0x00, 0xE4, 0xE4, 0xE4, 0xE4},
+    {DecodeProfile::Llvmpipe,
+     {0x00, 0xF8, 0x1F, 0x00, 0xE4, 0xE4, 0xE4, 0xE4},
      {{255, 0, 0, 255}, {0, 0, 255, 255}, {170, 0, 84, 255}, {85, 0, 169, 255}}},
-    {DecodeProfile::Nvidia, {0x00, 0xF8, 0x1F, 0x00, 0xE4, 0xE4, 0xE4, 0xE4},
+    {DecodeProfile::Nvidia,
+     {0x00, 0xF8, 0x1F, 0x00, 0xE4, 0xE4, 0xE4, 0xE4},
      {{255, 0, 0, 255}, {0, 0, 255, 255}, {170, 0, 85, 255}, {85, 0, 170, 255}}},
-    {DecodeProfile::Ideal, {0x1F, 0x00, 0x00, 0xF8, 0xE4, 0xE4, 0xE4, 0xE4},
+    {DecodeProfile::Ideal,
+     {0x1F, 0x00, 0x00, 0xF8, 0xE4, 0xE4, 0xE4, 0xE4},
      {{0, 0, 255, 255}, {255, 0, 0, 255}, {127, 0, 127, 255}, {0, 0, 0, 255}}},
-    {DecodeProfile::Llvmpipe, {0x1F, 0x00, 0x00, 0xF8, 0xE4, 0xE4, 0xE4, 0xE4},
+    {DecodeProfile::Llvmpipe,
+     {0x1F, 0x00, 0x00, 0xF8, 0xE4, 0xE4, 0xE4, 0xE4},
      {{0, 0, 255, 255}, {255, 0, 0, 255}, {128, 0, 128, 255}, {0, 0, 0, 255}}},
-    {DecodeProfile::Nvidia, {0x1F, 0x00, 0x00, 0xF8, 0xE4, 0xE4, 0xE4, 0xE4},
+    {DecodeProfile::Nvidia,
+     {0x1F, 0x00, 0x00, 0xF8, 0xE4, 0xE4, 0xE4, 0xE4},
      {{0, 0, 255, 255}, {255, 0, 0, 255}, {127, 0, 127, 255}, {0, 0, 0, 255}}},
     // Green: c0 = 0x07E0 (G 63) > c1 = 0. nvidia G: d = −255, P2 = (65280 − 63 + 128 − 20400)/256 = 175,
     // P3 = (0 + 63 + 128 + 20400)/256 = 80; ideal 170, 85; amd (43·255 + 32) >> 6 = 171, 84.
-    {DecodeProfile::Nvidia, {0xE0, 0x07, 0x00, 0x00, 0xE4, 0xE4, 0xE4, 0xE4},
+    {DecodeProfile::Nvidia,
+     {0xE0, 0x07, 0x00, 0x00, 0xE4, 0xE4, 0xE4, 0xE4},
      {{0, 255, 0, 255}, {0, 0, 0, 255}, {0, 175, 0, 255}, {0, 80, 0, 255}}},
-    {DecodeProfile::Ideal, {0xE0, 0x07, 0x00, 0x00, 0xE4, 0xE4, 0xE4, 0xE4},
+    {DecodeProfile::Ideal,
+     {0xE0, 0x07, 0x00, 0x00, 0xE4, 0xE4, 0xE4, 0xE4},
      {{0, 255, 0, 255}, {0, 0, 0, 255}, {0, 170, 0, 255}, {0, 85, 0, 255}}},
-    {DecodeProfile::Amd, {0xE0, 0x07, 0x00, 0x00, 0xE4, 0xE4, 0xE4, 0xE4},
+    {DecodeProfile::Amd,
+     {0xE0, 0x07, 0x00, 0x00, 0xE4, 0xE4, 0xE4, 0xE4},
      {{0, 255, 0, 255}, {0, 0, 0, 255}, {0, 171, 0, 255}, {0, 84, 0, 255}}},
 };
 }  // namespace
@@ -87,8 +96,7 @@ TEST_CASE("BC2 known values: explicit alpha and always 4-colour colour", "[codec
   CHECK((out[5].r == 169 && out[5].b == 85));         // B: 255 + (170·−255 >> 8) = 255 − 170 = 85
 }
 
-TEST_CASE("decode_group_texels places blocks row-major within z layers, at the padded extent",
-          "[codec][decode]") {
+TEST_CASE("decode_group_texels places blocks row-major within z layers, at the padded extent", "[codec][decode]") {
   // 6×5×2 → padded 8×8×2: 2×2 blocks per layer; block (i, j, z) is constant with red 5-bit field n.
   const Extent3 e{6, 5, 2};
   std::vector<uint8_t> payload(*group_bytes(Format::PVTC, e));

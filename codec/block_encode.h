@@ -29,7 +29,7 @@ struct BlockEncodeParams {
   std::array<int, 3> weights{1, 1, 1};  // per channel (R, G, B) weights of the squared error
   // Even out the R/G/B precision (SPEC §4): fit with kEvenPrecisionWeights instead of `weights`.
   bool even_precision = false;
-  CccFormula ccc = CccFormula::Exact;   // E-PVTC only
+  CccFormula ccc = CccFormula::Exact;  // E-PVTC only
 };
 
 // texels[i][c]: texel i (= 4·row + col) of channel c (the three steps of the group).

@@ -49,8 +49,8 @@ TEST_CASE("a constant block decodes exactly: every profile, both formats, every 
         p.profile = prof.profile;
         p.quality = q;
         uint8_t b1[8], b2[16];
-        INFO("profile " << prof.name << " quality " << to_string(q) << " value " << int(t[0][0]) << ","
-                        << int(t[0][1]) << "," << int(t[0][2]));
+        INFO("profile " << prof.name << " quality " << to_string(q) << " value " << int(t[0][0]) << "," << int(t[0][1])
+                        << "," << int(t[0][2]));
         CHECK(encode_pvtc_block(t, p, b1) == 0);
         CHECK(decoded_error(t, b1, false, prof.profile, p.ccc) == 0);
         CHECK(encode_epvtc_block(t, p, b2) == 0);

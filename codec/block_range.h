@@ -71,8 +71,10 @@ struct BlockChannel {
       occurs[c] = _mm_xor_si128(_mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(int(planes[c])), subsets), zero),
                                 _mm_set1_epi32(-1));
     // Transpose to bytes: byte 4s + c of m = occurs[c] lane s.
-    const __m128i m01 = _mm_packs_epi32(_mm_unpacklo_epi32(occurs[0], occurs[1]), _mm_unpackhi_epi32(occurs[0], occurs[1]));
-    const __m128i m23 = _mm_packs_epi32(_mm_unpacklo_epi32(occurs[2], occurs[3]), _mm_unpackhi_epi32(occurs[2], occurs[3]));
+    const __m128i m01 =
+        _mm_packs_epi32(_mm_unpacklo_epi32(occurs[0], occurs[1]), _mm_unpackhi_epi32(occurs[0], occurs[1]));
+    const __m128i m23 =
+        _mm_packs_epi32(_mm_unpacklo_epi32(occurs[2], occurs[3]), _mm_unpackhi_epi32(occurs[2], occurs[3]));
     // m01: 16-bit (s0c0 s0c1 s1c0 s1c1 s2c0 s2c1 s3c0 s3c1), m23 likewise for codes 2, 3.
     const __m128i m = _mm_packs_epi16(_mm_unpacklo_epi32(m01, m23), _mm_unpackhi_epi32(m01, m23));
     // m bytes: s0c0 s0c1 s0c2 s0c3 s1c0 ... : each 32-bit lane is one subset, byte c its code c.

@@ -30,8 +30,7 @@ void random_block(int kind, bool bc2, std::mt19937& rng, uint8_t* b) {
 }
 }  // namespace
 
-TEST_CASE("a block's channel range over a texel subset is the min and max of its decoded texels",
-          "[codec][decode]") {
+TEST_CASE("a block's channel range over a texel subset is the min and max of its decoded texels", "[codec][decode]") {
   std::mt19937 rng(7);
   const uint32_t subsets[] = {kBlockAll, kBlockCol0, kBlockRow0, kBlockTexel0, 0x00000404u /* texels 1, 5 */};
   for (const auto& prof : kProfiles) {
@@ -75,7 +74,8 @@ TEST_CASE("decoding a run of blocks writes those blocks' texels of decode_group_
     for (const Extent3 e : {Extent3{37, 22, 3}, Extent3{64, 8, 2}}) {
       const uint32_t bb = format_info(f).block_bytes, n = f == Format::EPVTC ? 2 : 1;
       std::vector<uint8_t> payload(*group_bytes(f, e));
-      for (size_t b = 0; b < payload.size() / bb; ++b) random_block(int(rng() % 5), f == Format::EPVTC, rng, &payload[b * bb]);
+      for (size_t b = 0; b < payload.size() / bb; ++b)
+        random_block(int(rng() % 5), f == Format::EPVTC, rng, &payload[b * bb]);
       const Extent3 pe = padded_extent(f, e);
       const uint32_t bx = blocks_x(f, e), by = blocks_y(f, e);
       for (const auto& prof : kProfiles) {

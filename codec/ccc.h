@@ -45,9 +45,7 @@ constexpr int ccc_offset(CccFormula f, int k) {
 }
 
 // The corrected 8-bit value of a decoded 8-bit channel v under code k.
-constexpr uint8_t ccc_correct8(CccFormula f, int v, int k) {
-  return uint8_t(std::clamp(v + ccc_offset(f, k), 0, 255));
-}
+constexpr uint8_t ccc_correct8(CccFormula f, int v, int k) { return uint8_t(std::clamp(v + ccc_offset(f, k), 0, 255)); }
 
 // The float form: v and a are the fetched channel and alpha in [0, 1].
 inline float ccc_correct_float(CccFormula f, float v, float a) {

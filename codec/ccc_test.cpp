@@ -22,8 +22,7 @@ TEST_CASE("thesis CCC: 8-bit form is v − 7 + 17k/16 rounded half up", "[codec]
   }
 }
 
-TEST_CASE("float forms agree with the 8-bit forms after rounding to 8 bits (except the thesis tie)",
-          "[codec][ccc]") {
+TEST_CASE("float forms agree with the 8-bit forms after rounding to 8 bits (except the thesis tie)", "[codec][ccc]") {
   for (CccFormula f : {CccFormula::Exact, CccFormula::Thesis})
     for (int k = 0; k < 16; ++k)
       for (int v = 0; v < 256; ++v) {

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <vector>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "codec/block_decode.h"
 #include "codec/ccc.h"
@@ -48,13 +48,17 @@ bool kernel_available(DecodeKernel k) {
   switch (k) {
     case DecodeKernel::Best:
     case DecodeKernel::Plain:
-    case DecodeKernel::Table: return true;
+    case DecodeKernel::Table:
+      return true;
 #if defined(__SSE2__)
-    case DecodeKernel::Sse2: return true;
-    case DecodeKernel::Avx2: return cpu_has_avx2();
+    case DecodeKernel::Sse2:
+      return true;
+    case DecodeKernel::Avx2:
+      return cpu_has_avx2();
 #else
     case DecodeKernel::Sse2:
-    case DecodeKernel::Avx2: return false;
+    case DecodeKernel::Avx2:
+      return false;
 #endif
   }
   return false;
@@ -240,8 +244,8 @@ void channel_span(DecodeKernel k, Format f, Extent3 pe, uint32_t bx, uint32_t by
   uint32_t i = i0;
   if (k == DecodeKernel::Avx2) {
     const uint32_t strips = (i1 - i0) / 4;
-    detail::decode_channel_strips_avx2(blocks + uint64_t(i0) * bb, strips, t, bc2, channel,
-                                       dst + uint64_t(4 * i0) * n, pe.x);
+    detail::decode_channel_strips_avx2(blocks + uint64_t(i0) * bb, strips, t, bc2, channel, dst + uint64_t(4 * i0) * n,
+                                       pe.x);
     i = i0 + 4 * strips;
   }
   for (; i < i1; ++i) {
@@ -269,8 +273,8 @@ void check_channel_args(const char* what, DecodeKernel k, Format f, uint32_t cha
 }
 }  // namespace
 
-void decode_channel_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p,
-                         uint32_t channel, uint8_t* out, uint64_t row0, uint64_t row1) {
+void decode_channel_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p, uint32_t channel,
+                         uint8_t* out, uint64_t row0, uint64_t row1) {
   check_channel_args("decode_channel_rows", k, f, channel);
   const PackedPalettes& t = packed_palettes(p);
   const uint32_t bx = blocks_x(f, e), by = blocks_y(f, e);

@@ -28,8 +28,8 @@ void decode_rgba_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payloa
 
 // Block rows [row0, row1) into one step (channel) of the texels at padded_extent(f, e): PVTC one byte a
 // texel, E-PVTC two (the channel, then 17·a4) — decode_group_channel()'s layout.
-void decode_channel_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p,
-                         uint32_t channel, uint8_t* out, uint64_t row0, uint64_t row1);
+void decode_channel_rows(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p, uint32_t channel,
+                         uint8_t* out, uint64_t row0, uint64_t row1);
 // Blocks [i0, i1) of block row `row` only, into the same layout (the rest of `out` is not written): the
 // reference renderer's decode on demand. Throws std::invalid_argument for blocks outside the row.
 void decode_channel_blocks(DecodeKernel k, Format f, Extent3 e, const uint8_t* payload, DecodeProfile p,

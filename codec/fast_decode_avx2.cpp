@@ -19,12 +19,13 @@ namespace {
 // holds the four blocks' index words; the row byte is shifted down per lane, then spread as in the
 // SSE2 kernel. `| 4q` selects block q's palette entries in the 16-byte lookup table.
 PVTC_AVX2 inline __m256i row_pair_indices(__m256i codes, int h) {
-  const __m256i shift = _mm256_setr_epi32(16 * h, 16 * h, 16 * h, 16 * h, 16 * h + 8, 16 * h + 8, 16 * h + 8, 16 * h + 8);
+  const __m256i shift =
+      _mm256_setr_epi32(16 * h, 16 * h, 16 * h, 16 * h, 16 * h + 8, 16 * h + 8, 16 * h + 8, 16 * h + 8);
   const __m256i b = _mm256_and_si256(_mm256_srlv_epi32(codes, shift), _mm256_set1_epi32(0xFF));
   const __m256i x = _mm256_and_si256(_mm256_or_si256(b, _mm256_slli_epi32(b, 12)), _mm256_set1_epi32(0x000F000F));
   const __m256i i = _mm256_and_si256(_mm256_or_si256(x, _mm256_slli_epi32(x, 6)), _mm256_set1_epi32(0x03030303));
-  return _mm256_or_si256(i, _mm256_setr_epi32(0, 0x04040404, 0x08080808, 0x0C0C0C0C, 0, 0x04040404, 0x08080808,
-                                              0x0C0C0C0C));
+  return _mm256_or_si256(
+      i, _mm256_setr_epi32(0, 0x04040404, 0x08080808, 0x0C0C0C0C, 0, 0x04040404, 0x08080808, 0x0C0C0C0C));
 }
 
 // The 4-bit codes of rows (2h, 2h + 1), `alpha` holding each block's 32 bits of those two rows.
@@ -62,9 +63,9 @@ PVTC_AVX2 inline void load_strip(const uint8_t* b, bool bc2, const int* rb, cons
   const __m128i four = _mm_or_si128(_mm_set1_epi32(bc2 ? -1 : 0), _mm_cmpgt_epi32(c0, c1));
   const __m128i ri = _mm_add_epi32(_mm_or_si128(_mm_slli_epi32(_mm_srli_epi32(c0, 11), 5), _mm_srli_epi32(c1, 11)),
                                    _mm_and_si128(four, _mm_set1_epi32(1024)));
-  const __m128i gi = _mm_add_epi32(
-      _mm_or_si128(_mm_slli_epi32(_mm_and_si128(_mm_srli_epi32(c0, 5), m6), 6), _mm_and_si128(_mm_srli_epi32(c1, 5), m6)),
-      _mm_and_si128(four, _mm_set1_epi32(4096)));
+  const __m128i gi = _mm_add_epi32(_mm_or_si128(_mm_slli_epi32(_mm_and_si128(_mm_srli_epi32(c0, 5), m6), 6),
+                                                _mm_and_si128(_mm_srli_epi32(c1, 5), m6)),
+                                   _mm_and_si128(four, _mm_set1_epi32(4096)));
   const __m128i bi = _mm_add_epi32(_mm_or_si128(_mm_slli_epi32(_mm_and_si128(c0, m5), 5), _mm_and_si128(c1, m5)),
                                    _mm_and_si128(four, _mm_set1_epi32(1024)));
   C = _mm256_broadcastsi128_si256(codes);
@@ -156,8 +157,7 @@ PVTC_AVX2 void decode_rgba_blocks_avx2(const uint8_t* blocks, uint32_t count, co
     const uint8_t* c = b + co;
     uint32_t p[3];
     block_palettes(pal, load_le32(c), bc2, p);
-    const __m128i table128 =
-        _mm_shuffle_epi8(_mm_set_epi32(bc2 ? 0 : -1, int(p[2]), int(p[1]), int(p[0])), transpose);
+    const __m128i table128 = _mm_shuffle_epi8(_mm_set_epi32(bc2 ? 0 : -1, int(p[2]), int(p[1]), int(p[0])), transpose);
     const __m256i table = _mm256_broadcastsi128_si256(table128);
     const __m256i codes = _mm256_set1_epi32(int(load_le32(c + 4)));
     uint8_t* dst = base + 16 * uint64_t(i);
@@ -166,8 +166,8 @@ PVTC_AVX2 void decode_rgba_blocks_avx2(const uint8_t* blocks, uint32_t count, co
       const __m256i offs = _mm256_or_si256(_mm256_shuffle_epi8(_mm256_slli_epi32(idx, 2), byte0), lane_bytes);
       __m256i v = _mm256_shuffle_epi8(table, offs);
       if (bc2) {
-        const __m256i a4 = _mm256_and_si256(
-            _mm256_srlv_epi32(_mm256_set1_epi32(int(load_le32(b + 4 * h))), alpha_shift), fifteen);
+        const __m256i a4 =
+            _mm256_and_si256(_mm256_srlv_epi32(_mm256_set1_epi32(int(load_le32(b + 4 * h))), alpha_shift), fifteen);
         v = _mm256_or_si256(v, _mm256_slli_epi32(_mm256_or_si256(a4, _mm256_slli_epi32(a4, 4)), 24));
       }
       store_rows(dst + uint64_t(2 * h) * row_bytes, row_bytes, v);

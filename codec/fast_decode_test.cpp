@@ -17,15 +17,16 @@ using namespace pvtc;
 namespace {
 // The block kinds the decoders treat differently, each with random codes, plus fully random bytes.
 enum class Kind { Random, FourColour, ThreeColour, Constant, ThreeColourBlack, Extreme };
-constexpr Kind kKinds[] = {Kind::Random, Kind::FourColour, Kind::ThreeColour, Kind::Constant, Kind::ThreeColourBlack,
-                           Kind::Extreme};
+constexpr Kind kKinds[] = {Kind::Random,   Kind::FourColour,       Kind::ThreeColour,
+                           Kind::Constant, Kind::ThreeColourBlack, Kind::Extreme};
 
 void make_block(Kind kind, bool bc2, std::mt19937& rng, uint8_t* b) {
   for (uint32_t i = 0; i < (bc2 ? 16u : 8u); ++i) b[i] = uint8_t(rng());
   uint8_t* colour = bc2 ? b + 8 : b;
   uint16_t c0 = uint16_t(rng()), c1 = uint16_t(rng());
   switch (kind) {
-    case Kind::Random: return;
+    case Kind::Random:
+      return;
     case Kind::FourColour:
       if (c0 == c1) c1 ^= 1;
       if (c0 < c1) std::swap(c0, c1);
@@ -34,7 +35,9 @@ void make_block(Kind kind, bool bc2, std::mt19937& rng, uint8_t* b) {
       if (c0 == c1) c1 ^= 1;
       if (c0 > c1) std::swap(c0, c1);
       break;
-    case Kind::Constant: c1 = c0; break;
+    case Kind::Constant:
+      c1 = c0;
+      break;
     case Kind::ThreeColourBlack:  // c0 < c1, every texel's code 3 (black in BC1) or a mix of 3 and others
       if (c0 == c1) c1 ^= 1;
       if (c0 > c1) std::swap(c0, c1);
@@ -55,7 +58,8 @@ std::vector<uint8_t> make_payload(Format f, Extent3 e, uint32_t seed) {
   std::mt19937 rng(seed);
   const uint32_t bb = format_info(f).block_bytes;
   std::vector<uint8_t> p(*group_bytes(f, e));
-  for (size_t b = 0; b < p.size() / bb; ++b) make_block(kKinds[rng() % std::size(kKinds)], f == Format::EPVTC, rng, &p[b * bb]);
+  for (size_t b = 0; b < p.size() / bb; ++b)
+    make_block(kKinds[rng() % std::size(kKinds)], f == Format::EPVTC, rng, &p[b * bb]);
   return p;
 }
 

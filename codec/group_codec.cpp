@@ -24,9 +24,12 @@ std::optional<Quality> parse_quality(std::string_view name) {
 
 std::string_view to_string(Quality q) {
   switch (q) {
-    case Quality::Fast: return "fast";
-    case Quality::High: return "high";
-    case Quality::Max: return "max";
+    case Quality::Fast:
+      return "fast";
+    case Quality::High:
+      return "high";
+    case Quality::Max:
+      return "max";
   }
   return "unknown";
 }
@@ -39,8 +42,7 @@ void check_steps(Format f, Extent3 extent, std::span<const std::span<const uint8
                                 std::to_string(steps.size()));
   for (auto s : steps)
     if (s.size() != extent.voxels())
-      throw std::invalid_argument("a step of " + std::to_string(s.size()) + " voxels for extent " +
-                                  extent.to_string());
+      throw std::invalid_argument("a step of " + std::to_string(s.size()) + " voxels for extent " + extent.to_string());
 }
 
 // Every block of the group, each written at its fixed offset: the same bytes for any thread count.
@@ -78,9 +80,11 @@ std::vector<uint8_t> encode_group(const EncodeOptions& opt, Extent3 extent,
                                   std::span<const std::span<const uint8_t>> steps) {
   check_steps(opt.format, extent, steps);
   switch (opt.format) {
-    case Format::Raw: return {steps[0].begin(), steps[0].end()};
+    case Format::Raw:
+      return {steps[0].begin(), steps[0].end()};
     case Format::PVTC:
-    case Format::EPVTC: return encode_blocks(opt, extent, steps);
+    case Format::EPVTC:
+      return encode_blocks(opt, extent, steps);
   }
   throw std::invalid_argument("unknown format code " + std::to_string(int(opt.format)));
 }

@@ -15,7 +15,6 @@
 
 namespace pvtc {
 
-
 struct EncodeOptions {
   Format format = Format::PVTC;
   Quality quality = Quality::High;

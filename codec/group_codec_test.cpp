@@ -25,9 +25,7 @@ std::vector<std::vector<uint8_t>> smooth_steps(Extent3 e, uint32_t seed) {
         }
   return s;
 }
-std::vector<std::span<const uint8_t>> spans(const std::vector<std::vector<uint8_t>>& s) {
-  return {s.begin(), s.end()};
-}
+std::vector<std::span<const uint8_t>> spans(const std::vector<std::vector<uint8_t>>& s) { return {s.begin(), s.end()}; }
 }  // namespace
 
 TEST_CASE("encoding is deterministic for any thread count", "[codec][group]") {

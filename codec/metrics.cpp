@@ -88,8 +88,8 @@ double AnimationStats::psnr_jitter() const {
 
 BlockMap block_error_map(Extent3 e, std::span<const uint8_t> original, std::span<const uint8_t> decoded) {
   if (original.size() != e.voxels() || decoded.size() != e.voxels())
-    throw std::invalid_argument("block_error_map: the volumes do not have " + std::to_string(e.voxels()) +
-                                " voxels (" + e.to_string() + ")");
+    throw std::invalid_argument("block_error_map: the volumes do not have " + std::to_string(e.voxels()) + " voxels (" +
+                                e.to_string() + ")");
   BlockMap m;
   m.bx = (e.x + 3) / 4, m.by = (e.y + 3) / 4, m.bz = e.z;
   m.blocks.resize(uint64_t(m.bx) * m.by * m.bz);

@@ -11,11 +11,11 @@
 namespace pvtc {
 
 struct ErrorStats {
-  uint64_t count = 0;    // voxels compared
-  uint64_t sse = 0;      // sum of squared errors (8-bit units)
+  uint64_t count = 0;  // voxels compared
+  uint64_t sse = 0;    // sum of squared errors (8-bit units)
   int max_abs = 0;
   double rmse() const;
-  double psnr() const;   // 10·log10(255² / MSE); +infinity when identical
+  double psnr() const;  // 10·log10(255² / MSE); +infinity when identical
   ErrorStats& operator+=(const ErrorStats& o);
 };
 

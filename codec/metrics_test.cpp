@@ -29,7 +29,7 @@ TEST_CASE("animation metrics: per step, overall and the PSNR spread", "[codec][m
   CHECK(s.psnr_spread() == Approx(20 * std::log10(2.0)));  // identical steps are left out
   CHECK(s.psnr_stddev() == Approx(10 * std::log10(2.0)));
   CHECK(s.psnr_jitter() == 0);  // two finite steps only
-  AnimationStats alt;  // PSNR 40, 50, 40, 50: second differences ±10
+  AnimationStats alt;           // PSNR 40, 50, 40, 50: second differences ±10
   for (uint64_t sse : {650ull, 65ull, 650ull, 65ull}) alt.steps.push_back({100, sse, 1});
   CHECK(alt.psnr_jitter() == Approx(10.0).epsilon(0.001));
 }

@@ -23,13 +23,15 @@ constexpr ChannelEntries nvidia(int v0, int v1, int e0, int e1, int bits) {
   if (bits == 5)  // R and B: from the raw 5-bit fields
     return {uint8_t(((2 * v0 + v1) * 22) / 8), uint8_t(((v0 + 2 * v1) * 22) / 8), uint8_t(((v0 + v1) * 33) / 8)};
   // G: from the expanded endpoints; P3 swaps the roles of E0 and E1
-  auto lerp = [](int a, int b, int k) { int d = b - a; return uint8_t((256 * a + d / 4 + 128 + k * d) / 256); };
+  auto lerp = [](int a, int b, int k) {
+    int d = b - a;
+    return uint8_t((256 * a + d / 4 + 128 + k * d) / 256);
+  };
   return {lerp(e0, e1, 80), lerp(e1, e0, 80), lerp(e0, e1, 128)};
 }
 
 constexpr ChannelEntries amd(int, int, int e0, int e1, int) {
-  return {uint8_t((43 * e0 + 21 * e1 + 32) >> 6), uint8_t((21 * e0 + 43 * e1 + 32) >> 6),
-          uint8_t((e0 + e1 + 1) >> 1)};
+  return {uint8_t((43 * e0 + 21 * e1 + 32) >> 6), uint8_t((21 * e0 + 43 * e1 + 32) >> 6), uint8_t((e0 + e1 + 1) >> 1)};
 }
 
 constexpr ChannelEntries intel(int, int, int e0, int e1, int) {
@@ -41,11 +43,16 @@ using ProfileFn = ChannelEntries (*)(int v0, int v1, int e0, int e1, int bits);
 
 constexpr ProfileFn profile_fn(DecodeProfile p) {
   switch (p) {
-    case DecodeProfile::Ideal: return ideal;
-    case DecodeProfile::Llvmpipe: return llvmpipe;
-    case DecodeProfile::Nvidia: return nvidia;
-    case DecodeProfile::Amd: return amd;
-    case DecodeProfile::Intel: return intel;
+    case DecodeProfile::Ideal:
+      return ideal;
+    case DecodeProfile::Llvmpipe:
+      return llvmpipe;
+    case DecodeProfile::Nvidia:
+      return nvidia;
+    case DecodeProfile::Amd:
+      return amd;
+    case DecodeProfile::Intel:
+      return intel;
   }
   throw std::invalid_argument("unknown decode profile code " + std::to_string(int(p)));
 }

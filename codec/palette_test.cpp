@@ -113,7 +113,7 @@ TEST_CASE("D3D11 bound: strict, scaled by the endpoint distance, exact at 0 and 
   CHECK(within_d3d11_bound(100, 100, 0, 0));
   CHECK_FALSE(within_d3d11_bound(101, 100, 0, 0));
   CHECK(within_d3d11_bound(101, 100, 0, 1));
-  CHECK(within_d3d11_bound(105, 100, 0, 134));      // 5 < 1 + 4.02
+  CHECK(within_d3d11_bound(105, 100, 0, 134));        // 5 < 1 + 4.02
   CHECK_FALSE(within_d3d11_bound(105, 100, 0, 133));  // 5 < 1 + 3.99 fails
   CHECK_FALSE(within_d3d11_bound(1, 0, 0, 255));
   CHECK_FALSE(within_d3d11_bound(254, 255, 0, 255));

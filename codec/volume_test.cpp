@@ -13,7 +13,7 @@ TEST_CASE("quantize normalises over the whole animation, rounding to nearest", "
   CHECK(a.range.min == -100);
   CHECK(a.range.max == 100);
   CHECK(a.range.source_type == VoxelType::I16);
-  CHECK(a.steps[0] == std::vector<uint8_t>{0, 128});  // 127.5 rounds to even: 128
+  CHECK(a.steps[0] == std::vector<uint8_t>{0, 128});    // 127.5 rounds to even: 128
   CHECK(a.steps[1] == std::vector<uint8_t>{255, 191});  // 191.25
   CHECK(a.range.to_original(255) == Approx(100));
 }

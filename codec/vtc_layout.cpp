@@ -11,9 +11,9 @@ void check(Format f, Extent3 e, size_t a, size_t b, const char* who) {
   if (f == Format::Raw) throw std::invalid_argument(std::string(who) + ": raw groups have no block layout");
   const auto bytes = group_bytes(f, e);
   if (!bytes || a != *bytes || b != *bytes)
-    throw std::invalid_argument(std::string(who) + ": a " + std::string(to_string(f)) + " group of " +
-                                e.to_string() + " has " + (bytes ? std::to_string(*bytes) : "too many") +
-                                " bytes, given " + std::to_string(a) + " and " + std::to_string(b));
+    throw std::invalid_argument(std::string(who) + ": a " + std::string(to_string(f)) + " group of " + e.to_string() +
+                                " has " + (bytes ? std::to_string(*bytes) : "too many") + " bytes, given " +
+                                std::to_string(a) + " and " + std::to_string(b));
 }
 
 // Calls fn(array_block, vtc_block) for every block, walking the VTC order.

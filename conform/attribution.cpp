@@ -68,8 +68,8 @@ std::optional<Finding> check_upload(Format format, Extent3 extent, uint32_t grou
   if (differing == 0) return std::nullopt;
   const BlockRef& b = *f.block;
   f.detail = "the driver holds " + std::to_string(differing) + " block(s) of group " + std::to_string(group) +
-             " otherwise than the file; the first: block " + std::to_string(b.bx) + "," + std::to_string(b.by) +
-             "," + std::to_string(b.z) + " (pvtc block FILE --group " + std::to_string(group) + " --block " +
+             " otherwise than the file; the first: block " + std::to_string(b.bx) + "," + std::to_string(b.by) + "," +
+             std::to_string(b.z) + " (pvtc block FILE --group " + std::to_string(group) + " --block " +
              std::to_string(b.bx) + "," + std::to_string(b.by) + "," + std::to_string(b.z) + ")";
   return f;
 }
@@ -82,8 +82,8 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
   const reference::SampleFetch fetch(scene, volume);
   const reference::FloatSampleFetch float_fetch(scene, volume);
   const bool filtered_model = model.filter == reference::FilterModel::Fixed8;
-  const reference::PixelTrace trace = filtered_model ? reference::trace_pixel(scene, volume, px, py)
-                                                     : reference::PixelTrace{};
+  const reference::PixelTrace trace =
+      filtered_model ? reference::trace_pixel(scene, volume, px, py) : reference::PixelTrace{};
   size_t next_sample = 0;
   const bool array = format != Format::Raw;
   auto finding = [&](Stage s, uint32_t slice, const std::string& what) {
@@ -94,8 +94,9 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
     return f;
   };
   if (readout.size() != geo.slices.size())
-    return finding(Stage::Composite, 0, std::to_string(readout.size()) + " slices read out, the scene has " +
-                                            std::to_string(geo.slices.size()));
+    return finding(
+        Stage::Composite, 0,
+        std::to_string(readout.size()) + " slices read out, the scene has " + std::to_string(geo.slices.size()));
   for (uint32_t k = 0; k < readout.size(); ++k) {
     const gpu::SliceReadout& r = readout[k];
     const reference::Vec3f v = reference::volume_coordinate(geo.slices[k], geo.du, geo.dv, px, py);
@@ -103,28 +104,28 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
     static const char* axis[] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a)
       if (r.bits[gpu::kReadVx + a] != bits_of(v[a]))
-        return finding(Stage::Coordinates, k, std::string("volume coordinate v.") + axis[a] + " is " +
-                                                  hex_float(r.bits[gpu::kReadVx + a]) + ", the reference's " +
-                                                  hex_float(bits_of(v[a])));
+        return finding(Stage::Coordinates, k,
+                       std::string("volume coordinate v.") + axis[a] + " is " + hex_float(r.bits[gpu::kReadVx + a]) +
+                           ", the reference's " + hex_float(bits_of(v[a])));
     const bool inside = reference::inside_volume(v);
     if (inside != r.inside())
-      return finding(Stage::Coordinates, k, std::string("the sample is ") + (r.inside() ? "inside" : "outside") +
-                                                " the volume on the driver, " + (inside ? "inside" : "outside") +
-                                                " in the reference");
+      return finding(Stage::Coordinates, k,
+                     std::string("the sample is ") + (r.inside() ? "inside" : "outside") +
+                         " the volume on the driver, " + (inside ? "inside" : "outside") + " in the reference");
     if (!inside) continue;
     const std::array<float, 3> tc = fetch.texture_coordinate(format, v);
     static const char* tc_name[] = {array ? "st.x" : "v.x", array ? "st.y" : "v.y", array ? "zs" : "v.z"};
     for (int a = 0; a < 3; ++a)
       if (r.bits[gpu::kReadTx + a] != bits_of(tc[a]))
-        return finding(Stage::Coordinates, k, std::string("texture coordinate ") + tc_name[a] + " is " +
-                                                  hex_float(r.bits[gpu::kReadTx + a]) + ", the reference's " +
-                                                  hex_float(bits_of(tc[a])));
+        return finding(Stage::Coordinates, k,
+                       std::string("texture coordinate ") + tc_name[a] + " is " + hex_float(r.bits[gpu::kReadTx + a]) +
+                           ", the reference's " + hex_float(bits_of(tc[a])));
     const reference::SampleTaps taps = fetch.taps(format, v);
     if (array) {
       const uint32_t want = uint32_t(taps.z.i0) | uint32_t(taps.z.i1) << 11 | uint32_t(taps.z.w) << 22;
       if (r.bits[gpu::kReadLayer] != want)
-        return finding(Stage::Layer, k, "layers " + layer_text(r.bits[gpu::kReadLayer]) + ", the reference's " +
-                                            layer_text(want));
+        return finding(Stage::Layer, k,
+                       "layers " + layer_text(r.bits[gpu::kReadLayer]) + ", the reference's " + layer_text(want));
     }
     const Stage value_stage = format == Format::EPVTC ? Stage::Ccc : array ? Stage::Layer : Stage::Filter;
     if (!filtered_model) {
@@ -132,8 +133,9 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
       // taps; the filtered layers are not compared (the readout holds them to 8 bits only).
       const float want = float_fetch.value(format, v);
       if (model.filter == reference::FilterModel::Float32 && r.bits[gpu::kReadValue] != bits_of(want))
-        return finding(value_stage, k, "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) +
-                                           ", the reference's " + hex_float(bits_of(want)));
+        return finding(value_stage, k,
+                       "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) + ", the reference's " +
+                           hex_float(bits_of(want)));
       continue;
     }
     // The trace lists the inside samples back to front: this slice's is the next one.
@@ -146,17 +148,20 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
       const uint32_t got = r.bits[gpu::kReadFiltered];
       if (got != want) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, "filtered layers (channel %u, %u; alpha %u, %u), the reference's (%u, %u; %u, %u)",
-                      got & 255, (got >> 8) & 255, (got >> 16) & 255, got >> 24, l.a, l.b, l.alpha_a, l.alpha_b);
+        std::snprintf(buf, sizeof buf,
+                      "filtered layers (channel %u, %u; alpha %u, %u), the reference's (%u, %u; %u, %u)", got & 255,
+                      (got >> 8) & 255, (got >> 16) & 255, got >> 24, l.a, l.b, l.alpha_a, l.alpha_b);
         return finding(Stage::Filter, k, buf);
       }
       if (scene.layers == reference::LayerInterpolation::Fixed8 && r.bits[gpu::kReadInterpolated] != l.interpolated)
-        return finding(Stage::Layer, k, "layer interpolation " + std::to_string(r.bits[gpu::kReadInterpolated]) +
-                                            ", the reference's " + std::to_string(l.interpolated));
+        return finding(Stage::Layer, k,
+                       "layer interpolation " + std::to_string(r.bits[gpu::kReadInterpolated]) + ", the reference's " +
+                           std::to_string(l.interpolated));
     }
     if (r.bits[gpu::kReadValue] != bits_of(s.value)) {
-      return finding(value_stage, k, "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) +
-                                ", the reference's " + hex_float(bits_of(s.value)));
+      return finding(value_stage, k,
+                     "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) + ", the reference's " +
+                         hex_float(bits_of(s.value)));
     }
     if (r.tf != s.tf) {
       char buf[128];

@@ -58,8 +58,8 @@ BlockInspection inspect_block(Format format, Extent3 extent, uint32_t steps, std
     throw std::invalid_argument("inspect_block: the payload is not one group of " + extent.to_string());
   if (original && (original->extent != extent || original->step_count() < steps))
     throw UsageError("the original animation (" + original->extent.to_string() + ", " +
-                     std::to_string(original->step_count()) + " steps) does not match the file (" +
-                     extent.to_string() + ", " + std::to_string(steps) + " steps)");
+                     std::to_string(original->step_count()) + " steps) does not match the file (" + extent.to_string() +
+                     ", " + std::to_string(steps) + " steps)");
 
   const FormatInfo& fi = format_info(format);
   const bool bc2 = format == Format::EPVTC;
@@ -69,8 +69,8 @@ BlockInspection inspect_block(Format format, Extent3 extent, uint32_t steps, std
   b.bytes.assign(p, p + fi.block_bytes);
   const uint8_t* colour = bc2 ? p + 8 : p;
   const uint16_t c0 = uint16_t(colour[0] | colour[1] << 8), c1 = uint16_t(colour[2] | colour[3] << 8);
-  const uint32_t codes = uint32_t(colour[4]) | uint32_t(colour[5]) << 8 | uint32_t(colour[6]) << 16 |
-                         uint32_t(colour[7]) << 24;
+  const uint32_t codes =
+      uint32_t(colour[4]) | uint32_t(colour[5]) << 8 | uint32_t(colour[6]) << 16 | uint32_t(colour[7]) << 24;
   b.e0 = endpoint_of(c0), b.e1 = endpoint_of(c1);
   b.four_colour = bc2 || c0 > c1;
   for (size_t i = 0; i < std::size(kProfiles); ++i) b.palettes[i] = bc1_palette(c0, c1, kProfiles[i].profile, bc2);
@@ -124,16 +124,16 @@ std::string to_text(const BlockInspection& b) {
     out += line;
   };
   const FormatInfo& fi = format_info(b.format);
-  add("block %u,%u,%u of group %u (%s, %s, volume %s)\n", b.ref.bx, b.ref.by, b.ref.z, b.ref.group,
-      fi.name.data(), fi.block_codec.data(), b.extent.to_string().c_str());
+  add("block %u,%u,%u of group %u (%s, %s, volume %s)\n", b.ref.bx, b.ref.by, b.ref.z, b.ref.group, fi.name.data(),
+      fi.block_codec.data(), b.extent.to_string().c_str());
   add("texels x %u..%u, y %u..%u, z %u\n", b.ref.bx * 4, b.ref.bx * 4 + 3, b.ref.by * 4, b.ref.by * 4 + 3, b.ref.z);
   out += "bytes:  " + hex(b.bytes) + "\n";
   for (const auto* e : {&b.e0, &b.e1})
     add("%s:     0x%04x  565 (%2d,%2d,%2d)  8-bit (%3d,%3d,%3d)\n", e == &b.e0 ? "c0" : "c1", e->word, e->r5, e->g6,
         e->b5, e->r8, e->g8, e->b8);
   add("mode:   %s\n", b.format == Format::EPVTC ? "4-colour (BC2 colour is always 4-colour)"
-                     : b.four_colour         ? "4-colour (c0 > c1)"
-                                             : "3-colour (c0 <= c1: index 3 is black)");
+                      : b.four_colour           ? "4-colour (c0 > c1)"
+                                                : "3-colour (c0 <= c1: index 3 is black)");
   out += "palette (R,G,B per index):\n";
   for (size_t i = 0; i < std::size(kProfiles); ++i) {
     add("  %-9s", kProfiles[i].name.data());
@@ -156,7 +156,8 @@ std::string to_text(const BlockInspection& b) {
     grid("CCC codes:", *b.ccc_codes);
   }
   for (const BlockStep& s : b.steps) {
-    add("step %u (channel %c)%s:\n", s.step, "RGB"[s.channel], s.padding ? "  [padding: repeats the last step, never rendered]" : "");
+    add("step %u (channel %c)%s:\n", s.step, "RGB"[s.channel],
+        s.padding ? "  [padding: repeats the last step, never rendered]" : "");
     out += "  texel:     ";
     for (int i = 0; i < 16; ++i) add(" %4d", i);
     out += "\n";
@@ -205,8 +206,11 @@ std::string to_json(const BlockInspection& b, int indent) {
   }
   json steps = json::array();
   for (const BlockStep& s : b.steps) {
-    json o{{"step", s.step}, {"channel", std::string(1, "RGB"[s.channel])}, {"padding", s.padding},
-           {"decoded", s.decoded}, {"corrected", s.corrected}};
+    json o{{"step", s.step},
+           {"channel", std::string(1, "RGB"[s.channel])},
+           {"padding", s.padding},
+           {"decoded", s.decoded},
+           {"corrected", s.corrected}};
     if (s.original) {
       o["original"] = *s.original;
       o["max_abs_error"] = s.max_abs;

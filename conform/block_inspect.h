@@ -33,9 +33,9 @@ struct Endpoint {
 
 // The values one step (one channel of the group) takes in the block's 16 texels.
 struct BlockStep {
-  uint32_t channel = 0;        // 0 = R, 1 = G, 2 = B
-  uint32_t step = 0;           // the animation step it holds
-  bool padding = false;        // a repeat of the last real step (T not a multiple of 3), never rendered
+  uint32_t channel = 0;             // 0 = R, 1 = G, 2 = B
+  uint32_t step = 0;                // the animation step it holds
+  bool padding = false;             // a repeat of the last real step (T not a multiple of 3), never rendered
   std::array<int, 16> decoded{};    // the channel under the chosen profile
   std::array<int, 16> corrected{};  // E-PVTC: after the CCC (8-bit form); otherwise = decoded
   std::optional<std::array<int, 16>> original;  // when the original animation was given
@@ -47,15 +47,15 @@ struct BlockStep {
 struct BlockInspection {
   Format format = Format::PVTC;
   BlockRef ref;
-  Extent3 extent;                 // true size of the volume
+  Extent3 extent;  // true size of the volume
   DecodeProfile profile = DecodeProfile::Ideal;
   CccFormula ccc = CccFormula::Exact;
-  std::vector<uint8_t> bytes;     // the block as stored: 8 (BC1) or 16 (BC2) bytes
+  std::vector<uint8_t> bytes;  // the block as stored: 8 (BC1) or 16 (BC2) bytes
   Endpoint e0, e1;
-  bool four_colour = true;        // c0 > c1, or BC2 (always 4-colour)
+  bool four_colour = true;                                            // c0 > c1, or BC2 (always 4-colour)
   std::array<std::array<Rgba8, 4>, std::size(kProfiles)> palettes{};  // [profile][index], kProfiles order
-  std::array<int, 16> indices{};  // 2-bit palette index of texel i = 4·row + col
-  std::optional<std::array<int, 16>> ccc_codes;  // E-PVTC: the 4-bit alpha of each texel
+  std::array<int, 16> indices{};                                      // 2-bit palette index of texel i = 4·row + col
+  std::optional<std::array<int, 16>> ccc_codes;                       // E-PVTC: the 4-bit alpha of each texel
   std::array<bool, 16> inside{};  // texel inside the true extent (false: x/y padding)
   std::vector<BlockStep> steps;   // the group's three channels
 };

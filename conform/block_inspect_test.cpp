@@ -102,9 +102,12 @@ TEST_CASE("block debugger values equal decode_group and bc1_palette", "[conform]
 TEST_CASE("block debugger rejects blocks outside the group", "[conform][block]") {
   const Animation a = small_animation();
   const auto payload = std::vector<uint8_t>(*group_bytes(Format::PVTC, a.extent));
-  CHECK_THROWS(inspect_block(Format::PVTC, a.extent, 5, payload, {0, 3, 0, 0}, DecodeProfile::Ideal, CccFormula::Exact));
-  CHECK_THROWS(inspect_block(Format::PVTC, a.extent, 5, payload, {0, 0, 0, 3}, DecodeProfile::Ideal, CccFormula::Exact));
-  CHECK_THROWS(inspect_block(Format::PVTC, a.extent, 5, payload, {2, 0, 0, 0}, DecodeProfile::Ideal, CccFormula::Exact));
+  CHECK_THROWS(
+      inspect_block(Format::PVTC, a.extent, 5, payload, {0, 3, 0, 0}, DecodeProfile::Ideal, CccFormula::Exact));
+  CHECK_THROWS(
+      inspect_block(Format::PVTC, a.extent, 5, payload, {0, 0, 0, 3}, DecodeProfile::Ideal, CccFormula::Exact));
+  CHECK_THROWS(
+      inspect_block(Format::PVTC, a.extent, 5, payload, {2, 0, 0, 0}, DecodeProfile::Ideal, CccFormula::Exact));
   CHECK_THROWS(inspect_block(Format::Raw, a.extent, 5, payload, {0, 0, 0, 0}, DecodeProfile::Ideal, CccFormula::Exact));
 }
 

@@ -38,7 +38,8 @@ uint32_t worst_slice(Extent3 extent, std::span<const uint8_t> original, std::spa
       for (uint32_t i = 0; i < m.bx; ++i) {
         const ErrorStats& s = m.at(i, j, k);
         const double r = s.rmse();
-        if (s.max_abs > best_max || (s.max_abs == best_max && r > best_rmse)) best = k, best_max = s.max_abs, best_rmse = r;
+        if (s.max_abs > best_max || (s.max_abs == best_max && r > best_rmse))
+          best = k, best_max = s.max_abs, best_rmse = r;
       }
   return best;
 }

@@ -80,8 +80,10 @@ TEST_CASE("conformance under the identified model: bit-exact, and failing at dec
     // downstream of it (the reference filters texels it decoded otherwise), never upstream.
     for (size_t i = 1; i < c.stages.size(); ++i) {
       INFO(reference::to_string(c.stages[i].stage) << " (" << c.stages[i].probe << "): " << c.stages[i].detail);
-      if (c.stages[i].probe == "readout") CHECK(c.stages[i].stage > reference::Stage::Decode);
-      else CHECK(c.stages[i].exact);
+      if (c.stages[i].probe == "readout")
+        CHECK(c.stages[i].stage > reference::Stage::Decode);
+      else
+        CHECK(c.stages[i].exact);
     }
     for (const StepResult& st : c.steps) {  // each differing step is diagnosed at its worst pixel
       CHECK(bool(st.diagnosis) == (st.differing_pixels > 0));
@@ -168,7 +170,7 @@ TEST_CASE("the frame's upload and slice readouts agree with the reference; an al
         if (f != Format::Raw) altered(gpu::kReadLayer, reference::Stage::Layer);
         if (model.filter == reference::FilterModel::Fixed8 && f != Format::Raw)
           altered(gpu::kReadFiltered, reference::Stage::Filter);
-        altered(gpu::kReadValue, f == Format::EPVTC ? reference::Stage::Ccc
+        altered(gpu::kReadValue, f == Format::EPVTC  ? reference::Stage::Ccc
                                  : f == Format::PVTC ? reference::Stage::Layer
                                                      : reference::Stage::Filter);
       }

@@ -11,7 +11,7 @@ namespace pvtc::conform {
 namespace {
 
 class GlDriver final : public Driver {
-public:
+ public:
   explicit GlDriver(const gpu::ContextOptions& options) : ctx_(options) {}
 
   std::string description() const override {
@@ -59,7 +59,7 @@ public:
     return probes_.emplace(key, p->run(ctx_, opt)).first->second;
   }
 
-private:
+ private:
   gpu::GlContext ctx_;
   std::map<std::string, gpu::ProbeResult> probes_;
 };

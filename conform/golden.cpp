@@ -1,8 +1,8 @@
 #include "conform/golden.h"
 
 #include <fstream>
-#include <utility>
 #include <sstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 

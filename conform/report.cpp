@@ -1,11 +1,11 @@
 #include "conform/report.h"
 
+#include <unistd.h>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -38,13 +38,18 @@ std::string kind_name(Case::Kind k) { return k == Case::Kind::Probe ? "probe" : 
 json block_json(const BlockRef& b) { return json::array({b.group, b.bx, b.by, b.z}); }
 
 json diagnosis_json(const PixelDiagnosis& d) {
-  json j{{"pixel", {d.pixel.x, d.pixel.y}}, {"channel", d.pixel.channel}, {"difference", d.pixel.difference},
-         {"reference", d.reference}, {"driver", d.driver}, {"final", d.final_colour},
+  json j{{"pixel", {d.pixel.x, d.pixel.y}},    {"channel", d.pixel.channel}, {"difference", d.pixel.difference},
+         {"reference", d.reference},           {"driver", d.driver},         {"final", d.final_colour},
          {"original_final", d.original_colour}};
   json samples = json::array();
   for (const DiagnosisSample& s : d.samples)
-    samples.push_back({{"slice", s.slice}, {"v", s.v}, {"block", block_json(s.block)}, {"value", s.value},
-                       {"original_value", s.original_value}, {"tf", s.tf}, {"dst", s.dst},
+    samples.push_back({{"slice", s.slice},
+                       {"v", s.v},
+                       {"block", block_json(s.block)},
+                       {"value", s.value},
+                       {"original_value", s.original_value},
+                       {"tf", s.tf},
+                       {"dst", s.dst},
                        {"contribution", s.contribution}});
   j["samples"] = samples;
   json blocks = json::array();
@@ -57,26 +62,26 @@ json diagnosis_json(const PixelDiagnosis& d) {
 }
 
 json frame_json(const FrameCase& c) {
-  return {{"dataset", c.dataset},
-          {"size", {c.size.x, c.size.y, c.size.z}},
-          {"steps", c.steps},
-          {"seed", c.seed},
-          {"render_steps", c.render_steps},
-          {"format", std::string(to_string(c.format))},
-          {"quality", std::string(to_string(c.quality))},
-          {"encode_profile", std::string(to_string(c.encode_profile))},
-          {"reference_profile",
-           c.reference_profile ? json(std::string(to_string(*c.reference_profile))) : json(nullptr)},
-          {"ccc", std::string(to_string(c.ccc))},
-          {"rotate", c.rotate},
-          {"scale", c.scale},
-          {"slices", c.slices},
-          {"image", {c.width, c.height}},
-          {"tf", c.tf},
-          {"framebuffer", std::string(reference::to_string(c.framebuffer))},
-          {"layers", std::string(reference::to_string(c.layers))},
-          {"expect", std::string(to_string(c.expect))},
-          {"tolerance_lsb", c.tolerance_lsb}};
+  return {
+      {"dataset", c.dataset},
+      {"size", {c.size.x, c.size.y, c.size.z}},
+      {"steps", c.steps},
+      {"seed", c.seed},
+      {"render_steps", c.render_steps},
+      {"format", std::string(to_string(c.format))},
+      {"quality", std::string(to_string(c.quality))},
+      {"encode_profile", std::string(to_string(c.encode_profile))},
+      {"reference_profile", c.reference_profile ? json(std::string(to_string(*c.reference_profile))) : json(nullptr)},
+      {"ccc", std::string(to_string(c.ccc))},
+      {"rotate", c.rotate},
+      {"scale", c.scale},
+      {"slices", c.slices},
+      {"image", {c.width, c.height}},
+      {"tf", c.tf},
+      {"framebuffer", std::string(reference::to_string(c.framebuffer))},
+      {"layers", std::string(reference::to_string(c.layers))},
+      {"expect", std::string(to_string(c.expect))},
+      {"tolerance_lsb", c.tolerance_lsb}};
 }
 
 void write_text(const std::filesystem::path& p, const std::string& s) {
@@ -104,15 +109,27 @@ std::string xml_escape(std::string_view s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       default:
         // Control characters other than tab and newline are not allowed in XML 1.0.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n') out += ' ';
-        else out += c;
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n')
+          out += ' ';
+        else
+          out += c;
     }
   }
   return out;
@@ -163,9 +180,15 @@ std::string to_json(const SuiteResult& r, bool with_images) {
   j["skipped"] = r.skipped;  // not run: not for the reference's driver model (the cases' "models")
   json cases = json::array();
   for (const CaseResult& c : r.cases) {
-    json o{{"name", c.name}, {"kind", kind_name(c.kind)}, {"verdict", std::string(to_string(c.verdict))},
-           {"first_stage", c.first_stage == reference::Stage::None ? json(nullptr) : json(std::string(reference::to_string(c.first_stage)))}, {"message", c.message},
-           {"seconds", c.seconds}, {"description", c.description}};
+    json o{{"name", c.name},
+           {"kind", kind_name(c.kind)},
+           {"verdict", std::string(to_string(c.verdict))},
+           {"first_stage", c.first_stage == reference::Stage::None
+                               ? json(nullptr)
+                               : json(std::string(reference::to_string(c.first_stage)))},
+           {"message", c.message},
+           {"seconds", c.seconds},
+           {"description", c.description}};
     if (c.frame) o["frame"] = frame_json(*c.frame);
     if (!c.steps.empty()) {
       json steps = json::array();
@@ -183,10 +206,12 @@ std::string to_json(const SuiteResult& r, bool with_images) {
     }
     if (!c.stages.empty()) {
       json st = json::array();
-      for (const StageCheck& s : c.stages)
-      {
-        json e{{"stage", std::string(reference::to_string(s.stage))}, {"probe", s.probe}, {"exact", s.exact},
-               {"within_bounds", s.within_bounds}, {"detail", s.detail}};
+      for (const StageCheck& s : c.stages) {
+        json e{{"stage", std::string(reference::to_string(s.stage))},
+               {"probe", s.probe},
+               {"exact", s.exact},
+               {"within_bounds", s.within_bounds},
+               {"detail", s.detail}};
         if (s.block) e["block"] = block_json(*s.block);
         st.push_back(e);
       }
@@ -195,8 +220,12 @@ std::string to_json(const SuiteResult& r, bool with_images) {
     if (c.probe) {
       json pc = json::array();
       for (const gpu::ProbeCase& p : c.probe->cases)
-        pc.push_back({{"name", p.name}, {"must_match", p.must_match()}, {"role", std::string(gpu::to_string(p.role))}, {"samples", p.samples},
-                      {"mismatches", p.mismatches}, {"max_abs_diff", p.max_abs_diff}});
+        pc.push_back({{"name", p.name},
+                      {"must_match", p.must_match()},
+                      {"role", std::string(gpu::to_string(p.role))},
+                      {"samples", p.samples},
+                      {"mismatches", p.mismatches},
+                      {"max_abs_diff", p.max_abs_diff}});
       o["probe"] = {{"name", c.probe->name}, {"passed", c.probe->passed}, {"cases", pc}, {"notes", c.probe->notes}};
     }
     cases.push_back(o);
@@ -213,8 +242,8 @@ std::string to_junit(const SuiteResult& r) {
   // Cases skipped for the driver model (their "models") count as JUnit skipped tests, so that a farm's
   // merged files still hold every case of the suite.
   const size_t tests = r.cases.size() + r.skipped.size();
-  o << "<testsuites name=\"pvtc conformance\" tests=\"" << tests << "\" failures=\""
-    << r.count(CaseVerdict::Failed) << "\" time=\"" << t << "\">\n";
+  o << "<testsuites name=\"pvtc conformance\" tests=\"" << tests << "\" failures=\"" << r.count(CaseVerdict::Failed)
+    << "\" time=\"" << t << "\">\n";
   o << "  <testsuite name=\"" << xml_escape(r.suite) << "\" tests=\"" << tests << "\" failures=\""
     << r.count(CaseVerdict::Failed) << "\" errors=\"0\" skipped=\"" << r.skipped.size() << "\" time=\"" << t << "\">\n";
   o << "    <properties><property name=\"driver\" value=\"" << xml_escape(r.driver)
@@ -224,8 +253,8 @@ std::string to_junit(const SuiteResult& r) {
     o << "    <testcase classname=\"" << xml_escape(r.suite + "." + kind_name(c.kind)) << "\" name=\""
       << xml_escape(c.name) << "\" time=\"" << t << "\">\n";
     if (c.verdict == CaseVerdict::Failed)
-      o << "      <failure type=\"" << xml_escape(std::string(reference::to_string(c.first_stage))) << "\" message=\"" << xml_escape(c.message)
-        << "\"/>\n";
+      o << "      <failure type=\"" << xml_escape(std::string(reference::to_string(c.first_stage))) << "\" message=\""
+        << xml_escape(c.message) << "\"/>\n";
     o << "      <system-out>" << xml_escape(std::string(to_string(c.verdict)) + ": " + c.message) << "</system-out>\n";
     o << "    </testcase>\n";
   }

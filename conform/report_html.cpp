@@ -83,9 +83,8 @@ void diagnosis_html(std::ostringstream& o, const StepResult& s, bool open) {
   const int gl_y = s.reference.empty() ? -1 : s.reference.height() - 1 - int(d.pixel.y);
   o << "<p><b>Worst pixel (" << d.pixel.x << ", " << d.pixel.y << ")</b> <small>(row 0 at the top"
     << (gl_y >= 0 ? "; GL (" + std::to_string(d.pixel.x) + ", " + std::to_string(gl_y) + ")" : std::string())
-    << ")</small>, channel "
-    << kChannel[d.pixel.channel & 3] << ": reference " << rgba(d.reference) << ", driver " << rgba(d.driver)
-    << ", difference <b>" << d.pixel.difference << " LSB</b>.</p>\n";
+    << ")</small>, channel " << kChannel[d.pixel.channel & 3] << ": reference " << rgba(d.reference) << ", driver "
+    << rgba(d.driver) << ", difference <b>" << d.pixel.difference << " LSB</b>.</p>\n";
   if (!d.blocks.empty()) {
     o << "<p>Blocks the pixel's samples read, by their share of the error: ";
     for (size_t i = 0; i < std::min<size_t>(d.blocks.size(), 4); ++i)
@@ -136,7 +135,8 @@ std::string stage_block(const SuiteResult& r, const CaseResult& c, const StageCh
     if (st.diagnosis && !st.diagnosis->container.empty()) file = st.diagnosis->container;
   if (!file.empty() && c.frame) {
     DecodeProfile profile = c.frame->encode_profile;
-    if (c.frame->reference_profile) profile = *c.frame->reference_profile;
+    if (c.frame->reference_profile)
+      profile = *c.frame->reference_profile;
     else
       for (const reference::DriverModel& m : reference::kDriverModels)
         if (m.name == r.reference_model) profile = m.decode;
@@ -332,8 +332,8 @@ std::string to_html(std::span<const SuiteResult> runs) {
       if (i == 0 && c.probe) {
         o << "<ul>";
         for (const gpu::ProbeCase& p : c.probe->cases)
-          o << "<li>" << ("[" + std::string(gpu::to_string(p.role)) + "] ") << esc(p.name) << ": " << p.mismatches << " of "
-            << p.samples << " differ, max " << p.max_abs_diff << " LSB</li>";
+          o << "<li>" << ("[" + std::string(gpu::to_string(p.role)) + "] ") << esc(p.name) << ": " << p.mismatches
+            << " of " << p.samples << " differ, max " << p.max_abs_diff << " LSB</li>";
         o << "</ul>";
       }
       o << "</td>";

@@ -164,9 +164,9 @@ SuiteResult read_result(const std::filesystem::path& path) {
           q.name = str(pc, "name");
           // "role" (model, bound, info) since probe cases carry one; older files: must_match only.
           const std::string role = str(pc, "role");
-          q.role = role == "bound" ? gpu::CaseRole::Bound
+          q.role = role == "bound"                                                        ? gpu::CaseRole::Bound
                    : role == "info" || (role.empty() && !pc.at("must_match").get<bool>()) ? gpu::CaseRole::Info
-                                                                                         : gpu::CaseRole::Model;
+                                                                                          : gpu::CaseRole::Model;
           q.samples = pc.at("samples").get<uint64_t>();
           q.mismatches = pc.at("mismatches").get<uint64_t>();
           q.max_abs_diff = pc.at("max_abs_diff").get<int>();

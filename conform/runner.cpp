@@ -7,8 +7,8 @@
 #include <tbb/task_group.h>
 
 #include "codec/group_codec.h"
-#include "conform/attribution.h"
 #include "compare/error_maps.h"
+#include "conform/attribution.h"
 #include "data/generators/datasets.h"
 #include "reference/renderer.h"
 #include "reference/transfer_function.h"
@@ -30,7 +30,7 @@ std::string encoding_key(const FrameCase& c) {
 // cases that share an encoding encode it once, and cases that draw the same step of it under the same
 // decode profile (other views, viewports, transfer functions) decode it once.
 class DataCache {
-public:
+ public:
   const Animation& animation(const FrameCase& c) {
     const std::string key = data_key(c);
     auto it = animations_.find(key);
@@ -67,8 +67,8 @@ public:
   // Step t of the case's encoding decoded for the reference under `profile`.
   const reference::FrameVolume& volume(const FrameCase& c, uint32_t t, DecodeProfile profile) {
     const uint32_t g = group_of_step(c.format, t), ch = channel_of_step(c.format, t);
-    const std::string key = encoding_key(c) + " " + std::to_string(g) + " " + std::to_string(ch) + " " +
-                            std::string(to_string(profile));
+    const std::string key =
+        encoding_key(c) + " " + std::to_string(g) + " " + std::to_string(ch) + " " + std::string(to_string(profile));
     auto it = volumes_.find(key);
     if (it != volumes_.end()) return it->second;
     const Animation& a = animation(c);
@@ -85,7 +85,7 @@ public:
     volume_bytes_ = 0;
   }
 
-private:
+ private:
   static constexpr size_t kVolumeBudget = size_t(512) << 20;
   std::map<std::string, Animation> animations_;
   std::map<std::string, std::vector<std::vector<uint8_t>>> groups_;
@@ -139,8 +139,8 @@ void for_each_step(const FrameCase& c, DataCache& cache, const reference::Driver
     s.payload = groups[s.group];
     tbb::task_group reference_side;
     reference_side.run([&] {
-      s.reference = compare::image_from_gl_rgba8(reference::render_frame(scene, *s.volume, ro), int(c.width),
-                                                 int(c.height));
+      s.reference =
+          compare::image_from_gl_rgba8(reference::render_frame(scene, *s.volume, ro), int(c.width), int(c.height));
     });
     try {
       driver_side(s);
@@ -176,16 +176,20 @@ StageCheck judge_probe(reference::Stage stage, const gpu::ProbeResult& r, const 
 }
 
 // The stage probes and the sample count they run with in a conformance run (cached per driver).
-constexpr const char* kStageProbes[] = {"s3tc", "fp32", "bilinear", "trilinear", "layer", "transfer", "output", "blend"};
+constexpr const char* kStageProbes[] = {"s3tc",  "fp32",     "bilinear", "trilinear",
+                                        "layer", "transfer", "output",   "blend"};
 constexpr uint32_t kStageSamples = 4096;
 
 }  // namespace
 
 std::string_view to_string(CaseVerdict v) {
   switch (v) {
-    case CaseVerdict::BitExact: return "bit-exact";
-    case CaseVerdict::WithinBounds: return "within-bounds";
-    case CaseVerdict::Failed: break;
+    case CaseVerdict::BitExact:
+      return "bit-exact";
+    case CaseVerdict::WithinBounds:
+      return "within-bounds";
+    case CaseVerdict::Failed:
+      break;
   }
   return "failed";
 }
@@ -306,25 +310,30 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
   // The diagnosis's pixel (diagnosis.h worst_pixel), in GL's row order.
   const WorstPixel wp = *worst_pixel(fs.reference, fs.driver);
   const uint32_t px = wp.x, py = uint32_t(fs.reference.height()) - 1 - wp.y;
-  const auto finding = check_readout(*first_scene, *first_volume, model, c.format,
-                                     driver.readout(*first_scene, c.format, a.extent, payload, channel, px, py), px, py);
+  const auto finding =
+      check_readout(*first_scene, *first_volume, model, c.format,
+                    driver.readout(*first_scene, c.format, a.extent, payload, channel, px, py), px, py);
   // A readout difference is bounded where the stage is the driver's (filter, transfer: the probes' bounds
   // decide) or where it lies downstream of a stage already found differing (that stage's bound decides; the
   // frame's own tolerance still applies).
   bool upstream = false;
   for (const StageCheck& s : res.stages) upstream = upstream || (!s.exact && finding && s.stage < finding->stage);
-  add(finding, "readout", finding && (upstream || finding->stage == reference::Stage::Filter ||
-                                      finding->stage == reference::Stage::Transfer));
+  add(finding, "readout",
+      finding &&
+          (upstream || finding->stage == reference::Stage::Filter || finding->stage == reference::Stage::Transfer));
   bool bounded = worst <= c.tolerance_lsb;
   for (const StageCheck& s : res.stages) {
     if (!s.exact && (res.first_stage == reference::Stage::None || s.stage < res.first_stage)) res.first_stage = s.stage;
     bounded = bounded && s.within_bounds;
   }
-  if (res.first_stage == reference::Stage::None) res.first_stage = reference::Stage::Composite;  // every stage probe matches: their combination
+  if (res.first_stage == reference::Stage::None)
+    res.first_stage = reference::Stage::Composite;  // every stage probe matches: their combination
   res.verdict = c.expect == Expectation::Bounds && bounded ? CaseVerdict::WithinBounds : CaseVerdict::Failed;
   res.message = what + ": " + buf + "; first differing stage: " + std::string(reference::to_string(res.first_stage));
-  if (c.expect == Expectation::Exact) res.message += " (the case expects bit-exact)";
-  else if (!bounded) res.message += " (outside the bounds)";
+  if (c.expect == Expectation::Exact)
+    res.message += " (the case expects bit-exact)";
+  else if (!bounded)
+    res.message += " (outside the bounds)";
   if (!case_files.empty() && c.format != Format::Raw) {
     const std::filesystem::path file = case_files / (res.name + ".pvtc");
     try {
@@ -364,16 +373,20 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
   } else {
     const gpu::DriverIdentification id = identify(driver);
     out.identification = id.summary();
-    if (id.model && id.model->renders()) model = *id.model;
-    else if (id.closest && id.closest->renders()) model = *id.closest;
+    if (id.model && id.model->renders())
+      model = *id.model;
+    else if (id.closest && id.closest->renders())
+      model = *id.closest;
   }
   out.reference_model = std::string(model.name);
   if (opt.reference_profile) out.reference_profile = std::string(to_string(*opt.reference_profile));
   std::vector<const Case*> cases;
   for (const Case& c : suite.cases)
     if (matches(opt.filter, c.name) && (!opt.shard || in_shard(*opt.shard, c.name))) {
-      if (runs_under(c, model.name)) cases.push_back(&c);
-      else out.skipped.push_back(c.name);
+      if (runs_under(c, model.name))
+        cases.push_back(&c);
+      else
+        out.skipped.push_back(c.name);
     }
   DataCache cache;
   for (size_t i = 0; i < cases.size(); ++i) {
@@ -396,7 +409,7 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
         const std::string want = gpu::stage_model(model, res.probe->stage);
         const bool known = res.probe->model_matches(want) || !res.probe->matched.empty() || res.probe->passed;
         const bool exact = res.probe->model_matches(want);
-        res.verdict = exact ? CaseVerdict::BitExact
+        res.verdict = exact                         ? CaseVerdict::BitExact
                       : (!model.renders() && known) ? CaseVerdict::WithinBounds
                                                     : CaseVerdict::Failed;
         std::string blame;

@@ -14,10 +14,10 @@
 
 #include "compare/image.h"
 #include "compare/metrics.h"
+#include "conform/block_inspect.h"
 #include "conform/diagnosis.h"
 #include "conform/suite.h"
 #include "gpu/context.h"
-#include "conform/block_inspect.h"
 #include "gpu/probe.h"
 #include "gpu/slice_renderer.h"
 #include "reference/driver_model.h"
@@ -29,7 +29,7 @@ namespace pvtc::conform {
 
 // The implementation under test: renders frames and runs the stage probes. GlDriver is the OpenGL one.
 class Driver {
-public:
+ public:
   virtual ~Driver() = default;
   virtual std::string description() const = 0;  // e.g. "gl: llvmpipe (LLVM 15.0.6, 256 bits), 4.5 ..."
   // width × height RGBA8 pixels, row 0 at the bottom, of step `channel` of a group payload.
@@ -55,10 +55,10 @@ std::string_view to_string(CaseVerdict v);  // "bit-exact", "within-bounds", "fa
 // One stage check behind a differing frame: the probe run and what it showed.
 struct StageCheck {
   reference::Stage stage = reference::Stage::None;
-  std::string probe;   // the probe that checks it
-  bool exact = true;   // the driver matches the reference's model of this stage
-  bool within_bounds = true;  // ... or at least the stage's bounds (D3D11 decode, dEQP-style filter)
-  std::string detail;  // the first mismatching case, or the probe's note
+  std::string probe;              // the probe that checks it
+  bool exact = true;              // the driver matches the reference's model of this stage
+  bool within_bounds = true;      // ... or at least the stage's bounds (D3D11 decode, dEQP-style filter)
+  std::string detail;             // the first mismatching case, or the probe's note
   std::optional<BlockRef> block;  // the frame's decode check: the first block the driver holds otherwise
 };
 
@@ -67,7 +67,7 @@ struct StepResult {
   compare::Metrics metrics;
   uint64_t differing_pixels = 0;
   compare::Image reference, driver, difference;  // row 0 at the top; difference: compare/ heat map
-  std::optional<PixelDiagnosis> diagnosis;        // a differing step: its worst pixel traced (diagnosis.h)
+  std::optional<PixelDiagnosis> diagnosis;       // a differing step: its worst pixel traced (diagnosis.h)
 };
 
 struct CaseResult {
@@ -75,18 +75,18 @@ struct CaseResult {
   Case::Kind kind = Case::Kind::Frame;
   CaseVerdict verdict = CaseVerdict::Failed;
   reference::Stage first_stage = reference::Stage::None;  // the first differing stage (Setup: an error)
-  std::string message;      // one sentence: what was compared and what came out
+  std::string message;                                    // one sentence: what was compared and what came out
   double seconds = 0;
-  std::vector<StepResult> steps;   // frame cases
-  std::vector<StageCheck> stages;  // frame cases that differ: the stages checked, in order
+  std::vector<StepResult> steps;          // frame cases
+  std::vector<StageCheck> stages;         // frame cases that differ: the stages checked, in order
   std::optional<gpu::ProbeResult> probe;  // probe cases
   std::optional<FrameCase> frame;         // frame cases: the case as run (--reference-profile applied)
 };
 
 struct SuiteResult {
   std::string suite, description, driver;
-  std::string reference_model;  // the driver model the reference followed
-  std::string identification;   // what the probes said of the driver (gpu::DriverIdentification::summary)
+  std::string reference_model;    // the driver model the reference followed
+  std::string identification;     // what the probes said of the driver (gpu::DriverIdentification::summary)
   std::string reference_profile;  // RunOptions::reference_profile's name, empty when not forced
   std::vector<CaseResult> cases;
   std::vector<std::string> skipped;  // matching cases whose "models" leaves out reference_model: not run
@@ -96,18 +96,18 @@ struct SuiteResult {
 };
 
 struct RunOptions {
-  std::string filter;                                // glob on case names
-  std::optional<Shard> shard;                        // only the cases of this shard (suite.h in_shard)
+  std::string filter;          // glob on case names
+  std::optional<Shard> shard;  // only the cases of this shard (suite.h in_shard)
   // The driver model the reference follows; unset: the one the probes identify, else the
   // closest row that renders, else llvmpipe's.
   std::optional<reference::DriverModel> reference_model;
-  std::optional<DecodeProfile> reference_profile;    // overrides every frame case's
+  std::optional<DecodeProfile> reference_profile;  // overrides every frame case's
   // Where a PVTC / E-PVTC frame case differs, its encoded animation is written to case_files/NAME.pvtc
   // (write_case_container) and the diagnoses name the `pvtc block` command on it. Empty: nothing written.
   std::filesystem::path case_files;
-  Progress progress;                                 // "conformance", cases done of total
-  std::function<void(const CaseResult&)> on_case;    // called after each case (the CLI prints a line)
-  bool fail_fast = false;                            // stop after the first failed case
+  Progress progress;                               // "conformance", cases done of total
+  std::function<void(const CaseResult&)> on_case;  // called after each case (the CLI prints a line)
+  bool fail_fast = false;                          // stop after the first failed case
 };
 
 // Runs the matching cases in order; a case that throws is recorded as failed at stage "setup" with the

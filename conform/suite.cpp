@@ -23,7 +23,7 @@ using json = nlohmann::json;
 
 // Reads the fields of one case (the suite's defaults merged under it), naming case and field in errors.
 class Fields {
-public:
+ public:
   Fields(const json& j, std::filesystem::path source, std::string where)
       : j_(j), source_(std::move(source)), where_(std::move(where)) {}
 
@@ -52,7 +52,7 @@ public:
     out = *v;
   }
 
-private:
+ private:
   // nlohmann converts any number to an integer field with a plain cast: 1e76 into a uint32_t is undefined
   // behaviour, and -1 or 2^32 + 1 silently wrap (found by fuzz/suite_fuzz). Integer fields (and lists of
   // them) take integers in range only.

@@ -27,7 +27,7 @@ enum class Expectation : uint8_t { Exact = 0, Bounds = 1 };
 struct FrameCase {
   std::string dataset = "vortex";  // data/generators/datasets.h
   Extent3 size{24, 20, 8};
-  uint32_t steps = 3;              // generated
+  uint32_t steps = 3;  // generated
   uint64_t seed = 1;
   std::vector<uint32_t> render_steps{0, 1, 2};
   Format format = Format::PVTC;
@@ -38,24 +38,24 @@ struct FrameCase {
   CccFormula ccc = CccFormula::Exact;
   std::array<double, 3> rotate{20, 35, 10};
   double scale = 1.0;
-  uint32_t slices = 0;              // 0: the volume's diagonal
+  uint32_t slices = 0;  // 0: the volume's diagonal
   uint32_t width = 48, height = 40;
   std::string tf = "vorticity";
   reference::FramebufferFormat framebuffer = reference::FramebufferFormat::RGBA8;
   reference::LayerInterpolation layers = reference::LayerInterpolation::Fixed8;
   Expectation expect = Expectation::Exact;
-  double tolerance_lsb = 2;         // Bounds: largest per-channel frame difference accepted
+  double tolerance_lsb = 2;  // Bounds: largest per-channel frame difference accepted
 };
 
 struct ProbeCaseSpec {
-  std::string probe;                // gpu/probe.h name
+  std::string probe;  // gpu/probe.h name
   uint32_t samples = 4096;
   uint64_t seed = 1;
 };
 
 struct Case {
   enum class Kind : uint8_t { Probe, Frame } kind = Kind::Frame;
-  std::string name;                 // unique in the suite
+  std::string name;  // unique in the suite
   std::string description;
   ProbeCaseSpec probe;
   FrameCase frame;
@@ -75,7 +75,7 @@ struct Suite {
   std::string name;
   std::string description;
   std::filesystem::path source;
-  std::vector<Case> cases;          // the "cases" in order, then each matrix's expansion
+  std::vector<Case> cases;  // the "cases" in order, then each matrix's expansion
   std::vector<ExcludedCase> excluded;
 };
 

@@ -18,7 +18,8 @@ TEST_CASE("suite JSON: defaults merge under cases, fields are validated", "[conf
       {"name": "p", "type": "probe", "probe": "s3tc", "samples": 64},
       {"name": "f", "render_steps": [3], "ccc": "thesis", "reference_profile": "ideal", "size": [8, 8, 4]},
       {"name": "g", "format": "raw", "expect": "bounds", "tolerance_lsb": 3}
-    ]})", "t.json");
+    ]})",
+                              "t.json");
   REQUIRE(s.cases.size() == 3);
   CHECK(s.cases[0].kind == Case::Kind::Probe);
   CHECK(s.cases[0].probe.probe == "s3tc");
@@ -41,8 +42,8 @@ TEST_CASE("suite JSON: defaults merge under cases, fields are validated", "[conf
   CHECK_THROWS_AS(bad(R"({"cases": [{"name": "a", "render_steps": [3]}]})"), FileError);  // steps = 3
   CHECK_THROWS_AS(bad(R"({"cases": [{"name": "a", "size": [4, 4]}]})"), FileError);
   CHECK_THROWS_AS(bad(R"({"cases": [{"name": "a", "type": "probe"}]})"), FileError);
-  CHECK_THROWS_WITH(bad(R"({"cases": [{"name": "a", "steps": "x"}]})"), Catch::Contains("case 'a'") &&
-                                                                          Catch::Contains("\"steps\""));
+  CHECK_THROWS_WITH(bad(R"({"cases": [{"name": "a", "steps": "x"}]})"),
+                    Catch::Contains("case 'a'") && Catch::Contains("\"steps\""));
 }
 
 // Found by fuzz/suite_fuzz (fuzz/regressions/suite/): a number that does not fit an integer field was cast
@@ -96,7 +97,8 @@ TEST_CASE("a matrix expands by cartesian product into named cases", "[conform][s
                          [{"name": "oblique", "rotate": [20, 35, 10], "description": "o"},
                           {"name": "64x48", "image": [64, 48], "models": ["llvmpipe"]}]],
                 "exclude": [{"format": "raw", "image": [64, 48], "reason": "why not"},
-                            {"match": "*epvtc*/oblique", "dataset": "jet", "reason": "glob"}]}]})", "m.json");
+                            {"match": "*epvtc*/oblique", "dataset": "jet", "reason": "glob"}]}]})",
+                              "m.json");
   std::vector<std::string> names;
   for (const Case& c : s.cases) names.push_back(c.name);
   // The first axis varies slowest; an empty fragment adds nothing to the name.
@@ -246,9 +248,7 @@ TEST_CASE("case filter globs", "[conform][suite]") {
 }
 
 TEST_CASE("report helpers: base64 and XML escaping", "[conform][report]") {
-  const auto b64 = [](std::string_view s) {
-    return base64({reinterpret_cast<const uint8_t*>(s.data()), s.size()});
-  };
+  const auto b64 = [](std::string_view s) { return base64({reinterpret_cast<const uint8_t*>(s.data()), s.size()}); };
   // RFC 4648 §10 test vectors.
   CHECK(b64("") == "");
   CHECK(b64("f") == "Zg==");

@@ -153,8 +153,9 @@ TEST_CASE("a group that claims more decoded bytes than LZO1X can expand to is re
   store_le64(e + cl::kEntryChecksumAt, cl::checksum(stream));
   std::copy(stream.begin(), stream.end(), file.begin() + long(start));
   test::reseal_index(file, 1);
-  CHECK(contains(open_error(dir, file), "group 0 (step 0): the index records 17592186044416 decoded bytes from 8 "
-                                        "stored bytes"));
+  CHECK(contains(open_error(dir, file),
+                 "group 0 (step 0): the index records 17592186044416 decoded bytes from 8 "
+                 "stored bytes"));
 }
 
 TEST_CASE("all-zero groups, LZO1X's best case, stay within the expansion bound", "[container][bad-input]") {

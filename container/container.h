@@ -19,14 +19,14 @@ namespace pvtc {
 
 // Stage-1 (CPU, lossless) codec applied to each group payload.
 enum class Stage1 : uint8_t { None = 0, Lzo1x1 = 1, Lzo1x999 = 2 };
-std::string_view to_string(Stage1 s);            // "none", "lzo1x-1", "lzo1x-999"
+std::string_view to_string(Stage1 s);                       // "none", "lzo1x-1", "lzo1x-999"
 std::optional<Stage1> parse_stage1(std::string_view name);  // also accepts the CLI names "fast", "best"
 
 struct ContainerHeader {
   Format format = Format::Raw;
   Layout layout = Layout::Linear;
   Stage1 stage1 = Stage1::None;
-  Extent3 extent;    // true size (not padded)
+  Extent3 extent;  // true size (not padded)
   Spacing3 spacing;
   uint32_t steps = 0;  // real steps T; groups = group_count(format, steps)
   ValueRange range;    // original value range (SPEC §1)
@@ -45,7 +45,7 @@ struct GroupEntry {
 std::string describe_group(const ContainerHeader& h, uint32_t group);
 
 class ContainerWriter {
-public:
+ public:
   // Nothing appears under `path` until commit(); an earlier file of that name stays intact until then.
   ContainerWriter(const std::filesystem::path& path, const ContainerHeader& header);
   ~ContainerWriter();
@@ -57,7 +57,7 @@ public:
   uint32_t groups_added() const;
   void commit();  // throws unless exactly group_count(format, steps) groups were added
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
@@ -77,7 +77,7 @@ enum class IoMode : uint8_t { Cached = 0, Direct = 1 };
 std::string_view to_string(IoMode m);  // "cached", "direct"
 
 class ContainerReader {
-public:
+ public:
   // Validates the header and the index against the file's length; throws FileError naming the problem.
   // With IoMode::Direct, UnsupportedError where the file system does not do direct reads (tmpfs before
   // Linux 6.6).
@@ -108,7 +108,7 @@ public:
   // as read into b.stored (no copy), else b.payload, which stage 1 decompresses straight into.
   std::span<const uint8_t> read_group_into(uint32_t group, GroupBuffers& b) const;
 
-private:
+ private:
   struct Impl;
   explicit ContainerReader(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;

@@ -25,8 +25,9 @@ DecodeOptions decode_options_for(const ContainerHeader& h, std::string_view prof
 namespace {
 void require_block_layout(const ContainerReader& reader) {
   if (reader.header().layout == Layout::VtcBricks)
-    throw FileError(reader.path(), "holds groups in the VTC brick layout, which is decoded on the GPU only; "
-                                   "re-encode it with the block-array layout");
+    throw FileError(reader.path(),
+                    "holds groups in the VTC brick layout, which is decoded on the GPU only; "
+                    "re-encode it with the block-array layout");
 }
 }  // namespace
 

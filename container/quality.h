@@ -16,8 +16,8 @@ namespace pvtc {
 struct ContainerQuality {
   DecodeOptions decode;
   uint32_t steps_per_group = 1;
-  AnimationStats stats;    // steps in order, and overall
-  ErrorStats channel[3];   // the steps of each channel (3-step formats)
+  AnimationStats stats;   // steps in order, and overall
+  ErrorStats channel[3];  // the steps of each channel (3-step formats)
 };
 
 // Decodes every group under `opt` and compares each real step with `original`'s. UsageError when the

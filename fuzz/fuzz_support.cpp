@@ -19,8 +19,7 @@ namespace {
 const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
 
 std::filesystem::path make_scratch_dir() {
-  std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("pvtc-fuzz-" + std::to_string(::getpid()));
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / ("pvtc-fuzz-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::atexit([] {
     std::error_code ec;

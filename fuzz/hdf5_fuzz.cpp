@@ -1,5 +1,5 @@
-// The HDF5 importer (libhdf5, or libnetcdf for netCDF-4 files) through the real load path on arbitrary bytes: the listing
-// (pvtc import --list) and io::load_animation, with the default options.
+// The HDF5 importer (libhdf5, or libnetcdf for netCDF-4 files) through the real load path on arbitrary bytes: the
+// listing (pvtc import --list) and io::load_animation, with the default options.
 #include <cstdint>
 
 #include "fuzz/fuzz_support.h"

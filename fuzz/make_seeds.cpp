@@ -49,9 +49,9 @@ void containers(const fs::path& dir) {
     const char* name;
     Format format;
     Stage1 stage1;
-  } kinds[] = {{"raw", Format::Raw, Stage1::None},        {"raw-lzo", Format::Raw, Stage1::Lzo1x1},
-               {"pvtc", Format::PVTC, Stage1::None},      {"pvtc-lzo", Format::PVTC, Stage1::Lzo1x1},
-               {"epvtc", Format::EPVTC, Stage1::None},    {"epvtc-lzo", Format::EPVTC, Stage1::Lzo1x999}};
+  } kinds[] = {{"raw", Format::Raw, Stage1::None},     {"raw-lzo", Format::Raw, Stage1::Lzo1x1},
+               {"pvtc", Format::PVTC, Stage1::None},   {"pvtc-lzo", Format::PVTC, Stage1::Lzo1x1},
+               {"epvtc", Format::EPVTC, Stage1::None}, {"epvtc-lzo", Format::EPVTC, Stage1::Lzo1x999}};
   for (const auto& k : kinds) {
     pvtc::EncodeOptions opt;
     opt.format = k.format;
@@ -69,9 +69,8 @@ void nrrds(const fs::path& dir) {
   f.steps = {std::vector<float>(18, 0.5f), std::vector<float>(18, -2.25f)};
   pvtc::io::save_nrrd(dir / "float.nrrd", f);
   // Detached headers name the data files the fuzz target keeps beside its input (4096 bytes each).
-  write_bytes(dir / "detached.nhdr",
-              text_bytes("NRRD0004\ntype: uint8\ndimension: 3\nsizes: 16 16 16\nencoding: raw\n"
-                         "spacings: 1 1 2\ndata file: data.raw\n"));
+  write_bytes(dir / "detached.nhdr", text_bytes("NRRD0004\ntype: uint8\ndimension: 3\nsizes: 16 16 16\nencoding: raw\n"
+                                                "spacings: 1 1 2\ndata file: data.raw\n"));
   write_bytes(dir / "detached-4d-u16.nhdr",
               text_bytes("NRRD0004\ntype: uint16\ndimension: 4\nsizes: 8 8 8 4\nendian: big\n"
                          "encoding: raw\nkinds: space space space time\ndata file: data.raw\n"));
@@ -87,8 +86,8 @@ void nrrds(const fs::path& dir) {
 }
 
 void niftis(const fs::path& dir) {
-  using pvtc::io::test::NiftiFields;
   using pvtc::io::test::nifti1_file;
+  using pvtc::io::test::NiftiFields;
   NiftiFields u8;
   u8.dim[1] = 4, u8.dim[2] = 3, u8.dim[3] = 2;
   std::vector<uint8_t> data(24);
@@ -147,13 +146,15 @@ void dicoms(const fs::path& dir) {
   pvtc::io::samples::dicom_multiframe(dir / "multiframe.dcm", 3);
   const fs::path series = dir / "series.tmp";
   pvtc::io::samples::dicom_series(series, 1, 1, true);
-  for (const auto& e : fs::directory_iterator(series)) fs::copy_file(e.path(), dir / "slice.dcm", fs::copy_options::overwrite_existing);
+  for (const auto& e : fs::directory_iterator(series))
+    fs::copy_file(e.path(), dir / "slice.dcm", fs::copy_options::overwrite_existing);
   fs::remove_all(series);
 }
 
 void copy_json(const fs::path& from, const fs::path& to) {
   for (const auto& e : fs::directory_iterator(from))
-    if (e.path().extension() == ".json") fs::copy_file(e.path(), to / e.path().filename(), fs::copy_options::overwrite_existing);
+    if (e.path().extension() == ".json")
+      fs::copy_file(e.path(), to / e.path().filename(), fs::copy_options::overwrite_existing);
 }
 
 }  // namespace
@@ -165,7 +166,8 @@ int main(int argc, char** argv) {
   }
   const fs::path out = argv[1];
   const fs::path source = PVTC_SOURCE_DIR;
-  for (const char* t : {"container", "nrrd", "nifti", "raw", "transfer_function", "suite", "netcdf", "hdf5", "vdb", "dicom"})
+  for (const char* t :
+       {"container", "nrrd", "nifti", "raw", "transfer_function", "suite", "netcdf", "hdf5", "vdb", "dicom"})
     fs::create_directories(out / t);
   containers(out / "container");
   nrrds(out / "nrrd");

@@ -35,8 +35,8 @@ bool parse_int(std::string_view s, T& out) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string_view rest(reinterpret_cast<const char*>(data), size);
   std::string_view size_s, type_s, endian_s, steps_s, header_s, spacing_s;
-  if (!next_line(rest, size_s) || !next_line(rest, type_s) || !next_line(rest, endian_s) ||
-      !next_line(rest, steps_s) || !next_line(rest, header_s) || !next_line(rest, spacing_s))
+  if (!next_line(rest, size_s) || !next_line(rest, type_s) || !next_line(rest, endian_s) || !next_line(rest, steps_s) ||
+      !next_line(rest, header_s) || !next_line(rest, spacing_s))
     return 0;
   auto extent = pvtc::io::parse_extent(size_s);
   auto type = pvtc::io::parse_voxel_type(type_s);

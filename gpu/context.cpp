@@ -27,16 +27,26 @@ constexpr const char* kInstallHint =
 
 std::string egl_error_name(EGLint e) {
   switch (e) {
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    case EGL_BAD_SURFACE: return "EGL_BAD_SURFACE";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+      return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    case EGL_BAD_SURFACE:
+      return "EGL_BAD_SURFACE";
   }
   return "EGL error " + std::to_string(e);
 }
@@ -57,7 +67,8 @@ const char* client_extensions() {
   const char* ext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!ext)
     throw UnsupportedError(std::string("EGL has no client extensions (EGL 1.5 / EGL_EXT_client_extensions needed "
-                                       "for headless rendering); ") + kInstallHint);
+                                       "for headless rendering); ") +
+                           kInstallHint);
   return ext;
 }
 
@@ -103,7 +114,8 @@ void pin_gl_drivers() {}
 
 void debug_callback(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length, const GLchar* message,
                     const void* user) {
-  if (type == GL_DEBUG_TYPE_ERROR) record_debug_message(std::string(message, length > 0 ? size_t(length) : std::strlen(message)));
+  if (type == GL_DEBUG_TYPE_ERROR)
+    record_debug_message(std::string(message, length > 0 ? size_t(length) : std::strlen(message)));
 }
 
 // Asks for a core context of one version; EGL_NO_CONTEXT if the driver has none. Mesa's EGL refuses the
@@ -111,11 +123,18 @@ void debug_callback(GLenum source, GLenum type, GLuint id, GLenum severity, GLsi
 // dropped in turn: core is EGL's default profile for 3.2 and later, and KHR_debug reports errors in a
 // context without the debug flag too.
 EGLContext create_core_context(EGLDisplay display, EGLConfig config, int major, int minor, bool debug) {
-  const EGLint with_debug[] = {EGL_CONTEXT_MAJOR_VERSION, major, EGL_CONTEXT_MINOR_VERSION, minor,
-                               EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                               EGL_CONTEXT_OPENGL_DEBUG, debug ? EGL_TRUE : EGL_FALSE, EGL_NONE};
-  const EGLint with_profile[] = {EGL_CONTEXT_MAJOR_VERSION, major, EGL_CONTEXT_MINOR_VERSION, minor,
-                                 EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  const EGLint with_debug[] = {EGL_CONTEXT_MAJOR_VERSION,
+                               major,
+                               EGL_CONTEXT_MINOR_VERSION,
+                               minor,
+                               EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                               EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                               EGL_CONTEXT_OPENGL_DEBUG,
+                               debug ? EGL_TRUE : EGL_FALSE,
+                               EGL_NONE};
+  const EGLint with_profile[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           major,   EGL_CONTEXT_MINOR_VERSION, minor, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   const EGLint plain[] = {EGL_CONTEXT_MAJOR_VERSION, major, EGL_CONTEXT_MINOR_VERSION, minor, EGL_NONE};
   for (const EGLint* attribs : {with_debug, with_profile, plain}) {
     const EGLContext c = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs);
@@ -136,9 +155,12 @@ void select_mesa_driver(MesaDriver d) {
 
 std::string_view to_string(MesaDriver d) {
   switch (d) {
-    case MesaDriver::Auto: return "auto";
-    case MesaDriver::Llvmpipe: return "llvmpipe";
-    case MesaDriver::Softpipe: return "softpipe";
+    case MesaDriver::Auto:
+      return "auto";
+    case MesaDriver::Llvmpipe:
+      return "llvmpipe";
+    case MesaDriver::Softpipe:
+      return "softpipe";
   }
   return "?";
 }
@@ -249,8 +271,10 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
     throw UnsupportedError("the EGL display (" + m.info.platform +
                            ") cannot make a context current without a surface (EGL_KHR_surfaceless_context)");
   if (!eglBindAPI(EGL_OPENGL_API))
-    throw UnsupportedError("EGL on " + m.info.platform + " offers no desktop OpenGL (eglBindAPI(EGL_OPENGL_API) "
-                           "failed); " + kInstallHint);
+    throw UnsupportedError("EGL on " + m.info.platform +
+                           " offers no desktop OpenGL (eglBindAPI(EGL_OPENGL_API) "
+                           "failed); " +
+                           kInstallHint);
 
   EGLConfig config = EGL_NO_CONFIG_KHR;
   if (!has_word(dext, "EGL_KHR_no_config_context")) {
@@ -277,7 +301,8 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
     }
     if (any != EGL_NO_CONTEXT) eglDestroyContext(m.display, any);
     throw UnsupportedError("no OpenGL 4.5 or 3.3 core context on " + m.info.platform + " (" + egl_error_name(err) +
-                           "; the driver offers: " + offered + "). Needs a driver with OpenGL 3.3 core and "
+                           "; the driver offers: " + offered +
+                           "). Needs a driver with OpenGL 3.3 core and "
                            "EXT_texture_compression_s3tc (Mesa's llvmpipe or softpipe, or a GPU driver); check that "
                            "MESA_GL_VERSION_OVERRIDE is not lowering the version");
   }
@@ -285,7 +310,8 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
   query_current(m, options.debug);
   if (options.driver != MesaDriver::Auto && m.info.renderer.find(to_string(options.driver)) == std::string::npos)
     throw UnsupportedError("--driver " + std::string(to_string(options.driver)) + ": the surfaceless platform gave '" +
-                           m.info.renderer + "' (Mesa picks one driver per process, when it first starts; is "
+                           m.info.renderer +
+                           "' (Mesa picks one driver per process, when it first starts; is "
                            "another driver's context open, or is this Mesa built without it?). This machine offers " +
                            offered_drivers());
 }
@@ -336,8 +362,7 @@ void GlContext::make_current() {
   set_current_features(&impl_->info.features);
   if (impl_->adopted) return;
   if (!eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context))
-    throw UnsupportedError("eglMakeCurrent failed on " + impl_->info.platform + ": " +
-                           egl_error_name(eglGetError()));
+    throw UnsupportedError("eglMakeCurrent failed on " + impl_->info.platform + ": " + egl_error_name(eglGetError()));
 }
 
 void GlContext::require_extension(std::string_view name, std::string_view why) const {

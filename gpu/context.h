@@ -30,27 +30,27 @@ MesaDriver parse_mesa_driver(std::string_view name);
 std::string offered_drivers();
 
 struct ContextOptions {
-  int device = -1;     // >= 0: the EGL device platform, device number `device` (see list_egl_devices())
-  bool debug = true;   // a debug context with a synchronous KHR_debug callback (errors name the call)
+  int device = -1;    // >= 0: the EGL device platform, device number `device` (see list_egl_devices())
+  bool debug = true;  // a debug context with a synchronous KHR_debug callback (errors name the call)
   MesaDriver driver = MesaDriver::Auto;  // Llvmpipe or Softpipe: surfaceless only (device must be -1)
 };
 
 struct EglDeviceInfo {
   int index = 0;
-  std::string extensions;   // the device's EGL extensions
-  std::string drm_device;   // e.g. /dev/dri/card0 (empty if the device has none, like Mesa's software device)
-  bool software = false;    // EGL_MESA_device_software: llvmpipe
+  std::string extensions;  // the device's EGL extensions
+  std::string drm_device;  // e.g. /dev/dri/card0 (empty if the device has none, like Mesa's software device)
+  bool software = false;   // EGL_MESA_device_software: llvmpipe
 };
 
 // The EGL devices; throws UnsupportedError if EGL cannot enumerate devices.
 std::vector<EglDeviceInfo> list_egl_devices();
 
 struct GlInfo {
-  std::string platform;     // "surfaceless" or "device N"
+  std::string platform;  // "surfaceless" or "device N"
   std::string egl_version, egl_vendor;
   std::string vendor, renderer, version, glsl_version;
   std::vector<std::string> extensions;
-  GlFeatures features;      // what the GL path uses of this context
+  GlFeatures features;  // what the GL path uses of this context
   bool has_extension(std::string_view name) const;
   bool is_llvmpipe() const { return renderer.find("llvmpipe") != std::string::npos; }
   bool is_softpipe() const { return renderer.find("softpipe") != std::string::npos; }
@@ -63,7 +63,7 @@ struct AdoptCurrentContext {
 };
 
 class GlContext {
-public:
+ public:
   explicit GlContext(const ContextOptions& options = {});
   // Checks OpenGL 3.3 and fills info() like the EGL path; owns nothing, make_current() does nothing (the
   // creator keeps the context current on this thread and destroys it after this object).
@@ -77,7 +77,7 @@ public:
   // Throws UnsupportedError naming the extension and the renderer.
   void require_extension(std::string_view name, std::string_view why) const;
 
-private:
+ private:
   struct Impl;
   static void query_current(Impl& m, bool debug);
   std::unique_ptr<Impl> impl_;

@@ -42,13 +42,13 @@ GlContext& gl_context() {
     try {
       ctx = std::make_unique<GlContext>(opt);
     } catch (const std::exception& e) {
-      FAIL("the gl tests need a headless OpenGL context through EGL: " << e.what()
-           << "\n(Debian/Ubuntu: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri)");
+      FAIL("the gl tests need a headless OpenGL context through EGL: "
+           << e.what() << "\n(Debian/Ubuntu: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri)");
     }
     const std::string want(context_model().name);
     if (ctx->info().renderer.find(want) == std::string::npos)
       FAIL("the gl tests assert " << want << "'s arithmetic, but the context's renderer is '" << ctx->info().renderer
-           << "' (unset GALLIUM_DRIVER / MESA_LOADER_DRIVER_OVERRIDE)");
+                                  << "' (unset GALLIUM_DRIVER / MESA_LOADER_DRIVER_OVERRIDE)");
   }
   ctx->make_current();
   return *ctx;

@@ -15,14 +15,22 @@ void record_debug_message(const std::string& message) { t_debug_message = messag
 
 std::string gl_enum_name(unsigned e) {
   switch (e) {
-    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
-    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
-    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
-    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
-    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
-    case GL_STACK_OVERFLOW: return "GL_STACK_OVERFLOW";
-    case GL_STACK_UNDERFLOW: return "GL_STACK_UNDERFLOW";
-    case 0x0507: return "GL_CONTEXT_LOST";
+    case GL_INVALID_ENUM:
+      return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE:
+      return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION:
+      return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION:
+      return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY:
+      return "GL_OUT_OF_MEMORY";
+    case GL_STACK_OVERFLOW:
+      return "GL_STACK_OVERFLOW";
+    case GL_STACK_UNDERFLOW:
+      return "GL_STACK_UNDERFLOW";
+    case 0x0507:
+      return "GL_CONTEXT_LOST";
   }
   char buf[32];
   std::snprintf(buf, sizeof buf, "GL error 0x%04X", e);
@@ -40,7 +48,8 @@ void check_gl(const char* call, const char* file, int line) {
   }
   if (err == 0x0507 /* GL_CONTEXT_LOST */)
     throw UnsupportedError(std::string("the OpenGL context was lost (GPU reset, driver failure or device removed) "
-                                       "at ") + call + "; nothing more can be drawn with it: run the command again");
+                                       "at ") +
+                           call + "; nothing more can be drawn with it: run the command again");
   std::string what = std::string(call) + ": " + gl_enum_name(err);
   if (!t_debug_message.empty()) what += " (" + t_debug_message + ")";
   t_debug_message.clear();

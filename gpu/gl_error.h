@@ -9,7 +9,7 @@
 namespace pvtc::gpu {
 
 class GlError : public std::runtime_error {
-public:
+ public:
   using std::runtime_error::runtime_error;
 };
 
@@ -21,8 +21,8 @@ std::string gl_enum_name(unsigned e);
 
 }  // namespace pvtc::gpu
 
-#define PVTC_GL(call)                                     \
-  do {                                                    \
-    call;                                                 \
-    ::pvtc::gpu::check_gl(#call, __FILE__, __LINE__);     \
+#define PVTC_GL(call)                                 \
+  do {                                                \
+    call;                                             \
+    ::pvtc::gpu::check_gl(#call, __FILE__, __LINE__); \
   } while (0)

@@ -51,10 +51,13 @@ void bind_for_edit(GLuint tex, GLenum target) {
 int dimensions(GLenum target) {
   switch (target) {
     case GL_TEXTURE_1D:
-    case GL_TEXTURE_BUFFER: return 1;
+    case GL_TEXTURE_BUFFER:
+      return 1;
     case GL_TEXTURE_2D:
-    case GL_TEXTURE_1D_ARRAY: return 2;
-    default: return 3;
+    case GL_TEXTURE_1D_ARRAY:
+      return 2;
+    default:
+      return 3;
   }
 }
 
@@ -104,27 +107,37 @@ void texture_storage(GLuint tex, GLenum target, GLenum internal_format, uint32_t
   const int dims = dimensions(target);
   const GlFeatures& f = current_features();
   if (f.direct_state_access && f.immutable_storage) {
-    if (dims == 1) PVTC_GL(glTextureStorage1D(tex, 1, internal_format, x));
-    else if (dims == 2) PVTC_GL(glTextureStorage2D(tex, 1, internal_format, x, y));
-    else PVTC_GL(glTextureStorage3D(tex, 1, internal_format, x, y, z));
+    if (dims == 1)
+      PVTC_GL(glTextureStorage1D(tex, 1, internal_format, x));
+    else if (dims == 2)
+      PVTC_GL(glTextureStorage2D(tex, 1, internal_format, x, y));
+    else
+      PVTC_GL(glTextureStorage3D(tex, 1, internal_format, x, y, z));
     return;
   }
   bind_for_edit(tex, target);
   if (f.immutable_storage) {
-    if (dims == 1) PVTC_GL(glTexStorage1D(target, 1, internal_format, x));
-    else if (dims == 2) PVTC_GL(glTexStorage2D(target, 1, internal_format, x, y));
-    else PVTC_GL(glTexStorage3D(target, 1, internal_format, x, y, z));
+    if (dims == 1)
+      PVTC_GL(glTexStorage1D(target, 1, internal_format, x));
+    else if (dims == 2)
+      PVTC_GL(glTexStorage2D(target, 1, internal_format, x, y));
+    else
+      PVTC_GL(glTexStorage3D(target, 1, internal_format, x, y, z));
   } else if (is_s3tc(internal_format)) {
     // Compressed storage without data still needs its size; no unpack buffer may be bound.
     const GLsizei bytes = GLsizei(s3tc_bytes(internal_format, w, h, d));
-    if (dims == 2) PVTC_GL(glCompressedTexImage2D(target, 0, internal_format, x, y, 0, bytes, nullptr));
-    else PVTC_GL(glCompressedTexImage3D(target, 0, internal_format, x, y, z, 0, bytes, nullptr));
+    if (dims == 2)
+      PVTC_GL(glCompressedTexImage2D(target, 0, internal_format, x, y, 0, bytes, nullptr));
+    else
+      PVTC_GL(glCompressedTexImage3D(target, 0, internal_format, x, y, z, 0, bytes, nullptr));
   } else {
     // Any client format/type will do for no data; GL_RED/GL_UNSIGNED_BYTE is valid with every colour format.
-    if (dims == 1) PVTC_GL(glTexImage1D(target, 0, GLint(internal_format), x, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr));
+    if (dims == 1)
+      PVTC_GL(glTexImage1D(target, 0, GLint(internal_format), x, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr));
     else if (dims == 2)
       PVTC_GL(glTexImage2D(target, 0, GLint(internal_format), x, y, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr));
-    else PVTC_GL(glTexImage3D(target, 0, GLint(internal_format), x, y, z, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr));
+    else
+      PVTC_GL(glTexImage3D(target, 0, GLint(internal_format), x, y, z, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr));
   }
   // Mutable storage: say there is one level, or the texture is incomplete for sampling.
   PVTC_GL(glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, 0));
@@ -144,15 +157,21 @@ void texture_image(GLuint tex, GLenum target, uint32_t w, uint32_t h, uint32_t d
   const GLsizei x = GLsizei(w), y = GLsizei(h), z = GLsizei(d);
   const int dims = dimensions(target);
   if (dsa()) {
-    if (dims == 1) PVTC_GL(glTextureSubImage1D(tex, 0, 0, x, format, type, pixels));
-    else if (dims == 2) PVTC_GL(glTextureSubImage2D(tex, 0, 0, 0, x, y, format, type, pixels));
-    else PVTC_GL(glTextureSubImage3D(tex, 0, 0, 0, 0, x, y, z, format, type, pixels));
+    if (dims == 1)
+      PVTC_GL(glTextureSubImage1D(tex, 0, 0, x, format, type, pixels));
+    else if (dims == 2)
+      PVTC_GL(glTextureSubImage2D(tex, 0, 0, 0, x, y, format, type, pixels));
+    else
+      PVTC_GL(glTextureSubImage3D(tex, 0, 0, 0, 0, x, y, z, format, type, pixels));
     return;
   }
   bind_for_edit(tex, target);
-  if (dims == 1) PVTC_GL(glTexSubImage1D(target, 0, 0, x, format, type, pixels));
-  else if (dims == 2) PVTC_GL(glTexSubImage2D(target, 0, 0, 0, x, y, format, type, pixels));
-  else PVTC_GL(glTexSubImage3D(target, 0, 0, 0, 0, x, y, z, format, type, pixels));
+  if (dims == 1)
+    PVTC_GL(glTexSubImage1D(target, 0, 0, x, format, type, pixels));
+  else if (dims == 2)
+    PVTC_GL(glTexSubImage2D(target, 0, 0, 0, x, y, format, type, pixels));
+  else
+    PVTC_GL(glTexSubImage3D(target, 0, 0, 0, 0, x, y, z, format, type, pixels));
 }
 
 void compressed_texture_image(GLuint tex, GLenum target, uint32_t w, uint32_t h, uint32_t d, GLenum internal_format,
@@ -160,13 +179,17 @@ void compressed_texture_image(GLuint tex, GLenum target, uint32_t w, uint32_t h,
   const GLsizei x = GLsizei(w), y = GLsizei(h), z = GLsizei(d), n = GLsizei(bytes);
   const int dims = dimensions(target);
   if (dsa()) {
-    if (dims == 2) PVTC_GL(glCompressedTextureSubImage2D(tex, 0, 0, 0, x, y, internal_format, n, data));
-    else PVTC_GL(glCompressedTextureSubImage3D(tex, 0, 0, 0, 0, x, y, z, internal_format, n, data));
+    if (dims == 2)
+      PVTC_GL(glCompressedTextureSubImage2D(tex, 0, 0, 0, x, y, internal_format, n, data));
+    else
+      PVTC_GL(glCompressedTextureSubImage3D(tex, 0, 0, 0, 0, x, y, z, internal_format, n, data));
     return;
   }
   bind_for_edit(tex, target);
-  if (dims == 2) PVTC_GL(glCompressedTexSubImage2D(target, 0, 0, 0, x, y, internal_format, n, data));
-  else PVTC_GL(glCompressedTexSubImage3D(target, 0, 0, 0, 0, x, y, z, internal_format, n, data));
+  if (dims == 2)
+    PVTC_GL(glCompressedTexSubImage2D(target, 0, 0, 0, x, y, internal_format, n, data));
+  else
+    PVTC_GL(glCompressedTexSubImage3D(target, 0, 0, 0, 0, x, y, z, internal_format, n, data));
 }
 
 void read_texture_image(GLuint tex, GLenum target, GLenum format, GLenum type, size_t bytes, void* out) {

@@ -15,7 +15,7 @@ namespace pvtc::gpu {
 
 template <void (*Delete)(GLuint)>
 class GlHandle {
-public:
+ public:
   GlHandle() = default;
   explicit GlHandle(GLuint id) : id_(id) {}
   ~GlHandle() { reset(); }
@@ -35,7 +35,7 @@ public:
     id_ = 0;
   }
 
-private:
+ private:
   GLuint id_ = 0;
 };
 
@@ -86,7 +86,7 @@ Program build_program(const std::string& vertex_source, const std::string& fragm
 
 // An RGBA8 colour attachment of width × height in its own framebuffer, bound for drawing on creation.
 class RenderTarget {
-public:
+ public:
   RenderTarget(uint32_t width, uint32_t height);
   void bind() const;
   // Overwrites the whole target with RGBA8 texels (x fastest, row 0 at the bottom, as GL has it).
@@ -97,7 +97,7 @@ public:
   GLuint framebuffer() const { return fbo_.get(); }  // e.g. to blit a frame into a window
   GLuint color_texture() const { return color_.get(); }
 
-private:
+ private:
   uint32_t width_, height_;
   Texture color_;
   Framebuffer fbo_;

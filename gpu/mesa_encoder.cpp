@@ -40,8 +40,8 @@ std::vector<uint8_t> mesa_encode_blocks(GlContext& ctx, Format format, Extent3 e
   Texture tex = create_texture(GL_TEXTURE_2D_ARRAY);
   PVTC_GL(glBindTexture(GL_TEXTURE_2D_ARRAY, tex.get()));
   PVTC_GL(glPixelStorei(GL_UNPACK_ALIGNMENT, 1));
-  PVTC_GL(glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GLint(internal), GLsizei(padded.x), GLsizei(padded.y),
-                       GLsizei(padded.z), 0, GL_RGBA, GL_UNSIGNED_BYTE, image.data()));
+  PVTC_GL(glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GLint(internal), GLsizei(padded.x), GLsizei(padded.y), GLsizei(padded.z),
+                       0, GL_RGBA, GL_UNSIGNED_BYTE, image.data()));
   PVTC_GL(glBindTexture(GL_TEXTURE_2D_ARRAY, 0));
   const GLenum target = GL_TEXTURE_2D_ARRAY;
   const GLint compressed = texture_level_parameter(tex.get(), target, GL_TEXTURE_COMPRESSED);

@@ -38,8 +38,10 @@ TEST_CASE("Mesa's encoder reproduces a colour exactly representable in RGB565", 
     const uint32_t bytes = format_info(f).block_bytes;
     for (size_t b = 0; b < blocks.size() / bytes; ++b) {
       Rgba8 out[16];
-      if (f == Format::PVTC) decode_bc1_block(blocks.data() + b * bytes, DecodeProfile::Ideal, out);
-      else decode_bc2_block(blocks.data() + b * bytes, DecodeProfile::Ideal, out);
+      if (f == Format::PVTC)
+        decode_bc1_block(blocks.data() + b * bytes, DecodeProfile::Ideal, out);
+      else
+        decode_bc2_block(blocks.data() + b * bytes, DecodeProfile::Ideal, out);
       for (const auto& t : out) CHECK((t == Rgba8{255, 0, 255, 255}));
     }
   }

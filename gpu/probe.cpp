@@ -27,10 +27,11 @@ const std::vector<ProbeInfo>& probes() {
        probe_transfer},
       {"output", "fragment output to RGBA8 without blending: clamp(RNE(x * 255)) or softpipe's two steps",
        probe_output},
-      {"blend", "RGBA8 blending (ONE, ONE_MINUS_SRC_ALPHA) and (SRC_ALPHA, ONE_MINUS_SRC_ALPHA): fixed8 M(a, b) or "
-                "float32", probe_blend},
-      {"s3tc", "DXT1 (both modes) and DXT3 decode via texelFetch and glGetTexImage vs the decode profiles",
-       probe_s3tc},
+      {"blend",
+       "RGBA8 blending (ONE, ONE_MINUS_SRC_ALPHA) and (SRC_ALPHA, ONE_MINUS_SRC_ALPHA): fixed8 M(a, b) or "
+       "float32",
+       probe_blend},
+      {"s3tc", "DXT1 (both modes) and DXT3 decode via texelFetch and glGetTexImage vs the decode profiles", probe_s3tc},
       {"fp32", "fp32 a*b + c with precise, without, and fma(): fused or not (the renderers need unfused)", probe_fp32},
   };
   return list;
@@ -56,9 +57,12 @@ CaseRecorder::CaseRecorder(std::string name, std::string model, int channels) : 
 
 std::string_view to_string(CaseRole r) {
   switch (r) {
-    case CaseRole::Model: return "model";
-    case CaseRole::Bound: return "bound";
-    case CaseRole::Info: break;
+    case CaseRole::Model:
+      return "model";
+    case CaseRole::Bound:
+      return "bound";
+    case CaseRole::Info:
+      break;
   }
   return "info";
 }
@@ -136,8 +140,8 @@ void settle(ProbeResult& r, const std::vector<std::string>& candidates) {
     for (const auto& m : r.matched) names += (names.empty() ? "" : ", ") + m;
     r.notes.push_back(std::string(reference::to_string(r.stage)) + " model matched bit for bit: " + names);
   } else if (!r.closest.empty()) {
-    r.notes.push_back("no " + std::string(reference::to_string(r.stage)) + " model matches; closest: " + r.closest + " (" +
-                      std::to_string(r.closest_mismatches) + " mismatching samples)");
+    r.notes.push_back("no " + std::string(reference::to_string(r.stage)) + " model matches; closest: " + r.closest +
+                      " (" + std::to_string(r.closest_mismatches) + " mismatching samples)");
   }
 }
 
@@ -148,14 +152,21 @@ const reference::DriverModel& default_model(MesaDriver driver) {
 std::string stage_model(const reference::DriverModel& m, reference::Stage stage) {
   using reference::Stage;
   switch (stage) {
-    case Stage::Decode: return std::string(pvtc::to_string(m.decode));
+    case Stage::Decode:
+      return std::string(pvtc::to_string(m.decode));
     case Stage::Filter:
-    case Stage::Transfer: return std::string(reference::to_string(m.filter));
-    case Stage::Layer: return std::string(reference::to_string(m.layer));
-    case Stage::Blend: return std::string(reference::to_string(m.blend));
-    case Stage::Output: return std::string(reference::to_string(m.output));
-    case Stage::Fp32: return std::string(reference::to_string(m.fp32));
-    default: return "";
+    case Stage::Transfer:
+      return std::string(reference::to_string(m.filter));
+    case Stage::Layer:
+      return std::string(reference::to_string(m.layer));
+    case Stage::Blend:
+      return std::string(reference::to_string(m.blend));
+    case Stage::Output:
+      return std::string(reference::to_string(m.output));
+    case Stage::Fp32:
+      return std::string(reference::to_string(m.fp32));
+    default:
+      return "";
   }
 }
 

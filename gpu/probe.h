@@ -26,21 +26,21 @@ enum class CaseRole : uint8_t {
   Bound,  // decides whether the driver stays within the stage's bounds (dEQP-style, D3D11)
   Info,   // shown for contrast; decides nothing
 };
-std::string_view to_string(CaseRole r);  // "model", "bound", "info"
+std::string_view to_string(CaseRole r);                     // "model", "bound", "info"
 inline constexpr std::string_view kBoundsModel = "bounds";  // ProbeCase::model of a Bound case
 
 // One comparison: a driver path against one model on one set of inputs.
 struct ProbeCase {
-  std::string name;          // e.g. "rgba8 13x7 linear clamp_to_edge vs fixed8 model"
+  std::string name;  // e.g. "rgba8 13x7 linear clamp_to_edge vs fixed8 model"
   // The stage model this case holds the driver to (e.g. "fixed8", "float32", "rne", a decode profile's
   // name; kBoundsModel for a bound check); empty: informational, shown for contrast.
   std::string model;
   CaseRole role = CaseRole::Model;
   bool must_match() const { return role != CaseRole::Info; }  // the case decides something
   uint64_t samples = 0;
-  uint64_t mismatches = 0;   // samples with any channel different
-  int max_abs_diff = 0;      // over all channels, in LSB
-  std::string worst;         // the worst sample: input, driver, model
+  uint64_t mismatches = 0;  // samples with any channel different
+  int max_abs_diff = 0;     // over all channels, in LSB
+  std::string worst;        // the worst sample: input, driver, model
   bool exact() const { return mismatches == 0; }
 };
 
@@ -48,11 +48,11 @@ struct ProbeResult {
   std::string name;
   std::string summary;
   std::vector<ProbeCase> cases;
-  std::vector<std::string> notes;  // conclusions (e.g. which decode profile matches)
-  bool passed = false;             // a candidate model matched (decode: a profile, or the D3D11 bound)
+  std::vector<std::string> notes;                   // conclusions (e.g. which decode profile matches)
+  bool passed = false;                              // a candidate model matched (decode: a profile, or the D3D11 bound)
   reference::Stage stage = reference::Stage::None;  // what it measures (decode, filter, layer, ...)
-  std::vector<std::string> matched;  // the candidate models every decisive case of which is exact
-  std::string closest;             // the candidate with the fewest mismatching samples (= matched[0] if any)
+  std::vector<std::string> matched;                 // the candidate models every decisive case of which is exact
+  std::string closest;  // the candidate with the fewest mismatching samples (= matched[0] if any)
   uint64_t closest_mismatches = 0;
   const ProbeCase* find(std::string_view case_name) const;
   // Whether every decisive case of `model` is exact (false when the probe has none for it).
@@ -79,7 +79,7 @@ const ProbeInfo* find_probe(std::string_view name);
 
 // Accumulates one case: compare a driver texel with the model's over the first `channels` channels.
 class CaseRecorder {
-public:
+ public:
   // `model`: the stage model compared against (ProbeCase::model, role Model; kBoundsModel: role Bound);
   // empty: informational (role Info).
   CaseRecorder(std::string name, std::string model, int channels = 4);
@@ -87,7 +87,7 @@ public:
   void add(const reference::Texel& driver, const reference::Texel& model, const std::function<std::string()>& describe);
   ProbeCase finish() { return std::move(c_); }
 
-private:
+ private:
   ProbeCase c_;
   int channels_;
 };
@@ -106,12 +106,12 @@ struct StageMatch {
   uint64_t closest_mismatches = 0;
 };
 struct DriverIdentification {
-  std::vector<StageMatch> stages;           // in probe order, one per stage measured
+  std::vector<StageMatch> stages;  // in probe order, one per stage measured
   const reference::DriverModel* model = nullptr;
   const reference::DriverModel* closest = nullptr;
-  uint32_t differing_stages = 0;            // of `closest`
-  std::string differing;                    // their names, comma separated
-  std::string summary() const;              // one sentence
+  uint32_t differing_stages = 0;  // of `closest`
+  std::string differing;          // their names, comma separated
+  std::string summary() const;    // one sentence
 };
 DriverIdentification identify_driver(const std::vector<ProbeResult>& results);
 // The row the reference follows for a --driver when no probe says otherwise: softpipe's for softpipe,

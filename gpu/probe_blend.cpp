@@ -38,8 +38,10 @@ ProbeResult probe_output(GlContext&, const ProbeOptions& opt) {
     std::uniform_real_distribution<float> u(-0.1f, 1.1f);
     std::uniform_int_distribution<int> k(0, 254);
     for (uint32_t i = 0; i < opt.samples; ++i) {
-      if (i % 2) pass.inputs.push_back({u(rng), u(rng), u(rng), u(rng)});
-      else pass.inputs.push_back({(k(rng) + 0.5f) / 255.0f, (k(rng) + 0.5f) / 255.0f, k(rng) * (1.0f / 255.0f), u(rng)});
+      if (i % 2)
+        pass.inputs.push_back({u(rng), u(rng), u(rng), u(rng)});
+      else
+        pass.inputs.push_back({(k(rng) + 0.5f) / 255.0f, (k(rng) + 0.5f) / 255.0f, k(rng) * (1.0f / 255.0f), u(rng)});
     }
     const auto got = run_sample_pass(pass);
     CaseRecorder rec("output conversion vs clamp(RNE(x * 255))", "rne");
@@ -51,8 +53,10 @@ ProbeResult probe_output(GlContext&, const ProbeOptions& opt) {
         std::snprintf(buf, sizeof buf, "x = (%.9g, %.9g, %.9g, %.9g)", x[0], x[1], x[2], x[3]);
         return std::string(buf);
       };
-      rec.add(got[i], {reference::unorm8_from_float(x[0]), reference::unorm8_from_float(x[1]),
-                       reference::unorm8_from_float(x[2]), reference::unorm8_from_float(x[3])}, describe);
+      rec.add(got[i],
+              {reference::unorm8_from_float(x[0]), reference::unorm8_from_float(x[1]),
+               reference::unorm8_from_float(x[2]), reference::unorm8_from_float(x[3])},
+              describe);
       const auto half_up = [](float v) { return uint8_t(std::clamp(std::floor(v * 255.0f + 0.5f), 0.0f, 255.0f)); };
       trunc.add(got[i], {half_up(x[0]), half_up(x[1]), half_up(x[2]), half_up(x[3])}, describe);
     }

@@ -42,9 +42,12 @@ const char* wrap_name(Wrap w) { return w == Wrap::Repeat ? "repeat" : "clamp_to_
 
 std::string coord_text(const std::array<float, 4>& c, int n) {
   char buf[128];
-  if (n == 1) std::snprintf(buf, sizeof buf, "s = %.9g", c[0]);
-  else if (n == 2) std::snprintf(buf, sizeof buf, "(s, t) = (%.9g, %.9g)", c[0], c[1]);
-  else std::snprintf(buf, sizeof buf, "(s, t, r) = (%.9g, %.9g, %.9g)", c[0], c[1], c[2]);
+  if (n == 1)
+    std::snprintf(buf, sizeof buf, "s = %.9g", c[0]);
+  else if (n == 2)
+    std::snprintf(buf, sizeof buf, "(s, t) = (%.9g, %.9g)", c[0], c[1]);
+  else
+    std::snprintf(buf, sizeof buf, "(s, t, r) = (%.9g, %.9g, %.9g)", c[0], c[1], c[2]);
   return buf;
 }
 
@@ -114,8 +117,10 @@ void s3tc_bilinear_case(ProbeResult& result, bool dxt3, const ProbeOptions& opt,
     std::vector<uint8_t> texels(size_t(w) * h * 4);
     Rgba8 out[16];
     for (uint32_t b = 0; b < (w / 4) * (h / 4); ++b) {
-      if (dxt3) decode_bc2_block(blocks.data() + b * bytes, profile, out);
-      else decode_bc1_block(blocks.data() + b * bytes, profile, out);
+      if (dxt3)
+        decode_bc2_block(blocks.data() + b * bytes, profile, out);
+      else
+        decode_bc1_block(blocks.data() + b * bytes, profile, out);
       for (uint32_t i = 0; i < 16; ++i) {
         const uint32_t x = (b % (w / 4)) * 4 + i % 4, y = (b / (w / 4)) * 4 + i / 4;
         uint8_t* p = texels.data() + (size_t(y) * w + x) * 4;
@@ -155,7 +160,8 @@ void s3tc_bilinear_case(ProbeResult& result, bool dxt3, const ProbeOptions& opt,
 }  // namespace
 
 ProbeResult probe_bilinear(GlContext& ctx, const ProbeOptions& opt) {
-  ProbeResult r = new_result("bilinear", "RGBA8 GL_TEXTURE_2D via textureLod into an RGBA8 FBO", reference::Stage::Filter);
+  ProbeResult r =
+      new_result("bilinear", "RGBA8 GL_TEXTURE_2D via textureLod into an RGBA8 FBO", reference::Stage::Filter);
   std::mt19937_64 rng(opt.seed);
   bilinear_case(r, 13, 7, GL_LINEAR, Wrap::ClampToEdge, opt, rng, true);
   bilinear_case(r, 16, 8, GL_LINEAR, Wrap::Repeat, opt, rng, false);
@@ -179,7 +185,8 @@ ProbeResult probe_trilinear(GlContext&, const ProbeOptions& opt) {
     uint32_t w, h, d;
     Wrap wrap;
   };
-  for (const Shape shape : {Shape{20, 17, 13, Wrap::ClampToEdge}, Shape{16, 8, 4, Wrap::Repeat}, Shape{20, 17, 13, Wrap::Repeat}}) {
+  for (const Shape shape :
+       {Shape{20, 17, 13, Wrap::ClampToEdge}, Shape{16, 8, 4, Wrap::Repeat}, Shape{20, 17, 13, Wrap::Repeat}}) {
     const uint32_t w = shape.w, h = shape.h, d = shape.d;
     const Wrap wrap = shape.wrap;
     const std::vector<uint8_t> voxels = random_bytes(size_t(w) * h * d, rng);
@@ -206,7 +213,8 @@ ProbeResult probe_trilinear(GlContext&, const ProbeOptions& opt) {
     for (uint32_t i = 0; i < opt.samples; ++i) {
       const auto describe = [&] { return coord_text(pass.inputs[i], 3); };
       model.add(got[i], reference::sample_trilinear(view, s[i], t[i], q[i], wrap), describe);
-      if (float_model) model_f32.add(got[i], read_back(reference::sample_trilinear_f32(view, s[i], t[i], q[i])), describe);
+      if (float_model)
+        model_f32.add(got[i], read_back(reference::sample_trilinear_f32(view, s[i], t[i], q[i])), describe);
     }
     CaseRecorder bounds(base + " vs d3d11-minimum bounds", std::string(kBoundsModel));
     for (uint32_t i = 0; i < opt.samples; ++i)
@@ -221,7 +229,8 @@ ProbeResult probe_trilinear(GlContext&, const ProbeOptions& opt) {
 }
 
 ProbeResult probe_transfer(GlContext&, const ProbeOptions& opt) {
-  ProbeResult r = new_result("transfer", "256-entry RGBA8 GL_TEXTURE_1D, GL_LINEAR, CLAMP_TO_EDGE", reference::Stage::Transfer);
+  ProbeResult r =
+      new_result("transfer", "256-entry RGBA8 GL_TEXTURE_1D, GL_LINEAR, CLAMP_TO_EDGE", reference::Stage::Transfer);
   std::mt19937_64 rng(opt.seed + 2);
   reference::TransferTable table;
   for (auto& e : table)
@@ -248,7 +257,8 @@ ProbeResult probe_transfer(GlContext&, const ProbeOptions& opt) {
   for (size_t i = 0; i < s.size(); ++i) {
     const auto describe = [&] { return coord_text(pass.inputs[i], 1); };
     model.add(got[i], reference::transfer_lookup(table, s[i]), describe);
-    model_f32.add(got[i], read_back(reference::transfer_lookup_f32(table.data(), int32_t(table.size()), s[i])), describe);
+    model_f32.add(got[i], read_back(reference::transfer_lookup_f32(table.data(), int32_t(table.size()), s[i])),
+                  describe);
   }
   r.cases.push_back(model.finish());
   r.cases.push_back(model_f32.finish());

@@ -20,9 +20,9 @@ using reference::Texel;
 
 constexpr uint32_t kBlocksPerSide = 64;  // 4096 blocks per layer: every (g0, g1) pair once
 constexpr uint32_t kSide = kBlocksPerSide * 4;
-constexpr uint32_t kLayers = 3;          // all pairs, the same with c0 and c1 swapped, random blocks
-constexpr GLenum kDxt1 = 0x83F0;         // GL_COMPRESSED_RGB_S3TC_DXT1_EXT
-constexpr GLenum kDxt3 = 0x83F2;         // GL_COMPRESSED_RGBA_S3TC_DXT3_EXT
+constexpr uint32_t kLayers = 3;   // all pairs, the same with c0 and c1 swapped, random blocks
+constexpr GLenum kDxt1 = 0x83F0;  // GL_COMPRESSED_RGB_S3TC_DXT1_EXT
+constexpr GLenum kDxt3 = 0x83F2;  // GL_COMPRESSED_RGBA_S3TC_DXT3_EXT
 
 // Blocks of one format, layer after layer, row-major within a layer.
 std::vector<uint8_t> make_blocks(bool dxt3, uint64_t seed) {
@@ -70,8 +70,10 @@ Decoded decode_all(const std::vector<uint8_t>& blocks, bool dxt3, DecodeProfile 
   for (uint32_t layer = 0; layer < kLayers; ++layer)
     for (uint32_t n = 0; n < kBlocksPerSide * kBlocksPerSide; ++n) {
       const uint8_t* b = blocks.data() + (size_t(layer) * kBlocksPerSide * kBlocksPerSide + n) * bytes;
-      if (dxt3) decode_bc2_block(b, p, out);
-      else decode_bc1_block(b, p, out);
+      if (dxt3)
+        decode_bc2_block(b, p, out);
+      else
+        decode_bc1_block(b, p, out);
       const uint8_t* colour = dxt3 ? b + 8 : b;
       const uint16_t c0 = load_le16(colour), c1 = load_le16(colour + 2);
       const std::array<uint8_t, 6> e{uint8_t(expand5(r5_of(c0))), uint8_t(expand6(g6_of(c0))),

@@ -33,7 +33,8 @@ bool matched(const ProbeResult& r, const std::string& model) {
 void check_stage(const ProbeResult& r) {
   const std::string want = stage_model(test::context_model(), r.stage);
   const std::string other = stage_model(other_model(), r.stage);
-  INFO("probe " << r.name << " (stage " << pvtc::reference::to_string(r.stage) << "): want " << want << ", closest " << r.closest);
+  INFO("probe " << r.name << " (stage " << pvtc::reference::to_string(r.stage) << "): want " << want << ", closest "
+                << r.closest);
   for (const auto& c : r.cases)
     if (c.role == CaseRole::Model && c.model == want) {
       INFO(c.name << ": " << c.mismatches << " of " << c.samples << " differ; worst: " << c.worst);
@@ -72,7 +73,8 @@ TEST_CASE("the S3TC probe names the driver's decode profile", "[gl][probe][softp
   const ProbeResult r = run("s3tc");
   check_stage(r);
   // Both formats and both read paths decide the profile.
-  for (const char* c : {"dxt1 texelFetch vs ", "dxt1 glGetTexImage vs ", "dxt3 texelFetch vs ", "dxt3 glGetTexImage vs "})
+  for (const char* c :
+       {"dxt1 texelFetch vs ", "dxt1 glGetTexImage vs ", "dxt3 texelFetch vs ", "dxt3 glGetTexImage vs "})
     CHECK(r.find(c + std::string(pvtc::to_string(test::context_model().decode)))->exact());
 }
 

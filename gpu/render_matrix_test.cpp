@@ -6,20 +6,22 @@
 
 #include <catch2/catch.hpp>
 
-#include "tests/support/noisy_blob.h"
 #include "codec/block_decode.h"
 #include "codec/group_codec.h"
 #include "gpu/gl_test_context.h"
 #include "gpu/slice_renderer.h"
 #include "reference/renderer.h"
 #include "reference/transfer_function.h"
+#include "tests/support/noisy_blob.h"
 
 using namespace pvtc;
 using namespace pvtc::reference;
 
 namespace {
 
-std::vector<uint8_t> test_volume(Extent3 e, uint32_t seed) { return test::noisy_blob(e, seed, {0.45, 0.55, 0.5, 1.6, 50}); }
+std::vector<uint8_t> test_volume(Extent3 e, uint32_t seed) {
+  return test::noisy_blob(e, seed, {0.45, 0.55, 0.5, 1.6, 50});
+}
 
 struct View {
   std::array<double, 3> rotation;
@@ -41,14 +43,15 @@ size_t visible_pixels(const std::vector<uint8_t>& a) {
 
 }  // namespace
 
-TEST_CASE("reference frames equal GL frames byte for byte under the driver's model", "[gl][render][reference][softpipe]") {
+TEST_CASE("reference frames equal GL frames byte for byte under the driver's model",
+          "[gl][render][reference][softpipe]") {
   gpu::GlContext& ctx = gpu::test::gl_context();
   RenderOptions ro;
   ro.model = gpu::test::context_model();
   const View views[] = {
-      {{0, 0, 0}, 1.0, 32, 24, 0},           // axis-aligned, default slice count
-      {{20, 35, 10}, 1.2, 37, 29, 23},       // oblique
-      {{-61, 117, 205}, 1.6, 26, 34, 64},    // oblique, many slices, zoomed in
+      {{0, 0, 0}, 1.0, 32, 24, 0},         // axis-aligned, default slice count
+      {{20, 35, 10}, 1.2, 37, 29, 23},     // oblique
+      {{-61, 117, 205}, 1.6, 26, 34, 64},  // oblique, many slices, zoomed in
   };
   const Extent3 extents[] = {{13, 10, 7}, {9, 14, 5}};
   size_t renders = 0;
@@ -87,8 +90,8 @@ TEST_CASE("reference frames equal GL frames byte for byte under the driver's mod
             p.layers = layers;
             p.ccc = ccc;
             const Scene s = make_scene(e, {1, 1.25, 1.5}, transfer_preset(vi == 1 ? "fire" : "vorticity"), p);
-            const FrameVolume vol = f == Format::Raw ? frame_volume_raw(e, payload)
-                                                     : frame_volume_texels(f, e, texels, channel);
+            const FrameVolume vol =
+                f == Format::Raw ? frame_volume_raw(e, payload) : frame_volume_texels(f, e, texels, channel);
             gpu::SliceRenderer renderer(ctx, s);
             const auto gl = renderer.render(tex, channel);
             const auto ref = render_frame(s, vol, ro);

@@ -72,7 +72,8 @@ void draw_part(const SamplePass& pass, const Program& program, uint32_t first, u
   PVTC_GL(glBindVertexArray(0));
 
   const std::vector<uint8_t> rgba = target.read_rgba8();
-  for (uint32_t i = 0; i < count; ++i) std::copy(rgba.begin() + 4 * i, rgba.begin() + 4 * i + 4, out[first + i].begin());
+  for (uint32_t i = 0; i < count; ++i)
+    std::copy(rgba.begin() + 4 * i, rgba.begin() + 4 * i + 4, out[first + i].begin());
 }
 
 }  // namespace
@@ -89,13 +90,16 @@ std::vector<reference::Texel> run_sample_pass(const SamplePass& pass) {
                                pass.declarations +
                                "\nvoid main() {\n"
                                "  ivec2 xy = ivec2(gl_FragCoord.xy);\n"
-                               "  int pixel = xy.y * " + std::to_string(std::min(count, kRowLength)) + " + xy.x;\n"
+                               "  int pixel = xy.y * " +
+                               std::to_string(std::min(count, kRowLength)) +
+                               " + xy.x;\n"
                                "  vec4 in0 = texelFetch(u_inputs, pixel);\n" +
                                pass.body + "\n}\n";
   const Program program = build_program(prologue + kVertexShader, fragment);
   std::vector<reference::Texel> out(count);
   const uint32_t part = inputs_per_draw();
-  for (uint32_t first = 0; first < count; first += part) draw_part(pass, program, first, std::min(part, count - first), out);
+  for (uint32_t first = 0; first < count; first += part)
+    draw_part(pass, program, first, std::min(part, count - first), out);
   return out;
 }
 

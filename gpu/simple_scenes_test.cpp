@@ -18,7 +18,7 @@ using namespace pvtc::reference;
 
 namespace {
 
-constexpr uint32_t kSize = 64;      // viewport, square
+constexpr uint32_t kSize = 64;  // viewport, square
 constexpr Extent3 kVolume{16, 16, 16};
 
 // Value 0 is fully transparent black; value 255 is white with opacity 0.3 per voxel spacing.

@@ -261,8 +261,8 @@ std::vector<SliceReadout> SliceRenderer::readout(const GroupTexture& texture, ui
                                                  uint32_t py) {
   if (px >= scene_.width || py >= scene_.height)
     throw std::invalid_argument("SliceRenderer::readout: pixel (" + std::to_string(px) + ", " + std::to_string(py) +
-                                ") outside the " + std::to_string(scene_.width) + "x" +
-                                std::to_string(scene_.height) + " viewport");
+                                ") outside the " + std::to_string(scene_.width) + "x" + std::to_string(scene_.height) +
+                                " viewport");
   const uint32_t n = uint32_t(geometry_.slices.size());
   const GLuint prog = use_program(texture, channel, true);
   // The pixel's centre, as gl_FragCoord has it.
@@ -282,8 +282,10 @@ std::vector<SliceReadout> SliceRenderer::readout(const GroupTexture& texture, ui
     const std::vector<uint8_t> rgba = strip.read_rgba8();
     for (uint32_t i = 0; i < n; ++i) {
       const uint8_t* b = rgba.data() + 4 * i;
-      if (k == kReadoutValues) std::copy(b, b + 4, out[i].tf.begin());
-      else out[i].bits[k] = uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24;
+      if (k == kReadoutValues)
+        std::copy(b, b + 4, out[i].tf.begin());
+      else
+        out[i].bits[k] = uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24;
     }
   }
   PVTC_GL(glBindVertexArray(0));

@@ -21,13 +21,17 @@ namespace pvtc::gpu {
 // What the slice shader computed for one slice at one pixel (SliceRenderer::readout), each value as the
 // bits the shader holds; all bits set where the slice ran no fragment (or discarded it before the value).
 enum ReadoutValue : int {
-  kReadVx = 0, kReadVy, kReadVz,  // the volume coordinate (fp32 bits)
-  kReadInside,                    // 1 once the sample passed the inside test
-  kReadTx, kReadTy, kReadTz,      // the texture coordinate: raw v; PVTC / E-PVTC st.x, st.y and zs = v.z·Z·256
-  kReadLayer,                     // PVTC / E-PVTC: i0 | i1 << 11 | w << 22 (the layers and the 8-bit weight)
-  kReadFiltered,                  // PVTC / E-PVTC: to8 of layer i0's and i1's filtered channel, then alpha
-  kReadValue,                     // what the transfer function is looked up at (fp32 bits)
-  kReadInterpolated,              // PVTC / E-PVTC: the channel after the layer interpolation, before the CCC
+  kReadVx = 0,
+  kReadVy,
+  kReadVz,      // the volume coordinate (fp32 bits)
+  kReadInside,  // 1 once the sample passed the inside test
+  kReadTx,
+  kReadTy,
+  kReadTz,            // the texture coordinate: raw v; PVTC / E-PVTC st.x, st.y and zs = v.z·Z·256
+  kReadLayer,         // PVTC / E-PVTC: i0 | i1 << 11 | w << 22 (the layers and the 8-bit weight)
+  kReadFiltered,      // PVTC / E-PVTC: to8 of layer i0's and i1's filtered channel, then alpha
+  kReadValue,         // what the transfer function is looked up at (fp32 bits)
+  kReadInterpolated,  // PVTC / E-PVTC: the channel after the layer interpolation, before the CCC
   kReadoutValues
 };
 constexpr uint32_t kNoFragment = 0xFFFFFFFFu;
@@ -40,7 +44,7 @@ struct SliceReadout {
 };
 
 class SliceRenderer {
-public:
+ public:
   // Only FramebufferFormat::RGBA8 is offered for now (UnsupportedError otherwise).
   SliceRenderer(GlContext& ctx, const reference::Scene& scene);
   // Renders step `channel` (0..2 for PVTC/E-PVTC, 0 for raw) of the group in `texture`. Returns
@@ -64,7 +68,7 @@ public:
   const reference::Scene& scene() const { return scene_; }
   const reference::SliceGeometry& geometry() const { return geometry_; }
 
-private:
+ private:
   const Program& program_for(Format format, Layout layout, uint32_t channel, bool readout);
   // Binds the program, the textures and every uniform of a draw; returns the program.
   GLuint use_program(const GroupTexture& texture, uint32_t channel, bool readout);
@@ -74,8 +78,8 @@ private:
   reference::Scene scene_;
   reference::SliceGeometry geometry_;
   Texture transfer_;
-  Buffer slices_;           // the slices' base points, RGBA32F
-  Texture slice_texture_;   // slices_ as a buffer texture
+  Buffer slices_;          // the slices' base points, RGBA32F
+  Texture slice_texture_;  // slices_ as a buffer texture
   RenderTarget target_;
   VertexArray vao_;
   Program programs_[2][2][3][3];  // [readout][VTC texture][format][channel], built on first use

@@ -1,7 +1,7 @@
 // The GL slice renderer against the stage models of reference/, pixel for pixel on llvmpipe: each pixel is
 // recomputed here from slice_geometry, the filter models, the transfer lookup and the blend.
-#include "tests/support/noisy_blob.h"
 #include "gpu/slice_renderer.h"
+#include "tests/support/noisy_blob.h"
 
 #include <random>
 
@@ -19,7 +19,9 @@ using namespace pvtc::reference;
 
 namespace {
 
-std::vector<uint8_t> test_volume(Extent3 e, uint32_t seed) { return test::noisy_blob(e, seed, {0.5, 0.5, 0.5, 1.6, 40}); }
+std::vector<uint8_t> test_volume(Extent3 e, uint32_t seed) {
+  return test::noisy_blob(e, seed, {0.5, 0.5, 0.5, 1.6, 40});
+}
 
 Scene test_scene(Extent3 e) {
   SceneParams p;

@@ -61,8 +61,8 @@ GroupTexture::GroupTexture(GlContext& ctx, Format format, Extent3 extent, Layout
 void GroupTexture::upload(std::span<const uint8_t> payload) {
   if (payload.size() != bytes_)
     throw std::invalid_argument("GroupTexture::upload: " + std::to_string(payload.size()) + " bytes, a " +
-                                std::string(to_string(info_->format)) + " group of " + extent_.to_string() +
-                                " has " + std::to_string(bytes_));
+                                std::string(to_string(info_->format)) + " group of " + extent_.to_string() + " has " +
+                                std::to_string(bytes_));
   const GLuint pbo = pbo_[next_].get();
   next_ ^= 1;
   if (layout_ == Layout::VtcBricks) {

@@ -29,7 +29,7 @@ const GlFormatInfo& gl_format_info(Format f);
 bool vtc_supported(const GlContext& ctx);
 
 class GroupTexture {
-public:
+ public:
   // Allocates the texture at padded_extent(format, extent); needs S3TC for PVTC/E-PVTC. `layout` is the
   // texture's: Layout::VtcBricks (PVTC/E-PVTC only; UnsupportedError naming the extension where
   // NV_texture_compression_vtc is not exposed) or anything else for the format's portable layout (R8 3D
@@ -44,13 +44,13 @@ public:
   GLenum target() const { return target_; }
   Layout layout() const { return layout_; }
   Format format() const { return info_->format; }
-  Extent3 extent() const { return extent_; }   // true size
-  Extent3 padded() const { return padded_; }   // texture size
+  Extent3 extent() const { return extent_; }  // true size
+  Extent3 padded() const { return padded_; }  // texture size
   // The texture's content as the driver holds it: R8 voxels or compressed blocks (for tests and checks),
   // compressed blocks returned in the container's order whatever the texture's layout.
   std::vector<uint8_t> read_back() const;
 
-private:
+ private:
   const GlFormatInfo* info_;
   Layout layout_;
   GLenum target_;

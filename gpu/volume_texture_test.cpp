@@ -27,7 +27,8 @@ TEST_CASE("group payloads reach the texture byte for byte through the PBOs", "[g
   }
 }
 
-TEST_CASE("VTC 3D textures: refused with the extension named where it is not exposed, else exact", "[gl][texture][vtc]") {
+TEST_CASE("VTC 3D textures: refused with the extension named where it is not exposed, else exact",
+          "[gl][texture][vtc]") {
   gpu::GlContext& ctx = gpu::test::gl_context();
   const Extent3 e{10, 7, 6};  // odd x, y and a last brick layer of depth 2
   if (!gpu::vtc_supported(ctx)) {

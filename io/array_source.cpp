@@ -44,12 +44,12 @@ const ArrayVar& choose_variable(const std::filesystem::path& path, const ArraySo
   if (want.empty()) {
     if (candidates.size() == 1) return *candidates[0];
     if (candidates.empty())
-      throw FileError(path, "holds no numeric 3D or 4D variable" +
-                                (vars.empty() ? std::string() : " (it holds: " + [&] {
-                                  std::vector<const ArrayVar*> all;
-                                  for (const auto& v : vars) all.push_back(&v);
-                                  return candidates_text(all);
-                                }() + ")"));
+      throw FileError(path,
+                      "holds no numeric 3D or 4D variable" + (vars.empty() ? std::string() : " (it holds: " + [&] {
+                        std::vector<const ArrayVar*> all;
+                        for (const auto& v : vars) all.push_back(&v);
+                        return candidates_text(all);
+                      }() + ")"));
     throw UsageError(path.string() + ": holds " + std::to_string(candidates.size()) +
                      " variables that could be the volume; choose one with --var: " + candidates_text(candidates));
   }
@@ -139,8 +139,8 @@ Loaded read_array_file(const std::filesystem::path& path, const ArraySource& src
   const auto roles = dimension_roles(path, v, opt);
   for (const auto& d : v.dims)
     if (d.size == 0 || d.size > std::numeric_limits<uint32_t>::max())
-      throw FileError(path, describe(v) + ": dimension '" + d.name + "' of " + std::to_string(d.size) +
-                                " is not a usable size");
+      throw FileError(
+          path, describe(v) + ": dimension '" + d.name + "' of " + std::to_string(d.size) + " is not a usable size");
   const uint64_t steps = roles[0] >= 0 ? v.dims[roles[0]].size : 1;
   check_step_count(path, steps);
   const Extent3 extent{uint32_t(v.dims[roles[3]].size), uint32_t(v.dims[roles[2]].size),

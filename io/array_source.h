@@ -24,18 +24,18 @@ struct ArrayDim {
 };
 
 struct ArrayVar {
-  std::string name;             // NetCDF: the name; HDF5: the full path ("/fields/density")
-  std::vector<ArrayDim> dims;   // slowest first (C order)
-  std::string type;             // "float32", "int16", ... or what it is when not numeric
+  std::string name;            // NetCDF: the name; HDF5: the full path ("/fields/density")
+  std::vector<ArrayDim> dims;  // slowest first (C order)
+  std::string type;            // "float32", "int16", ... or what it is when not numeric
   bool numeric = false;
-  bool coordinate = false;      // a coordinate variable or dimension scale (never chosen as the volume)
+  bool coordinate = false;  // a coordinate variable or dimension scale (never chosen as the volume)
   uint64_t element_bytes = 0;
   std::optional<double> scale_factor, add_offset, valid_min, valid_max;
   std::vector<double> fill_values;  // _FillValue and every missing_value, in the stored (packed) units
 };
 
 class ArraySource {
-public:
+ public:
   virtual ~ArraySource() = default;
   virtual const std::vector<ArrayVar>& variables() const = 0;
   // Reads the hyperslab [start, start + count) of `var` (one entry per dimension) as doubles, C order.

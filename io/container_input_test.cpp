@@ -56,7 +56,8 @@ TEST_CASE("a PVTC container imports its real steps only, close to the originals"
   REQUIRE(b.step_count() == 4);
   int worst = 0;
   for (uint32_t t = 0; t < 4; ++t)
-    for (size_t i = 0; i < a.steps[t].size(); ++i) worst = std::max(worst, std::abs(int(a.steps[t][i]) - b.steps[t][i]));
+    for (size_t i = 0; i < a.steps[t].size(); ++i)
+      worst = std::max(worst, std::abs(int(a.steps[t][i]) - b.steps[t][i]));
   CHECK(worst <= 12);
 }
 

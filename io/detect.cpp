@@ -79,8 +79,10 @@ InputKind detect_input(const std::filesystem::path& path, const LoadOptions& opt
     throw FileError(path, "not an HDF5 file (no HDF5 signature at its start)");
   if (ends_with(name, ".raw"))
     throw UsageError(path.string() + ": a headerless raw file; give its layout (--raw-size, --raw-type, ...)");
-  throw FileError(path, "not a recognised format (NRRD, NIfTI-1, NetCDF, HDF5, OpenVDB, DICOM, PVTC container); for a headerless raw file "
-                        "give its layout (--raw-size, --raw-type, ...)");
+  throw FileError(path,
+                  "not a recognised format (NRRD, NIfTI-1, NetCDF, HDF5, OpenVDB, DICOM, PVTC container); for a "
+                  "headerless raw file "
+                  "give its layout (--raw-size, --raw-type, ...)");
 }
 
 }  // namespace pvtc::io

@@ -6,8 +6,8 @@
 // warnings and errors go into the FileError instead of stderr.
 #include <gdcmAttribute.h>
 #include <gdcmExplicitDataElement.h>
-#include <gdcmImplicitDataElement.h>
 #include <gdcmImageReader.h>
+#include <gdcmImplicitDataElement.h>
 #include <gdcmReader.h>
 #include <gdcmTrace.h>
 
@@ -53,11 +53,11 @@ struct Frames {
   double origin[3] = {0, 0, 0};
   double normal[3] = {0, 0, 1};
   double slope = 1, intercept = 0;
-  int temporal = -1;            // Temporal Position Identifier, -1 if absent
-  int temporal_positions = 0;   // Number of Temporal Positions, 0 if absent
+  int temporal = -1;           // Temporal Position Identifier, -1 if absent
+  int temporal_positions = 0;  // Number of Temporal Positions, 0 if absent
   int instance = 0;
   VoxelType type = VoxelType::F32;
-  std::vector<float> values;    // frames × y × x, rescaled
+  std::vector<float> values;  // frames × y × x, rescaled
 };
 
 template <uint16_t G, uint16_t E>
@@ -97,13 +97,28 @@ Frames read_frames(const std::filesystem::path& path) {
   if (f.x == 0 || f.y == 0 || f.frames == 0) throw FileError(path, "an image of no pixels");
   size_t bytes = 0;
   switch (pf.GetScalarType()) {
-    case gdcm::PixelFormat::UINT8: f.type = VoxelType::U8, bytes = 1; break;
-    case gdcm::PixelFormat::INT8: bytes = 1; break;
-    case gdcm::PixelFormat::UINT16: f.type = VoxelType::U16, bytes = 2; break;
-    case gdcm::PixelFormat::INT16: f.type = VoxelType::I16, bytes = 2; break;
-    case gdcm::PixelFormat::UINT32: case gdcm::PixelFormat::INT32: f.type = VoxelType::F64, bytes = 4; break;
-    case gdcm::PixelFormat::FLOAT32: bytes = 4; break;
-    case gdcm::PixelFormat::FLOAT64: f.type = VoxelType::F64, bytes = 8; break;
+    case gdcm::PixelFormat::UINT8:
+      f.type = VoxelType::U8, bytes = 1;
+      break;
+    case gdcm::PixelFormat::INT8:
+      bytes = 1;
+      break;
+    case gdcm::PixelFormat::UINT16:
+      f.type = VoxelType::U16, bytes = 2;
+      break;
+    case gdcm::PixelFormat::INT16:
+      f.type = VoxelType::I16, bytes = 2;
+      break;
+    case gdcm::PixelFormat::UINT32:
+    case gdcm::PixelFormat::INT32:
+      f.type = VoxelType::F64, bytes = 4;
+      break;
+    case gdcm::PixelFormat::FLOAT32:
+      bytes = 4;
+      break;
+    case gdcm::PixelFormat::FLOAT64:
+      f.type = VoxelType::F64, bytes = 8;
+      break;
     default:
       throw FileError(path, "pixel format with " + std::to_string(pf.GetBitsAllocated()) +
                                 " bits allocated is not supported (8, 16, 32 and 64 are)");
@@ -127,8 +142,10 @@ Frames read_frames(const std::filesystem::path& path) {
                                           ? file.GetDataSet().GetLength<gdcm::ImplicitDataElement>()
                                           : file.GetDataSet().GetLength<gdcm::ExplicitDataElement>());
     if (!ts.IsEncapsulated() && encoded > file_bytes)
-      throw FileError(path, "holds " + std::to_string(file_bytes) + " bytes, but its elements (pixel data included) "
-                            "take " + std::to_string(encoded) + " (a truncated file?)");
+      throw FileError(path, "holds " + std::to_string(file_bytes) +
+                                " bytes, but its elements (pixel data included) "
+                                "take " +
+                                std::to_string(encoded) + " (a truncated file?)");
   }
   std::vector<char> buffer(*need);
   if (!im.GetBuffer(buffer.data()))
@@ -137,14 +154,30 @@ Frames read_frames(const std::filesystem::path& path) {
                               ") cannot be decoded here (GDCM lacks the codec, or the data are damaged)" + gdcm_said());
   f.values.resize(size_t(*need / bytes));
   switch (pf.GetScalarType()) {
-    case gdcm::PixelFormat::UINT8: widen<uint8_t>(buffer.data(), f.values.size(), f.values.data()); break;
-    case gdcm::PixelFormat::INT8: widen<int8_t>(buffer.data(), f.values.size(), f.values.data()); break;
-    case gdcm::PixelFormat::UINT16: widen<uint16_t>(buffer.data(), f.values.size(), f.values.data()); break;
-    case gdcm::PixelFormat::INT16: widen<int16_t>(buffer.data(), f.values.size(), f.values.data()); break;
-    case gdcm::PixelFormat::UINT32: widen<uint32_t>(buffer.data(), f.values.size(), f.values.data()); break;
-    case gdcm::PixelFormat::INT32: widen<int32_t>(buffer.data(), f.values.size(), f.values.data()); break;
-    case gdcm::PixelFormat::FLOAT32: widen<float>(buffer.data(), f.values.size(), f.values.data()); break;
-    default: widen<double>(buffer.data(), f.values.size(), f.values.data()); break;
+    case gdcm::PixelFormat::UINT8:
+      widen<uint8_t>(buffer.data(), f.values.size(), f.values.data());
+      break;
+    case gdcm::PixelFormat::INT8:
+      widen<int8_t>(buffer.data(), f.values.size(), f.values.data());
+      break;
+    case gdcm::PixelFormat::UINT16:
+      widen<uint16_t>(buffer.data(), f.values.size(), f.values.data());
+      break;
+    case gdcm::PixelFormat::INT16:
+      widen<int16_t>(buffer.data(), f.values.size(), f.values.data());
+      break;
+    case gdcm::PixelFormat::UINT32:
+      widen<uint32_t>(buffer.data(), f.values.size(), f.values.data());
+      break;
+    case gdcm::PixelFormat::INT32:
+      widen<int32_t>(buffer.data(), f.values.size(), f.values.data());
+      break;
+    case gdcm::PixelFormat::FLOAT32:
+      widen<float>(buffer.data(), f.values.size(), f.values.data());
+      break;
+    default:
+      widen<double>(buffer.data(), f.values.size(), f.values.data());
+      break;
   }
   f.slope = std::isfinite(im.GetSlope()) && im.GetSlope() != 0 ? im.GetSlope() : 1;
   f.intercept = std::isfinite(im.GetIntercept()) ? im.GetIntercept() : 0;
@@ -177,7 +210,8 @@ double along_normal(const Frames& f) {
 
 Loaded from_multiframe(Frames f, const LoadOptions& opt) {
   uint32_t per_step = f.frames;
-  if (opt.frames_per_step > 0) per_step = opt.frames_per_step;
+  if (opt.frames_per_step > 0)
+    per_step = opt.frames_per_step;
   else if (f.temporal_positions > 1 && f.frames % uint32_t(f.temporal_positions) == 0)
     per_step = f.frames / uint32_t(f.temporal_positions);
   if (f.frames % per_step != 0)
@@ -207,9 +241,11 @@ Loaded read_dicom(const std::vector<std::filesystem::path>& files, const LoadOpt
     if (s.frames != 1)
       throw FileError(s.path, "a multi-frame file in a series; a series' files must each hold one slice");
     if (s.x != slices[0].x || s.y != slices[0].y)
-      throw FileError(s.path, "is " + std::to_string(s.x) + "x" + std::to_string(s.y) + " pixels, but the series' first "
-                              "file " + files[0].filename().string() + " is " + std::to_string(slices[0].x) + "x" +
-                              std::to_string(slices[0].y));
+      throw FileError(s.path, "is " + std::to_string(s.x) + "x" + std::to_string(s.y) +
+                                  " pixels, but the series' first "
+                                  "file " +
+                                  files[0].filename().string() + " is " + std::to_string(slices[0].x) + "x" +
+                                  std::to_string(slices[0].y));
     report(opt.progress, "reading slices", i + 1, files.size());
   }
   // Steps: by Temporal Position Identifier when every slice has one, else --frames-per-step slices each
@@ -218,8 +254,10 @@ Loaded read_dicom(const std::vector<std::filesystem::path>& files, const LoadOpt
   const bool temporal = std::all_of(slices.begin(), slices.end(), [](const Frames& s) { return s.temporal >= 0; });
   for (size_t i = 0; i < slices.size(); ++i) {
     int key = 0;
-    if (opt.frames_per_step > 0) key = int(i / opt.frames_per_step);
-    else if (temporal) key = slices[i].temporal;
+    if (opt.frames_per_step > 0)
+      key = int(i / opt.frames_per_step);
+    else if (temporal)
+      key = slices[i].temporal;
     by_time[key].push_back(&slices[i]);
   }
   const size_t per_step = by_time.begin()->second.size();
@@ -250,17 +288,17 @@ Loaded read_dicom(const std::vector<std::filesystem::path>& files, const LoadOpt
     for (const Frames* s : step) v.insert(v.end(), s->values.begin(), s->values.end());
     a.steps.push_back(std::move(v));
   }
-  const double dz = per_step > 1 ? (first_positions.back() - first_positions.front()) / double(per_step - 1)
-                                 : slices[0].spacing[2];
+  const double dz =
+      per_step > 1 ? (first_positions.back() - first_positions.front()) / double(per_step - 1) : slices[0].spacing[2];
   a.spacing = {slices[0].spacing[0], slices[0].spacing[1], std::isfinite(dz) && dz > 0 ? dz : 1.0};
   return out;
 }
 
 std::vector<std::string> list_dicom_series(const std::vector<std::filesystem::path>& files) {
   gdcm_messages();
-  std::vector<std::string> lines{"DICOM " + std::string(files.size() == 1 ? "file" : "series of " +
-                                 std::to_string(files.size()) + " files") +
-                                 " (file: columns x rows x frames, temporal position, image position):"};
+  std::vector<std::string> lines{
+      "DICOM " + std::string(files.size() == 1 ? "file" : "series of " + std::to_string(files.size()) + " files") +
+      " (file: columns x rows x frames, temporal position, image position):"};
   for (const auto& path : files) {
     gdcm::Reader reader;
     reader.SetFileName(path.c_str());

@@ -23,11 +23,16 @@ std::optional<FillPolicy> parse_fill(std::string_view text) {
 
 std::string to_string(const FillPolicy& p) {
   switch (p.mode) {
-    case FillMode::Error: return "error";
-    case FillMode::Min: return "min";
-    case FillMode::Max: return "max";
-    case FillMode::Zero: return "zero";
-    case FillMode::Value: break;
+    case FillMode::Error:
+      return "error";
+    case FillMode::Min:
+      return "min";
+    case FillMode::Max:
+      return "max";
+    case FillMode::Zero:
+      return "zero";
+    case FillMode::Value:
+      break;
   }
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", p.value);
@@ -61,11 +66,20 @@ FillResult apply_fill(FloatAnimation& a, const FillPolicy& policy, uint64_t file
                               "with --fill min|max|zero|VALUE");
   const bool none_valid = lo > hi;
   switch (policy.mode) {
-    case FillMode::Min: r.fill_value = none_valid ? 0 : lo; break;
-    case FillMode::Max: r.fill_value = none_valid ? 0 : hi; break;
-    case FillMode::Zero: r.fill_value = 0; break;
-    case FillMode::Value: r.fill_value = policy.value; break;
-    case FillMode::Error: break;
+    case FillMode::Min:
+      r.fill_value = none_valid ? 0 : lo;
+      break;
+    case FillMode::Max:
+      r.fill_value = none_valid ? 0 : hi;
+      break;
+    case FillMode::Zero:
+      r.fill_value = 0;
+      break;
+    case FillMode::Value:
+      r.fill_value = policy.value;
+      break;
+    case FillMode::Error:
+      break;
   }
   r.valid_min = none_valid ? r.fill_value : lo;
   r.valid_max = none_valid ? r.fill_value : hi;

@@ -44,12 +44,12 @@ TEST_CASE("fill voxels are left out of the range and take the policy's value") {
   // The valid range is 10..30 whatever the policy; code = round((v - 10) * 255 / 20).
   struct Case {
     FillPolicy policy;
-    float value;    // what load_float gives a fill voxel
-    uint8_t code;   // what load_animation gives it
+    float value;   // what load_float gives a fill voxel
+    uint8_t code;  // what load_animation gives it
   } cases[] = {{{FillMode::Min}, 10, 0},
                {{FillMode::Max}, 30, 255},
-               {{FillMode::Zero}, 0, 0},           // 0 is below the range: clamped to code 0
-               {{FillMode::Value, 15}, 15, 64},    // round(63.75)
+               {{FillMode::Zero}, 0, 0},         // 0 is below the range: clamped to code 0
+               {{FillMode::Value, 15}, 15, 64},  // round(63.75)
                {{FillMode::Value, 1e6}, 1e6f, 255}};
   for (const auto& c : cases) {
     LoadReport report;

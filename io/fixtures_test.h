@@ -78,13 +78,13 @@ inline std::vector<uint8_t> nifti2_uint8_file(const int64_t (&dim)[8], const std
   std::vector<uint8_t> h;
   put<int32_t>(h, 540);  // sizeof_hdr
   h.insert(h.end(), {'n', '+', '2', '\0', '\r', '\n', 0x1a, '\n'});
-  put<int16_t>(h, 2);  // datatype DT_UINT8, at byte 12
-  put<int16_t>(h, 8);  // bitpix
-  for (int64_t d : dim) put<int64_t>(h, d);  // at byte 16
-  h.resize(104, 0);                          // intent_p1..3
+  put<int16_t>(h, 2);                               // datatype DT_UINT8, at byte 12
+  put<int16_t>(h, 8);                               // bitpix
+  for (int64_t d : dim) put<int64_t>(h, d);         // at byte 16
+  h.resize(104, 0);                                 // intent_p1..3
   for (int i = 0; i < 8; ++i) put<double>(h, 1.0);  // pixdim
   put<int64_t>(h, 544);                             // vox_offset at byte 168
-  h.resize(540, 0);  // scl_slope = scl_inter = 0 (unscaled), the rest unused here
+  h.resize(540, 0);                                 // scl_slope = scl_inter = 0 (unscaled), the rest unused here
   h.insert(h.end(), {0, 0, 0, 0});
   h.insert(h.end(), data.begin(), data.end());
   return h;

@@ -8,8 +8,8 @@
 
 #include <algorithm>
 #include <cstring>
-#include <utility>
 #include <system_error>
+#include <utility>
 
 #include "io/array_source.h"
 #include "util/error.h"
@@ -108,12 +108,18 @@ std::string type_name(hid_t type, bool* numeric, uint64_t* bytes) {
     return std::string(H5Tget_sign(type) == H5T_SGN_NONE ? "uint" : "int") + std::to_string(size * 8);
   }
   switch (c) {
-    case H5T_STRING: return "string";
-    case H5T_COMPOUND: return "compound";
-    case H5T_ENUM: return "enum";
-    case H5T_ARRAY: return "array";
-    case H5T_REFERENCE: return "reference";
-    default: return "type class " + std::to_string(int(c));
+    case H5T_STRING:
+      return "string";
+    case H5T_COMPOUND:
+      return "compound";
+    case H5T_ENUM:
+      return "enum";
+    case H5T_ARRAY:
+      return "array";
+    case H5T_REFERENCE:
+      return "reference";
+    default:
+      return "type class " + std::to_string(int(c));
   }
 }
 
@@ -123,7 +129,7 @@ std::string last_component(const std::string& p) {
 }
 
 class Hdf5Source final : public ArraySource {
-public:
+ public:
   explicit Hdf5Source(const std::filesystem::path& path) : path_(path) {
     quiet();
     file_ = Hid(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
@@ -152,7 +158,7 @@ public:
       throw FileError(path_, "reading " + var.name + " failed" + hdf5_error());
   }
 
-private:
+ private:
   static herr_t visit(hid_t group, const char* name, const H5L_info_t* info, void* self_ptr) {
     auto* self = static_cast<Hdf5Source*>(self_ptr);
     if (info->type != H5L_TYPE_HARD || self->vars_.size() >= 100000) return 0;

@@ -1,8 +1,8 @@
 // HDF5 input, on files written at test time by libhdf5's own C API (datasets in groups, dimension
 // scales, chunked and compressed storage).
-#include <catch2/catch.hpp>
 #include <hdf5.h>
 #include <hdf5_hl.h>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "io/fixtures_test.h"
@@ -193,8 +193,8 @@ TEST_CASE("an HDF5 dataset claiming more than its file can hold is refused befor
   H5Pclose(dcpl);
   H5Sclose(space);
   H5Fclose(f);
-  CHECK_THAT(file_error_of([&] { load_float(p); }), Contains("huge.h5") && Contains("claims") &&
-                                                        Contains("more than the file"));
+  CHECK_THAT(file_error_of([&] { load_float(p); }),
+             Contains("huge.h5") && Contains("claims") && Contains("more than the file"));
 }
 
 TEST_CASE("a damaged HDF5 file is a FileError with HDF5's reason") {

@@ -13,9 +13,12 @@ std::vector<std::string> list_arrays(const ArraySource& src) {
   std::vector<std::string> out;
   for (const auto& v : src.variables()) {
     std::string line = describe(v);
-    if (v.coordinate) line += "  (coordinate)";
-    else if (!v.numeric) line += "  (not numeric)";
-    else if (v.dims.size() == 3 || v.dims.size() == 4) line += "  (a volume)";
+    if (v.coordinate)
+      line += "  (coordinate)";
+    else if (!v.numeric)
+      line += "  (not numeric)";
+    else if (v.dims.size() == 3 || v.dims.size() == 4)
+      line += "  (a volume)";
     if (v.scale_factor || v.add_offset) line += "  packed";
     if (!v.fill_values.empty() || v.valid_min || v.valid_max) line += "  fill values";
     out.push_back(line);
@@ -40,7 +43,8 @@ std::vector<std::string> list_input(const std::filesystem::path& path, const Loa
                                       : "HDF5 datasets (path(dimension=size, ...; * unlimited) type):");
       return lines;
     }
-    case InputKind::Vdb: return list_vdb(path);
+    case InputKind::Vdb:
+      return list_vdb(path);
     case InputKind::Sequence: {
       auto files = sequence_files(path);
       // A DICOM series lists its slices' headers; other files (raw ones need a layout to be detected) by name.
@@ -51,19 +55,23 @@ std::vector<std::string> list_input(const std::filesystem::path& path, const Loa
       } catch (const FileError&) {
       }
       if (dicom) return list_dicom_series(files);
-      std::vector<std::string> lines{"a numbered sequence of " + std::to_string(files.size()) + " files, one step each:"};
+      std::vector<std::string> lines{"a numbered sequence of " + std::to_string(files.size()) +
+                                     " files, one step each:"};
       for (const auto& f : files) lines.push_back(f.string());
       return lines;
     }
-    case InputKind::Dicom: return list_dicom_series({path});
+    case InputKind::Dicom:
+      return list_dicom_series({path});
     case InputKind::Raw:
     case InputKind::Nrrd:
     case InputKind::Nifti:
-    case InputKind::Container: break;
+    case InputKind::Container:
+      break;
   }
-  throw UsageError(path.string() + ": --list lists NetCDF variables, HDF5 datasets, OpenVDB grids and the files "
-                                   "of a sequence; this file holds a single volume or animation (import it, or "
-                                   "see 'pvtc info' for a container)");
+  throw UsageError(path.string() +
+                   ": --list lists NetCDF variables, HDF5 datasets, OpenVDB grids and the files "
+                   "of a sequence; this file holds a single volume or animation (import it, or "
+                   "see 'pvtc info' for a container)");
 }
 
 }  // namespace pvtc::io

@@ -1,7 +1,7 @@
 // pvtc import --list (io::list_input) on files written by each library.
-#include <catch2/catch.hpp>
 #include <hdf5.h>
 #include <netcdf.h>
+#include <catch2/catch.hpp>
 
 #include "io/fixtures_test.h"
 #include "io/load.h"

@@ -15,9 +15,12 @@ namespace {
 Loaded read_single(const std::filesystem::path& path, InputKind kind, const LoadOptions& opt,
                    const Progress& progress) {
   switch (kind) {
-    case InputKind::Raw: return read_raw(path, *opt.raw, progress);
-    case InputKind::Nrrd: return read_nrrd(path, progress);
-    case InputKind::Nifti: return read_nifti(path, progress);
+    case InputKind::Raw:
+      return read_raw(path, *opt.raw, progress);
+    case InputKind::Nrrd:
+      return read_nrrd(path, progress);
+    case InputKind::Nifti:
+      return read_nifti(path, progress);
     case InputKind::NetCdf: {
       LoadOptions o = opt;
       o.progress = progress;
@@ -39,9 +42,12 @@ Loaded read_single(const std::filesystem::path& path, InputKind kind, const Load
       return read_dicom({path}, o);
     }
     case InputKind::Container:
-    case InputKind::Sequence: break;
+    case InputKind::Sequence:
+      break;
   }
-  throw FileError(path, "a sequence's files must each be a raw, NRRD, NIfTI, NetCDF or HDF5 volume (or all OpenVDB files, or a DICOM series)");
+  throw FileError(path,
+                  "a sequence's files must each be a raw, NRRD, NIfTI, NetCDF or HDF5 volume (or all OpenVDB files, or "
+                  "a DICOM series)");
 }
 
 Loaded read_sequence(const std::filesystem::path& path, const LoadOptions& opt) {

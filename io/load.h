@@ -36,14 +36,14 @@ struct LoadOptions {
   FillPolicy fill;               // what NaN, ±Inf and the file's own fill values become (io/fill.h)
   // NetCDF / HDF5: the variable (a name, or an HDF5 path "/group/data"); empty: the only 3D/4D one.
   std::string variable;
-  std::string time_dim;  // NetCDF / HDF5: the dimension that is time (default: CF time, or unlimited)
-  std::string dims;      // NetCDF / HDF5: "t,z,y,x" names of the dimensions in that role, overriding the rest
-  std::string grid = "density";    // OpenVDB: the grid's name
-  std::optional<int> component;    // OpenVDB vector grids: 0, 1 or 2
+  std::string time_dim;          // NetCDF / HDF5: the dimension that is time (default: CF time, or unlimited)
+  std::string dims;              // NetCDF / HDF5: "t,z,y,x" names of the dimensions in that role, overriding the rest
+  std::string grid = "density";  // OpenVDB: the grid's name
+  std::optional<int> component;  // OpenVDB vector grids: 0, 1 or 2
   // OpenVDB: the most voxels the dense copy of a sparse animation may have (all steps together); a grid's
   // bounding box costs nothing in its file, so it is not held to the file's size as other claims are.
   uint64_t max_dense_voxels = uint64_t(1) << 30;
-  uint32_t frames_per_step = 0;    // DICOM: frames (or a series' slices) per time step (0: from the file)
+  uint32_t frames_per_step = 0;  // DICOM: frames (or a series' slices) per time step (0: from the file)
   Progress progress;
 };
 
@@ -56,14 +56,12 @@ struct LoadReport {
 // Format chosen by content (NRRD magic, NIfTI header) and extension; a directory or a printf-style
 // pattern ("step%03d.nrrd") is a numbered sequence. Throws FileError naming the file and the problem.
 // NaN, ±Inf and the file's fill values are replaced as opt.fill says (or an error).
-FloatAnimation load_float(const std::filesystem::path& path, const LoadOptions& opt = {},
-                          LoadReport* report = nullptr);
+FloatAnimation load_float(const std::filesystem::path& path, const LoadOptions& opt = {}, LoadReport* report = nullptr);
 
 // The same, normalised to 8 bits over the whole animation (SPEC §1), over the range of the valid voxels
 // only: fill voxels take the code of their replacement, clamped to 0..255. A container file is decoded
 // (ideal profile) instead of normalised again.
-Animation load_animation(const std::filesystem::path& path, const LoadOptions& opt = {},
-                         LoadReport* report = nullptr);
+Animation load_animation(const std::filesystem::path& path, const LoadOptions& opt = {}, LoadReport* report = nullptr);
 
 // What an input holds, from its metadata only (pvtc import --list): NetCDF variables and HDF5 datasets
 // with their dimensions and types, OpenVDB grids, the files of a sequence. UsageError for a single

@@ -22,29 +22,54 @@ constexpr double kDefaultFillFloat = double(NC_FILL_FLOAT), kDefaultFillDouble =
 
 std::string type_name(nc_type t) {
   switch (t) {
-    case NC_BYTE: return "int8";
-    case NC_UBYTE: return "uint8";
-    case NC_SHORT: return "int16";
-    case NC_USHORT: return "uint16";
-    case NC_INT: return "int32";
-    case NC_UINT: return "uint32";
-    case NC_INT64: return "int64";
-    case NC_UINT64: return "uint64";
-    case NC_FLOAT: return "float32";
-    case NC_DOUBLE: return "float64";
-    case NC_CHAR: return "char";
-    case NC_STRING: return "string";
-    default: return "user type " + std::to_string(t);
+    case NC_BYTE:
+      return "int8";
+    case NC_UBYTE:
+      return "uint8";
+    case NC_SHORT:
+      return "int16";
+    case NC_USHORT:
+      return "uint16";
+    case NC_INT:
+      return "int32";
+    case NC_UINT:
+      return "uint32";
+    case NC_INT64:
+      return "int64";
+    case NC_UINT64:
+      return "uint64";
+    case NC_FLOAT:
+      return "float32";
+    case NC_DOUBLE:
+      return "float64";
+    case NC_CHAR:
+      return "char";
+    case NC_STRING:
+      return "string";
+    default:
+      return "user type " + std::to_string(t);
   }
 }
 
 uint64_t type_bytes(nc_type t) {
   switch (t) {
-    case NC_BYTE: case NC_UBYTE: case NC_CHAR: return 1;
-    case NC_SHORT: case NC_USHORT: return 2;
-    case NC_INT: case NC_UINT: case NC_FLOAT: return 4;
-    case NC_INT64: case NC_UINT64: case NC_DOUBLE: return 8;
-    default: return 0;
+    case NC_BYTE:
+    case NC_UBYTE:
+    case NC_CHAR:
+      return 1;
+    case NC_SHORT:
+    case NC_USHORT:
+      return 2;
+    case NC_INT:
+    case NC_UINT:
+    case NC_FLOAT:
+      return 4;
+    case NC_INT64:
+    case NC_UINT64:
+    case NC_DOUBLE:
+      return 8;
+    default:
+      return 0;
   }
 }
 
@@ -70,7 +95,7 @@ std::string text_attribute(int ncid, int varid, const char* name) {
 }
 
 class NetcdfSource final : public ArraySource {
-public:
+ public:
   explicit NetcdfSource(const std::filesystem::path& path) : path_(path) {
     if (int rc = nc_open(path.c_str(), NC_NOWRITE, &ncid_); rc != NC_NOERR)
       throw FileError(path, std::string("not a readable NetCDF file (") + nc_strerror(rc) + ")");
@@ -99,7 +124,7 @@ public:
     check(nc_get_vara_double(group, varid, s.data(), c.data(), out), "reading " + var.name);
   }
 
-private:
+ private:
   void check(int rc, const std::string& what) const {
     if (rc != NC_NOERR) throw FileError(path_, what + " failed: " + nc_strerror(rc));
   }
@@ -134,7 +159,8 @@ private:
         if (nc_inq_varid(gid, dname, &cv) == NC_NOERR) {
           const std::string units = text_attribute(gid, cv, "units");
           dim.cf_time = dim.cf_time || text_attribute(gid, cv, "axis") == "T" ||
-                        text_attribute(gid, cv, "standard_name") == "time" || units.find(" since ") != std::string::npos;
+                        text_attribute(gid, cv, "standard_name") == "time" ||
+                        units.find(" since ") != std::string::npos;
         }
         v.dims.push_back(dim);
       }

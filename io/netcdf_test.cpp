@@ -1,6 +1,6 @@
 // NetCDF input, on files written at test time by libnetcdf's own C API (netCDF-3 classic and netCDF-4).
-#include <catch2/catch.hpp>
 #include <netcdf.h>
+#include <catch2/catch.hpp>
 
 #include "io/fixtures_test.h"
 #include "io/load.h"

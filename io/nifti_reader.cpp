@@ -29,12 +29,18 @@ using NiftiImage = std::unique_ptr<nifti_image, ImageFreer>;
 
 std::optional<VoxelType> voxel_type(int datatype) {
   switch (datatype) {
-    case DT_UINT8: return VoxelType::U8;
-    case DT_INT16: return VoxelType::I16;
-    case DT_UINT16: return VoxelType::U16;
-    case DT_FLOAT32: return VoxelType::F32;
-    case DT_FLOAT64: return VoxelType::F64;
-    default: return std::nullopt;
+    case DT_UINT8:
+      return VoxelType::U8;
+    case DT_INT16:
+      return VoxelType::I16;
+    case DT_UINT16:
+      return VoxelType::U16;
+    case DT_FLOAT32:
+      return VoxelType::F32;
+    case DT_FLOAT64:
+      return VoxelType::F64;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -77,8 +83,9 @@ void precheck_header(const std::filesystem::path& path) {
       throw FileError(path, "dim[0] = " + std::to_string(dim0) + " is not in 1..7 (a damaged NIfTI header)");
     return;
   }
-  throw FileError(path, "not a NIfTI file: sizeof_hdr is neither 348 (NIfTI-1, ANALYZE) nor 540 (NIfTI-2) in "
-                        "either byte order");
+  throw FileError(path,
+                  "not a NIfTI file: sizeof_hdr is neither 348 (NIfTI-1, ANALYZE) nor 540 (NIfTI-2) in "
+                  "either byte order");
 }
 
 }  // namespace
@@ -100,7 +107,8 @@ Loaded read_nifti(const std::filesystem::path& path, const Progress& progress) {
   auto type = voxel_type(im->datatype);
   if (!type)
     throw FileError(path, std::string("NIfTI datatype ") + nifti_datatype_string(im->datatype) + " (" +
-                              std::to_string(im->datatype) + ") is not supported (uint8, int16, uint16, float32, "
+                              std::to_string(im->datatype) +
+                              ") is not supported (uint8, int16, uint16, float32, "
                               "float64 are)");
   const int64_t ndim = im->dim[0];
   if (ndim < 1 || ndim > 7) throw FileError(path, "dim[0] = " + std::to_string(ndim) + " is not in 1..7");

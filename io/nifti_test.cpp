@@ -79,7 +79,8 @@ TEST_CASE("3D NIfTI-1 uint8, uint16, float32 and float64 keep their values") {
 
   f.datatype = 512;  // DT_UINT16
   f.bitpix = 16;
-  pvtc::test::write_bytes(dir / "u16.nii", nifti1_file(f, bytes_of(std::vector<uint16_t>{1, 2, 60000, 65535}, true), true));
+  pvtc::test::write_bytes(dir / "u16.nii",
+                          nifti1_file(f, bytes_of(std::vector<uint16_t>{1, 2, 60000, 65535}, true), true));
   CHECK(load_float(dir / "u16.nii").steps[0] == std::vector<float>{1, 2, 60000, 65535});
 
   f.datatype = 16;  // DT_FLOAT32
@@ -121,7 +122,7 @@ TEST_CASE("a NIfTI file with a negative data offset is still checked against the
   std::vector<uint8_t> file = nifti1_file(f, std::vector<uint8_t>(64));
   const float offset = -1e30f;
   std::memcpy(file.data() + 108, &offset, 4);  // vox_offset
-  std::memset(file.data() + 344, 0, 4);         // no magic: libnifti reads it as ANALYZE 7.5, offset and all
+  std::memset(file.data() + 344, 0, 4);        // no magic: libnifti reads it as ANALYZE 7.5, offset and all
   pvtc::test::write_bytes(dir / "negative.nii", file);
   CHECK_THAT(file_error_of([&] { load_float(dir / "negative.nii"); }),
              Contains("negative.nii") && Contains("at offset -") && Contains("the file holds 416"));

@@ -1,12 +1,12 @@
 // NRRD input through teem: 3D files (one step) and 4D files (time = the 4th, slowest axis), attached or
 // detached data, any encoding teem reads. The header is read and validated first (sizes, type, and for
 // attached raw data the file's length), then teem reads the data and its result is checked again.
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <algorithm>
 #include <limits>
 #include <memory>
 #include <string>
@@ -26,12 +26,18 @@ namespace {
 
 std::optional<VoxelType> voxel_type(int nrrd_type) {
   switch (nrrd_type) {
-    case nrrdTypeUChar: return VoxelType::U8;
-    case nrrdTypeShort: return VoxelType::I16;
-    case nrrdTypeUShort: return VoxelType::U16;
-    case nrrdTypeFloat: return VoxelType::F32;
-    case nrrdTypeDouble: return VoxelType::F64;
-    default: return std::nullopt;
+    case nrrdTypeUChar:
+      return VoxelType::U8;
+    case nrrdTypeShort:
+      return VoxelType::I16;
+    case nrrdTypeUShort:
+      return VoxelType::U16;
+    case nrrdTypeFloat:
+      return VoxelType::F32;
+    case nrrdTypeDouble:
+      return VoxelType::F64;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -41,12 +47,12 @@ std::pair<Extent3, uint32_t> check_header(const std::filesystem::path& path, con
     throw FileError(path, std::string("NRRD type '") + airEnumStr(nrrdType, n->type) +
                               "' is not supported (uint8, int16, uint16, float, double are)");
   if (n->dim != 3 && n->dim != 4)
-    throw FileError(path, "a 3D or 4D NRRD is needed (x, y, z[, time]); this one has " + std::to_string(n->dim) +
-                              " dimensions");
+    throw FileError(
+        path, "a 3D or 4D NRRD is needed (x, y, z[, time]); this one has " + std::to_string(n->dim) + " dimensions");
   for (unsigned ax = 0; ax < n->dim; ++ax) {
     if (n->axis[ax].size == 0 || n->axis[ax].size > std::numeric_limits<uint32_t>::max())
-      throw FileError(path, "axis " + std::to_string(ax) + " has the unusable size " +
-                                std::to_string(n->axis[ax].size));
+      throw FileError(path,
+                      "axis " + std::to_string(ax) + " has the unusable size " + std::to_string(n->axis[ax].size));
     int kind = n->axis[ax].kind;
     if (ax < 3 && kind != nrrdKindUnknown && !nrrdKindIsDomain(kind))
       throw FileError(path, "axis " + std::to_string(ax) + " is of kind '" + airEnumStr(nrrdKind, kind) +
@@ -97,8 +103,8 @@ std::optional<ValueRange> recorded_range(const std::filesystem::path& path, cons
   bool ok = !lo_s.empty() && *end_lo == '\0' && !hi_s.empty() && *end_hi == '\0' && std::isfinite(r.min) &&
             std::isfinite(r.max) && r.min <= r.max;
   if (!ok)
-    throw FileError(path, "the recorded range '" + lo_s + "'..'" + hi_s + "' (" + kKeyRangeMin + ", " +
-                              kKeyRangeMax + ") is not a valid pair of numbers");
+    throw FileError(path, "the recorded range '" + lo_s + "'..'" + hi_s + "' (" + kKeyRangeMin + ", " + kKeyRangeMax +
+                              ") is not a valid pair of numbers");
   r.source_type = recorded_source_type(path, n).value_or(VoxelType::U8);
   return r;
 }

@@ -105,7 +105,8 @@ TEST_CASE("a NRRD header that lies about the data size is a FileError naming the
 
 TEST_CASE("NRRD files the importer cannot use give a clear FileError") {
   pvtc::test::TempDir dir;
-  write_text_and_bytes(dir / "int.nrrd", "NRRD0004\ntype: int\ndimension: 3\nsizes: 1 1 1\nendian: little\nencoding: raw\n\n",
+  write_text_and_bytes(dir / "int.nrrd",
+                       "NRRD0004\ntype: int\ndimension: 3\nsizes: 1 1 1\nendian: little\nencoding: raw\n\n",
                        std::vector<uint8_t>(4));
   CHECK_THAT(file_error_of([&] { load_float(dir / "int.nrrd"); }), Contains("int.nrrd") && Contains("not supported"));
   write_text_and_bytes(dir / "2d.nrrd", "NRRD0004\ntype: uchar\ndimension: 2\nsizes: 2 2\nencoding: raw\n\n",
@@ -185,9 +186,10 @@ TEST_CASE("save_nrrd into a missing directory is a FileError and leaves nothing 
 TEST_CASE("a 4D NRRD of more steps than kMaxLoadSteps is rejected before teem reads its data") {
   pvtc::test::TempDir dir;
   const uint32_t over = kMaxLoadSteps + 1;
-  write_text_and_bytes(dir / "many.nrrd",
-                       "NRRD0004\ntype: uchar\ndimension: 4\nsizes: 1 1 1 " + std::to_string(over) + "\nencoding: raw\n\n",
-                       std::vector<uint8_t>(over));
+  write_text_and_bytes(
+      dir / "many.nrrd",
+      "NRRD0004\ntype: uchar\ndimension: 4\nsizes: 1 1 1 " + std::to_string(over) + "\nencoding: raw\n\n",
+      std::vector<uint8_t>(over));
   CHECK_THAT(file_error_of([&] { load_float(dir / "many.nrrd"); }),
              Contains("many.nrrd") && Contains(std::to_string(over) + " time steps"));
 }
@@ -214,29 +216,36 @@ TEST_CASE("a compressed NRRD's claim is held to what its data can decode to befo
   expect_voxels(dir / "ascii.nrrd");
 
   const std::vector<uint8_t> zeros(1000);
-  write_text_and_bytes(dir / "claim.nrrd",
-                       "NRRD0004\ntype: double\ndimension: 3\nsizes: 1024 1024 1024\nendian: little\nencoding: gzip\n\n", pvtc::test::gzip_bytes(zeros));
+  write_text_and_bytes(
+      dir / "claim.nrrd",
+      "NRRD0004\ntype: double\ndimension: 3\nsizes: 1024 1024 1024\nendian: little\nencoding: gzip\n\n",
+      pvtc::test::gzip_bytes(zeros));
   CHECK_THAT(file_error_of([&] { load_float(dir / "claim.nrrd"); }),
              Contains("claim.nrrd") && Contains("8589934592 bytes") && Contains("stored bytes of gzip"));
   // bzip2 has no useful ratio bound: its streams are counted. 1000 zeros are not 1001 bytes.
-  write_text_and_bytes(dir / "bzclaim.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1001 1 1\nencoding: bzip2\n\n",
-                       bzip2_of(zeros));
+  write_text_and_bytes(dir / "bzclaim.nrrd",
+                       "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1001 1 1\nencoding: bzip2\n\n", bzip2_of(zeros));
   CHECK_THAT(file_error_of([&] { load_float(dir / "bzclaim.nrrd"); }),
              Contains("bzclaim.nrrd") && Contains("1001 bytes") && Contains("at most 1000"));
-  write_text_and_bytes(dir / "hex.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 1 1\nencoding: hex\n\n0a0b0c", {});
+  write_text_and_bytes(dir / "hex.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 1 1\nencoding: hex\n\n0a0b0c",
+                       {});
   CHECK_THAT(file_error_of([&] { load_float(dir / "hex.nrrd"); }), Contains("hex.nrrd") && Contains("hex data"));
-  write_text_and_bytes(dir / "zrl.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 1 1\nencoding: zrl\n\n", {1, 2});
-  CHECK_THAT(file_error_of([&] { load_float(dir / "zrl.nrrd"); }), Contains("zrl.nrrd") && Contains("'zrl' is not supported"));
+  write_text_and_bytes(dir / "zrl.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 1 1\nencoding: zrl\n\n",
+                       {1, 2});
+  CHECK_THAT(file_error_of([&] { load_float(dir / "zrl.nrrd"); }),
+             Contains("zrl.nrrd") && Contains("'zrl' is not supported"));
   // Detached data are counted too: a 10-byte gzip data file cannot hold 100 MB.
   pvtc::test::write_bytes(dir / "d.raw.gz", pvtc::test::gzip_bytes(std::vector<uint8_t>(2)));
-  write_text_and_bytes(dir / "d.nhdr",
-                       "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1000 1000 100\nencoding: gzip\ndata file: d.raw.gz\n", {});
+  write_text_and_bytes(
+      dir / "d.nhdr",
+      "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1000 1000 100\nencoding: gzip\ndata file: d.raw.gz\n", {});
   CHECK_THAT(file_error_of([&] { load_float(dir / "d.nhdr"); }), Contains("d.nhdr") && Contains("100000000 bytes"));
 
   // Numbered data files ("data file: FORMAT MIN MAX STEP"), one step per file, counted file by file.
   for (int t = 0; t < 2; ++t)
-    pvtc::test::write_bytes(dir / ("s" + std::to_string(t + 1) + ".gz"),
-                            pvtc::test::gzip_bytes(std::vector<uint8_t>(voxels.begin() + t * 24, voxels.begin() + (t + 1) * 24)));
+    pvtc::test::write_bytes(
+        dir / ("s" + std::to_string(t + 1) + ".gz"),
+        pvtc::test::gzip_bytes(std::vector<uint8_t>(voxels.begin() + t * 24, voxels.begin() + (t + 1) * 24)));
   write_text_and_bytes(dir / "list.nhdr", head + "gzip\ndata file: s%d.gz 1 2 1\n", {});
   expect_voxels(dir / "list.nhdr");
   write_text_and_bytes(dir / "listclaim.nhdr",

@@ -24,7 +24,8 @@ std::string exact_number(double v) {
 // The header of an attached raw-encoded NRRD of `steps` volumes of `extent`, ending in the blank line
 // after which the data starts.
 std::string nrrd_header(const std::filesystem::path& path, int nrrd_type, const void* any_data, Extent3 extent,
-                        uint32_t steps, Spacing3 spacing, const std::vector<std::pair<std::string, std::string>>& keys) {
+                        uint32_t steps, Spacing3 spacing,
+                        const std::vector<std::pair<std::string, std::string>>& keys) {
   NrrdWrapped n(nrrdNew());
   size_t sizes[4] = {extent.x, extent.y, extent.z, steps};
   unsigned dim = steps > 1 ? 4 : 3;
@@ -63,8 +64,7 @@ void write_nrrd(const std::filesystem::path& path, int nrrd_type, Extent3 extent
                 const std::vector<std::pair<std::string, std::string>>& keys) {
   if (steps.empty()) throw std::invalid_argument("save_nrrd: an animation of 0 steps cannot be written");
   if (extent.voxels() == 0) throw std::invalid_argument("save_nrrd: the extent " + extent.to_string() + " is empty");
-  std::string header =
-      nrrd_header(path, nrrd_type, steps[0].data(), extent, uint32_t(steps.size()), spacing, keys);
+  std::string header = nrrd_header(path, nrrd_type, steps[0].data(), extent, uint32_t(steps.size()), spacing, keys);
   AtomicFile out(path);
   out.write(header.data(), header.size());
   for (const auto& s : steps) out.write(s.data(), s.size() * sizeof(T));

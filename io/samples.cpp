@@ -1,12 +1,12 @@
 #include "io/samples.h"
 
-#include <hdf5.h>
-#include <netcdf.h>
-#include <openvdb/openvdb.h>
 #include <gdcmAttribute.h>
 #include <gdcmImageWriter.h>
 #include <gdcmTrace.h>
 #include <gdcmUIDGenerator.h>
+#include <hdf5.h>
+#include <netcdf.h>
+#include <openvdb/openvdb.h>
 
 #include <cmath>
 #include <stdexcept>

@@ -111,9 +111,8 @@ std::vector<std::filesystem::path> sequence_files(const std::filesystem::path& p
       if (!name.empty() && name[0] != '.' && is_file(entry.path())) files.push_back(entry.path());
     }
     if (ec) throw FileError(path, "cannot list the directory: " + ec.message());
-    std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) {
-      return natural_less(a.filename().string(), b.filename().string());
-    });
+    std::sort(files.begin(), files.end(),
+              [](const auto& a, const auto& b) { return natural_less(a.filename().string(), b.filename().string()); });
     if (files.empty()) throw FileError(path, "the directory holds no files to read as a sequence");
     return files;
   }
@@ -123,8 +122,8 @@ std::vector<std::filesystem::path> sequence_files(const std::filesystem::path& p
   unsigned first = is_file(dir / pattern->format(0)) ? 0 : 1;
   for (unsigned i = first; is_file(dir / pattern->format(i)); ++i) files.push_back(dir / pattern->format(i));
   if (files.empty())
-    throw FileError(path, "no file matches the pattern (looked for " + (dir / pattern->format(0)).string() +
-                              " and " + (dir / pattern->format(1)).string() + ")");
+    throw FileError(path, "no file matches the pattern (looked for " + (dir / pattern->format(0)).string() + " and " +
+                              (dir / pattern->format(1)).string() + ")");
   return files;
 }
 

@@ -12,7 +12,7 @@
 namespace pvtc::io {
 
 class StderrCapture {
-public:
+ public:
   StderrCapture();
   ~StderrCapture();  // restores stderr
   StderrCapture(const StderrCapture&) = delete;
@@ -21,7 +21,7 @@ public:
   // What was printed so far, lines joined by "; ", without trailing blanks (stderr stays captured).
   std::string text();
 
-private:
+ private:
   std::unique_lock<std::mutex> lock_;
   std::FILE* sink_ = nullptr;
   int saved_fd_ = -1;

@@ -110,7 +110,8 @@ Loaded read_vdb(const std::vector<std::filesystem::path>& files, const LoadOptio
     if (!grids.back().active.empty()) all.expand(grids.back().active);
     const openvdb::Vec3d vs = g.voxelSize();
     const Spacing3 sp{vs[0], vs[1], vs[2]};
-    if (grids.size() == 1) a.spacing = sp;
+    if (grids.size() == 1)
+      a.spacing = sp;
     else if (!(sp == a.spacing))
       throw FileError(path, "the voxel size of grid '" + opt.grid + "' differs from the sequence's first file");
     report(opt.progress, "reading grids", grids.size(), files.size());
@@ -122,11 +123,11 @@ Loaded read_vdb(const std::vector<std::filesystem::path>& files, const LoadOptio
   // A sparse file's bounding box says nothing about its size in bytes: the dense copy is held to a limit.
   const auto dense = checked_product(a.extent.x, a.extent.y, a.extent.z, files.size());
   if (!dense || *dense > opt.max_dense_voxels)
-    throw FileError(files.front(), "grid '" + opt.grid + "' made dense over the active voxels' bounding box " +
-                                       "[" + std::to_string(all.min().x()) + "," + std::to_string(all.min().y()) +
-                                       "," + std::to_string(all.min().z()) + "]..[" + std::to_string(all.max().x()) +
-                                       "," + std::to_string(all.max().y()) + "," + std::to_string(all.max().z()) +
-                                       "] is " + a.extent.to_string() + " x " + std::to_string(files.size()) +
+    throw FileError(files.front(), "grid '" + opt.grid + "' made dense over the active voxels' bounding box " + "[" +
+                                       std::to_string(all.min().x()) + "," + std::to_string(all.min().y()) + "," +
+                                       std::to_string(all.min().z()) + "]..[" + std::to_string(all.max().x()) + "," +
+                                       std::to_string(all.max().y()) + "," + std::to_string(all.max().z()) + "] is " +
+                                       a.extent.to_string() + " x " + std::to_string(files.size()) +
                                        " step(s), more than the " + std::to_string(opt.max_dense_voxels) +
                                        " voxels that are read");
   a.source_type = grids.front().grid->valueType() == "double" || grids.front().grid->valueType() == "vec3d"
@@ -156,8 +157,7 @@ std::vector<std::string> list_vdb(const std::filesystem::path& path) {
       if (count) line += "  " + std::to_string(count->value()) + " active";
       auto lo = g->getMetadata<openvdb::Vec3IMetadata>(openvdb::GridBase::META_FILE_BBOX_MIN);
       auto hi = g->getMetadata<openvdb::Vec3IMetadata>(openvdb::GridBase::META_FILE_BBOX_MAX);
-      if (lo && hi)
-        line += "  " + lo->value().str() + " .. " + hi->value().str();
+      if (lo && hi) line += "  " + lo->value().str() + " .. " + hi->value().str();
       lines.push_back(line);
     }
     file.close();

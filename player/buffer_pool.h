@@ -15,7 +15,7 @@
 namespace pvtc::player {
 
 class BufferPool {
-public:
+ public:
   explicit BufferPool(ByteGauge& gauge) : gauge_(gauge) {}
   ~BufferPool() { free_all(); }
   BufferPool(const BufferPool&) = delete;
@@ -34,7 +34,7 @@ public:
   void discard(std::vector<uint8_t>&& buffer);
   void free_all();
 
-private:
+ private:
   ByteGauge& gauge_;
   std::mutex m_;
   std::vector<std::vector<uint8_t>> pooled_;

@@ -4,8 +4,7 @@
 
 using namespace pvtc::player;
 
-TEST_CASE("the buffer pool hands back what it was given and counts every buffer's capacity until freed",
-          "[player]") {
+TEST_CASE("the buffer pool hands back what it was given and counts every buffer's capacity until freed", "[player]") {
   ByteGauge gauge;
   {
     BufferPool pool(gauge);

@@ -8,13 +8,13 @@
 namespace pvtc::player {
 
 class ByteGauge {
-public:
+ public:
   void add(uint64_t n);
   void sub(uint64_t n) { now_.fetch_sub(n, std::memory_order_relaxed); }
   uint64_t now() const { return now_.load(std::memory_order_relaxed); }
   uint64_t peak() const { return peak_.load(std::memory_order_relaxed); }
 
-private:
+ private:
   std::atomic<uint64_t> now_{0}, peak_{0};
 };
 

@@ -12,7 +12,9 @@ PlayControls::PlayControls(uint32_t presets, double deg_per_frame) : presets_(pr
 
 void PlayControls::key(ControlKey k) {
   switch (k) {
-    case ControlKey::Space: playing_ = !playing_; break;
+    case ControlKey::Space:
+      playing_ = !playing_;
+      break;
     case ControlKey::Left:
       playing_ = false;
       if (position_ > 0) --position_;  // the first frame has nothing before it
@@ -21,11 +23,18 @@ void PlayControls::key(ControlKey k) {
       playing_ = false;
       ++position_;
       break;
-    case ControlKey::T: preset_ = (preset_ + 1) % presets_; break;
-    case ControlKey::R: drag_x_deg_ = drag_y_deg_ = 0; break;
+    case ControlKey::T:
+      preset_ = (preset_ + 1) % presets_;
+      break;
+    case ControlKey::R:
+      drag_x_deg_ = drag_y_deg_ = 0;
+      break;
     case ControlKey::Escape:
-    case ControlKey::Q: quit_ = true; break;
-    case ControlKey::Other: return;
+    case ControlKey::Q:
+      quit_ = true;
+      break;
+    case ControlKey::Other:
+      return;
   }
   changed_ = true;
 }

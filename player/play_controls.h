@@ -18,13 +18,13 @@ namespace pvtc::player {
 enum class ControlKey : uint8_t { Space, Left, Right, T, R, Escape, Q, Other };
 
 class PlayControls {
-public:
+ public:
   // `presets`: how many transfer functions T cycles through (index 0 first).
   explicit PlayControls(uint32_t presets, double deg_per_frame = 2.0);
 
   void key(ControlKey k);
   void button(bool left_down, double x, double y);  // the left button went down (true) or up (false) at x, y
-  void cursor(double x, double y);                   // the pointer moved (drags while the left button is down)
+  void cursor(double x, double y);                  // the pointer moved (drags while the left button is down)
 
   // Asked before each frame: true if a frame should be rendered now, at position(). The first call shows
   // position 0; later ones advance it by one while playing; paused, true only when something changed.
@@ -37,7 +37,7 @@ public:
   bool quit() const { return quit_; }
   static constexpr double kDegPerPixel = 0.5;
 
-private:
+ private:
   uint32_t presets_;
   double deg_per_frame_;
   uint64_t position_ = 0;

@@ -50,8 +50,7 @@ TEST_CASE("the arrows pause and step one frame back or forward, never before fra
   CHECK_FALSE(c.next_frame());
 }
 
-TEST_CASE("a left-button drag turns the view, R resets it, moves without the button do nothing",
-          "[player][controls]") {
+TEST_CASE("a left-button drag turns the view, R resets it, moves without the button do nothing", "[player][controls]") {
   PlayControls c(3);
   REQUIRE(c.next_frame());
   c.key(ControlKey::Space);

@@ -17,7 +17,7 @@ struct FramePlan {
 };
 
 class PlaySchedule {
-public:
+ public:
   PlaySchedule(Format format, uint32_t steps);
   FramePlan frame(uint64_t f) const;
   // The group of load n (loads numbered in the order frames need them).
@@ -26,7 +26,7 @@ public:
   uint64_t loads_for(uint64_t frames) const;
   uint32_t groups() const { return groups_; }
 
-private:
+ private:
   Format format_;
   uint32_t steps_, groups_;
 };

@@ -21,8 +21,8 @@ StageSummary PlayStats::summary() const {
   }
   s.load_ms = (read_ms + decompress_ms) / n / std::max<uint32_t>(1, loaders);
   std::sort(walls.begin(), walls.end());
-  const double median = walls.size() % 2 ? walls[walls.size() / 2]
-                                         : (walls[walls.size() / 2 - 1] + walls[walls.size() / 2]) / 2;
+  const double median =
+      walls.size() % 2 ? walls[walls.size() / 2] : (walls[walls.size() / 2 - 1] + walls[walls.size() / 2]) / 2;
   s.mean_fps = total_ms > 0 ? 1000.0 * n / total_ms : 0;
   s.median_fps = median > 0 ? 1000.0 / median : 0;
   s.worst_fps = walls.back() > 0 ? 1000.0 / walls.back() : 0;
@@ -70,18 +70,27 @@ std::string PlayStats::to_json() const {
   } else {
     // The data path alone: a frame without an upload takes microseconds, so a median or worst "fps" says
     // nothing; steps and uploads per second do.
-    j["data_path"] = {{"steps_per_s", s.mean_fps}, {"uploads_per_s", total_ms > 0 ? 1000.0 * double(uploads) / total_ms : 0.0}};
+    j["data_path"] = {{"steps_per_s", s.mean_fps},
+                      {"uploads_per_s", total_ms > 0 ? 1000.0 * double(uploads) / total_ms : 0.0}};
   }
-  j["per_upload_ms"] = {{"read", read_ms / u}, {"decompress", decompress_ms / u}, {"upload", s.upload_ms * double(per_frame.size()) / u}};
+  j["per_upload_ms"] = {
+      {"read", read_ms / u}, {"decompress", decompress_ms / u}, {"upload", s.upload_ms * double(per_frame.size()) / u}};
   j["per_frame_ms"] = {{"load", s.load_ms}, {"wait", s.wait_ms}, {"upload", s.upload_ms}, {"frame", s.frame_ms}};
   if (rendered) j["per_frame_ms"]["render"] = s.render_ms;
   j["slowest_stage"] = s.slowest;
   j["pipeline_efficiency"] = s.efficiency;
   auto& frames_j = j["per_frame"] = nlohmann::ordered_json::array();
   for (const auto& f : per_frame)
-    frames_j.push_back({{"frame", f.frame}, {"step", f.step}, {"group", f.group}, {"channel", f.channel},
-                        {"uploaded", f.uploaded}, {"read_ms", f.read_ms}, {"decompress_ms", f.decompress_ms},
-                        {"wait_ms", f.wait_ms}, {"upload_ms", f.upload_ms}, {"render_ms", f.render_ms},
+    frames_j.push_back({{"frame", f.frame},
+                        {"step", f.step},
+                        {"group", f.group},
+                        {"channel", f.channel},
+                        {"uploaded", f.uploaded},
+                        {"read_ms", f.read_ms},
+                        {"decompress_ms", f.decompress_ms},
+                        {"wait_ms", f.wait_ms},
+                        {"upload_ms", f.upload_ms},
+                        {"render_ms", f.render_ms},
                         {"wall_ms", f.wall_ms}});
   return j.dump(2) + "\n";
 }

@@ -38,31 +38,31 @@ enum class OnError : uint8_t { Stop = 0, Skip = 1 };
 
 // One frame of an interactive play (the window), chosen by PlayOptions::next_frame.
 struct FrameRequest {
-  uint64_t position = 0;                       // the schedule's frame: step position mod T
-  std::array<double, 3> rotation_deg{};        // the view
+  uint64_t position = 0;                            // the schedule's frame: step position mod T
+  std::array<double, 3> rotation_deg{};             // the view
   const reference::TransferFunction* tf = nullptr;  // non-null: render with this one from now on
 };
 
 struct PlayOptions {
-  uint64_t frames = 0;            // 0: T, the whole animation once
-  bool loop = false;              // play until *stop becomes true (frames ignored)
+  uint64_t frames = 0;  // 0: T, the whole animation once
+  bool loop = false;    // play until *stop becomes true (frames ignored)
   const std::atomic<bool>* stop = nullptr;
   uint32_t width = 256, height = 256;
-  uint32_t slices = 0;            // 0: the volume's diagonal
+  uint32_t slices = 0;             // 0: the volume's diagonal
   reference::TransferFunction tf;  // empty points: the "vorticity" preset
   Pipeline pipeline = Pipeline::Threaded;
   CacheMode cache = CacheMode::Warm;
-  IoMode io = IoMode::Cached;     // Direct: groups read with O_DIRECT, every read cold (container.h)
-  uint32_t loaders = 2;           // threaded: loader threads
-  uint32_t ring_slots = 4;        // threaded: decoded groups staged at most
-  bool render = true;             // false: the data path alone (load + upload)
+  IoMode io = IoMode::Cached;  // Direct: groups read with O_DIRECT, every read cold (container.h)
+  uint32_t loaders = 2;        // threaded: loader threads
+  uint32_t ring_slots = 4;     // threaded: decoded groups staged at most
+  bool render = true;          // false: the data path alone (load + upload)
   double deg_per_frame = 2.0;
-  bool keep_per_frame = true;     // record every frame's timings (a long --loop may turn it off)
+  bool keep_per_frame = true;  // record every frame's timings (a long --loop may turn it off)
   // Called on the GL thread right after a group is uploaded (before rendering from it), and after each
   // frame is rendered (before the next starts); tests read the texture and the image back there.
   std::function<void(uint32_t group, const gpu::GroupTexture&)> on_upload;
   std::function<void(const FrameTiming&, const gpu::SliceRenderer*)> on_frame;
-  Progress progress;              // "playing", frames done of frames
+  Progress progress;  // "playing", frames done of frames
   // Skip: each group load that failed is reported here (file, group, its steps, the problem) and the
   // frames needing it are not rendered; the play fails anyway once every group of a pass has failed.
   OnError on_error = OnError::Stop;

@@ -74,7 +74,8 @@ TEST_CASE("skip mode: a damaged group is reported each time it is needed and its
     const PlayStats st = play(context(), path, o);
     REQUIRE(skipped.size() == 2);  // once per pass
     for (const auto& m : skipped) {
-      CHECK_THAT(m, Catch::StartsWith(path.string() + ": skipping a damaged group: group 1 (steps 3-5): checksum mismatch"));
+      CHECK_THAT(
+          m, Catch::StartsWith(path.string() + ": skipping a damaged group: group 1 (steps 3-5): checksum mismatch"));
     }
     CHECK(st.skipped_groups == 2);
     CHECK(st.skipped_frames == 6);
@@ -94,7 +95,8 @@ TEST_CASE("a bad LZO stream under a valid checksum is named as such, stop and sk
     const GroupEntry e = r.entry(2);
     std::vector<uint8_t> b = test::read_bytes(path);
     // An LZO1X stream ends with the marker 0x11 0 0: without it the safe decoder overruns its input.
-    std::fill(b.begin() + long(e.offset + e.stored_size - 3), b.begin() + long(e.offset + e.stored_size), uint8_t(0xff));
+    std::fill(b.begin() + long(e.offset + e.stored_size - 3), b.begin() + long(e.offset + e.stored_size),
+              uint8_t(0xff));
     uint8_t* entry = b.data() + cl::kHeaderBytes + 2 * cl::kEntryBytes;
     store_le64(entry + cl::kEntryChecksumAt, cl::checksum({b.data() + e.offset, e.stored_size}));
     const uint64_t n = uint64_t(r.group_count()) * cl::kEntryBytes;
@@ -168,8 +170,7 @@ TEST_CASE("skip mode on a file with nothing left to play ends with an error, eve
   }
 }
 
-TEST_CASE("interactive play: any order of positions shows the right step, jumps restart the loaders",
-          "[player][gl]") {
+TEST_CASE("interactive play: any order of positions shows the right step, jumps restart the loaders", "[player][gl]") {
   test::TempDir dir;
   const auto path = dir / "seek.pvtc";
   write_container(path, Format::PVTC, Stage1::Lzo1x1, kExtent, 11);  // groups 0-3, the last one partial

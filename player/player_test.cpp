@@ -124,7 +124,9 @@ TEST_CASE("staging memory is bounded by the ring, not by the number of steps", "
     o.loaders = 3;
     o.ring_slots = 2;
     // A slow GL thread: the loaders run as far ahead as the ring lets them, for T as for 4T steps.
-    o.on_upload = [](uint32_t, const gpu::GroupTexture&) { std::this_thread::sleep_for(std::chrono::milliseconds(10)); };
+    o.on_upload = [](uint32_t, const gpu::GroupTexture&) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    };
     runs.push_back(play(context(), path, o));
   }
   for (const PlayStats& st : runs) {

@@ -10,8 +10,8 @@
 
 namespace pvtc::test {
 
-inline void write_random_container(const std::filesystem::path& path, Format f, Stage1 s1, Extent3 e,
-                                   uint32_t steps, uint32_t seed) {
+inline void write_random_container(const std::filesystem::path& path, Format f, Stage1 s1, Extent3 e, uint32_t steps,
+                                   uint32_t seed) {
   ContainerHeader h;
   h.format = f;
   h.layout = f == Format::Raw ? Layout::Linear : Layout::BlockArray;

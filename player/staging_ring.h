@@ -26,7 +26,7 @@ struct StagedGroup {
 };
 
 class StagingRing {
-public:
+ public:
   // The first load handed over is `first` (a player restarting its loaders at a later position).
   explicit StagingRing(uint32_t slots, uint64_t first = 0);
   uint32_t slots() const { return uint32_t(slots_.size()); }
@@ -45,7 +45,7 @@ public:
   // The most slots that were occupied (acquired and not yet released) at once.
   uint32_t high_water() const;
 
-private:
+ private:
   struct Slot {
     bool ready = false;
     StagedGroup group;
@@ -53,7 +53,7 @@ private:
   mutable std::mutex m_;
   std::condition_variable cv_;
   std::vector<Slot> slots_;
-  uint64_t released_ = 0;  // loads 0 .. released_-1 are done with
+  uint64_t released_ = 0;      // loads 0 .. released_-1 are done with
   uint64_t acquired_max_ = 0;  // one past the highest load acquired
   uint32_t high_water_ = 0;
   bool closed_ = false;

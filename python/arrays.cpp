@@ -53,7 +53,8 @@ void gather(const py::array& a, const VolumeShape& s, Put put) {
   for (uint32_t t = 0; t < s.t; ++t)
     for (uint32_t z = 0; z < e.z; ++z)
       for (uint32_t y = 0; y < e.y; ++y) {
-        const char* row = base + py::ssize_t(t) * s.stride[0] + py::ssize_t(z) * s.stride[1] + py::ssize_t(y) * s.stride[2];
+        const char* row =
+            base + py::ssize_t(t) * s.stride[0] + py::ssize_t(z) * s.stride[1] + py::ssize_t(y) * s.stride[2];
         const uint64_t at = e.index(0, y, z);
         for (uint32_t x = 0; x < e.x; ++x) {
           T v;
@@ -122,18 +123,21 @@ Animation animation_from_array(const py::array& in, const Spacing3& spacing) {
 compare::Image image_from_array(const py::array& in) {
   py::array a = native_order(in);
   if (a.ndim() != 2 && a.ndim() != 3)
-    throw UsageError("an image array is (H, W) or (H, W, C); this one has " + std::to_string(a.ndim()) +
-                     " dimensions");
+    throw UsageError("an image array is (H, W) or (H, W, C); this one has " + std::to_string(a.ndim()) + " dimensions");
   const py::ssize_t h = a.shape(0), w = a.shape(1), c = a.ndim() == 3 ? a.shape(2) : 1;
   if (c < 1 || c > 4) throw UsageError("an image array has 1 to 4 channels, not " + std::to_string(c));
   if (h > std::numeric_limits<int>::max() || w > std::numeric_limits<int>::max())
     throw UsageError("an image array of " + std::to_string(w) + " x " + std::to_string(h) + " pixels is too large");
   const char kind = a.dtype().kind();
   compare::SampleType type;
-  if (kind == 'u' && a.itemsize() == 1) type = compare::SampleType::u8;
-  else if (kind == 'u' && a.itemsize() == 2) type = compare::SampleType::u16;
-  else if (kind == 'f' && a.itemsize() == 2) type = compare::SampleType::f16;
-  else if (kind == 'f' && (a.itemsize() == 4 || a.itemsize() == 8)) type = compare::SampleType::f32;
+  if (kind == 'u' && a.itemsize() == 1)
+    type = compare::SampleType::u8;
+  else if (kind == 'u' && a.itemsize() == 2)
+    type = compare::SampleType::u16;
+  else if (kind == 'f' && a.itemsize() == 2)
+    type = compare::SampleType::f16;
+  else if (kind == 'f' && (a.itemsize() == 4 || a.itemsize() == 8))
+    type = compare::SampleType::f32;
   else
     throw UsageError("image arrays are uint8, uint16, float16, float32 or float64, not " + dtype_name(a));
   // Half floats have no C++ type here: numpy widens them (exactly) to float32, the one copy.
@@ -151,10 +155,14 @@ compare::Image image_from_array(const py::array& in) {
           img.at(int(x), int(y), int(k)) = float(v);
         }
   };
-  if (type == compare::SampleType::u8) copy(uint8_t{});
-  else if (type == compare::SampleType::u16) copy(uint16_t{});
-  else if (a.itemsize() == 4) copy(float{});
-  else copy(double{});
+  if (type == compare::SampleType::u8)
+    copy(uint8_t{});
+  else if (type == compare::SampleType::u16)
+    copy(uint16_t{});
+  else if (a.itemsize() == 4)
+    copy(float{});
+  else
+    copy(double{});
   return img;
 }
 

@@ -19,7 +19,6 @@
 namespace pvtc::python {
 namespace {
 
-
 // An image argument: a path read as `pvtc compare` reads it, or an array; `name` is how the report names it.
 compare::Image image_of(const py::object& o, std::string& name) {
   if (is_path(o)) {

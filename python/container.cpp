@@ -108,14 +108,14 @@ void register_container(py::module_& m) {
           "format", [](const Container& c) { return std::string(to_string(c.get()->header().format)); },
           "raw, pvtc or epvtc")
       .def_property_readonly("path", [](const Container& c) { return c.name; })
-      .def("decode", &decode, py::arg("step"), py::arg("profile") = "auto", py::arg("ccc") = true,
-           decode_doc.c_str())
+      .def("decode", &decode, py::arg("step"), py::arg("profile") = "auto", py::arg("ccc") = true, decode_doc.c_str())
       .def("group_bytes", &group_payload, py::arg("group"),
            "The payload of a group after stage 1 (checksum verified, LZO undone) as a 1-D uint8 array")
       .def("verify", &verify,
            "Every checksum and LZO stream of the file: a dict as `pvtc verify --json` prints it (result OK, "
            "DAMAGED or NOT A CONTAINER, with every problem)")
-      .def("close", [](Container& c) { c.reader.reset(); }, "Ends the use of the file (calls in flight finish)")
+      .def(
+          "close", [](Container& c) { c.reader.reset(); }, "Ends the use of the file (calls in flight finish)")
       .def("__enter__", [](py::object self) { return self; })
       .def("__exit__", [](Container& c, py::args) { c.reader.reset(); })
       .def("__repr__", [](const Container& c) {

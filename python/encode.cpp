@@ -36,10 +36,9 @@ EncodeOptions encode_options(const std::string& format, const std::string& quali
   return o;
 }
 
-
-Container encode(const py::object& data, const py::object& path, const std::string& format,
-                 const std::string& quality, const std::string& lzo, const std::string& profile,
-                 const std::string& ccc, bool even_precision, const std::array<double, 3>& spacing) {
+Container encode(const py::object& data, const py::object& path, const std::string& format, const std::string& quality,
+                 const std::string& lzo, const std::string& profile, const std::string& ccc, bool even_precision,
+                 const std::array<double, 3>& spacing) {
   const EncodeOptions opt = encode_options(format, quality, profile, ccc, even_precision);
   const auto stage1 = parse_stage1(lzo);
   if (!stage1) throw UsageError("lzo must be none, fast or best, not '" + lzo + "'");

@@ -26,7 +26,8 @@ PYBIND11_MODULE(pvtc, m) {
   static py::exception<pvtc::FileError> file_error(m, "FileError", PyExc_OSError);
   static py::exception<pvtc::UsageError> usage_error(m, "UsageError", PyExc_ValueError);
   static py::exception<pvtc::UnsupportedError> unsupported_error(m, "UnsupportedError", PyExc_RuntimeError);
-  file_error.attr("__doc__") = "An input that cannot be read, is malformed or corrupt, or an output that cannot be written";
+  file_error.attr("__doc__") =
+      "An input that cannot be read, is malformed or corrupt, or an output that cannot be written";
   usage_error.attr("__doc__") = "A bad argument value or an inconsistent combination of arguments";
   unsupported_error.attr("__doc__") = "A needed feature is missing (no EGL display, OpenGL 4.5, an extension)";
   py::register_exception_translator([](std::exception_ptr p) {

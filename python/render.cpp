@@ -31,7 +31,7 @@ struct RenderArgs {
   std::string renderer;
   reference::SceneParams scene;
   std::string tf;
-  gpu::ContextOptions gl;  // device and driver
+  gpu::ContextOptions gl;                         // device and driver
   const reference::DriverModel* model = nullptr;  // the reference's arithmetic
   std::string texture, slice_range, ideal;
   double march_step = 0.25;
@@ -85,8 +85,8 @@ std::vector<uint8_t> render_rgba8(const ContainerReader& reader, const RenderArg
 }
 
 py::array_t<uint8_t> render(const py::object& container, uint32_t step, const std::string& renderer,
-                            const std::array<double, 3>& rotate, const std::array<uint32_t, 2>& size,
-                            uint32_t slices, const std::string& tf, double scale, const std::string& layers,
+                            const std::array<double, 3>& rotate, const std::array<uint32_t, 2>& size, uint32_t slices,
+                            const std::string& tf, double scale, const std::string& layers,
                             const std::optional<std::string>& ccc, int device, const std::string& driver,
                             const std::string& texture, const std::string& slice_range, const py::object& original,
                             const std::string& ideal, double march_step, const std::string& reference_model) {
@@ -164,12 +164,13 @@ void register_render(py::module_& m) {
   m.def("render", &render, py::arg("container"), py::arg("step") = 0, py::arg("renderer") = "gl",
         py::arg("rotate") = std::array<double, 3>{0, 0, 0}, py::arg("size") = std::array<uint32_t, 2>{512, 512},
         py::arg("slices") = 0, py::arg("tf") = "vorticity", py::arg("scale") = 1.0, py::arg("layers") = "fixed8",
-        py::arg("ccc") = py::none(), py::arg("device") = -1, py::arg("driver") = "auto",
-        py::arg("texture") = "array", py::arg("slice_range") = "analytic", py::arg("original") = py::none(),
-        py::arg("ideal") = "slices", py::arg("march_step") = 0.25, py::arg("reference_model") = "",
+        py::arg("ccc") = py::none(), py::arg("device") = -1, py::arg("driver") = "auto", py::arg("texture") = "array",
+        py::arg("slice_range") = "analytic", py::arg("original") = py::none(), py::arg("ideal") = "slices",
+        py::arg("march_step") = 0.25, py::arg("reference_model") = "",
         "Renders one step of a container (a pvtc.Container or a path) as `pvtc render` does and returns the "
         "(H, W, 4) uint8 RGBA image, row 0 at the top (as the PNG). renderer: gl (OpenGL slice renderer), "
-        "reference (CPU, bit-exact with gl under the driver's model: llvmpipe, softpipe) or ideal (double precision from original=, the "
+        "reference (CPU, bit-exact with gl under the driver's model: llvmpipe, softpipe) or ideal (double precision "
+        "from original=, the "
         "uncompressed data as an array, (Z, Y, X) for this step or (T, Z, Y, X), or its path). rotate: degrees "
         "about X, Y, Z; size: (width, height); slices: 0 for the volume's diagonal; tf: a preset "
         "(pvtc.transfer_functions()) or a JSON file; ccc: exact or thesis (default: the file's); device: EGL "

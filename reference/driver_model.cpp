@@ -6,44 +6,58 @@ namespace pvtc::reference {
 
 std::string_view to_string(FilterModel m) {
   switch (m) {
-    case FilterModel::Fixed8: return "fixed8";
-    case FilterModel::Float32: return "float32";
-    case FilterModel::Bounds: return "bounds";
+    case FilterModel::Fixed8:
+      return "fixed8";
+    case FilterModel::Float32:
+      return "float32";
+    case FilterModel::Bounds:
+      return "bounds";
   }
   return "?";
 }
 
 std::string_view to_string(LayerModel m) {
   switch (m) {
-    case LayerModel::NearestEven: return "rne";
-    case LayerModel::HalfUp: return "half-up";
-    case LayerModel::Unknown: return "unknown";
+    case LayerModel::NearestEven:
+      return "rne";
+    case LayerModel::HalfUp:
+      return "half-up";
+    case LayerModel::Unknown:
+      return "unknown";
   }
   return "?";
 }
 
 std::string_view to_string(BlendModel m) {
   switch (m) {
-    case BlendModel::Fixed8: return "fixed8";
-    case BlendModel::Float32: return "float32";
-    case BlendModel::Unknown: return "unknown";
+    case BlendModel::Fixed8:
+      return "fixed8";
+    case BlendModel::Float32:
+      return "float32";
+    case BlendModel::Unknown:
+      return "unknown";
   }
   return "?";
 }
 
 std::string_view to_string(OutputModel m) {
   switch (m) {
-    case OutputModel::NearestEven: return "rne";
-    case OutputModel::Unknown: return "unknown";
+    case OutputModel::NearestEven:
+      return "rne";
+    case OutputModel::Unknown:
+      return "unknown";
   }
   return "?";
 }
 
 std::string_view to_string(Fp32Model m) {
   switch (m) {
-    case Fp32Model::Unfused: return "unfused";
-    case Fp32Model::Fused: return "fused";
-    case Fp32Model::Unknown: return "unknown";
+    case Fp32Model::Unfused:
+      return "unfused";
+    case Fp32Model::Fused:
+      return "fused";
+    case Fp32Model::Unknown:
+      return "unknown";
   }
   return "?";
 }

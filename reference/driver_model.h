@@ -80,8 +80,8 @@ inline constexpr DriverModel kDriverModels[] = {
      OutputModel::Unknown, Fp32Model::Unknown, "decode: NVIDIA Texture Tools, rgbcx (GTX 1080); the rest not public"},
     {"amd", DecodeProfile::Amd, FilterModel::Bounds, LayerModel::Unknown, BlendModel::Unknown, OutputModel::Unknown,
      Fp32Model::Unknown, "decode: rgbcx / icbc (RX 580); the rest not public"},
-    {"intel", DecodeProfile::Intel, FilterModel::Bounds, LayerModel::Unknown, BlendModel::Unknown,
-     OutputModel::Unknown, Fp32Model::Unknown, "decode: icbc; the rest not public"},
+    {"intel", DecodeProfile::Intel, FilterModel::Bounds, LayerModel::Unknown, BlendModel::Unknown, OutputModel::Unknown,
+     Fp32Model::Unknown, "decode: icbc; the rest not public"},
 };
 
 const DriverModel& llvmpipe_model();

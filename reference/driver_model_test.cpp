@@ -29,7 +29,7 @@ TEST_CASE("the driver-model table: unique names, the software rows render, the o
 TEST_CASE("softpipe's colour tiles stay resident up to 320x640 and collide beyond", "[driver-model][softpipe]") {
   CHECK(float_tiles_resident(320, 640));
   CHECK(float_tiles_resident(48, 40));
-  CHECK(float_tiles_resident(1024, 64));   // one row of 16 tiles: slots 0..15
+  CHECK(float_tiles_resident(1024, 64));        // one row of 16 tiles: slots 0..15
   CHECK_FALSE(float_tiles_resident(384, 128));  // tile (5, 0) and tile (0, 1) share slot 5
   CHECK_FALSE(float_tiles_resident(512, 512));
   CHECK_NOTHROW(check_renders(driver_model("softpipe"), 320, 640));

@@ -50,13 +50,14 @@ EmbreeSliceRanges::EmbreeSliceRanges(const SliceGeometry& g) : impl_(std::make_u
     m.dv[a] = g.dv[a];
   }
   m.device = rtcNewDevice("threads=1");
-  if (!m.device) throw std::runtime_error("Embree: rtcNewDevice failed (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
+  if (!m.device)
+    throw std::runtime_error("Embree: rtcNewDevice failed (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")");
   m.scene = rtcNewScene(m.device);
   RTCGeometry box = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
   // The box [−e, 1 + e]³: e is far above Embree's fp32 error at these magnitudes.
   constexpr float e = 1e-4f;
-  auto* vtx = static_cast<float*>(rtcSetNewGeometryBuffer(box, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), 8));
+  auto* vtx = static_cast<float*>(
+      rtcSetNewGeometryBuffer(box, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 8));
   for (int i = 0; i < 8; ++i) {
     vtx[3 * i + 0] = (i & 1) ? 1 + e : -e;
     vtx[3 * i + 1] = (i & 2) ? 1 + e : -e;
@@ -64,8 +65,8 @@ EmbreeSliceRanges::EmbreeSliceRanges(const SliceGeometry& g) : impl_(std::make_u
   }
   static const unsigned kFaces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                                          {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(box, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                             3 * sizeof(unsigned), 12));
+  auto* idx = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(box, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 12));
   for (int f = 0; f < 12; ++f)
     for (int c = 0; c < 3; ++c) idx[3 * f + c] = kFaces[f][c];
   rtcCommitGeometry(box);
@@ -87,8 +88,8 @@ SliceRange EmbreeSliceRanges::operator()(uint32_t px, uint32_t py) const {
   std::array<double, 3> c, start, end, back;
   for (int a = 0; a < 3; ++a) {
     c[a] = m.base[a] + fx * m.du[a] + fy * m.dv[a];
-    start[a] = c[a] - lead * m.dk[a];            // in front of the first slice, outside the bounding sphere
-    end[a] = c[a] + (n - 1 + lead) * m.dk[a];    // behind the last
+    start[a] = c[a] - lead * m.dk[a];          // in front of the first slice, outside the bounding sphere
+    end[a] = c[a] + (n - 1 + lead) * m.dk[a];  // behind the last
     back[a] = -m.dk[a];
   }
   if (m.slices == 1) {  // no direction: the one sample is inside the widened box or not

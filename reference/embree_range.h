@@ -12,14 +12,14 @@
 namespace pvtc::reference {
 
 class EmbreeSliceRanges {
-public:
+ public:
   explicit EmbreeSliceRanges(const SliceGeometry& g);
   ~EmbreeSliceRanges();
   EmbreeSliceRanges(const EmbreeSliceRanges&) = delete;
   EmbreeSliceRanges& operator=(const EmbreeSliceRanges&) = delete;
   SliceRange operator()(uint32_t px, uint32_t py) const;  // thread-safe
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -28,7 +28,7 @@ inline constexpr uint32_t kEmptyLevels = std::tuple_size_v<decltype(RenderStats:
 inline constexpr std::array<uint32_t, kEmptyLevels> kBrickShift = {2, 4, 6};
 
 class EmptySpace {
-public:
+ public:
   // From decoded texels (the channel, the first of vol.channels bytes a texel), parallel over z.
   EmptySpace(const Scene& scene, const FrameTexels& vol);
   EmptySpace(const Scene& scene, const FrameVolume& vol) : EmptySpace(scene, vol.view()) {}
@@ -55,7 +55,7 @@ public:
   // read by no sample that is not skipped. For a PVTC / E-PVTC texture (x and y multiples of 4).
   std::vector<uint8_t> blocks_read() const;
 
-private:
+ private:
   struct Level {
     uint32_t shift = 0, nx = 0, ny = 0, nz = 0;
     std::vector<uint8_t> empty;
@@ -78,7 +78,7 @@ private:
 // and last slice's fp32 base), which is the taps' t·size of slice k up to ε_a: the fp32 error of v
 // (SliceGeometry::coord_error) times the size plus the taps' two fp32 products, plus 0.01 texel to spare.
 class BrickRay {
-public:
+ public:
   BrickRay() = default;
   BrickRay(const SliceGeometry& g, float fx, float fy, const std::array<double, 3>& texel_scale);
 
@@ -89,7 +89,7 @@ public:
   // each end shrunk by 10⁻³ slice plus a bound on the double rounding of the interval's ends.
   uint32_t last_slice_in_brick(uint32_t k, int32_t i, int32_t j, int32_t l, uint32_t shift) const;
 
-private:
+ private:
   // Per axis: whether t moves along the ray (by more than 10⁻⁴ texel over all slices; if not, t0 stands for
   // every slice, with 10⁻⁴ more margin); 1/dt; the interval's ends (L + B·edge)·inv + c for the lower and the
   // upper end (edge 0 or 1 and c depend on the sign of dt).

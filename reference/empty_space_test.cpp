@@ -1,8 +1,8 @@
 // Empty-space skipping (empty_space.h): brick jumps only pass over slices whose first taps are in the brick,
 // coarse bricks are empty only where the fine ones are, and frames with every level in use are byte for byte
 // those drawn without skipping.
-#include "tests/support/noisy_blob.h"
 #include "reference/empty_space.h"
+#include "tests/support/noisy_blob.h"
 
 #include <random>
 

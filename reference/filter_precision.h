@@ -18,7 +18,7 @@ enum class LerpRounding : uint8_t {
 
 struct FilterPrecision {
   std::string_view name;
-  uint32_t weight_bits;         // sub-texel precision of the interpolation weight (D3D11 minimum: 8)
+  uint32_t weight_bits;  // sub-texel precision of the interpolation weight (D3D11 minimum: 8)
   CoordRounding coord_rounding;
   LerpRounding lerp_rounding;
   // Allowed deviation of a filtered channel from any result reachable with some weight inside the
@@ -31,12 +31,12 @@ struct FilterPrecision {
 };
 
 // llvmpipe (Mesa 22.3, gallivm lp_bld_sample_aos.c), verified by the probes (SPEC §7).
-inline constexpr FilterPrecision kLlvmpipeFilter{"llvmpipe", 8, CoordRounding::NearestEven, LerpRounding::HalfUp,
-                                                 0, true, true};
+inline constexpr FilterPrecision kLlvmpipeFilter{"llvmpipe", 8,   CoordRounding::NearestEven, LerpRounding::HalfUp, 0,
+                                                 true,       true};
 // What D3D11 guarantees and NVIDIA/AMD are reported to use (8 sub-texel bits), rounding not public:
 // checked within bounds, 2 LSB beyond any reachable weight (SPEC §7, "Other drivers").
-inline constexpr FilterPrecision kD3D11MinimumFilter{"d3d11-minimum", 8, CoordRounding::NearestEven,
-                                                     LerpRounding::HalfUp, 2, false, false};
+inline constexpr FilterPrecision kD3D11MinimumFilter{
+    "d3d11-minimum", 8, CoordRounding::NearestEven, LerpRounding::HalfUp, 2, false, false};
 
 inline constexpr FilterPrecision kFilterPrecisions[] = {kLlvmpipeFilter, kD3D11MinimumFilter};
 

@@ -18,10 +18,10 @@ bool is_pot(uint32_t size) { return (size & (size - 1)) == 0; }
 float fract(float s) { return std::isnan(s) ? 0.0f : s - std::floor(s); }
 
 AxisTaps npot_repeat_taps(float s, uint32_t size, const FilterPrecision& p) {
-  float x = fract(s) * float(size);           // fp32
-  x = x * float(1u << p.weight_bits);         // exact (power of two)
-  const int64_t r = p.coord_rounding == CoordRounding::NearestEven ? int64_t(std::nearbyint(x))
-                                                                    : int64_t(std::floor(x));
+  float x = fract(s) * float(size);    // fp32
+  x = x * float(1u << p.weight_bits);  // exact (power of two)
+  const int64_t r =
+      p.coord_rounding == CoordRounding::NearestEven ? int64_t(std::nearbyint(x)) : int64_t(std::floor(x));
   const int64_t u = r - (int64_t(1) << (p.weight_bits - 1));
   int64_t i0 = u >> p.weight_bits;
   if (i0 < 0) i0 = int64_t(size) - 1;
@@ -38,12 +38,12 @@ AxisTaps npot_repeat_taps(float s, uint32_t size, const FilterPrecision& p) {
 AxisTaps linear_taps(float s, uint32_t size, Wrap wrap, const FilterPrecision& p) {
   if (wrap == Wrap::Repeat && p.npot_repeat_fract && !is_pot(size)) return npot_repeat_taps(s, size, p);
   const float scale = float(size) * float(1u << p.weight_bits);  // exact for any realistic size
-  float x = s * scale;                                            // one fp32 multiply, never fused
-  constexpr float kLimit = 1073741824.0f;                         // 2^30
-  if (!(x > -kLimit)) x = -kLimit;                                // also maps NaN to the lower limit
+  float x = s * scale;                                           // one fp32 multiply, never fused
+  constexpr float kLimit = 1073741824.0f;                        // 2^30
+  if (!(x > -kLimit)) x = -kLimit;                               // also maps NaN to the lower limit
   if (x > kLimit) x = kLimit;
-  const int64_t r = p.coord_rounding == CoordRounding::NearestEven ? int64_t(std::nearbyint(x))
-                                                                    : int64_t(std::floor(x));
+  const int64_t r =
+      p.coord_rounding == CoordRounding::NearestEven ? int64_t(std::nearbyint(x)) : int64_t(std::floor(x));
   const int64_t u = r - (int64_t(1) << (p.weight_bits - 1));
   const int64_t i0 = u >> p.weight_bits;  // flooring shift
   AxisTaps taps;

@@ -38,8 +38,8 @@ TEST_CASE("the float32 filter is the exact float filter up to fp32 rounding", "[
     const FloatTexel d = sample_trilinear_float(t, s, tc, r, Wrap::ClampToEdge);
     for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(double(f[c]) * 255.0 - d[c]));
   }
-  CHECK(worst > 0);        // fp32, not double: the model is not the exact one
-  CHECK(worst < 1e-3);     // in 8-bit units
+  CHECK(worst > 0);     // fp32, not double: the model is not the exact one
+  CHECK(worst < 1e-3);  // in 8-bit units
 }
 
 TEST_CASE("the float32 blend: over a cleared target, clamps, and the 8-bit result", "[blend][softpipe]") {
@@ -47,7 +47,7 @@ TEST_CASE("the float32 blend: over a cleared target, clamps, and the 8-bit resul
   const ColorF s{0.5f, 0.25f, 0.0f, 0.5f};
   CHECK(blend_premultiplied_over_f32(s, clear) == s);
   const ColorF over = blend_premultiplied_over_f32(s, {1, 1, 1, 1});
-  CHECK(over[0] == 1.0f);   // 0.5 + 1·0.5
+  CHECK(over[0] == 1.0f);  // 0.5 + 1·0.5
   CHECK(over[1] == 0.75f);
   CHECK(blend_premultiplied_over_f32({2, -1, 0.5f, 0}, {0.25f, 0.25f, 0.25f, 0.25f}) == ColorF{1, 0.25f, 0.75f, 0.25f});
   // Against the 8-bit blend on exact inputs: one rounding at the end is round(a·b/255) exactly.

@@ -44,7 +44,8 @@ struct View {
 TEST_CASE("decode on demand renders the GL comparison's scenes byte for byte as the full decode",
           "[reference][render]") {
   // gpu/render_matrix_test.cpp's scenes (volumes, formats, CCC, layers, views, transfer functions, channels).
-  const View views[] = {{{0, 0, 0}, 1.0, 32, 24, 0}, {{20, 35, 10}, 1.2, 37, 29, 23}, {{-61, 117, 205}, 1.6, 26, 34, 64}};
+  const View views[] = {
+      {{0, 0, 0}, 1.0, 32, 24, 0}, {{20, 35, 10}, 1.2, 37, 29, 23}, {{-61, 117, 205}, 1.6, 26, 34, 64}};
   size_t renders = 0;
   for (const Extent3 e : {Extent3{13, 10, 7}, Extent3{9, 14, 5}}) {
     const test::BlobShape shape{0.45, 0.55, 0.5, 1.6, 50};
@@ -149,7 +150,8 @@ TEST_CASE("empty-space tables from the blocks equal those from the decoded texel
             const EmptySpace from_blocks(s, g), from_texels(s, full_decode(g));
             INFO(to_string(f) << " " << e.to_string() << " " << prof.name << " channel " << channel << " band "
                               << band.first << ".." << band.second);
-            for (uint32_t l = 0; l < kEmptyLevels; ++l) REQUIRE(from_blocks.empty_table(l) == from_texels.empty_table(l));
+            for (uint32_t l = 0; l < kEmptyLevels; ++l)
+              REQUIRE(from_blocks.empty_table(l) == from_texels.empty_table(l));
             const size_t n = from_blocks.empty_bricks(0);
             some_empty += n > 0;
             some_full += n < from_blocks.empty_table(0).size();

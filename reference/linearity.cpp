@@ -31,8 +31,7 @@ void DifferenceStats::merge(const DifferenceStats& o) {
   for (size_t i = 0; i < bins.size(); ++i) bins[i] += o.bins[i];
 }
 
-LinearityReport measure_linearity(const Scene& scene, Extent3 extent, std::span<const Rgba8> texels,
-                                  uint32_t channel) {
+LinearityReport measure_linearity(const Scene& scene, Extent3 extent, std::span<const Rgba8> texels, uint32_t channel) {
   const Extent3 p = padded_extent(Format::EPVTC, extent);
   if (texels.size() != p.voxels()) throw std::invalid_argument("measure_linearity: texel count does not match");
   if (channel > 2) throw std::invalid_argument("measure_linearity: channel must be 0..2");
@@ -62,8 +61,8 @@ LinearityReport measure_linearity(const Scene& scene, Extent3 extent, std::span<
         const Texel b = sample_bilinear(raw, st0, st1, uint32_t(z.i1), Wrap::ClampToEdge);
         // The transfer function's CLAMP_TO_EDGE clamps a filtered-then-corrected value to [0, 255] LSB, so
         // it is compared after that clamp (else background texels at 0 with k < 7 dominate).
-        const double ftc8 =
-            std::clamp(lerp_fixed(z.w, a[channel], b[channel]) + lerp_fixed(z.w, a[3], b[3]) * scale - kCccBias8, 0.0, 255.0);
+        const double ftc8 = std::clamp(
+            lerp_fixed(z.w, a[channel], b[channel]) + lerp_fixed(z.w, a[3], b[3]) * scale - kCccBias8, 0.0, 255.0);
         const Texel ca = sample_bilinear(cor, st0, st1, uint32_t(z.i0), Wrap::ClampToEdge);
         const Texel cb = sample_bilinear(cor, st0, st1, uint32_t(z.i1), Wrap::ClampToEdge);
         const double ctf8 = lerp_fixed(z.w, ca[channel], cb[channel]);

@@ -40,7 +40,6 @@ struct LinearityReport {
 };
 
 // `texels`: decode_group_texels() of an E-PVTC group (padded extent); `channel`: the step within the group.
-LinearityReport measure_linearity(const Scene& scene, Extent3 extent, std::span<const Rgba8> texels,
-                                  uint32_t channel);
+LinearityReport measure_linearity(const Scene& scene, Extent3 extent, std::span<const Rgba8> texels, uint32_t channel);
 
 }  // namespace pvtc::reference

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <memory>
-#include <cmath>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -146,52 +146,54 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pip
   std::array<double, 3> texel_scale{};
   if constexpr (Pipeline::kSkipsEmpty) texel_scale = fetch.texel_scale(F);
   std::mutex stats_mutex;
-  tbb::parallel_for(tbb::blocked_range2d<uint32_t>(0, scene.height, 16, 0, scene.width, 16),
-                    [&](const tbb::blocked_range2d<uint32_t>& r) {
-    RenderStats local;
-    for (uint32_t py = r.rows().begin(); py < r.rows().end(); ++py)
-      for (uint32_t px = r.cols().begin(); px < r.cols().end(); ++px) {
-        const SliceRange range = ranges(px, py);
-        // The shader's x = fx·du and y = fy·dv do not depend on the slice.
-        const float fx = float(px) + 0.5f, fy = float(py) + 0.5f;
-        const Vec3f xu{fx * g.du[0], fx * g.du[1], fx * g.du[2]};
-        const Vec3f yv{fy * g.dv[0], fy * g.dv[1], fy * g.dv[2]};
-        const BrickRay ray = empty ? BrickRay(g, fx, fy, texel_scale) : BrickRay();
-        typename Pipeline::Color dst = Pipeline::clear();
-        uint64_t tested = 0, filtered = 0;
-        for (uint32_t k = range.first; k < range.last; ++k) {
-          const Vec3f& b = g.slices[k].base;
-          Vec3f v;
-          for (int a = 0; a < 3; ++a) {
-            const float s = b[a] + xu[a];
-            v[a] = s + yv[a];
-          }
-          if (!inside_volume(v)) continue;
-          ++tested;
-          const auto t = fetch.template taps<F>(v);
-          if constexpr (Pipeline::kSkipsEmpty) if (empty) {
-            const int level = empty->coarsest_empty(t.x.i0, t.y.i0, t.z.i0);
-            if (level >= 0) {  // src (0, 0, 0, 0): dst unchanged; so are the next slices in the same brick
-              ++local.jumps[size_t(level)];
-              k = ray.last_slice_in_brick(k, t.x.i0, t.y.i0, t.z.i0, kBrickShift[size_t(level)]);
-              continue;
+  tbb::parallel_for(
+      tbb::blocked_range2d<uint32_t>(0, scene.height, 16, 0, scene.width, 16),
+      [&](const tbb::blocked_range2d<uint32_t>& r) {
+        RenderStats local;
+        for (uint32_t py = r.rows().begin(); py < r.rows().end(); ++py)
+          for (uint32_t px = r.cols().begin(); px < r.cols().end(); ++px) {
+            const SliceRange range = ranges(px, py);
+            // The shader's x = fx·du and y = fy·dv do not depend on the slice.
+            const float fx = float(px) + 0.5f, fy = float(py) + 0.5f;
+            const Vec3f xu{fx * g.du[0], fx * g.du[1], fx * g.du[2]};
+            const Vec3f yv{fy * g.dv[0], fy * g.dv[1], fy * g.dv[2]};
+            const BrickRay ray = empty ? BrickRay(g, fx, fy, texel_scale) : BrickRay();
+            typename Pipeline::Color dst = Pipeline::clear();
+            uint64_t tested = 0, filtered = 0;
+            for (uint32_t k = range.first; k < range.last; ++k) {
+              const Vec3f& b = g.slices[k].base;
+              Vec3f v;
+              for (int a = 0; a < 3; ++a) {
+                const float s = b[a] + xu[a];
+                v[a] = s + yv[a];
+              }
+              if (!inside_volume(v)) continue;
+              ++tested;
+              const auto t = fetch.template taps<F>(v);
+              if constexpr (Pipeline::kSkipsEmpty)
+                if (empty) {
+                  const int level = empty->coarsest_empty(t.x.i0, t.y.i0, t.z.i0);
+                  if (level >= 0) {  // src (0, 0, 0, 0): dst unchanged; so are the next slices in the same brick
+                    ++local.jumps[size_t(level)];
+                    k = ray.last_slice_in_brick(k, t.x.i0, t.y.i0, t.z.i0, kBrickShift[size_t(level)]);
+                    continue;
+                  }
+                }
+              ++filtered;
+              dst = Pipeline::over(table, fetch.template value<F>(t), dst);
             }
+            local.samples_tested += tested;
+            local.samples_filtered += filtered;
+            const Texel out = Pipeline::store(dst);
+            std::copy(out.begin(), out.end(), img.begin() + (size_t(py) * scene.width + px) * 4);
           }
-          ++filtered;
-          dst = Pipeline::over(table, fetch.template value<F>(t), dst);
+        if (stats) {
+          const std::lock_guard<std::mutex> lock(stats_mutex);
+          stats->samples_tested += local.samples_tested;
+          stats->samples_filtered += local.samples_filtered;
+          for (size_t l = 0; l < local.jumps.size(); ++l) stats->jumps[l] += local.jumps[l];
         }
-        local.samples_tested += tested;
-        local.samples_filtered += filtered;
-        const Texel out = Pipeline::store(dst);
-        std::copy(out.begin(), out.end(), img.begin() + (size_t(py) * scene.width + px) * 4);
-      }
-    if (stats) {
-      const std::lock_guard<std::mutex> lock(stats_mutex);
-      stats->samples_tested += local.samples_tested;
-      stats->samples_filtered += local.samples_filtered;
-      for (size_t l = 0; l < local.jumps.size(); ++l) stats->jumps[l] += local.jumps[l];
-    }
-  });
+      });
 }
 
 struct AllSlices {
@@ -203,9 +205,12 @@ template <typename Pipeline, typename Ranges>
 void render_format(const Scene& scene, Format f, const SliceGeometry& g, const typename Pipeline::Fetch& fetch,
                    const EmptySpace* empty, const Ranges& ranges, std::vector<uint8_t>& img, RenderStats* stats) {
   switch (f) {
-    case Format::Raw: return render_tiles<Format::Raw, Pipeline>(scene, g, fetch, empty, ranges, img, stats);
-    case Format::PVTC: return render_tiles<Format::PVTC, Pipeline>(scene, g, fetch, empty, ranges, img, stats);
-    case Format::EPVTC: return render_tiles<Format::EPVTC, Pipeline>(scene, g, fetch, empty, ranges, img, stats);
+    case Format::Raw:
+      return render_tiles<Format::Raw, Pipeline>(scene, g, fetch, empty, ranges, img, stats);
+    case Format::PVTC:
+      return render_tiles<Format::PVTC, Pipeline>(scene, g, fetch, empty, ranges, img, stats);
+    case Format::EPVTC:
+      return render_tiles<Format::EPVTC, Pipeline>(scene, g, fetch, empty, ranges, img, stats);
   }
 }
 
@@ -248,9 +253,11 @@ void check_renders(const DriverModel& model, uint32_t width, uint32_t height) {
                            "': its filter, layer, blend, output or fp32 arithmetic is not known (" +
                            std::string(model.source) + "); compare such a driver within bounds (pvtc probe)");
   if (model.float_framebuffer() && !float_tiles_resident(width, height))
-    throw UnsupportedError("driver model '" + std::string(model.name) + "' is exact for framebuffers whose 64x64 "
+    throw UnsupportedError("driver model '" + std::string(model.name) +
+                           "' is exact for framebuffers whose 64x64 "
                            "colour tiles all stay in its 50-slot tile cache (up to 320x640 pixels); " +
-                           std::to_string(width) + "x" + std::to_string(height) + " evicts tiles mid-frame, which "
+                           std::to_string(width) + "x" + std::to_string(height) +
+                           " evicts tiles mid-frame, which "
                            "rounds the float framebuffer at points the model does not follow");
 }
 
@@ -287,7 +294,7 @@ std::vector<uint8_t> render_texels(const Scene& scene, const FrameTexels& volume
 // faults (one per page); the buffer is 2 MiB-aligned and offered to transparent huge pages (Linux, THP
 // in "madvise" or "always" mode), where a few faults map it all. Elsewhere it is plain memory.
 class TexelBuffer {
-public:
+ public:
   explicit TexelBuffer(size_t n) {
     constexpr size_t kHuge = size_t(2) << 20;
     const size_t bytes = std::max(kHuge, (n + kHuge - 1) / kHuge * kHuge);
@@ -299,7 +306,7 @@ public:
   }
   uint8_t* data() const { return data_.get(); }
 
-private:
+ private:
   struct Free {
     void operator()(uint8_t* p) const { std::free(p); }
   };
@@ -373,8 +380,8 @@ std::vector<uint8_t> render_frame(const Scene& scene, const FrameGroup& group, c
           }
           uint32_t end = i + 1;
           while (end < bx && need[end]) ++end;
-          decode_channel_blocks(k, f, group.extent, group.payload.data(), group.profile, group.channel,
-                                texels.data(), row, i, end);
+          decode_channel_blocks(k, f, group.extent, group.payload.data(), group.profile, group.channel, texels.data(),
+                                row, i, end);
           n += end - i;
           i = end;
         }

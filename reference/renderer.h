@@ -28,8 +28,8 @@ namespace pvtc::reference {
 // decodes a FrameGroup into (where only the blocks the frame reads hold texels).
 struct FrameTexels {
   Format format = Format::Raw;
-  Extent3 extent;   // true size
-  Extent3 texture;  // the texture's size: extent for raw, padded_extent() otherwise
+  Extent3 extent;         // true size
+  Extent3 texture;        // the texture's size: extent for raw, padded_extent() otherwise
   uint32_t channels = 1;  // bytes per texel: 1 (raw, PVTC) or 2 (E-PVTC: channel, alpha)
   const uint8_t* data = nullptr;
 };
@@ -37,8 +37,8 @@ struct FrameTexels {
 // The texels one frame samples, every one decoded.
 struct FrameVolume {
   Format format = Format::Raw;
-  Extent3 extent;   // true size
-  Extent3 texture;  // the texture's size: extent for raw, padded_extent() otherwise
+  Extent3 extent;         // true size
+  Extent3 texture;        // the texture's size: extent for raw, padded_extent() otherwise
   uint32_t channels = 1;  // bytes per texel in `texels`: 1 (raw, PVTC) or 2 (E-PVTC: channel, alpha)
   std::vector<uint8_t> texels;
 
@@ -50,8 +50,8 @@ struct FrameVolume {
 struct FrameGroup {
   Format format = Format::Raw;
   Extent3 extent;
-  std::span<const uint8_t> payload;  // group_bytes(format, extent) bytes
-  uint32_t channel = 0;              // the step within the group
+  std::span<const uint8_t> payload;                 // group_bytes(format, extent) bytes
+  uint32_t channel = 0;                             // the step within the group
   DecodeProfile profile = DecodeProfile::Llvmpipe;  // the driver's S3TC decoder
 };
 
@@ -73,8 +73,8 @@ enum class SliceRangeMethod : uint8_t {
 
 // What one frame's loop did (RenderOptions::stats): the slices it looked at and what became of them.
 struct RenderStats {
-  uint64_t samples_tested = 0;    // samples inside the volume that were looked at (not those jumped over)
-  uint64_t samples_filtered = 0;  // of those, filtered, looked up and blended
+  uint64_t samples_tested = 0;      // samples inside the volume that were looked at (not those jumped over)
+  uint64_t samples_filtered = 0;    // of those, filtered, looked up and blended
   std::array<uint64_t, 3> jumps{};  // of those, found in an empty brick of each level (empty_space.h)
   // render_frame(FrameGroup) of PVTC / E-PVTC: the blocks (4×4 texels of one layer) it decoded, of all.
   uint64_t blocks_decoded = 0, blocks = 0;
@@ -107,11 +107,11 @@ struct SliceRange {
 // Conservative per-pixel slice ranges from the box, in double: contains every slice whose fp32 sample
 // is inside; a range with first >= last means none.
 class AnalyticSliceRanges {
-public:
+ public:
   explicit AnalyticSliceRanges(const SliceGeometry& g);
   SliceRange operator()(uint32_t px, uint32_t py) const;
 
-private:
+ private:
   std::array<double, 3> base_, dk_, du_, dv_, margin_;
   uint32_t slices_;
 };

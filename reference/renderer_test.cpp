@@ -1,13 +1,13 @@
 // The reference renderer's own invariants (the comparison with GL is gpu/render_matrix_test.cpp): its inline
 // filter steps equal fixed_point_filter.cpp, and every slice-range method and empty-space skipping give the
 // same bytes as drawing every slice, at any thread count.
-#include "tests/support/noisy_blob.h"
 #include "reference/renderer.h"
+#include "tests/support/noisy_blob.h"
 
 #include <random>
 
-#include <catch2/catch.hpp>
 #include <tbb/task_arena.h>
+#include <catch2/catch.hpp>
 
 #include "codec/group_codec.h"
 #include "reference/fast_taps.h"
@@ -50,7 +50,7 @@ TEST_CASE("inline taps, lerp and transfer lookup equal the fixed-point model", "
     for (int i = 0; i < 20000; ++i) {
       float s = coord(rng);
       if (i % 4 == 1) s = (float(int(rng() % (2 * size * 256))) / 2 + 0.25f) / float(size * 256);  // near halves
-      if (i % 4 == 2) s = (float(rng() % (size * 256)) + 0.5f) / scale;                             // exact halves
+      if (i % 4 == 2) s = (float(rng() % (size * 256)) + 0.5f) / scale;                            // exact halves
       const AxisTaps ref = linear_taps(s, size, Wrap::ClampToEdge);
       const Taps t = clamp_taps(s, scale, int32_t(size));
       REQUIRE(t.i0 == ref.i0);
@@ -60,7 +60,8 @@ TEST_CASE("inline taps, lerp and transfer lookup equal the fixed-point model", "
   }
   for (uint32_t w = 0; w < 256; ++w)
     for (int a = 0; a < 256; a += 5)
-      for (int b = 0; b < 256; b += 3) REQUIRE(lerp8(w, uint8_t(a), uint8_t(b)) == lerp_fixed(w, uint8_t(a), uint8_t(b)));
+      for (int b = 0; b < 256; b += 3)
+        REQUIRE(lerp8(w, uint8_t(a), uint8_t(b)) == lerp_fixed(w, uint8_t(a), uint8_t(b)));
   const TransferTable table = make_scene({8, 8, 8}, {}, transfer_preset("fire"), {}).transfer;
   for (int i = 0; i < 50000; ++i) {
     const float s = i < 256 ? float(i) * (1.0f / 255.0f) : coord(rng);
@@ -75,8 +76,10 @@ TEST_CASE("slice-range methods and empty-space skipping give identical images", 
     double scale;
     uint32_t w, h, slices;
   };
-  const View views[] = {{{0, 0, 0}, 1.0, 24, 20, 0},      {{90, 0, 0}, 1.3, 17, 23, 9},
-                        {{20, 35, 10}, 1.0, 31, 27, 40}, {{-33, 71, 152}, 0.8, 20, 20, 1},
+  const View views[] = {{{0, 0, 0}, 1.0, 24, 20, 0},
+                        {{90, 0, 0}, 1.3, 17, 23, 9},
+                        {{20, 35, 10}, 1.0, 31, 27, 40},
+                        {{-33, 71, 152}, 0.8, 20, 20, 1},
                         {{45, 45, 0}, 2.0, 29, 18, 5}};
   for (Format f : {Format::Raw, Format::PVTC, Format::EPVTC})
     for (LayerInterpolation layers : {LayerInterpolation::Fixed8, LayerInterpolation::Float}) {

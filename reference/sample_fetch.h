@@ -25,11 +25,10 @@ struct SampleTaps {
 };
 
 class SampleFetch {
-public:
+ public:
   SampleFetch(const Scene& scene, const FrameVolume& vol) : SampleFetch(scene, vol.view()) {}
   SampleFetch(const Scene& scene, const FrameTexels& vol)
-      : texels_(vol.data), ccc_(scene.ccc),
-        fixed_layers_(scene.layers == LayerInterpolation::Fixed8) {
+      : texels_(vol.data), ccc_(scene.ccc), fixed_layers_(scene.layers == LayerInterpolation::Fixed8) {
     tx_ = int32_t(vol.texture.x);
     ty_ = int32_t(vol.texture.y);
     tz_ = int32_t(vol.texture.z);
@@ -118,14 +117,17 @@ public:
   }
   float value(Format f, const SampleTaps& t) const {
     switch (f) {
-      case Format::Raw: return value<Format::Raw>(t);
-      case Format::PVTC: return value<Format::PVTC>(t);
-      case Format::EPVTC: return value<Format::EPVTC>(t);
+      case Format::Raw:
+        return value<Format::Raw>(t);
+      case Format::PVTC:
+        return value<Format::PVTC>(t);
+      case Format::EPVTC:
+        return value<Format::EPVTC>(t);
     }
     return 0;
   }
 
-private:
+ private:
   template <uint32_t C>
   const uint8_t* at(int32_t i, int32_t j, int32_t k) const {
     return texels_ + ((size_t(k) * uint32_t(ty_) + uint32_t(j)) * uint32_t(tx_) + uint32_t(i)) * C;
@@ -155,7 +157,7 @@ struct FloatSampleTaps {
 };
 
 class FloatSampleFetch {
-public:
+ public:
   FloatSampleFetch(const Scene& scene, const FrameVolume& vol) : FloatSampleFetch(scene, vol.view()) {}
   FloatSampleFetch(const Scene& scene, const FrameTexels& vol)
       : texels_(vol.data), ccc_(scene.ccc), fixed_layers_(scene.layers == LayerInterpolation::Fixed8) {
@@ -214,14 +216,17 @@ public:
   // The value at volume coordinate v with the format chosen at run time (the conformance readout check).
   float value(Format f, const Vec3f& v) const {
     switch (f) {
-      case Format::Raw: return value<Format::Raw>(taps<Format::Raw>(v));
-      case Format::PVTC: return value<Format::PVTC>(taps<Format::PVTC>(v));
-      case Format::EPVTC: return value<Format::EPVTC>(taps<Format::EPVTC>(v));
+      case Format::Raw:
+        return value<Format::Raw>(taps<Format::Raw>(v));
+      case Format::PVTC:
+        return value<Format::PVTC>(taps<Format::PVTC>(v));
+      case Format::EPVTC:
+        return value<Format::EPVTC>(taps<Format::EPVTC>(v));
     }
     return 0;
   }
 
-private:
+ private:
   // The shader's to8(x) = int(round(x · 255.0)); GLSL round() is roundEven in Mesa.
   static int to8(float x) { return round_even(x * 255.0f); }
 

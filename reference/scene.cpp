@@ -10,9 +10,12 @@ namespace pvtc::reference {
 
 std::string_view to_string(FramebufferFormat f) {
   switch (f) {
-    case FramebufferFormat::RGBA8: return "rgba8";
-    case FramebufferFormat::RGBA16F: return "rgba16f";
-    case FramebufferFormat::RGBA32F: return "rgba32f";
+    case FramebufferFormat::RGBA8:
+      return "rgba8";
+    case FramebufferFormat::RGBA16F:
+      return "rgba16f";
+    case FramebufferFormat::RGBA32F:
+      return "rgba32f";
   }
   return "?";
 }

@@ -29,17 +29,17 @@ std::string_view to_string(LayerInterpolation l);
 std::optional<LayerInterpolation> parse_layer_interpolation(std::string_view name);  // "fixed8", "float"
 
 struct Scene {
-  Extent3 volume;          // voxels
-  Spacing3 spacing;        // distance between voxel centres, per axis
+  Extent3 volume;                               // voxels
+  Spacing3 spacing;                             // distance between voxel centres, per axis
   std::array<double, 3> rotation_deg{0, 0, 0};  // view rotation about X, then Y, then Z, degrees
-  double scale = 1.0;      // orthographic zoom: 1 fits the volume's bounding sphere into the viewport
+  double scale = 1.0;                  // orthographic zoom: 1 fits the volume's bounding sphere into the viewport
   uint32_t width = 512, height = 512;  // viewport, pixels
-  uint32_t slices = 0;     // view-aligned slices; make_scene() resolves 0 to default_slice_count()
-  TransferTable transfer;  // premultiplied, opacity-corrected for the slice spacing (make_scene())
+  uint32_t slices = 0;                 // view-aligned slices; make_scene() resolves 0 to default_slice_count()
+  TransferTable transfer;              // premultiplied, opacity-corrected for the slice spacing (make_scene())
   FramebufferFormat framebuffer = FramebufferFormat::RGBA8;
   LayerInterpolation layers = LayerInterpolation::Fixed8;
   CccFormula ccc = CccFormula::Exact;
-  uint32_t step = 0;       // animation step to render
+  uint32_t step = 0;  // animation step to render
 
   std::string to_string() const;
 };

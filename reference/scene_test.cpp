@@ -7,9 +7,9 @@
 using namespace pvtc::reference;
 
 TEST_CASE("default slice count: the diagonal in voxels, rounded up", "[scene]") {
-  CHECK(default_slice_count({3, 4, 12}) == 13);  // exactly 13
+  CHECK(default_slice_count({3, 4, 12}) == 13);        // exactly 13
   CHECK(default_slice_count({128, 128, 128}) == 222);  // 221.70
-  CHECK(default_slice_count({1, 1, 1}) == 2);    // 1.73
+  CHECK(default_slice_count({1, 1, 1}) == 2);          // 1.73
   CHECK(slice_spacing_ratio({3, 4, 12}, {1, 1, 1}, 13) == Approx(1.0));
   CHECK(slice_spacing_ratio({3, 4, 12}, {2, 2, 2}, 13) == Approx(1.0));  // Δs₀ scales with the spacing
   CHECK(slice_spacing_ratio({3, 4, 12}, {1, 1, 1}, 26) == Approx(0.5));
@@ -45,6 +45,7 @@ TEST_CASE("make_scene rejects bad parameters", "[scene]") {
 TEST_CASE("names of the scene enums round-trip", "[scene]") {
   for (auto f : {FramebufferFormat::RGBA8, FramebufferFormat::RGBA16F, FramebufferFormat::RGBA32F})
     CHECK(parse_framebuffer_format(to_string(f)) == f);
-  for (auto l : {LayerInterpolation::Fixed8, LayerInterpolation::Float}) CHECK(parse_layer_interpolation(to_string(l)) == l);
+  for (auto l : {LayerInterpolation::Fixed8, LayerInterpolation::Float})
+    CHECK(parse_layer_interpolation(to_string(l)) == l);
   CHECK(!parse_framebuffer_format("rgb565"));
 }

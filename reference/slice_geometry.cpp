@@ -20,9 +20,12 @@ Mat3 mul(const Mat3& a, const Mat3& b) {
 Mat3 rotation(int axis, double degrees) {
   const double a = degrees * std::numbers::pi / 180.0, c = std::cos(a), s = std::sin(a);
   switch (axis) {
-    case 0: return {1, 0, 0, 0, c, -s, 0, s, c};
-    case 1: return {c, 0, s, 0, 1, 0, -s, 0, c};
-    default: return {c, -s, 0, s, c, 0, 0, 0, 1};
+    case 0:
+      return {1, 0, 0, 0, c, -s, 0, s, c};
+    case 1:
+      return {c, 0, s, 0, 1, 0, -s, 0, c};
+    default:
+      return {c, -s, 0, s, c, 0, 0, 0, 1};
   }
 }
 
@@ -40,7 +43,8 @@ Vec3f to_float(const std::array<double, 3>& v) { return {float(v[0]), float(v[1]
 
 SliceGeometry slice_geometry(const Scene& scene) {
   SliceGeometry g;
-  g.rotation = mul(rotation(2, scene.rotation_deg[2]), mul(rotation(1, scene.rotation_deg[1]), rotation(0, scene.rotation_deg[0])));
+  g.rotation = mul(rotation(2, scene.rotation_deg[2]),
+                   mul(rotation(1, scene.rotation_deg[1]), rotation(0, scene.rotation_deg[0])));
   const std::array<double, 3> w{scene.volume.x * scene.spacing.x, scene.volume.y * scene.spacing.y,
                                 scene.volume.z * scene.spacing.z};
   g.radius = 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);

@@ -26,10 +26,10 @@ struct SliceFrame {
 };
 
 struct SliceGeometry {
-  std::vector<SliceFrame> slices;  // back to front
-  Vec3f du, dv;                    // v per pixel along x and y (the same for every slice)
-  std::array<double, 9> rotation;  // R, row-major: eye = R · world
-  double radius = 0;               // ρ, world units
+  std::vector<SliceFrame> slices;          // back to front
+  Vec3f du, dv;                            // v per pixel along x and y (the same for every slice)
+  std::array<double, 9> rotation;          // R, row-major: eye = R · world
+  double radius = 0;                       // ρ, world units
   double half_width = 0, half_height = 0;  // eye-space half extents of the viewport
   // Per axis, a bound on |fp32 v − v| over every slice and pixel of the viewport, where v is the affine
   // function of (k, fx, fy) through base_0, base_{n−1}, du and dv in double: the two fp32 bases' rounding

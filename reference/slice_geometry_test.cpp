@@ -71,8 +71,10 @@ TEST_CASE("coord_error bounds the fp32 coordinates' distance from the affine mod
     std::array<double, 3> rot, spacing;
     double scale;
   };
-  const View views[] = {{{20, 30, 0}, {1, 1, 1}, 1.0}, {{-61, 117, 205}, {1, 1.25, 1.5}, 0.1},
-                        {{0, 1e-3, 0}, {1, 1, 8}, 0.05}, {{45, 45, 45}, {3, 1, 1}, 4.0}};
+  const View views[] = {{{20, 30, 0}, {1, 1, 1}, 1.0},
+                        {{-61, 117, 205}, {1, 1.25, 1.5}, 0.1},
+                        {{0, 1e-3, 0}, {1, 1, 8}, 0.05},
+                        {{45, 45, 45}, {3, 1, 1}, 4.0}};
   for (const View& view : views) {
     SceneParams p;
     p.rotation_deg = view.rot;
@@ -80,8 +82,8 @@ TEST_CASE("coord_error bounds the fp32 coordinates' distance from the affine mod
     p.width = 301;
     p.height = 203;
     p.slices = 157;
-    const Scene s = make_scene({64, 50, 40}, {view.spacing[0], view.spacing[1], view.spacing[2]},
-                               transfer_preset("fire"), p);
+    const Scene s =
+        make_scene({64, 50, 40}, {view.spacing[0], view.spacing[1], view.spacing[2]}, transfer_preset("fire"), p);
     const SliceGeometry g = slice_geometry(s);
     const double n = double(g.slices.size());
     double worst = 0;  // the largest error as a fraction of the bound
@@ -91,8 +93,8 @@ TEST_CASE("coord_error bounds the fp32 coordinates' distance from the affine mod
           const Vec3f v = volume_coordinate(g.slices[k], g.du, g.dv, px, py);
           for (int a = 0; a < 3; ++a) {
             const double dk = (double(g.slices.back().base[a]) - g.slices.front().base[a]) / (n - 1);
-            const double affine = double(g.slices.front().base[a]) + k * dk + (px + 0.5) * double(g.du[a]) +
-                                  (py + 0.5) * double(g.dv[a]);
+            const double affine =
+                double(g.slices.front().base[a]) + k * dk + (px + 0.5) * double(g.du[a]) + (py + 0.5) * double(g.dv[a]);
             REQUIRE(std::abs(double(v[a]) - affine) <= g.coord_error[a]);
             worst = std::max(worst, std::abs(double(v[a]) - affine) / g.coord_error[a]);
           }

@@ -15,8 +15,7 @@ float traced_value(const SampleFetch& fetch, Format f, const Vec3f& v, TraceSamp
   const SampleTaps t = fetch.taps(f, v);
   const Taps &x = t.x, &y = t.y, &z = t.z;
   for (int l = 0; l < 2; ++l)
-    for (int q = 0; q < 4; ++q)
-      s.taps[size_t(l * 4 + q)] = {q & 1 ? x.i1 : x.i0, q & 2 ? y.i1 : y.i0, l ? z.i1 : z.i0};
+    for (int q = 0; q < 4; ++q) s.taps[size_t(l * 4 + q)] = {q & 1 ? x.i1 : x.i0, q & 2 ? y.i1 : y.i0, l ? z.i1 : z.i0};
   s.weights = {x.w, y.w, z.w};
   s.block = {(x.w >= 128 ? x.i1 : x.i0) / 4, (y.w >= 128 ? y.i1 : y.i0) / 4, z.w >= 128 ? z.i1 : z.i0};
   return fetch.value(f, t);

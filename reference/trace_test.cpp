@@ -1,7 +1,7 @@
 // trace_pixel() reproduces render_frame()'s pixels exactly, and its error attribution is zero against the
 // rendered data itself.
-#include "tests/support/noisy_blob.h"
 #include "reference/trace.h"
+#include "tests/support/noisy_blob.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

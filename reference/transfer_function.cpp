@@ -21,13 +21,13 @@ extern const size_t kEmbeddedPresetCount;
 
 namespace {
 
-double unit_number(const nlohmann::json& v, const std::filesystem::path& source, const std::string& where,
-                   double lo, double hi) {
+double unit_number(const nlohmann::json& v, const std::filesystem::path& source, const std::string& where, double lo,
+                   double hi) {
   if (!v.is_number()) throw FileError(source, where + ": expected a number");
   const double d = v.get<double>();
   if (!std::isfinite(d) || d < lo || d > hi)
-    throw FileError(source, where + ": " + std::to_string(d) + " is outside " + std::to_string(lo) + ".." +
-                                std::to_string(hi));
+    throw FileError(source,
+                    where + ": " + std::to_string(d) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
   return d;
 }
 

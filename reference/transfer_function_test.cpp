@@ -68,8 +68,7 @@ TEST_CASE("a number too large for a double is a FileError, not another exception
 
 TEST_CASE("presets: vorticity, ct and fire parse and are transparent at 0", "[tf]") {
   const auto names = transfer_preset_names();
-  for (const char* n : {"ct", "fire", "vorticity"})
-    CHECK(std::find(names.begin(), names.end(), n) != names.end());
+  for (const char* n : {"ct", "fire", "vorticity"}) CHECK(std::find(names.begin(), names.end(), n) != names.end());
   for (const auto& n : names) {
     const TransferFunction tf = transfer_preset(n);
     CHECK(tf.name == n);

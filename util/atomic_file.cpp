@@ -1,13 +1,13 @@
 #include "util/atomic_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cctype>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "util/error.h"
 
@@ -43,7 +43,7 @@ void remove_stale_temporaries(const std::filesystem::path& dir, const std::strin
     const pid_t pid = pid_t(std::stol(pid_text));
     if (pid <= 0 || pid == ::getpid()) continue;
     if (::kill(pid, 0) == 0 || errno != ESRCH) continue;  // running, or not ours to signal (EPERM): alive
-    std::filesystem::remove_all(it->path(), ec);  // an AtomicDirectory's temporary is a directory
+    std::filesystem::remove_all(it->path(), ec);          // an AtomicDirectory's temporary is a directory
     ec.clear();
   }
 }
@@ -62,8 +62,9 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
   if (dir.empty()) dir = ".";
   const std::string host = host_name();
   remove_stale_temporaries(dir, "." + target_.filename().string() + ".tmp-" + host + "-");
-  std::string pattern = (dir / ("." + target_.filename().string() + ".tmp-" + host + "-" +
-                                std::to_string(::getpid()) + "-XXXXXX")).string();
+  std::string pattern =
+      (dir / ("." + target_.filename().string() + ".tmp-" + host + "-" + std::to_string(::getpid()) + "-XXXXXX"))
+          .string();
   fd_ = ::mkstemp(pattern.data());
   if (fd_ < 0) throw FileError(target_, "cannot create a temporary file beside it: " + errno_text());
   temp_ = pattern;
@@ -85,9 +86,7 @@ void AtomicFile::fail(const std::string& what) {
   throw FileError(target_, msg + " (nothing was written under this name)");
 }
 
-void AtomicFile::write(std::span<const uint8_t> bytes) {
-  pwrite(size_, bytes);
-}
+void AtomicFile::write(std::span<const uint8_t> bytes) { pwrite(size_, bytes); }
 
 void AtomicFile::pwrite(uint64_t offset, std::span<const uint8_t> bytes) {
   if (fd_ < 0) throw FileError(target_, "write after the file was closed");

@@ -14,7 +14,7 @@
 namespace pvtc {
 
 class AtomicFile {
-public:
+ public:
   explicit AtomicFile(std::filesystem::path target);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
@@ -31,7 +31,7 @@ public:
   const std::filesystem::path& target() const { return target_; }
   const std::filesystem::path& temporary() const { return temp_; }
 
-private:
+ private:
   void fail(const std::string& what);
   std::filesystem::path target_;
   std::filesystem::path temp_;
@@ -49,7 +49,7 @@ void write_file_atomic(const std::filesystem::path& target, std::span<const uint
 // is untouched; a writer killed before that leaves it, and the next AtomicDirectory of the same target on
 // this host removes those whose PID no longer runs, as AtomicFile does.
 class AtomicDirectory {
-public:
+ public:
   explicit AtomicDirectory(std::filesystem::path target);
   ~AtomicDirectory();
   AtomicDirectory(const AtomicDirectory&) = delete;
@@ -59,7 +59,7 @@ public:
   const std::filesystem::path& target() const { return target_; }
   void commit();
 
-private:
+ private:
   std::filesystem::path target_;
   std::filesystem::path temp_;
   bool open_ = false;

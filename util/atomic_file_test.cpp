@@ -1,9 +1,9 @@
 #include <catch2/catch.hpp>
 
-#include <cctype>
-#include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <cctype>
+#include <string>
 
 #include "tests/support/files.h"
 #include "tests/support/temp_dir.h"

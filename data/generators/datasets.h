@@ -16,11 +16,11 @@
 namespace pvtc::data {
 
 struct DatasetInfo {
-  std::string_view name;          // as on the command line
+  std::string_view name;  // as on the command line
   Extent3 default_size;
-  uint32_t default_steps;         // 1 for static data sets (more steps repeat the volume)
+  uint32_t default_steps;  // 1 for static data sets (more steps repeat the volume)
   bool time_varying;
-  std::string_view description;   // one line
+  std::string_view description;  // one line
 };
 
 // The registry, in the order `pvtc generate --list` shows it.
@@ -29,10 +29,10 @@ std::span<const DatasetInfo> datasets();
 const DatasetInfo* find_dataset(std::string_view name);
 
 struct GenerateOptions {
-  std::optional<Extent3> size;     // default: the data set's
-  std::optional<uint32_t> steps;   // default: the data set's
+  std::optional<Extent3> size;    // default: the data set's
+  std::optional<uint32_t> steps;  // default: the data set's
   uint64_t seed = 1;
-  Progress progress;               // "generating NAME", slices done of size.z × steps
+  Progress progress;  // "generating NAME", slices done of size.z × steps
 };
 
 // Generates a data set as float voxels (source type float32, spacing 1). Throws UsageError for an unknown

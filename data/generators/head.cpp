@@ -23,17 +23,15 @@ struct Ellipsoid {
 // Semi-axes and centres of the classic 3D Shepp-Logan layout, with a scalp layer added outside the skull
 // and the contrasts chosen for 8-bit rendering (bone 1.0, soft tissue 0.3, brain 0.2, CSF 0.0).
 const Ellipsoid kParts[] = {
-    {0, 0, 0, 0.72, 0.95, 0.85, 0, 0.3},                // scalp and soft tissue
-    {0, 0, 0, 0.69, 0.92, 0.81, 0, 0.7},                // skull (outer surface)
-    {0, -0.0184, 0, 0.6624, 0.874, 0.78, 0, -0.8},     // brain cavity (inner skull surface)
-    {0.22, 0, 0, 0.11, 0.31, 0.22, -18, -0.2},          // right ventricle
-    {-0.22, 0, 0, 0.16, 0.41, 0.28, 18, -0.2},          // left ventricle
-    {0, 0.35, -0.15, 0.21, 0.25, 0.41, 0, 0.1},         // central structure
-    {0, 0.1, 0.25, 0.046, 0.046, 0.05, 0, 0.1},         // lesions
-    {0, -0.1, 0.25, 0.046, 0.046, 0.05, 0, 0.1},
-    {-0.08, -0.605, 0, 0.046, 0.023, 0.05, 0, 0.1},
-    {0, -0.606, 0, 0.023, 0.023, 0.02, 0, 0.1},
-    {0.06, -0.605, 0, 0.023, 0.046, 0.02, 0, 0.1},
+    {0, 0, 0, 0.72, 0.95, 0.85, 0, 0.3},            // scalp and soft tissue
+    {0, 0, 0, 0.69, 0.92, 0.81, 0, 0.7},            // skull (outer surface)
+    {0, -0.0184, 0, 0.6624, 0.874, 0.78, 0, -0.8},  // brain cavity (inner skull surface)
+    {0.22, 0, 0, 0.11, 0.31, 0.22, -18, -0.2},      // right ventricle
+    {-0.22, 0, 0, 0.16, 0.41, 0.28, 18, -0.2},      // left ventricle
+    {0, 0.35, -0.15, 0.21, 0.25, 0.41, 0, 0.1},     // central structure
+    {0, 0.1, 0.25, 0.046, 0.046, 0.05, 0, 0.1},     // lesions
+    {0, -0.1, 0.25, 0.046, 0.046, 0.05, 0, 0.1},   {-0.08, -0.605, 0, 0.046, 0.023, 0.05, 0, 0.1},
+    {0, -0.606, 0, 0.023, 0.023, 0.02, 0, 0.1},    {0.06, -0.605, 0, 0.023, 0.046, 0.02, 0, 0.1},
 };
 
 struct Prepared {
@@ -41,7 +39,7 @@ struct Prepared {
 };
 
 class Head final : public StepGenerator {
-public:
+ public:
   Head(Extent3 size, uint64_t seed) : size_(size), seed_(uint32_t(seed ^ (seed >> 32))) {
     for (const auto& e : kParts) {
       double phi = e.phi_deg * std::numbers::pi / 180;
@@ -71,7 +69,7 @@ public:
     }
   }
 
-private:
+ private:
   static double coordinate(uint32_t i, uint32_t n) { return -1.0 + (2.0 * i + 1.0) / n; }
   Extent3 size_;
   uint32_t seed_;

@@ -23,7 +23,7 @@ double smoothstep(double e0, double e1, double x) {
 }
 
 class Jet final : public StepGenerator {
-public:
+ public:
   Jet(Extent3 size, uint32_t steps, uint64_t seed)
       : size_(size), steps_(steps), seed_(uint32_t(seed * 0x9E3779B97F4A7C15ull >> 32) ^ uint32_t(seed)) {
     ParamRng rng(seed ^ 0xA0761D6478BD642Full);
@@ -64,7 +64,7 @@ public:
     }
   }
 
-private:
+ private:
   struct Column {
     double mask, inv_two_sigma2, axis_y, axis_z, intensity, eddy, centre;
     float noise_x;
@@ -76,7 +76,8 @@ private:
     const double q2 = (dy * dy + dz * dz) * c.inv_two_sigma2;
     if (q2 > 15.2) return 0;  // beyond 5.5 sigma the value is below 1e-3 of the centre line
     // fbm's sum of octaves rarely nears ±1: stretch it for contrast.
-    const double n = std::clamp(1.6 * fbm(c.noise_x, float(dy * c.eddy), float(dz * c.eddy), seed_, 3, 0.6f), -1.0, 1.0);
+    const double n =
+        std::clamp(1.6 * fbm(c.noise_x, float(dy * c.eddy), float(dz * c.eddy), seed_, 3, 0.6f), -1.0, 1.0);
     const double v = c.mask * c.centre * std::exp(-q2 * (1 - 0.5 * c.intensity * n)) * (1 + 0.8 * c.intensity * n);
     return std::max(v, 0.0);
   }

@@ -19,7 +19,7 @@ double marschner_lobb_coordinate(unsigned i, unsigned n) { return n > 1 ? -1.0 +
 namespace {
 
 class MarschnerLobb final : public StepGenerator {
-public:
+ public:
   explicit MarschnerLobb(Extent3 size) : size_(size) {}
   void slice(uint32_t, uint32_t z, float* out) const override {
     const double pz = marschner_lobb_coordinate(z, size_.z);
@@ -30,7 +30,7 @@ public:
     }
   }
 
-private:
+ private:
   Extent3 size_;
 };
 

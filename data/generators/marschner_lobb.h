@@ -10,8 +10,7 @@ namespace pvtc::data {
 inline constexpr double kMarschnerLobbFm = 6.0;
 inline constexpr double kMarschnerLobbAlpha = 0.25;
 
-double marschner_lobb(double x, double y, double z, double fm = kMarschnerLobbFm,
-                      double alpha = kMarschnerLobbAlpha);
+double marschner_lobb(double x, double y, double z, double fm = kMarschnerLobbFm, double alpha = kMarschnerLobbAlpha);
 
 // Voxel i of n samples the coordinate -1 + 2i/(n-1) (both ends included; 0 when n = 1).
 double marschner_lobb_coordinate(unsigned i, unsigned n);

@@ -41,7 +41,7 @@ float fbm(float x, float y, float z, uint32_t seed, int octaves, float gain = 0.
 
 // A small deterministic generator for a data set's random parameters (SplitMix64).
 class ParamRng {
-public:
+ public:
   explicit ParamRng(uint64_t seed) : state_(seed) {}
   uint64_t next() {
     uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
@@ -52,7 +52,7 @@ public:
   // Uniform in [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * double(next() >> 11) * 0x1.0p-53; }
 
-private:
+ private:
   uint64_t state_;
 };
 

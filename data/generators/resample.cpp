@@ -31,8 +31,8 @@ std::vector<Tap> taps(uint32_t n, uint32_t m) {
   return out;
 }
 
-void resample_slice(const std::vector<float>& src, Extent3 in, const std::vector<Tap>& tx,
-                    const std::vector<Tap>& ty, const Tap& tz, float* out) {
+void resample_slice(const std::vector<float>& src, Extent3 in, const std::vector<Tap>& tx, const std::vector<Tap>& ty,
+                    const Tap& tz, float* out) {
   const uint64_t sx = in.x, sxy = uint64_t(in.x) * in.y;
   const float* p0 = src.data() + tz.i0 * sxy;
   const float* p1 = src.data() + tz.i1 * sxy;

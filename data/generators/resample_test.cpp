@@ -30,9 +30,7 @@ TEST_CASE("trilinear resampling reproduces a linear ramp, up and down") {
     FloatAnimation b = resample(a, out);
     REQUIRE(b.extent == out);
     REQUIRE(b.step_count() == 2);
-    auto pos = [](uint32_t i, uint32_t n, uint32_t m) {
-      return n > 1 ? double(i) * (m - 1) / (n - 1) : 0.5 * (m - 1);
-    };
+    auto pos = [](uint32_t i, uint32_t n, uint32_t m) { return n > 1 ? double(i) * (m - 1) / (n - 1) : 0.5 * (m - 1); };
     for (uint32_t t = 0; t < 2; ++t)
       for (uint32_t k = 0; k < out.z; ++k)
         for (uint32_t j = 0; j < out.y; ++j)

@@ -10,7 +10,7 @@
 namespace pvtc::data {
 
 class StepGenerator {
-public:
+ public:
   virtual ~StepGenerator() = default;
   // Called once per step, serially, before that step's slices (per-step precomputation).
   virtual void begin_step(uint32_t t) {}

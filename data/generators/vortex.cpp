@@ -27,21 +27,21 @@ struct Tube {
   double amp0, growth;    // wave amplitude at tau = 0 and its growth (bending, stretching)
   double k1, k2, w1, w2;  // wave numbers and angular velocities of the two transverse waves
   double ph1, ph2;
-  double gamma;           // circulation (sign = sense of rotation)
-  double rc0;             // initial core radius
+  double gamma;  // circulation (sign = sense of rotation)
+  double rc0;    // initial core radius
   // A member of the merging pair orbits its partner at radius orbit0 (1 - 0.9 tau).
   double orbit0 = 0, orbit_phase = 0, orbit_turns = 0;
 };
 
 // Per step, per position along the tube's axis: everything the voxel loop needs.
 struct Station {
-  float cb, cc;          // centre line
-  float tx, ty, tz;      // unit tangent times the peak vorticity
-  float inv_rc2, cut2;   // 1/rc^2 and the squared radius beyond which the tube is ignored (3 rc)
+  float cb, cc;         // centre line
+  float tx, ty, tz;     // unit tangent times the peak vorticity
+  float inv_rc2, cut2;  // 1/rc^2 and the squared radius beyond which the tube is ignored (3 rc)
 };
 
 class Vortex final : public StepGenerator {
-public:
+ public:
   Vortex(Extent3 size, uint32_t steps, uint64_t seed) : size_(size), steps_(steps) {
     const uint32_t n[3] = {size.x, size.y, size.z};
     scale_ = 1.0 / std::max({size.x, size.y, size.z});
@@ -199,7 +199,7 @@ public:
     for (size_t v = 0; v < size_t(nx) * ny; ++v) out[v] = std::sqrt(wx[v] * wx[v] + wy[v] * wy[v] + wz[v] * wz[v]);
   }
 
-private:
+ private:
   double coordinate(uint32_t i, int axis) const { return (i + 0.5) * scale_ - half_[axis]; }
 
   // The voxel indices along `axis` whose coordinate lies within sqrt(r2) of c (a superset by one voxel

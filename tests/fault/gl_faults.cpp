@@ -44,12 +44,15 @@ const std::vector<Fault>& catalogue() {
       {"block-bit", "one bit of one uploaded block flipped (texel 0's index)", {}},
       {"block-swap", "one uploaded block's endpoint pair swapped", {}},
       {"dxt1-4colour", "DXT1 3-colour blocks (c0 <= c1) decoded as 4-colour blocks", {}},
-      {"layer-half-up", "the shader's layer coordinate rounded floor(r + 0.5) instead of RNE",
+      {"layer-half-up",
+       "the shader's layer coordinate rounded floor(r + 0.5) instead of RNE",
        {{"int(roundEven(zs))", "int(floor(zs + 0.5))"}}},
-      {"fma-coordinates", "fma() in the volume coordinate (x·du + base fused)",
+      {"fma-coordinates",
+       "fma() in the volume coordinate (x·du + base fused)",
        {{"precise vec3 s = texelFetch(u_slices, SLICE).xyz + x;",
          "precise vec3 s = fma(vec3(FRAG_XY.x), u_du, texelFetch(u_slices, SLICE).xyz);"}}},
-      {"ccc-before-filter", "E-PVTC: each layer corrected before the layer interpolation, not after",
+      {"ccc-before-filter",
+       "E-PVTC: each layer corrected before the layer interpolation, not after",
        {{"    int ca = to8(a[CHANNEL]), cb = to8(b[CHANNEL]);\n    int c = ca + ((w * (cb - ca) + 128) >> 8);\n"
          "#if EPVTC\n",
          "    int ca = to8(a[CHANNEL]), cb = to8(b[CHANNEL]);\n#if EPVTC\n"
@@ -58,27 +61,33 @@ const std::vector<Fault>& catalogue() {
          "    int c = ca + ((w * (cb - ca) + 128) >> 8);\n#if EPVTC\n"},
         {"    precise float shifted = sum - CCC_BIAS8;\n    value = shifted * u_inv255;",
          "    value = float(c) * u_inv255;"}}},
-      {"ccc-thesis", "E-PVTC: the thesis CCC scale (1/16) where the file says exact (15/255)",
+      {"ccc-thesis",
+       "E-PVTC: the thesis CCC scale (1/16) where the file says exact (15/255)",
        {{"uniform float u_ccc_scale;", "const float u_ccc_scale = 0.0625;"}}},
-      {"half-texel", "texture coordinates offset by half a texel",
+      {"half-texel",
+       "texture coordinates offset by half a texel",
        {{"precise vec2 st = v.xy * u_xy_scale;",
          "precise vec2 st = v.xy * u_xy_scale + 0.5 / vec2(textureSize(u_volume, 0).xy);"},
         {"vec3 tc = v;", "vec3 tc = v + 0.5 / vec3(textureSize(u_volume, 0));"}}},
       {"blend-straight", "straight-alpha blending (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) instead of premultiplied", {}},
-      {"front-to-back", "slices composited front to back",
+      {"front-to-back",
+       "slices composited front to back",
        {{"flat out int v_slice;\n", "flat out int v_slice;\nuniform samplerBuffer u_slices;\n"},
         {"v_slice = gl_InstanceID;", "v_slice = textureSize(u_slices) - 1 - gl_InstanceID;"}}},
       {"transfer-nearest", "1D textures (the transfer function) filtered GL_NEAREST instead of GL_LINEAR", {}},
-      {"output-truncate", "fragment colours converted to RGBA8 by truncation instead of rounding",
+      {"output-truncate",
+       "fragment colours converted to RGBA8 by truncation instead of rounding",
        {{"layout(location = 0) out vec4 o_color;",
          "layout(location = 0) out vec4 o_color;\nvoid pvtc_fault_main();\n"
          "void main(){ pvtc_fault_main(); o_color = floor(clamp(o_color, 0.0, 1.0) * 255.0) / 255.0; }"},
         {"void main() {", "void pvtc_fault_main() {"}},
        "out vec4 o_color;"},
-      {"slice-missing", "the middle slice not drawn (its triangle clipped away)",
+      {"slice-missing",
+       "the middle slice not drawn (its triangle clipped away)",
        {{"flat out int v_slice;\n", "flat out int v_slice;\nuniform samplerBuffer u_slices;\n"},
         {"v_slice = gl_InstanceID;",
-         "v_slice = gl_InstanceID;\n  if (gl_InstanceID == textureSize(u_slices) / 2) gl_Position = vec4(0.0, 0.0, 2.0, 1.0);"}}},
+         "v_slice = gl_InstanceID;\n  if (gl_InstanceID == textureSize(u_slices) / 2) gl_Position = vec4(0.0, 0.0, "
+         "2.0, 1.0);"}}},
       {"trilinear-nearest", "3D textures (raw volumes) filtered GL_NEAREST instead of GL_LINEAR", {}},
   };
   return faults;
@@ -259,8 +268,10 @@ const void* alter_bytes(GLenum format, GLsizei w, GLsizei h, GLsizei d, GLsizei 
   int x = 0, y = 0, z = 0;
   if (!pick_block(copy, format, bx, by, bz, x, y, z)) return data;
   uint8_t* p = copy.data() + ((size_t(z) * by + y) * bx + x) * bb + (bb - 8);
-  if (is("block-bit")) p[4] ^= 1;
-  else std::swap(p[0], p[2]), std::swap(p[1], p[3]);
+  if (is("block-bit"))
+    p[4] ^= 1;
+  else
+    std::swap(p[0], p[2]), std::swap(p[1], p[3]);
   ++g_applied;
   std::snprintf(g_detail, sizeof g_detail, "block %d,%d,%d of a %dx%dx%d upload", x, y, z, w, h, bz);
   return copy.data();
@@ -327,7 +338,6 @@ void GLAPIENTRY blend_func(GLenum src, GLenum dst) {
   next(src, dst);
 }
 
-
 // Textures of the target the filter fault changes, by name (DSA calls do not repeat the target).
 std::set<GLuint> g_targeted;
 GLenum filter_target() { return is("transfer-nearest") ? GL_TEXTURE_1D : GL_TEXTURE_3D; }
@@ -344,14 +354,18 @@ void GLAPIENTRY create_textures(GLenum target, GLsizei n, GLuint* ids) {
   next(target, n, ids);
   // Names are reused after glDeleteTextures: a name created for another target is no longer one of ours.
   for (GLsizei i = 0; i < n; ++i)
-    if (target == filter_target()) g_targeted.insert(ids[i]);
-    else g_targeted.erase(ids[i]);
+    if (target == filter_target())
+      g_targeted.insert(ids[i]);
+    else
+      g_targeted.erase(ids[i]);
 }
 void GLAPIENTRY bind_texture(GLenum target, GLuint id) {
   static auto next = real<PFNGLBINDTEXTUREPROC>("glBindTexture");
   next(target, id);
-  if (target == filter_target() && id) g_targeted.insert(id);
-  else if (id) g_targeted.erase(id);
+  if (target == filter_target() && id)
+    g_targeted.insert(id);
+  else if (id)
+    g_targeted.erase(id);
 }
 void GLAPIENTRY texture_parameteri(GLuint tex, GLenum pname, GLint value) {
   static auto next = real<PFNGLTEXTUREPARAMETERIPROC>("glTextureParameteri");

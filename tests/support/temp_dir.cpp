@@ -1,7 +1,7 @@
 #include "tests/support/temp_dir.h"
 
-#include <stdexcept>
 #include <stdlib.h>
+#include <stdexcept>
 
 namespace pvtc::test {
 
