@@ -40,6 +40,11 @@ if(PVTC_BUILD_TESTS)
   add_subdirectory(tests)   # the shared Catch2 main and test support; the tests themselves sit beside the code
 endif()
 
+# Modules (util/module.h): the build tree keeps them together, where the build's programs find them.
+include(GNUInstallDirs)
+set(PVTC_MODULE_OUTPUT_DIR ${PROJECT_BINARY_DIR}/modules)
+add_custom_target(pvtc_modules)
+
 add_subdirectory(util)
 add_subdirectory(codec)
 add_subdirectory(container)

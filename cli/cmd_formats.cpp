@@ -1,10 +1,15 @@
-// pvtc formats: the format and decode-profile tables, as the code uses them.
+// pvtc formats: the format and decode-profile tables, as the code uses them, and the modules (util/module.h)
+// with where each was found, or why it could not be loaded.
 #include <cstdio>
+#include <string>
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
 #include "codec/format.h"
 #include "codec/profile.h"
+#include "compare/image_module.h"
+#include "io/format_modules.h"
+#include "util/module.h"
 
 namespace pvtc::cli {
 namespace {
@@ -19,6 +24,21 @@ std::function<int()> setup(CLI::App& app) {
     std::printf("decode profiles:\n");
     for (const auto& p : kProfiles)
       std::printf("  %-9.*s %.*s\n", int(p.name.size()), p.name.data(), int(p.source.size()), p.source.data());
+    std::printf("module search path ($PVTC_MODULE_PATH, the build tree, the installed LIBDIR/pvtc):\n");
+    for (const auto& dir : module_search_path()) std::printf("  %s\n", dir.c_str());
+    std::printf("modules (each loaded on first use):\n");
+    auto show = [](const char* name, const char* formats) {
+      std::string where;
+      try {
+        load_module(name, std::string("listing ") + formats);
+        where = module_origin(name);
+      } catch (const ModuleError& e) {
+        where = std::string("NOT LOADED: ") + e.what();
+      }
+      std::printf("  %-7s %s\n          %s\n", name, formats, where.c_str());
+    };
+    for (const auto& m : io::kFormatModules) show(m.name, m.formats);
+    show(compare::kImageModuleName, compare::kImageModuleFormats);
     return int(kOk);
   };
 }

@@ -10,7 +10,7 @@ enum ExitStatus : int {
   kFailure = 2,       // a comparison, check or conformance case failed (checksum mismatch, fail threshold)
   kSizeMismatch = 3,  // two images or volumes to compare differ in size
   kFileError = 4,     // an input could not be read, was malformed or corrupt, or an output could not be written
-  kUnsupported = 5,   // a needed feature is missing (no EGL display, GL version, extension)
+  kUnsupported = 5,   // a needed feature is missing (no EGL display, GL version, extension, a module)
   kUsage = 64,        // bad command line (sysexits EX_USAGE)
   kInternal = 70,     // a bug: an unexpected exception (sysexits EX_SOFTWARE)
 };

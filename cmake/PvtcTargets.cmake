@@ -24,6 +24,7 @@ function(pvtc_add_tests name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE pvtc_test_main ${ARG_LIBS})
+  add_dependencies(${name} pvtc_modules)  # the code under test may load any of them
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
@@ -34,4 +35,33 @@ function(pvtc_add_tests name)
   file(WRITE "${label_script}"
        "foreach(t IN LISTS ${name}_TESTS)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${ARG_LABELS}\")\nendforeach()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${label_script}")
+endfunction()
+
+# pvtc_add_module(NAME ENTRY entry.cpp SOURCES... LIBS...)
+#   A part that needs a large library (util/module.h), built three ways from the same code:
+#   - pvtc_NAME_impl, a static library of SOURCES linking LIBS (tests call its functions directly);
+#   - pvtc_module_NAME, the module libpvtc_module_NAME.so in PVTC_MODULE_OUTPUT_DIR (installed under
+#     LIBDIR/pvtc), which programs load on first use: only its entry function is exported, and the project
+#     code it holds stays its own (--exclude-libs);
+#   - pvtc_builtin_NAME, the entry as an object library that registers the module in whatever links it (fuzz
+#     targets: no dlopen, so the fuzzer's coverage and sanitizers see one program).
+function(pvtc_add_module name)
+  cmake_parse_arguments(ARG "" "ENTRY" "SOURCES;LIBS" ${ARGN})
+  add_library(pvtc_${name}_impl STATIC ${ARG_SOURCES})
+  target_include_directories(pvtc_${name}_impl PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(pvtc_${name}_impl PUBLIC ${ARG_LIBS})
+
+  add_library(pvtc_module_${name} MODULE ${ARG_ENTRY})
+  target_link_libraries(pvtc_module_${name} PRIVATE pvtc_${name}_impl)
+  set_target_properties(pvtc_module_${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PVTC_MODULE_OUTPUT_DIR}
+                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_link_options(pvtc_module_${name} PRIVATE -Wl,--exclude-libs,ALL -Wl,--as-needed)
+  install(TARGETS pvtc_module_${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/pvtc)
+  add_dependencies(pvtc_modules pvtc_module_${name})
+
+  add_library(pvtc_builtin_${name} OBJECT ${ARG_ENTRY})
+  target_compile_definitions(pvtc_builtin_${name} PRIVATE PVTC_MODULE_BUILTIN)
+  target_link_libraries(pvtc_builtin_${name} PUBLIC pvtc_${name}_impl)
+  set_property(GLOBAL APPEND PROPERTY PVTC_MODULE_TARGETS pvtc_${name}_impl pvtc_module_${name}
+               pvtc_builtin_${name})
 endfunction()

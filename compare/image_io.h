@@ -1,6 +1,7 @@
-// Reading and writing images through OpenImageIO (PNG 8/16-bit, OpenEXR half/float, and whatever else the
-// installed OIIO plugins handle). Samples are taken as stored: alpha is never premultiplied or divided out
-// (OIIO's "oiio:UnassociatedAlpha" on both read and write), and no colour conversion is applied.
+// Reading and writing images: PNG (8/16-bit) in-process through libpng, every other format (OpenEXR
+// half/float, TIFF, ... whatever the installed OIIO plugins handle) through OpenImageIO in a module loaded
+// on first use (compare/image_module.h). Samples are taken as stored: alpha is never premultiplied or
+// divided out (OIIO's "oiio:UnassociatedAlpha" on both read and write), and no colour conversion is applied.
 // Errors are pvtc::FileError naming the file. Writes are atomic (util/atomic_file.h): the file goes to a
 // temporary name beside the target and is renamed into place only once complete.
 #pragma once
@@ -17,7 +18,7 @@ Image read_image(const std::filesystem::path& path);
 
 // Writes `image` as samples of type `file_type` (converted from the view's code values: integer types are
 // rounded to nearest and clamped). The format follows the extension; a plugin that cannot store the type
-// picks the nearest it can (PNG stores float as 16-bit).
+// picks the nearest it can (PNG stores half and float as 8-bit, as OpenImageIO's PNG plugin always has).
 void write_image(const std::filesystem::path& path, const ConstImageView& image, SampleType file_type);
 inline void write_image(const std::filesystem::path& path, const ConstImageView& image) {
   write_image(path, image, image.type);

@@ -200,12 +200,48 @@ Loaded read_array_file(const std::filesystem::path& path, const ArraySource& src
   return out;
 }
 
+namespace {
+
+std::vector<std::string> list_arrays(const ArraySource& src) {
+  std::vector<std::string> out;
+  for (const auto& v : src.variables()) {
+    std::string line = describe(v);
+    if (v.coordinate)
+      line += "  (coordinate)";
+    else if (!v.numeric)
+      line += "  (not numeric)";
+    else if (v.dims.size() == 3 || v.dims.size() == 4)
+      line += "  (a volume)";
+    if (v.scale_factor || v.add_offset) line += "  packed";
+    if (!v.fill_values.empty() || v.valid_min || v.valid_max) line += "  fill values";
+    out.push_back(line);
+  }
+  if (out.empty()) out.push_back("(no variables)");
+  return out;
+}
+
+}  // namespace
+
 Loaded read_netcdf(const std::filesystem::path& path, const LoadOptions& opt) {
   return read_array_file(path, *open_netcdf(path), opt);
 }
 
 Loaded read_hdf5(const std::filesystem::path& path, const LoadOptions& opt) {
   return read_array_file(path, is_netcdf4(path) ? *open_netcdf(path) : *open_hdf5(path), opt);
+}
+
+std::vector<std::string> list_netcdf(const std::filesystem::path& path) {
+  auto lines = list_arrays(*open_netcdf(path));
+  lines.insert(lines.begin(), "NetCDF-3 variables (name(dimension=size, ...; * unlimited) type):");
+  return lines;
+}
+
+std::vector<std::string> list_hdf5(const std::filesystem::path& path) {
+  const bool nc4 = is_netcdf4(path);
+  auto lines = list_arrays(nc4 ? *open_netcdf(path) : *open_hdf5(path));
+  lines.insert(lines.begin(), nc4 ? "netCDF-4 variables (name(dimension=size, ...; * unlimited) type):"
+                                  : "HDF5 datasets (path(dimension=size, ...; * unlimited) type):");
+  return lines;
 }
 
 }  // namespace pvtc::io

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "io/format_modules.h"
 #include "io/readers.h"
 #include "util/error.h"
 
@@ -18,28 +19,28 @@ Loaded read_single(const std::filesystem::path& path, InputKind kind, const Load
     case InputKind::Raw:
       return read_raw(path, *opt.raw, progress);
     case InputKind::Nrrd:
-      return read_nrrd(path, progress);
+      return nrrd_module().read(path, progress);
     case InputKind::Nifti:
-      return read_nifti(path, progress);
+      return nifti_module().read(path, progress);
     case InputKind::NetCdf: {
       LoadOptions o = opt;
       o.progress = progress;
-      return read_netcdf(path, o);
+      return netcdf_module().read_netcdf(path, o);
     }
     case InputKind::Hdf5: {
       LoadOptions o = opt;
       o.progress = progress;
-      return read_hdf5(path, o);
+      return netcdf_module().read_hdf5(path, o);
     }
     case InputKind::Vdb: {
       LoadOptions o = opt;
       o.progress = progress;
-      return read_vdb({path}, o);
+      return vdb_module().read({path}, o);
     }
     case InputKind::Dicom: {
       LoadOptions o = opt;
       o.progress = progress;
-      return read_dicom({path}, o);
+      return dicom_module().read({path}, o);
     }
     case InputKind::Container:
     case InputKind::Sequence:
@@ -57,8 +58,8 @@ Loaded read_sequence(const std::filesystem::path& path, const LoadOptions& opt) 
   // So are a DICOM series' slices, sorted by position and temporal position rather than by name.
   if (!files.empty() && !opt.raw) {
     const InputKind first = detect_input(files[0], opt);
-    if (first == InputKind::Vdb) return read_vdb(files, opt);
-    if (first == InputKind::Dicom) return read_dicom(files, opt);
+    if (first == InputKind::Vdb) return vdb_module().read(files, opt);
+    if (first == InputKind::Dicom) return dicom_module().read(files, opt);
   }
   LoadOptions per_file = opt;
   if (per_file.raw) {

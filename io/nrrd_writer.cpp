@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "io/load.h"
+#include "io/readers.h"
 #include "io/teem_support.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -73,7 +73,7 @@ void write_nrrd(const std::filesystem::path& path, int nrrd_type, Extent3 extent
 
 }  // namespace
 
-void save_nrrd(const std::filesystem::path& path, const Animation& a) {
+void write_nrrd_codes(const std::filesystem::path& path, const Animation& a) {
   a.validate();
   write_nrrd(path, nrrdTypeUChar, a.extent, a.spacing, a.steps,
              {{kKeyRangeMin, exact_number(a.range.min)},
@@ -81,7 +81,7 @@ void save_nrrd(const std::filesystem::path& path, const Animation& a) {
               {kKeySourceType, std::string(to_string(a.range.source_type))}});
 }
 
-void save_nrrd(const std::filesystem::path& path, const FloatAnimation& a) {
+void write_nrrd_floats(const std::filesystem::path& path, const FloatAnimation& a) {
   a.validate();
   write_nrrd(path, nrrdTypeFloat, a.extent, a.spacing, a.steps,
              {{kKeySourceType, std::string(to_string(a.source_type))}});

@@ -1,6 +1,8 @@
 // The individual importers behind load_float()/load_animation() (io/load.h). Each reads one kind of
 // input completely, validates every size against what the file really holds, and throws FileError
-// naming the file and the problem.
+// naming the file and the problem. Those that need a large library (NRRD, NIfTI, NetCDF/HDF5, OpenVDB,
+// DICOM) are built into modules (io/format_modules.h) and reached through them; the rest of io/ never
+// calls them directly.
 #pragma once
 
 #include <cstdio>
@@ -25,12 +27,19 @@ struct Loaded {
 
 Loaded read_raw(const std::filesystem::path& path, const RawLayout& layout, const Progress& progress);
 Loaded read_nrrd(const std::filesystem::path& path, const Progress& progress);
+// save_nrrd()'s two forms (io/load.h), through teem.
+void write_nrrd_codes(const std::filesystem::path& path, const Animation& a);
+void write_nrrd_floats(const std::filesystem::path& path, const FloatAnimation& a);
 Loaded read_nifti(const std::filesystem::path& path, const Progress& progress);
 // NetCDF-3 files (io/netcdf_reader.cpp) and HDF5 files (netCDF-4 through libnetcdf, others through
 // libhdf5), through io/array_source.h.
 Loaded read_netcdf(const std::filesystem::path& path, const LoadOptions& opt);
 Loaded read_hdf5(const std::filesystem::path& path, const LoadOptions& opt);
 bool is_netcdf4(const std::filesystem::path& path);  // an HDF5 file written by netCDF-4 (hdf5_reader.cpp)
+// pvtc import --list: the variables of a NetCDF-3 file, the datasets (or netCDF-4 variables) of an HDF5 file,
+// a heading line first.
+std::vector<std::string> list_netcdf(const std::filesystem::path& path);
+std::vector<std::string> list_hdf5(const std::filesystem::path& path);
 // OpenVDB files, one step each (io/vdb_reader.cpp), and the grids of one (for --list).
 Loaded read_vdb(const std::vector<std::filesystem::path>& files, const LoadOptions& opt);
 std::vector<std::string> list_vdb(const std::filesystem::path& path);

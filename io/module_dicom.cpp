@@ -1,0 +1,8 @@
+// The DICOM module (io/format_modules.h): GDCM's reader.
+#include "io/format_modules.h"
+#include "util/module.h"
+
+namespace {
+const pvtc::io::DicomModule kTable{&pvtc::io::read_dicom, &pvtc::io::list_dicom_series};
+}
+PVTC_MODULE(dicom, kTable)
