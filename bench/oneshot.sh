@@ -90,7 +90,11 @@ if [ -n "${BASE_PVTC:-}" ]; then
       LOG=after.log wall "$PVTC" ${cmd//OUT/after} >>after.t
     done
     same=identical
-    cmp -s "before.$ext" "after.$ext" || same=DIFFER
+    # Images: the same pixels pass even where the PNG encoder changed (the bytes then differ).
+    if ! cmp -s "before.$ext" "after.$ext"; then
+      same=DIFFER
+      [ "$ext" = png ] && "$PVTC" compare "before.$ext" "after.$ext" --fail 0 >/dev/null 2>&1 && same="same pixels"
+    fi
     b=$(median 1 <before.t) a=$(median 1 <after.t) bc=$(median 2 <before.t) ac=$(median 2 <after.t)
     echo "| \`pvtc ${cmd//OUT/out}\` | $b | $a | $(awk -v b="$b" -v a="$a" 'BEGIN { printf "%.2f", b / a }') | $bc | $ac | $same |"
   done

@@ -16,9 +16,16 @@ std::vector<T> to_integers(const ConstImageView& image, double full) {
   std::vector<T> out;
   out.reserve(size_t(image.width) * size_t(image.height) * size_t(image.channels));
   const double scale = full / full_scale(image.type);
+  const auto fullf = float(full);
   for (int y = 0; y < image.height; ++y) {
     const float* row = image.pixel(0, y);
     for (int i = 0; i < image.width * image.channels; ++i) {
+      // The common case, a code value stored at its own scale (a rendered RGBA8 frame to 8-bit PNG): the
+      // value itself, as the general formula below gives it, without its double product and lround.
+      if (scale == 1.0 && row[i] >= 0.0f && row[i] <= fullf && row[i] == std::trunc(row[i])) {
+        out.push_back(T(row[i]));
+        continue;
+      }
       double v = double(row[i]) * scale;
       v = std::isnan(v) ? 0.0 : std::clamp(v, 0.0, full);
       out.push_back(T(std::lround(v)));

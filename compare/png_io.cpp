@@ -98,9 +98,11 @@ bool encode(PngState& s, Sink& sink, const Shape& shape, std::vector<png_bytep>&
   static constexpr int kColorTypes[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB,
                                         PNG_COLOR_TYPE_RGB_ALPHA};
   png_set_write_fn(s.png, &sink, &append, &flush);
-  // zlib level 3 with libpng's adaptive filters: within a few per cent of level 6's size on rendered frames
-  // (mostly dark, smooth), and about twice as fast (docs/bench-oneshot.md).
+  // zlib level 3 and the Paeth filter on every row: on a 512×512 RGBA frame of the vortex 10.6 ms and 67.8 kB
+  // against 22.9 ms and 56.4 kB for level 6 with libpng's adaptive choice among all five filters (15.7 ms,
+  // 66.2 kB at level 3) — a render's image is written once, and the user waits for it.
   png_set_compression_level(s.png, 3);
+  png_set_filter(s.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_PAETH);
   png_set_IHDR(s.png, s.info, shape.width, shape.height, shape.bit_depth, kColorTypes[shape.channels - 1],
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(s.png, s.info);

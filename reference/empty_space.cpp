@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
 #include <tbb/parallel_for.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "codec/block_range.h"
 #include "reference/transfer_table.h"
@@ -17,7 +21,30 @@ namespace {
 // bx·B .. bx·B + B (the brick and the next texel), clamped to the row.
 template <uint32_t C>
 void row_ranges(const uint8_t* row, uint32_t width, uint32_t B, uint32_t nx, uint8_t* mn, uint8_t* mx) {
-  for (uint32_t bx = 0; bx < nx; ++bx) {
+  uint32_t bx = 0;
+#if defined(__SSE2__)
+  // One channel, bricks of 4 (the finest level), four bricks at a time while they need no clamping: with
+  // p[x] = min(row[x], row[x + 1]), a brick's range is min(p[4b .. 4b + 3]), the 32-bit lane of p that holds
+  // them folded twice. The scalar loop below does the rest and is the model (empty_space_test.cpp).
+  if (C == 1 && B == 4)
+    for (; bx + 4 <= nx && size_t(bx) * 4 + 17 <= width; bx += 4) {
+      const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + size_t(bx) * 4));
+      const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + size_t(bx) * 4 + 1));
+      __m128i lo = _mm_min_epu8(a, b), hi = _mm_max_epu8(a, b);
+      lo = _mm_min_epu8(lo, _mm_srli_epi32(lo, 8));
+      hi = _mm_max_epu8(hi, _mm_srli_epi32(hi, 8));
+      lo = _mm_min_epu8(lo, _mm_srli_epi32(lo, 16));
+      hi = _mm_max_epu8(hi, _mm_srli_epi32(hi, 16));
+      const __m128i byte0 = _mm_set1_epi32(0xff);
+      lo = _mm_and_si128(lo, byte0), hi = _mm_and_si128(hi, byte0);
+      lo = _mm_packus_epi16(_mm_packs_epi32(lo, lo), lo);
+      hi = _mm_packus_epi16(_mm_packs_epi32(hi, hi), hi);
+      const uint32_t l4 = uint32_t(_mm_cvtsi128_si32(lo)), h4 = uint32_t(_mm_cvtsi128_si32(hi));
+      std::memcpy(mn + bx, &l4, 4);
+      std::memcpy(mx + bx, &h4, 4);
+    }
+#endif
+  for (; bx < nx; ++bx) {
     const uint32_t end = std::min(bx * B + B, width - 1);
     uint8_t lo = 255, hi = 0;
     for (uint32_t x = bx * B; x <= end; ++x) {
@@ -203,7 +230,7 @@ BrickRay::BrickRay(const SliceGeometry& g, float fx, float fy, const std::array<
     const double dk = n > 1 ? (double(g.slices.back().base[a]) - g.slices.front().base[a]) / (n - 1) : 0.0;
     const double t0 = c * texel_scale[a], dt = dk * texel_scale[a];
     t0_[a] = t0;
-    eps_[a] = 0.01 + 2 * (g.coord_error[a] * texel_scale[a] + std::ldexp(std::abs(t0) + std::abs(dt) * n + 1, -22));
+    eps_[a] = 0.01 + 2 * (g.coord_error[a] * texel_scale[a] + (std::abs(t0) + std::abs(dt) * n + 1) * 0x1p-22);
     moves_[a] = std::abs(dt) * n > 1e-4;
     if (!moves_[a]) continue;
     const double inv = 1.0 / dt;
@@ -217,7 +244,7 @@ BrickRay::BrickRay(const SliceGeometry& g, float fx, float fy, const std::array<
     // Each end is a sum of terms below (texture size + largest brick + |t0| + 1)·|inv| and n (texture size ≤
     // 2·texel_scale: the padding adds at most 3 texels), a few roundings of 2^−53 each: 2^−48 is plenty.
     const double big = 2 * texel_scale[a] + double(1u << kBrickShift.back()) + std::abs(t0) + 1;
-    err = std::max(err, std::ldexp(big * std::abs(inv) + n, -48));
+    err = std::max(err, (big * std::abs(inv) + n) * 0x1p-48);  // as ldexp: exact, without its call per pixel
   }
   delta_ = 1e-3 + err;
 }

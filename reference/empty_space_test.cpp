@@ -139,3 +139,31 @@ TEST_CASE("frames that jump through every brick level equal those without skippi
     }
   }
 }
+
+TEST_CASE("the one-channel brick ranges (SIMD where built) equal the two-channel scalar ones",
+          "[reference][empty_space]") {
+  // The same voxels as channel 0 of a two-channel texel array take the scalar loop: the model.
+  std::mt19937 rng(11);
+  for (uint32_t width : {1u, 4u, 5u, 16u, 17u, 20u, 21u, 33u, 64u, 65u, 67u, 150u}) {
+    const Extent3 e{width, 9, 6};
+    std::vector<uint8_t> one(e.voxels()), two(e.voxels() * 2);
+    // Runs of three voxels along x near a random level, so that bricks' ranges are narrow and both ends matter
+    // against a transfer function that is visible in [100, 110] only.
+    std::vector<uint8_t> level(width / 3 + 1);  // along x only: a brick's range spans y and z too
+    for (auto& l : level) l = uint8_t(rng() % 240);
+    for (size_t i = 0; i < one.size(); ++i) {
+      one[i] = uint8_t(level[(i % width) / 3] + rng() % 4);
+      two[2 * i] = one[i];
+      two[2 * i + 1] = uint8_t(rng());
+    }
+    Scene scene = make_scene(e, {}, transfer_preset("vorticity"), {});
+    for (uint32_t i = 0; i < kTransferTableSize; ++i) scene.transfer[i] = {0, 0, 0, 0};
+    for (uint32_t i = 100 * kTransferTableSize / 256; i <= 110 * kTransferTableSize / 256; ++i)
+      scene.transfer[i] = {255, 255, 255, 255};
+    const EmptySpace a(scene, FrameTexels{Format::Raw, e, e, 1, one.data()});
+    const EmptySpace b(scene, FrameTexels{Format::Raw, e, e, 2, two.data()});
+    INFO("width " << width);
+    if (width > 4) CHECK(a.empty_bricks(0) > 0);
+    for (uint32_t l = 0; l < kEmptyLevels; ++l) CHECK(a.empty_table(l) == b.empty_table(l));
+  }
+}
