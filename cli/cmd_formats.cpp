@@ -24,7 +24,8 @@ std::function<int()> setup(CLI::App& app) {
     std::printf("decode profiles:\n");
     for (const auto& p : kProfiles)
       std::printf("  %-9.*s %.*s\n", int(p.name.size()), p.name.data(), int(p.source.size()), p.source.data());
-    std::printf("module search path ($PVTC_MODULE_PATH, the build tree, the installed LIBDIR/pvtc):\n");
+    std::printf(
+        "module search path ($PVTC_MODULE_PATH, beside this program, the build tree, the configured prefix):\n");
     for (const auto& dir : module_search_path()) std::printf("  %s\n", dir.c_str());
     std::printf("modules (each loaded on first use):\n");
     auto show = [](const char* name, const char* formats) {

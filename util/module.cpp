@@ -52,6 +52,12 @@ BuiltinModule::BuiltinModule(const char* name, ModuleEntry entry) {
 std::vector<fs::path> module_search_path() {
   std::vector<fs::path> dirs;
   add_split(dirs, std::getenv("PVTC_MODULE_PATH"));
+#ifdef PVTC_INSTALL_MODULE_SUBDIR
+  // An installed program's own modules, also where its prefix was moved: PREFIX/bin/pvtc, PREFIX/lib/pvtc.
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) dirs.push_back(exe.parent_path().parent_path() / PVTC_INSTALL_MODULE_SUBDIR);
+#endif
 #ifdef PVTC_BUILD_MODULE_DIR
   dirs.emplace_back(PVTC_BUILD_MODULE_DIR);
 #endif

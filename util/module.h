@@ -7,7 +7,9 @@
 // writes, and a machine without, say, OpenVDB still runs everything but the OpenVDB importer.
 //
 // A module is found as libpvtc_module_NAME.so in, in order: the directories of $PVTC_MODULE_PATH
-// (colon-separated), the build tree's modules/ directory, and the installed LIBDIR/pvtc. It exports one
+// (colon-separated), LIBDIR/pvtc beside the running program's bin/ (an installed pvtc finds its own, wherever
+// its prefix went; a program in the build tree has none there), the build tree's modules/ directory, and the
+// configured prefix's LIBDIR/pvtc. It exports one
 // C function, pvtc_module_NAME(abi), that returns its table of functions (a struct the caller and the module
 // share through a header) when `abi` is the one it was built with, and null otherwise: a module of another
 // build is skipped, never called. A program may also link a module in (tests, fuzz targets); it registers
