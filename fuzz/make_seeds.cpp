@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "compare/image_io.h"
 #include "container/write.h"
 #include "io/fixtures_test.h"
 #include "io/load.h"
@@ -151,6 +152,20 @@ void dicoms(const fs::path& dir) {
   fs::remove_all(series);
 }
 
+// PNG files of every channel count and both depths, as write_image writes them.
+void pngs(const fs::path& dir) {
+  using pvtc::compare::Image;
+  using pvtc::compare::SampleType;
+  int n = 0;
+  for (SampleType type : {SampleType::u8, SampleType::u16})
+    for (int channels = 1; channels <= 4; ++channels) {
+      Image img(5 + channels, 3, channels, type);
+      for (size_t i = 0; i < img.samples().size(); ++i)
+        img.samples()[i] = float((i * 37) % (type == SampleType::u8 ? 256 : 65536));
+      pvtc::compare::write_image(dir / ("image" + std::to_string(n++) + ".png"), img);
+    }
+}
+
 void copy_json(const fs::path& from, const fs::path& to) {
   for (const auto& e : fs::directory_iterator(from))
     if (e.path().extension() == ".json")
@@ -167,7 +182,7 @@ int main(int argc, char** argv) {
   const fs::path out = argv[1];
   const fs::path source = PVTC_SOURCE_DIR;
   for (const char* t :
-       {"container", "nrrd", "nifti", "raw", "transfer_function", "suite", "netcdf", "hdf5", "vdb", "dicom"})
+       {"container", "nrrd", "nifti", "raw", "transfer_function", "suite", "netcdf", "hdf5", "vdb", "dicom", "png"})
     fs::create_directories(out / t);
   containers(out / "container");
   nrrds(out / "nrrd");
@@ -176,6 +191,7 @@ int main(int argc, char** argv) {
   arrays(out / "netcdf", out / "hdf5");
   vdbs(out / "vdb");
   dicoms(out / "dicom");
+  pngs(out / "png");
   copy_json(source / "data/tf", out / "transfer_function");
   write_bytes(out / "transfer_function" / "step.json",
               text_bytes(R"({"name": "step", "points": [{"value": 10, "color": [1, 0.5, 0], "alpha": 0.25},)"
