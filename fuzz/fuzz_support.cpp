@@ -31,8 +31,12 @@ std::filesystem::path make_scratch_dir() {
 }  // namespace
 
 const std::filesystem::path& scratch_dir() {
-  static const std::filesystem::path dir = make_scratch_dir();
-  return dir;
+  // Never destroyed. make_scratch_dir() registers the removal with atexit before this static is constructed,
+  // so at exit the handler runs after a static path's destructor would have: it read a destroyed path, and
+  // remove_all of whatever that memory then held once emptied the replay tests' working directory
+  // (build/fuzz/, executables and all).
+  static const std::filesystem::path* const dir = new std::filesystem::path(make_scratch_dir());
+  return *dir;
 }
 
 std::filesystem::path write_scratch(std::string_view name, const uint8_t* data, size_t size) {
