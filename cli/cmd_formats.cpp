@@ -44,7 +44,7 @@ std::function<int()> setup(CLI::App& app) {
   };
 }
 
-PVTC_COMMAND(formats, "formats", "List the payload formats and decode profiles", setup);
+PVTC_COMMAND(formats, "formats", "List the payload formats, decode profiles and modules", setup);
 
 }  // namespace
 }  // namespace pvtc::cli

@@ -7,13 +7,13 @@
 # Prints per target: executions, exec/s, final cov/ft, corpus size, exit status, then each finding's
 # report and, base64-encoded, its input (a CI log is then enough to reproduce it). Exits 1 if any target
 # found something (see docs/fuzzing.md to reproduce and keep it as a regression), 64 on bad usage.
-# Targets: container nrrd nifti raw transfer_function suite (the default, which CI runs), and netcdf hdf5 vdb
+# Targets: container nrrd nifti raw transfer_function suite png (the default, which CI runs), and netcdf hdf5 vdb
 # dicom, run only when named: each finds a bug of its library within seconds (docs/fuzzing.md, "Library findings").
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${PVTC_FUZZ_BUILD:-$root/build-fuzz}
-default_targets=(container nrrd nifti raw transfer_function suite)
+default_targets=(container nrrd nifti raw transfer_function suite png)
 all_targets=("${default_targets[@]}" netcdf hdf5 vdb dicom)
 seconds=600
 jobs=1
