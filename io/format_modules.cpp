@@ -5,6 +5,8 @@
 
 namespace pvtc::io {
 
+namespace fs = std::filesystem;
+
 const NrrdModule& nrrd_module() { return module_api<NrrdModule>("nrrd", "reading or writing NRRD files"); }
 const NiftiModule& nifti_module() { return module_api<NiftiModule>("nifti", "reading NIfTI files"); }
 const NetcdfModule& netcdf_module() { return module_api<NetcdfModule>("netcdf", "reading NetCDF and HDF5 files"); }

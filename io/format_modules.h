@@ -12,38 +12,36 @@
 
 namespace pvtc::io {
 
-namespace fs = std::filesystem;
-
 // teem: NRRD in and out.
 struct NrrdModule {
-  Loaded (*read)(const fs::path&, const Progress&);
-  void (*write_codes)(const fs::path&, const Animation&);
-  void (*write_floats)(const fs::path&, const FloatAnimation&);
+  Loaded (*read)(const std::filesystem::path&, const Progress&);
+  void (*write_codes)(const std::filesystem::path&, const Animation&);
+  void (*write_floats)(const std::filesystem::path&, const FloatAnimation&);
 };
 
 // nifti2: NIfTI-1 and NIfTI-2.
 struct NiftiModule {
-  Loaded (*read)(const fs::path&, const Progress&);
+  Loaded (*read)(const std::filesystem::path&, const Progress&);
 };
 
 // netCDF and HDF5 (netCDF-4 files are HDF5 files read through netCDF).
 struct NetcdfModule {
-  Loaded (*read_netcdf)(const fs::path&, const LoadOptions&);
-  Loaded (*read_hdf5)(const fs::path&, const LoadOptions&);
-  std::vector<std::string> (*list_netcdf)(const fs::path&);
-  std::vector<std::string> (*list_hdf5)(const fs::path&);
+  Loaded (*read_netcdf)(const std::filesystem::path&, const LoadOptions&);
+  Loaded (*read_hdf5)(const std::filesystem::path&, const LoadOptions&);
+  std::vector<std::string> (*list_netcdf)(const std::filesystem::path&);
+  std::vector<std::string> (*list_hdf5)(const std::filesystem::path&);
 };
 
 // OpenVDB: one step per file.
 struct VdbModule {
-  Loaded (*read)(const std::vector<fs::path>&, const LoadOptions&);
-  std::vector<std::string> (*list)(const fs::path&);
+  Loaded (*read)(const std::vector<std::filesystem::path>&, const LoadOptions&);
+  std::vector<std::string> (*list)(const std::filesystem::path&);
 };
 
 // GDCM: one file or a series.
 struct DicomModule {
-  Loaded (*read)(const std::vector<fs::path>&, const LoadOptions&);
-  std::vector<std::string> (*list)(const std::vector<fs::path>&);
+  Loaded (*read)(const std::vector<std::filesystem::path>&, const LoadOptions&);
+  std::vector<std::string> (*list)(const std::vector<std::filesystem::path>&);
 };
 
 // Each loads its module on first use; throws pvtc::ModuleError if it cannot be loaded.
