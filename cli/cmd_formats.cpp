@@ -5,10 +5,12 @@
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/window_module.h"
 #include "codec/format.h"
 #include "codec/profile.h"
 #include "compare/image_module.h"
 #include "io/format_modules.h"
+#include "reference/embree_module.h"
 #include "util/module.h"
 
 namespace pvtc::cli {
@@ -40,6 +42,8 @@ std::function<int()> setup(CLI::App& app) {
     };
     for (const auto& m : io::kFormatModules) show(m.name, m.formats);
     show(compare::kImageModuleName, compare::kImageModuleFormats);
+    show(reference::kEmbreeModuleName, reference::kEmbreeModuleFormats);
+    show(kWindowModuleName, kWindowModuleFormats);
     return int(kOk);
   };
 }

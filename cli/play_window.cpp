@@ -4,43 +4,12 @@
 #include <cstdlib>
 
 #include "gpu/gl.h"
-// GLFW after epoxy (gpu/gl.h): epoxy provides the GL declarations, GLFW must not include its own.
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
-
 #include "gpu/gl_error.h"
+#include "util/module.h"
 
 namespace pvtc::cli {
-namespace {
 
-std::string g_glfw_error;  // the last GLFW error (GLFW reports them through a callback)
-void on_glfw_error(int, const char* description) { g_glfw_error = description ? description : "unknown error"; }
-
-player::ControlKey control_key(int key) {
-  switch (key) {
-    case GLFW_KEY_SPACE:
-      return player::ControlKey::Space;
-    case GLFW_KEY_LEFT:
-      return player::ControlKey::Left;
-    case GLFW_KEY_RIGHT:
-      return player::ControlKey::Right;
-    case GLFW_KEY_T:
-      return player::ControlKey::T;
-    case GLFW_KEY_R:
-      return player::ControlKey::R;
-    case GLFW_KEY_ESCAPE:
-      return player::ControlKey::Escape;
-    case GLFW_KEY_Q:
-      return player::ControlKey::Q;
-  }
-  return player::ControlKey::Other;
-}
-
-player::PlayControls& controls_of(GLFWwindow* w) {
-  return *static_cast<player::PlayControls*>(glfwGetWindowUserPointer(w));
-}
-
-}  // namespace
+const WindowModule& window_module() { return module_api<WindowModule>(kWindowModuleName, "opening a window"); }
 
 std::unique_ptr<PlayWindow> PlayWindow::open(uint32_t width, uint32_t height, const std::string& title,
                                              player::PlayControls& controls, std::string* why_not) {
@@ -50,73 +19,44 @@ std::unique_ptr<PlayWindow> PlayWindow::open(uint32_t width, uint32_t height, co
     *why_not = "no display: neither DISPLAY nor WAYLAND_DISPLAY is set";
     return nullptr;
   }
-  glfwSetErrorCallback(on_glfw_error);
-  if (!glfwInit()) {
-    *why_not = "GLFW cannot initialise: " + g_glfw_error;
+  std::unique_ptr<PlayWindow> w(new PlayWindow());
+  try {
+    w->glfw_ = &window_module();
+  } catch (const ModuleError& e) {
+    *why_not = e.what();
     return nullptr;
   }
-  std::unique_ptr<PlayWindow> w(new PlayWindow());
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, GLFW_TRUE);
-  // The frame is copied, never resampled: fixed size, 8-bit RGBA, no multisampling, no sRGB conversion.
-  glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
-  glfwWindowHint(GLFW_ALPHA_BITS, 8);
-  glfwWindowHint(GLFW_SAMPLES, 0);
-  glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);
-  w->window_ = glfwCreateWindow(int(width), int(height), title.c_str(), nullptr, nullptr);
-  if (!w->window_) {  // the GL path's baseline, as for headless contexts (gpu/context.h)
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    w->window_ = glfwCreateWindow(int(width), int(height), title.c_str(), nullptr, nullptr);
-  }
+  w->events_.user = &controls;
+  w->events_.key = [](void* c, player::ControlKey key) { static_cast<player::PlayControls*>(c)->key(key); };
+  w->events_.button = [](void* c, bool pressed, double x, double y) {
+    static_cast<player::PlayControls*>(c)->button(pressed, x, y);
+  };
+  w->events_.cursor = [](void* c, double x, double y) { static_cast<player::PlayControls*>(c)->cursor(x, y); };
+  w->window_ = w->glfw_->open(width, height, title.c_str(), &w->events_, why_not);
   if (!w->window_) {
-    *why_not = "GLFW cannot open a window with an OpenGL 4.5 or 3.3 core context: " + g_glfw_error;
-    return nullptr;  // the destructor terminates GLFW
+    w->glfw_ = nullptr;  // open() terminated GLFW itself
+    return nullptr;
   }
-  glfwMakeContextCurrent(w->window_);
-  glfwSwapInterval(0);  // the player measures its own pace; a display's refresh would cap it
   w->ctx_ = std::make_unique<gpu::GlContext>(gpu::AdoptCurrentContext{"GLFW window", true});
   PVTC_GL(glBindFramebuffer(GL_FRAMEBUFFER, 0));
   PVTC_GL(glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_BACK_LEFT, GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE,
                                                 &w->alpha_bits_));
-
-  glfwSetWindowUserPointer(w->window_, &controls);
-  glfwSetKeyCallback(w->window_, [](GLFWwindow* win, int key, int, int action, int) {
-    if (action == GLFW_PRESS || action == GLFW_REPEAT) controls_of(win).key(control_key(key));
-  });
-  glfwSetMouseButtonCallback(w->window_, [](GLFWwindow* win, int button, int action, int) {
-    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
-    double x = 0, y = 0;
-    glfwGetCursorPos(win, &x, &y);
-    controls_of(win).button(action == GLFW_PRESS, x, y);
-  });
-  glfwSetCursorPosCallback(w->window_, [](GLFWwindow* win, double x, double y) { controls_of(win).cursor(x, y); });
   return w;
 }
 
 PlayWindow::~PlayWindow() {
   ctx_.reset();
-  if (window_) glfwDestroyWindow(window_);
-  glfwTerminate();
+  if (glfw_) glfw_->close(window_);
 }
 
-bool PlayWindow::poll(double wait_s) {
-  if (wait_s > 0)
-    glfwWaitEventsTimeout(wait_s);
-  else
-    glfwPollEvents();
-  return !glfwWindowShouldClose(window_);
-}
+bool PlayWindow::poll(double wait_s) { return glfw_->poll(window_, wait_s); }
 
-void PlayWindow::set_title(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
+void PlayWindow::set_title(const std::string& title) { glfw_->set_title(window_, title.c_str()); }
 
 std::vector<uint8_t> PlayWindow::present(const gpu::SliceRenderer& renderer, bool read_back, uint32_t* fb_width,
                                          uint32_t* fb_height) {
   int fw = 0, fh = 0;
-  glfwGetFramebufferSize(window_, &fw, &fh);
+  glfw_->framebuffer_size(window_, &fw, &fh);
   const GLint w = GLint(renderer.scene().width), h = GLint(renderer.scene().height);
   PVTC_GL(glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0));
   PVTC_GL(glBindFramebuffer(GL_READ_FRAMEBUFFER, renderer.framebuffer()));
@@ -141,7 +81,7 @@ std::vector<uint8_t> PlayWindow::present(const gpu::SliceRenderer& renderer, boo
     *fb_width = uint32_t(fw);
     *fb_height = uint32_t(fh);
   }
-  glfwSwapBuffers(window_);
+  glfw_->swap(window_);
   return pixels;
 }
 

@@ -1,7 +1,8 @@
 // The window of `pvtc play --window` (docs/player.md, "The window"): a GLFW window with an OpenGL 4.5 core
 // context in which the player renders exactly as it does headless (gpu::SliceRenderer into its own
 // framebuffer object); each frame is then blitted 1:1 into the window, so the window shows the headless
-// frame bit for bit. Keyboard and mouse events go to a player::PlayControls.
+// frame bit for bit. Keyboard and mouse events go to a player::PlayControls. GLFW itself is in the window
+// module (cli/window_module.h), loaded when a window is opened.
 #pragma once
 
 #include <cstdint>
@@ -9,19 +10,18 @@
 #include <string>
 #include <vector>
 
+#include "cli/window_module.h"
 #include "gpu/context.h"
 #include "gpu/slice_renderer.h"
 #include "player/play_controls.h"
-
-struct GLFWwindow;
 
 namespace pvtc::cli {
 
 class PlayWindow {
  public:
   // Opens a width × height window (not resizable) whose context is current on this thread. Returns null
-  // and sets *why_not when there is no display (neither DISPLAY nor WAYLAND_DISPLAY set), GLFW cannot
-  // initialise, or the window or an OpenGL 4.5 core context cannot be made.
+  // and sets *why_not when there is no display (neither DISPLAY nor WAYLAND_DISPLAY set), the window module
+  // cannot be loaded, GLFW cannot initialise, or the window or an OpenGL 4.5 core context cannot be made.
   static std::unique_ptr<PlayWindow> open(uint32_t width, uint32_t height, const std::string& title,
                                           player::PlayControls& controls, std::string* why_not);
   ~PlayWindow();
@@ -40,7 +40,9 @@ class PlayWindow {
 
  private:
   PlayWindow() = default;
-  GLFWwindow* window_ = nullptr;
+  const WindowModule* glfw_ = nullptr;
+  WindowEvents events_;
+  void* window_ = nullptr;
   std::unique_ptr<gpu::GlContext> ctx_;  // destroyed before the window it wraps
   int alpha_bits_ = 0;
 };

@@ -17,7 +17,9 @@ pvtc_add_library(reference
           renderer.cpp empty_space.cpp embree_range.cpp ideal_renderer.cpp linearity.cpp trace.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/transfer_presets.cpp
   PUBLIC_DEPS pvtc::codec pvtc::util
-  PRIVATE_DEPS nlohmann_json::nlohmann_json TBB::tbb embree)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json TBB::tbb)
+# --slice-range embree: Embree is loaded only by the renders that ask for it (reference/embree_module.h).
+pvtc_add_module(embree ENTRY embree_module.cpp SOURCES embree_scene.cpp LIBS pvtc::util embree)
 
 pvtc_add_tests(reference_tests
   SOURCES driver_model_test.cpp fixed_point_filter_test.cpp float_filter_test.cpp float_sampler_test.cpp filter_bounds_test.cpp layer_select_test.cpp output_conversion_test.cpp

@@ -8,7 +8,7 @@ require_tools readelf
 count_failures
 
 needed=$(readelf -d "$pvtc" | grep NEEDED)
-for lib in OpenImageIO openvdb gdcm netcdf hdf5 teem nifti; do
+for lib in OpenImageIO openvdb gdcm netcdf hdf5 teem nifti glfw X11 embree; do
   grep -qi "lib$lib" <<< "$needed" && fail "pvtc links lib$lib itself: $needed"
 done
 
@@ -16,7 +16,7 @@ done
 opened() { LD_DEBUG=files "$@" 2>&1 > /dev/null | sed -n 's/.*file=\([^ ]*\) \[0\];  dynamically loaded by.*/\1/p' | xargs -r -n1 basename | sort -u; }
 
 # The modules and their libraries (TBB opens its allocator and threading helpers by dlopen too: not these).
-large='libpvtc_module_|libOpenImageIO|libopenvdb|libgdcm|libnetcdf|libhdf5|libteem|libnifti'
+large='libpvtc_module_|libOpenImageIO|libopenvdb|libgdcm|libnetcdf|libhdf5|libteem|libnifti|libglfw|libembree'
 
 run 0 generate vortex --steps 1 --size 16x16x16 -o v.nrrd
 loaded=$(opened "$pvtc" encode v.nrrd -o v.pvtc -f pvtc --quality fast)
