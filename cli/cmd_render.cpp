@@ -77,9 +77,10 @@ class Laps {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
-// The group payload of the scene's step: the "load" stage of every renderer.
-std::vector<uint8_t> load_group(const Args& a, const ContainerReader& reader) {
-  return reader.read_group(group_of_step(reader.header().format, a.scene.step));
+// The group payload of the scene's step, mapped from the file where it can be: the "load" stage of every
+// renderer.
+GroupBytes load_group(const Args& a, const ContainerReader& reader) {
+  return reader.load_group(group_of_step(reader.header().format, a.scene.step));
 }
 
 Frame render_ideal(const Args& a, const ContainerReader& reader, const reference::Scene& scene) {
@@ -108,7 +109,7 @@ Frame render_ideal(const Args& a, const ContainerReader& reader, const reference
 Frame render_reference(const Args& a, const ContainerReader& reader, const reference::Scene& scene) {
   const ContainerHeader& h = reader.header();
   Laps laps;
-  const std::vector<uint8_t> payload = load_group(a, reader);
+  const GroupBytes payload = load_group(a, reader);
   Frame f;
   f.stages.emplace_back("load", laps.lap());
   // The driver's whole arithmetic, its S3TC decoder included, so the image equals that driver's.
@@ -121,7 +122,7 @@ Frame render_reference(const Args& a, const ContainerReader& reader, const refer
   ro.timings = &t;
   ro.stats = &stats;
   // Decoded on demand: only the blocks that samples outside the empty bricks read (docs/reference.md).
-  const reference::FrameGroup group{h.format, h.extent, payload, channel_of_step(h.format, a.scene.step),
+  const reference::FrameGroup group{h.format, h.extent, payload.bytes(), channel_of_step(h.format, a.scene.step),
                                     ro.model.decode};
   f.rgba = reference::render_frame(scene, group, ro);
   f.stages.emplace_back("empty space", t.empty_space_ms);
@@ -137,7 +138,7 @@ Frame render_reference(const Args& a, const ContainerReader& reader, const refer
 Frame render_gl(const Args& a, const ContainerReader& reader, const reference::Scene& scene) {
   const ContainerHeader& h = reader.header();
   Laps laps;
-  const std::vector<uint8_t> payload = load_group(a, reader);
+  const GroupBytes payload = load_group(a, reader);
   Frame f;
   f.stages.emplace_back("load", laps.lap());
   gpu::GlContext ctx(context_options(a.gl));
@@ -147,7 +148,7 @@ Frame render_gl(const Args& a, const ContainerReader& reader, const reference::S
                             a.texture == Texture::Vtc ? Layout::VtcBricks : Layout::BlockArray);
   gpu::SliceRenderer renderer(ctx, scene);
   f.stages.emplace_back("context", laps.lap());  // EGL context, texture and shader set-up
-  texture.upload(payload);
+  texture.upload(payload.bytes());
   glFinish();  // stage times cross the GPU (SPEC §10)
   f.stages.emplace_back("upload", laps.lap());
   f.rgba = renderer.render(texture, channel_of_step(h.format, a.scene.step));
@@ -162,7 +163,7 @@ Frame render_gl(const Args& a, const ContainerReader& reader, const reference::S
 void write_frame(const Args& a, const reference::Scene& scene, Frame f) {
   Laps laps;
   const uint32_t width = scene.width, height = scene.height;
-  compare::write_image(a.output, compare::image_from_gl_rgba8(f.rgba, int(width), int(height)));
+  compare::write_gl_rgba8(a.output, f.rgba, int(width), int(height));
   f.stages.emplace_back("write", laps.lap());
   std::string timing;
   for (const auto& [name, ms] : f.stages) {

@@ -76,6 +76,32 @@ struct GroupBuffers {
 enum class IoMode : uint8_t { Cached = 0, Direct = 1 };
 std::string_view to_string(IoMode m);  // "cached", "direct"
 
+// A group's decoded payload from ContainerReader::load_group(), held the cheapest way there is: without
+// stage 1 and with cached reads, the file's pages mapped read-only in one call (mmap with MAP_POPULATE: no
+// copy, and no fault per 4 KiB page of fresh memory, which cost a one-shot render of a 256³ group about
+// 10 ms); else a buffer as read_group() returns. Move-only; the bytes live as long as it does. A mapping
+// shares the file's fate: another process truncating the file while it is held makes reading the lost
+// pages fault (SIGBUS), so the player, which keeps files open for long, reads with pread instead.
+class GroupBytes {
+ public:
+  GroupBytes() = default;
+  explicit GroupBytes(std::vector<uint8_t> owned);
+  GroupBytes(GroupBytes&& o) noexcept;
+  GroupBytes& operator=(GroupBytes&& o) noexcept;
+  ~GroupBytes();
+
+  std::span<const uint8_t> bytes() const { return bytes_; }
+  bool mapped() const { return map_ != nullptr; }
+
+ private:
+  friend class ContainerReader;
+  void release();
+  std::vector<uint8_t> owned_;
+  void* map_ = nullptr;
+  size_t map_bytes_ = 0;
+  std::span<const uint8_t> bytes_;
+};
+
 class ContainerReader {
  public:
   // Validates the header and the index against the file's length; throws FileError naming the problem.
@@ -107,6 +133,9 @@ class ContainerReader {
   // The same into `b` (grown as needed), returning where the payload lies: without stage 1 the stored bytes
   // as read into b.stored (no copy), else b.payload, which stage 1 decompresses straight into.
   std::span<const uint8_t> read_group_into(uint32_t group, GroupBuffers& b) const;
+  // The same bytes as read_group(), mapped from the file where that is possible (GroupBytes): for a
+  // command that reads a group once.
+  GroupBytes load_group(uint32_t group) const;
 
  private:
   struct Impl;

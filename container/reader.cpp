@@ -1,12 +1,14 @@
 // ContainerReader: every field is validated before use, in file order (magic, version, header checksum,
 // header fields, file length, index checksum, index entries), so that the first problem found is reported.
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <utility>
 
 #include "container/container.h"
 #include "container/header_bytes.h"
@@ -246,6 +248,54 @@ std::span<const uint8_t> ContainerReader::read_group_into(uint32_t group, GroupB
     impl_->fail(describe_group(impl_->header, group) + ": " + err.what());
   }
   return b.payload;
+}
+
+}  // namespace pvtc
+
+namespace pvtc {
+
+GroupBytes::GroupBytes(std::vector<uint8_t> owned) : owned_(std::move(owned)), bytes_(owned_) {}
+
+GroupBytes::GroupBytes(GroupBytes&& o) noexcept { *this = std::move(o); }
+
+GroupBytes& GroupBytes::operator=(GroupBytes&& o) noexcept {
+  if (this == &o) return *this;
+  release();
+  const bool owned = o.map_ == nullptr;
+  owned_ = std::move(o.owned_);
+  map_ = std::exchange(o.map_, nullptr);
+  map_bytes_ = std::exchange(o.map_bytes_, 0);
+  bytes_ = owned ? std::span<const uint8_t>(owned_) : o.bytes_;
+  o.bytes_ = {};
+  return *this;
+}
+
+GroupBytes::~GroupBytes() { release(); }
+
+void GroupBytes::release() {
+  if (map_) ::munmap(map_, map_bytes_);
+  map_ = nullptr;
+  map_bytes_ = 0;
+  owned_.clear();
+  bytes_ = {};
+}
+
+GroupBytes ContainerReader::load_group(uint32_t group) const {
+  const GroupEntry& e = entry(group);
+  if (impl_->header.stage1 != Stage1::None || impl_->direct_fd >= 0 || e.stored_size == 0)
+    return GroupBytes(read_group(group));
+  const uint64_t page = uint64_t(::sysconf(_SC_PAGESIZE));
+  const uint64_t first = e.offset / page * page;
+  const size_t bytes = size_t(e.offset + e.stored_size - first);
+  void* map = ::mmap(nullptr, bytes, PROT_READ, MAP_PRIVATE | MAP_POPULATE, impl_->fd, off_t(first));
+  if (map == MAP_FAILED) return GroupBytes(read_group(group));  // a file system that cannot map: read it
+  GroupBytes g;
+  g.map_ = map;
+  g.map_bytes_ = bytes;
+  g.bytes_ = {static_cast<const uint8_t*>(map) + (e.offset - first), size_t(e.stored_size)};
+  if (cl::checksum(g.bytes_) != e.checksum)
+    impl_->fail(describe_group(impl_->header, group) + ": checksum mismatch (its stored bytes are damaged)");
+  return g;
 }
 
 }  // namespace pvtc
