@@ -56,7 +56,7 @@ std::pair<uint32_t, uint32_t> parse_size(const std::string& s) {
 
 // GL's RGBA8 rows (row 0 at the bottom) as a PNG with row 0 at the top, like pvtc render writes.
 void write_screenshot(const std::string& path, const std::vector<uint8_t>& rgba, uint32_t width, uint32_t height) {
-  compare::write_image(path, compare::image_from_gl_rgba8(rgba, int(width), int(height)));
+  compare::write_gl_rgba8(path, rgba, int(width), int(height));
 }
 
 // The transfer functions T cycles through: the one asked for first, then every other preset.

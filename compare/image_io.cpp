@@ -25,14 +25,26 @@ Image read_image(const fs::path& path) {
   return image_module().read(path);
 }
 
-void write_image(const fs::path& path, const ConstImageView& image, SampleType file_type) {
-  if (!has_png_extension(path)) return image_module().write(path, image, file_type);
-  // Encoded in memory, then written by AtomicFile, which checks every write (a full disk fails the command
-  // and keeps the earlier file: tests/fault/disk_full.sh).
-  const std::vector<uint8_t> encoded = encode_png(path, image, file_type);
+namespace {
+
+// Encoded in memory, then written by AtomicFile, which checks every write (a full disk fails the command
+// and keeps the earlier file: tests/fault/disk_full.sh).
+void write_file(const fs::path& path, const std::vector<uint8_t>& encoded) {
   AtomicFile file(path);
   file.write(encoded.data(), encoded.size());
   file.commit();
+}
+
+}  // namespace
+
+void write_image(const fs::path& path, const ConstImageView& image, SampleType file_type) {
+  if (!has_png_extension(path)) return image_module().write(path, image, file_type);
+  write_file(path, encode_png(path, image, file_type));
+}
+
+void write_gl_rgba8(const fs::path& path, std::span<const uint8_t> rgba, int width, int height) {
+  if (!has_png_extension(path)) return write_image(path, image_from_gl_rgba8(rgba, width, height));
+  write_file(path, encode_png_rgba8(path, rgba, width, height));
 }
 
 }  // namespace pvtc::compare

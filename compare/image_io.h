@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <span>
 
 #include "compare/image.h"
 
@@ -23,5 +24,8 @@ void write_image(const std::filesystem::path& path, const ConstImageView& image,
 inline void write_image(const std::filesystem::path& path, const ConstImageView& image) {
   write_image(path, image, image.type);
 }
+// A frame as both renderers return it (RGBA8, row 0 at the bottom): write_image(image_from_gl_rgba8(...)),
+// with PNG encoded from the bytes themselves.
+void write_gl_rgba8(const std::filesystem::path& path, std::span<const uint8_t> rgba, int width, int height);
 
 }  // namespace pvtc::compare

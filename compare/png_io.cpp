@@ -112,6 +112,21 @@ bool encode(PngState& s, Sink& sink, const Shape& shape, std::vector<png_bytep>&
   return true;
 }
 
+// The PNG file's bytes for rows of shape.width × channels samples (libpng only reads them).
+std::vector<uint8_t> encode_rows(const fs::path& path, const Shape& shape, std::vector<png_bytep>& rows) {
+  const size_t row_bytes = size_t(shape.width) * size_t(shape.channels) * size_t(shape.bit_depth / 8);
+  PngState s;
+  s.writing = true;
+  s.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &s, &on_error, &on_warning);
+  if (s.png) s.info = png_create_info_struct(s.png);
+  if (!s.png || !s.info) throw FileError(path, "cannot write PNG: libpng could not start");
+  std::vector<uint8_t> encoded;
+  encoded.reserve(row_bytes * shape.height / 4 + 1024);
+  Sink sink{&encoded};
+  if (!encode(s, sink, shape, rows)) throw FileError(path, "cannot write PNG: " + s.error);
+  return encoded;
+}
+
 }  // namespace
 
 bool is_png_file(const fs::path& path) {
@@ -184,17 +199,18 @@ std::vector<uint8_t> encode_png(const fs::path& path, const ConstImageView& imag
   const size_t row_bytes = size_t(image.width) * size_t(image.channels) * size_t(shape.bit_depth / 8);
   std::vector<png_bytep> rows(shape.height);
   for (uint32_t y = 0; y < shape.height; ++y) rows[y] = base + y * row_bytes;
+  return encode_rows(path, shape, rows);
+}
 
-  PngState s;
-  s.writing = true;
-  s.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &s, &on_error, &on_warning);
-  if (s.png) s.info = png_create_info_struct(s.png);
-  if (!s.png || !s.info) throw FileError(path, "cannot write PNG: libpng could not start");
-  std::vector<uint8_t> encoded;
-  encoded.reserve(row_bytes * shape.height / 4 + 1024);
-  Sink sink{&encoded};
-  if (!encode(s, sink, shape, rows)) throw FileError(path, "cannot write PNG: " + s.error);
-  return encoded;
+std::vector<uint8_t> encode_png_rgba8(const fs::path& path, std::span<const uint8_t> rgba, int width, int height) {
+  if (width <= 0 || height <= 0 || rgba.size() != size_t(width) * size_t(height) * 4)
+    throw std::invalid_argument("RGBA8 pixels: " + std::to_string(rgba.size()) + " bytes for a " +
+                                std::to_string(width) + "x" + std::to_string(height) + " image");
+  const Shape shape{uint32_t(width), uint32_t(height), 4, 8};
+  std::vector<png_bytep> rows(shape.height);  // the file's top row is GL's last
+  for (uint32_t y = 0; y < shape.height; ++y)
+    rows[y] = const_cast<png_bytep>(rgba.data() + size_t(shape.height - 1 - y) * size_t(width) * 4);
+  return encode_rows(path, shape, rows);
 }
 
 }  // namespace pvtc::compare

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <vector>
 
 #include "compare/image.h"
@@ -23,5 +24,9 @@ Image read_png(const std::filesystem::path& path);
 // OpenImageIO's PNG plugin, which wrote them before, stores half and float.
 // `path` is for messages only.
 std::vector<uint8_t> encode_png(const std::filesystem::path& path, const ConstImageView& image, SampleType file_type);
+// The same for GL's RGBA8 pixels (row 0 at the bottom), straight from those bytes: what image_from_gl_rgba8()
+// and encode_png() give, without the float image between them.
+std::vector<uint8_t> encode_png_rgba8(const std::filesystem::path& path, std::span<const uint8_t> rgba, int width,
+                                      int height);
 
 }  // namespace pvtc::compare

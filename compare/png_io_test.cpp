@@ -91,3 +91,17 @@ TEST_CASE("a PNG file is recognised by content, and a damaged one is a FileError
     CHECK(std::string(e.what()).find("cut.png: cannot read as PNG") != std::string::npos);
   }
 }
+
+TEST_CASE("a GL frame's RGBA8 bytes encode to the same PNG file as the image made of them") {
+  pvtc::test::TempDir dir;
+  for (auto [w, h] : {std::pair{1, 1}, {7, 3}, {64, 48}}) {
+    std::vector<uint8_t> rgba(size_t(w) * size_t(h) * 4);
+    std::mt19937 rng(uint32_t(w * 31 + h));
+    for (uint8_t& b : rgba) b = uint8_t(rng() % 4 == 0 ? 0 : rng());  // runs of zeros, as frames have
+    const Image img = image_from_gl_rgba8(rgba, w, h);
+    CHECK(encode_png_rgba8("f.png", rgba, w, h) == encode_png("f.png", img, SampleType::u8));
+    write_gl_rgba8(dir.path() / "f.png", rgba, w, h);  // flipped: the file's top row is GL's last
+    require_same_samples(read_image(dir.path() / "f.png"), img);
+  }
+  CHECK_THROWS_AS(encode_png_rgba8("f.png", std::vector<uint8_t>(15), 2, 2), std::invalid_argument);
+}
