@@ -126,6 +126,37 @@ void EmptySpace::build(const Scene& scene, Format format, Extent3 t, const Plane
     });
   }
   any_ = empty_bricks(0) > 0;
+  build_reach();
+}
+
+// The chessboard distance is the length of the shortest path through the 26 neighbours of each brick, so one
+// pass in storage order taking the 13 neighbours before each brick and one in reverse taking the 13 after
+// give it exactly (a chamfer transform with unit weights).
+void EmptySpace::build_reach() {
+  const Level& c = levels_[1];
+  const int32_t nx = int32_t(c.nx), ny = int32_t(c.ny), nz = int32_t(c.nz);
+  reach_.resize(c.empty.size());
+  for (size_t b = 0; b < reach_.size(); ++b) reach_[b] = c.empty[b] ? kMaxReach : 0;
+  const auto pass = [&](int32_t sign) {
+    for (int32_t n = 0; n < nx * ny * nz; ++n) {
+      const int32_t at = sign > 0 ? n : nx * ny * nz - 1 - n;
+      const int32_t x = at % nx, y = at / nx % ny, z = at / (nx * ny);
+      int32_t d = reach_[size_t(at)];
+      if (d == 0) continue;
+      for (int32_t dz = -1; dz <= 1; ++dz)
+        for (int32_t dy = -1; dy <= 1; ++dy)
+          for (int32_t dx = -1; dx <= 1; ++dx) {
+            const int32_t order = (dz * 3 + dy) * 3 + dx;  // < 0: before this brick in storage order
+            if (order * sign >= 0) continue;
+            const int32_t qx = x + dx, qy = y + dy, qz = z + dz;
+            if (qx < 0 || qy < 0 || qz < 0 || qx >= nx || qy >= ny || qz >= nz) continue;
+            d = std::min(d, reach_[size_t((qz * ny + qy) * nx + qx)] + 1);
+          }
+      reach_[size_t(at)] = uint8_t(d);
+    }
+  };
+  pass(+1);
+  pass(-1);
 }
 
 EmptySpace::EmptySpace(const Scene& scene, const FrameTexels& vol) {

@@ -6,7 +6,9 @@
 // and the next texel along each axis (a sample's second taps), the CCC's offset range and two table entries
 // of margin for the lookup's taps and roundings. Bricks come in levels of growing size (kBrickShift); a
 // coarser brick is empty when all the finer ones it holds are. After an empty sample the renderer jumps over
-// the following slices that provably sample the coarsest empty brick holding it (BrickRay).
+// the following slices that provably sample the coarsest empty brick holding it (BrickRay) or, from an
+// empty brick of level 1, the largest cube of empty level-1 bricks centred on it (EmptySpace::empty_cube:
+// far from anything visible, one jump crosses many bricks).
 #pragma once
 
 #include <algorithm>
@@ -27,6 +29,12 @@ inline constexpr uint32_t kEmptyLevels = std::tuple_size_v<decltype(RenderStats:
 // about 2/3 of its edge on average, less the margins below).
 inline constexpr std::array<uint32_t, kEmptyLevels> kBrickShift = {2, 4, 6};
 
+// Texels [first[a], first[a] + edge[a]) along each axis a (a brick, or bricks around one; may reach past the
+// texture's edges).
+struct TexelBox {
+  std::array<int32_t, 3> first{}, edge{};
+};
+
 class EmptySpace {
  public:
   // From decoded texels (the channel, the first of vol.channels bytes a texel), parallel over z.
@@ -44,6 +52,24 @@ class EmptySpace {
     for (int l = int(kEmptyLevels) - 1; l > 0; --l)
       if (levels_[size_t(l)].at(i, j, k)) return l;
     return 0;
+  }
+  // For texel (i, j, k) in an empty brick of level 1 (coarsest_empty(i, j, k) >= 1): the cube of level-1
+  // bricks centred on that brick whose bricks are all empty, as large as the nearest brick that is not
+  // allows (its chessboard distance in bricks, less one, either way; capped), kept within one brick of the
+  // texture's edges. Every texel of the cube inside the texture is in an empty brick of the finest level.
+  TexelBox empty_cube(int32_t i, int32_t j, int32_t k) const {
+    const Level& c = levels_[1];
+    const uint32_t s = c.shift;
+    const int32_t b = int32_t(1u << s);
+    const int32_t r = reach_[(size_t(uint32_t(k) >> s) * c.ny + (uint32_t(j) >> s)) * c.nx + (uint32_t(i) >> s)] - 1;
+    const int32_t idx[3] = {i, j, k}, size[3] = {int32_t(texture_.x), int32_t(texture_.y), int32_t(texture_.z)};
+    TexelBox box;
+    for (size_t a = 0; a < 3; ++a) {
+      const int32_t lo = std::max(-b, ((idx[a] >> s) - r) * b), hi = std::min(size[a] + b, ((idx[a] >> s) + r + 1) * b);
+      box.first[a] = lo;
+      box.edge[a] = hi - lo;
+    }
+    return box;
   }
   // Empty bricks per level (for tests and the benchmark).
   size_t empty_bricks(uint32_t level) const;
@@ -69,7 +95,13 @@ class EmptySpace {
   template <typename Planes>
   void build(const Scene& scene, Format format, Extent3 texture, const Planes& planes);
 
+  // Per level-1 brick: the chessboard distance, in bricks, to the nearest level-1 brick that is not empty
+  // (0 for such a brick; bricks past the texture's edge count as empty), at most kMaxReach.
+  static constexpr uint8_t kMaxReach = 32;
+  void build_reach();
+
   std::array<Level, kEmptyLevels> levels_;
+  std::vector<uint8_t> reach_;
   Extent3 texture_;
   bool any_ = false;
 };
@@ -87,7 +119,13 @@ class BrickRay {
   // [L + 0.5 + ε, L + B + 0.5 − ε] (L the brick's first texel, B its edge) rounds to a first tap in
   // L..L + B − 1 (clamping to the texture keeps it in the last brick); the slices in all three such intervals,
   // each end shrunk by 10⁻³ slice plus a bound on the double rounding of the interval's ends.
-  uint32_t last_slice_in_brick(uint32_t k, int32_t i, int32_t j, int32_t l, uint32_t shift) const;
+  uint32_t last_slice_in_brick(uint32_t k, int32_t i, int32_t j, int32_t l, uint32_t shift) const {
+    const int32_t b = int32_t(1u << shift);
+    return last_slice_in_box(k, {{(i >> shift) * b, (j >> shift) * b, (l >> shift) * b}, {b, b, b}});
+  }
+  // The same for any box whose ends lie within a brick of the largest level of the texture's edges (the
+  // rounding bound below assumes it): EmptySpace::empty_cube's.
+  uint32_t last_slice_in_box(uint32_t k, const TexelBox& box) const;
 
  private:
   // Per axis: whether t moves along the ray (by more than 10⁻⁴ texel over all slices; if not, t0 stands for
@@ -100,12 +138,10 @@ class BrickRay {
 };
 
 // Inline: it runs once per empty sample.
-inline uint32_t BrickRay::last_slice_in_brick(uint32_t k, int32_t i, int32_t j, int32_t l, uint32_t shift) const {
-  const int32_t idx[3] = {i, j, l};
-  const double edge = double(1u << shift);
+inline uint32_t BrickRay::last_slice_in_box(uint32_t k, const TexelBox& box) const {
   double lo = -1e300, hi = double(slices_) - 1;
   for (int a = 0; a < 3; ++a) {
-    const double first = double((idx[a] >> shift) << shift);
+    const double first = double(box.first[size_t(a)]), edge = double(box.edge[size_t(a)]);
     if (!moves_[a]) {
       const double e = eps_[a] + 1e-4;
       if (t0_[a] < first + 0.5 + e || t0_[a] > first + edge + 0.5 - e) return k;
@@ -114,8 +150,11 @@ inline uint32_t BrickRay::last_slice_in_brick(uint32_t k, int32_t i, int32_t j, 
     lo = std::max(lo, (first + edge * lo_edge_[a]) * inv_[a] + lo_c_[a]);
     hi = std::min(hi, (first + edge * hi_edge_[a]) * inv_[a] + hi_c_[a]);
   }
-  const double last = std::floor(hi - delta_);
-  if (!(std::ceil(lo + delta_) <= double(k) + 1) || !(last > double(k))) return k;
+  // ceil(lo + δ) <= k + 1 and floor(hi − δ) > k, without rounding calls: for an integer n, ceil(x) <= n
+  // exactly when x <= n, and floor(x) > k exactly when x >= k + 1; then hi − δ is in [1, slices), where
+  // the conversion's truncation is floor.
+  const double last = hi - delta_;
+  if (!(lo + delta_ <= double(k) + 1) || !(last >= double(k) + 1)) return k;
   return uint32_t(last);
 }
 

@@ -32,7 +32,7 @@ FrameVolume corner_blob(Format f, Extent3 e) {
 
 }  // namespace
 
-TEST_CASE("a brick jump passes only over slices whose first taps are in the brick", "[reference][empty_space]") {
+TEST_CASE("a brick or box jump passes only over slices whose first taps are in it", "[reference][empty_space]") {
   const Extent3 e{70, 61, 53};
   const FrameVolume vol = frame_volume_raw(e, std::vector<uint8_t>(e.voxels(), 0));
   const std::array<double, 3> rotations[] = {{0, 0, 0}, {0, 1e-3, 0}, {90, 0, 1e-4}, {31, 17, 5}, {-61, 117, 205}};
@@ -67,6 +67,33 @@ TEST_CASE("a brick jump passes only over slices whose first taps are in the bric
         }
         for (uint32_t k = 0; k < g.slices.size(); ++k) {
           if (!inside[k]) continue;
+          {  // a box of any size around the sample, reaching past the texture by up to a brick of 64
+            const SampleTaps& t = taps[k];
+            const int32_t i0[3] = {t.x.i0, t.y.i0, t.z.i0},
+                          size[3] = {int32_t(fv.texture.x), int32_t(fv.texture.y), int32_t(fv.texture.z)};
+            TexelBox box;
+            for (size_t a = 0; a < 3; ++a) {
+              const int32_t lo = std::max(-64, i0[a] - int32_t(rng() % 40));
+              const int32_t hi = std::min(size[a] + 64, i0[a] + 1 + int32_t(rng() % 40));
+              box.first[a] = lo, box.edge[a] = hi - lo;
+            }
+            const uint32_t last = ray.last_slice_in_box(k, box);
+            REQUIRE(last >= k);
+            REQUIRE(last < g.slices.size());
+            jumped += last - k;
+            for (uint32_t j = k + 1; j <= last; ++j) {
+              if (!inside[j]) continue;
+              const int32_t tj[3] = {taps[j].x.i0, taps[j].y.i0, taps[j].z.i0};
+              for (size_t a = 0; a < 3; ++a) {
+                INFO("rotation " << rot[0] << " " << rot[1] << " " << rot[2] << ", pixel " << px << " " << py
+                                 << ", slice " << k << " → " << j << ", axis " << a << ", box " << box.first[a] << " + "
+                                 << box.edge[a]);
+                REQUIRE(tj[a] >= box.first[a]);
+                REQUIRE(tj[a] < box.first[a] + box.edge[a]);
+              }
+              ++checked;
+            }
+          }
           for (uint32_t shift : kBrickShift) {
             const SampleTaps& t = taps[k];
             const uint32_t last = ray.last_slice_in_brick(k, t.x.i0, t.y.i0, t.z.i0, shift);
@@ -109,6 +136,50 @@ TEST_CASE("coarse bricks are empty only where every finer brick is", "[reference
     const int32_t k2 = std::min(int32_t(e.z) - 1, (k / b) * b + int32_t(rng() % uint32_t(b)));
     REQUIRE(empty.coarsest_empty(i2, j2, k2) >= 0);
   }
+}
+
+TEST_CASE("an empty cube holds only empty bricks, and grown by a brick it would not", "[reference][empty_space]") {
+  const Extent3 e{150, 133, 140};
+  const FrameVolume vol = corner_blob(Format::Raw, e);
+  const Scene scene = make_scene(e, {}, transfer_preset("vorticity"), {});
+  const EmptySpace empty(scene, vol);
+  const int32_t size[3] = {int32_t(e.x), int32_t(e.y), int32_t(e.z)};
+  const int32_t b1 = 1 << kBrickShift[1];
+  // Whether every finest brick with a texel in [lo, hi) (clamped to the texture) is empty.
+  const auto all_empty = [&](const std::array<int32_t, 3>& lo, const std::array<int32_t, 3>& hi) {
+    for (int32_t k = std::max(0, lo[2]); k < std::min(size[2], hi[2]); k += 4)
+      for (int32_t j = std::max(0, lo[1]); j < std::min(size[1], hi[1]); j += 4)
+        for (int32_t i = std::max(0, lo[0]); i < std::min(size[0], hi[0]); i += 4)
+          if (empty.coarsest_empty(i, j, k) < 0) return false;
+    return true;
+  };
+  std::mt19937 rng(7);
+  int cubes = 0, wide = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const int32_t i = int32_t(rng() % e.x), j = int32_t(rng() % e.y), k = int32_t(rng() % e.z);
+    if (empty.coarsest_empty(i, j, k) < 1) continue;
+    const TexelBox c = empty.empty_cube(i, j, k);
+    std::array<int32_t, 3> lo = c.first, hi{};
+    bool clipped = false;
+    for (size_t a = 0; a < 3; ++a) {
+      hi[a] = c.first[a] + c.edge[a];
+      REQUIRE(lo[a] >= -b1);
+      REQUIRE(hi[a] <= size[a] + b1);
+      REQUIRE(lo[a] <= (std::array{i, j, k}[a] / b1) * b1);  // holds the sample's brick
+      REQUIRE(hi[a] >= (std::array{i, j, k}[a] / b1 + 1) * b1);
+      clipped = clipped || lo[a] == -b1 || hi[a] == size[a] + b1;
+    }
+    INFO("texel " << i << " " << j << " " << k << ": cube from " << lo[0] << " " << lo[1] << " " << lo[2] << " to "
+                  << hi[0] << " " << hi[1] << " " << hi[2]);
+    REQUIRE(all_empty(lo, hi));
+    ++cubes;
+    wide += c.edge[0] > 3 * b1;
+    if (clipped) continue;
+    for (size_t a = 0; a < 3; ++a) lo[a] -= b1, hi[a] += b1;
+    CHECK_FALSE(all_empty(lo, hi));  // the distance is exact: one brick more meets a brick that is not empty
+  }
+  CHECK(cubes > 1000);
+  CHECK(wide > 100);
 }
 
 TEST_CASE("frames that jump through every brick level equal those without skipping", "[reference][empty_space]") {

@@ -160,14 +160,22 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pip
             const BrickRay ray = empty ? BrickRay(g, fx, fy, texel_scale) : BrickRay();
             typename Pipeline::Color dst = Pipeline::clear();
             uint64_t tested = 0, filtered = 0;
-            for (uint32_t k = range.first; k < range.last; ++k) {
+            const auto coordinate = [&](uint32_t k) {
               const Vec3f& b = g.slices[k].base;
               Vec3f v;
               for (int a = 0; a < 3; ++a) {
                 const float s = b[a] + xu[a];
                 v[a] = s + yv[a];
               }
-              if (!inside_volume(v)) continue;
+              return v;
+            };
+            // The slices inside the volume are consecutive (slice_geometry.h: v is monotone in k): found
+            // from both ends of the range, the loop needs no test per slice.
+            uint32_t first = range.first, last = range.last;
+            while (first < last && !inside_volume(coordinate(first))) ++first;
+            while (last > first && !inside_volume(coordinate(last - 1))) --last;
+            for (uint32_t k = first; k < last; ++k) {
+              const Vec3f v = coordinate(k);
               ++tested;
               const auto t = fetch.template taps<F>(v);
               if constexpr (Pipeline::kSkipsEmpty)
@@ -175,7 +183,14 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pip
                   const int level = empty->coarsest_empty(t.x.i0, t.y.i0, t.z.i0);
                   if (level >= 0) {  // src (0, 0, 0, 0): dst unchanged; so are the next slices in the same brick
                     ++local.jumps[size_t(level)];
-                    k = ray.last_slice_in_brick(k, t.x.i0, t.y.i0, t.z.i0, kBrickShift[size_t(level)]);
+                    if (level == 0) {
+                      k = ray.last_slice_in_brick(k, t.x.i0, t.y.i0, t.z.i0, kBrickShift[0]);
+                    } else {  // or in the empty level-1 bricks around it; a level-2 brick may reach further
+                      uint32_t last = ray.last_slice_in_box(k, empty->empty_cube(t.x.i0, t.y.i0, t.z.i0));
+                      if (level == 2)
+                        last = std::max(last, ray.last_slice_in_brick(k, t.x.i0, t.y.i0, t.z.i0, kBrickShift[2]));
+                      k = last;
+                    }
                     continue;
                   }
                 }

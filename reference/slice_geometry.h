@@ -9,6 +9,9 @@
 // A fragment at gl_FragCoord (fx, fy) = (px + 0.5, py + 0.5) of slice k samples
 //     v = (base_k + fx·du) + fy·dv           (fp32, each operation rounded, never fused)
 // with base_k, du, dv rounded to fp32 from double, and is discarded unless every component is in [0, 1].
+// Each component of base_k is the rounding of a double expression monotone in k (every operation in it is
+// monotone, and so is rounding), hence monotone in k itself, and so is v at a fixed pixel: the slices a pixel
+// samples inside the volume are consecutive (the reference's pixel loop relies on it; slice_geometry_test).
 #pragma once
 
 #include <array>

@@ -102,3 +102,37 @@ TEST_CASE("coord_error bounds the fp32 coordinates' distance from the affine mod
     CHECK(worst > 0.01);  // the bound is not vacuous
   }
 }
+
+TEST_CASE("each coordinate is monotone along a pixel's slices, so the slices inside are consecutive", "[geometry]") {
+  const std::array<double, 3> rotations[] = {{0, 0, 0},   {0, 1e-4, 0},    {90, 0, 1e-5},
+                                             {31, 17, 5}, {-61, 117, 205}, {180, 90, 45}};
+  uint64_t inside_runs = 0;
+  for (const auto& rot : rotations) {
+    const Scene s = scene_of({37, 29, 41}, rot, 48, 40, 97);
+    const SliceGeometry g = slice_geometry(s);
+    for (uint32_t py = 0; py < s.height; py += 3)
+      for (uint32_t px = 0; px < s.width; px += 3) {
+        int direction[3] = {0, 0, 0};
+        int runs = 0;
+        bool was_inside = false;
+        Vec3f prev = volume_coordinate(g.slices[0], g.du, g.dv, px, py);
+        for (uint32_t k = 0; k < g.slices.size(); ++k) {
+          const Vec3f v = volume_coordinate(g.slices[k], g.du, g.dv, px, py);
+          for (int a = 0; a < 3; ++a) {
+            const int d = v[a] > prev[a] ? 1 : v[a] < prev[a] ? -1 : 0;
+            INFO("rotation " << rot[0] << " " << rot[1] << " " << rot[2] << ", pixel " << px << " " << py << ", slice "
+                             << k << ", axis " << a);
+            REQUIRE(d * direction[a] >= 0);  // never turns back
+            if (d != 0) direction[a] = d;
+          }
+          const bool in = inside_volume(v);
+          runs += in && !was_inside;
+          was_inside = in;
+          prev = v;
+        }
+        REQUIRE(runs <= 1);
+        inside_runs += runs;
+      }
+  }
+  CHECK(inside_runs > 300);
+}
