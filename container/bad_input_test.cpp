@@ -214,6 +214,15 @@ TEST_CASE("a flipped payload byte fails the group checksum, naming group and ste
   bad[at] ^= 0x10;
   std::string err = open_error(dir, bad);
   CHECK(contains(err, "bad.pvtc: group 2 (step 2): checksum mismatch"));
+  // The same when the group is mapped instead of read.
+  const ContainerReader r = ContainerReader::open(dir / "bad.pvtc");
+  CHECK_NOTHROW(r.load_group(1));
+  try {
+    r.load_group(2);
+    FAIL("a damaged group was loaded");
+  } catch (const FileError& e) {
+    CHECK(contains(e.what(), "bad.pvtc: group 2 (step 2): checksum mismatch"));
+  }
 }
 
 TEST_CASE("corrupt LZO streams under a valid checksum are caught by the safe decoder", "[container][bad-input]") {

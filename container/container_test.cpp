@@ -48,6 +48,14 @@ TEST_CASE("raw animation round trip through the container, every stage-1 codec",
         CHECK(std::vector<uint8_t>(p.begin(), p.end()) == a.steps[g]);
       }
       if (s == Stage1::None) CHECK(r.entry(0).stored_size == r.entry(0).decoded_size);
+      // load_group: the same bytes, mapped from the file where there is no stage 1, and movable.
+      for (uint32_t g : {3u, 0u, 2u}) {
+        GroupBytes loaded = r.load_group(g);
+        CHECK(loaded.mapped() == (s == Stage1::None));
+        GroupBytes moved = std::move(loaded);
+        CHECK(loaded.bytes().empty());
+        CHECK(std::vector<uint8_t>(moved.bytes().begin(), moved.bytes().end()) == a.steps[g]);
+      }
     }
   }
 }
