@@ -126,37 +126,71 @@ void EmptySpace::build(const Scene& scene, Format format, Extent3 t, const Plane
     });
   }
   any_ = empty_bricks(0) > 0;
-  build_reach();
+  for (uint32_t l = 0; l < kMaxReach.size(); ++l) build_reach(l);
 }
 
-// The chessboard distance is the length of the shortest path through the 26 neighbours of each brick, so one
-// pass in storage order taking the 13 neighbours before each brick and one in reverse taking the 13 after
-// give it exactly (a chamfer transform with unit weights).
-void EmptySpace::build_reach() {
-  const Level& c = levels_[1];
-  const int32_t nx = int32_t(c.nx), ny = int32_t(c.ny), nz = int32_t(c.nz);
-  reach_.resize(c.empty.size());
-  for (size_t b = 0; b < reach_.size(); ++b) reach_[b] = c.empty[b] ? kMaxReach : 0;
-  const auto pass = [&](int32_t sign) {
-    for (int32_t n = 0; n < nx * ny * nz; ++n) {
-      const int32_t at = sign > 0 ? n : nx * ny * nz - 1 - n;
-      const int32_t x = at % nx, y = at / nx % ny, z = at / (nx * ny);
-      int32_t d = reach_[size_t(at)];
-      if (d == 0) continue;
-      for (int32_t dz = -1; dz <= 1; ++dz)
-        for (int32_t dy = -1; dy <= 1; ++dy)
-          for (int32_t dx = -1; dx <= 1; ++dx) {
-            const int32_t order = (dz * 3 + dy) * 3 + dx;  // < 0: before this brick in storage order
-            if (order * sign >= 0) continue;
-            const int32_t qx = x + dx, qy = y + dy, qz = z + dz;
-            if (qx < 0 || qy < 0 || qz < 0 || qx >= nx || qy >= ny || qz >= nz) continue;
-            d = std::min(d, reach_[size_t((qz * ny + qy) * nx + qx)] + 1);
-          }
-      reach_[size_t(at)] = uint8_t(d);
+namespace {
+
+// out[i] = min(a[i], b[i], c[i]) over n bytes.
+void min3(const uint8_t* a, const uint8_t* b, const uint8_t* c, uint8_t* out, size_t n) {
+  size_t i = 0;
+#if defined(__SSE2__)
+  for (; i + 16 <= n; i += 16) {
+    const auto load = [i](const uint8_t* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i)); };
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), _mm_min_epu8(_mm_min_epu8(load(a), load(b)), load(c)));
+  }
+#endif
+  for (; i < n; ++i) out[i] = std::min({a[i], b[i], c[i]});
+}
+
+// One erosion step of an nx × ny × nz grid of 0/1 bytes by the 3×3×3 cube, separably (x, y, then z into
+// `out`, `tmp` between); a neighbour past an edge is taken as the brick itself (past the edges is empty).
+void erode(const std::vector<uint8_t>& in, std::vector<uint8_t>& tmp, std::vector<uint8_t>& out, size_t nx, size_t ny,
+           size_t nz) {
+  const size_t plane = nx * ny;
+  for (size_t r = 0; r < ny * nz; ++r) {
+    const uint8_t* a = &in[r * nx];
+    uint8_t* t = &tmp[r * nx];
+    if (nx == 1) {
+      t[0] = a[0];
+      continue;
     }
-  };
-  pass(+1);
-  pass(-1);
+    t[0] = std::min(a[0], a[1]);
+    min3(a, a + 1, a + 2, t + 1, nx - 2);
+    t[nx - 1] = std::min(a[nx - 2], a[nx - 1]);
+  }
+  for (size_t z = 0; z < nz; ++z)
+    for (size_t y = 0; y < ny; ++y) {
+      const uint8_t* mid = &tmp[z * plane + y * nx];
+      min3(y > 0 ? mid - nx : mid, mid, y + 1 < ny ? mid + nx : mid, &out[z * plane + y * nx], nx);
+    }
+  std::swap(out, tmp);
+  for (size_t z = 0; z < nz; ++z) {
+    const uint8_t* mid = &tmp[z * plane];
+    min3(z > 0 ? mid - plane : mid, mid, z + 1 < nz ? mid + plane : mid, &out[z * plane], plane);
+  }
+}
+
+}  // namespace
+
+// A brick's distance is r when the cube of radius r − 1 around it holds only empty bricks and that of radius r
+// does not: one plus the number of erosions of the set of empty bricks by the 3×3×3 cube that the brick
+// survives. Each level stops at its cap.
+void EmptySpace::build_reach(uint32_t level) {
+  const Level& c = levels_[level];
+  std::vector<uint8_t> cur(c.empty), tmp(cur.size()), next(cur.size());
+  std::vector<uint8_t>& reach = reach_[level];
+  reach = cur;
+  for (uint32_t r = 1; r < kMaxReach[level]; ++r) {
+    erode(cur, tmp, next, c.nx, c.ny, c.nz);
+    std::swap(cur, next);
+    bool any = false;
+    for (size_t b = 0; b < cur.size(); ++b) {
+      reach[b] = uint8_t(reach[b] + cur[b]);
+      any = any || cur[b];
+    }
+    if (!any) break;
+  }
 }
 
 EmptySpace::EmptySpace(const Scene& scene, const FrameTexels& vol) {
@@ -250,6 +284,73 @@ std::vector<uint8_t> EmptySpace::blocks_read() const {
 size_t EmptySpace::empty_bricks(uint32_t level) const {
   const std::vector<uint8_t>& e = levels_.at(level).empty;
   return size_t(std::count(e.begin(), e.end(), uint8_t(1)));
+}
+
+OccupiedSlices::OccupiedSlices(const EmptySpace& empty, const SliceGeometry& g,
+                               const std::array<double, 3>& texel_scale, uint32_t width, uint32_t height)
+    : tiles_x_((width + kTile - 1) / kTile) {
+  const uint32_t n = uint32_t(g.slices.size());
+  const size_t tiles = size_t(tiles_x_) * ((height + kTile - 1) / kTile);
+  // t = T0 + M · (fx, fy, k), in texels: the columns of M are du, dv and the slice step, scaled per axis.
+  std::array<double, 3> t0{}, margin{};
+  std::array<std::array<double, 3>, 3> m{};
+  for (size_t a = 0; a < 3; ++a) {
+    t0[a] = double(g.slices.front().base[a]) * texel_scale[a];
+    m[a][0] = double(g.du[a]) * texel_scale[a];
+    m[a][1] = double(g.dv[a]) * texel_scale[a];
+    m[a][2] = n > 1 ? (double(g.slices.back().base[a]) - g.slices.front().base[a]) / (n - 1) * texel_scale[a] : 0;
+    margin[a] = 1.5 + 2 * g.coord_error[a] * texel_scale[a] + 1e-3;
+  }
+  const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                     m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                     m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  if (n < 2 || !(std::abs(det) > 1e-12)) {  // no map to invert: every slice, as without this
+    tiles_.assign(tiles, SliceRange{0, n});
+    return;
+  }
+  std::array<std::array<double, 3>, 3> inv{};  // M⁻¹ by cofactors
+  for (size_t r = 0; r < 3; ++r)
+    for (size_t c = 0; c < 3; ++c) {
+      const size_t r1 = (c + 1) % 3, r2 = (c + 2) % 3, c1 = (r + 1) % 3, c2 = (r + 2) % 3;
+      inv[r][c] = (m[r1][c1] * m[r2][c2] - m[r1][c2] * m[r2][c1]) / det;
+    }
+  tiles_.assign(tiles, SliceRange{n, 0});
+  const Extent3 grid = empty.bricks(1);
+  const int32_t edge = int32_t(1u << kBrickShift[1]);
+  const std::vector<uint8_t>& empty1 = empty.empty_table(1);
+  const uint32_t tiles_y = uint32_t(tiles / tiles_x_);
+  for (uint32_t bz = 0; bz < grid.z; ++bz)
+    for (uint32_t by = 0; by < grid.y; ++by)
+      for (uint32_t bx = 0; bx < grid.x; ++bx) {
+        if (empty1[(size_t(bz) * grid.y + by) * grid.x + bx]) continue;
+        const uint32_t b[3] = {bx, by, bz};
+        std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};  // over fx, fy, k
+        for (int corner = 0; corner < 8; ++corner) {
+          std::array<double, 3> d{};
+          for (size_t a = 0; a < 3; ++a)
+            d[a] = ((corner >> a) & 1 ? double(int32_t(b[a] + 1) * edge) + margin[a]
+                                      : double(int32_t(b[a]) * edge) - margin[a]) -
+                   t0[a];
+          for (size_t r = 0; r < 3; ++r) {
+            const double q = inv[r][0] * d[0] + inv[r][1] * d[1] + inv[r][2] * d[2];
+            lo[r] = std::min(lo[r], q);
+            hi[r] = std::max(hi[r], q);
+          }
+        }
+        // Pixels px with px + 0.5 in [lo, hi] (a pixel to spare either way), slices likewise.
+        const double px0 = std::max(0.0, std::floor(lo[0] - 0.5) - 1),
+                     px1 = std::min(width - 1.0, std::ceil(hi[0]) + 1);
+        const double py0 = std::max(0.0, std::floor(lo[1] - 0.5) - 1),
+                     py1 = std::min(height - 1.0, std::ceil(hi[1]) + 1);
+        const double k0 = std::max(0.0, std::floor(lo[2]) - 2), k1 = std::min(double(n), std::ceil(hi[2]) + 3);
+        if (px0 > px1 || py0 > py1 || k0 >= k1) continue;
+        for (uint32_t ty = uint32_t(py0) / kTile; ty <= std::min(tiles_y - 1, uint32_t(py1) / kTile); ++ty)
+          for (uint32_t tx = uint32_t(px0) / kTile; tx <= std::min(tiles_x_ - 1, uint32_t(px1) / kTile); ++tx) {
+            SliceRange& r = tiles_[size_t(ty) * tiles_x_ + tx];
+            r.first = std::min(r.first, uint32_t(k0));
+            r.last = std::max(r.last, uint32_t(k1));
+          }
+      }
 }
 
 BrickRay::BrickRay(const SliceGeometry& g, float fx, float fy, const std::array<double, 3>& texel_scale)

@@ -53,15 +53,17 @@ class EmptySpace {
       if (levels_[size_t(l)].at(i, j, k)) return l;
     return 0;
   }
-  // For texel (i, j, k) in an empty brick of level 1 (coarsest_empty(i, j, k) >= 1): the cube of level-1
-  // bricks centred on that brick whose bricks are all empty, as large as the nearest brick that is not
-  // allows (its chessboard distance in bricks, less one, either way; capped), kept within one brick of the
-  // texture's edges. Every texel of the cube inside the texture is in an empty brick of the finest level.
-  TexelBox empty_cube(int32_t i, int32_t j, int32_t k) const {
-    const Level& c = levels_[1];
+  // For texel (i, j, k) in an empty brick of level `level` (0 or 1; coarsest_empty(i, j, k) >= level): the
+  // cube of that level's bricks centred on that brick whose bricks are all empty, as large as the nearest
+  // brick that is not allows (its chessboard distance in bricks, less one, either way; capped at
+  // kMaxReach[level] − 1), kept within one brick of the texture's edges. Every texel of the cube inside the
+  // texture is in an empty brick of the finest level.
+  TexelBox empty_cube(uint32_t level, int32_t i, int32_t j, int32_t k) const {
+    const Level& c = levels_[level];
     const uint32_t s = c.shift;
     const int32_t b = int32_t(1u << s);
-    const int32_t r = reach_[(size_t(uint32_t(k) >> s) * c.ny + (uint32_t(j) >> s)) * c.nx + (uint32_t(i) >> s)] - 1;
+    const int32_t r =
+        reach_[level][(size_t(uint32_t(k) >> s) * c.ny + (uint32_t(j) >> s)) * c.nx + (uint32_t(i) >> s)] - 1;
     const int32_t idx[3] = {i, j, k}, size[3] = {int32_t(texture_.x), int32_t(texture_.y), int32_t(texture_.z)};
     TexelBox box;
     for (size_t a = 0; a < 3; ++a) {
@@ -71,8 +73,15 @@ class EmptySpace {
     }
     return box;
   }
+  // Per level with cubes: 1 + the largest chessboard radius empty_cube() uses.
+  static constexpr std::array<uint8_t, 2> kMaxReach = {8, 16};
   // Empty bricks per level (for tests and the benchmark).
   size_t empty_bricks(uint32_t level) const;
+  // The grid of level `level`'s bricks: its size in bricks and log2 of a brick's edge in texels.
+  Extent3 bricks(uint32_t level) const {
+    const Level& l = levels_.at(level);
+    return {l.nx, l.ny, l.nz};
+  }
   // Level `level`'s table, one byte per brick (1: empty), x fastest (for tests).
   const std::vector<uint8_t>& empty_table(uint32_t level) const { return levels_.at(level).empty; }
   // Per block of the texture (4×4 texels of one layer; index (z · blocks_y + j) · blocks_x + i): 1 where a
@@ -95,15 +104,34 @@ class EmptySpace {
   template <typename Planes>
   void build(const Scene& scene, Format format, Extent3 texture, const Planes& planes);
 
-  // Per level-1 brick: the chessboard distance, in bricks, to the nearest level-1 brick that is not empty
-  // (0 for such a brick; bricks past the texture's edge count as empty), at most kMaxReach.
-  static constexpr uint8_t kMaxReach = 32;
-  void build_reach();
+  // Per brick of levels 0 and 1: the chessboard distance, in bricks, to the nearest brick of the level that is
+  // not empty (0 for such a brick; bricks past the texture's edge count as empty), at most kMaxReach.
+  void build_reach(uint32_t level);
 
   std::array<Level, kEmptyLevels> levels_;
-  std::vector<uint8_t> reach_;
+  std::array<std::vector<uint8_t>, kMaxReach.size()> reach_;
   Extent3 texture_;
   bool any_ = false;
+};
+
+// Per tile of kTile × kTile pixels, a range of slices outside which every sample of every pixel of the tile
+// that is inside the volume has its first taps in an empty brick: the renderer starts each pixel's loop at the
+// first and ends it at the last, instead of jumping through the empty space in front of and behind what is
+// visible. From the bricks of level 1 that are not empty: the samples whose first taps can fall in such a
+// brick have texel coordinates t in the brick widened by a texel and a half either way (taps, clamping and
+// the fp32 error, which the margin bounds: SliceGeometry::coord_error), and the pixels and slices of those t
+// are, through the affine map (fx, fy, k) → t of BrickRay, a parallelepiped: its bounding box over pixels
+// and slices, from its eight corners, is what each tile it meets takes into its range.
+class OccupiedSlices {
+ public:
+  static constexpr uint32_t kTile = 8;
+  OccupiedSlices(const EmptySpace& empty, const SliceGeometry& g, const std::array<double, 3>& texel_scale,
+                 uint32_t width, uint32_t height);
+  SliceRange at(uint32_t px, uint32_t py) const { return tiles_[size_t(py / kTile) * tiles_x_ + px / kTile]; }
+
+ private:
+  uint32_t tiles_x_ = 0;
+  std::vector<SliceRange> tiles_;
 };
 
 // One pixel's ray through the slices' samples in texel units, t_a(k) = t0_a + k·dt_a (double, from the first

@@ -158,7 +158,7 @@ TEST_CASE("an empty cube holds only empty bricks, and grown by a brick it would 
   for (int n = 0; n < 3000; ++n) {
     const int32_t i = int32_t(rng() % e.x), j = int32_t(rng() % e.y), k = int32_t(rng() % e.z);
     if (empty.coarsest_empty(i, j, k) < 1) continue;
-    const TexelBox c = empty.empty_cube(i, j, k);
+    const TexelBox c = empty.empty_cube(1, i, j, k);
     std::array<int32_t, 3> lo = c.first, hi{};
     bool clipped = false;
     for (size_t a = 0; a < 3; ++a) {
@@ -187,6 +187,7 @@ TEST_CASE("frames that jump through every brick level equal those without skippi
   for (Format f : {Format::Raw, Format::PVTC, Format::EPVTC}) {
     const FrameVolume vol = corner_blob(f, e);
     const std::array<double, 3> rotations[] = {{0, 0, 0}, {20, 30, 0}, {-61, 117, 205}};
+    std::array<uint64_t, kEmptyLevels> jumps{};  // over the views: every level jumps in one at least
     for (const auto& rot : rotations) {
       SceneParams p;
       p.rotation_deg = rot;
@@ -201,12 +202,52 @@ TEST_CASE("frames that jump through every brick level equal those without skippi
       for (size_t i = 3; i < all.size(); i += 4) visible += all[i] != 0;
       CHECK(visible > 100);
       CHECK(skipped == all);
-      for (uint32_t l = 0; l < kEmptyLevels; ++l) CHECK(stats.jumps[l] > 0);
+      for (uint32_t l = 0; l < kEmptyLevels; ++l) jumps[l] += stats.jumps[l];
       CHECK(stats.samples_filtered + stats.jumps[0] + stats.jumps[1] + stats.jumps[2] == stats.samples_tested);
       RenderStats none;
       render_frame(scene, vol, {SliceRangeMethod::Analytic, false, &none});
       CHECK(none.samples_filtered == none.samples_tested);
       CHECK(stats.samples_tested < none.samples_tested / 2);  // the jumps pass over most of the empty slices
+    }
+    for (uint32_t l = 0; l < kEmptyLevels; ++l) CHECK(jumps[l] > 0);
+  }
+}
+
+TEST_CASE("a tile's occupied slices hold every sample whose first taps are in a brick that is not empty",
+          "[reference][empty_space]") {
+  const Extent3 e{150, 133, 140};
+  for (Format f : {Format::Raw, Format::PVTC}) {
+    const FrameVolume vol = corner_blob(f, e);
+    const std::array<double, 3> rotations[] = {{0, 0, 0}, {0, 1e-4, 0}, {90, 0, 1e-5}, {20, 30, 0}, {-61, 117, 205}};
+    for (const auto& rot : rotations) {
+      SceneParams p;
+      p.rotation_deg = rot;
+      p.width = 64;
+      p.height = 56;
+      const Scene scene = make_scene(e, {}, transfer_preset("vorticity"), p);
+      const SliceGeometry g = slice_geometry(scene);
+      const EmptySpace empty(scene, vol);
+      const SampleFetch fetch(scene, vol);
+      const OccupiedSlices occupied(empty, g, fetch.texel_scale(f), scene.width, scene.height);
+      uint64_t visible = 0, clipped = 0;
+      for (uint32_t py = 0; py < scene.height; ++py)
+        for (uint32_t px = 0; px < scene.width; ++px) {
+          const SliceRange r = occupied.at(px, py);
+          for (uint32_t k = 0; k < g.slices.size(); ++k) {
+            const Vec3f v = volume_coordinate(g.slices[k], g.du, g.dv, px, py);
+            if (!inside_volume(v)) continue;
+            const bool in = k >= r.first && k < r.last;
+            clipped += !in;
+            const SampleTaps t = fetch.taps(f, v);
+            if (empty.coarsest_empty(t.x.i0, t.y.i0, t.z.i0) >= 0) continue;
+            ++visible;
+            INFO(to_string(f) << " rotation " << rot[0] << " " << rot[1] << " " << rot[2] << ", pixel " << px << " "
+                              << py << ", slice " << k << ", tile's slices " << r.first << ".." << r.last);
+            REQUIRE(in);
+          }
+        }
+      CHECK(visible > 1000);
+      CHECK(clipped > visible);  // and it leaves out much of the empty space
     }
   }
 }

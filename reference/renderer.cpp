@@ -144,7 +144,11 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pip
                   const EmptySpace* empty, const Ranges& ranges, std::vector<uint8_t>& img, RenderStats* stats) {
   const Texel* table = scene.transfer.data();
   std::array<double, 3> texel_scale{};
-  if constexpr (Pipeline::kSkipsEmpty) texel_scale = fetch.texel_scale(F);
+  std::optional<OccupiedSlices> occupied;
+  if constexpr (Pipeline::kSkipsEmpty) {
+    texel_scale = fetch.texel_scale(F);
+    if (empty) occupied.emplace(*empty, g, texel_scale, scene.width, scene.height);
+  }
   std::mutex stats_mutex;
   tbb::parallel_for(
       tbb::blocked_range2d<uint32_t>(0, scene.height, 16, 0, scene.width, 16),
@@ -152,7 +156,11 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pip
         RenderStats local;
         for (uint32_t py = r.rows().begin(); py < r.rows().end(); ++py)
           for (uint32_t px = r.cols().begin(); px < r.cols().end(); ++px) {
-            const SliceRange range = ranges(px, py);
+            SliceRange range = ranges(px, py);
+            if (occupied) {  // only the slices that can reach a brick that is not empty
+              const SliceRange o = occupied->at(px, py);
+              range = {std::max(range.first, o.first), std::min(range.last, o.last)};
+            }
             // The shader's x = fx·du and y = fy·dv do not depend on the slice.
             const float fx = float(px) + 0.5f, fy = float(py) + 0.5f;
             const Vec3f xu{fx * g.du[0], fx * g.du[1], fx * g.du[2]};
@@ -183,14 +191,13 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pip
                   const int level = empty->coarsest_empty(t.x.i0, t.y.i0, t.z.i0);
                   if (level >= 0) {  // src (0, 0, 0, 0): dst unchanged; so are the next slices in the same brick
                     ++local.jumps[size_t(level)];
-                    if (level == 0) {
-                      k = ray.last_slice_in_brick(k, t.x.i0, t.y.i0, t.z.i0, kBrickShift[0]);
-                    } else {  // or in the empty level-1 bricks around it; a level-2 brick may reach further
-                      uint32_t last = ray.last_slice_in_box(k, empty->empty_cube(t.x.i0, t.y.i0, t.z.i0));
-                      if (level == 2)
-                        last = std::max(last, ray.last_slice_in_brick(k, t.x.i0, t.y.i0, t.z.i0, kBrickShift[2]));
-                      k = last;
-                    }
+                    // Or in the cube of empty bricks around it (level 0, or 1 where its brick of level 1 is
+                    // empty); a level-2 brick may reach further.
+                    uint32_t last =
+                        ray.last_slice_in_box(k, empty->empty_cube(level == 0 ? 0 : 1, t.x.i0, t.y.i0, t.z.i0));
+                    if (level == 2)
+                      last = std::max(last, ray.last_slice_in_brick(k, t.x.i0, t.y.i0, t.z.i0, kBrickShift[2]));
+                    k = last;
                     continue;
                   }
                 }
