@@ -353,30 +353,42 @@ OccupiedSlices::OccupiedSlices(const EmptySpace& empty, const SliceGeometry& g,
       }
 }
 
-BrickRay::BrickRay(const SliceGeometry& g, float fx, float fy, const std::array<double, 3>& texel_scale)
-    : slices_(uint32_t(g.slices.size())) {
-  const double n = double(g.slices.size());
-  double err = 0;  // the double rounding of the interval ends, in slices
-  for (int a = 0; a < 3; ++a) {
-    const double c = double(g.slices.front().base[a]) + double(fx) * g.du[a] + double(fy) * g.dv[a];
+BrickRay::Frame::Frame(const SliceGeometry& g, const std::array<double, 3>& texel_scale) : n(double(g.slices.size())) {
+  for (size_t a = 0; a < 3; ++a) {
+    base[a] = g.slices.front().base[a];
+    du[a] = g.du[a];
+    dv[a] = g.dv[a];
+    scale[a] = texel_scale[a];
     const double dk = n > 1 ? (double(g.slices.back().base[a]) - g.slices.front().base[a]) / (n - 1) : 0.0;
-    const double t0 = c * texel_scale[a], dt = dk * texel_scale[a];
+    dt[a] = dk * texel_scale[a];
+    moves[a] = std::abs(dt[a]) * n > 1e-4;
+    inv[a] = moves[a] ? 1.0 / dt[a] : 0.0;
+    eps_fixed[a] = 0.01 + 2 * (g.coord_error[a] * texel_scale[a] + (std::abs(dt[a]) * n + 1) * 0x1p-22);
+    // Each end is a sum of terms below (texture size + largest brick + |t0| + 1)·|inv| and n (texture size ≤
+    // 2·texel_scale: the padding adds at most 3 texels), a few roundings of 2^−53 each: 2^−48 is plenty.
+    big_fixed[a] = 2 * texel_scale[a] + double(1u << kBrickShift.back()) + 1;
+  }
+}
+
+BrickRay::BrickRay(const Frame& f, float fx, float fy) : slices_(uint32_t(f.n)) {
+  double err = 0;  // the double rounding of the interval ends, in slices
+  for (size_t a = 0; a < 3; ++a) {
+    const double c = f.base[a] + double(fx) * f.du[a] + double(fy) * f.dv[a];
+    const double t0 = c * f.scale[a];
     t0_[a] = t0;
-    eps_[a] = 0.01 + 2 * (g.coord_error[a] * texel_scale[a] + (std::abs(t0) + std::abs(dt) * n + 1) * 0x1p-22);
-    moves_[a] = std::abs(dt) * n > 1e-4;
+    eps_[a] = f.eps_fixed[a] + 2 * std::abs(t0) * 0x1p-22;
+    moves_[a] = f.moves[a];
     if (!moves_[a]) continue;
-    const double inv = 1.0 / dt;
+    const double inv = f.inv[a];
     inv_[a] = inv;
     // Slices with t in [L + 0.5 + ε, L + B + 0.5 − ε]: k between (L + 0.5 + ε − t0)·inv and (L + B + 0.5 − ε − t0)·inv.
     const double c_first = (0.5 + eps_[a] - t0) * inv, c_last = (0.5 - eps_[a] - t0) * inv;
-    lo_edge_[a] = dt > 0 ? 0 : 1;
-    lo_c_[a] = dt > 0 ? c_first : c_last;
-    hi_edge_[a] = dt > 0 ? 1 : 0;
-    hi_c_[a] = dt > 0 ? c_last : c_first;
-    // Each end is a sum of terms below (texture size + largest brick + |t0| + 1)·|inv| and n (texture size ≤
-    // 2·texel_scale: the padding adds at most 3 texels), a few roundings of 2^−53 each: 2^−48 is plenty.
-    const double big = 2 * texel_scale[a] + double(1u << kBrickShift.back()) + std::abs(t0) + 1;
-    err = std::max(err, (big * std::abs(inv) + n) * 0x1p-48);  // as ldexp: exact, without its call per pixel
+    const bool up = f.dt[a] > 0;
+    lo_edge_[a] = up ? 0 : 1;
+    lo_c_[a] = up ? c_first : c_last;
+    hi_edge_[a] = up ? 1 : 0;
+    hi_c_[a] = up ? c_last : c_first;
+    err = std::max(err, ((f.big_fixed[a] + std::abs(t0)) * std::abs(inv) + f.n) * 0x1p-48);
   }
   delta_ = 1e-3 + err;
 }

@@ -139,8 +139,19 @@ class OccupiedSlices {
 // (SliceGeometry::coord_error) times the size plus the taps' two fp32 products, plus 0.01 texel to spare.
 class BrickRay {
  public:
+  // What every pixel's ray of a frame shares: per axis, the first slice's base and the steps per pixel and
+  // slice in texels, 1/dt, and the error terms that do not depend on the pixel.
+  struct Frame {
+    Frame(const SliceGeometry& g, const std::array<double, 3>& texel_scale);
+    std::array<double, 3> base{}, du{}, dv{}, scale{}, dt{}, inv{}, eps_fixed{}, big_fixed{};
+    std::array<bool, 3> moves{};
+    double n = 0;
+  };
+
   BrickRay() = default;
-  BrickRay(const SliceGeometry& g, float fx, float fy, const std::array<double, 3>& texel_scale);
+  BrickRay(const Frame& f, float fx, float fy);
+  BrickRay(const SliceGeometry& g, float fx, float fy, const std::array<double, 3>& texel_scale)
+      : BrickRay(Frame(g, texel_scale), fx, fy) {}
 
   // The last slice k_last >= k such that every slice in (k, k_last] has its first taps in the brick of edge
   // 2^shift holding texel (i, j, l), or k when no slice after k provably does. Along each axis, t·size in

@@ -84,6 +84,7 @@ AnalyticSliceRanges::AnalyticSliceRanges(const SliceGeometry& g) : slices_(uint3
   for (int a = 0; a < 3; ++a) {
     base_[a] = g.slices.front().base[a];
     dk_[a] = slices_ > 1 ? (double(g.slices.back().base[a]) - base_[a]) / (slices_ - 1) : 0.0;
+    inv_dk_[a] = dk_[a] != 0 ? 1.0 / dk_[a] : 0.0;
     du_[a] = g.du[a];
     dv_[a] = g.dv[a];
     margin_[a] = std::max(1e-5, 2 * g.coord_error[a]);
@@ -99,13 +100,13 @@ SliceRange AnalyticSliceRanges::operator()(uint32_t px, uint32_t py) const {
       if (c < -margin_[a] || c > 1 + margin_[a]) return {0, 0};
       continue;
     }
-    double k0 = (-margin_[a] - c) / dk_[a], k1 = (1 + margin_[a] - c) / dk_[a];
+    double k0 = (-margin_[a] - c) * inv_dk_[a], k1 = (1 + margin_[a] - c) * inv_dk_[a];
     if (k0 > k1) std::swap(k0, k1);
     lo = std::max(lo, k0);
     hi = std::min(hi, k1);
   }
   if (!(lo <= hi)) return {0, 0};
-  // Widen by a slice either way against the rounding of the divisions themselves.
+  // Widen by a slice either way against the rounding of the products by 1/dk (a few ulps).
   const double first = std::max(0.0, std::floor(lo) - 1), last = std::min(double(slices_), std::ceil(hi) + 2);
   if (first >= last) return {0, 0};
   return {uint32_t(first), uint32_t(last)};
@@ -149,6 +150,7 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pip
     texel_scale = fetch.texel_scale(F);
     if (empty) occupied.emplace(*empty, g, texel_scale, scene.width, scene.height);
   }
+  const BrickRay::Frame rays(g, texel_scale);
   std::mutex stats_mutex;
   tbb::parallel_for(
       tbb::blocked_range2d<uint32_t>(0, scene.height, 16, 0, scene.width, 16),
@@ -165,7 +167,7 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pip
             const float fx = float(px) + 0.5f, fy = float(py) + 0.5f;
             const Vec3f xu{fx * g.du[0], fx * g.du[1], fx * g.du[2]};
             const Vec3f yv{fy * g.dv[0], fy * g.dv[1], fy * g.dv[2]};
-            const BrickRay ray = empty ? BrickRay(g, fx, fy, texel_scale) : BrickRay();
+            const BrickRay ray = empty ? BrickRay(rays, fx, fy) : BrickRay();
             typename Pipeline::Color dst = Pipeline::clear();
             uint64_t tested = 0, filtered = 0;
             const auto coordinate = [&](uint32_t k) {

@@ -112,7 +112,7 @@ class AnalyticSliceRanges {
   SliceRange operator()(uint32_t px, uint32_t py) const;
 
  private:
-  std::array<double, 3> base_, dk_, du_, dv_, margin_;
+  std::array<double, 3> base_, dk_, inv_dk_, du_, dv_, margin_;
   uint32_t slices_;
 };
 
