@@ -1,6 +1,11 @@
 #include "reference/blend.h"
 
+#include <vector>
+
 #include <catch2/catch.hpp>
+
+#include "reference/fixed8_color.h"
+#include "reference/transfer_table.h"
 
 using namespace pvtc::reference;
 
@@ -37,4 +42,38 @@ TEST_CASE("premultiplied and straight over: known values", "[blend]") {
   CHECK(blend_alpha_over({255, 0, 0, 128}, {255, 255, 255, 255}) == Texel{255, 127, 127, 191});
   // alpha channel: M(128,128) + M(255,127) = 64 + 127.
   CHECK(blend_alpha_over({255, 0, 0, 128}, {0, 0, 0, 255})[3] == 191);
+}
+
+#if defined(__SSE2__)
+TEST_CASE("the four-lane blend equals the per-channel model for every source alpha and destination value", "[blend]") {
+  for (int a = 0; a < 256; ++a)
+    for (int d = 0; d < 256; ++d) {
+      // Source colours that push the sum past 255 and keep it below.
+      const Texel src{uint8_t(255 - a), uint8_t(a / 2), uint8_t((a * 7 + d) & 255), uint8_t(a)};
+      const Texel dst{uint8_t(d), uint8_t(255 - d), uint8_t((d * 13) & 255), uint8_t(d)};
+      const __m128i once = blend_over_lanes(texel_lanes(src), texel_lanes(dst));
+      REQUIRE(fixed8_texel({once}) == blend_premultiplied_over(src, dst));
+      // Blended once more, the first result is the destination: its lanes must hold the saturated bytes.
+      const Texel next{uint8_t(d / 3), uint8_t(a / 3), 7, uint8_t((a + d) / 2)};
+      REQUIRE(fixed8_texel({blend_over_lanes(texel_lanes(next), once)}) ==
+              blend_premultiplied_over(next, blend_premultiplied_over(src, dst)));
+    }
+}
+#endif
+
+TEST_CASE("the four-lane transfer lookup equals the per-channel model for every weight", "[blend]") {
+  // Over an empty destination the blend returns its source, so fixed8_over() from clear is the lookup.
+  std::vector<Texel> table(kTransferTableSize);
+  uint64_t weights = 0;
+  for (int lo = 0; lo < 256; lo += 3)
+    for (int hi = 0; hi < 256; hi += 5) {
+      table[10] = {uint8_t(lo), uint8_t(hi), uint8_t(255 - lo), uint8_t(lo ^ hi)};
+      table[11] = {uint8_t(hi), uint8_t(lo), uint8_t(255 - hi), uint8_t(hi)};
+      for (int w = 0; w < 256; ++w) {
+        const float s = (10.5f + float(w) / 256.0f) / float(kTransferTableSize);  // taps 10 and 11, weight ≈ w
+        REQUIRE(fixed8_texel(fixed8_over(table.data(), s, Fixed8Color{})) == transfer_lookup_fast(table.data(), s));
+        weights += clamp_taps(s, float(kTransferTableSize) * 256.0f, int32_t(kTransferTableSize)).i0 == 10;
+      }
+    }
+  CHECK(weights > 256 * 86 * 52 * 9 / 10);  // the taps are those two entries nearly everywhere
 }

@@ -23,6 +23,7 @@
 #include "reference/embree_range.h"
 #include "reference/empty_space.h"
 #include "reference/fast_taps.h"
+#include "reference/fixed8_color.h"
 #include "reference/sample_fetch.h"
 #include "util/error.h"
 
@@ -119,13 +120,11 @@ namespace {
 // softpipe (float fetch and lookup, a float framebuffer tile, converted once when it is read back).
 struct Fixed8Pipeline {
   using Fetch = SampleFetch;
-  using Color = Texel;
+  using Color = Fixed8Color;
   static constexpr bool kSkipsEmpty = true;
-  static Color clear() { return {0, 0, 0, 0}; }
-  static Color over(const Texel* table, float value, const Color& dst) {
-    return blend_premultiplied_over(transfer_lookup_fast(table, value), dst);
-  }
-  static Texel store(const Color& c) { return c; }
+  static Color clear() { return {}; }
+  static Color over(const Texel* table, float value, const Color& dst) { return fixed8_over(table, value, dst); }
+  static Texel store(const Color& c) { return fixed8_texel(c); }
 };
 
 struct Float32Pipeline {
