@@ -57,7 +57,15 @@ void row_ranges(const uint8_t* row, uint32_t width, uint32_t B, uint32_t nx, uin
 }
 
 void merge_ranges(const uint8_t* mn, const uint8_t* mx, size_t n, uint8_t* out_mn, uint8_t* out_mx) {
-  for (size_t i = 0; i < n; ++i) {
+  size_t i = 0;
+#if defined(__SSE2__)
+  for (; i + 16 <= n; i += 16) {
+    const auto at = [i](const uint8_t* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i)); };
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out_mn + i), _mm_min_epu8(at(out_mn), at(mn)));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out_mx + i), _mm_max_epu8(at(out_mx), at(mx)));
+  }
+#endif
+  for (; i < n; ++i) {
     out_mn[i] = std::min(out_mn[i], mn[i]);
     out_mx[i] = std::max(out_mx[i], mx[i]);
   }
