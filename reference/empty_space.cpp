@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -322,28 +323,31 @@ OccupiedSlices::OccupiedSlices(const EmptySpace& empty, const SliceGeometry& g,
       const size_t r1 = (c + 1) % 3, r2 = (c + 2) % 3, c1 = (r + 1) % 3, c2 = (r + 2) % 3;
       inv[r][c] = (m[r1][c1] * m[r2][c2] - m[r1][c2] * m[r2][c1]) / det;
     }
-  tiles_.assign(tiles, SliceRange{n, 0});
-  const Extent3 grid = empty.bricks(1);
-  const int32_t edge = int32_t(1u << kBrickShift[1]);
-  const std::vector<uint8_t>& empty1 = empty.empty_table(1);
+  // From the finest bricks (4³: a tighter range than whole 16³ bricks give, for a few microseconds per slab).
+  constexpr uint32_t kLevel = 0;
+  const Extent3 grid = empty.bricks(kLevel);
+  const double edge = double(1u << kBrickShift[kLevel]);
+  const std::vector<uint8_t>& table = empty.empty_table(kLevel);
   const uint32_t tiles_y = uint32_t(tiles / tiles_x_);
-  for (uint32_t bz = 0; bz < grid.z; ++bz)
+  // The box's preimage is the parallelepiped around the preimage of its centre with half-extents
+  // Σ_a |M⁻¹[r][a]|·half_a: its bounding box, the same for every brick but for the centre.
+  std::array<double, 3> half{};
+  for (size_t r = 0; r < 3; ++r)
+    for (size_t a = 0; a < 3; ++a) half[r] += std::abs(inv[r][a]) * (edge / 2 + margin[a]);
+  tbb::enumerable_thread_specific<std::vector<SliceRange>> partial([&] {
+    return std::vector<SliceRange>(tiles, SliceRange{n, 0});
+  });
+  tbb::parallel_for(uint32_t(0), grid.z, [&](uint32_t bz) {
+    std::vector<SliceRange>& out = partial.local();
     for (uint32_t by = 0; by < grid.y; ++by)
       for (uint32_t bx = 0; bx < grid.x; ++bx) {
-        if (empty1[(size_t(bz) * grid.y + by) * grid.x + bx]) continue;
-        const uint32_t b[3] = {bx, by, bz};
-        std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};  // over fx, fy, k
-        for (int corner = 0; corner < 8; ++corner) {
-          std::array<double, 3> d{};
-          for (size_t a = 0; a < 3; ++a)
-            d[a] = ((corner >> a) & 1 ? double(int32_t(b[a] + 1) * edge) + margin[a]
-                                      : double(int32_t(b[a]) * edge) - margin[a]) -
-                   t0[a];
-          for (size_t r = 0; r < 3; ++r) {
-            const double q = inv[r][0] * d[0] + inv[r][1] * d[1] + inv[r][2] * d[2];
-            lo[r] = std::min(lo[r], q);
-            hi[r] = std::max(hi[r], q);
-          }
+        if (table[(size_t(bz) * grid.y + by) * grid.x + bx]) continue;
+        const double d[3] = {(bx + 0.5) * edge - t0[0], (by + 0.5) * edge - t0[1], (bz + 0.5) * edge - t0[2]};
+        std::array<double, 3> lo{}, hi{};  // over fx, fy, k
+        for (size_t r = 0; r < 3; ++r) {
+          const double c = inv[r][0] * d[0] + inv[r][1] * d[1] + inv[r][2] * d[2];
+          lo[r] = c - half[r];
+          hi[r] = c + half[r];
         }
         // Pixels px with px + 0.5 in [lo, hi] (a pixel to spare either way), slices likewise.
         const double px0 = std::max(0.0, std::floor(lo[0] - 0.5) - 1),
@@ -354,11 +358,18 @@ OccupiedSlices::OccupiedSlices(const EmptySpace& empty, const SliceGeometry& g,
         if (px0 > px1 || py0 > py1 || k0 >= k1) continue;
         for (uint32_t ty = uint32_t(py0) / kTile; ty <= std::min(tiles_y - 1, uint32_t(py1) / kTile); ++ty)
           for (uint32_t tx = uint32_t(px0) / kTile; tx <= std::min(tiles_x_ - 1, uint32_t(px1) / kTile); ++tx) {
-            SliceRange& r = tiles_[size_t(ty) * tiles_x_ + tx];
+            SliceRange& r = out[size_t(ty) * tiles_x_ + tx];
             r.first = std::min(r.first, uint32_t(k0));
             r.last = std::max(r.last, uint32_t(k1));
           }
       }
+  });
+  tiles_.assign(tiles, SliceRange{n, 0});
+  for (const std::vector<SliceRange>& p : partial)
+    for (size_t t = 0; t < tiles; ++t) {
+      tiles_[t].first = std::min(tiles_[t].first, p[t].first);
+      tiles_[t].last = std::max(tiles_[t].last, p[t].last);
+    }
 }
 
 BrickRay::Frame::Frame(const SliceGeometry& g, const std::array<double, 3>& texel_scale) : n(double(g.slices.size())) {

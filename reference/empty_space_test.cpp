@@ -30,6 +30,26 @@ FrameVolume corner_blob(Format f, Extent3 e) {
   return frame_volume_group(f, e, encode_group(opt, e, spans), 1, DecodeProfile::Llvmpipe);
 }
 
+// Two small blobs at opposite corners of a cube of 160³ (radius 16 texels, within 64³ bricks 0 and 2 along
+// each axis): between them, along the diagonal, a 64³ brick with nothing in it, which no per-tile slice range
+// can leave out (there is something in front of it and behind it).
+FrameVolume two_blobs(Format f, Extent3 e) {
+  const test::BlobShape near{0.12, 0.12, 0.12, 10.0, 30}, far{0.92, 0.92, 0.92, 10.0, 30};
+  std::vector<uint8_t> steps[3];
+  for (uint32_t s = 0; s < 3; ++s) {
+    steps[s] = test::noisy_blob(e, 10 + s, near);
+    const std::vector<uint8_t> b = test::noisy_blob(e, 20 + s, far);
+    for (size_t i = 0; i < b.size(); ++i) steps[s][i] = std::max(steps[s][i], b[i]);
+  }
+  if (f == Format::Raw) return frame_volume_raw(e, steps[1]);
+  const std::span<const uint8_t> spans[] = {steps[0], steps[1], steps[2]};
+  EncodeOptions opt;
+  opt.format = f;
+  opt.quality = Quality::Fast;
+  opt.profile = DecodeProfile::Llvmpipe;
+  return frame_volume_group(f, e, encode_group(opt, e, spans), 1, DecodeProfile::Llvmpipe);
+}
+
 }  // namespace
 
 TEST_CASE("a brick or box jump passes only over slices whose first taps are in it", "[reference][empty_space]") {
@@ -185,22 +205,24 @@ TEST_CASE("an empty cube holds only empty bricks, and grown by a brick it would 
 TEST_CASE("frames that jump through every brick level equal those without skipping", "[reference][empty_space]") {
   const Extent3 e{150, 133, 140};
   for (Format f : {Format::Raw, Format::PVTC, Format::EPVTC}) {
-    const FrameVolume vol = corner_blob(f, e);
-    const std::array<double, 3> rotations[] = {{0, 0, 0}, {20, 30, 0}, {-61, 117, 205}};
+    const FrameVolume blob = corner_blob(f, e), blobs = two_blobs(f, {160, 160, 160});
+    // The last view looks along the diagonal through both blobs of the second volume.
+    const std::array<double, 3> rotations[] = {{0, 0, 0}, {20, 30, 0}, {-61, 117, 205}, {35.26, 45, 0}};
     std::array<uint64_t, kEmptyLevels> jumps{};  // over the views: every level jumps in one at least
     for (const auto& rot : rotations) {
+      const FrameVolume& vol = rot[0] == 35.26 ? blobs : blob;
       SceneParams p;
       p.rotation_deg = rot;
       p.width = 64;
       p.height = 56;
-      const Scene scene = make_scene(e, {}, transfer_preset("vorticity"), p);
+      const Scene scene = make_scene(vol.extent, {}, transfer_preset("vorticity"), p);
       INFO(to_string(f) << " " << scene.to_string());
       const auto all = render_frame(scene, vol, {SliceRangeMethod::All, false});
       RenderStats stats;
       const auto skipped = render_frame(scene, vol, {SliceRangeMethod::Analytic, true, &stats});
       size_t visible = 0;
       for (size_t i = 3; i < all.size(); i += 4) visible += all[i] != 0;
-      CHECK(visible > 100);
+      CHECK(visible > (&vol == &blobs ? 40u : 100u));
       CHECK(skipped == all);
       for (uint32_t l = 0; l < kEmptyLevels; ++l) jumps[l] += stats.jumps[l];
       CHECK(stats.samples_filtered + stats.jumps[0] + stats.jumps[1] + stats.jumps[2] == stats.samples_tested);
