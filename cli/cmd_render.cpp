@@ -212,6 +212,7 @@ std::function<int()> setup(CLI::App& app) {
     a->ideal = kIntegrations.at(a->ideal_word);
     if (a->texture == Texture::Vtc && a->renderer != Renderer::Gl)
       throw UsageError("--texture vtc applies to --renderer gl only (the reference models the 2D-array path)");
+    compare::check_image_output(a->output);  // before the render, not after it
     Laps laps;
     const ContainerReader reader = ContainerReader::open(a->input);
     const reference::Scene scene = make_scene(a->scene, reader.header(), a->input);

@@ -42,6 +42,13 @@ void write_image(const fs::path& path, const ConstImageView& image, SampleType f
   write_file(path, encode_png(path, image, file_type));
 }
 
+void check_image_output(const fs::path& path) {
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw FileError(path, "cannot be written: " + dir.string() + " is not a directory");
+  if (!has_png_extension(path)) image_module();
+}
+
 void write_gl_rgba8(const fs::path& path, std::span<const uint8_t> rgba, int width, int height) {
   if (!has_png_extension(path)) return write_image(path, image_from_gl_rgba8(rgba, width, height));
   write_file(path, encode_png_rgba8(path, rgba, width, height));

@@ -24,6 +24,11 @@ void write_image(const std::filesystem::path& path, const ConstImageView& image,
 inline void write_image(const std::filesystem::path& path, const ConstImageView& image) {
   write_image(path, image, image.type);
 }
+// Before the work that makes an image for `path`: FileError when its directory does not exist (or is not a
+// directory), ModuleError (util/module.h) when its format needs the image module and that cannot be loaded —
+// so that a long render does not end in an error it could have given at once.
+void check_image_output(const std::filesystem::path& path);
+
 // A frame as both renderers return it (RGBA8, row 0 at the bottom): write_image(image_from_gl_rgba8(...)),
 // with PNG encoded from the bytes themselves.
 void write_gl_rgba8(const std::filesystem::path& path, std::span<const uint8_t> rgba, int width, int height);

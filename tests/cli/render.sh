@@ -2,7 +2,8 @@
 # ctest-labels: gl
 # End to end: `pvtc render` through OpenGL and through the CPU reference writes the same PNG on llvmpipe;
 # `--texture vtc` on a driver without GL_NV_texture_compression_vtc fails with status 5 naming the extension
-# and leaves no output; vtc with the reference or with a raw file is a usage error (64).
+# and leaves no output; vtc with the reference or with a raw file is a usage error (64); an output whose
+# directory does not exist fails (4) before rendering.
 # Usage: render.sh PATH/TO/pvtc
 set -euo pipefail
 source "$(dirname "$0")/lib.sh" "$@"
@@ -20,6 +21,10 @@ if "$pvtc" gpuinfo | grep -q 'GL_NV_texture_compression_vtc *no'; then
 else
   expect_status 0 "$pvtc" render e.pvtc --texture vtc "${view[@]}" -o vtc.png
 fi
+# An output that cannot be written is refused before the render, naming the file.
+expect_status 4 "$pvtc" render e.pvtc --renderer reference -o no/such/dir/x.png
+grep -q "no/such/dir/x.png: cannot be written: no/such/dir is not a directory" err.txt ||
+  fail "an unwritable output is not named: $(cat err.txt)"
 expect_status 64 "$pvtc" render e.pvtc --texture vtc --renderer reference -o x.png
 expect_status 64 "$pvtc" render r.pvtc --texture vtc -o x.png
 echo "gl == reference; --texture vtc refused or rendered as the driver allows; usage errors 64"
