@@ -194,11 +194,11 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pip
                     ++local.jumps[size_t(level)];
                     // Or in the cube of empty bricks around it (level 0, or 1 where its brick of level 1 is
                     // empty); a level-2 brick may reach further.
-                    uint32_t last =
+                    uint32_t jump_to =
                         ray.last_slice_in_box(k, empty->empty_cube(level == 0 ? 0 : 1, t.x.i0, t.y.i0, t.z.i0));
                     if (level == 2)
-                      last = std::max(last, ray.last_slice_in_brick(k, t.x.i0, t.y.i0, t.z.i0, kBrickShift[2]));
-                    k = last;
+                      jump_to = std::max(jump_to, ray.last_slice_in_brick(k, t.x.i0, t.y.i0, t.z.i0, kBrickShift[2]));
+                    k = jump_to;
                     continue;
                   }
                 }
