@@ -24,15 +24,9 @@ if(PVTC_BUILD_TESTS)
   set_tests_properties(gpu_gl_tests:softpipe PROPERTIES ENVIRONMENT "PVTC_TEST_DRIVER=softpipe" LABELS "gl;softpipe"
                        TIMEOUT 900)
 endif()
-if(PVTC_BUILD_TESTS AND PVTC_SANITIZE)
-  # LeakSanitizer (GCC 12's) misreads one dynamic TLS block of this one process under glibc 2.36 (its DTLS
-  # entry starts at 0x116c) and its tracer crashes at exit: "Tracer caught signal 11", every run, after the
-  # test itself passed. Which process meets it depends on the libraries loaded (it began when Embree left the
-  # link, reference/embree_module.h; preloading libembree3 hides it again). Leaks stay checked for the same
-  # probe in gpu_gl_tests:softpipe and for every other test; address and UB checks stay on here too.
-  set(lsan_script "${CMAKE_CURRENT_BINARY_DIR}/gpu_gl_tests_lsan.cmake")
-  file(WRITE "${lsan_script}"
-       "set_tests_properties(\"gpu_gl_tests:the layer probe tells RNE from floor(r + 0.5)\" PROPERTIES "
-       "ENVIRONMENT_MODIFICATION \"ASAN_OPTIONS=string_append::detect_leaks=0\")\n")
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${lsan_script}")
-endif()
+# LeakSanitizer (GCC 12's) misreads one dynamic TLS block of this one process under glibc 2.36 (its DTLS
+# entry starts at 0x116c) and its tracer crashes at exit: "Tracer caught signal 11", every run, after the
+# test itself passed. Which process meets it depends on the libraries loaded (it began when Embree left the
+# link, reference/embree_module.h; preloading libembree3 hides it again). Leaks stay checked for the same
+# probe in gpu_gl_tests:softpipe and for every other test.
+pvtc_test_without_leak_check("gpu_gl_tests:the layer probe tells RNE from floor(r + 0.5)")

@@ -24,12 +24,6 @@ pvtc_add_tests(player_fault_tests
 
 # Sanitizer builds: LeakSanitizer's tracer crashes ("Tracer caught signal 11", docs/robustness.md) at the
 # exit of this one test when CTest runs it, every time in this session (2026-12-17; not when it is run by
-# hand, 16 of 16); use_registers=0, use_stacks=0 and use_tls=0 do not help. Its leak check is off; ASan and
-# UBSan stay on, and the rest of player_gl_tests keeps leak checking.
-if(PVTC_SANITIZE AND PVTC_BUILD_TESTS)
-  set(lsan_script "${CMAKE_CURRENT_BINARY_DIR}/player_lsan_options.cmake")
-  file(WRITE "${lsan_script}"
-       "set_tests_properties(\"player_gl_tests:a player frame is SliceRenderer's image of the same view\"\n"
-       "  PROPERTIES ENVIRONMENT_MODIFICATION \"ASAN_OPTIONS=string_append::detect_leaks=0\")\n")
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${lsan_script}")
-endif()
+# hand, 16 of 16); use_registers=0, use_stacks=0 and use_tls=0 do not help. The rest of player_gl_tests
+# keeps leak checking.
+pvtc_test_without_leak_check("player_gl_tests:a player frame is SliceRenderer's image of the same view")

@@ -51,9 +51,9 @@ void* create_embree_ranges(const SliceGeometry& g) {
   auto ranges = std::make_unique<EmbreeRanges>();
   EmbreeRanges& m = *ranges;
   m.slices = uint32_t(g.slices.size());
+  m.dk = slice_step(g);
   for (int a = 0; a < 3; ++a) {
     m.base[a] = g.slices.front().base[a];
-    m.dk[a] = m.slices > 1 ? (double(g.slices.back().base[a]) - m.base[a]) / (m.slices - 1) : 0.0;
     m.du[a] = g.du[a];
     m.dv[a] = g.dv[a];
   }

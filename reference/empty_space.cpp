@@ -303,11 +303,12 @@ OccupiedSlices::OccupiedSlices(const EmptySpace& empty, const SliceGeometry& g,
   // t = T0 + M · (fx, fy, k), in texels: the columns of M are du, dv and the slice step, scaled per axis.
   std::array<double, 3> t0{}, margin{};
   std::array<std::array<double, 3>, 3> m{};
+  const std::array<double, 3> dk = slice_step(g);
   for (size_t a = 0; a < 3; ++a) {
     t0[a] = double(g.slices.front().base[a]) * texel_scale[a];
     m[a][0] = double(g.du[a]) * texel_scale[a];
     m[a][1] = double(g.dv[a]) * texel_scale[a];
-    m[a][2] = n > 1 ? (double(g.slices.back().base[a]) - g.slices.front().base[a]) / (n - 1) * texel_scale[a] : 0;
+    m[a][2] = dk[a] * texel_scale[a];
     margin[a] = 1.5 + 2 * g.coord_error[a] * texel_scale[a] + 1e-3;
   }
   const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
@@ -373,13 +374,13 @@ OccupiedSlices::OccupiedSlices(const EmptySpace& empty, const SliceGeometry& g,
 }
 
 BrickRay::Frame::Frame(const SliceGeometry& g, const std::array<double, 3>& texel_scale) : n(double(g.slices.size())) {
+  const std::array<double, 3> dk = slice_step(g);
   for (size_t a = 0; a < 3; ++a) {
     base[a] = g.slices.front().base[a];
     du[a] = g.du[a];
     dv[a] = g.dv[a];
     scale[a] = texel_scale[a];
-    const double dk = n > 1 ? (double(g.slices.back().base[a]) - g.slices.front().base[a]) / (n - 1) : 0.0;
-    dt[a] = dk * texel_scale[a];
+    dt[a] = dk[a] * texel_scale[a];
     moves[a] = std::abs(dt[a]) * n > 1e-4;
     inv[a] = moves[a] ? 1.0 / dt[a] : 0.0;
     eps_fixed[a] = 0.01 + 2 * (g.coord_error[a] * texel_scale[a] + (std::abs(dt[a]) * n + 1) * 0x1p-22);

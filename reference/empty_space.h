@@ -62,8 +62,7 @@ class EmptySpace {
     const Level& c = levels_[level];
     const uint32_t s = c.shift;
     const int32_t b = int32_t(1u << s);
-    const int32_t r =
-        reach_[level][(size_t(uint32_t(k) >> s) * c.ny + (uint32_t(j) >> s)) * c.nx + (uint32_t(i) >> s)] - 1;
+    const int32_t r = reach_[level][c.index(i, j, k)] - 1;
     const int32_t idx[3] = {i, j, k}, size[3] = {int32_t(texture_.x), int32_t(texture_.y), int32_t(texture_.z)};
     TexelBox box;
     for (size_t a = 0; a < 3; ++a) {
@@ -94,9 +93,11 @@ class EmptySpace {
   struct Level {
     uint32_t shift = 0, nx = 0, ny = 0, nz = 0;
     std::vector<uint8_t> empty;
-    bool at(int32_t i, int32_t j, int32_t k) const {
-      return empty[(size_t(uint32_t(k) >> shift) * ny + (uint32_t(j) >> shift)) * nx + (uint32_t(i) >> shift)];
+    // Of the brick holding texel (i, j, k), in the level's tables (empty, reach_).
+    size_t index(int32_t i, int32_t j, int32_t k) const {
+      return (size_t(uint32_t(k) >> shift) * ny + (uint32_t(j) >> shift)) * nx + (uint32_t(i) >> shift);
     }
+    bool at(int32_t i, int32_t j, int32_t k) const { return empty[index(i, j, k)]; }
   };
   // Per texel plane z, the min and max of each finest brick's row of bricks (bx, by) over that plane (the
   // brick's texels and the next one along x and y): planes(z, mn, mx) fills levels_[0].nx · ny entries of

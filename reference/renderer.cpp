@@ -81,10 +81,10 @@ FrameVolume frame_volume_group(Format format, Extent3 extent, std::span<const ui
 
 // The fp32 samples of v = (base_k + x) + y differ from the affine function of k computed here in double by
 // at most g.coord_error (slice_geometry.h), a few ulps: the margin is at least 10⁻⁵ and twice that bound.
-AnalyticSliceRanges::AnalyticSliceRanges(const SliceGeometry& g) : slices_(uint32_t(g.slices.size())) {
-  for (int a = 0; a < 3; ++a) {
+AnalyticSliceRanges::AnalyticSliceRanges(const SliceGeometry& g)
+    : dk_(slice_step(g)), slices_(uint32_t(g.slices.size())) {
+  for (size_t a = 0; a < 3; ++a) {
     base_[a] = g.slices.front().base[a];
-    dk_[a] = slices_ > 1 ? (double(g.slices.back().base[a]) - base_[a]) / (slices_ - 1) : 0.0;
     inv_dk_[a] = dk_[a] != 0 ? 1.0 / dk_[a] : 0.0;
     du_[a] = g.du[a];
     dv_[a] = g.dv[a];

@@ -42,6 +42,17 @@ struct SliceGeometry {
 
 SliceGeometry slice_geometry(const Scene& scene);
 
+// The affine model's step in v per slice along each axis, in double, through the first and last slice's fp32
+// bases (0 for a single slice): what coord_error bounds the fp32 samples' distance from, and what every
+// per-pixel slice range and brick jump intersects.
+inline std::array<double, 3> slice_step(const SliceGeometry& g) {
+  const double n = double(g.slices.size());
+  std::array<double, 3> dk{};
+  for (size_t a = 0; a < 3; ++a)
+    dk[a] = n > 1 ? (double(g.slices.back().base[a]) - g.slices.front().base[a]) / (n - 1) : 0.0;
+  return dk;
+}
+
 // The shader's arithmetic, operation for operation.
 inline Vec3f volume_coordinate(const SliceFrame& s, const Vec3f& du, const Vec3f& dv, uint32_t px, uint32_t py) {
   const float fx = float(px) + 0.5f, fy = float(py) + 0.5f;

@@ -85,16 +85,15 @@ TEST_CASE("coord_error bounds the fp32 coordinates' distance from the affine mod
     const Scene s =
         make_scene({64, 50, 40}, {view.spacing[0], view.spacing[1], view.spacing[2]}, transfer_preset("fire"), p);
     const SliceGeometry g = slice_geometry(s);
-    const double n = double(g.slices.size());
+    const std::array<double, 3> step = slice_step(g);
     double worst = 0;  // the largest error as a fraction of the bound
     for (uint32_t k = 0; k < g.slices.size(); k += 3)
       for (uint32_t py = 0; py < s.height; py += 7)
         for (uint32_t px = 0; px < s.width; px += 5) {
           const Vec3f v = volume_coordinate(g.slices[k], g.du, g.dv, px, py);
           for (int a = 0; a < 3; ++a) {
-            const double dk = (double(g.slices.back().base[a]) - g.slices.front().base[a]) / (n - 1);
-            const double affine =
-                double(g.slices.front().base[a]) + k * dk + (px + 0.5) * double(g.du[a]) + (py + 0.5) * double(g.dv[a]);
+            const double affine = double(g.slices.front().base[a]) + k * step[a] + (px + 0.5) * double(g.du[a]) +
+                                  (py + 0.5) * double(g.dv[a]);
             REQUIRE(std::abs(double(v[a]) - affine) <= g.coord_error[a]);
             worst = std::max(worst, std::abs(double(v[a]) - affine) / g.coord_error[a]);
           }
