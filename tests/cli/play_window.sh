@@ -1,17 +1,31 @@
 #!/usr/bin/env bash
 # ctest-labels: gl;window
-# End to end: pvtc play --window under a virtual X server (Xvfb). The window's screenshot of frame N equals
+# End to end: pvtc play --window under a virtual X server (Xvfb, one for the whole script). The window's screenshot of frame N equals
 # the headless frame N byte for byte (raw and E-PVTC); real key events (xdotool) pause, step and quit;
 # --window on without a display exits 5 saying what to install, --window auto falls back to headless.
 # Without Xvfb or xdotool this test FAILS (the set-up, scripts/packages.txt, installs them).
 # Under the sanitizers the plays that end normally run without leak checking (lib.sh: without_leak_check).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh" "$@"
-for tool in xvfb-run Xvfb xauth xdotool idiff; do
+for tool in Xvfb xdotool idiff; do
   command -v $tool > /dev/null ||
-    { echo "FAIL: '$tool' is missing: apt-get install xvfb xauth xdotool openimageio-tools (scripts/packages.txt)" >&2; exit 1; }
+    { echo "FAIL: '$tool' is missing: apt-get install xvfb xdotool openimageio-tools (scripts/packages.txt)" >&2; exit 1; }
 done
-in_x() { timeout 120 xvfb-run -a -s "-screen 0 640x480x24" "$@"; }
+# Not xvfb-run -a: it does not wait for the server it stops, and a server still shutting down unlinks the
+# socket of the next one that took the same display number (CI saw "Failed to open display :99" with two
+# servers in a row). Xvfb -displayfd claims a free number itself and writes it once it accepts clients; the
+# server is stopped and waited for on exit.
+Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3> display.txt > xvfb.log 2>&1 &
+xvfb_pid=$!
+trap 'kill $xvfb_pid 2> /dev/null; wait $xvfb_pid 2> /dev/null; cd /; rm -rf "$dir"' EXIT
+for i in $(seq 200); do
+  [[ $(cat display.txt) == *[0-9] ]] && break
+  kill -0 $xvfb_pid 2> /dev/null || fail "Xvfb did not start: $(cat xvfb.log)"
+  sleep 0.05
+done
+export DISPLAY=:$(head -1 display.txt)
+xdotool getdisplaygeometry > /dev/null 2>&1 || fail "Xvfb on $DISPLAY accepts no client: $(cat xvfb.log)"
+in_x() { timeout 120 "$@"; }
 
 "$pvtc" generate vortex --size 20x16x12 --steps 7 -o v.nrrd > /dev/null
 "$pvtc" encode v.nrrd -f epvtc --quality fast --lzo fast -o v-epvtc.pvtc > /dev/null
