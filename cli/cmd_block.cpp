@@ -58,8 +58,8 @@ std::function<int()> setup(CLI::App& app) {
                        std::to_string(reader.group_count()) + " groups");
     Animation original;
     if (!a->original.empty()) original = io::load_animation(a->original);
-    const auto b = conform::inspect_block(h.format, h.extent, h.steps, reader.read_group(ref.group), ref, profile, ccc,
-                                          a->original.empty() ? nullptr : &original);
+    const auto b = conform::inspect_block(h.format, h.extent, h.steps, reader.load_group(ref.group).bytes(), ref,
+                                          profile, ccc, a->original.empty() ? nullptr : &original);
     const std::string text = a->json ? conform::to_json(b) + "\n" : conform::to_text(b);
     std::fwrite(text.data(), 1, text.size(), stdout);
     return int(kOk);

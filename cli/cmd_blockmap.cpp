@@ -62,7 +62,7 @@ std::function<int()> setup(CLI::App& app) {
                        " steps) does not match " + a->input + " (" + h.extent.to_string() + ", " +
                        std::to_string(h.steps) + " steps)");
     const uint32_t group = group_of_step(h.format, a->step);
-    const auto decoded = decode_group(h.format, h.extent, reader.read_group(group), opt);
+    const auto decoded = decode_group(h.format, h.extent, reader.load_group(group).bytes(), opt);
     const auto& step = decoded[channel_of_step(h.format, a->step)];
     const std::span<const uint8_t> orig = original.step(a->step);
     const uint32_t z = a->slice >= 0 ? uint32_t(a->slice) : conform::worst_slice(h.extent, orig, step);

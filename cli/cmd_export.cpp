@@ -24,7 +24,8 @@ int run(const Args& a) {
                      std::to_string(r.group_count() - 1));
   if (h.layout == Layout::VtcBricks)
     throw UnsupportedError(a.file + " holds the VTC brick layout, which DDS files cannot describe");
-  std::vector<uint8_t> payload = r.read_group(a.group);
+  const GroupBytes group = r.load_group(a.group);
+  const std::span<const uint8_t> payload = group.bytes();
   write_dds(a.output, h.format, h.extent, payload, {.dx10 = a.dx10});
   std::printf("%s: %s of %s, %s %s, %zu payload bytes\n", a.output.c_str(), describe_group(h, a.group).c_str(),
               a.file.c_str(), a.dx10 ? "DX10 2D array of" : "volume", h.extent.to_string().c_str(), payload.size());

@@ -89,8 +89,8 @@ std::function<int()> setup(CLI::App& app) {
     p.step = a->step;
     const reference::Scene scene =
         reference::make_scene(h.extent, h.spacing, reference::resolve_transfer_function(a->tf), p);
-    const auto payload = reader.read_group(group_of_step(h.format, a->step));
-    const auto texels = decode_group_texels(h.format, h.extent, payload, DecodeProfile::Llvmpipe);
+    const GroupBytes payload = reader.load_group(group_of_step(h.format, a->step));
+    const auto texels = decode_group_texels(h.format, h.extent, payload.bytes(), DecodeProfile::Llvmpipe);
     const auto r = reference::measure_linearity(scene, h.extent, texels, channel_of_step(h.format, a->step));
     if (a->json) {
       nlohmann::json j{

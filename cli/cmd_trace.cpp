@@ -125,10 +125,10 @@ std::function<int()> setup(CLI::App& app) {
                                          std::to_string(a->scene.step));
       original = std::move(orig.steps[a->scene.step]);
     }
-    const std::vector<uint8_t> payload = reader.read_group(group_of_step(h.format, a->scene.step));
+    const GroupBytes payload = reader.load_group(group_of_step(h.format, a->scene.step));
     // The texels llvmpipe samples, as pvtc render --renderer reference decodes them.
     const reference::FrameVolume volume = reference::frame_volume_group(
-        h.format, h.extent, payload, channel_of_step(h.format, a->scene.step), DecodeProfile::Llvmpipe);
+        h.format, h.extent, payload.bytes(), channel_of_step(h.format, a->scene.step), DecodeProfile::Llvmpipe);
     // The image's row 0 is the top one, GL's the bottom one.
     const reference::PixelTrace t = reference::trace_pixel(scene, volume, x, scene.height - 1 - y, original);
     if (a->json)

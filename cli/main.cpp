@@ -28,10 +28,15 @@ int main(int argc, char** argv) {
 
   auto& registry = command_registry();
   std::sort(registry.begin(), registry.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
+  // Only the command named is given its options: building all of them took half of the 1 ms between main()
+  // and the parsed command line, at every start. The words before the command can only be flags (--help,
+  // --version), so the first other word names it; the other commands are there by name and summary, which
+  // is what the top-level help lists, and a word that names none is CLI11's error as before.
+  const auto named = std::find_if(argv + 1, argv + argc, [](const char* a) { return a[0] != '-'; });
   std::vector<std::pair<CLI::App*, std::function<int()>>> actions;
   for (const auto& cmd : registry) {
     CLI::App* sub = app.add_subcommand(cmd.name, cmd.summary);
-    actions.emplace_back(sub, cmd.setup(*sub));
+    if (named != argv + argc && cmd.name == *named) actions.emplace_back(sub, cmd.setup(*sub));
   }
 
   try {

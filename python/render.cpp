@@ -62,25 +62,25 @@ std::vector<uint8_t> render_rgba8(const ContainerReader& reader, const RenderArg
     io.march_step = a.march_step;
     return reference::to_rgba8(reference::render_ideal(scene, tf, original, h.range, io));
   }
-  const std::vector<uint8_t> payload = reader.read_group(group_of_step(h.format, a.step));
+  const GroupBytes payload = reader.load_group(group_of_step(h.format, a.step));  // mapped where it can be
   if (a.renderer == "reference") {
-    // The driver model's whole arithmetic, its S3TC decoder included, so the image equals that driver's.
+    // The driver model's whole arithmetic, its S3TC decoder included, so the image equals that driver's;
+    // decoded on demand, as pvtc render does (only the blocks that samples outside empty bricks read).
     reference::RenderOptions ro;
     ro.model = *a.model;
     reference::check_renders(ro.model, scene.width, scene.height);
-    const reference::FrameVolume volume =
-        reference::frame_volume_group(h.format, h.extent, payload, channel, ro.model.decode);
     ro.range = a.slice_range == "embree" ? reference::SliceRangeMethod::Embree
                : a.slice_range == "all"  ? reference::SliceRangeMethod::All
                                          : reference::SliceRangeMethod::Analytic;
-    return reference::render_frame(scene, volume, ro);
+    const reference::FrameGroup group{h.format, h.extent, payload.bytes(), channel, ro.model.decode};
+    return reference::render_frame(scene, group, ro);
   }
   gpu::GlContext ctx(a.gl);
   if (a.texture == "vtc" && h.format == Format::Raw)
     throw UsageError("texture='vtc' is for PVTC/E-PVTC files; " + reader.path().string() + " is raw");
   gpu::GroupTexture texture(ctx, h.format, h.extent, a.texture == "vtc" ? Layout::VtcBricks : Layout::BlockArray);
   gpu::SliceRenderer renderer(ctx, scene);
-  texture.upload(payload);
+  texture.upload(payload.bytes());
   return renderer.render(texture, channel);
 }
 
