@@ -3,6 +3,9 @@
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -15,6 +18,35 @@ std::vector<Command>& command_registry() {
   static std::vector<Command> registry;
   return registry;
 }
+
+namespace {
+// "; did you mean 'render'?" for the command nearest to `word` (at most two edits away: a slip, not a guess),
+// else nothing.
+std::string did_you_mean(std::string_view word, const std::vector<Command>& commands) {
+  const auto distance = [](std::string_view a, std::string_view b) {  // Levenshtein, one row at a time
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+      size_t diagonal = row[0];
+      row[0] = i;
+      for (size_t j = 1; j <= b.size(); ++j) {
+        const size_t above = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diagonal = above;
+      }
+    }
+    return row[b.size()];
+  };
+  const Command* best = nullptr;
+  size_t best_distance = 3;
+  for (const auto& c : commands)
+    if (const size_t d = distance(word, c.name); d < best_distance) {
+      best = &c;
+      best_distance = d;
+    }
+  return best ? "; did you mean '" + best->name + "'?" : "";
+}
+}  // namespace
 }  // namespace pvtc::cli
 
 int main(int argc, char** argv) {
@@ -31,7 +63,7 @@ int main(int argc, char** argv) {
   // Only the command named is given its options: building all of them took half of the 1 ms between main()
   // and the parsed command line, at every start. The words before the command can only be flags (--help,
   // --version), so the first other word names it; the other commands are there by name and summary, which
-  // is what the top-level help lists, and a word that names none is CLI11's error as before.
+  // is what the top-level help lists.
   const auto named = std::find_if(argv + 1, argv + argc, [](const char* a) { return a[0] != '-'; });
   std::vector<std::pair<CLI::App*, std::function<int()>>> actions;
   for (const auto& cmd : registry) {
@@ -42,6 +74,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() != 0 && named != argv + argc &&
+        actions.empty()) {  // CLI11 would say "a subcommand is required"
+      std::fprintf(stderr, "pvtc: error: '%s' is not a command%s ('pvtc --help' lists them)\n", *named,
+                   did_you_mean(*named, registry).c_str());
+      return kUsage;
+    }
     int rc = app.exit(e);
     return rc == 0 ? kOk : kUsage;
   }

@@ -119,13 +119,7 @@ void AtomicFile::commit() {
     ::unlink(temp_.c_str());
     throw FileError(target_, "cannot rename the finished temporary file into place: " + msg);
   }
-  std::filesystem::path dir = target_.parent_path();
-  if (dir.empty()) dir = ".";
-  int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  fsync_directory(target_.parent_path());  // the new name itself, for a crash right after
 }
 
 void write_file_atomic(const std::filesystem::path& target, std::span<const uint8_t> bytes) {
