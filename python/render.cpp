@@ -62,7 +62,9 @@ std::vector<uint8_t> render_rgba8(const ContainerReader& reader, const RenderArg
     io.march_step = a.march_step;
     return reference::to_rgba8(reference::render_ideal(scene, tf, original, h.range, io));
   }
-  const GroupBytes payload = reader.load_group(group_of_step(h.format, a.step));  // mapped where it can be
+  // Read, not mapped (ContainerReader::load_group): in a long-lived interpreter another process truncating the
+  // file mid-render must be a FileError, not a SIGBUS that ends the session.
+  const std::vector<uint8_t> payload = reader.read_group(group_of_step(h.format, a.step));
   if (a.renderer == "reference") {
     // The driver model's whole arithmetic, its S3TC decoder included, so the image equals that driver's;
     // decoded on demand, as pvtc render does (only the blocks that samples outside empty bricks read).
@@ -72,7 +74,7 @@ std::vector<uint8_t> render_rgba8(const ContainerReader& reader, const RenderArg
     ro.range = a.slice_range == "embree" ? reference::SliceRangeMethod::Embree
                : a.slice_range == "all"  ? reference::SliceRangeMethod::All
                                          : reference::SliceRangeMethod::Analytic;
-    const reference::FrameGroup group{h.format, h.extent, payload.bytes(), channel, ro.model.decode};
+    const reference::FrameGroup group{h.format, h.extent, payload, channel, ro.model.decode};
     return reference::render_frame(scene, group, ro);
   }
   gpu::GlContext ctx(a.gl);
@@ -80,7 +82,7 @@ std::vector<uint8_t> render_rgba8(const ContainerReader& reader, const RenderArg
     throw UsageError("texture='vtc' is for PVTC/E-PVTC files; " + reader.path().string() + " is raw");
   gpu::GroupTexture texture(ctx, h.format, h.extent, a.texture == "vtc" ? Layout::VtcBricks : Layout::BlockArray);
   gpu::SliceRenderer renderer(ctx, scene);
-  texture.upload(payload.bytes());
+  texture.upload(payload);
   return renderer.render(texture, channel);
 }
 
