@@ -25,17 +25,3 @@ if(PVTC_SANITIZE)
   endfunction()
   cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL pvtc_sanitize_link_interface)
 endif()
-
-# pvtc_test_without_leak_check(TEST): in sanitizer builds, the discovered CTest test TEST (a Catch2 case, added
-# when CTest reads the directory) runs with detect_leaks=0; AddressSanitizer and UBSan stay on. Only for a
-# process whose exit LeakSanitizer's tracer crashes on; each use says why, and docs/robustness.md lists them.
-function(pvtc_test_without_leak_check test)
-  if(NOT PVTC_SANITIZE OR NOT PVTC_BUILD_TESTS)
-    return()
-  endif()
-  string(MD5 key "${test}")
-  set(script "${CMAKE_CURRENT_BINARY_DIR}/no_leak_check_${key}.cmake")
-  file(WRITE "${script}"
-       "set_tests_properties(\"${test}\" PROPERTIES ENVIRONMENT_MODIFICATION \"ASAN_OPTIONS=string_append::detect_leaks=0\")\n")
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
-endfunction()

@@ -24,9 +24,3 @@ if(PVTC_BUILD_TESTS)
   set_tests_properties(gpu_gl_tests:softpipe PROPERTIES ENVIRONMENT "PVTC_TEST_DRIVER=softpipe" LABELS "gl;softpipe"
                        TIMEOUT 900)
 endif()
-# LeakSanitizer (GCC 12's) misreads one dynamic TLS block of this one process under glibc 2.36 (its DTLS
-# entry starts at 0x116c) and its tracer crashes at exit: "Tracer caught signal 11", every run, after the
-# test itself passed. Which process meets it depends on the libraries loaded (it began when Embree left the
-# link, reference/embree_module.h; preloading libembree3 hides it again). Leaks stay checked for the same
-# probe in gpu_gl_tests:softpipe and for every other test.
-pvtc_test_without_leak_check("gpu_gl_tests:the layer probe tells RNE from floor(r + 0.5)")

@@ -21,9 +21,3 @@ pvtc_add_tests(player_fault_tests
   SOURCES player_fault_test.cpp
   LIBS pvtc::player PkgConfig::XXHASH
   LABELS gl fault)
-
-# Sanitizer builds: LeakSanitizer's tracer crashes ("Tracer caught signal 11", docs/robustness.md) at the
-# exit of this one test when CTest runs it, every time in this session (2026-12-17; not when it is run by
-# hand, 16 of 16); use_registers=0, use_stacks=0 and use_tls=0 do not help. The rest of player_gl_tests
-# keeps leak checking.
-pvtc_test_without_leak_check("player_gl_tests:a player frame is SliceRenderer's image of the same view")

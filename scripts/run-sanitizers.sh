@@ -16,7 +16,12 @@ supp="$root/tests/sanitizers/lsan.supp"
 logs="$build/sanitizer-logs"
 rm -rf "$logs" && mkdir -p "$logs"
 common="halt_on_error=1:abort_on_error=1:print_summary=1:log_path=$logs/report"
-export ASAN_OPTIONS="$common:detect_leaks=1:check_initialization_order=1:strict_init_order=1"
+# intercept_tls_get_addr=0: GCC 12's libsanitizer, which records each dynamic-TLS block from its
+# __tls_get_addr interceptor, misreads glibc 2.36's for a module Mesa opens (a block "at 0x116c-0x180000226e")
+# and LeakSanitizer's tracer then crashes at exit ("Tracer caught signal 11"). Without the interception the
+# blocks are found the way the rest of the heap is (glibc mallocs them and points at them from the thread's
+# DTV), and leaks stay checked in every process (docs/robustness.md).
+export ASAN_OPTIONS="$common:detect_leaks=1:check_initialization_order=1:strict_init_order=1:intercept_tls_get_addr=0"
 export UBSAN_OPTIONS="$common:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$supp:print_suppressions=0"
 # The same ccache as the normal build (scripts/setup.sh): paths hashed relative to the checkout.

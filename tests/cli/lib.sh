@@ -22,13 +22,6 @@ count_failures() {
 }
 finish() { ((${failures:-0} == 0)) || { echo "${failures} failure(s)"; exit 1; }; }
 
-# "${without_leak_check[@]}" command...: the command with LeakSanitizer off and AddressSanitizer and UBSan
-# still on, for the plays that end normally (a no-op outside the sanitizer build). Since the player's
-# staging buffers are pooled, LeakSanitizer's own tracer crashes ("Tracer caught signal 11", in
-# StopTheWorld) at the exit of most threaded `pvtc play` runs, so it cannot give a verdict there; the same
-# paths run with leak checking on in player_gl_tests and player_fault_tests (docs/robustness.md).
-without_leak_check=(env "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0")
-
 # expect_status WANT command...: runs the command, output in out.txt / err.txt, and requires its status.
 expect_status() {
   local want=$1 opts=$- got; shift

@@ -15,11 +15,10 @@ for f in raw pvtc epvtc; do
   done
 done
 
-# Under the sanitizers, the successful plays run without leak checking (lib.sh: without_leak_check).
 for f in raw pvtc epvtc; do
   for lzo in none fast; do
     for pipe in serial threaded; do
-      expect_status 0 "${without_leak_check[@]}" "$pvtc" play "v-$f-$lzo.pvtc" --size 32x32 --pipeline $pipe \
+      expect_status 0 "$pvtc" play "v-$f-$lzo.pvtc" --size 32x32 --pipeline $pipe \
         --frames 10 --json s.json
       grep -q "10 frames" out.txt || fail "play $f $lzo $pipe: $(cat out.txt)"
       python3 - "$f" "$lzo" "$pipe" <<'PY' || fail "JSON of $f $lzo $pipe"
@@ -43,19 +42,19 @@ PY
 done
 
 # Cold cache: the drop is measured and reported.
-expect_status 0 "${without_leak_check[@]}" "$pvtc" play v-pvtc-fast.pvtc --size 32x32 --cache cold --json c.json
+expect_status 0 "$pvtc" play v-pvtc-fast.pvtc --size 32x32 --cache cold --json c.json
 grep -q "cache drop:" out.txt || fail "cold cache not reported: $(cat out.txt)"
 python3 -c "import json; c = json.load(open('c.json'))['cache']; assert c['mode'] == 'cold' and 0 <= c['resident_after'] <= 1, c"
 
 # The data path alone.
-expect_status 0 "${without_leak_check[@]}" "$pvtc" play v-epvtc-fast.pvtc --no-render --frames 21
+expect_status 0 "$pvtc" play v-epvtc-fast.pvtc --no-render --frames 21
 grep -q "21 frames (9 uploads)" out.txt || fail "--no-render: $(cat out.txt)"
 ! grep -q "median" out.txt || fail "--no-render prints an fps median: $(cat out.txt)"
 
 # Direct reads (O_DIRECT): the same groups, reported as direct; where the file system refuses them, exit 5
 # naming the problem.
 set +e
-"${without_leak_check[@]}" "$pvtc" play v-epvtc-fast.pvtc --no-render --frames 21 --io direct --json d.json \
+"$pvtc" play v-epvtc-fast.pvtc --no-render --frames 21 --io direct --json d.json \
   > out.txt 2> err.txt
 status=$?
 set -e

@@ -26,15 +26,13 @@ with open(sys.argv[1], "r+b") as f:
 PY
 }
 # play_bg FILE ARGS...: plays FILE in a loop in the background, returns once frames have been shown.
-# Under the sanitizers these plays run without leak checking (lib.sh: without_leak_check); the tracer also
-# crashes at the exit of a looping play that ends on a damaged file.
 play_bg() {
   # Emptied here, not by the background job's redirection: that runs in the child, possibly after the first
   # grep below, which would then find the previous play's "first frame shown" (seen under the sanitizers,
   # whose start-up is slow enough for the file to be cut before this play opened it).
   : > out.txt
   : > err.txt
-  "${without_leak_check[@]}" "$pvtc" play "$@" --size 16x16 --loop --cache cold > out.txt 2> err.txt &
+  "$pvtc" play "$@" --size 16x16 --loop --cache cold > out.txt 2> err.txt &
   pid=$!
   for i in $(seq 300); do
     grep -q "first frame shown" err.txt && { sleep 0.5; return; }

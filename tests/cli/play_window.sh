@@ -4,7 +4,6 @@
 # the headless frame N byte for byte (raw and E-PVTC); real key events (xdotool) pause, step and quit;
 # --window on without a display exits 5 saying what to install, --window auto falls back to headless.
 # Without Xvfb or xdotool this test FAILS (the set-up, scripts/packages.txt, installs them).
-# Under the sanitizers the plays that end normally run without leak checking (lib.sh: without_leak_check).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh" "$@"
 for tool in Xvfb xdotool idiff; do
@@ -34,10 +33,10 @@ in_x() { timeout 120 "$@"; }
 # The window shows the headless frame: same step, same view, same pixels (alpha included).
 for f in epvtc raw; do
   for n in 3 4; do
-    "${without_leak_check[@]}" "$pvtc" play v-$f.pvtc --size 48x40 --frames 6 --window off --screenshot h$n.png --screenshot-frame $n \
+    "$pvtc" play v-$f.pvtc --size 48x40 --frames 6 --window off --screenshot h$n.png --screenshot-frame $n \
       > /dev/null 2>&1 || fail "headless screenshot $f frame $n"
   done
-  in_x "${without_leak_check[@]}" "$pvtc" play v-$f.pvtc --size 48x40 --frames 6 --window on --screenshot w4.png --screenshot-frame 4 \
+  in_x "$pvtc" play v-$f.pvtc --size 48x40 --frames 6 --window on --screenshot w4.png --screenshot-frame 4 \
     > out.txt 2> err.txt || { cat out.txt err.txt >&2; fail "window screenshot of $f"; }
   grep -q "a window on" err.txt || fail "no window was opened ($f): $(cat err.txt)"
   grep -q "controls: drag" err.txt || fail "the controls are not printed: $(cat err.txt)"
@@ -72,7 +71,7 @@ for i in $(seq 100); do kill -0 $pid 2> /dev/null || break; sleep 0.1; done
 if kill -0 $pid 2> /dev/null; then echo "q did not quit the player" >&2; kill $pid; exit 1; fi
 wait $pid
 SH
-in_x "${without_leak_check[@]}" bash drive.sh "$pvtc" || { cat kerr.txt kout.txt >&2 || true; fail "key events"; }
+in_x bash drive.sh "$pvtc" || { cat kerr.txt kout.txt >&2 || true; fail "key events"; }
 python3 - <<'PY' || fail "key events: $(cat kerr.txt)"
 import json
 s = json.load(open("k.json"))
@@ -91,10 +90,10 @@ got=$?
 set -e
 [[ $got == 5 ]] || fail "--window on without a display exited $got: $(cat err.txt)"
 grep -q "no display" err.txt && grep -q "xvfb" err.txt || fail "--window on without a display: $(cat err.txt)"
-"${without_leak_check[@]}" env -u DISPLAY -u WAYLAND_DISPLAY "$pvtc" play v-raw.pvtc --size 16x16 --window auto > out.txt 2> err.txt ||
+env -u DISPLAY -u WAYLAND_DISPLAY "$pvtc" play v-raw.pvtc --size 16x16 --window auto > out.txt 2> err.txt ||
   fail "--window auto without a display: $(cat err.txt)"
 ! grep -qi "window\|display" err.txt && grep -q "7 frames" out.txt || fail "--window auto: $(cat out.txt err.txt)"
-"${without_leak_check[@]}" env -u DISPLAY -u WAYLAND_DISPLAY "$pvtc" play v-raw.pvtc --size 16x16 > out.txt 2> err.txt ||
+env -u DISPLAY -u WAYLAND_DISPLAY "$pvtc" play v-raw.pvtc --size 16x16 > out.txt 2> err.txt ||
   fail "default --window without a display: $(cat err.txt)"
 grep -q "7 frames" out.txt || fail "default --window without a display: $(cat out.txt err.txt)"
 echo "play_window: all checks passed"
