@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # One-shot commands as a user runs them (issue 15), each a whole process, wall clock, the median of RUNS runs
-# taken interleaved (A B A B ...) so that both sides see the same machine; results for docs/bench-render.md.
+# taken interleaved (A B A B ...) so that both sides see the same machine, and the median of the rounds' own
+# ratios; results for docs/bench-oneshot.md.
 #
 #   1. `pvtc render --renderer reference` against `--renderer gl` (llvmpipe) on the same file and view: 256³
 #      raw, PVTC and E-PVTC at 512×512 with 443 slices, 128³ at 256×256 (default slices, 222); the two PNG
@@ -49,8 +50,8 @@ echo "# bench/oneshot.sh $BUILD $OUT $RUNS  ($(date -u '+%Y-%m-%d %H:%M UTC'); $
 echo "# pvtc: $PVTC${BASE_PVTC:+; BASE_PVTC: $BASE_PVTC}"
 
 echo
-echo "| case | reference s | gl s | gl / reference | pvtc --version s | reference CPU s | gl CPU s | images |"
-echo "|---|---:|---:|---:|---:|---:|---:|---|"
+echo "| case | reference s | gl s | gl / reference | median of round ratios | pvtc --version s | reference CPU s | gl CPU s | images |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|---|"
 for c in "v256-raw 512x512 443" "v256-pvtc 512x512 443" "v256-epvtc 512x512 443" \
          "v128-raw 256x256 0" "v128-pvtc 256x256 0" "v128-epvtc 256x256 0"; do
   set -- $c
@@ -65,7 +66,10 @@ for c in "v256-raw 512x512 443" "v256-pvtc 512x512 443" "v256-epvtc 512x512 443"
     cmp -s ref.png gl.png || { echo "$file: the reference and GL images differ" >&2; exit 1; }
   done
   r=$(median 1 <ref.t) g=$(median 1 <gl.t) v=$(median 1 <ver.t) rc=$(median 2 <ref.t) gc=$(median 2 <gl.t)
-  echo "| $1 ${size} $( [ "$slices" = 0 ] && echo "222" || echo "$slices") slices | $r | $g | $(awk -v g="$g" -v r="$r" 'BEGIN { printf "%.1f×", g / r }') | $v | $rc | $gc | identical ($RUNS of $RUNS) |"
+  # Each round's gl / reference, then their median: a pair ran seconds apart, so the machine's drift over the
+  # whole run (other tenants, clock) cancels in it, which the ratio of the two medians does not promise.
+  pr=$(paste ref.t gl.t | awk '{ printf "%.3f\n", $3 / $1 }' | median 1)
+  echo "| $1 ${size} $( [ "$slices" = 0 ] && echo "222" || echo "$slices") slices | $r | $g | $(awk -v g="$g" -v r="$r" 'BEGIN { printf "%.1f×", g / r }') | $(printf "%.1f×" "$pr") | $v | $rc | $gc | identical ($RUNS of $RUNS) |"
 done
 echo "# load after the render cases: $(cut -d' ' -f1-3 /proc/loadavg)"
 
