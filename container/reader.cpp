@@ -67,6 +67,10 @@ struct ContainerReader::Impl {
   }
 
   [[noreturn]] void fail(const std::string& problem) const { throw FileError(path, problem); }
+  // The stored bytes of group entry `e` (read or mapped) against its checksum; `what` names the group.
+  void verify(const GroupEntry& e, std::span<const uint8_t> stored, const std::string& what) const {
+    if (cl::checksum(stored) != e.checksum) fail(what + ": checksum mismatch (its stored bytes are damaged)");
+  }
 
   // Exactly n bytes at offset, or a FileError saying what happened.
   void read_at(uint64_t offset, uint8_t* dst, uint64_t n, const std::string& what) const {
@@ -224,7 +228,7 @@ std::span<const uint8_t> ContainerReader::read_stored_into(uint32_t group, std::
     impl_->read_at(e.offset, buffer.data(), buffer.size(), what);
     bytes = buffer;
   }
-  if (cl::checksum(bytes) != e.checksum) impl_->fail(what + ": checksum mismatch (its stored bytes are damaged)");
+  impl_->verify(e, bytes, what);
   return bytes;
 }
 
@@ -249,10 +253,6 @@ std::span<const uint8_t> ContainerReader::read_group_into(uint32_t group, GroupB
   }
   return b.payload;
 }
-
-}  // namespace pvtc
-
-namespace pvtc {
 
 GroupBytes::GroupBytes(std::vector<uint8_t> owned) : owned_(std::move(owned)), bytes_(owned_) {}
 
@@ -293,8 +293,7 @@ GroupBytes ContainerReader::load_group(uint32_t group) const {
   g.map_ = map;
   g.map_bytes_ = bytes;
   g.bytes_ = {static_cast<const uint8_t*>(map) + (e.offset - first), size_t(e.stored_size)};
-  if (cl::checksum(g.bytes_) != e.checksum)
-    impl_->fail(describe_group(impl_->header, group) + ": checksum mismatch (its stored bytes are damaged)");
+  impl_->verify(e, g.bytes_, describe_group(impl_->header, group));
   return g;
 }
 

@@ -295,21 +295,20 @@ size_t EmptySpace::empty_bricks(uint32_t level) const {
   return size_t(std::count(e.begin(), e.end(), uint8_t(1)));
 }
 
-OccupiedSlices::OccupiedSlices(const EmptySpace& empty, const SliceGeometry& g,
-                               const std::array<double, 3>& texel_scale, uint32_t width, uint32_t height)
+OccupiedSlices::OccupiedSlices(const EmptySpace& empty, const SliceGeometry& g, const BrickRay::Frame& map,
+                               uint32_t width, uint32_t height)
     : tiles_x_((width + kTile - 1) / kTile) {
   const uint32_t n = uint32_t(g.slices.size());
   const size_t tiles = size_t(tiles_x_) * ((height + kTile - 1) / kTile);
   // t = T0 + M · (fx, fy, k), in texels: the columns of M are du, dv and the slice step, scaled per axis.
   std::array<double, 3> t0{}, margin{};
   std::array<std::array<double, 3>, 3> m{};
-  const std::array<double, 3> dk = slice_step(g);
   for (size_t a = 0; a < 3; ++a) {
-    t0[a] = double(g.slices.front().base[a]) * texel_scale[a];
-    m[a][0] = double(g.du[a]) * texel_scale[a];
-    m[a][1] = double(g.dv[a]) * texel_scale[a];
-    m[a][2] = dk[a] * texel_scale[a];
-    margin[a] = 1.5 + 2 * g.coord_error[a] * texel_scale[a] + 1e-3;
+    t0[a] = map.base[a] * map.scale[a];
+    m[a][0] = map.du[a] * map.scale[a];
+    m[a][1] = map.dv[a] * map.scale[a];
+    m[a][2] = map.dt[a];
+    margin[a] = 1.5 + 2 * g.coord_error[a] * map.scale[a] + 1e-3;
   }
   const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
                      m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +

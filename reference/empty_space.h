@@ -115,26 +115,6 @@ class EmptySpace {
   bool any_ = false;
 };
 
-// Per tile of kTile × kTile pixels, a range of slices outside which every sample of every pixel of the tile
-// that is inside the volume has its first taps in an empty brick: the renderer starts each pixel's loop at the
-// first and ends it at the last, instead of jumping through the empty space in front of and behind what is
-// visible. From the finest bricks that are not empty: the samples whose first taps can fall in such a brick
-// have texel coordinates t in the brick widened by a texel and a half either way (taps, clamping and the fp32
-// error, which the margin bounds: SliceGeometry::coord_error), and the pixels and slices of those t are,
-// through the affine map (fx, fy, k) → t of BrickRay, a parallelepiped: its bounding box over pixels and
-// slices is what each tile it meets takes into its range.
-class OccupiedSlices {
- public:
-  static constexpr uint32_t kTile = 4;
-  OccupiedSlices(const EmptySpace& empty, const SliceGeometry& g, const std::array<double, 3>& texel_scale,
-                 uint32_t width, uint32_t height);
-  SliceRange at(uint32_t px, uint32_t py) const { return tiles_[size_t(py / kTile) * tiles_x_ + px / kTile]; }
-
- private:
-  uint32_t tiles_x_ = 0;
-  std::vector<SliceRange> tiles_;
-};
-
 // One pixel's ray through the slices' samples in texel units, t_a(k) = t0_a + k·dt_a (double, from the first
 // and last slice's fp32 base), which is the taps' t·size of slice k up to ε_a: the fp32 error of v
 // (SliceGeometry::coord_error) times the size plus the taps' two fp32 products, plus 0.01 texel to spare.
@@ -175,6 +155,26 @@ class BrickRay {
   std::array<bool, 3> moves_{};
   double delta_ = 0;
   uint32_t slices_ = 0;
+};
+
+// Per tile of kTile × kTile pixels, a range of slices outside which every sample of every pixel of the tile
+// that is inside the volume has its first taps in an empty brick: the renderer starts each pixel's loop at the
+// first and ends it at the last, instead of jumping through the empty space in front of and behind what is
+// visible. From the finest bricks that are not empty: the samples whose first taps can fall in such a brick
+// have texel coordinates t in the brick widened by a texel and a half either way (taps, clamping and the fp32
+// error, which the margin bounds: SliceGeometry::coord_error), and the pixels and slices of those t are,
+// through the affine map (fx, fy, k) → t of BrickRay::Frame, a parallelepiped: its bounding box over pixels and
+// slices is what each tile it meets takes into its range.
+class OccupiedSlices {
+ public:
+  static constexpr uint32_t kTile = 4;
+  OccupiedSlices(const EmptySpace& empty, const SliceGeometry& g, const BrickRay::Frame& map, uint32_t width,
+                 uint32_t height);
+  SliceRange at(uint32_t px, uint32_t py) const { return tiles_[size_t(py / kTile) * tiles_x_ + px / kTile]; }
+
+ private:
+  uint32_t tiles_x_ = 0;
+  std::vector<SliceRange> tiles_;
 };
 
 // Inline: it runs once per empty sample.

@@ -250,7 +250,7 @@ TEST_CASE("a tile's occupied slices hold every sample whose first taps are in a 
       const SliceGeometry g = slice_geometry(scene);
       const EmptySpace empty(scene, vol);
       const SampleFetch fetch(scene, vol);
-      const OccupiedSlices occupied(empty, g, fetch.texel_scale(f), scene.width, scene.height);
+      const OccupiedSlices occupied(empty, g, BrickRay::Frame(g, fetch.texel_scale(f)), scene.width, scene.height);
       uint64_t visible = 0, clipped = 0;
       for (uint32_t py = 0; py < scene.height; ++py)
         for (uint32_t px = 0; px < scene.width; ++px) {

@@ -144,12 +144,10 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pip
                   const EmptySpace* empty, const Ranges& ranges, std::vector<uint8_t>& img, RenderStats* stats) {
   const Texel* table = scene.transfer.data();
   std::array<double, 3> texel_scale{};
-  std::optional<OccupiedSlices> occupied;
-  if constexpr (Pipeline::kSkipsEmpty) {
-    texel_scale = fetch.texel_scale(F);
-    if (empty) occupied.emplace(*empty, g, texel_scale, scene.width, scene.height);
-  }
+  if constexpr (Pipeline::kSkipsEmpty) texel_scale = fetch.texel_scale(F);
   const BrickRay::Frame rays(g, texel_scale);
+  std::optional<OccupiedSlices> occupied;
+  if (Pipeline::kSkipsEmpty && empty) occupied.emplace(*empty, g, rays, scene.width, scene.height);
   std::mutex stats_mutex;
   tbb::parallel_for(
       tbb::blocked_range2d<uint32_t>(0, scene.height, 16, 0, scene.width, 16),
