@@ -20,10 +20,8 @@ for c in $commands; do
   run 0 "$c" --help
   grep -q "^Usage: pvtc $c " out.txt || fail "$c --help: no usage line: $(head -3 out.txt)"
   grep -q "^Options:" out.txt || fail "$c --help: no options: $(head -5 out.txt)"
-  # The help of the command, not of the program (whose text names every command).
-  if grep -q "^Subcommands:" out.txt && [[ $c != conform && $c != golden ]]; then
-    grep -q "^  encode " out.txt && fail "$c --help shows the top-level help"
-  fi
+  # The help of the command, not of the program (which lists every command; no command has one named encode).
+  [[ $c == encode ]] || ! grep -q "^  encode  " out.txt || fail "$c --help shows the top-level help"
 done
 run 0 --version render --help
 grep -q "^pvtc [0-9]" out.txt || fail "--version before a command: $(cat out.txt)"
