@@ -10,3 +10,6 @@ foreach(src ${bench_sources})
     target_link_libraries(${name} PRIVATE PkgConfig::SQUISH)
   endif()
 endforeach()
+
+# The process timer of bench/oneshot.sh (wall clock and CPU time of one process, spawned without a shell).
+add_executable(process_time process_time.cpp)

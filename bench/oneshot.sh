@@ -10,7 +10,7 @@
 #   2. With BASE_PVTC=/path/to/earlier/pvtc: that build's `pvtc render --renderer reference`, `pvtc decode`
 #      and `pvtc quality` interleaved with this build's (the outputs compared with cmp).
 #
-# Usage: [BASE_PVTC=...] bench/oneshot.sh BUILD_DIR [OUT_DIR] [RUNS]
+# Usage: [BASE_PVTC=...] [TIMER=spawn|shell] bench/oneshot.sh BUILD_DIR [OUT_DIR] [RUNS]
 # Data: pvtc generate vortex (3 steps at 256³ and 128³; 30 steps at 128³ for decode and quality), encoded
 # with pvtc encode -f raw|pvtc|epvtc --quality fast --profile llvmpipe, written once into OUT_DIR.
 set -euo pipefail
@@ -18,6 +18,7 @@ BUILD=${1:?usage: bench/oneshot.sh BUILD_DIR [OUT_DIR] [RUNS]}
 OUT=${2:-/tmp/pvtc-oneshot}
 RUNS=${3:-5}
 PVTC=$(realpath "$BUILD/cli/pvtc")
+PROCESS_TIME=$(realpath "$BUILD/bench/process_time")
 mkdir -p "$OUT"
 cd "$OUT"
 
@@ -33,21 +34,31 @@ make_data() {
   done
 }
 
-# "WALL CPU" seconds of one command: wall clock, and user + system CPU time of the process and its threads
-# (GNU time), which the other processes of a shared machine disturb far less. stdout to ${LOG:-last.log}.
+# "WALL CPU" seconds of one command: wall clock, and user + system CPU time of the process and its threads,
+# which the other processes of a shared machine disturb far less. stdout to ${LOG:-last.log}. The process is
+# started and timed by bench/process_time (posix_spawn, wait4): a shell's fork and GNU time's own process add
+# about 4 ms a run on the project's VM (bench/process_time.cpp). TIMER=shell times it the earlier way, bash's
+# $EPOCHREALTIME around /usr/bin/time, for comparison.
+TIMER=${TIMER:-spawn}
 wall() {
-  local t0=$EPOCHREALTIME
-  /usr/bin/time -f "%U %S" -o cpu.t "$@" >"${LOG:-last.log}" 2>last.err ||
-    { cat last.err >&2; echo "failed: $*" >&2; exit 1; }
-  local t1=$EPOCHREALTIME
-  awk -v a="$t0" -v b="$t1" '{ printf "%.3f %.2f\n", b - a, $1 + $2 }' cpu.t
+  if [ "$TIMER" = shell ]; then
+    local t0=$EPOCHREALTIME
+    /usr/bin/time -f "%U %S" -o cpu.t "$@" >"${LOG:-last.log}" 2>last.err ||
+      { cat last.err >&2; echo "failed: $*" >&2; exit 1; }
+    local t1=$EPOCHREALTIME
+    awk -v a="$t0" -v b="$t1" '{ printf "%.3f %.2f\n", b - a, $1 + $2 }' cpu.t
+  else
+    "$PROCESS_TIME" cpu.t "$@" >"${LOG:-last.log}" 2>last.err ||
+      { cat last.err >&2; echo "failed: $*" >&2; exit 1; }
+    awk '{ printf "%.4f %.3f\n", $1, $2 }' cpu.t
+  fi
 }
 # The median of column $1 (1: wall, 2: CPU).
 median() { awk -v k="$1" '{ print $k }' | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
 make_data
 echo "# bench/oneshot.sh $BUILD $OUT $RUNS  ($(date -u '+%Y-%m-%d %H:%M UTC'); $(nproc) cores; load: $(cut -d' ' -f1-3 /proc/loadavg))"
-echo "# pvtc: $PVTC${BASE_PVTC:+; BASE_PVTC: $BASE_PVTC}"
+echo "# pvtc: $PVTC${BASE_PVTC:+; BASE_PVTC: $BASE_PVTC}; timer: $TIMER"
 
 echo
 echo "| case | reference s | gl s | gl / reference | median of round ratios | pvtc --version s | reference CPU s | gl CPU s | images |"

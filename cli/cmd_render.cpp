@@ -221,7 +221,7 @@ std::function<int()> setup(CLI::App& app) {
                   : a->renderer == Renderer::Reference ? render_reference(*a, reader, scene)
                                                        : render_gl(*a, reader, scene);
     frame.stages.insert(frame.stages.begin(), {"open", scene_ms});
-    write_frame(*a, scene, frame);
+    write_frame(*a, scene, std::move(frame));  // a copy of the image would fault in 64 fresh pages at 256x256
     return int(kOk);
   };
 }

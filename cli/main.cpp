@@ -7,6 +7,10 @@
 #include <string_view>
 #include <vector>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <CLI/CLI.hpp>
 
 #include "cli/command.h"
@@ -46,11 +50,25 @@ std::string did_you_mean(std::string_view word, const std::vector<Command>& comm
     }
   return best ? "; did you mean '" + best->name + "'?" : "";
 }
+
+// glibc maps every block of 128 KiB or more on its own and unmaps it when it is freed, and trims the heap's
+// top past 128 KiB: each frame-sized buffer of a command (the empty-space planes, the image, the PNG
+// encoder's state) came in as fresh pages and went out with an munmap, whose TLB shootdown interrupts the
+// other core. Kept in the heap, a buffer reuses the pages of one freed before it. A one-shot 128³ `pvtc
+// render` (22 ms) takes 5 % less (docs/bench-oneshot.md); blocks past 32 MiB (whole decoded volumes) are
+// still mapped, and given back, one by one.
+void keep_freed_memory() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
+}
 }  // namespace
 }  // namespace pvtc::cli
 
 int main(int argc, char** argv) {
   using namespace pvtc::cli;
+  keep_freed_memory();
   CLI::App app{
       "pvtc: animated volume compression (PVTC, E-PVTC), an OpenGL renderer and a bit-exact CPU "
       "reference to validate it.\nRun 'pvtc COMMAND --help' for a command's options.",
