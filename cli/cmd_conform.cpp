@@ -5,6 +5,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/gl/module.h"
 #include "cli/gl_options.h"
 #include "cli/progress_bar.h"
 #include "compare/report.h"
@@ -91,7 +92,7 @@ std::function<int()> setup(CLI::App& app) {
       std::fprintf(stderr, "%s%-28s %-13s %5.2f s  %s\n", tty ? "\r\033[K" : "", c.name.c_str(),
                    std::string(conform::to_string(c.verdict)).c_str(), c.seconds, c.message.c_str());
     };
-    const auto driver = conform::make_gl_driver(context_options(a->gl));
+    const auto driver = gl_module("pvtc conform").make_driver(context_options(a->gl));
     std::fprintf(stderr, "suite %s on %s\n", suite.name.c_str(), driver->description().c_str());
     const conform::SuiteResult r = conform::run_suite(suite, *driver, opt);
     std::fprintf(stderr, "reference: driver model %s (%s)\n", r.reference_model.c_str(), r.identification.c_str());

@@ -5,6 +5,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/gl/module.h"
 #include "cli/window_module.h"
 #include "codec/format.h"
 #include "codec/profile.h"
@@ -44,6 +45,7 @@ std::function<int()> setup(CLI::App& app) {
     show(compare::kImageModuleName, compare::kImageModuleFormats);
     show(reference::kEmbreeModuleName, reference::kEmbreeModuleFormats);
     show(kWindowModuleName, kWindowModuleFormats);
+    show(kGlModuleName, kGlModuleFormats);
     return int(kOk);
   };
 }

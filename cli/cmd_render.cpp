@@ -9,13 +9,12 @@
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/gl/module.h"
 #include "cli/gl_options.h"
+#include "cli/laps.h"
 #include "cli/scene_options.h"
 #include "compare/image_io.h"
 #include "container/container.h"
-#include "gpu/gl.h"
-#include "gpu/slice_renderer.h"
-#include "gpu/volume_texture.h"
 #include "io/load.h"
 #include "reference/ideal_renderer.h"
 #include "reference/renderer.h"
@@ -54,28 +53,7 @@ struct Args {
   double march_step = 0.25;
 };
 
-// What one run tells the user: the frame, the device that drew it and each stage's wall-clock time, printed
-// in order by write_frame() as "NAME X ms, ..." and then `note`.
-struct Frame {
-  std::vector<uint8_t> rgba;  // width × height RGBA8, row 0 at the bottom (as both renderers return it)
-  std::string device;
-  std::vector<std::pair<const char*, double>> stages;  // name, ms
-  std::string note;
-};
-
-// Wall-clock laps: each call to lap() returns the milliseconds since the previous one (or construction).
-class Laps {
- public:
-  double lap() {
-    const auto now = std::chrono::steady_clock::now();
-    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
-    last_ = now;
-    return ms;
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
+using Frame = RenderedFrame;
 
 // The group payload of the scene's step, mapped from the file where it can be: the "load" stage of every
 // renderer.
@@ -137,24 +115,22 @@ Frame render_reference(const Args& a, const ContainerReader& reader, const refer
 
 Frame render_gl(const Args& a, const ContainerReader& reader, const reference::Scene& scene) {
   const ContainerHeader& h = reader.header();
-  Laps laps;
-  const GroupBytes payload = load_group(a, reader);
-  Frame f;
-  f.stages.emplace_back("load", laps.lap());
-  gpu::GlContext ctx(context_options(a.gl));
   if (a.texture == Texture::Vtc && h.format == Format::Raw)
     throw UsageError("--texture vtc is for PVTC/E-PVTC files; " + a.input + " is raw");
-  gpu::GroupTexture texture(ctx, h.format, h.extent,
-                            a.texture == Texture::Vtc ? Layout::VtcBricks : Layout::BlockArray);
-  gpu::SliceRenderer renderer(ctx, scene);
-  f.stages.emplace_back("context", laps.lap());  // EGL context, texture and shader set-up
-  texture.upload(payload.bytes());
-  glFinish();  // stage times cross the GPU (SPEC §10)
-  f.stages.emplace_back("upload", laps.lap());
-  f.rgba = renderer.render(texture, channel_of_step(h.format, a.scene.step));
-  f.stages.emplace_back("render", laps.lap());
-  f.note = " (render: the first frame, shader compilation and readback included)";
-  f.device = ctx.info().renderer;
+  const GlModule& gl = gl_module("pvtc render --renderer gl");
+  Laps laps;
+  const GroupBytes payload = load_group(a, reader);
+  const double load_ms = laps.lap();
+  GlFrameRequest request;
+  request.scene = &scene;
+  request.format = h.format;
+  request.extent = h.extent;
+  request.payload = payload.bytes();
+  request.channel = channel_of_step(h.format, a.scene.step);
+  request.context = context_options(a.gl);
+  request.vtc = a.texture == Texture::Vtc;
+  Frame f = gl.render(request);
+  f.stages.insert(f.stages.begin(), {"load", load_ms});
   return f;
 }
 

@@ -63,6 +63,28 @@ void keep_freed_memory() {
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
 #endif
 }
+
+// The one place where an error a command threw becomes a message and an exit status.
+int report_error(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const pvtc::UsageError& e) {
+    std::fprintf(stderr, "pvtc: error: %s\n", e.what());
+    return kUsage;
+  } catch (const pvtc::FileError& e) {
+    std::fprintf(stderr, "pvtc: error: %s\n", e.what());
+    return kFileError;
+  } catch (const pvtc::UnsupportedError& e) {
+    std::fprintf(stderr, "pvtc: error: %s\n", e.what());
+    return kUnsupported;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "pvtc: error: out of memory\n");
+    return kInternal;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pvtc: error: %s\n", e.what());
+    return kInternal;
+  }
+}
 }  // namespace
 }  // namespace pvtc::cli
 
@@ -84,9 +106,13 @@ int main(int argc, char** argv) {
   // is what the top-level help lists.
   const auto named = std::find_if(argv + 1, argv + argc, [](const char* a) { return a[0] != '-'; });
   std::vector<std::pair<CLI::App*, std::function<int()>>> actions;
-  for (const auto& cmd : registry) {
-    CLI::App* sub = app.add_subcommand(cmd.name, cmd.summary);
-    if (named != argv + argc && cmd.name == *named) actions.emplace_back(sub, cmd.setup(*sub));
+  try {  // a command of a module loads it here (cli/gl_commands.cpp), which can fail
+    for (const auto& cmd : registry) {
+      CLI::App* sub = app.add_subcommand(cmd.name, cmd.summary);
+      if (named != argv + argc && cmd.name == *named) actions.emplace_back(sub, cmd.setup(*sub));
+    }
+  } catch (...) {
+    return report_error(std::current_exception());
   }
 
   try {
@@ -106,20 +132,7 @@ int main(int argc, char** argv) {
     for (auto& [sub, action] : actions)
       if (sub->parsed()) return action();
     return kUsage;
-  } catch (const pvtc::UsageError& e) {
-    std::fprintf(stderr, "pvtc: error: %s\n", e.what());
-    return kUsage;
-  } catch (const pvtc::FileError& e) {
-    std::fprintf(stderr, "pvtc: error: %s\n", e.what());
-    return kFileError;
-  } catch (const pvtc::UnsupportedError& e) {
-    std::fprintf(stderr, "pvtc: error: %s\n", e.what());
-    return kUnsupported;
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "pvtc: error: out of memory\n");
-    return kInternal;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "pvtc: error: %s\n", e.what());
-    return kInternal;
+  } catch (...) {
+    return report_error(std::current_exception());
   }
 }

@@ -153,29 +153,6 @@ void select_mesa_driver(MesaDriver d) {
 
 }  // namespace
 
-std::string_view to_string(MesaDriver d) {
-  switch (d) {
-    case MesaDriver::Auto:
-      return "auto";
-    case MesaDriver::Llvmpipe:
-      return "llvmpipe";
-    case MesaDriver::Softpipe:
-      return "softpipe";
-  }
-  return "?";
-}
-
-std::string offered_drivers() {
-  return "'auto' (Mesa's choice, or an EGL device with --device N: pvtc gpuinfo --list) and Mesa's software "
-         "drivers on the surfaceless platform, 'llvmpipe' (OpenGL 4.5) and 'softpipe' (OpenGL 3.3)";
-}
-
-MesaDriver parse_mesa_driver(std::string_view name) {
-  for (MesaDriver d : {MesaDriver::Auto, MesaDriver::Llvmpipe, MesaDriver::Softpipe})
-    if (name == to_string(d)) return d;
-  throw UnsupportedError("no driver '" + std::string(name) + "' here; this machine offers " + offered_drivers());
-}
-
 std::vector<EglDeviceInfo> list_egl_devices() {
   auto query_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
   std::vector<EglDeviceInfo> out;

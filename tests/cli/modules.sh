@@ -8,7 +8,7 @@ require_tools readelf
 count_failures
 
 needed=$(readelf -d "$pvtc" | grep NEEDED)
-for lib in OpenImageIO openvdb gdcm netcdf hdf5 teem nifti glfw X11 embree; do
+for lib in OpenImageIO openvdb gdcm netcdf hdf5 teem nifti glfw X11 embree epoxy EGL GLdispatch; do
   grep -qi "lib$lib" <<< "$needed" && fail "pvtc links lib$lib itself: $needed"
 done
 
@@ -16,7 +16,7 @@ done
 opened() { LD_DEBUG=files "$@" 2>&1 > /dev/null | sed -n 's/.*file=\([^ ]*\) \[0\];  dynamically loaded by.*/\1/p' | xargs -r -n1 basename | sort -u; }
 
 # The modules and their libraries (TBB opens its allocator and threading helpers by dlopen too: not these).
-large='libpvtc_module_|libOpenImageIO|libopenvdb|libgdcm|libnetcdf|libhdf5|libteem|libnifti|libglfw|libembree'
+large='libpvtc_module_|libOpenImageIO|libopenvdb|libgdcm|libnetcdf|libhdf5|libteem|libnifti|libglfw|libembree|libepoxy|libEGL'
 
 run 0 generate vortex --steps 1 --size 16x16x16 -o v.nrrd
 loaded=$(opened "$pvtc" encode v.nrrd -o v.pvtc -f pvtc --quality fast)
@@ -27,6 +27,13 @@ grep -vx 'libpvtc_module_nrrd.so\|libteem.*\|libnrrd.*' <<< "$loaded" | grep -qE
 loaded=$(opened "$pvtc" render v.pvtc --renderer reference --size 32x32 -o f.png)
 grep -qE "$large" <<< "$loaded" && fail "a reference render of a container to PNG loaded: $loaded"
 [[ -s f.png ]] || fail "no f.png"
+
+# The OpenGL side is the gl module (cli/gl/module.h), with the GL libraries; the same frame as the reference's.
+loaded=$(opened "$pvtc" render v.pvtc --renderer gl --size 32x32 -o g.png)
+grep -qx libpvtc_module_gl.so <<< "$loaded" || fail "a GL render did not load the gl module: $loaded"
+trace=$(LD_DEBUG=files "$pvtc" render v.pvtc --renderer gl --size 32x32 -o g.png 2>&1 >/dev/null)
+grep -q 'file=libepoxy.so.0 .*needed by .*libpvtc_module_gl.so' <<< "$trace" || fail "libepoxy did not come with the gl module"
+cmp -s f.png g.png || fail "the GL frame differs from the reference's"
 
 # Another image format goes through the OpenImageIO module, and reads back as the PNG did.
 loaded=$(opened "$pvtc" render v.pvtc --renderer reference --size 32x32 -o f.tif)

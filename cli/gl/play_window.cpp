@@ -1,4 +1,4 @@
-#include "cli/play_window.h"
+#include "cli/gl/play_window.h"
 
 #include <algorithm>
 #include <cstdlib>

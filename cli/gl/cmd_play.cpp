@@ -12,10 +12,10 @@
 #include <utility>
 #include <vector>
 
-#include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/gl/module.h"
+#include "cli/gl/play_window.h"
 #include "cli/gl_options.h"
-#include "cli/play_window.h"
 #include "cli/progress_bar.h"
 #include "compare/image.h"
 #include "compare/image_io.h"
@@ -272,10 +272,8 @@ std::function<int()> setup(CLI::App& app) {
   return [a] { return run(*a); };
 }
 
-PVTC_COMMAND(play, "play",
-             "Play a container file out of core through the OpenGL renderer (headless or in a window), "
-             "with timings",
-             setup);
-
 }  // namespace
+
+std::function<int()> gl::setup_play(CLI::App& app) { return setup(app); }
+
 }  // namespace pvtc::cli

@@ -2,8 +2,8 @@
 // sample against the CPU models of reference/. Exit 0 when every probe passes, 2 otherwise.
 #include <cstdio>
 
-#include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/gl/module.h"
 #include "cli/gl_options.h"
 #include "cli/progress_bar.h"
 #include "gpu/probe.h"
@@ -84,8 +84,8 @@ std::function<int()> setup(CLI::App& app) {
   };
 }
 
-PVTC_COMMAND(probe, "probe",
-             "Compare the GL driver's filtering, layer selection, blending and S3TC decode with the CPU models", setup);
-
 }  // namespace
+
+std::function<int()> gl::setup_probe(CLI::App& app) { return setup(app); }
+
 }  // namespace pvtc::cli

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/gl/module.h"
 #include "cli/gl_options.h"
 #include "gpu/context.h"
 #include "util/error.h"
@@ -78,7 +78,8 @@ std::function<int()> setup(CLI::App& app) {
   };
 }
 
-PVTC_COMMAND(gpuinfo, "gpuinfo", "Show the headless OpenGL context: EGL platform/devices, renderer, extensions", setup);
-
 }  // namespace
+
+std::function<int()> gl::setup_gpuinfo(CLI::App& app) { return setup(app); }
+
 }  // namespace pvtc::cli

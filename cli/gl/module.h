@@ -1,0 +1,69 @@
+// The OpenGL side of the command-line tool as a module (util/module.h): the commands that draw through GL
+// (play, probe, gpuinfo), render's --renderer gl and the driver that conform runs its suites against. The
+// pvtc executable links no GL library: libepoxy, libEGL and libGLdispatch, 1.6 ms of every process's start
+// on the project's VM (`pvtc --version` 6.1 → 4.5 ms), are loaded with this module by the commands that make
+// a context (docs/architecture.md). The module and pvtc share C++ types (CLI::App, conform::Driver), which
+// the module ABI check (util/module.h) makes safe: both come from the same build.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "codec/format.h"
+#include "codec/volume.h"
+#include "conform/runner.h"
+#include "gpu/context.h"
+#include "reference/scene.h"
+
+namespace pvtc::cli {
+
+// One rendered frame and what `pvtc render` prints of it: the device and each stage's wall-clock time
+// ("NAME X ms, ..."), then `note`.
+struct RenderedFrame {
+  std::vector<uint8_t> rgba;  // width × height RGBA8, row 0 at the bottom (as both renderers return it)
+  std::string device;
+  std::vector<std::pair<const char*, double>> stages;  // name (a literal), ms
+  std::string note;
+};
+
+// A frame of a group through the GL slice renderer.
+struct GlFrameRequest {
+  const reference::Scene* scene = nullptr;
+  Format format = Format::Raw;
+  Extent3 extent;
+  std::span<const uint8_t> payload;  // the group's bytes
+  uint32_t channel = 0;              // the step's channel in the group
+  gpu::ContextOptions context;
+  bool vtc = false;  // GL_TEXTURE_3D in NV_texture_compression_vtc's brick order; else the 2D array
+};
+
+struct GlModule {
+  std::function<int()> (*setup_play)(CLI::App& app);
+  std::function<int()> (*setup_probe)(CLI::App& app);
+  std::function<int()> (*setup_gpuinfo)(CLI::App& app);
+  RenderedFrame (*render)(const GlFrameRequest& request);  // stages: context, upload, render
+  std::unique_ptr<conform::Driver> (*make_driver)(const gpu::ContextOptions& options);
+};
+
+inline constexpr const char* kGlModuleName = "gl";
+inline constexpr const char* kGlModuleFormats = "OpenGL: play, probe, gpuinfo, conform, render --renderer gl";
+
+// The module's table, loaded on first use; `purpose` names the command for the error (pvtc::ModuleError).
+const GlModule& gl_module(const std::string& purpose);
+
+// The module's functions (cli/gl/*.cpp).
+namespace gl {
+std::function<int()> setup_play(CLI::App& app);
+std::function<int()> setup_probe(CLI::App& app);
+std::function<int()> setup_gpuinfo(CLI::App& app);
+RenderedFrame render(const GlFrameRequest& request);
+}  // namespace gl
+
+}  // namespace pvtc::cli

@@ -1,0 +1,10 @@
+// The gl module's entry (cli/gl/module.h).
+#include "cli/gl/module.h"
+
+#include "util/module.h"
+
+namespace {
+const pvtc::cli::GlModule kTable{&pvtc::cli::gl::setup_play, &pvtc::cli::gl::setup_probe, &pvtc::cli::gl::setup_gpuinfo,
+                                 &pvtc::cli::gl::render, &pvtc::conform::make_gl_driver};
+}
+PVTC_MODULE(gl, kTable)
