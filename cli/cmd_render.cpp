@@ -1,6 +1,5 @@
 // pvtc render: one step of a container file through the GL slice renderer (SPEC §6) or the CPU reference
 // renderer (SPEC §8, bit-exact with GL on llvmpipe) into an RGBA8 image. Both take the same Scene.
-#include <chrono>
 #include <cstdio>
 #include <map>
 #include <string>

@@ -1,5 +1,5 @@
 // The Mesa driver names of --driver, apart from the EGL code in context.cpp: the commands that only name a
-// driver (the reference's default model, the conformance runner) then link no GL library (cli/gl_module.h).
+// driver (the reference's default model, the conformance runner) then link no GL library (cli/gl/module.h).
 #include <string>
 
 #include "gpu/context.h"
