@@ -53,10 +53,10 @@ std::string did_you_mean(std::string_view word, const std::vector<Command>& comm
 
 // glibc maps every block of 128 KiB or more on its own and unmaps it when it is freed, and trims the heap's
 // top past 128 KiB: each frame-sized buffer of a command (the empty-space planes, the image, the PNG
-// encoder's state) came in as fresh pages and went out with an munmap, whose TLB shootdown interrupts the
-// other core. Kept in the heap, a buffer reuses the pages of one freed before it. A one-shot 128³ `pvtc
-// render` (22 ms) takes 5 % less (docs/bench-oneshot.md); blocks past 32 MiB (whole decoded volumes) are
-// still mapped, and given back, one by one.
+// encoder's state) came in as fresh pages, and a first touch costs 8–11 µs a page on the project's VM. Kept
+// in the heap, a buffer reuses the pages of one freed before it: a one-shot 128³ `pvtc render` (22 ms) takes
+// 5 % less (docs/bench-oneshot.md). Blocks past 32 MiB (whole decoded volumes) are still mapped, and given
+// back, one by one.
 void keep_freed_memory() {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
