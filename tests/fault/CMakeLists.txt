@@ -10,6 +10,10 @@ set_target_properties(pvtc_fail_fsync PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS
 add_library(pvtc_no_direct_io MODULE no_direct_io.c)
 target_link_libraries(pvtc_no_direct_io PRIVATE ${CMAKE_DL_LIBS})
 set_target_properties(pvtc_no_direct_io PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "" PREFIX "lib")
+# The LD_PRELOAD shim of no_module.sh: the dlopen of one module fails.
+add_library(pvtc_no_module MODULE no_module.c)
+target_link_libraries(pvtc_no_module PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(pvtc_no_module PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "" PREFIX "lib")
 # The LD_PRELOAD library of seeded GL faults (gl_faults.cpp; gl_faults.sh, scripts/fault-table.sh).
 add_library(pvtc_gl_faults MODULE gl_faults.cpp)
 target_link_libraries(pvtc_gl_faults PRIVATE PkgConfig::EPOXY)
@@ -26,6 +30,7 @@ foreach(script ${fault_tests})
     list(APPEND labels ${extra})
   endforeach()
   add_test(NAME fault:${name} COMMAND bash ${script} $<TARGET_FILE:pvtc> $<TARGET_FILE:pvtc_fail_fsync>
-                                              $<TARGET_FILE:pvtc_no_direct_io> $<TARGET_FILE:pvtc_gl_faults>)
+                                              $<TARGET_FILE:pvtc_no_direct_io> $<TARGET_FILE:pvtc_gl_faults>
+                                              $<TARGET_FILE:pvtc_no_module>)
   set_tests_properties(fault:${name} PROPERTIES LABELS "${labels}" TIMEOUT 600)
 endforeach()
