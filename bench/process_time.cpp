@@ -19,7 +19,6 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 
 extern char** environ;
@@ -50,10 +49,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "process_time: cannot write %s: %s\n", argv[1], std::strerror(errno));
     return 70;
   }
-  if (std::getenv("PT_STAMP"))
-    std::fprintf(
-        stderr, "PT t0 %.3f end %.3f\n", std::chrono::duration<double, std::milli>(t0.time_since_epoch()).count(),
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count());
   if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
   return WIFEXITED(status) ? WEXITSTATUS(status) : 70;
 }
