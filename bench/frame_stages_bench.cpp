@@ -65,8 +65,7 @@ int main(int argc, char** argv) {
   const reference::Scene scene =
       reference::make_scene(h.extent, h.spacing, reference::resolve_transfer_function("vorticity"), p);
   const std::vector<uint8_t> payload = reader.read_group(group_of_step(h.format, step));
-  const reference::FrameGroup group{h.format, h.extent, payload, channel_of_step(h.format, step),
-                                    DecodeProfile::Llvmpipe};
+  const reference::FrameGroup group{h.format, h.extent, payload, channel_of_step(h.format, step)};
 
   Times best_old_decode{1e30, 1e30}, best_old_render{1e30, 1e30}, best_new{1e30, 1e30};
   Times first_old{}, first_new{};  // the first repetition: what a one-shot process pays (pages not yet touched)

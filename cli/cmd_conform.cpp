@@ -9,6 +9,7 @@
 #include "cli/gl_options.h"
 #include "cli/progress_bar.h"
 #include "compare/report.h"
+#include "conform/expectations.h"
 #include "conform/report.h"
 #include "conform/runner.h"
 #include "conform/suite.h"
@@ -18,7 +19,7 @@ namespace pvtc::cli {
 namespace {
 
 struct Args {
-  std::string suite = "default", filter, shard, report, renderer = "gl", reference_profile, reference_model;
+  std::string suite = "default", filter, shard, report, renderer = "gl", reference_profile, reference_model, expect;
   GlOptions gl;
   bool list = false, json = false, fail_fast = false;
 };
@@ -42,6 +43,11 @@ std::function<int()> setup(CLI::App& app) {
                      "; default: the one the probes identify, else the closest that draws frames, else llvmpipe)");
   app.add_option("--reference-profile", a->reference_profile,
                  "Decode profile of the reference for every frame case (default: each case's, else the model's)");
+  app.add_option("--expect", a->expect,
+                 "A fails list (docs/conformance.md, \"Expectations\"; data/expectations/ has one per software "
+                 "driver): exit 0 when every failure and known defect is one it expects, 2 for a new failure, 1 "
+                 "when only an expected failure now passes (fixed: update the list)")
+      ->check(CLI::ExistingFile);
   app.add_flag("--list", a->list, "List the suite's cases and exit");
   app.add_flag("--json", a->json, "Print the JSON result on stdout instead of the summary");
   app.add_flag("--fail-fast", a->fail_fast,
@@ -75,7 +81,11 @@ std::function<int()> setup(CLI::App& app) {
     size_t matching = 0;
     for (const auto& c : suite.cases) matching += conform::matches(a->filter, c.name);
     if (matching == 0) throw UsageError("--filter '" + a->filter + "' matches no case of suite " + suite.name);
+    std::optional<conform::FailsList> fails;
+    if (!a->expect.empty()) fails = conform::load_fails_list(a->expect);  // its errors before any case runs
     conform::RunOptions opt;
+    opt.suite_option = a->suite;
+    opt.driver_option = a->gl.driver;
     opt.filter = a->filter;
     opt.shard = shard;
     opt.fail_fast = a->fail_fast;
@@ -94,7 +104,8 @@ std::function<int()> setup(CLI::App& app) {
     };
     const auto driver = gl_module("pvtc conform").make_driver(context_options(a->gl));
     std::fprintf(stderr, "suite %s on %s\n", suite.name.c_str(), driver->description().c_str());
-    const conform::SuiteResult r = conform::run_suite(suite, *driver, opt);
+    conform::SuiteResult r = conform::run_suite(suite, *driver, opt);
+    if (fails) conform::apply_fails_list(r, *fails);
     std::fprintf(stderr, "reference: driver model %s (%s)\n", r.reference_model.c_str(), r.identification.c_str());
     if (shard)
       std::fprintf(stderr, "shard %s: %zu of the %zu cases --filter selects\n", shard->to_string().c_str(),
@@ -104,23 +115,42 @@ std::function<int()> setup(CLI::App& app) {
       const std::string j = conform::to_json(r);
       std::fwrite(j.data(), 1, j.size(), stdout);
     } else {
-      std::printf("%zu cases: %zu bit-exact, %zu within bounds, %zu failed (%s s)\n", r.cases.size(),
+      std::printf("%zu cases: %zu bit-exact, %zu within bounds, %zu known defect, %zu failed (%s s)\n", r.cases.size(),
                   r.count(conform::CaseVerdict::BitExact), r.count(conform::CaseVerdict::WithinBounds),
-                  r.count(conform::CaseVerdict::Failed), compare::format_number(r.seconds, 3).c_str());
+                  r.count(conform::CaseVerdict::KnownDefect), r.count(conform::CaseVerdict::Failed),
+                  compare::format_number(r.seconds, 3).c_str());
+      if (fails)
+        std::printf("fails list %s: %zu expected, %zu new failures, %zu unexpected passes\n", a->expect.c_str(),
+                    r.count(conform::Outcome::Expected), r.count(conform::Outcome::NewFailure),
+                    r.count(conform::Outcome::UnexpectedPass));
       if (!r.skipped.empty())
         std::printf("%zu cases skipped: not for driver model %s (their \"models\"; --list shows them)\n",
                     r.skipped.size(), r.reference_model.c_str());
       if (const size_t n = size_t(std::count_if(suite.excluded.begin(), suite.excluded.end(),
                                                 [&](const auto& x) { return selected(x.name); })))
         std::printf("%zu combinations of the suite's matrices excluded (--list shows why)\n", n);
-      for (const auto& c : r.cases)
-        if (c.verdict == conform::CaseVerdict::Failed)
-          std::printf("  FAILED %s at %s: %s\n", c.name.c_str(),
-                      std::string(reference::to_string(c.first_stage)).c_str(), c.message.c_str());
+      for (const auto& c : r.cases) {
+        const std::string stage(reference::to_string(c.first_stage));
+        const char* tag = c.outcome == conform::Outcome::Expected         ? "expected: "
+                          : c.outcome == conform::Outcome::NewFailure     ? "NEW: "
+                          : c.outcome == conform::Outcome::UnexpectedPass ? "UNEXPECTED PASS: "
+                                                                          : "";
+        if (c.outcome == conform::Outcome::UnexpectedPass)
+          std::printf("  %s%s is %s; the fails list expects %s (fixed? update %s)\n", tag, c.name.c_str(),
+                      std::string(conform::to_string(c.verdict)).c_str(), c.expected.c_str(), a->expect.c_str());
+        else if (c.verdict == conform::CaseVerdict::Failed)
+          std::printf("  %sFAILED %s at %s: %s\n", tag, c.name.c_str(), stage.c_str(), c.message.c_str());
+        else if (c.verdict == conform::CaseVerdict::KnownDefect)
+          std::printf("  %sKNOWN DEFECT %s at %s in %s: %s\n%s", tag, c.defects.names().c_str(), stage.c_str(),
+                      c.name.c_str(), c.message.c_str(),
+                      c.kind == conform::Case::Kind::Frame
+                          ? ("    reproducer: " + conform::reduce_command(r, c) + "\n").c_str()
+                          : "");
+      }
       if (!a->report.empty()) std::printf("report: %s/report.html\n", a->report.c_str());
-      std::printf("%s\n", r.passed() ? "PASS" : "FAILURE");
+      std::printf("%s\n", !r.passed() ? "FAILURE" : r.clean() ? "PASS" : "PASS, with unexpected passes");
     }
-    return int(r.passed() ? kOk : kFailure);
+    return int(!r.passed() ? kFailure : r.clean() ? kOk : kWarning);
   };
 }
 

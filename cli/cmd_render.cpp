@@ -49,6 +49,7 @@ struct Args {
   reference::IdealIntegration ideal = reference::IdealIntegration::Slices;
   Texture texture = Texture::Array;
   std::string original, reference_model;
+  bool without_defects = false;
   double march_step = 0.25;
 };
 
@@ -92,6 +93,7 @@ Frame render_reference(const Args& a, const ContainerReader& reader, const refer
   // The driver's whole arithmetic, its S3TC decoder included, so the image equals that driver's.
   reference::RenderOptions ro;
   ro.model = reference_model_for(a.gl, a.reference_model);
+  if (a.without_defects) ro.model = ro.model.without_defects();
   reference::check_renders(ro.model, scene.width, scene.height);
   ro.range = a.range;
   reference::RenderTimings t;
@@ -99,15 +101,14 @@ Frame render_reference(const Args& a, const ContainerReader& reader, const refer
   ro.timings = &t;
   ro.stats = &stats;
   // Decoded on demand: only the blocks that samples outside the empty bricks read (docs/reference.md).
-  const reference::FrameGroup group{h.format, h.extent, payload.bytes(), channel_of_step(h.format, a.scene.step),
-                                    ro.model.decode};
+  const reference::FrameGroup group{h.format, h.extent, payload.bytes(), channel_of_step(h.format, a.scene.step)};
   f.rgba = reference::render_frame(scene, group, ro);
   f.stages.emplace_back("empty space", t.empty_space_ms);
   f.stages.emplace_back("decode", t.decode_ms);
   f.stages.emplace_back("render", t.render_ms);
   if (stats.blocks > 0)
     f.note = "; " + std::to_string(stats.blocks_decoded) + " of " + std::to_string(stats.blocks) + " blocks decoded";
-  f.device = "reference (CPU, driver model " + std::string(ro.model.name) + ", texels decoded under profile " +
+  f.device = "reference (CPU, driver model " + ro.model.describe() + ", texels decoded under profile " +
              std::string(to_string(ro.model.decode)) + ")";
   return f;
 }
@@ -168,7 +169,10 @@ std::function<int()> setup(CLI::App& app) {
       ->check(CLI::IsMember(kTextures));
   app.add_option("--reference-model", a->reference_model,
                  "reference: the driver model whose arithmetic it follows (" + reference::driver_model_names() +
-                     "; default: the --driver's, llvmpipe for auto)");
+                     "; default: the --driver's, llvmpipe for auto), with its known defects "
+                     "(docs/driver-models.md): the frame that driver draws");
+  app.add_flag("--without-defects", a->without_defects,
+               "reference: leave the model's known defects out: the frame the driver should have drawn");
   app.add_option("--slice-range", a->range_word,
                  "reference: how each pixel finds its slices: analytic, embree or all (the same image; speed only)")
       ->capture_default_str()
@@ -185,6 +189,8 @@ std::function<int()> setup(CLI::App& app) {
     a->texture = kTextures.at(a->texture_word);
     a->range = kSliceRanges.at(a->range_word);
     a->ideal = kIntegrations.at(a->ideal_word);
+    if (a->without_defects && a->renderer != Renderer::Reference)
+      throw UsageError("--without-defects applies to --renderer reference only (the driver draws its defects)");
     if (a->texture == Texture::Vtc && a->renderer != Renderer::Gl)
       throw UsageError("--texture vtc applies to --renderer gl only (the reference models the 2D-array path)");
     compare::check_image_output(a->output);  // before the render, not after it

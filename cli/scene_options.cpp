@@ -15,6 +15,9 @@ void add_scene_options(CLI::App& app, SceneOptions& o) {
   app.add_option("--scale", o.scale, "Orthographic zoom (1: the bounding sphere fills the view)")
       ->capture_default_str();
   app.add_option("--size", o.size, "Viewport WIDTHxHEIGHT in pixels")->capture_default_str();
+  app.add_option("--region", o.region,
+                 "Draw only the rectangle X,Y,W,H of the --size view (pixels, 0,0 the top left): its pixels are "
+                 "those of the whole frame (pvtc reduce writes such views)");
   app.add_option("--slices", o.slices, "View-aligned slices (0: the volume's diagonal in voxels)")
       ->capture_default_str();
   app.add_option("--tf", o.tf, "Transfer function: a preset (" + presets + ") or a JSON file")->capture_default_str();
@@ -46,6 +49,15 @@ reference::Scene make_scene(const SceneOptions& o, const ContainerHeader& h, con
   p.layers = *reference::parse_layer_interpolation(o.layers);
   p.ccc = o.ccc.empty() ? h.encoding.ccc : *parse_ccc(o.ccc);
   p.step = o.step;
+  if (!o.region.empty()) {
+    unsigned x = 0, y = 0, w = 0, hh = 0;
+    char extra = 0;
+    if (std::sscanf(o.region.c_str(), "%u,%u,%u,%u%c", &x, &y, &w, &hh, &extra) != 4 || w == 0 || hh == 0 ||
+        uint64_t(x) + w > width || uint64_t(y) + hh > height)
+      throw UsageError("--region must be X,Y,W,H inside the " + o.size + " view, e.g. 10,20,8,8 (got '" + o.region +
+                       "')");
+    p.region = {x, height - y - hh, w, hh};  // the scene counts rows from the bottom
+  }
   return reference::make_scene(h.extent, h.spacing, reference::resolve_transfer_function(o.tf), p);
 }
 

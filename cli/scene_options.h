@@ -16,10 +16,10 @@ struct SceneOptions {
   uint32_t step = 0, slices = 0;
   std::vector<double> rotate{0, 0, 0};
   double scale = 1.0;
-  std::string size = "512x512", tf = "vorticity", layers = "fixed8", ccc;
+  std::string size = "512x512", tf = "vorticity", layers = "fixed8", ccc, region;
 };
 
-// Adds --step, --rotate, --scale, --size, --slices, --tf, --layers and --ccc to `app`, bound to `o`.
+// Adds --step, --rotate, --scale, --size, --region, --slices, --tf, --layers and --ccc to `app`, bound to `o`.
 void add_scene_options(CLI::App& app, SceneOptions& o);
 
 // "WIDTHxHEIGHT" → (width, height); UsageError otherwise.

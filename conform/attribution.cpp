@@ -28,6 +28,16 @@ std::string hex_float(uint32_t bits) {
   return buf;
 }
 
+// A raw sample's taps for a finding: "taps x 31-32, y 4-5, z 6-7 under driver model M".
+std::string taps_text(const reference::TraceSample& s) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "taps x %d-%d, y %d-%d, z %d-%d", s.taps[0][0], s.taps[1][0], s.taps[0][1],
+                s.taps[2][1], s.taps[0][2], s.taps[4][2]);
+  std::string t = buf;
+  if (s.defect) t += "; the model's defect moves taps";
+  return t;
+}
+
 std::string layer_text(uint32_t bits) {
   if (bits == gpu::kNoFragment) return "no fragment";
   return "i0 " + std::to_string(bits & 2047) + ", i1 " + std::to_string((bits >> 11) & 2047) + ", w " +
@@ -79,11 +89,9 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
                                      const std::vector<gpu::SliceReadout>& readout, uint32_t px, uint32_t py) {
   if (readout.empty()) return std::nullopt;
   const reference::SliceGeometry geo = reference::slice_geometry(scene);
-  const reference::SampleFetch fetch(scene, volume);
-  const reference::FloatSampleFetch float_fetch(scene, volume);
-  const bool filtered_model = model.filter == reference::FilterModel::Fixed8;
-  const reference::PixelTrace trace =
-      filtered_model ? reference::trace_pixel(scene, volume, px, py) : reference::PixelTrace{};
+  const reference::SampleFetch fetch(scene, volume);  // the coordinates and layers: the shader's, any model
+  // The values after the texture unit under the model's own filter and blend (defects included).
+  const reference::PixelTrace trace = reference::trace_pixel(scene, volume, px, py, {}, model);
   size_t next_sample = 0;
   const bool array = format != Format::Raw;
   auto finding = [&](Stage s, uint32_t slice, const std::string& what) {
@@ -127,41 +135,32 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
         return finding(Stage::Layer, k,
                        "layers " + layer_text(r.bits[gpu::kReadLayer]) + ", the reference's " + layer_text(want));
     }
-    const Stage value_stage = format == Format::EPVTC ? Stage::Ccc : array ? Stage::Layer : Stage::Filter;
-    if (!filtered_model) {
-      // Float filters (softpipe): the value the transfer function is looked up at, from float_sampler.h's
-      // taps; the filtered layers are not compared (the readout holds them to 8 bits only).
-      const float want = float_fetch.value(format, v);
-      if (model.filter == reference::FilterModel::Float32 && r.bits[gpu::kReadValue] != bits_of(want))
-        return finding(value_stage, k,
-                       "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) + ", the reference's " +
-                           hex_float(bits_of(want)));
-      continue;
-    }
     // The trace lists the inside samples back to front: this slice's is the next one.
     while (next_sample < trace.samples.size() && trace.samples[next_sample].slice < k) ++next_sample;
     if (next_sample >= trace.samples.size() || trace.samples[next_sample].slice != k) continue;
     const reference::TraceSample& s = trace.samples[next_sample];
+    const Stage value_stage = format == Format::EPVTC ? Stage::Ccc : array ? Stage::Layer : Stage::Filter;
     if (array) {
-      const auto l = fetch.layer_values(format, taps);
-      const uint32_t want = uint32_t(l.a) | uint32_t(l.b) << 8 | uint32_t(l.alpha_a) << 16 | uint32_t(l.alpha_b) << 24;
+      const std::array<uint8_t, 4>& l = s.filtered;
+      const uint32_t want = uint32_t(l[0]) | uint32_t(l[1]) << 8 | uint32_t(l[2]) << 16 | uint32_t(l[3]) << 24;
       const uint32_t got = r.bits[gpu::kReadFiltered];
       if (got != want) {
         char buf[160];
         std::snprintf(buf, sizeof buf,
                       "filtered layers (channel %u, %u; alpha %u, %u), the reference's (%u, %u; %u, %u)", got & 255,
-                      (got >> 8) & 255, (got >> 16) & 255, got >> 24, l.a, l.b, l.alpha_a, l.alpha_b);
+                      (got >> 8) & 255, (got >> 16) & 255, got >> 24, l[0], l[1], l[2], l[3]);
         return finding(Stage::Filter, k, buf);
       }
-      if (scene.layers == reference::LayerInterpolation::Fixed8 && r.bits[gpu::kReadInterpolated] != l.interpolated)
+      if (scene.layers == reference::LayerInterpolation::Fixed8 && r.bits[gpu::kReadInterpolated] != s.interpolated)
         return finding(Stage::Layer, k,
                        "layer interpolation " + std::to_string(r.bits[gpu::kReadInterpolated]) + ", the reference's " +
-                           std::to_string(l.interpolated));
+                           std::to_string(s.interpolated));
     }
     if (r.bits[gpu::kReadValue] != bits_of(s.value)) {
-      return finding(value_stage, k,
-                     "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) + ", the reference's " +
-                         hex_float(bits_of(s.value)));
+      std::string what = "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) + ", the reference's " +
+                         hex_float(bits_of(s.value));
+      if (!array) what += " (" + taps_text(s) + ")";
+      return finding(value_stage, k, what);
     }
     if (r.tf != s.tf) {
       char buf[128];

@@ -10,6 +10,8 @@
 
 #include "codec/group_codec.h"
 #include "conform/attribution.h"
+#include "conform/diagnosis.h"
+#include "conform/expectations.h"
 #include "conform/report.h"
 #include "conform/runner.h"
 #include "conform/suite.h"
@@ -33,6 +35,18 @@ const char* kSuite = R"({
     {"name": "frame-pvtc-bounds", "format": "pvtc", "expect": "bounds", "tolerance_lsb": 2}
   ]})";
 
+// The driver of this run: llvmpipe, or softpipe where PVTC_TEST_DRIVER says so (CTest's second run).
+bool test_on_softpipe() {
+  const char* env = std::getenv("PVTC_TEST_DRIVER");
+  return env && std::string_view(env) == "softpipe";
+}
+
+std::unique_ptr<Driver> test_driver() {
+  gpu::ContextOptions copt;
+  copt.driver = test_on_softpipe() ? gpu::MesaDriver::Softpipe : gpu::MesaDriver::Llvmpipe;
+  return make_gl_driver(copt);
+}
+
 const CaseResult& find(const SuiteResult& r, const std::string& name) {
   for (const auto& c : r.cases)
     if (c.name == name) return c;
@@ -44,17 +58,14 @@ const CaseResult& find(const SuiteResult& r, const std::string& name) {
 
 TEST_CASE("conformance under the identified model: bit-exact, and failing at decode under another profile",
           "[conform][gl][softpipe]") {
-  const char* env = std::getenv("PVTC_TEST_DRIVER");
-  const bool softpipe = env && std::string_view(env) == "softpipe";
+  const bool softpipe = test_on_softpipe();
   const std::string want = softpipe ? "softpipe" : "llvmpipe";
   const Suite suite = parse_suite(kSuite, "gl-test.json");
-  gpu::ContextOptions copt;
-  copt.driver = softpipe ? gpu::MesaDriver::Softpipe : gpu::MesaDriver::Llvmpipe;
-  const auto driver = make_gl_driver(copt);
+  const auto driver = test_driver();
   REQUIRE(driver->description().find(want) != std::string::npos);
 
   const SuiteResult exact = run_suite(suite, *driver);
-  CHECK(exact.reference_model == want);
+  CHECK(exact.reference_model == reference::driver_model(want).describe());  // softpipe: with its defect
   REQUIRE(exact.cases.size() == 5);
   for (const auto& c : exact.cases) {
     INFO(c.name << ": " << c.message);
@@ -116,11 +127,8 @@ TEST_CASE("conformance under the identified model: bit-exact, and failing at dec
 // through real faults).
 TEST_CASE("the frame's upload and slice readouts agree with the reference; an altered value names its stage",
           "[conform][gl][softpipe]") {
-  const char* env = std::getenv("PVTC_TEST_DRIVER");
-  const bool softpipe = env && std::string_view(env) == "softpipe";
-  gpu::ContextOptions copt;
-  copt.driver = softpipe ? gpu::MesaDriver::Softpipe : gpu::MesaDriver::Llvmpipe;
-  const auto driver = make_gl_driver(copt);
+  const bool softpipe = test_on_softpipe();
+  const auto driver = test_driver();
   const reference::DriverModel& model = reference::driver_model(softpipe ? "softpipe" : "llvmpipe");
   data::GenerateOptions g;
   g.size = {21, 18, 7};
@@ -168,13 +176,64 @@ TEST_CASE("the frame's upload and slice readouts agree with the reference; an al
         altered(gpu::kReadVy, reference::Stage::Coordinates);
         altered(gpu::kReadTz, reference::Stage::Coordinates);
         if (f != Format::Raw) altered(gpu::kReadLayer, reference::Stage::Layer);
-        if (model.filter == reference::FilterModel::Fixed8 && f != Format::Raw)
-          altered(gpu::kReadFiltered, reference::Stage::Filter);
+        if (f != Format::Raw) altered(gpu::kReadFiltered, reference::Stage::Filter);
         altered(gpu::kReadValue, f == Format::EPVTC  ? reference::Stage::Ccc
                                  : f == Format::PVTC ? reference::Stage::Layer
                                                      : reference::Stage::Filter);
       }
     }
+}
+
+// A raw volume wider than 32 voxels: on softpipe its frames are a known defect (identical to the row with
+// softpipe-3d-stale-tile, different without it), its slice readouts follow the defect's model sample for
+// sample and, held to the row without the defect, differ at the filter stage; on llvmpipe it is bit-exact.
+// A fails list that expects the defect accepts the softpipe run and names the llvmpipe one an unexpected pass.
+TEST_CASE("a raw volume wider than 32 voxels: softpipe's known defect, modelled and expected",
+          "[conform][gl][softpipe]") {
+  const bool softpipe = test_on_softpipe();
+  const auto driver = test_driver();
+  const reference::DriverModel& model = reference::driver_model(softpipe ? "softpipe" : "llvmpipe");
+  const Suite suite = parse_suite(R"({"name": "wide", "cases": [
+      {"name": "frame-raw-wide", "format": "raw", "dataset": "head", "size": [40, 32, 24], "steps": 1,
+       "render_steps": [0], "tf": "ct", "image": [48, 40], "rotate": [20, 35, 10]}]})",
+                                  "wide.json");
+  RunOptions opt;
+  opt.reference_model = model;
+  SuiteResult r = run_suite(suite, *driver, opt);
+  REQUIRE(r.cases.size() == 1);
+  const CaseResult& c = r.cases[0];
+  INFO(c.message);
+  CHECK(c.verdict == (softpipe ? CaseVerdict::KnownDefect : CaseVerdict::BitExact));
+  if (softpipe) {
+    CHECK(c.first_stage == reference::Stage::Filter);
+    CHECK(c.defects == model.defects);
+    REQUIRE(c.steps.size() == 1);
+    CHECK(c.steps[0].differing_pixels > 0);  // against the row without the defect
+    REQUIRE(c.steps[0].diagnosis);
+  }
+  CHECK(r.passed() == !softpipe);  // a known defect is a failure without a fails list
+  apply_fails_list(r, parse_fails_list("frame-raw-wide known-defect softpipe-3d-stale-tile\n", "list"));
+  CHECK(r.passed());
+  CHECK(r.clean() == softpipe);  // llvmpipe: an unexpected pass
+
+  // The readouts of a differing pixel: the row with the defect explains every slice, the row without it
+  // finds the filter stage.
+  if (!softpipe) return;
+  const FrameCase& fc = *c.frame;
+  const Animation a = case_animation(fc);
+  const reference::Scene scene = case_scene(fc, a, 0);
+  const auto volume = reference::frame_volume_raw(a.extent, a.step(0));
+  const WorstPixel wp = *worst_pixel(c.steps[0].reference, c.steps[0].driver);
+  const uint32_t px = wp.x, py = scene.height - 1 - wp.y;
+  const auto readout = driver->readout(scene, Format::Raw, a.extent, a.step(0), 0, px, py);
+  const auto with = check_readout(scene, volume, model, Format::Raw, readout, px, py);
+  CHECK_FALSE(with);
+  if (with) UNSCOPED_INFO(with->detail);
+  const auto without = check_readout(scene, volume, model.without_defects(), Format::Raw, readout, px, py);
+  REQUIRE(without);
+  INFO(without->detail);
+  CHECK(without->stage == reference::Stage::Filter);
+  CHECK_THAT(without->detail, Catch::Contains("taps x 31-32"));
 }
 
 }  // namespace pvtc::conform

@@ -36,7 +36,7 @@ std::optional<WorstPixel> worst_pixel(const compare::ConstImageView& a, const co
 
 PixelDiagnosis diagnose(const reference::Scene& scene, const reference::FrameVolume& volume,
                         std::span<const uint8_t> original, uint32_t group, const compare::ConstImageView& ref,
-                        const compare::ConstImageView& drv) {
+                        const compare::ConstImageView& drv, const reference::DriverModel& model) {
   if (ref.width != int(scene.width) || ref.height != int(scene.height) || ref.channels != 4)
     throw std::invalid_argument("diagnose: the images are not the scene's RGBA viewport");
   const std::optional<WorstPixel> worst = worst_pixel(ref, drv);
@@ -49,7 +49,7 @@ PixelDiagnosis diagnose(const reference::Scene& scene, const reference::FrameVol
   }
   // The trace's row 0 is the bottom one (GL's), the image's the top one.
   const reference::PixelTrace t =
-      reference::trace_pixel(scene, volume, worst->x, scene.height - 1 - worst->y, original);
+      reference::trace_pixel(scene, volume, worst->x, scene.height - 1 - worst->y, original, model);
   d.final_colour = t.final_colour;
   d.original_colour = t.original_colour;
   std::map<std::tuple<uint32_t, uint32_t, uint32_t>, DiagnosisBlock> blocks;
@@ -69,11 +69,11 @@ PixelDiagnosis diagnose(const reference::Scene& scene, const reference::FrameVol
     for (int32_t c : s.contribution) error += std::abs(c);
     std::map<std::tuple<uint32_t, uint32_t, uint32_t>, double> share;
     for (size_t i = 0; i < 8; ++i) {
-      const double wx = (i & 1) ? s.weights[0] : 256.0 - s.weights[0];
-      const double wy = (i & 2) ? s.weights[1] : 256.0 - s.weights[1];
-      const double wz = (i & 4) ? s.weights[2] : 256.0 - s.weights[2];
+      const double wx = (i & 1) ? s.weights[0] : 1.0 - s.weights[0];
+      const double wy = (i & 2) ? s.weights[1] : 1.0 - s.weights[1];
+      const double wz = (i & 4) ? s.weights[2] : 1.0 - s.weights[2];
       const BlockRef b = block_of(group, s.taps[i][0], s.taps[i][1], s.taps[i][2]);
-      share[key(b)] += wx * wy * wz / (256.0 * 256.0 * 256.0);
+      share[key(b)] += wx * wy * wz;
       blocks.try_emplace(key(b), DiagnosisBlock{b, 0, 0});
     }
     for (const auto& [k, w] : share) {

@@ -17,6 +17,7 @@
 #include "compare/image.h"
 #include "conform/block_inspect.h"
 #include "conform/suite.h"
+#include "reference/driver_model.h"
 #include "reference/renderer.h"
 #include "reference/scene.h"
 
@@ -63,12 +64,14 @@ struct PixelDiagnosis {
 };
 
 // Diagnoses pixel worst_pixel(reference, driver) of a frame the reference rendered as
-// render_frame(scene, volume) (`reference` is that frame, row 0 at the top). `original` is the rendered
-// step's original 8-bit voxels, `group` the payload's group (the blocks' BlockRef::group). Throws
-// std::invalid_argument when the images are identical or do not match the scene.
+// render_frame(scene, volume) under `model` (`reference` is that frame, row 0 at the top), tracing it under
+// the same model. `original` is the rendered step's original 8-bit voxels, `group` the payload's group (the
+// blocks' BlockRef::group). Throws std::invalid_argument when the images are identical or do not match the
+// scene.
 PixelDiagnosis diagnose(const reference::Scene& scene, const reference::FrameVolume& volume,
                         std::span<const uint8_t> original, uint32_t group, const compare::ConstImageView& reference,
-                        const compare::ConstImageView& driver);
+                        const compare::ConstImageView& driver,
+                        const reference::DriverModel& model = reference::kDriverModels[0]);
 
 // Writes the animation a frame case rendered, its groups as the runner encoded them, as a container file
 // (no stage 1; the directory is created), so that the block command can open it. Throws FileError.

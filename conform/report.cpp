@@ -64,6 +64,7 @@ json diagnosis_json(const PixelDiagnosis& d) {
 json frame_json(const FrameCase& c) {
   return {
       {"dataset", c.dataset},
+      {"data", c.data.empty() ? json(nullptr) : json(c.data)},
       {"size", {c.size.x, c.size.y, c.size.z}},
       {"steps", c.steps},
       {"seed", c.seed},
@@ -77,6 +78,7 @@ json frame_json(const FrameCase& c) {
       {"scale", c.scale},
       {"slices", c.slices},
       {"image", {c.width, c.height}},
+      {"region", c.region[2] ? json(c.region) : json(nullptr)},
       {"tf", c.tf},
       {"framebuffer", std::string(reference::to_string(c.framebuffer))},
       {"layers", std::string(reference::to_string(c.layers))},
@@ -171,12 +173,22 @@ std::string to_json(const SuiteResult& r, bool with_images) {
   j["reference_model"] = r.reference_model;
   j["identification"] = r.identification;
   j["reference_profile"] = r.reference_profile.empty() ? json(nullptr) : json(r.reference_profile);
+  j["suite_option"] = r.suite_option;
+  j["driver_option"] = r.driver_option;
   j["seconds"] = r.seconds;
   j["passed"] = r.passed();
   j["counts"] = {{"bit-exact", r.count(CaseVerdict::BitExact)},
                  {"within-bounds", r.count(CaseVerdict::WithinBounds)},
+                 {"known-defect", r.count(CaseVerdict::KnownDefect)},
                  {"failed", r.count(CaseVerdict::Failed)},
                  {"skipped", r.skipped.size()}};
+  // With a fails list (--expect): what it expected and what came of it.
+  j["fails_list"] = r.fails_list.empty() ? json(nullptr) : json(r.fails_list);
+  j["outcomes"] = {{"pass", r.count(Outcome::Pass)},
+                   {"failure", r.count(Outcome::Failure)},
+                   {"expected", r.count(Outcome::Expected)},
+                   {"unexpected-pass", r.count(Outcome::UnexpectedPass)},
+                   {"new-failure", r.count(Outcome::NewFailure)}};
   j["skipped"] = r.skipped;  // not run: not for the reference's driver model (the cases' "models")
   json cases = json::array();
   for (const CaseResult& c : r.cases) {
@@ -188,7 +200,16 @@ std::string to_json(const SuiteResult& r, bool with_images) {
                                : json(std::string(reference::to_string(c.first_stage)))},
            {"message", c.message},
            {"seconds", c.seconds},
-           {"description", c.description}};
+           {"description", c.description},
+           {"outcome", std::string(to_string(c.outcome))},
+           {"expected", c.expected.empty() ? json(nullptr) : json(c.expected)}};
+    if (c.verdict == CaseVerdict::KnownDefect) {
+      json d = json::array();
+      c.defects.for_each([&](const reference::DriverDefect& x) { d.push_back(std::string(x.name)); });
+      o["defects"] = d;
+    }
+    if (c.kind == Case::Kind::Frame && (c.verdict == CaseVerdict::KnownDefect || c.verdict == CaseVerdict::Failed))
+      o["reduce_command"] = reduce_command(r, c);
     if (c.frame) o["frame"] = frame_json(*c.frame);
     if (!c.steps.empty()) {
       json steps = json::array();
@@ -221,11 +242,14 @@ std::string to_json(const SuiteResult& r, bool with_images) {
       json pc = json::array();
       for (const gpu::ProbeCase& p : c.probe->cases)
         pc.push_back({{"name", p.name},
+                      {"model", p.model},
+                      {"defects", p.defects.names()},
                       {"must_match", p.must_match()},
                       {"role", std::string(gpu::to_string(p.role))},
                       {"samples", p.samples},
                       {"mismatches", p.mismatches},
-                      {"max_abs_diff", p.max_abs_diff}});
+                      {"max_abs_diff", p.max_abs_diff},
+                      {"worst", p.worst}});
       o["probe"] = {{"name", c.probe->name}, {"passed", c.probe->passed}, {"cases", pc}, {"notes", c.probe->notes}};
     }
     cases.push_back(o);
@@ -241,20 +265,51 @@ std::string to_junit(const SuiteResult& r) {
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   // Cases skipped for the driver model (their "models") count as JUnit skipped tests, so that a farm's
   // merged files still hold every case of the suite.
+  // A failure in JUnit: a failed case, a known defect without a fails list, and under a list a new failure or
+  // an unexpected pass; a failure the list expects is <skipped type="expected-failure">, visible as such.
   const size_t tests = r.cases.size() + r.skipped.size();
-  o << "<testsuites name=\"pvtc conformance\" tests=\"" << tests << "\" failures=\"" << r.count(CaseVerdict::Failed)
-    << "\" time=\"" << t << "\">\n";
-  o << "  <testsuite name=\"" << xml_escape(r.suite) << "\" tests=\"" << tests << "\" failures=\""
-    << r.count(CaseVerdict::Failed) << "\" errors=\"0\" skipped=\"" << r.skipped.size() << "\" time=\"" << t << "\">\n";
+  const size_t failures = r.count(Outcome::Failure) + r.count(Outcome::NewFailure) + r.count(Outcome::UnexpectedPass);
+  const size_t skipped = r.skipped.size() + r.count(Outcome::Expected);
+  o << "<testsuites name=\"pvtc conformance\" tests=\"" << tests << "\" failures=\"" << failures << "\" time=\"" << t
+    << "\">\n";
+  o << "  <testsuite name=\"" << xml_escape(r.suite) << "\" tests=\"" << tests << "\" failures=\"" << failures
+    << "\" errors=\"0\" skipped=\"" << skipped << "\" time=\"" << t << "\">\n";
   o << "    <properties><property name=\"driver\" value=\"" << xml_escape(r.driver)
-    << "\"/><property name=\"reference_model\" value=\"" << xml_escape(r.reference_model) << "\"/></properties>\n";
+    << "\"/><property name=\"reference_model\" value=\"" << xml_escape(r.reference_model) << "\"/>"
+    << (r.fails_list.empty() ? "" : "<property name=\"fails_list\" value=\"" + xml_escape(r.fails_list) + "\"/>")
+    << "</properties>\n";
   for (const CaseResult& c : r.cases) {
     std::snprintf(t, sizeof t, "%.3f", c.seconds);
     o << "    <testcase classname=\"" << xml_escape(r.suite + "." + kind_name(c.kind)) << "\" name=\""
       << xml_escape(c.name) << "\" time=\"" << t << "\">\n";
-    if (c.verdict == CaseVerdict::Failed)
-      o << "      <failure type=\"" << xml_escape(std::string(reference::to_string(c.first_stage))) << "\" message=\""
-        << xml_escape(c.message) << "\"/>\n";
+    const std::string stage(reference::to_string(c.first_stage));
+    const std::string defect =
+        c.verdict == CaseVerdict::KnownDefect ? "known defect " + c.defects.names() + " at " + stage + ": " : "";
+    switch (c.outcome) {
+      case Outcome::Pass:
+        break;
+      case Outcome::Failure:
+      case Outcome::NewFailure:
+        o << "      <failure type=\""
+          << xml_escape(c.verdict == CaseVerdict::KnownDefect ? "known-defect:" + c.defects.names() : stage)
+          << "\" message=\""
+          << xml_escape((c.outcome == Outcome::NewFailure
+                             ? "not in the fails list (expected: " + (c.expected.empty() ? "pass" : c.expected) + "): "
+                             : "") +
+                        defect + c.message)
+          << "\"/>\n";
+        break;
+      case Outcome::Expected:
+        o << "      <skipped type=\"expected-failure\" message=\""
+          << xml_escape("expected (" + r.fails_list + ": " + c.expected + "): " + defect + c.message) << "\"/>\n";
+        break;
+      case Outcome::UnexpectedPass:
+        o << "      <failure type=\"unexpected-pass\" message=\""
+          << xml_escape("the fails list expects " + c.expected + ", the case is " + std::string(to_string(c.verdict)) +
+                        ": fixed? update " + r.fails_list)
+          << "\"/>\n";
+        break;
+    }
     o << "      <system-out>" << xml_escape(std::string(to_string(c.verdict)) + ": " + c.message) << "</system-out>\n";
     o << "    </testcase>\n";
   }

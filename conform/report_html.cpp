@@ -17,7 +17,46 @@ std::string stage_name(reference::Stage s) {
   return s == reference::Stage::None ? "-" : std::string(reference::to_string(s));
 }
 
-int severity(CaseVerdict v) { return v == CaseVerdict::Failed ? 2 : v == CaseVerdict::WithinBounds ? 1 : 0; }
+int severity(CaseVerdict v) {
+  switch (v) {
+    case CaseVerdict::Failed:
+      return 3;
+    case CaseVerdict::KnownDefect:
+      return 2;
+    case CaseVerdict::WithinBounds:
+      return 1;
+    case CaseVerdict::BitExact:
+      break;
+  }
+  return 0;
+}
+
+// A case the page shows in full: failed, a known defect, or a pass the fails list did not expect.
+bool shown_in_full(const CaseResult& c) {
+  return c.verdict == CaseVerdict::Failed || c.verdict == CaseVerdict::KnownDefect ||
+         c.outcome == Outcome::UnexpectedPass;
+}
+
+// The verdict in words, with the defect for a known one.
+std::string verdict_text(const CaseResult& c) {
+  std::string v(to_string(c.verdict));
+  if (c.verdict == CaseVerdict::KnownDefect) v += " " + c.defects.names();
+  return v;
+}
+
+// What the fails list made of the case, in words ("" without a list or for a plain pass).
+std::string outcome_text(const CaseResult& c) {
+  switch (c.outcome) {
+    case Outcome::Expected:
+      return "expected (fails list: " + c.expected + ")";
+    case Outcome::UnexpectedPass:
+      return "unexpected pass (fails list: " + c.expected + "; fixed? update the list)";
+    case Outcome::NewFailure:
+      return "new failure (fails list: " + (c.expected.empty() ? std::string("pass") : c.expected) + ")";
+    default:
+      return "";
+  }
+}
 
 std::string anchor(size_t run, const std::string& name) {
   std::string a = "r" + std::to_string(run) + "-";
@@ -44,7 +83,8 @@ std::string block_text(const BlockRef& b) {
 const char* kStyle =
     "body{font-family:sans-serif;margin:1.5em;color:#222}table{border-collapse:collapse;margin:0.5em 0}"
     "td,th{border:1px solid #ccc;padding:3px 7px;vertical-align:top;text-align:left}th{background:#eee}"
-    ".bit-exact{background:#cfc}.within-bounds{background:#ffc}.failed{background:#f9b4b4}.none{background:#f4f4f4;"
+    ".bit-exact{background:#cfc}.within-bounds{background:#ffc}.known-defect{background:#fbd5a5}.failed{background:#"
+    "f9b4b4}.none{background:#f4f4f4;"
     "color:#999}"
     "table.matrix td.cell{text-align:center;min-width:9em}table.matrix a{color:inherit}"
     "img{image-rendering:pixelated;width:144px;border:1px solid #888;background:#fff}"
@@ -148,8 +188,17 @@ std::string stage_block(const SuiteResult& r, const CaseResult& c, const StageCh
 void failing_case_html(std::ostringstream& o, const SuiteResult& r, size_t run, const CaseResult& c, bool many) {
   o << "<div class=\"case\" id=\"" << anchor(run, c.name) << "\"><h3>" << esc(c.name)
     << (many ? " <small>on " + esc(matrix_column(r)) + "</small>" : "") << " <span class=\"chip "
-    << to_string(c.verdict) << "\">" << to_string(c.verdict) << " at " << esc(stage_name(c.first_stage))
-    << "</span></h3>\n<p><small>" << esc(c.message) << "</small></p>\n";
+    << to_string(c.verdict) << "\">" << esc(verdict_text(c)) << " at " << esc(stage_name(c.first_stage)) << "</span>"
+    << (outcome_text(c).empty() ? "" : " <span class=\"chip none\">" + esc(outcome_text(c)) + "</span>")
+    << "</h3>\n<p><small>" << esc(c.message) << "</small></p>\n";
+  c.defects.for_each([&](const reference::DriverDefect& d) {
+    o << "<p><b>Known defect " << esc(d.name) << "</b> (" << esc(d.driver) << ", measured on " << esc(d.measured_on)
+      << "): " << esc(d.summary) << ".<br><small>Cause: " << esc(d.cause) << ". Model: " << esc(d.model)
+      << ".</small></p>\n";
+  });
+  if (c.kind == Case::Kind::Frame && (c.verdict == CaseVerdict::Failed || c.verdict == CaseVerdict::KnownDefect))
+    o << "<p>Reduce it to a reproducer for a bug report (docs/reduce.md): <code>" << esc(reduce_command(r, c))
+      << "</code></p>\n";
   if (!c.stages.empty()) {
     o << "<ul class=\"stages\">";
     for (const StageCheck& s : c.stages)
@@ -205,7 +254,7 @@ void matrix_html(std::ostringstream& o, std::span<const SuiteResult> runs) {
         o << "<td class=\"cell none\">-</td>";
         continue;
       }
-      size_t n[3] = {0, 0, 0};
+      size_t n[4] = {0, 0, 0, 0};
       const CaseResult* worst = cell.front().second;
       size_t worst_run = cell.front().first;
       std::string names;
@@ -215,14 +264,14 @@ void matrix_html(std::ostringstream& o, std::span<const SuiteResult> runs) {
         names += (names.empty() ? "" : ", ") + c->name;
       }
       o << "<td class=\"cell " << to_string(worst->verdict) << "\" title=\"" << esc(names) << "\">";
-      const bool link = worst->verdict != CaseVerdict::BitExact;
+      const bool link = shown_in_full(*worst);
       if (link) o << "<a href=\"#" << anchor(worst_run, worst->name) << "\">";
-      const char* label[] = {"bit-exact", "within bounds", "failed"};
+      const char* label[] = {"bit-exact", "within bounds", "known defect", "failed"};
       bool first = true;
-      for (int v = 2; v >= 0; --v)
+      for (int v = 3; v >= 0; --v)
         if (n[v]) {
-          o << (first ? "" : ", ") << (v == 2 ? "<b>" : "") << n[v] << " " << label[v] << (v == 2 ? "</b>" : "");
-          if (v == 2 && worst->first_stage != reference::Stage::None)
+          o << (first ? "" : ", ") << (v >= 2 ? "<b>" : "") << n[v] << " " << label[v] << (v >= 2 ? "</b>" : "");
+          if (v >= 2 && severity(worst->verdict) == v && worst->first_stage != reference::Stage::None)
             o << " <small>at " << esc(stage_name(worst->first_stage)) << "</small>";
           first = false;
         }
@@ -264,36 +313,54 @@ std::string to_html(const SuiteResult& r) { return to_html(std::span<const Suite
 std::string to_html(std::span<const SuiteResult> runs) {
   std::ostringstream o;
   std::string suites;
-  size_t total = 0, failed = 0, bounded = 0;
+  size_t total = 0, failed = 0, bounded = 0, defects = 0, expected = 0, unexpected = 0, fresh = 0;
+  bool passed = true, listed = false;
   for (const SuiteResult& r : runs) {
     if (suites.find(r.suite) == std::string::npos) suites += (suites.empty() ? "" : ", ") + r.suite;
     total += r.cases.size();
     failed += r.count(CaseVerdict::Failed);
     bounded += r.count(CaseVerdict::WithinBounds);
+    defects += r.count(CaseVerdict::KnownDefect);
+    expected += r.count(Outcome::Expected);
+    unexpected += r.count(Outcome::UnexpectedPass);
+    fresh += r.count(Outcome::NewFailure);
+    passed = passed && r.passed();
+    listed = listed || !r.fails_list.empty();
   }
   const bool many = runs.size() > 1;
   o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>pvtc conformance: " << esc(suites)
     << "</title>\n<style>" << kStyle << "</style></head><body>\n";
-  o << "<h1>Conformance: " << esc(suites) << " &mdash; <span class=\"" << (failed ? "failed" : "bit-exact") << "\">"
-    << (failed ? "FAILURE" : "PASS") << "</span></h1>\n";
-  o << "<p>" << total << " cases in " << runs.size() << " run" << (many ? "s" : "") << ": " << total - failed - bounded
-    << " bit-exact, " << bounded << " within bounds, <b>" << failed << " failed</b>.</p>\n<ul>";
+  o << "<h1>Conformance: " << esc(suites) << " &mdash; <span class=\"" << (passed ? "bit-exact" : "failed") << "\">"
+    << (passed ? "PASS" : "FAILURE") << "</span></h1>\n";
+  o << "<p>" << total << " cases in " << runs.size() << " run" << (many ? "s" : "") << ": "
+    << total - failed - bounded - defects << " bit-exact, " << bounded << " within bounds, <b>" << defects
+    << " known defect" << (defects == 1 ? "" : "s") << "</b>, <b>" << failed << " failed</b>.";
+  if (listed)
+    o << " Against the fails lists: " << expected << " expected, <b>" << fresh << " new failure"
+      << (fresh == 1 ? "" : "s") << "</b>, <b>" << unexpected << " unexpected pass" << (unexpected == 1 ? "" : "es")
+      << "</b>.";
+  o << "</p>\n<ul>";
   for (const SuiteResult& r : runs)
     o << "<li title=\"" << esc(r.identification) << "\"><b>" << esc(matrix_column(r)) << "</b>: " << esc(r.driver)
       << "; reference: driver model <b>" << esc(r.reference_model) << "</b>"
       << (r.reference_profile.empty() ? "" : ", decode profile <b>" + esc(r.reference_profile) + "</b> forced") << "; "
-      << r.count(CaseVerdict::Failed) << " of " << r.cases.size() << " failed, " << compare::format_number(r.seconds, 3)
-      << " s</li>";
+      << r.count(CaseVerdict::Failed) << " of " << r.cases.size() << " failed, " << r.count(CaseVerdict::KnownDefect)
+      << " known defects, " << compare::format_number(r.seconds, 3) << " s"
+      << (r.fails_list.empty() ? "" : "; fails list " + esc(r.fails_list)) << "</li>";
   o << "</ul>\n<h2>Summary</h2>\n";
   matrix_html(o, runs);
   if (runs.size() == 1 && !runs[0].description.empty())
     o << "<p><small>" << esc(runs[0].description) << "</small></p>\n";
 
-  if (failed) {
-    o << "<h2>Failing cases</h2>\n";
-    for (size_t k = 0; k < runs.size(); ++k)
-      for (const CaseResult& c : runs[k].cases)
-        if (c.verdict == CaseVerdict::Failed) failing_case_html(o, runs[k], k, c, many);
+  if (failed || defects || unexpected) {
+    o << "<h2>Failing cases and known defects</h2>\n";
+    for (int pass = 0; pass < 3; ++pass)  // failed first, then known defects, then unexpected passes
+      for (size_t k = 0; k < runs.size(); ++k)
+        for (const CaseResult& c : runs[k].cases)
+          if (shown_in_full(c) && (pass == 0   ? c.verdict == CaseVerdict::Failed
+                                   : pass == 1 ? c.verdict == CaseVerdict::KnownDefect
+                                               : c.outcome == Outcome::UnexpectedPass))
+            failing_case_html(o, runs[k], k, c, many);
   }
 
   o << "<h2>All cases</h2>\n<table><tr>" << (many ? "<th>run</th>" : "") << "<th>case</th><th>verdict</th>"
@@ -307,16 +374,18 @@ std::string to_html(std::span<const SuiteResult> runs) {
   for (const auto& [k, cp] : order) {
     const CaseResult& c = *cp;
     const std::string v(to_string(c.verdict));
+    const std::string words =
+        verdict_text(c) + (outcome_text(c).empty() ? "" : "<br><small>" + esc(outcome_text(c)) + "</small>");
     const size_t rows = std::max<size_t>(1, c.steps.size());
     for (size_t i = 0; i < rows; ++i) {
       o << "<tr class=\"" << v << "\">";
       if (i == 0) {
         const std::string span = "<td rowspan=\"" + std::to_string(rows) + "\">";
         if (many) o << span << esc(matrix_column(runs[k])) << "</td>";
-        o << span << "<b>" << (c.verdict != CaseVerdict::BitExact ? "<a href=\"#" + anchor(k, c.name) + "\">" : "")
-          << esc(c.name) << (c.verdict != CaseVerdict::BitExact ? "</a>" : "") << "</b><br><small>"
-          << esc(c.description) << "</small></td>" << span << v << "</td>" << span << esc(stage_name(c.first_stage))
-          << "</td>";
+        const bool link = shown_in_full(c);
+        o << span << "<b>" << (link ? "<a href=\"#" + anchor(k, c.name) + "\">" : "") << esc(c.name)
+          << (link ? "</a>" : "") << "</b><br><small>" << esc(c.description) << "</small></td>" << span << words
+          << "</td>" << span << esc(stage_name(c.first_stage)) << "</td>";
       }
       o << "<td>";
       if (i == 0) o << esc(c.message);

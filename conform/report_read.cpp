@@ -56,6 +56,7 @@ PixelDiagnosis diagnosis_of(const json& j) {
 FrameCase frame_of(const json& j) {
   FrameCase c;
   c.dataset = j.at("dataset").get<std::string>();
+  if (j.contains("data") && j["data"].is_string()) c.data = j["data"].get<std::string>();
   const auto size = j.at("size").get<std::array<uint32_t, 3>>();
   c.size = {size[0], size[1], size[2]};
   c.steps = j.at("steps").get<uint32_t>();
@@ -77,7 +78,12 @@ FrameCase frame_of(const json& j) {
   const auto image = j.at("image").get<std::array<uint32_t, 2>>();
   c.width = image[0];
   c.height = image[1];
+  if (j.contains("region") && j["region"].is_array()) c.region = j["region"].get<std::array<uint32_t, 4>>();
   c.tf = j.at("tf").get<std::string>();
+  if (j.contains("framebuffer"))
+    c.framebuffer = need(reference::parse_framebuffer_format(j["framebuffer"].get<std::string>()), "framebuffer");
+  if (j.contains("layers"))
+    c.layers = need(reference::parse_layer_interpolation(j["layers"].get<std::string>()), "layers");
   c.expect = j.at("expect").get<std::string>() == "bounds" ? Expectation::Bounds : Expectation::Exact;
   c.tolerance_lsb = j.at("tolerance_lsb").get<double>();
   return c;
@@ -105,16 +111,24 @@ SuiteResult read_result(const std::filesystem::path& path) {
     r.reference_model = str(j, "reference_model");
     r.identification = str(j, "identification");
     r.reference_profile = str(j, "reference_profile");
+    r.suite_option = str(j, "suite_option");
+    r.driver_option = str(j, "driver_option");
+    r.fails_list = str(j, "fails_list");
     r.seconds = num(j, "seconds");
     for (const json& jc : j.at("cases")) {
       CaseResult c;
       c.name = jc.at("name").get<std::string>();
       c.description = str(jc, "description");
       c.kind = str(jc, "kind") == "probe" ? Case::Kind::Probe : Case::Kind::Frame;
-      const std::string v = jc.at("verdict").get<std::string>();
-      c.verdict = v == "bit-exact"       ? CaseVerdict::BitExact
-                  : v == "within-bounds" ? CaseVerdict::WithinBounds
-                                         : CaseVerdict::Failed;
+      c.verdict = parse_verdict(jc.at("verdict").get<std::string>()).value_or(CaseVerdict::Failed);
+      if (jc.contains("defects"))
+        for (const json& d : jc["defects"])
+          if (const reference::DriverDefect* x = reference::find_defect(d.get<std::string>())) c.defects.add(x->id);
+      c.outcome = plain_outcome(c.verdict);  // results before fails lists carry no "outcome"
+      for (Outcome o :
+           {Outcome::Pass, Outcome::Failure, Outcome::Expected, Outcome::UnexpectedPass, Outcome::NewFailure})
+        if (str(jc, "outcome") == to_string(o)) c.outcome = o;
+      c.expected = str(jc, "expected");
       c.first_stage = stage_of(jc.at("first_stage"));
       c.message = str(jc, "message");
       c.seconds = num(jc, "seconds");
@@ -162,6 +176,8 @@ SuiteResult read_result(const std::filesystem::path& path) {
         for (const json& pc : jp.at("cases")) {
           gpu::ProbeCase q;
           q.name = str(pc, "name");
+          q.model = str(pc, "model");
+          q.worst = str(pc, "worst");
           // "role" (model, bound, info) since probe cases carry one; older files: must_match only.
           const std::string role = str(pc, "role");
           q.role = role == "bound"                                                        ? gpu::CaseRole::Bound

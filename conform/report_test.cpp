@@ -79,8 +79,8 @@ TEST_CASE("report: the summary matrix first, then the failing cases with the wor
   CHECK(matrix_parameter(r.cases[1]) == "jet 24x20x8");
   CHECK(matrix_format(r.cases[2]) == "probe");
   const std::string html = to_html(r);
-  const size_t matrix = html.find("<table class=\"matrix\">"), failing = html.find("<h2>Failing cases</h2>"),
-               all = html.find("<h2>All cases</h2>");
+  const size_t matrix = html.find("<table class=\"matrix\">"),
+               failing = html.find("<h2>Failing cases and known defects</h2>"), all = html.find("<h2>All cases</h2>");
   REQUIRE(matrix != std::string::npos);
   REQUIRE(failing != std::string::npos);
   REQUIRE(all != std::string::npos);

@@ -1,5 +1,6 @@
 #include "conform/runner.h"
 
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -10,6 +11,7 @@
 #include "compare/error_maps.h"
 #include "conform/attribution.h"
 #include "data/generators/datasets.h"
+#include "io/load.h"
 #include "reference/renderer.h"
 #include "reference/transfer_function.h"
 #include "util/error.h"
@@ -17,8 +19,11 @@
 namespace pvtc::conform {
 namespace {
 
-// The one description of the data a frame case draws: what generates it, and what encodes it.
+// The one description of the data a frame case draws: what generates it (or the file, or the voxels in
+// memory), and what encodes it.
 std::string data_key(const FrameCase& c) {
+  if (c.animation) return "memory " + std::to_string(reinterpret_cast<uintptr_t>(c.animation.get()));
+  if (!c.data.empty()) return "file " + c.data;
   return c.dataset + " " + c.size.to_string() + " " + std::to_string(c.steps) + " " + std::to_string(c.seed);
 }
 std::string encoding_key(const FrameCase& c) {
@@ -32,36 +37,23 @@ std::string encoding_key(const FrameCase& c) {
 class DataCache {
  public:
   const Animation& animation(const FrameCase& c) {
+    if (c.animation) return *c.animation;
     const std::string key = data_key(c);
     auto it = animations_.find(key);
-    if (it == animations_.end()) {
-      data::GenerateOptions g;
-      g.size = c.size;
-      g.steps = c.steps;
-      g.seed = c.seed;
-      it = animations_.emplace(key, quantize(data::generate(c.dataset, g))).first;
-    }
-    return it->second;
+    if (it == animations_.end()) it = animations_.emplace(key, case_animation(c)).first;
+    const Animation& a = it->second;
+    for (uint32_t t : c.render_steps)
+      if (t >= a.step_count())
+        throw FileError(c.data,
+                        "has " + std::to_string(a.step_count()) + " steps; the case renders step " + std::to_string(t));
+    return a;
   }
 
   const std::vector<std::vector<uint8_t>>& groups(const FrameCase& c) {
     const std::string key = encoding_key(c);
     auto it = groups_.find(key);
     if (it != groups_.end()) return it->second;
-    const Animation& a = animation(c);
-    EncodeOptions eo;
-    eo.format = c.format;
-    eo.quality = c.quality;
-    eo.profile = c.encode_profile;
-    eo.ccc = c.ccc;
-    std::vector<std::vector<uint8_t>> out;
-    const uint32_t spg = format_info(c.format).steps_per_group;
-    for (uint32_t g = 0; g < group_count(c.format, a.step_count()); ++g) {
-      std::vector<std::span<const uint8_t>> steps;
-      for (uint32_t ch = 0; ch < spg; ++ch) steps.push_back(a.step(group_step(c.format, g, ch, a.step_count())));
-      out.push_back(encode_group(eo, a.extent, steps));
-    }
-    return groups_.emplace(key, std::move(out)).first->second;
+    return groups_.emplace(key, encode_case(c, animation(c))).first->second;
   }
 
   // Step t of the case's encoding decoded for the reference under `profile`.
@@ -93,18 +85,61 @@ class DataCache {
   size_t volume_bytes_ = 0;
 };
 
+}  // namespace
+
+Animation case_animation(const FrameCase& c) {
+  if (c.animation) return *c.animation;
+  if (!c.data.empty()) return io::load_animation(c.data);
+  data::GenerateOptions g;
+  g.size = c.size;
+  g.steps = c.steps;
+  g.seed = c.seed;
+  return quantize(data::generate(c.dataset, g));
+}
+
+std::vector<std::vector<uint8_t>> encode_case(const FrameCase& c, const Animation& a) {
+  EncodeOptions eo;
+  eo.format = c.format;
+  eo.quality = c.quality;
+  eo.profile = c.encode_profile;
+  eo.ccc = c.ccc;
+  std::vector<std::vector<uint8_t>> out;
+  const uint32_t spg = format_info(c.format).steps_per_group;
+  for (uint32_t g = 0; g < group_count(c.format, a.step_count()); ++g) {
+    std::vector<std::span<const uint8_t>> steps;
+    for (uint32_t ch = 0; ch < spg; ++ch) steps.push_back(a.step(group_step(c.format, g, ch, a.step_count())));
+    out.push_back(encode_group(eo, a.extent, steps));
+  }
+  return out;
+}
+
+namespace {
+
 reference::SceneParams scene_params(const FrameCase& c) {
   reference::SceneParams p;
   p.rotation_deg = c.rotate;
   p.scale = c.scale;
   p.width = c.width;
   p.height = c.height;
+  if (c.region[2] != 0)  // the case's region has its rows from the top, the scene's from the bottom
+    p.region = {c.region[0], c.height >= c.region[1] + c.region[3] ? c.height - c.region[1] - c.region[3] : c.height,
+                c.region[2], c.region[3]};
   p.slices = c.slices;
   p.framebuffer = c.framebuffer;
   p.layers = c.layers;
   p.ccc = c.ccc;
   return p;
 }
+
+}  // namespace
+
+reference::Scene case_scene(const FrameCase& c, const Animation& a, uint32_t step) {
+  reference::SceneParams p = scene_params(c);
+  p.step = step;
+  return reference::make_scene(a.extent, a.spacing, reference::resolve_transfer_function(c.tf), p);
+}
+
+namespace {
 
 // One rendered step of a frame case as the reference draws it, with what the driver needs to draw the same.
 struct CaseStep {
@@ -139,8 +174,8 @@ void for_each_step(const FrameCase& c, DataCache& cache, const reference::Driver
     s.payload = groups[s.group];
     tbb::task_group reference_side;
     reference_side.run([&] {
-      s.reference =
-          compare::image_from_gl_rgba8(reference::render_frame(scene, *s.volume, ro), int(c.width), int(c.height));
+      s.reference = compare::image_from_gl_rgba8(reference::render_frame(scene, *s.volume, ro), int(scene.width),
+                                                 int(scene.height));
     });
     try {
       driver_side(s);
@@ -160,7 +195,9 @@ StageCheck judge_probe(reference::Stage stage, const gpu::ProbeResult& r, const 
   s.stage = stage;
   s.probe = r.name;
   const std::string want = gpu::stage_model(model, r.stage);
-  s.exact = r.model_matches(want);
+  // The driver matches the row's model, alone or with the row's known defects (which the reference draws).
+  const auto needed = r.defects_needed(want);
+  s.exact = needed && model.defects.contains(*needed);
   s.within_bounds = s.exact || r.bounds_match();
   if (!s.exact) {
     s.detail = "the driver is not " + want + " here";
@@ -182,22 +219,66 @@ constexpr uint32_t kStageSamples = 4096;
 
 }  // namespace
 
+namespace {
+
+constexpr std::pair<CaseVerdict, std::string_view> kVerdicts[] = {{CaseVerdict::BitExact, "bit-exact"},
+                                                                  {CaseVerdict::WithinBounds, "within-bounds"},
+                                                                  {CaseVerdict::KnownDefect, "known-defect"},
+                                                                  {CaseVerdict::Failed, "failed"}};
+constexpr std::pair<Outcome, std::string_view> kOutcomes[] = {{Outcome::Pass, "pass"},
+                                                              {Outcome::Failure, "failure"},
+                                                              {Outcome::Expected, "expected"},
+                                                              {Outcome::UnexpectedPass, "unexpected-pass"},
+                                                              {Outcome::NewFailure, "new-failure"}};
+
+}  // namespace
+
 std::string_view to_string(CaseVerdict v) {
-  switch (v) {
-    case CaseVerdict::BitExact:
-      return "bit-exact";
-    case CaseVerdict::WithinBounds:
-      return "within-bounds";
-    case CaseVerdict::Failed:
-      break;
-  }
+  for (const auto& [k, name] : kVerdicts)
+    if (k == v) return name;
   return "failed";
+}
+
+std::optional<CaseVerdict> parse_verdict(std::string_view name) {
+  for (const auto& [k, n] : kVerdicts)
+    if (n == name) return k;
+  return std::nullopt;
+}
+
+std::string_view to_string(Outcome o) {
+  for (const auto& [k, name] : kOutcomes)
+    if (k == o) return name;
+  return "failure";
+}
+
+Outcome plain_outcome(CaseVerdict v) {
+  return v == CaseVerdict::BitExact || v == CaseVerdict::WithinBounds ? Outcome::Pass : Outcome::Failure;
 }
 
 size_t SuiteResult::count(CaseVerdict v) const {
   size_t n = 0;
   for (const auto& c : cases) n += c.verdict == v;
   return n;
+}
+
+size_t SuiteResult::count(Outcome o) const {
+  size_t n = 0;
+  for (const auto& c : cases) n += c.outcome == o;
+  return n;
+}
+
+std::string reduce_command(const SuiteResult& r, const CaseResult& c) {
+  const auto quoted = [](const std::string& s) {
+    for (char ch : s)
+      if (!std::isalnum(static_cast<unsigned char>(ch)) &&
+          std::string_view("-_./+=:,").find(ch) == std::string_view::npos)
+        return "'" + s + "'";
+    return s;
+  };
+  std::string dir = "reduce-";
+  for (char ch : c.name) dir += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ? ch : '_';
+  return "pvtc reduce --suite " + quoted(r.suite_option.empty() ? r.suite : r.suite_option) + " --case " +
+         quoted(c.name) + (r.driver_option.empty() ? "" : " --driver " + quoted(r.driver_option)) + " -o " + dir;
 }
 
 gpu::DriverIdentification identify(Driver& driver) {
@@ -242,6 +323,44 @@ std::vector<StageCheck> check_stages(const FrameCase& c, Driver& driver, const r
 
 namespace {
 
+// The row's known defects that reach a frame case's format, and its frames drawn by the row without them:
+// they tell a known defect (the driver equals the row with them, not without) from a frame the defect does
+// not reach. Where the driver drew the row's frames exactly (`exact`), the steps it differs from the row
+// without the defects keep that frame instead (what the driver should have drawn), with its diagnosis.
+struct DefectCheck {
+  reference::DefectSet reaching;
+  uint64_t differing = 0;  // pixels the driver's frames differ from the row without the defects in
+  double worst = 0;
+};
+
+DefectCheck check_known_defects(const FrameCase& c, DataCache& cache, const reference::DriverModel& model, bool exact,
+                                CaseResult& res) {
+  DefectCheck out;
+  model.defects.for_each([&](const reference::DriverDefect& d) {
+    if (reference::DefectSet{d.id}.reaches(c.format)) out.reaching.add(d.id);
+  });
+  if (out.reaching.empty()) return out;
+  const Animation& a = cache.animation(c);
+  const reference::DriverModel clean = model.with_defects(model.defects.minus(out.reaching));
+  size_t i = 0;
+  for_each_step(
+      c, cache, clean, [](const CaseStep&) {},
+      [&](CaseStep& cs) {
+        StepResult& s = res.steps[i++];
+        const compare::Metrics m = compare::compare_images(cs.reference, s.driver, compare::Thresholds{});
+        out.differing += m.fail.pixels;
+        out.worst = std::max(out.worst, m.max.error);
+        if (exact && m.fail.pixels) {
+          s.reference = std::move(cs.reference);
+          s.metrics = m;
+          s.differing_pixels = m.fail.pixels;
+          s.difference = compare::heat_map(s.reference, s.driver);
+          s.diagnosis = diagnose(*cs.scene, *cs.volume, a.step(cs.step), cs.group, s.reference, s.driver, clean);
+        }
+      });
+  return out;
+}
+
 void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
                     const std::filesystem::path& case_files, CaseResult& res) {
   const Animation& a = cache.animation(c);
@@ -256,8 +375,9 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
   for_each_step(
       c, cache, model,
       [&](const CaseStep& cs) {
-        driver_image = compare::image_from_gl_rgba8(
-            driver.render(*cs.scene, c.format, a.extent, cs.payload, cs.channel), int(c.width), int(c.height));
+        driver_image =
+            compare::image_from_gl_rgba8(driver.render(*cs.scene, c.format, a.extent, cs.payload, cs.channel),
+                                         int(cs.scene->width), int(cs.scene->height));
       },
       [&](CaseStep& cs) {
         StepResult s;
@@ -268,7 +388,7 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
         s.differing_pixels = s.metrics.fail.pixels;
         s.difference = compare::heat_map(s.reference, s.driver);
         if (s.differing_pixels)
-          s.diagnosis = diagnose(*cs.scene, *cs.volume, a.step(cs.step), cs.group, s.reference, s.driver);
+          s.diagnosis = diagnose(*cs.scene, *cs.volume, a.step(cs.step), cs.group, s.reference, s.driver, model);
         differing += s.differing_pixels;
         worst = std::max(worst, s.metrics.max.error);
         if (s.differing_pixels && !first_step) {
@@ -278,15 +398,43 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
         }
         res.steps.push_back(std::move(s));
       });
-  const std::string what = std::to_string(c.render_steps.size()) + " frame(s) of " + c.dataset + " " +
-                           c.size.to_string() + " " + std::string(to_string(c.format)) + ", reference model " +
+  const std::string what = std::to_string(c.render_steps.size()) + " frame(s) of " +
+                           (c.animation || !c.data.empty() ? std::string("data") : c.dataset) + " " +
+                           a.extent.to_string() + " " + std::string(to_string(c.format)) + ", reference model " +
                            std::string(model.name) + ", decode profile " +
                            std::string(to_string(c.reference_profile.value_or(model.decode)));
   char buf[96];
   std::snprintf(buf, sizeof buf, "%llu differing pixels, max %g LSB", (unsigned long long)differing, worst);
+  const DefectCheck dc = check_known_defects(c, cache, model, differing == 0, res);
+  const reference::DefectSet& reaching = dc.reaching;
+  const uint64_t clean_differing = dc.differing;
+  const double clean_worst = dc.worst;
+  const auto defect_stage = [&] {
+    reference::Stage st = reference::Stage::Composite;
+    reaching.for_each([&](const reference::DriverDefect& d) { st = std::min(st, d.stage); });
+    return st;
+  };
+  if (differing == 0 && clean_differing > 0) {
+    res.verdict = CaseVerdict::KnownDefect;
+    res.defects = reaching;
+    res.first_stage = defect_stage();
+    std::snprintf(buf, sizeof buf, "%llu pixels differ, max %g LSB", (unsigned long long)clean_differing, clean_worst);
+    res.message = what + ": identical to the reference with known defect " + reaching.names() + "; without it " + buf +
+                  " (the driver draws the defect)";
+    return;
+  }
   if (differing == 0) {
     res.verdict = CaseVerdict::BitExact;
     res.message = what + ": identical";
+    if (!reaching.empty()) res.message += " (known defect " + reaching.names() + " does not reach these pixels)";
+    return;
+  }
+  if (!reaching.empty() && clean_differing == 0) {
+    // The driver draws the frame without the defect the probes measured: the row's prediction is wrong.
+    res.verdict = CaseVerdict::Failed;
+    res.first_stage = defect_stage();
+    res.message = what + ": " + buf + "; the driver draws the frame of the row without known defect " +
+                  reaching.names() + ", which the probes measured (a defect that depends on more than the model knows)";
     return;
   }
   res.stages = check_stages(c, driver, model);
@@ -348,6 +496,16 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
 
 }  // namespace
 
+CaseResult run_frame(const FrameCase& c, Driver& driver, const reference::DriverModel& model) {
+  DataCache cache;
+  CaseResult res;
+  res.kind = Case::Kind::Frame;
+  res.frame = c;
+  run_frame_case(c, driver, cache, model, {}, res);
+  res.outcome = plain_outcome(res.verdict);
+  return res;
+}
+
 std::vector<compare::Image> reference_frames(const FrameCase& c, const reference::DriverModel& model) {
   DataCache cache;
   std::vector<compare::Image> out;
@@ -373,12 +531,12 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
   } else {
     const gpu::DriverIdentification id = identify(driver);
     out.identification = id.summary();
-    if (id.model && id.model->renders())
-      model = *id.model;
-    else if (id.closest && id.closest->renders())
-      model = *id.closest;
+    // The identified row with the defects the probes found (or the closest row's, likewise).
+    if (const auto row = id.reference_row(); row && row->renders()) model = *row;
   }
-  out.reference_model = std::string(model.name);
+  out.reference_model = model.describe();
+  out.suite_option = opt.suite_option;
+  out.driver_option = opt.driver_option;
   if (opt.reference_profile) out.reference_profile = std::string(to_string(*opt.reference_profile));
   std::vector<const Case*> cases;
   for (const Case& c : suite.cases)
@@ -409,9 +567,21 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
         const std::string want = gpu::stage_model(model, res.probe->stage);
         const bool known = res.probe->model_matches(want) || !res.probe->matched.empty() || res.probe->passed;
         const bool exact = res.probe->model_matches(want);
+        // The row's known defects this probe measures: the driver may match the row's model only with them.
+        reference::DefectSet measured;
+        model.defects.for_each([&](const reference::DriverDefect& d) {
+          if (d.probe == c.probe.probe) measured.add(d.id);
+        });
+        const auto needed = res.probe->defects_needed(want);
+        const bool defect = !exact && needed && !needed->empty() && measured.contains(*needed);
         res.verdict = exact                         ? CaseVerdict::BitExact
+                      : defect                      ? CaseVerdict::KnownDefect
                       : (!model.renders() && known) ? CaseVerdict::WithinBounds
                                                     : CaseVerdict::Failed;
+        if (defect) {
+          res.defects = *needed;
+          res.first_stage = res.probe->stage;
+        }
         std::string blame;
         if (res.verdict == CaseVerdict::Failed) {
           res.first_stage = res.probe->stage;
@@ -428,8 +598,10 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
           }
         }
         res.message = "probe " + c.probe.probe + ": " +
-                      (exact ? "the driver is " + want + ", as model " + std::string(model.name) + " says"
-                             : "model " + std::string(model.name) + " says " + want + ", the driver is not");
+                      (exact    ? "the driver is " + want + ", as model " + std::string(model.name) + " says"
+                       : defect ? "the driver is " + want + " with known defect " + needed->names() + ", as model " +
+                                      model.describe() + " says"
+                                : "model " + std::string(model.name) + " says " + want + ", the driver is not");
         for (const auto& n : res.probe->notes) res.message += "; " + n;
         res.message += blame;
       } else {
@@ -444,6 +616,7 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
       res.message = e.what();
     }
     res.seconds = std::chrono::duration<double>(clock::now() - t0).count();
+    res.outcome = plain_outcome(res.verdict);
     if (opt.on_case) opt.on_case(res);
     const bool stop = opt.fail_fast && res.verdict == CaseVerdict::Failed;
     out.cases.push_back(std::move(res));

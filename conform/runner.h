@@ -49,8 +49,26 @@ class Driver {
 // The OpenGL slice renderer and probes on an EGL context.
 std::unique_ptr<Driver> make_gl_driver(const gpu::ContextOptions& options = {});
 
-enum class CaseVerdict : uint8_t { BitExact = 0, WithinBounds = 1, Failed = 2 };
-std::string_view to_string(CaseVerdict v);  // "bit-exact", "within-bounds", "failed"
+// What a case shows (docs/conformance.md, "Verdicts"):
+//  - bit-exact: the driver's result equals the reference's under the driver's row;
+//  - within-bounds: it differs, within the bounds of every differing stage (an unmodelled driver);
+//  - known-defect: it equals the reference under the row with its known defects (driver_defect.h) and differs
+//    from the row without them: the driver is wrong there, exactly as the defect's model says;
+//  - failed: none of these.
+enum class CaseVerdict : uint8_t { BitExact = 0, WithinBounds = 1, KnownDefect = 2, Failed = 3 };
+std::string_view to_string(CaseVerdict v);  // "bit-exact", "within-bounds", "known-defect", "failed"
+std::optional<CaseVerdict> parse_verdict(std::string_view name);
+
+// A case's verdict against what a fails list expects of it (expectations.h). Without a list a known defect
+// is a failure like any other.
+enum class Outcome : uint8_t {
+  Pass = 0,            // bit-exact or within bounds, and nothing else was expected
+  Failure = 1,         // failed or known defect, with no fails list
+  Expected = 2,        // failed or known defect, as the list says
+  UnexpectedPass = 3,  // the list expects a failure or a defect and the case passes: fixed, update the list
+  NewFailure = 4,      // fails, or shows a defect, the list does not expect
+};
+std::string_view to_string(Outcome o);  // "pass", "failure", "expected", "unexpected-pass", "new-failure"
 
 // One stage check behind a differing frame: the probe run and what it showed.
 struct StageCheck {
@@ -76,8 +94,13 @@ struct CaseResult {
   CaseVerdict verdict = CaseVerdict::Failed;
   reference::Stage first_stage = reference::Stage::None;  // the first differing stage (Setup: an error)
   std::string message;                                    // one sentence: what was compared and what came out
+  reference::DefectSet defects;                           // known-defect: the defects the driver shows here
+  Outcome outcome = Outcome::Failure;
+  std::string expected;  // what the fails list says of the case ("known-defect ID", "failed"; empty: pass)
   double seconds = 0;
-  std::vector<StepResult> steps;          // frame cases
+  // Frame cases: per rendered step, the driver's frame against the reference's; for a known defect, the
+  // reference without the defects (what the driver should have drawn).
+  std::vector<StepResult> steps;
   std::vector<StageCheck> stages;         // frame cases that differ: the stages checked, in order
   std::optional<gpu::ProbeResult> probe;  // probe cases
   std::optional<FrameCase> frame;         // frame cases: the case as run (--reference-profile applied)
@@ -85,19 +108,33 @@ struct CaseResult {
 
 struct SuiteResult {
   std::string suite, description, driver;
-  std::string reference_model;    // the driver model the reference followed
+  std::string reference_model;    // the driver model the reference followed (DriverModel::describe)
   std::string identification;     // what the probes said of the driver (gpu::DriverIdentification::summary)
   std::string reference_profile;  // RunOptions::reference_profile's name, empty when not forced
+  // How to run a case again (pvtc reduce): the --suite and --driver words of the run.
+  std::string suite_option, driver_option;
+  std::string fails_list;  // the fails list applied (apply_fails_list), empty: none
   std::vector<CaseResult> cases;
   std::vector<std::string> skipped;  // matching cases whose "models" leaves out reference_model: not run
   double seconds = 0;
   size_t count(CaseVerdict v) const;
-  bool passed() const { return count(CaseVerdict::Failed) == 0; }
+  size_t count(Outcome o) const;
+  // No failure: with a fails list, every failure and known defect expected; without, none at all.
+  bool passed() const { return count(Outcome::Failure) == 0 && count(Outcome::NewFailure) == 0; }
+  // Passed, and the list expects no failure that has gone (an unexpected pass asks for the list's update).
+  bool clean() const { return passed() && count(Outcome::UnexpectedPass) == 0; }
 };
 
+// Outcome without a fails list: pass for bit-exact and within bounds, failure otherwise.
+Outcome plain_outcome(CaseVerdict v);
+// `pvtc reduce --suite S --case NAME --driver D -o DIR`: the command that shrinks case `c` of run `r` to a
+// reproducer (docs/reduce.md).
+std::string reduce_command(const SuiteResult& r, const CaseResult& c);
+
 struct RunOptions {
-  std::string filter;          // glob on case names
-  std::optional<Shard> shard;  // only the cases of this shard (suite.h in_shard)
+  std::string suite_option, driver_option;  // copied into SuiteResult (reduce_command)
+  std::string filter;                       // glob on case names
+  std::optional<Shard> shard;               // only the cases of this shard (suite.h in_shard)
   // The driver model the reference follows; unset: the one the probes identify, else the
   // closest row that renders, else llvmpipe's.
   std::optional<reference::DriverModel> reference_model;
@@ -113,6 +150,17 @@ struct RunOptions {
 // Runs the matching cases in order; a case that throws is recorded as failed at stage "setup" with the
 // error's message, except UnsupportedError from creating the driver, which propagates.
 SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt = {});
+
+// One frame case alone, judged under `model` as run_suite() judges it (pvtc reduce): verdict, first stage,
+// defects, the steps' images and diagnoses. Errors propagate.
+CaseResult run_frame(const FrameCase& c, Driver& driver, const reference::DriverModel& model);
+
+// A frame case's voxels: c.animation, the file c.data, or the data set generated (FileError, UsageError).
+Animation case_animation(const FrameCase& c);
+// Its groups, encoded as the case says (raw: one step a group).
+std::vector<std::vector<uint8_t>> encode_case(const FrameCase& c, const Animation& a);
+// The scene of step `step` of the case: the view, viewport, slices, transfer function and layers it names.
+reference::Scene case_scene(const FrameCase& c, const Animation& a, uint32_t step);
 
 // The reference's frames of a frame case (row 0 at the top), one per render step, from the data generated
 // and encoded as run_suite() does (the golden images of `pvtc golden`).

@@ -84,6 +84,10 @@ std::optional<Expectation> parse_expectation(std::string_view s) {
 FrameCase parse_frame(const Fields& f) {
   FrameCase c;
   f.get("dataset", c.dataset);
+  f.get("data", c.data);
+  if (f.has("data") && c.data.empty()) f.fail("data", "must name a file");
+  if (!c.data.empty() && std::filesystem::path(c.data).is_relative())
+    c.data = (f.source().parent_path() / c.data).string();  // beside the suite file, as "tf" files
   if (f.has("size")) {
     std::vector<uint32_t> s;
     f.get("size", s);
@@ -95,8 +99,9 @@ FrameCase parse_frame(const Fields& f) {
   if (c.steps == 0) f.fail("steps", "must be at least 1");
   f.get("render_steps", c.render_steps);
   if (c.render_steps.empty()) f.fail("render_steps", "must list at least one step");
-  for (uint32_t t : c.render_steps)
-    if (t >= c.steps) f.fail("render_steps", "step " + std::to_string(t) + " >= steps " + std::to_string(c.steps));
+  for (uint32_t t : c.render_steps)  // a data file's step count is known when it is read (the runner checks)
+    if (t >= c.steps && c.data.empty())
+      f.fail("render_steps", "step " + std::to_string(t) + " >= steps " + std::to_string(c.steps));
   f.parse("format", c.format, parse_format, "raw, pvtc, epvtc");
   f.parse("quality", c.quality, parse_quality, "fast, high, max");
   f.parse("encode_profile", c.encode_profile, parse_profile, profile_names().c_str());
@@ -115,6 +120,13 @@ FrameCase parse_frame(const Fields& f) {
     f.get("image", s);
     if (s.size() != 2 || !s[0] || !s[1]) f.fail("image", "must be [WIDTH, HEIGHT], each at least 1");
     c.width = s[0], c.height = s[1];
+  }
+  if (f.has("region")) {
+    std::vector<uint32_t> r;
+    f.get("region", r);
+    if (r.size() != 4 || !r[2] || !r[3] || uint64_t(r[0]) + r[2] > c.width || uint64_t(r[1]) + r[3] > c.height)
+      f.fail("region", "must be [X, Y, WIDTH, HEIGHT] inside the image (rows from the top)");
+    c.region = {r[0], r[1], r[2], r[3]};
   }
   f.get("tf", c.tf);
   // A transfer-function file named relative to the suite file (not to the working directory), so a suite

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -29,6 +30,11 @@ struct FrameCase {
   Extent3 size{24, 20, 8};
   uint32_t steps = 3;  // generated
   uint64_t seed = 1;
+  // Instead of a data set: a file of 8-bit voxels (an NRRD of codes as pvtc generate or pvtc reduce write it,
+  // a raw container, anything io::load_animation reads), named relative to the suite file; it sets the size
+  // and the steps. `animation`: voxels held in memory (pvtc reduce), never written to a suite.
+  std::string data;
+  std::shared_ptr<const Animation> animation;
   std::vector<uint32_t> render_steps{0, 1, 2};
   Format format = Format::PVTC;
   Quality quality = Quality::Fast;
@@ -40,6 +46,8 @@ struct FrameCase {
   double scale = 1.0;
   uint32_t slices = 0;  // 0: the volume's diagonal
   uint32_t width = 48, height = 40;
+  // Only this rectangle of the viewport: x, y (rows from the top), width, height; width 0: all of it.
+  std::array<uint32_t, 4> region{0, 0, 0, 0};
   std::string tf = "vorticity";
   reference::FramebufferFormat framebuffer = reference::FramebufferFormat::RGBA8;
   reference::LayerInterpolation layers = reference::LayerInterpolation::Fixed8;

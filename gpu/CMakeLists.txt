@@ -8,7 +8,7 @@ pvtc_add_library(gpu
 
 # Probe verdicts and the driver identification, without a GL context.
 pvtc_add_tests(gpu_tests
-  SOURCES probe_verdict_test.cpp
+  SOURCES probe_verdict_test.cpp probe_inputs_test.cpp
   LIBS pvtc::gpu)
 
 # Tests that need a GL context (label gl): on llvmpipe they assert the SPEC §7 models bit for bit. They fail,

@@ -1,6 +1,8 @@
 // The probes against the driver of the test context (gpu/gl_test_context.h): llvmpipe, and softpipe in the
 // second run. Each probe must name the stage model of that driver's row (reference/driver_model.h) and
-// not the other software driver's where the two rows differ, and identify_driver must name the row.
+// not the other software driver's where the two rows differ, with exactly the row's known defects where the
+// probe measures one (softpipe's trilinear filter: softpipe-3d-stale-tile), and identify_driver must name
+// the row and its defects.
 #include <algorithm>
 
 #include <catch2/catch.hpp>
@@ -29,21 +31,39 @@ bool matched(const ProbeResult& r, const std::string& model) {
   return std::find(r.matched.begin(), r.matched.end(), model) != r.matched.end();
 }
 
-// The probe matches the context's row and, where the rows differ, not the other software driver's.
+// The known defects of the context's row that probe `r` measures.
+ref::DefectSet row_defects(const ProbeResult& r) {
+  ref::DefectSet d;
+  test::context_model().defects.for_each([&](const ref::DriverDefect& x) {
+    if (x.probe == r.name) d.add(x.id);
+  });
+  return d;
+}
+
+// The probe matches the context's row, with the row's defects where it measures one, and, where the rows
+// differ, not the other software driver's.
 void check_stage(const ProbeResult& r) {
   const std::string want = stage_model(test::context_model(), r.stage);
   const std::string other = stage_model(other_model(), r.stage);
+  const ref::DefectSet known = row_defects(r);
   INFO("probe " << r.name << " (stage " << pvtc::reference::to_string(r.stage) << "): want " << want << ", closest "
-                << r.closest);
+                << r.closest << ", known defects '" << known.names() << "'");
   for (const auto& c : r.cases)
-    if (c.role == CaseRole::Model && c.model == want) {
+    if (c.role == CaseRole::Model && c.model == want && c.defects == known) {
       INFO(c.name << ": " << c.mismatches << " of " << c.samples << " differ; worst: " << c.worst);
       CHECK(c.samples > 0);
       CHECK(c.exact());
     }
-  CHECK(matched(r, want));
-  CHECK(r.passed);
-  if (other != want) CHECK_FALSE(matched(r, other));
+  if (known.empty()) {
+    CHECK(matched(r, want));
+    CHECK(r.passed);
+  } else {  // the defect shows: the model alone fails, the probe fails and names it
+    CHECK_FALSE(r.model_matches(want));
+    CHECK_FALSE(r.passed);
+    REQUIRE(r.defects_needed(want));
+    CHECK(*r.defects_needed(want) == known);
+  }
+  if (other != want) CHECK_FALSE(r.defects_needed(other));
 }
 
 }  // namespace
@@ -92,4 +112,31 @@ TEST_CASE("the probes together identify the driver's row of the driver-model tab
   REQUIRE(id.model);
   CHECK(id.model->name == test::context_model().name);
   CHECK(id.stages.size() == 7);  // decode, fp32, filter, layer, transfer, output, blend
+  CHECK(id.defects == test::context_model().defects);
+  CHECK(id.absent.empty());
+  REQUIRE(id.reference_row());
+  CHECK(id.reference_row()->defects == test::context_model().defects);
+}
+
+TEST_CASE("the trilinear probe says where a defect shows: the texture, the taps, both values, the count",
+          "[gl][probe][softpipe]") {
+  const ProbeResult r = run("trilinear");
+  const ProbeCase* wide = r.find("r8 129x9x5 linear clamp_to_edge vs float32 model");
+  REQUIRE(wide);
+  if (test::context_model().defects.empty()) {
+    CHECK(r.matched_with_defects.empty());
+    return;
+  }
+  // softpipe: x taps 31-32 (or another tile edge) on consecutive slices, far outside any rounding.
+  INFO(wide->worst);
+  CHECK(wide->mismatches > 0);
+  CHECK(wide->max_abs_diff > 16);
+  CHECK(wide->worst.find("taps x ") != std::string::npos);
+  CHECK(wide->worst.find("driver (") != std::string::npos);
+  bool named = false;
+  for (const auto& n : r.notes) named = named || n.find("known defect softpipe-3d-stale-tile") != std::string::npos;
+  CHECK(named);
+  // Shapes 32 or fewer texels wide never show it.
+  CHECK(r.find("r8 9x129x5 linear clamp_to_edge vs float32 model")->exact());
+  CHECK(r.find("r8 9x5x129 linear clamp_to_edge vs float32 model")->exact());
 }

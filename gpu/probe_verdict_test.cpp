@@ -8,8 +8,8 @@
 namespace pvtc::gpu {
 namespace {
 
-ProbeCase make_case(std::string name, std::string model, uint64_t mismatches) {
-  CaseRecorder rec(std::move(name), std::move(model));
+ProbeCase make_case(std::string name, std::string model, uint64_t mismatches, reference::DefectSet defects = {}) {
+  CaseRecorder rec(std::move(name), std::move(model), 4, defects);
   ProbeCase c = rec.finish();
   c.samples = 100;
   c.mismatches = mismatches;
@@ -72,6 +72,73 @@ TEST_CASE("identify_driver names the row whose every measured stage matches", "[
   CHECK_FALSE(mixed.model);  // fixed8 with half-up layers is no row
   REQUIRE(mixed.closest);
   CHECK(mixed.differing_stages == 1);
+}
+
+namespace {
+
+constexpr reference::DefectSet kStaleTile{reference::DefectId::SoftpipeStaleTile3d};
+
+// softpipe's two probes of the filter stage: the bilinear one float32 throughout; the trilinear one float32
+// only with the stale-tile defect where `defect_shows`, else float32 alone (the defect's model then differs).
+std::vector<ProbeResult> softpipe_probes(bool defect_shows) {
+  ProbeResult bilinear = new_result("bilinear", "test", reference::Stage::Filter);
+  bilinear.cases = {make_case("a", "fixed8", 9), make_case("b", "float32", 0)};
+  settle(bilinear, {"fixed8", "float32"});
+  ProbeResult trilinear = new_result("trilinear", "test", reference::Stage::Filter);
+  trilinear.cases = {make_case("a", "fixed8", 9), make_case("b", "float32", defect_shows ? 12 : 0),
+                     make_case("c", "float32", defect_shows ? 0 : 12, kStaleTile)};
+  settle(trilinear, {"fixed8", "float32"});
+  ProbeResult layer = new_result("layer", "test", reference::Stage::Layer);
+  layer.cases = {make_case("x", "rne", 5), make_case("y", "half-up", 0)};
+  settle(layer, {"rne", "half-up"});
+  ProbeResult blend = new_result("blend", "test", reference::Stage::Blend);
+  blend.cases = {make_case("x", "fixed8", 5), make_case("y", "float32", 0)};
+  settle(blend, {"fixed8", "float32"});
+  return {bilinear, trilinear, layer, blend};
+}
+
+}  // namespace
+
+TEST_CASE("a model that matches only with a known defect fails the probe and names the defect", "[probe]") {
+  const std::vector<ProbeResult> shown = softpipe_probes(true);
+  const ProbeResult& tri = shown[1];
+  CHECK_FALSE(tri.passed);
+  CHECK(tri.matched.empty());
+  REQUIRE(tri.matched_with_defects.size() == 1);
+  CHECK(tri.matched_with_defects[0].model == "float32");
+  CHECK(tri.matched_with_defects[0].defects == kStaleTile);
+  CHECK(tri.defects_needed("float32") == kStaleTile);
+  CHECK_FALSE(tri.defects_needed("fixed8"));
+  CHECK(tri.defects_absent.empty());
+  // The row with that defect is identified, and the reference follows it with the defect.
+  const DriverIdentification id = identify_driver(shown);
+  REQUIRE(id.model);
+  CHECK(std::string(id.model->name) == "softpipe");
+  CHECK(id.defects == kStaleTile);
+  CHECK(id.reference_row()->defects == kStaleTile);
+  CHECK(id.summary().find("with known defect softpipe-3d-stale-tile (filter)") != std::string::npos);
+
+  // Fixed upstream: float32 alone matches, the defect's model does not; the row is still softpipe's, the
+  // defect is absent and the reference leaves it out.
+  const std::vector<ProbeResult> fixed = softpipe_probes(false);
+  CHECK(fixed[1].passed);
+  CHECK(fixed[1].defects_absent == kStaleTile);
+  const DriverIdentification later = identify_driver(fixed);
+  REQUIRE(later.model);
+  CHECK(std::string(later.model->name) == "softpipe");
+  CHECK(later.defects.empty());
+  CHECK(later.absent == kStaleTile);
+  CHECK(later.reference_row()->defects.empty());
+  CHECK(later.summary().find("no longer shows") != std::string::npos);
+
+  // A row without that defect (llvmpipe's) does not explain a float32-with-defect stage.
+  std::vector<ProbeResult> other = shown;
+  for (auto& r : other)
+    if (r.stage == reference::Stage::Layer) r.cases = {make_case("x", "rne", 0), make_case("y", "half-up", 5)};
+  for (auto& r : other)
+    settle(r, r.stage == reference::Stage::Layer ? std::vector<std::string>{"rne", "half-up"}
+                                                 : std::vector<std::string>{"fixed8", "float32"});
+  CHECK_FALSE(identify_driver(other).model);
 }
 
 }  // namespace pvtc::gpu

@@ -55,6 +55,8 @@ py::object conform(const std::string& suite_name, const std::string& filter,
                    const std::optional<std::string>& report_dir, const std::string& driver,
                    const std::optional<std::string>& reference_model) {
   conform::RunOptions opt;
+  opt.suite_option = suite_name;
+  opt.driver_option = driver;
   opt.filter = filter;
   if (reference_model) opt.reference_model = reference::driver_model(*reference_model);
   gpu::ContextOptions copt;

@@ -74,7 +74,7 @@ std::vector<uint8_t> render_rgba8(const ContainerReader& reader, const RenderArg
     ro.range = a.slice_range == "embree" ? reference::SliceRangeMethod::Embree
                : a.slice_range == "all"  ? reference::SliceRangeMethod::All
                                          : reference::SliceRangeMethod::Analytic;
-    const reference::FrameGroup group{h.format, h.extent, payload, channel, ro.model.decode};
+    const reference::FrameGroup group{h.format, h.extent, payload, channel};
     return reference::render_frame(scene, group, ro);
   }
   gpu::GlContext ctx(a.gl);

@@ -62,6 +62,11 @@ std::string_view to_string(Fp32Model m) {
   return "?";
 }
 
+std::string DriverModel::describe() const {
+  if (defects.empty()) return std::string(name);
+  return std::string(name) + " with defect " + defects.names();
+}
+
 const DriverModel& llvmpipe_model() { return kDriverModels[0]; }
 
 const DriverModel* find_driver_model(std::string_view name) {

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "codec/profile.h"
+#include "reference/driver_defect.h"
 
 namespace pvtc::reference {
 
@@ -61,21 +62,41 @@ struct DriverModel {
   OutputModel output;
   Fp32Model fp32;
   std::string_view source;  // where each entry comes from (docs/driver-models.md has the evidence)
+  // The driver's known defects (driver_defect.h): the reference draws them unless they are taken out, so
+  // that it predicts what the driver draws; without them it draws what the driver should have drawn.
+  DefectSet defects = {};
 
   // Every stage known: the reference renderer can draw this driver's frames bit for bit.
   bool renders() const {
     return (filter != FilterModel::Bounds) && layer != LayerModel::Unknown && blend != BlendModel::Unknown &&
            output != OutputModel::Unknown && fp32 == Fp32Model::Unfused;
   }
-  // A float framebuffer: frames are exact only where no two colour tiles share a cache slot (float_tiles.h).
+  // A float framebuffer: frames are exact only where no two colour tiles share a cache slot
+  // (renderer.h float_tiles_resident).
   bool float_framebuffer() const { return blend == BlendModel::Float32; }
+  // The same row with only the defects in `keep` (the probes say which are present).
+  DriverModel with_defects(DefectSet keep) const {
+    DriverModel m = *this;
+    m.defects = keep;
+    return m;
+  }
+  DriverModel without_defects() const { return with_defects({}); }
+  // "softpipe", or "softpipe with defect softpipe-3d-stale-tile".
+  std::string describe() const;
 };
 
 inline constexpr DriverModel kDriverModels[] = {
     {"llvmpipe", DecodeProfile::Llvmpipe, FilterModel::Fixed8, LayerModel::NearestEven, BlendModel::Fixed8,
      OutputModel::NearestEven, Fp32Model::Unfused, "Mesa 22.3 llvmpipe (gallivm), SPEC §7; every stage probed"},
-    {"softpipe", DecodeProfile::Ideal, FilterModel::Float32, LayerModel::HalfUp, BlendModel::Float32,
-     OutputModel::NearestEven, Fp32Model::Unfused, "Mesa 22.3 softpipe, SPEC §11; every stage probed"},
+    {"softpipe",
+     DecodeProfile::Ideal,
+     FilterModel::Float32,
+     LayerModel::HalfUp,
+     BlendModel::Float32,
+     OutputModel::NearestEven,
+     Fp32Model::Unfused,
+     "Mesa 22.3 softpipe, SPEC §11; every stage probed",
+     {DefectId::SoftpipeStaleTile3d}},
     {"nvidia", DecodeProfile::Nvidia, FilterModel::Bounds, LayerModel::Unknown, BlendModel::Unknown,
      OutputModel::Unknown, Fp32Model::Unknown, "decode: NVIDIA Texture Tools, rgbcx (GTX 1080); the rest not public"},
     {"amd", DecodeProfile::Amd, FilterModel::Bounds, LayerModel::Unknown, BlendModel::Unknown, OutputModel::Unknown,

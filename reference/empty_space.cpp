@@ -225,7 +225,7 @@ EmptySpace::EmptySpace(const Scene& scene, const FrameTexels& vol) {
   });
 }
 
-EmptySpace::EmptySpace(const Scene& scene, const FrameGroup& group) {
+EmptySpace::EmptySpace(const Scene& scene, const FrameGroup& group, DecodeProfile profile) {
   const auto bytes = group_bytes(group.format, group.extent);
   if (!bytes || group.payload.size() != *bytes || group.channel >= format_info(group.format).steps_per_group)
     throw std::invalid_argument("EmptySpace: a " + std::string(to_string(group.format)) + " group of extent " +
@@ -240,7 +240,7 @@ EmptySpace::EmptySpace(const Scene& scene, const FrameGroup& group) {
   const Extent3 t = padded_extent(fmt, group.extent);
   const uint32_t bx = blocks_x(fmt, group.extent), by = blocks_y(fmt, group.extent);
   const uint32_t bb = format_info(fmt).block_bytes;
-  const PackedPalettes& pal = packed_palettes(group.profile);
+  const PackedPalettes& pal = packed_palettes(profile);
   const uint8_t* payload = group.payload.data();
   // Brick (i, j) of plane z covers block (i, j), column 0 of block (i + 1, j), row 0 of block (i, j + 1) and
   // texel 0 of block (i + 1, j + 1) — those past the texture's edge left out, as the texel rows clamp.

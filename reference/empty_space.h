@@ -42,8 +42,8 @@ class EmptySpace {
   EmptySpace(const Scene& scene, const FrameVolume& vol) : EmptySpace(scene, vol.view()) {}
   // From a PVTC / E-PVTC group's blocks without decoding a texel (codec/block_range.h: the exact range of
   // each block's and each block column's and row's values), parallel over layers: the same tables as from
-  // the decoded texels. Raw groups: from the payload's voxels.
-  EmptySpace(const Scene& scene, const FrameGroup& group);
+  // the decoded texels under `profile`. Raw groups: from the payload's voxels.
+  EmptySpace(const Scene& scene, const FrameGroup& group, DecodeProfile profile);
 
   bool any() const { return any_; }
   // The coarsest level whose brick holding texel (i, j, k) is empty, or −1 when not even the finest is.

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "reference/driver_defect.h"
 #include "reference/output_conversion.h"
 #include "reference/texel.h"
 
@@ -57,8 +58,9 @@ inline ColorF lerp_f32(float w, const ColorF& a, const ColorF& b) {
 ColorF sample_linear_1d_f32(const TextureView& t, float s);
 // Within layer `layer` of a 2D or 2D-array texture.
 ColorF sample_bilinear_f32(const TextureView& t, float s, float tc, uint32_t layer);
-// On a 3D texture.
-ColorF sample_trilinear_f32(const TextureView& t, float s, float tc, float r);
+// On a 3D texture; where `defects` holds softpipe-3d-stale-tile, the taps read the texels
+// softpipe_tile_cache.h says softpipe reads.
+ColorF sample_trilinear_f32(const TextureView& t, float s, float tc, float r, DefectSet defects = {});
 
 // The lookup of a 256-entry RGBA8 table (reference::TransferTable's data) at s.
 inline ColorF transfer_lookup_f32(const Texel* table, int32_t entries, float s) {

@@ -29,8 +29,8 @@ std::vector<uint8_t> encode(Format f, Extent3 e, const std::vector<std::vector<u
   return encode_group(opt, e, spans);
 }
 
-FrameVolume full_decode(const FrameGroup& g) {
-  return frame_volume_group(g.format, g.extent, g.payload, g.channel, g.profile);
+FrameVolume full_decode(const FrameGroup& g, DecodeProfile profile) {
+  return frame_volume_group(g.format, g.extent, g.payload, g.channel, profile);
 }
 
 struct View {
@@ -70,8 +70,8 @@ TEST_CASE("decode on demand renders the GL comparison's scenes byte for byte as 
               const Scene s = make_scene(e, {1, 1.25, 1.5}, transfer_preset(vi == 1 ? "fire" : "vorticity"), p);
               RenderOptions ro;
               ro.model = *find_driver_model(model);
-              const FrameGroup g{f, e, payload, f == Format::Raw ? 0 : uint32_t(vi % 3), ro.model.decode};
-              const FrameVolume full = full_decode(g);
+              const FrameGroup g{f, e, payload, f == Format::Raw ? 0 : uint32_t(vi % 3)};
+              const FrameVolume full = full_decode(g, ro.model.decode);
               INFO(to_string(f) << " model " << model << " channel " << g.channel << ": " << s.to_string());
               for (bool skip : {true, false}) {
                 ro.skip_empty = skip;
@@ -96,8 +96,8 @@ TEST_CASE("decode on demand decodes part of a mostly empty volume and renders th
     const std::vector<uint8_t> payload = encode(f, e, steps, CccFormula::Exact);
     for (DecodeProfile profile : {DecodeProfile::Llvmpipe, DecodeProfile::Nvidia})
       for (uint32_t channel = 0; channel < (f == Format::Raw ? 1u : 3u); ++channel) {
-        const FrameGroup g{f, e, payload, channel, profile};
-        const FrameVolume full = full_decode(g);
+        const FrameGroup g{f, e, payload, channel};
+        const FrameVolume full = full_decode(g, profile);
         for (const auto& rot : rotations) {
           SceneParams p;
           p.rotation_deg = rot;
@@ -107,6 +107,7 @@ TEST_CASE("decode on demand decodes part of a mostly empty volume and renders th
           RenderStats stats;
           RenderOptions ro;
           ro.stats = &stats;
+          ro.model.decode = profile;  // llvmpipe's row with another decoder: the blocks decode under it
           INFO(to_string(f) << " " << to_string(profile) << " channel " << channel << ": " << s.to_string());
           CHECK(render_frame(s, g, ro) == render_frame(s, full, {}));
           if (f != Format::Raw) {
@@ -146,8 +147,8 @@ TEST_CASE("empty-space tables from the blocks equal those from the decoded texel
             Scene s = make_scene(e, {1, 1, 1}, transfer_preset("vorticity"), p);
             for (uint32_t i = 0; i < kTransferTableSize; ++i)
               s.transfer[i] = int(i) >= band.first && int(i) <= band.second ? Texel{9, 9, 9, 9} : Texel{0, 0, 0, 0};
-            const FrameGroup g{f, e, payload, channel, prof.profile};
-            const EmptySpace from_blocks(s, g), from_texels(s, full_decode(g));
+            const FrameGroup g{f, e, payload, channel};
+            const EmptySpace from_blocks(s, g, prof.profile), from_texels(s, full_decode(g, prof.profile));
             INFO(to_string(f) << " " << e.to_string() << " " << prof.name << " channel " << channel << " band "
                               << band.first << ".." << band.second);
             for (uint32_t l = 0; l < kEmptyLevels; ++l)

@@ -98,8 +98,8 @@ std::vector<double> render_ideal(const Scene& scene, const TransferFunction& tf,
   std::vector<double> img(size_t(scene.width) * scene.height * 4, 0.0);
   tbb::parallel_for(uint32_t(0), scene.height, [&](uint32_t py) {
     for (uint32_t px = 0; px < scene.width; ++px) {
-      const double ex = -g.half_width + (px + 0.5) * (2 * g.half_width / scene.width);
-      const double ey = -g.half_height + (py + 0.5) * (2 * g.half_height / scene.height);
+      const double ex = -g.half_width + (scene.region_x + px + 0.5) * (2 * g.half_width / scene.view_width);
+      const double ey = -g.half_height + (scene.region_y + py + 0.5) * (2 * g.half_height / scene.view_height);
       std::array<double, 4> dst{0, 0, 0, 0};
       if (opt.integration == IdealIntegration::Slices) {
         for (uint32_t k = 0; k < n; ++k) {

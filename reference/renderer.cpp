@@ -24,6 +24,7 @@
 #include "reference/empty_space.h"
 #include "reference/fast_taps.h"
 #include "reference/fixed8_color.h"
+#include "reference/pipeline.h"
 #include "reference/sample_fetch.h"
 #include "util/error.h"
 
@@ -114,30 +115,6 @@ SliceRange AnalyticSliceRanges::operator()(uint32_t px, uint32_t py) const {
 }
 
 namespace {
-
-// The arithmetic after the coordinate, per driver model: the fetch, the transfer lookup, the blend and the
-// framebuffer's colour type. Fixed8: llvmpipe (8-bit source and destination between blends). Float32:
-// softpipe (float fetch and lookup, a float framebuffer tile, converted once when it is read back).
-struct Fixed8Pipeline {
-  using Fetch = SampleFetch;
-  using Color = Fixed8Color;
-  static constexpr bool kSkipsEmpty = true;
-  static Color clear() { return {}; }
-  static Color over(const Texel* table, float value, const Color& dst) { return fixed8_over(table, value, dst); }
-  static Texel store(const Color& c) { return fixed8_texel(c); }
-};
-
-struct Float32Pipeline {
-  using Fetch = FloatSampleFetch;
-  using Color = ColorF;
-  // The empty-space jumps are proven for the fixed-point taps; this model renders every inside sample.
-  static constexpr bool kSkipsEmpty = false;
-  static Color clear() { return {0, 0, 0, 0}; }
-  static Color over(const Texel* table, float value, const Color& dst) {
-    return blend_premultiplied_over_f32(transfer_lookup_f32(table, int32_t(kTransferTableSize), value), dst);
-  }
-  static Texel store(const Color& c) { return to_unorm8_two_step(c); }
-};
 
 template <Format F, typename Pipeline, typename Ranges>
 void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pipeline::Fetch& fetch,
@@ -238,7 +215,7 @@ void render_format(const Scene& scene, Format f, const SliceGeometry& g, const t
 template <typename Pipeline>
 void render_with(const Scene& scene, const FrameTexels& volume, const SliceGeometry& g, const EmptySpace* skip,
                  const RenderOptions& opt, std::vector<uint8_t>& img) {
-  const typename Pipeline::Fetch fetch(scene, volume);
+  const typename Pipeline::Fetch fetch(scene, volume, opt.model.defects);
   const Format f = volume.format;
   switch (opt.range) {
     case SliceRangeMethod::All:
@@ -269,10 +246,7 @@ bool float_tiles_resident(uint32_t width, uint32_t height) {
 }
 
 void check_renders(const DriverModel& model, uint32_t width, uint32_t height) {
-  if (!model.renders())
-    throw UnsupportedError("the reference cannot draw frames under driver model '" + std::string(model.name) +
-                           "': its filter, layer, blend, output or fp32 arithmetic is not known (" +
-                           std::string(model.source) + "); compare such a driver within bounds (pvtc probe)");
+  pipeline_kind(model);  // throws for a row no pipeline draws
   if (model.float_framebuffer() && !float_tiles_resident(width, height))
     throw UnsupportedError("driver model '" + std::string(model.name) +
                            "' is exact for framebuffers whose 64x64 "
@@ -302,10 +276,14 @@ std::vector<uint8_t> render_texels(const Scene& scene, const FrameTexels& volume
   const auto t0 = Clock::now();
   const SliceGeometry g = slice_geometry(scene);
   std::vector<uint8_t> img(size_t(scene.width) * scene.height * 4, 0);
-  if (opt.model.filter == FilterModel::Float32)
-    render_with<Float32Pipeline>(scene, volume, g, nullptr, opt, img);
-  else
-    render_with<Fixed8Pipeline>(scene, volume, g, empty && empty->any() ? empty : nullptr, opt, img);
+  switch (pipeline_kind(opt.model)) {
+    case PipelineKind::Float32:
+      render_with<Float32Pipeline>(scene, volume, g, nullptr, opt, img);
+      break;
+    case PipelineKind::Fixed8:
+      render_with<Fixed8Pipeline>(scene, volume, g, empty && empty->any() ? empty : nullptr, opt, img);
+      break;
+  }
   if (opt.timings) opt.timings->render_ms = ms_since(t0);
   return img;
 }
@@ -334,7 +312,9 @@ class TexelBuffer {
   std::unique_ptr<uint8_t, Free> data_;
 };
 
-bool skips_empty(const RenderOptions& opt) { return opt.skip_empty && opt.model.filter != FilterModel::Float32; }
+bool skips_empty(const RenderOptions& opt) {
+  return opt.skip_empty && pipeline_kind(opt.model) == PipelineKind::Fixed8 && Fixed8Pipeline::kSkipsEmpty;
+}
 
 }  // namespace
 
@@ -368,7 +348,7 @@ std::vector<uint8_t> render_frame(const Scene& scene, const FrameGroup& group, c
   std::optional<EmptySpace> empty;
   if (skips_empty(opt)) {
     const auto t0 = Clock::now();
-    empty.emplace(scene, group);
+    empty.emplace(scene, group, opt.model.decode);
     if (opt.timings) opt.timings->empty_space_ms = ms_since(t0);
   }
   if (group.format == Format::Raw)  // sampled in place
@@ -384,7 +364,7 @@ std::vector<uint8_t> render_frame(const Scene& scene, const FrameGroup& group, c
   const uint64_t rows = uint64_t(blocks_y(f, group.extent)) * group.extent.z;
   uint64_t decoded = rows * bx;
   if (!empty || !empty->any()) {
-    decode_group_channel(f, group.extent, group.payload, group.profile, group.channel,
+    decode_group_channel(f, group.extent, group.payload, opt.model.decode, group.channel,
                          std::span<uint8_t>(texels.data(), view.texture.voxels() * view.channels));
   } else {
     const std::vector<uint8_t> read = empty->blocks_read();
@@ -401,8 +381,8 @@ std::vector<uint8_t> render_frame(const Scene& scene, const FrameGroup& group, c
           }
           uint32_t end = i + 1;
           while (end < bx && need[end]) ++end;
-          decode_channel_blocks(k, f, group.extent, group.payload.data(), group.profile, group.channel, texels.data(),
-                                row, i, end);
+          decode_channel_blocks(k, f, group.extent, group.payload.data(), opt.model.decode, group.channel,
+                                texels.data(), row, i, end);
           n += end - i;
           i = end;
         }

@@ -46,13 +46,13 @@ struct FrameVolume {
 };
 
 // One group's payload as read from the file and the step to draw, for render_frame to decode only what the
-// frame reads (docs/reference.md, "Decode on demand"): the same image as render_frame(frame_volume_group(...)).
+// frame reads (docs/reference.md, "Decode on demand"), under the options' model.decode: the same image as
+// render_frame(frame_volume_group(..., model.decode)).
 struct FrameGroup {
   Format format = Format::Raw;
   Extent3 extent;
-  std::span<const uint8_t> payload;                 // group_bytes(format, extent) bytes
-  uint32_t channel = 0;                             // the step within the group
-  DecodeProfile profile = DecodeProfile::Llvmpipe;  // the driver's S3TC decoder
+  std::span<const uint8_t> payload;  // group_bytes(format, extent) bytes
+  uint32_t channel = 0;              // the step within the group
 };
 
 // A raw volume (extent.voxels() bytes).
@@ -93,8 +93,10 @@ struct RenderOptions {
   // (reference/empty_space.h).
   bool skip_empty = true;
   RenderStats* stats = nullptr;  // if set, filled in (for tests and the benchmark)
-  // Whose arithmetic the frame follows after the decode (the texels are decoded under model.decode by
-  // frame_volume_group's caller): filter, blend and output conversion (driver_model.h).
+  // Whose arithmetic the frame follows (driver_model.h): the decode (render_frame(FrameGroup) decodes under
+  // model.decode; a FrameVolume's caller decoded it, frame_volume_group), the filter with the row's defects,
+  // the blend and the output conversion. The row's filter and blend pick the pipeline together
+  // (pipeline.h): a row none draws is UnsupportedError.
   DriverModel model = kDriverModels[0];
   RenderTimings* timings = nullptr;  // if set, filled in
 };
@@ -119,7 +121,8 @@ class AnalyticSliceRanges {
 // Whether softpipe's colour tile cache holds every tile of a width × height framebuffer at once (no two
 // tiles share a slot), the condition under which the float32 blend model is exact.
 bool float_tiles_resident(uint32_t width, uint32_t height);
-// UnsupportedError unless render_frame can draw frames of this size under `model` bit for bit.
+// UnsupportedError unless render_frame can draw frames of this size under `model` bit for bit: a pipeline
+// draws its stages (pipeline.h), and a float framebuffer's tiles all stay resident.
 void check_renders(const DriverModel& model, uint32_t width, uint32_t height);
 
 // width × height RGBA8 pixels, row 0 at the bottom (as SliceRenderer::render returns them). The volume's

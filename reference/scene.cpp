@@ -63,8 +63,17 @@ Scene make_scene(Extent3 volume, Spacing3 spacing, const TransferFunction& tf, c
   s.spacing = spacing;
   s.rotation_deg = p.rotation_deg;
   s.scale = p.scale;
-  s.width = p.width;
-  s.height = p.height;
+  s.width = s.view_width = p.width;
+  s.height = s.view_height = p.height;
+  if (p.region[2] != 0) {
+    const auto& r = p.region;
+    if (r[3] == 0 || uint64_t(r[0]) + r[2] > p.width || uint64_t(r[1]) + r[3] > p.height)
+      throw UsageError("scene: the region " + std::to_string(r[2]) + "x" + std::to_string(r[3]) + " at " +
+                       std::to_string(r[0]) + "," + std::to_string(r[1]) + " is not inside the " +
+                       std::to_string(p.width) + "x" + std::to_string(p.height) + " viewport");
+    s.region_x = r[0], s.region_y = r[1];
+    s.width = r[2], s.height = r[3];
+  }
   s.slices = p.slices ? p.slices : default_slice_count(volume);
   s.framebuffer = p.framebuffer;
   s.layers = p.layers;
@@ -80,9 +89,14 @@ std::string Scene::to_string() const {
                 "volume %s spacing (%g, %g, %g), rotation (%g, %g, %g) deg, scale %g, viewport %ux%u, %u slices, "
                 "framebuffer %s, layers %s, ccc %s, step %u",
                 volume.to_string().c_str(), spacing.x, spacing.y, spacing.z, rotation_deg[0], rotation_deg[1],
-                rotation_deg[2], scale, width, height, slices, std::string(reference::to_string(framebuffer)).c_str(),
+                rotation_deg[2], scale, view_width, view_height, slices,
+                std::string(reference::to_string(framebuffer)).c_str(),
                 std::string(reference::to_string(layers)).c_str(), std::string(pvtc::to_string(ccc)).c_str(), step);
-  return buf;
+  std::string out = buf;
+  if (width != view_width || height != view_height)
+    out += ", region " + std::to_string(width) + "x" + std::to_string(height) + " at " + std::to_string(region_x) +
+           "," + std::to_string(region_y) + " (from the bottom left)";
+  return out;
 }
 
 }  // namespace pvtc::reference

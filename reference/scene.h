@@ -33,9 +33,12 @@ struct Scene {
   Spacing3 spacing;                             // distance between voxel centres, per axis
   std::array<double, 3> rotation_deg{0, 0, 0};  // view rotation about X, then Y, then Z, degrees
   double scale = 1.0;                  // orthographic zoom: 1 fits the volume's bounding sphere into the viewport
-  uint32_t width = 512, height = 512;  // viewport, pixels
-  uint32_t slices = 0;                 // view-aligned slices; make_scene() resolves 0 to default_slice_count()
-  TransferTable transfer;              // premultiplied, opacity-corrected for the slice spacing (make_scene())
+  uint32_t width = 512, height = 512;  // the pixels drawn: the viewport, or its region
+  // The viewport the view is framed for, and where in it the drawn region lies (pixels from its bottom-left
+  // corner): the whole viewport unless SceneParams::region names a part (pvtc reduce, --region).
+  uint32_t view_width = 512, view_height = 512, region_x = 0, region_y = 0;
+  uint32_t slices = 0;     // view-aligned slices; make_scene() resolves 0 to default_slice_count()
+  TransferTable transfer;  // premultiplied, opacity-corrected for the slice spacing (make_scene())
   FramebufferFormat framebuffer = FramebufferFormat::RGBA8;
   LayerInterpolation layers = LayerInterpolation::Fixed8;
   CccFormula ccc = CccFormula::Exact;
@@ -54,6 +57,10 @@ struct SceneParams {
   LayerInterpolation layers = LayerInterpolation::Fixed8;
   CccFormula ccc = CccFormula::Exact;
   uint32_t step = 0;
+  // Draw only this rectangle of the viewport: x, y from its bottom-left corner (GL's order), width, height;
+  // width 0: the whole viewport. The view stays framed for the whole viewport, so its pixels sample the rays
+  // of the same pixels of the whole frame.
+  std::array<uint32_t, 4> region{0, 0, 0, 0};
 };
 
 // The volume's diagonal in voxels, rounded up: every voxel is crossed by a slice in every orientation.

@@ -48,15 +48,19 @@ SliceGeometry slice_geometry(const Scene& scene) {
   const std::array<double, 3> w{scene.volume.x * scene.spacing.x, scene.volume.y * scene.spacing.y,
                                 scene.volume.z * scene.spacing.z};
   g.radius = 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-  const double shorter = std::min(scene.width, scene.height);
-  g.half_width = g.radius / scene.scale * (scene.width / shorter);
-  g.half_height = g.radius / scene.scale * (scene.height / shorter);
-  g.du = to_float(to_volume(g.rotation, {2 * g.half_width / scene.width, 0, 0}, w, 0));
-  g.dv = to_float(to_volume(g.rotation, {0, 2 * g.half_height / scene.height, 0}, w, 0));
+  // The view is framed for the whole viewport; a region draws part of it, from its own lower-left corner.
+  const double vw = scene.view_width, vh = scene.view_height;
+  const double shorter = std::min(vw, vh);
+  g.half_width = g.radius / scene.scale * (vw / shorter);
+  g.half_height = g.radius / scene.scale * (vh / shorter);
+  g.du = to_float(to_volume(g.rotation, {2 * g.half_width / vw, 0, 0}, w, 0));
+  g.dv = to_float(to_volume(g.rotation, {0, 2 * g.half_height / vh, 0}, w, 0));
+  const double left = -g.half_width + scene.region_x * (2 * g.half_width / vw);
+  const double bottom = -g.half_height + scene.region_y * (2 * g.half_height / vh);
   const uint32_t n = std::max<uint32_t>(1, scene.slices);
   for (uint32_t k = 0; k < n; ++k) {
     const double depth = -g.radius + (k + 0.5) * (2 * g.radius / n);
-    g.slices.push_back({to_float(to_volume(g.rotation, {-g.half_width, -g.half_height, depth}, w, 0.5))});
+    g.slices.push_back({to_float(to_volume(g.rotation, {left, bottom, depth}, w, 0.5))});
   }
   for (int a = 0; a < 3; ++a) {
     const double m = std::max(std::abs(double(g.slices.front().base[a])), std::abs(double(g.slices.back().base[a]))) +

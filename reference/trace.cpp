@@ -1,37 +1,112 @@
 #include "reference/trace.h"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
-#include "reference/blend.h"
-#include "reference/fast_taps.h"
+#include "reference/pipeline.h"
 #include "reference/sample_fetch.h"
 
 namespace pvtc::reference {
 namespace {
 
-// One sample through render_frame()'s own per-sample arithmetic (sample_fetch.h), recording its taps.
-float traced_value(const SampleFetch& fetch, Format f, const Vec3f& v, TraceSample& s) {
-  const SampleTaps t = fetch.taps(f, v);
-  const Taps &x = t.x, &y = t.y, &z = t.z;
+Texel3 coord(const TapCoord& c) { return {c.x, c.y, c.z}; }
+
+// Records what ShaderSampler::value reports of one sample into its trace row.
+struct TraceRecord {
+  TraceSample& s;
+  void reads(const std::array<TapCoord, 8>& r) {
+    for (size_t i = 0; i < 8; ++i) s.reads[i] = coord(r[i]);
+  }
+  void filtered(int a, int b, int ka, int kb) { s.filtered = {uint8_t(a), uint8_t(b), uint8_t(ka), uint8_t(kb)}; }
+  void interpolated(int c) { s.interpolated = uint32_t(c); }
+};
+
+// One sample through render_frame()'s own per-sample arithmetic, recording its taps.
+template <class Fetch>
+float traced_value(const Fetch& fetch, Format f, const Vec3f& v, TraceSample& s) {
+  const typename Fetch::TapSet t = fetch.taps(f, v);
+  const bool raw = f == Format::Raw;
+  int32_t z0, z1;
+  float wz;
+  if constexpr (std::is_same_v<Fetch, FloatSampleFetch>) {
+    z0 = raw ? t.z.i0 : t.layer.i0, z1 = raw ? t.z.i1 : t.layer.i1;
+    wz = raw ? t.z.w : float(t.layer.w) * (1.0f / 256.0f);
+    s.weights = {t.x.w, t.y.w, wz};
+  } else {
+    z0 = t.z.i0, z1 = t.z.i1;
+    wz = float(t.z.w) * (1.0f / 256.0f);
+    s.weights = {float(t.x.w) * (1.0f / 256.0f), float(t.y.w) * (1.0f / 256.0f), wz};
+  }
   for (int l = 0; l < 2; ++l)
-    for (int q = 0; q < 4; ++q) s.taps[size_t(l * 4 + q)] = {q & 1 ? x.i1 : x.i0, q & 2 ? y.i1 : y.i0, l ? z.i1 : z.i0};
-  s.weights = {x.w, y.w, z.w};
-  s.block = {(x.w >= 128 ? x.i1 : x.i0) / 4, (y.w >= 128 ? y.i1 : y.i0) / 4, z.w >= 128 ? z.i1 : z.i0};
-  return fetch.value(f, t);
+    for (int q = 0; q < 4; ++q)
+      s.taps[size_t(l * 4 + q)] = {q & 1 ? t.x.i1 : t.x.i0, q & 2 ? t.y.i1 : t.y.i0, l ? z1 : z0};
+  s.reads = s.taps;
+  s.block = {(s.weights[0] >= 0.5f ? t.x.i1 : t.x.i0) / 4, (s.weights[1] >= 0.5f ? t.y.i1 : t.y.i0) / 4,
+             s.weights[2] >= 0.5f ? z1 : z0};
+  const float value = fetch.value(f, t, TraceRecord{s});
+  s.defect = s.reads != s.taps;
+  return value;
 }
 
-Texel composite(const std::vector<TraceSample>& samples, size_t swapped) {
-  Texel dst{0, 0, 0, 0};
-  for (size_t i = 0; i < samples.size(); ++i)
-    dst = blend_premultiplied_over(i == swapped ? samples[i].original_tf : samples[i].tf, dst);
-  return dst;
+template <class Pipeline>
+PixelTrace trace_with(const Scene& scene, const FrameVolume& volume, uint32_t px, uint32_t py,
+                      std::span<const uint8_t> original, const DriverModel& model) {
+  using Source = typename Pipeline::Source;
+  using Dest = typename Pipeline::Dest;
+  const SliceGeometry g = slice_geometry(scene);
+  const typename Pipeline::Fetch fetch(scene, volume, model.defects);
+  std::optional<FrameVolume> orig_vol;
+  std::optional<typename Pipeline::Fetch> orig_fetch;
+  if (!original.empty()) {
+    orig_vol = frame_volume_raw(scene.volume, original);
+    orig_fetch.emplace(scene, *orig_vol, model.defects);
+  }
+  const Texel* table = scene.transfer.data();
+  PixelTrace t;
+  t.px = px;
+  t.py = py;
+  t.model = model.describe();
+  t.has_original = orig_fetch.has_value();
+  std::vector<Source> tf, original_tf;  // the lookups as the pipeline blends them
+  Dest dst = Pipeline::clear_dest(), odst = Pipeline::clear_dest();
+  for (uint32_t k = 0; k < g.slices.size(); ++k) {  // every slice, as the GL path draws them
+    const Vec3f v = volume_coordinate(g.slices[k], g.du, g.dv, px, py);
+    if (!inside_volume(v)) continue;
+    TraceSample s;
+    s.slice = k;
+    s.v = v;
+    s.value = traced_value(fetch, volume.format, v, s);
+    tf.push_back(Pipeline::lookup(table, s.value));
+    s.tf = Pipeline::shown(tf.back());
+    dst = Pipeline::blend(tf.back(), dst);
+    s.dst = Pipeline::stored(dst);
+    if (orig_fetch) {
+      TraceSample scratch;  // the raw model's taps; the trace reports the rendered volume's
+      s.original_value = traced_value(*orig_fetch, Format::Raw, v, scratch);
+      original_tf.push_back(Pipeline::lookup(table, s.original_value));
+      s.original_tf = Pipeline::shown(original_tf.back());
+      odst = Pipeline::blend(original_tf.back(), odst);
+    }
+    t.samples.push_back(s);
+  }
+  t.final_colour = Pipeline::stored(dst);
+  t.original_colour = Pipeline::stored(odst);
+  if (t.has_original)
+    for (size_t i = 0; i < t.samples.size(); ++i) {  // the frame with sample i alone from the original
+      Dest d = Pipeline::clear_dest();
+      for (size_t j = 0; j < t.samples.size(); ++j) d = Pipeline::blend(j == i ? original_tf[j] : tf[j], d);
+      const Texel c = Pipeline::stored(d);
+      for (int ch = 0; ch < 4; ++ch) t.samples[i].contribution[ch] = int32_t(t.final_colour[ch]) - int32_t(c[ch]);
+    }
+  return t;
 }
 
 }  // namespace
 
 PixelTrace trace_pixel(const Scene& scene, const FrameVolume& volume, uint32_t px, uint32_t py,
-                       std::span<const uint8_t> original) {
+                       std::span<const uint8_t> original, const DriverModel& model) {
   if (px >= scene.width || py >= scene.height)
     throw std::invalid_argument("trace_pixel: pixel (" + std::to_string(px) + ", " + std::to_string(py) +
                                 ") is outside the " + std::to_string(scene.width) + "x" + std::to_string(scene.height) +
@@ -44,45 +119,13 @@ PixelTrace trace_pixel(const Scene& scene, const FrameVolume& volume, uint32_t p
   if (!original.empty() && original.size() != scene.volume.voxels())
     throw std::invalid_argument("trace_pixel: the original step has " + std::to_string(original.size()) +
                                 " voxels, the scene's volume " + std::to_string(scene.volume.voxels()));
-  const SliceGeometry g = slice_geometry(scene);
-  const SampleFetch fetch(scene, volume);
-  std::optional<FrameVolume> orig_vol;
-  std::optional<SampleFetch> orig_fetch;
-  if (!original.empty()) {
-    orig_vol = frame_volume_raw(scene.volume, original);
-    orig_fetch.emplace(scene, *orig_vol);
+  switch (pipeline_kind(model)) {
+    case PipelineKind::Float32:
+      return trace_with<Float32Pipeline>(scene, volume, px, py, original, model);
+    case PipelineKind::Fixed8:
+      break;
   }
-  PixelTrace t;
-  t.px = px;
-  t.py = py;
-  t.has_original = orig_fetch.has_value();
-  Texel dst{0, 0, 0, 0}, odst{0, 0, 0, 0};
-  for (uint32_t k = 0; k < g.slices.size(); ++k) {  // every slice, as the GL path draws them
-    const Vec3f v = volume_coordinate(g.slices[k], g.du, g.dv, px, py);
-    if (!inside_volume(v)) continue;
-    TraceSample s;
-    s.slice = k;
-    s.v = v;
-    s.value = traced_value(fetch, volume.format, v, s);
-    s.tf = transfer_lookup_fast(scene.transfer.data(), s.value);
-    dst = blend_premultiplied_over(s.tf, dst);
-    s.dst = dst;
-    if (orig_fetch) {
-      TraceSample scratch;  // the raw model's taps; the trace reports the rendered volume's
-      s.original_value = traced_value(*orig_fetch, Format::Raw, v, scratch);
-      s.original_tf = transfer_lookup_fast(scene.transfer.data(), s.original_value);
-      odst = blend_premultiplied_over(s.original_tf, odst);
-    }
-    t.samples.push_back(s);
-  }
-  t.final_colour = dst;
-  t.original_colour = odst;
-  if (t.has_original)
-    for (size_t i = 0; i < t.samples.size(); ++i) {
-      const Texel c = composite(t.samples, i);
-      for (int ch = 0; ch < 4; ++ch) t.samples[i].contribution[ch] = int32_t(dst[ch]) - int32_t(c[ch]);
-    }
-  return t;
+  return trace_with<Fixed8Pipeline>(scene, volume, px, py, original, model);
 }
 
 }  // namespace pvtc::reference

@@ -17,6 +17,16 @@ namespace {
 
 std::vector<uint8_t> blob(Extent3 e, uint32_t seed) { return test::noisy_blob(e, seed, {0.5, 0.5, 0.5, 1.8, 30}); }
 
+// Step 1 of three steps in format f: the raw voxels, or the texels of their group decoded under `profile`.
+FrameVolume volume_of(Format f, Extent3 e, std::span<const std::span<const uint8_t>> steps, DecodeProfile profile) {
+  if (f == Format::Raw) return frame_volume_raw(e, steps[1]);
+  EncodeOptions opt;
+  opt.format = f;
+  opt.quality = Quality::Fast;
+  opt.profile = DecodeProfile::Llvmpipe;
+  return frame_volume_group(f, e, encode_group(opt, e, steps), 1, profile);
+}
+
 }  // namespace
 
 TEST_CASE("trace_pixel's final colour equals render_frame's pixel", "[reference][trace]") {
@@ -25,16 +35,7 @@ TEST_CASE("trace_pixel's final colour equals render_frame's pixel", "[reference]
   const std::span<const uint8_t> spans[] = {s0, s1, s2};
   for (Format f : {Format::Raw, Format::PVTC, Format::EPVTC})
     for (LayerInterpolation layers : {LayerInterpolation::Fixed8, LayerInterpolation::Float}) {
-      FrameVolume vol;
-      if (f == Format::Raw) {
-        vol = frame_volume_raw(e, s1);
-      } else {
-        EncodeOptions opt;
-        opt.format = f;
-        opt.quality = Quality::Fast;
-        opt.profile = DecodeProfile::Llvmpipe;
-        vol = frame_volume_group(f, e, encode_group(opt, e, spans), 1, DecodeProfile::Llvmpipe);
-      }
+      const FrameVolume vol = volume_of(f, e, spans, DecodeProfile::Llvmpipe);
       SceneParams p;
       p.rotation_deg = {31, -47, 12};
       p.scale = 1.3;
@@ -85,4 +86,33 @@ TEST_CASE("trace_pixel's samples are inside the volume and their taps in the tex
   }
   CHECK_THROWS_AS(trace_pixel(scene, vol, 16, 0), std::invalid_argument);
   CHECK_THROWS_AS(trace_pixel(scene, vol, 0, 8, std::vector<uint8_t>(5)), std::invalid_argument);
+}
+
+TEST_CASE("trace_pixel under softpipe's row, its defect included, equals render_frame under it",
+          "[reference][trace][softpipe]") {
+  const Extent3 e{40, 14, 9};  // wider than a 32-texel tile: the defect moves taps
+  const auto s0 = blob(e, 5), s1 = blob(e, 6), s2 = blob(e, 7);
+  const std::span<const uint8_t> spans[] = {s0, s1, s2};
+  for (const DriverModel& model : {driver_model("softpipe"), driver_model("softpipe").without_defects()})
+    for (Format f : {Format::Raw, Format::PVTC, Format::EPVTC}) {
+      const FrameVolume vol = volume_of(f, e, spans, model.decode);
+      SceneParams p;
+      p.rotation_deg = {20, 35, 10};
+      p.width = 36;
+      p.height = 30;
+      const Scene scene = make_scene(e, {1, 1, 1}, transfer_preset("ct"), p);
+      RenderOptions ro;
+      ro.model = model;
+      const std::vector<uint8_t> img = render_frame(scene, vol, ro);
+      size_t mismatches = 0, moved = 0;
+      for (uint32_t py = 0; py < scene.height; ++py)
+        for (uint32_t px = 0; px < scene.width; ++px) {
+          const PixelTrace t = trace_pixel(scene, vol, px, py, {}, model);
+          for (int c = 0; c < 4; ++c) mismatches += t.final_colour[c] != img[(size_t(py) * scene.width + px) * 4 + c];
+          for (const TraceSample& s : t.samples) moved += s.defect;
+        }
+      INFO(model.describe() << ", " << to_string(f));
+      CHECK(mismatches == 0);
+      CHECK((moved > 0) == (f == Format::Raw && !model.defects.empty()));
+    }
 }

@@ -2,7 +2,9 @@
 # Set-up (packages, configure, build) and then the main job on the built-in data:
 #  1. the default conformance suite on this machine's OpenGL driver (llvmpipe everywhere) and on Mesa's
 #     softpipe: driver probes that identify the driver model, and frames rendered by the GL path and the CPU
-#     reference under that model, compared, reported (JSON, JUnit XML, HTML);
+#     reference under that model, compared, reported (JSON, JUnit XML, HTML); softpipe's known defect
+#     (softpipe-3d-stale-tile, a raw frame wider than 32 voxels) checked against its fails list, then reduced
+#     to a reproducer (a standalone EGL/GL program that fails on softpipe and passes on llvmpipe);
 #  2. the codec chain on the vortex data set: generate -> encode raw+LZO, PVTC, E-PVTC -> verify every
 #     checksum -> per-step quality against the original -> one frame rendered through GL and the reference,
 #     compared bit for bit.
@@ -19,8 +21,18 @@ mkdir -p "$out"
 step() { printf '\n== %s\n' "$*"; }
 step "conformance suite 'default' on $("$pvtc" gpuinfo 2>/dev/null | grep -i -m1 renderer || echo 'the default EGL device')"
 "$pvtc" conform --suite default --report "$out/conformance"
-step "conformance suite 'default' on softpipe (Mesa's second software driver, OpenGL 3.3)"
-"$pvtc" conform --suite default --driver softpipe --report "$out/conformance-softpipe"
+step "conformance suite 'default' on softpipe (Mesa's second software driver, OpenGL 3.3), against its fails list"
+"$pvtc" conform --suite default --driver softpipe --expect "$root/data/expectations/softpipe-mesa-22.3.txt" \
+  --report "$out/conformance-softpipe"
+step "softpipe's known defect reduced to a reproducer (docs/reduce.md)"
+"$pvtc" reduce --suite default --case frame-raw-wide --driver softpipe -o "$out/reduce-frame-raw-wide"
+make -s -C "$out/reduce-frame-raw-wide"
+set +e
+GALLIUM_DRIVER=softpipe "$out/reduce-frame-raw-wide/repro"; on_softpipe=$?
+GALLIUM_DRIVER=llvmpipe "$out/reduce-frame-raw-wide/repro" | tail -1; on_llvmpipe=$?
+set -e
+echo "repro.c: exit $on_softpipe on softpipe, $on_llvmpipe on llvmpipe"
+[[ $on_softpipe == 1 && $on_llvmpipe == 0 ]]
 
 step "generate vortex ${size} x ${steps} steps"
 "$pvtc" generate vortex --size "$size" --steps "$steps" -o "$out/vortex.nrrd"
@@ -45,4 +57,5 @@ view=(--step 1 --rotate 20 30 0 --size 512x512)
 
 step "done"
 echo "conformance report: $out/conformance/report.html (softpipe: $out/conformance-softpipe/report.html)"
+echo "reproducer:         $out/reduce-frame-raw-wide/README.md"
 echo "all outputs:        $out"

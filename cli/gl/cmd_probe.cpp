@@ -13,15 +13,28 @@
 namespace pvtc::cli {
 namespace {
 
+// "float32", or "float32 with known defect softpipe-3d-stale-tile".
+std::string match_text(const gpu::DefectMatch& m) {
+  return m.defects.empty() ? m.model : m.model + " with known defect " + m.defects.names();
+}
+
 void print(const gpu::ProbeResult& r) {
   std::printf("%s: %s\n", r.name.c_str(), r.summary.c_str());
   for (const auto& c : r.cases) {
-    const std::string tag = c.must_match() ? "[" + c.model + "]" : "[info]";
-    std::printf("  %-10s %-66s %8llu samples, %8llu mismatches, max |diff| %d LSB\n", tag.c_str(), c.name.c_str(),
+    const std::string tag = c.must_match() ? "[" + c.model + (c.defects.empty() ? "" : "+defect") + "]" : "[info]";
+    std::printf("  %-16s %-82s %8llu samples, %8llu mismatches, max |diff| %d LSB\n", tag.c_str(), c.name.c_str(),
                 (unsigned long long)c.samples, (unsigned long long)c.mismatches, c.max_abs_diff);
+    // A failing probe says where: the worst sample of each decisive case that differs.
+    if (!r.passed && !c.exact() && c.role != gpu::CaseRole::Info)
+      std::printf("  %-16s   worst: %s\n", "", c.worst.c_str());
   }
   for (const auto& n : r.notes) std::printf("  note: %s\n", n.c_str());
-  std::printf("  %s\n\n", r.passed ? "PASS" : "FAILURE (no candidate model matches)");
+  if (r.passed)
+    std::printf("  PASS\n\n");
+  else if (!r.matched_with_defects.empty())
+    std::printf("  FAILURE (%s: a known defect)\n\n", match_text(r.matched_with_defects.front()).c_str());
+  else
+    std::printf("  FAILURE (no candidate model matches)\n\n");
 }
 
 std::function<int()> setup(CLI::App& app) {
@@ -76,8 +89,9 @@ std::function<int()> setup(CLI::App& app) {
       const gpu::DriverIdentification id = gpu::identify_driver(results);
       for (const auto& st : id.stages)
         std::printf("%-10s %s\n", (std::string(reference::to_string(st.stage)) + ":").c_str(),
-                    st.matched.empty() ? ("no model matches (closest " + st.closest + ")").c_str()
-                                       : st.matched.front().c_str());
+                    !st.matched.empty()        ? st.matched.front().c_str()
+                    : !st.with_defects.empty() ? match_text(st.with_defects.front()).c_str()
+                                               : ("no model matches (closest " + st.closest + ")").c_str());
       std::printf("%s\n%s\n", id.summary().c_str(), all_passed ? "all probes PASS" : "some probes FAILED");
     }
     return int(all_passed ? kOk : kFailure);

@@ -29,8 +29,10 @@ foreach(driver llvmpipe softpipe)
   endif()
   foreach(k RANGE 1 ${shards})
     set(name conform-full:${driver}:${k}of${shards})
+    # Each driver's fails list (data/expectations/): softpipe's known defect is expected, anything else fails.
     add_test(NAME ${name}
              COMMAND $<TARGET_FILE:pvtc> conform --suite full --driver ${driver} --shard ${k}/${shards}
+                     --expect ${PROJECT_SOURCE_DIR}/data/expectations/${driver}-mesa-22.3.txt
                      --report ${CMAKE_BINARY_DIR}/conform-full/${driver}-${k}of${shards})
     set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 900 ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=")
   endforeach()

@@ -31,11 +31,12 @@ py "
 import json, xml.etree.ElementTree as ET
 d = json.load(open('bad/result.json'))
 v = {c['name']: (c['verdict'], c['first_stage']) for c in d['cases']}
-assert v['frame-raw'] == ('bit-exact', None), v
+raw = [n for n in v if n.startswith('frame-raw')]
+assert len(raw) == 2 and all(v[n] == ('bit-exact', None) for n in raw), v
 for n, (verdict, stage) in v.items():
-    if n != 'frame-raw': assert (verdict, stage) == ('failed', 'decode'), (n, verdict, stage)
+    if n not in raw: assert (verdict, stage) == ('failed', 'decode'), (n, verdict, stage)
 f = ET.parse('bad/junit.xml').getroot().findall('.//failure')
-assert len(f) == len(v) - 1 and all(x.get('type') == 'decode' for x in f)
+assert len(f) == len(v) - len(raw) and all(x.get('type') == 'decode' for x in f)
 assert json.load(open('out.txt'))['passed'] is False
 " || fail "profile ideal must fail the compressed frame cases at decode"
 

@@ -19,25 +19,55 @@ run 0 gpuinfo --driver softpipe
 grep -q "renderer: *softpipe" out.txt || fail "gpuinfo --driver softpipe: $(head -3 out.txt)"
 grep -q "GL path: *OpenGL 3.3 core" out.txt || fail "softpipe's GL path is not 3.3: $(grep 'GL path' out.txt)"
 
-for d in softpipe llvmpipe; do
-  run 0 probe --driver $d --json --samples 2048
-  mv out.txt probe_$d.json
-done
+# softpipe's probes fail the filter stage (its known defect); llvmpipe's pass.
+run 2 probe --driver softpipe --json --samples 2048
+mv out.txt probe_softpipe.json
+run 0 probe --driver llvmpipe --json --samples 2048
+mv out.txt probe_llvmpipe.json
 [[ $(json_field probe_softpipe.json '["stages"]["decode"]') == ideal ]] || fail "softpipe decode: $(json_field probe_softpipe.json '["stages"]')"
 [[ $(json_field probe_softpipe.json '["stages"]["filter"]') == float32 ]] || fail "softpipe filter"
 [[ $(json_field probe_softpipe.json '["stages"]["blend"]') == float32 ]] || fail "softpipe blend"
 [[ $(json_field probe_softpipe.json '["stages"]["layer"]') == half-up ]] || fail "softpipe layer"
 [[ $(json_field probe_softpipe.json '["driver_model"]') == softpipe ]] || fail "softpipe row: $(json_field probe_softpipe.json '["identification"]')"
+[[ $(json_field probe_softpipe.json '["defects"][0]["name"]') == softpipe-3d-stale-tile ]] || fail "softpipe's defect is not named: $(json_field probe_softpipe.json '["identification"]')"
+[[ $(json_field probe_softpipe.json '["stages_with_defects"]["filter"][0]["model"]') == float32 ]] || fail "softpipe's filter stage"
+[[ $(json_field probe_llvmpipe.json '["defects"]') == "[]" ]] || fail "llvmpipe has no known defect: $(json_field probe_llvmpipe.json '["defects"]')"
+# In text: the filter stage fails and says where (texture, taps, both values, how many samples).
+run 2 probe --driver softpipe --probe trilinear --samples 4096
+grep -q "FAILURE (float32 with known defect softpipe-3d-stale-tile: a known defect)" out.txt || fail "the trilinear probe on softpipe: $(tail -5 out.txt)"
+grep -Eq "r8 129x9x5 linear clamp_to_edge vs float32 model +4096 samples, +[1-9][0-9]* mismatches" out.txt || fail "no mismatch count for the wide shape: $(grep 129x9x5 out.txt)"
+grep -A1 "r8 129x9x5 linear clamp_to_edge vs float32 model  " out.txt | grep -Eq "worst: \(s, t, r\) = .*, taps x (31-32|63-64|95-96|127-128), y .*: driver \([0-9]+, 0, 0, 255\), model \(" ||
+  fail "the worst sample names no tile edge, taps or values: $(grep -A1 '129x9x5 linear clamp_to_edge vs float32 model  ' out.txt)"
+grep -q "filter: *float32 with known defect softpipe-3d-stale-tile" out.txt || fail "the stage line: $(grep '^filter:' out.txt)"
 [[ $(json_field probe_llvmpipe.json '["stages"]["decode"]') == llvmpipe ]] || fail "llvmpipe decode"
 [[ $(json_field probe_llvmpipe.json '["stages"]["filter"]') == fixed8 ]] || fail "llvmpipe filter"
 [[ $(json_field probe_llvmpipe.json '["driver_model"]') == llvmpipe ]] || fail "llvmpipe row"
 
+expect_list() { echo "$(dirname "$0")/../../data/expectations/$1-mesa-22.3.txt"; }
+# softpipe: every case bit-exact but the two its known defect reaches; a failure without a fails list, a pass
+# with the checked-in one. llvmpipe: bit-exact throughout, with or without its (empty) list.
+run 2 conform --driver softpipe
+grep -q "14 cases: 12 bit-exact, 0 within bounds, 2 known defect, 0 failed" out.txt || fail "conform --driver softpipe: $(cat out.txt)"
+grep -q "KNOWN DEFECT softpipe-3d-stale-tile at filter in frame-raw-wide" out.txt || fail "the wide raw frame: $(cat out.txt)"
+grep -q "reproducer: pvtc reduce --suite default --case frame-raw-wide --driver softpipe" out.txt || fail "no reproducer command: $(cat out.txt)"
 for d in softpipe llvmpipe; do
-  run 0 conform --driver $d --report rep_$d
-  grep -q "13 cases: 13 bit-exact" out.txt || fail "conform --driver $d: $(cat out.txt)"
+  run 0 conform --driver $d --expect "$(expect_list $d)" --report rep_$d
   grep -q "reference: driver model $d" err.txt || fail "conform --driver $d did not follow model $d: $(grep reference: err.txt)"
   for f in result.json junit.xml report.html; do [[ -s rep_$d/$f ]] || fail "conform --driver $d wrote no $f"; done
+  [[ $d == llvmpipe ]] || grep -q "fails list .*: 2 expected, 0 new failures, 0 unexpected passes" out.txt ||
+    fail "softpipe against its fails list: $(cat out.txt)"
 done
+grep -q "14 cases: 14 bit-exact" out.txt || fail "conform --driver llvmpipe: $(cat out.txt)"
+[[ $(json_field rep_softpipe/result.json '["outcomes"]["expected"]') == 2 ]] || fail "softpipe: $(json_field rep_softpipe/result.json '["outcomes"]')"
+grep -q '<skipped type="expected-failure"' rep_softpipe/junit.xml || fail "JUnit shows no expected failure"
+grep -q 'known-defect softpipe-3d-stale-tile' rep_softpipe/report.html || fail "the report does not show the known defect"
+grep -q 'pvtc reduce --suite default --case frame-raw-wide --driver softpipe' rep_softpipe/report.html || fail "the report has no reproducer command"
+# The same list on llvmpipe: the cases it expects to fail pass there, an unexpected pass (exit 1).
+run 1 conform --driver llvmpipe --filter 'frame-raw*' --expect "$(expect_list softpipe)"
+grep -q "UNEXPECTED PASS: frame-raw-wide is bit-exact" out.txt || fail "no unexpected pass: $(cat out.txt)"
+# A list that expects nothing on softpipe: two new failures (exit 2).
+run 2 conform --driver softpipe --filter 'frame-raw*' --expect "$(expect_list llvmpipe)"
+grep -q "NEW: KNOWN DEFECT softpipe-3d-stale-tile at filter in frame-raw-wide" out.txt || fail "no new failure: $(cat out.txt)"
 # Each driver against the other's model: the first differing stage is the decode.
 run 2 conform --driver softpipe --reference-model llvmpipe --filter frame-pvtc
 grep -q "FAILED frame-pvtc at decode" out.txt || fail "llvmpipe model on softpipe: $(cat out.txt)"
