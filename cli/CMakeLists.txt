@@ -12,7 +12,9 @@ pvtc_add_module(gl ENTRY gl/module_entry.cpp
   LIBS pvtc::conform pvtc::player pvtc::gpu pvtc::compare pvtc::reference pvtc::util CLI11::CLI11
        nlohmann_json::nlohmann_json TBB::tbb)
 add_executable(pvtc main.cpp gl_commands.cpp gl_options.cpp progress_bar.cpp scene_options.cpp ${command_sources})
-target_compile_definitions(pvtc PRIVATE PVTC_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(pvtc PRIVATE PVTC_VERSION="${PROJECT_VERSION}" PVTC_PLOT_DIR="${PROJECT_SOURCE_DIR}/data/plots")
+# pvtc quality --plot's script, found beside an installed pvtc (cmd_quality.cpp plot_script).
+install(FILES ${PROJECT_SOURCE_DIR}/data/plots/quality_plot.py DESTINATION share/pvtc/plots)
 target_include_directories(pvtc PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(pvtc PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb ${PVTC_ALL_LIBRARIES})
 # Only the libraries pvtc's own code calls: the GL ones come with the gl module.

@@ -1,8 +1,15 @@
-// pvtc quality: voxel-level error of a container against the original animation (SPEC §9): per step and
-// overall max abs error, RMSE and PSNR (peak 255), a summary per channel (steps held in R, G, B, which
-// differ in endpoint precision, SPEC §4) and the flicker figure of the per-step PSNR.
+// pvtc quality: voxel-level error of one or more containers against the original animation (SPEC §9): per
+// step and overall max abs error, RMSE and PSNR (peak 255), a summary per channel (steps held in R, G, B,
+// which differ in endpoint precision, SPEC §4) and the flicker figure of the per-step PSNR; --plot draws the
+// per-step PSNR and the flicker of every container on one figure (data/plots/quality_plot.py).
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
@@ -10,6 +17,7 @@
 #include "codec/group_codec.h"
 #include "codec/metrics.h"
 #include "codec/profile.h"
+#include "compare/image_io.h"
 #include "container/container.h"
 #include "container/decode.h"
 #include "container/quality.h"
@@ -20,37 +28,90 @@ namespace pvtc::cli {
 namespace {
 
 struct Args {
-  std::string input, original;
+  std::vector<std::string> inputs;
+  std::string original, plot;
   std::string profile = "auto";
   bool no_ccc = false;
   bool json = false;
 };
 
-int run(const Args& a) {
-  ContainerReader r = ContainerReader::open(a.input);
-  const ContainerHeader& h = r.header();
-  const DecodeOptions d = decode_options_for(h, a.profile, a.no_ccc);
+// The plotting script (data/plots/quality_plot.py): $PVTC_PLOT_DIR, else the source tree's, else the copy
+// installed beside the tool (PREFIX/bin/pvtc -> PREFIX/share/pvtc/plots), as the suites are found.
+std::filesystem::path plot_script() {
+  namespace fs = std::filesystem;
+  if (const char* d = std::getenv("PVTC_PLOT_DIR"); d && *d) return fs::path(d) / "quality_plot.py";
+  if (fs::exists(fs::path(PVTC_PLOT_DIR) / "quality_plot.py")) return fs::path(PVTC_PLOT_DIR) / "quality_plot.py";
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return (ec ? fs::path(PVTC_PLOT_DIR) : exe.parent_path().parent_path() / "share" / "pvtc" / "plots") /
+         "quality_plot.py";
+}
 
-  io::LoadOptions load;
-  load.progress = terminal_progress();
-  const Animation orig = io::load_animation(a.original, load);
-  if (orig.extent != h.extent || orig.step_count() != h.steps) {
-    std::fprintf(stderr, "pvtc: %s holds %s x %u steps, %s holds %s x %u steps\n", a.input.c_str(),
-                 h.extent.to_string().c_str(), h.steps, a.original.c_str(), orig.extent.to_string().c_str(),
-                 orig.step_count());
-    return kSizeMismatch;
+// Draws the reports with matplotlib (Debian's python3-matplotlib, through /usr/bin/python3 or $PVTC_PYTHON):
+// the figure goes to a temporary name beside `out` and is renamed once complete. UnsupportedError (exit 5)
+// without python3 or matplotlib, naming them.
+void plot(const std::vector<std::string>& reports, const std::string& out) {
+  namespace fs = std::filesystem;
+  const fs::path script = plot_script();
+  if (!fs::exists(script)) throw UnsupportedError("--plot: the plotting script " + script.string() + " is missing");
+  const char* env = std::getenv("PVTC_PYTHON");
+  const std::string python = env && *env ? env : "/usr/bin/python3";
+  std::string list = "[";
+  for (size_t i = 0; i < reports.size(); ++i) list += (i ? ",\n" : "\n") + reports[i];
+  list += "\n]\n";
+  const fs::path target = fs::absolute(out);
+  const fs::path dir = target.parent_path();
+  if (!fs::is_directory(dir)) throw FileError(out, "its directory does not exist");
+  char tmpl[] = "/tmp/pvtc-quality-XXXXXX";
+  const int fd = mkstemp(tmpl);
+  if (fd < 0) throw FileError("/tmp", "cannot create a temporary file for --plot");
+  close(fd);
+  const fs::path data = tmpl;
+  const fs::path partial = dir / ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()) + ".png");
+  const auto clean = [&] {
+    std::error_code ec;
+    fs::remove(data, ec);
+    fs::remove(partial, ec);
+  };
+  {
+    std::FILE* f = std::fopen(data.c_str(), "wb");
+    if (!f || std::fwrite(list.data(), 1, list.size(), f) != list.size() || std::fclose(f) != 0) {
+      clean();
+      throw FileError(data, "cannot write the plot's data");
+    }
   }
+  pid_t pid = 0;
+  const std::string s = script.string(), d = data.string(), p = partial.string();
+  char* argv[] = {const_cast<char*>(python.c_str()), const_cast<char*>(s.c_str()), const_cast<char*>(d.c_str()),
+                  const_cast<char*>(p.c_str()), nullptr};
+  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv, environ) != 0) {
+    clean();
+    throw UnsupportedError("--plot needs " + python + " with matplotlib (Debian: python3-matplotlib)");
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(partial)) {
+    clean();
+    throw UnsupportedError("--plot: " + python + " " + s + " failed (exit " +
+                           std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)) +
+                           "): it needs matplotlib (Debian: python3-matplotlib)");
+  }
+  std::error_code ec;
+  fs::rename(partial, target, ec);
+  fs::remove(data);
+  if (ec) {
+    clean();
+    throw FileError(out, "cannot be written: " + ec.message());
+  }
+}
 
-  const ContainerQuality q = measure_quality(r, orig, d, terminal_progress());
-  if (a.json) {
-    std::printf("%s\n", quality_json(h, q, a.input, a.original).c_str());
-    return kOk;
-  }
+void print_text(const ContainerHeader& h, const ContainerQuality& q, const DecodeOptions& d, const std::string& input,
+                const std::string& original) {
   const uint32_t per_group = q.steps_per_group;
   const AnimationStats& st = q.stats;
   const ErrorStats* channel = q.channel;
   const char* names[3] = {"R", "G", "B"};
-  std::printf("%s against %s: %s, profile %s%s\n", a.input.c_str(), a.original.c_str(),
+  std::printf("%s against %s: %s, profile %s%s\n", input.c_str(), original.c_str(),
               std::string(to_string(h.format)).c_str(), std::string(to_string(d.profile)).c_str(),
               h.format == Format::EPVTC
                   ? (d.apply_ccc ? (", CCC " + std::string(to_string(d.ccc))).c_str() : ", CCC not applied")
@@ -69,22 +130,66 @@ int run(const Args& a) {
       "  flicker: per-step PSNR spread %.3f dB, standard deviation %.3f dB, jitter %.3f dB "
       "(RMS of PSNR_t - (PSNR_t-1 + PSNR_t+1)/2)\n",
       st.psnr_spread(), st.psnr_stddev(), st.psnr_jitter());
+}
+
+int run(const Args& a) {
+  if (!a.plot.empty()) compare::check_image_output(a.plot);  // before the work, not after it
+  io::LoadOptions load;
+  load.progress = terminal_progress();
+  const Animation orig = io::load_animation(a.original, load);
+  std::vector<std::string> reports;
+  for (size_t i = 0; i < a.inputs.size(); ++i) {
+    const std::string& input = a.inputs[i];
+    ContainerReader r = ContainerReader::open(input);
+    const ContainerHeader& h = r.header();
+    const DecodeOptions d = decode_options_for(h, a.profile, a.no_ccc);
+    if (orig.extent != h.extent || orig.step_count() != h.steps) {
+      std::fprintf(stderr, "pvtc: %s holds %s x %u steps, %s holds %s x %u steps\n", input.c_str(),
+                   h.extent.to_string().c_str(), h.steps, a.original.c_str(), orig.extent.to_string().c_str(),
+                   orig.step_count());
+      return kSizeMismatch;
+    }
+    const ContainerQuality q = measure_quality(r, orig, d, terminal_progress());
+    reports.push_back(quality_json(h, q, input, a.original));
+    if (!a.json) {
+      if (i) std::printf("\n");
+      print_text(h, q, d, input, a.original);
+    }
+  }
+  if (a.json) {  // one report as before; several as a list
+    if (reports.size() == 1) {
+      std::printf("%s\n", reports[0].c_str());
+    } else {
+      std::printf("[");
+      for (size_t i = 0; i < reports.size(); ++i) std::printf("%s%s", i ? ",\n" : "\n", reports[i].c_str());
+      std::printf("\n]\n");
+    }
+  }
+  if (!a.plot.empty()) {
+    plot(reports, a.plot);
+    std::fprintf(stderr, "%s: per-step PSNR and flicker of %zu container(s)\n", a.plot.c_str(), reports.size());
+  }
   return kOk;
 }
 
 std::function<int()> setup(CLI::App& app) {
   auto a = std::make_shared<Args>();
-  app.add_option("input", a->input, "Container file (.pvtc)")->required();
+  app.add_option("input", a->inputs, "Container files (.pvtc) of the same animation, compared one after another")
+      ->required();
   app.add_option("--original", a->original, "The original animation (any input 'pvtc encode' reads)")->required();
   app.add_option("--profile", a->profile,
                  "Decode profile: " + profile_names() + ", or auto (the one the file was encoded for)")
       ->capture_default_str();
   app.add_flag("--no-ccc", a->no_ccc, "E-PVTC: measure the plain colour channels, without the CCC correction");
-  app.add_flag("--json", a->json, "Print the report as JSON");
+  app.add_flag("--json", a->json, "Print the report as JSON (several containers: a list of reports)");
+  app.add_option("--plot", a->plot,
+                 "Also draw the per-step PSNR of every container, each step in its channel's colour with the groups "
+                 "marked, and the flicker, into this PNG (matplotlib through /usr/bin/python3, or $PVTC_PYTHON)");
   return [a] { return run(*a); };
 }
 
-PVTC_COMMAND(quality, "quality", "Voxel error of a container against the original: per step, per channel, flicker",
+PVTC_COMMAND(quality, "quality",
+             "Voxel error of containers against the original: per step, per channel, flicker; --plot draws them",
              setup);
 
 }  // namespace

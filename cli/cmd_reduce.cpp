@@ -20,7 +20,7 @@ namespace pvtc::cli {
 namespace {
 
 struct Args {
-  std::string suite, result, case_name, output, reference_model;
+  std::string suite, result, case_name, output, reference_model, reference_profile;
   GlOptions gl;
   uint32_t max_runs = 600;
 };
@@ -79,6 +79,9 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--reference-model", a->reference_model,
                  "Driver model the reference follows (" + reference::driver_model_names() +
                      "; default: the one the probes identify, with the defects they find)");
+  app.add_option("--reference-profile", a->reference_profile,
+                 "Decode profile of the reference for the case (as pvtc conform --reference-profile; default: the "
+                 "case's, else the model's)");
   app.add_option("--max-runs", a->max_runs, "Most runs of the case on the driver the reduction may take")
       ->capture_default_str()
       ->check(CLI::Range(3u, 100000u));
@@ -86,6 +89,13 @@ std::function<int()> setup(CLI::App& app) {
     if (a->suite.empty() == a->result.empty())
       throw UsageError("give the case's --suite or a --result file, one of them");
     Source src = find_case(*a);
+    if (!a->reference_profile.empty()) {
+      const auto p = parse_profile(a->reference_profile);
+      if (!p)
+        throw UsageError("--reference-profile: unknown decode profile '" + a->reference_profile + "' (" +
+                         profile_names() + ")");
+      src.frame.reference_profile = *p;
+    }
     if (!a->result.empty() && a->gl.driver == "auto" && !src.driver_option.empty()) a->gl.driver = src.driver_option;
     std::string output = a->output;
     if (output.empty()) {

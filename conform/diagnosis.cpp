@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "compare/error_maps.h"
+#include "conform/block_map.h"
 #include "container/write.h"
 #include "reference/trace.h"
 #include "util/error.h"
@@ -104,6 +106,16 @@ void write_case_container(const std::filesystem::path& file, const FrameCase& c,
     throw std::invalid_argument("write_case_container: " + std::to_string(groups.size()) + " groups for " +
                                 std::to_string(animation.step_count()) + " steps");
   write_container(file, h, [&](uint32_t g) { return groups[g]; });
+}
+
+void add_block_map(PixelDiagnosis& d, Format format, Extent3 extent, std::span<const uint8_t> payload, uint32_t channel,
+                   std::span<const uint8_t> original, const DecodeOptions& decode) {
+  if (format == Format::Raw || d.blocks.empty()) return;
+  const auto decoded = decode_group(format, extent, payload, decode);
+  const uint32_t z = d.blocks.front().block.z;
+  const SliceBlockMap m = slice_block_map(extent, original, decoded.at(channel), z);
+  d.block_map = compare::block_map(m.errors, int(extent.x), int(extent.y), compare::BlockMetric::max);
+  d.block_map_slice = z;
 }
 
 void set_container(PixelDiagnosis& d, const std::string& file, DecodeProfile profile) {

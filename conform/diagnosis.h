@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "codec/format.h"
+#include "codec/group_codec.h"
 #include "codec/profile.h"
 #include "compare/image.h"
 #include "conform/block_inspect.h"
@@ -61,6 +62,11 @@ struct PixelDiagnosis {
   // PVTC / E-PVTC with the case's container written (RunOptions::case_files): the file, and
   // `pvtc block FILE --group G --block BX,BY,Z --profile P` for blocks[0]. Empty otherwise.
   std::string container, block_command;
+  // PVTC / E-PVTC: the per-block error map of the slice blocks[0] lies in (add_block_map): each 4×4 block in
+  // the heat colour of its largest |error| against the original voxels, as the reference decodes the step
+  // (`pvtc blockmap`'s picture). Empty for raw frames.
+  compare::Image block_map;
+  uint32_t block_map_slice = 0;
 };
 
 // Diagnoses pixel worst_pixel(reference, driver) of a frame the reference rendered as
@@ -72,6 +78,12 @@ PixelDiagnosis diagnose(const reference::Scene& scene, const reference::FrameVol
                         std::span<const uint8_t> original, uint32_t group, const compare::ConstImageView& reference,
                         const compare::ConstImageView& driver,
                         const reference::DriverModel& model = reference::kDriverModels[0]);
+
+// Sets d.block_map for a PVTC / E-PVTC step: `payload` is its group, `channel` the step's channel in it,
+// `original` the step's original voxels, `decode` how the reference decodes it. Nothing for raw or when the
+// diagnosis names no block.
+void add_block_map(PixelDiagnosis& d, Format format, Extent3 extent, std::span<const uint8_t> payload, uint32_t channel,
+                   std::span<const uint8_t> original, const DecodeOptions& decode);
 
 // Writes the animation a frame case rendered, its groups as the runner encoded them, as a container file
 // (no stage 1; the directory is created), so that the block command can open it. Throws FileError.

@@ -37,7 +37,7 @@ std::string kind_name(Case::Kind k) { return k == Case::Kind::Probe ? "probe" : 
 
 json block_json(const BlockRef& b) { return json::array({b.group, b.bx, b.by, b.z}); }
 
-json diagnosis_json(const PixelDiagnosis& d) {
+json diagnosis_json(const PixelDiagnosis& d, const std::string& block_map_file) {
   json j{{"pixel", {d.pixel.x, d.pixel.y}},    {"channel", d.pixel.channel}, {"difference", d.pixel.difference},
          {"reference", d.reference},           {"driver", d.driver},         {"final", d.final_colour},
          {"original_final", d.original_colour}};
@@ -56,6 +56,7 @@ json diagnosis_json(const PixelDiagnosis& d) {
   for (const DiagnosisBlock& b : d.blocks)
     blocks.push_back({{"block", block_json(b.block)}, {"samples", b.samples}, {"weight", b.weight}});
   j["blocks"] = blocks;
+  if (!block_map_file.empty()) j["block_map"] = {{"image", block_map_file}, {"slice", d.block_map_slice}};
   j["container"] = d.container.empty() ? json(nullptr) : json(d.container);
   j["block_command"] = d.block_command.empty() ? json(nullptr) : json(d.block_command);
   return j;
@@ -220,7 +221,10 @@ std::string to_json(const SuiteResult& r, bool with_images) {
           m["images"] = {{"reference", image_file(c.name, s.step, "reference")},
                          {"driver", image_file(c.name, s.step, "driver")},
                          {"difference", image_file(c.name, s.step, "difference")}};
-        if (s.diagnosis) m["diagnosis"] = diagnosis_json(*s.diagnosis);
+        if (s.diagnosis)
+          m["diagnosis"] = diagnosis_json(*s.diagnosis, with_images && !s.diagnosis->block_map.empty()
+                                                            ? image_file(c.name, s.step, "blockmap")
+                                                            : std::string());
         steps.push_back(m);
       }
       o["steps"] = steps;
@@ -334,6 +338,8 @@ void write_reports(const std::filesystem::path& dir, const SuiteResult& r) {
         compare::write_image(dir / image_file(c.name, s.step, "reference"), s.reference);
         compare::write_image(dir / image_file(c.name, s.step, "driver"), s.driver);
         compare::write_image(dir / image_file(c.name, s.step, "difference"), s.difference);
+        if (s.diagnosis && !s.diagnosis->block_map.empty())
+          compare::write_image(dir / image_file(c.name, s.step, "blockmap"), s.diagnosis->block_map);
       }
   write_text(dir / "result.json", to_json(r, true));
   write_text(dir / "junit.xml", to_junit(r));

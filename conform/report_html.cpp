@@ -81,14 +81,15 @@ std::string block_text(const BlockRef& b) {
 }
 
 const char* kStyle =
-    "body{font-family:sans-serif;margin:1.5em;color:#222}table{border-collapse:collapse;margin:0.5em 0}"
+    "body{font-family:sans-serif;margin:1.5em;color:#222;overflow-wrap:break-word}table{border-collapse:collapse;"
+    "margin:0.5em 0}"
     "td,th{border:1px solid #ccc;padding:3px 7px;vertical-align:top;text-align:left}th{background:#eee}"
     ".bit-exact{background:#cfc}.within-bounds{background:#ffc}.known-defect{background:#fbd5a5}.failed{background:#"
     "f9b4b4}.none{background:#f4f4f4;"
     "color:#999}"
     "table.matrix td.cell{text-align:center;min-width:9em}table.matrix a{color:inherit}"
     "img{image-rendering:pixelated;width:144px;border:1px solid #888;background:#fff}"
-    ".diag{display:flex;gap:1em;align-items:flex-start}.diag>div:first-child{flex:none;white-space:nowrap}.side{flex:1}"
+    ".diag{display:flex;gap:1em;align-items:flex-start}.diag>div:first-child{flex:0 1 auto}.side{flex:1 1 20em}"
     ".side p{margin:0 0 0.5em}"
     ".shot{position:relative;display:inline-block;margin-right:6px}.shot img{display:block;width:200px}"
     ".mark{position:absolute;outline:2px solid #f0f;box-sizing:border-box}"
@@ -97,8 +98,10 @@ const char* kStyle =
     "0.2em}"
     "ul.stages{columns:2;margin:0.2em 0;font-size:90%}h1{margin:0.2em 0}"
     "table.trace td{font-family:monospace;font-size:12px;padding:1px 6px}table.trace tr.hit td{background:#fde2e2}"
-    "code{background:#f2f2f2;padding:2px "
-    "5px;border-radius:3px;white-space:nowrap;font-size:90%}small{color:#555}h2{margin:0.8em 0 0.3em}ul{margin:0.3em "
+    "code{background:#f2f2f2;padding:2px 5px;border-radius:3px;font-size:90%;overflow-wrap:anywhere}"
+    ".scroll{overflow-x:auto;max-width:100%}.diag{flex-wrap:wrap}.diag>div{max-width:100%}.shot img{max-width:100%}"
+    "ul.stages{overflow-wrap:anywhere}.case{overflow-wrap:anywhere}small{color:#555}h2{margin:0.8em 0 "
+    "0.3em}ul{margin:0.3em "
     "0}";
 
 // One image with the worst pixel outlined.
@@ -118,6 +121,17 @@ void diagnosis_html(std::ostringstream& o, const StepResult& s, bool open) {
     marked_image(o, s.reference, d.pixel, "reference");
     marked_image(o, s.driver, d.pixel, "driver");
     marked_image(o, s.difference, d.pixel, "difference");
+  }
+  if (!d.block_map.empty() && !d.blocks.empty()) {  // the slice of the block at fault, that block outlined
+    const BlockRef& b = d.blocks.front().block;
+    const double w = 100.0 / d.block_map.width(), h = 100.0 / d.block_map.height();
+    char style[160];
+    std::snprintf(style, sizeof style, "left:%.3f%%;top:%.3f%%;width:%.3f%%;height:%.3f%%", b.bx * 4 * w, b.by * 4 * h,
+                  std::min(4.0, double(d.block_map.width()) - b.bx * 4) * w,
+                  std::min(4.0, double(d.block_map.height()) - b.by * 4) * h);
+    o << "<div class=\"shot\"><img alt=\"per-block error of slice " << d.block_map_slice << "\" src=\""
+      << png_data_uri(d.block_map) << "\"><span class=\"mark\" style=\"" << style
+      << "\"></span><small>per-block error, slice " << d.block_map_slice << "</small></div>";
   }
   o << "</div><div class=\"side\">";
   const int gl_y = s.reference.empty() ? -1 : s.reference.height() - 1 - int(d.pixel.y);
@@ -145,7 +159,7 @@ void diagnosis_html(std::ostringstream& o, const StepResult& s, bool open) {
   o << "<details" << (open ? " open" : "") << "><summary>Trace of the reference pixel: " << d.samples.size()
     << " samples back to front; final " << rgba(d.final_colour) << ", from the original voxels "
     << rgba(d.original_colour)
-    << "</summary>\n<table class=\"trace\"><tr><th>slice</th><th>v (x, y, z)</th>"
+    << "</summary>\n<div class=\"scroll\"><table class=\"trace\"><tr><th>slice</th><th>v (x, y, z)</th>"
        "<th>block</th><th>value</th><th>original</th><th>TF RGBA</th><th>dst RGBA</th><th>contribution</th></tr>\n";
   for (const DiagnosisSample& r : d.samples) {
     const bool hit = r.contribution != std::array<int32_t, 4>{};
@@ -160,7 +174,7 @@ void diagnosis_html(std::ostringstream& o, const StepResult& s, bool open) {
       << "</td><td>" << rgba(r.tf) << "</td><td>" << rgba(r.dst) << "</td><td>" << signed_rgba(r.contribution)
       << "</td></tr>\n";
   }
-  o << "</table><small>value, original: what the transfer function is looked up at (0..255), from the rendered "
+  o << "</table></div><small>value, original: what the transfer function is looked up at (0..255), from the rendered "
        "texels and from the original voxels; contribution: the final colour minus the final colour with this sample "
        "alone original; bold: the first block named above.</small></details>\n";
 }
@@ -243,7 +257,7 @@ void matrix_html(std::ostringstream& o, std::span<const SuiteResult> runs) {
   };
   std::stable_sort(rows.begin(), rows.end(),
                    [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
-  o << "<table class=\"matrix\"><tr><th>format</th><th>parameter</th>";
+  o << "<div class=\"scroll\"><table class=\"matrix\"><tr><th>format</th><th>parameter</th>";
   for (const SuiteResult& r : runs)
     o << "<th>" << esc(matrix_column(r)) << "<br><small>reference " << esc(r.reference_model) << "</small></th>";
   o << "</tr>\n";
@@ -280,7 +294,7 @@ void matrix_html(std::ostringstream& o, std::span<const SuiteResult> runs) {
     }
     o << "</tr>\n";
   }
-  o << "</table>\n";
+  o << "</table></div>\n";
 }
 
 }  // namespace
@@ -363,7 +377,8 @@ std::string to_html(std::span<const SuiteResult> runs) {
             failing_case_html(o, runs[k], k, c, many);
   }
 
-  o << "<h2>All cases</h2>\n<table><tr>" << (many ? "<th>run</th>" : "") << "<th>case</th><th>verdict</th>"
+  o << "<h2 id=\"all-cases\">All cases</h2>\n<div class=\"scroll\"><table class=\"all\"><tr>"
+    << (many ? "<th>run</th>" : "") << "<th>case</th><th>verdict</th>"
     << "<th>first differing stage</th><th>details</th><th>reference</th><th>driver</th><th>difference</th></tr>\n";
   std::vector<std::pair<size_t, const CaseResult*>> order;
   for (size_t k = 0; k < runs.size(); ++k)
@@ -416,7 +431,8 @@ std::string to_html(std::span<const SuiteResult> runs) {
       o << "</tr>\n";
     }
   }
-  o << "</table>\n<p><small>Difference: compare/ heat map, black = identical, blue &le; 1 LSB, cyan &le; 2, green "
+  o << "</table></div>\n<p><small>Difference: compare/ heat map, black = identical, blue &le; 1 LSB, cyan &le; 2, "
+       "green "
        "&le; 4, yellow &le; 8, orange &le; 16, red &le; 32, white above. The magenta square marks the worst pixel."
        "</small></p>\n</body></html>\n";
   return o.str();

@@ -26,7 +26,7 @@ BlockRef block_of(const json& j) {
   return {v[0], v[1], v[2], v[3]};
 }
 
-PixelDiagnosis diagnosis_of(const json& j) {
+PixelDiagnosis diagnosis_of(const json& j, const std::filesystem::path& dir) {
   PixelDiagnosis d;
   const auto px = j.at("pixel").get<std::array<uint32_t, 2>>();
   d.pixel = {px[0], px[1], j.at("channel").get<int>(), j.at("difference").get<int>()};
@@ -50,6 +50,10 @@ PixelDiagnosis diagnosis_of(const json& j) {
     d.blocks.push_back({block_of(b.at("block")), b.at("samples").get<uint32_t>(), b.at("weight").get<double>()});
   d.container = str(j, "container");
   d.block_command = str(j, "block_command");
+  if (j.contains("block_map")) {
+    d.block_map = compare::read_image(dir / j["block_map"].at("image").get<std::string>());
+    d.block_map_slice = j["block_map"].at("slice").get<uint32_t>();
+  }
   return d;
 }
 
@@ -153,7 +157,7 @@ SuiteResult read_result(const std::filesystem::path& path) {
             s.driver = compare::read_image(dir / js["images"].at("driver").get<std::string>());
             s.difference = compare::read_image(dir / js["images"].at("difference").get<std::string>());
           }
-          if (js.contains("diagnosis")) s.diagnosis = diagnosis_of(js["diagnosis"]);
+          if (js.contains("diagnosis")) s.diagnosis = diagnosis_of(js["diagnosis"], dir);
           c.steps.push_back(std::move(s));
         }
       if (jc.contains("stages"))

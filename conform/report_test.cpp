@@ -50,6 +50,8 @@ SuiteResult sample_run(const std::string& driver, bool fail) {
         {7, {0.5f, 0.25f, 0.75f}, {0, 3, 2, 5}, 100.5f, 99.0f, {1, 2, 3, 4}, {5, 6, 7, 8}, {2, 0, 0, 0}});
     d.blocks.push_back({{0, 3, 2, 5}, 1, 2.0});
     set_container(d, "rep/cases/frame-pvtc.pvtc", DecodeProfile::Ideal);
+    d.block_map = flat(200);  // the slice's per-block error map
+    d.block_map_slice = 5;
     s.diagnosis = d;
     StageCheck up;  // the frame's decode check names the block the driver holds otherwise
     up.stage = reference::Stage::Decode;
@@ -80,7 +82,7 @@ TEST_CASE("report: the summary matrix first, then the failing cases with the wor
   CHECK(matrix_format(r.cases[2]) == "probe");
   const std::string html = to_html(r);
   const size_t matrix = html.find("<table class=\"matrix\">"),
-               failing = html.find("<h2>Failing cases and known defects</h2>"), all = html.find("<h2>All cases</h2>");
+               failing = html.find("<h2>Failing cases and known defects</h2>"), all = html.find("All cases</h2>");
   REQUIRE(matrix != std::string::npos);
   REQUIRE(failing != std::string::npos);
   REQUIRE(all != std::string::npos);
@@ -93,6 +95,7 @@ TEST_CASE("report: the summary matrix first, then the failing cases with the wor
   CHECK(html.find("<td><b>3,2,5</b></td>", failing) < all);  // the trace row of the block named first
   CHECK(html.find("pvtc block rep/cases/frame-pvtc.pvtc --group 0 --block 3,2,5 --profile ideal", failing) < all);
   CHECK(html.find("pvtc block rep/cases/frame-pvtc.pvtc --group 0 --block 1,1,2 --profile llvmpipe", failing) < all);
+  CHECK(html.find("per-block error, slice 5", failing) < all);  // the block map, with the block outlined
   // In the table of every case, the failed one comes first.
   CHECK(html.find(">frame-pvtc<", all) < html.find(">frame-raw<", all));
 }
@@ -119,6 +122,9 @@ TEST_CASE("report: result.json read back, and two runs combined into one matrix"
   CHECK(c.steps[0].diagnosis->block_command ==
         "pvtc block rep/cases/frame-pvtc.pvtc --group 0 --block 3,2,5 --profile ideal");
   CHECK(c.steps[0].diagnosis->samples.at(0).block.bx == 3);
+  CHECK(std::filesystem::exists(tmp / "a/images/frame-pvtc-step1-blockmap.png"));
+  CHECK(c.steps[0].diagnosis->block_map.width() == 4);
+  CHECK(c.steps[0].diagnosis->block_map_slice == 5);
   CHECK(a.cases[2].probe->name == "s3tc");
   REQUIRE(c.stages.size() == 1);
   REQUIRE(c.stages[0].block);

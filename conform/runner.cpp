@@ -278,7 +278,8 @@ std::string reduce_command(const SuiteResult& r, const CaseResult& c) {
   std::string dir = "reduce-";
   for (char ch : c.name) dir += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ? ch : '_';
   return "pvtc reduce --suite " + quoted(r.suite_option.empty() ? r.suite : r.suite_option) + " --case " +
-         quoted(c.name) + (r.driver_option.empty() ? "" : " --driver " + quoted(r.driver_option)) + " -o " + dir;
+         quoted(c.name) + (r.driver_option.empty() ? "" : " --driver " + quoted(r.driver_option)) +
+         (r.reference_profile.empty() ? "" : " --reference-profile " + r.reference_profile) + " -o " + dir;
 }
 
 gpu::DriverIdentification identify(Driver& driver) {
@@ -323,6 +324,14 @@ std::vector<StageCheck> check_stages(const FrameCase& c, Driver& driver, const r
 
 namespace {
 
+// How the reference decodes a frame case's steps: the case's profile (else the row's), its CCC.
+DecodeOptions case_decode(const FrameCase& c, const reference::DriverModel& model) {
+  DecodeOptions d;
+  d.profile = c.reference_profile.value_or(model.decode);
+  d.ccc = c.ccc;
+  return d;
+}
+
 // The row's known defects that reach a frame case's format, and its frames drawn by the row without them:
 // they tell a known defect (the driver equals the row with them, not without) from a frame the defect does
 // not reach. Where the driver drew the row's frames exactly (`exact`), the steps it differs from the row
@@ -356,6 +365,8 @@ DefectCheck check_known_defects(const FrameCase& c, DataCache& cache, const refe
           s.differing_pixels = m.fail.pixels;
           s.difference = compare::heat_map(s.reference, s.driver);
           s.diagnosis = diagnose(*cs.scene, *cs.volume, a.step(cs.step), cs.group, s.reference, s.driver, clean);
+          add_block_map(*s.diagnosis, c.format, a.extent, cs.payload, cs.channel, a.step(cs.step),
+                        case_decode(c, clean));
         }
       });
   return out;
@@ -387,8 +398,11 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
         s.metrics = compare::compare_images(s.reference, s.driver, compare::Thresholds{});
         s.differing_pixels = s.metrics.fail.pixels;
         s.difference = compare::heat_map(s.reference, s.driver);
-        if (s.differing_pixels)
+        if (s.differing_pixels) {
           s.diagnosis = diagnose(*cs.scene, *cs.volume, a.step(cs.step), cs.group, s.reference, s.driver, model);
+          add_block_map(*s.diagnosis, c.format, a.extent, cs.payload, cs.channel, a.step(cs.step),
+                        case_decode(c, model));
+        }
         differing += s.differing_pixels;
         worst = std::max(worst, s.metrics.max.error);
         if (s.differing_pixels && !first_step) {

@@ -48,6 +48,9 @@ for f in pvtc epvtc; do
   step "quality of $f against the original"
   "$pvtc" quality "$out/vortex-$f.pvtc" --original "$out/vortex.nrrd" | tee "$out/quality-$f.txt" | tail -n 12
 done
+step "per-step quality of PVTC and E-PVTC as a picture"
+"$pvtc" quality "$out/vortex-pvtc.pvtc" "$out/vortex-epvtc.pvtc" --original "$out/vortex.nrrd" \
+  --plot "$out/quality.png" > /dev/null
 
 step "render step 1 of the E-PVTC file through OpenGL and the CPU reference, and compare"
 view=(--step 1 --rotate 20 30 0 --size 512x512)
@@ -58,4 +61,5 @@ view=(--step 1 --rotate 20 30 0 --size 512x512)
 step "done"
 echo "conformance report: $out/conformance/report.html (softpipe: $out/conformance-softpipe/report.html)"
 echo "reproducer:         $out/reduce-frame-raw-wide/README.md"
+echo "quality figure:     $out/quality.png"
 echo "all outputs:        $out"

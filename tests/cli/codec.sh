@@ -39,6 +39,29 @@ run 0 quality p.pvtc --original v.nrrd
 grep -q "steps in G" out.txt || fail "the text report lacks the channel summary"
 grep -q "flicker" out.txt || fail "the text report lacks the flicker figure"
 
+# Several containers at once: the text reports one after another, --json a list of them, --plot one figure.
+run 0 quality p.pvtc e.pvtc --original v.nrrd --json --plot fig.png
+[[ $(json out.txt "[r['format'] for r in d]") == "['pvtc', 'epvtc']" ]] || fail "two containers: $(head -c 200 out.txt)"
+[[ $(json out.txt "d[1]['overall']['psnr']") == $(json e.json "d['overall']['psnr']") ]] || fail "the list's reports differ from one at a time"
+/usr/bin/python3 -c "
+import sys
+from skimage import io
+img = io.imread('fig.png')
+assert img.shape[0] > 400 and img.shape[1] > 800, img.shape
+# the channel colours of the step markers (matplotlib's red, green, blue) are drawn
+colours = {tuple(int(c) for c in img[y, x][:3]) for y in range(0, img.shape[0], 2) for x in range(0, img.shape[1], 2)}
+for want in ((214, 39, 40), (44, 160, 44), (31, 119, 180)):
+    assert want in colours, ('no marker of colour', want)
+" || fail "the --plot figure: no PNG of the per-step PSNR"
+ls -a | grep -q '\.fig.png.tmp' && fail "--plot left a temporary file"
+# --plot without matplotlib's python: exit 5 naming it, nothing written; an unwritable place: exit 4.
+PVTC_PYTHON=/nonexistent/python3 "$pvtc" quality p.pvtc --original v.nrrd --plot nofig.png > out.txt 2> err.txt
+rc=$?
+[[ $rc == 5 ]] || fail "--plot without python: exit $rc, expected 5: $(cat err.txt)"
+grep -q "python3-matplotlib" err.txt || fail "--plot without python: $(cat err.txt)"
+[[ -e nofig.png ]] && fail "--plot without python wrote nofig.png"
+run 4 quality p.pvtc --original v.nrrd --plot nowhere/fig.png
+
 # decode: the decoded NRRD, re-stored losslessly, has exactly the container's error
 run 0 decode e.pvtc -o d.nrrd
 [[ -s d.nrrd ]] || fail "decode wrote nothing"
