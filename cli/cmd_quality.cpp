@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -47,60 +48,65 @@ std::filesystem::path plot_script() {
          "quality_plot.py";
 }
 
-// Draws the reports with matplotlib (Debian's python3-matplotlib, through /usr/bin/python3 or $PVTC_PYTHON):
-// the figure goes to a temporary name beside `out` and is renamed once complete. UnsupportedError (exit 5)
-// without python3 or matplotlib, naming them.
+// Several reports as one JSON list (what --json prints for several containers, and what --plot draws).
+std::string report_list(const std::vector<std::string>& reports) {
+  std::string list = "[";
+  for (size_t i = 0; i < reports.size(); ++i) list += (i ? ",\n" : "\n") + reports[i];
+  return list + "\n]\n";
+}
+
+// Draws the reports with matplotlib (Debian's python3-matplotlib, through /usr/bin/python3 or $PVTC_PYTHON),
+// handing it the list on its standard input: the figure goes to a temporary name beside `out` and is renamed
+// once complete. UnsupportedError (exit 5) without python3 or matplotlib, naming them.
 void plot(const std::vector<std::string>& reports, const std::string& out) {
   namespace fs = std::filesystem;
   const fs::path script = plot_script();
   if (!fs::exists(script)) throw UnsupportedError("--plot: the plotting script " + script.string() + " is missing");
   const char* env = std::getenv("PVTC_PYTHON");
   const std::string python = env && *env ? env : "/usr/bin/python3";
-  std::string list = "[";
-  for (size_t i = 0; i < reports.size(); ++i) list += (i ? ",\n" : "\n") + reports[i];
-  list += "\n]\n";
   const fs::path target = fs::absolute(out);
-  const fs::path dir = target.parent_path();
-  if (!fs::is_directory(dir)) throw FileError(out, "its directory does not exist");
-  char tmpl[] = "/tmp/pvtc-quality-XXXXXX";
-  const int fd = mkstemp(tmpl);
-  if (fd < 0) throw FileError("/tmp", "cannot create a temporary file for --plot");
-  close(fd);
-  const fs::path data = tmpl;
-  const fs::path partial = dir / ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()) + ".png");
-  const auto clean = [&] {
-    std::error_code ec;
-    fs::remove(data, ec);
-    fs::remove(partial, ec);
-  };
-  {
-    std::FILE* f = std::fopen(data.c_str(), "wb");
-    if (!f || std::fwrite(list.data(), 1, list.size(), f) != list.size() || std::fclose(f) != 0) {
-      clean();
-      throw FileError(data, "cannot write the plot's data");
-    }
-  }
+  const fs::path partial =
+      target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()) + ".png");
+  const std::string list = report_list(reports);
+  int in[2];
+  if (pipe(in) != 0) throw UnsupportedError("--plot: cannot make a pipe to " + python);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, in[0], STDIN_FILENO);
+  posix_spawn_file_actions_addclose(&actions, in[1]);
+  const std::string s = script.string(), p = partial.string();
+  char dash[] = "-";
+  char* argv[] = {const_cast<char*>(python.c_str()), const_cast<char*>(s.c_str()), dash, const_cast<char*>(p.c_str()),
+                  nullptr};
   pid_t pid = 0;
-  const std::string s = script.string(), d = data.string(), p = partial.string();
-  char* argv[] = {const_cast<char*>(python.c_str()), const_cast<char*>(s.c_str()), const_cast<char*>(d.c_str()),
-                  const_cast<char*>(p.c_str()), nullptr};
-  if (posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv, environ) != 0) {
-    clean();
+  const int spawned = posix_spawn(&pid, python.c_str(), &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(in[0]);
+  if (spawned != 0) {
+    close(in[1]);
     throw UnsupportedError("--plot needs " + python + " with matplotlib (Debian: python3-matplotlib)");
   }
+  // A script that dies early closes the pipe: the write fails (EPIPE, SIGPIPE ignored) and the exit says why.
+  const auto old = signal(SIGPIPE, SIG_IGN);
+  for (size_t done = 0; done < list.size();) {
+    const ssize_t n = write(in[1], list.data() + done, list.size() - done);
+    if (n <= 0) break;
+    done += size_t(n);
+  }
+  close(in[1]);
+  signal(SIGPIPE, old);
   int status = 0;
   waitpid(pid, &status, 0);
+  std::error_code ec;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(partial)) {
-    clean();
+    fs::remove(partial, ec);
     throw UnsupportedError("--plot: " + python + " " + s + " failed (exit " +
                            std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)) +
                            "): it needs matplotlib (Debian: python3-matplotlib)");
   }
-  std::error_code ec;
   fs::rename(partial, target, ec);
-  fs::remove(data);
   if (ec) {
-    clean();
+    fs::remove(partial, ec);
     throw FileError(out, "cannot be written: " + ec.message());
   }
 }
@@ -156,15 +162,8 @@ int run(const Args& a) {
       print_text(h, q, d, input, a.original);
     }
   }
-  if (a.json) {  // one report as before; several as a list
-    if (reports.size() == 1) {
-      std::printf("%s\n", reports[0].c_str());
-    } else {
-      std::printf("[");
-      for (size_t i = 0; i < reports.size(); ++i) std::printf("%s%s", i ? ",\n" : "\n", reports[i].c_str());
-      std::printf("\n]\n");
-    }
-  }
+  if (a.json)  // one report as before; several as a list
+    std::printf("%s", reports.size() == 1 ? (reports[0] + "\n").c_str() : report_list(reports).c_str());
   if (!a.plot.empty()) {
     plot(reports, a.plot);
     std::fprintf(stderr, "%s: per-step PSNR and flicker of %zu container(s)\n", a.plot.c_str(), reports.size());

@@ -1,10 +1,10 @@
 #include "conform/expectations.h"
 
-#include <fstream>
 #include <sstream>
 
 #include "conform/suite.h"
 #include "util/error.h"
+#include "util/text_file.h"
 
 namespace pvtc::conform {
 
@@ -57,11 +57,7 @@ FailsList parse_fails_list(std::string_view text, const std::filesystem::path& s
 }
 
 FailsList load_fails_list(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open the fails list");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_fails_list(ss.str(), path);
+  return parse_fails_list(read_text_file(path, "the fails list"), path);
 }
 
 bool meets(const CaseResult& c, const ExpectedFailure* e) {

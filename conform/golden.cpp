@@ -1,7 +1,5 @@
 #include "conform/golden.h"
 
-#include <fstream>
-#include <sstream>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -11,17 +9,10 @@
 #include "conform/runner.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/text_file.h"
 
 namespace pvtc::conform {
 namespace {
-
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw FileError(p, "cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 void write_text(const std::filesystem::path& p, const std::string& s) {
   write_file_atomic(p, {reinterpret_cast<const uint8_t*>(s.data()), s.size()});
@@ -31,7 +22,7 @@ void write_text(const std::filesystem::path& p, const std::string& s) {
 
 size_t generate_golden(const std::filesystem::path& suite_file, const std::filesystem::path& dir,
                        const std::string& filter, const Progress& progress) {
-  const std::string text = read_text(suite_file);
+  const std::string text = read_text_file(suite_file);
   const Suite suite = parse_suite(text, suite_file);
   // The set is written whole into a temporary directory beside `dir` and renamed into its place at the end:
   // a run that fails or is killed half-way leaves the earlier set as it was. An existing directory that is
@@ -74,7 +65,7 @@ std::vector<GoldenMismatch> check_golden(const std::filesystem::path& dir, size_
   const std::filesystem::path mpath = dir / "manifest.json";
   nlohmann::json m;
   try {
-    m = nlohmann::json::parse(read_text(mpath));
+    m = nlohmann::json::parse(read_text_file(mpath));
   } catch (const nlohmann::json::exception& e) {
     throw FileError(mpath, std::string("not valid JSON: ") + e.what());
   }

@@ -65,8 +65,8 @@ Animation only_steps(const Animation& a, uint32_t first, uint32_t count) {
 }
 
 std::string size_text(const FrameCase& c) {
-  const uint32_t w = c.region[2] ? c.region[2] : c.width, h = c.region[2] ? c.region[3] : c.height;
-  return c.size.to_string() + ", " + std::to_string(w) + "x" + std::to_string(h) + " pixels";
+  return c.size.to_string() + ", " + std::to_string(c.drawn_width()) + "x" + std::to_string(c.drawn_height()) +
+         " pixels";
 }
 
 class Reducer {
@@ -191,7 +191,7 @@ class Reducer {
   }
 
   void slices() {
-    const uint32_t n = cur_.slices ? cur_.slices : reference::default_slice_count(cur_.size);
+    const uint32_t n = cur_.slice_count();
     for (uint32_t k : {1u, 2u, 3u, 4u, 6u, 8u, 12u, 16u, 24u, 32u, 48u, 64u, 96u, 128u}) {
       if (k >= n) break;
       FrameCase c = cur_;
@@ -206,7 +206,7 @@ class Reducer {
     const StepResult* s = nullptr;
     for (const StepResult& st : last_.steps)
       if (st.differing_pixels && !s) s = &st;
-    const uint32_t w = cur_.region[2] ? cur_.region[2] : cur_.width, h = cur_.region[2] ? cur_.region[3] : cur_.height;
+    const uint32_t w = cur_.drawn_width(), h = cur_.drawn_height();
     if (s) {
       const std::optional<WorstPixel> worst = worst_pixel(s->reference, s->driver);
       const uint32_t cx = cur_.region[0] + (worst ? worst->x : 0), cy = cur_.region[1] + (worst ? worst->y : 0);
@@ -299,7 +299,7 @@ void gather(ReduceResult& out, Driver& driver) {
   const Animation& a = *c.animation;
   const uint32_t step = c.render_steps.front();
   const reference::Scene scene = case_scene(c, a, step);
-  const reference::DriverModel clean = out.model.with_defects(out.model.defects.minus(out.symptom.defects));
+  const reference::DriverModel clean = out.model.without(out.symptom.defects);
   const reference::FrameVolume volume = reference::frame_volume_raw(a.extent, a.step(step));
   const reference::TextureView view{a.step(step).data(), 1, a.extent.x, a.extent.y, a.extent.z};
   for (const PixelValues& p : out.pixels) {
@@ -382,12 +382,10 @@ ReduceResult reduce_case(const FrameCase& c, Driver& driver, const reference::Dr
   out.runs = r.runs();
   report(opt.progress, "reduce", opt.max_runs, opt.max_runs);
   char buf[160];
-  std::snprintf(
-      buf, sizeof buf, "%s: %llu voxels, %u pixels, %u slices, %zu differing pixels, %u runs",
-      out.symptom.to_string().c_str(), (unsigned long long)out.reduced.size.voxels(),
-      out.reduced.region[2] ? out.reduced.region[2] * out.reduced.region[3] : out.reduced.width * out.reduced.height,
-      out.reduced.slices ? out.reduced.slices : reference::default_slice_count(out.reduced.size), out.pixels.size(),
-      out.runs);
+  std::snprintf(buf, sizeof buf, "%s: %llu voxels, %u pixels, %u slices, %zu differing pixels, %u runs",
+                out.symptom.to_string().c_str(), (unsigned long long)out.reduced.size.voxels(),
+                out.reduced.drawn_width() * out.reduced.drawn_height(), out.reduced.slice_count(), out.pixels.size(),
+                out.runs);
   out.message = buf;
   return finish();
 }

@@ -73,9 +73,7 @@ TEST_CASE("reduce: a known defect shrinks to a handful of voxels and pixels and 
   CHECK(symptom_of(r.result) == r.symptom);
   CHECK(r.reduced.size.voxels() <= 4096);
   CHECK(r.reduced.size.x >= 33);  // the defect needs two x tiles
-  const uint32_t pixels =
-      r.reduced.region[2] ? r.reduced.region[2] * r.reduced.region[3] : r.reduced.width * r.reduced.height;
-  CHECK(pixels <= 64);
+  CHECK(r.reduced.drawn_width() * r.reduced.drawn_height() <= 64);
   CHECK(r.reduced.animation);
   CHECK(r.reduced.animation->step_count() == 1);
   CHECK_FALSE(r.pixels.empty());

@@ -1,13 +1,12 @@
 // read_result(): a result.json back as a SuiteResult, for `pvtc report` (several runs on one page).
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "compare/image_io.h"
 #include "conform/report.h"
 #include "util/error.h"
+#include "util/text_file.h"
 
 namespace pvtc::conform {
 namespace {
@@ -101,14 +100,11 @@ reference::Stage stage_of(const json& j) {
 }  // namespace
 
 SuiteResult read_result(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = read_text_file(path);
   const std::filesystem::path dir = path.parent_path();
   SuiteResult r;
   try {
-    const json j = json::parse(ss.str());
+    const json j = json::parse(text);
     r.suite = j.at("suite").get<std::string>();
     r.description = str(j, "description");
     r.driver = j.at("driver").get<std::string>();

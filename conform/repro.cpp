@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <sstream>
 
@@ -14,6 +13,7 @@
 #include "reference/transfer_function.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/text_file.h"
 
 namespace pvtc::conform {
 namespace {
@@ -40,8 +40,6 @@ ReproFetches repro_fetches(const ReduceResult& r) {
   return f;
 }
 
-uint32_t slice_count(const FrameCase& c) { return c.slices ? c.slices : reference::default_slice_count(c.size); }
-
 bool is_preset(const std::string& tf) {
   const auto names = reference::transfer_preset_names();
   return std::find(names.begin(), names.end(), tf) != names.end();
@@ -66,7 +64,7 @@ std::vector<std::string> render_commands(const ReduceResult& r, const ReproConte
                       (c.region[2] ? " --region " + std::to_string(c.region[0]) + "," + std::to_string(c.region[1]) +
                                          "," + std::to_string(c.region[2]) + "," + std::to_string(c.region[3])
                                    : std::string()) +
-                      " --slices " + std::to_string(slice_count(c)) + " --tf " + tf_word(c) + " --layers " +
+                      " --slices " + std::to_string(c.slice_count()) + " --tf " + tf_word(c) + " --layers " +
                       std::string(reference::to_string(c.layers)) + " --ccc " + std::string(to_string(c.ccc));
   const std::string driver = " --driver " + ctx.driver_option;
   std::vector<std::string> out;
@@ -90,7 +88,7 @@ std::string suite_json(const ReduceResult& r, const ReproContext& ctx) {
           {"ccc", std::string(to_string(c.ccc))},
           {"rotate", c.rotate},
           {"scale", c.scale},
-          {"slices", slice_count(c)},
+          {"slices", c.slice_count()},
           {"image", {c.width, c.height}},
           {"tf", tf_word(c)},
           {"framebuffer", std::string(reference::to_string(c.framebuffer))},
@@ -124,7 +122,7 @@ std::string pixels_text(const ReduceResult& r) {
   o << "# The differing pixels of the reduced frame (image coordinates of the drawn region, row 0 at the top):\n"
        "# RGBA expected (the\n"
        "# reference under driver model "
-    << r.model.with_defects(r.model.defects.minus(r.symptom.defects)).describe() << ") and actual (the driver).\n";
+    << r.model.without(r.symptom.defects).describe() << ") and actual (the driver).\n";
   o << "#   x   y   expected RGBA      actual RGBA\n";
   for (const PixelValues& p : r.pixels) {
     char buf[128];
@@ -342,7 +340,7 @@ std::string repro_c(const ReduceResult& r, const ReproContext& ctx) {
   replace_all(s, "{{H}}", std::to_string(a.extent.y));
   replace_all(s, "{{D}}", std::to_string(a.extent.z));
   replace_all(s, "{{N}}", std::to_string(f.fetches.size()));
-  const reference::DriverModel clean = r.model.with_defects(r.model.defects.minus(r.symptom.defects));
+  const reference::DriverModel clean = r.model.without(r.symptom.defects);
   replace_all(s, "{{CHECK}}",
               f.bounds ? "PASS when every result lies within the values a filter of the D3D11 minimum precision\n"
                          " * (8 sub-texel bits, 2 LSB) can return; any correct driver passes."
@@ -381,10 +379,7 @@ std::vector<std::string> write_reproducer(const std::filesystem::path& dir, cons
   write_case_container(dir / "case.pvtc", c, a, encode_case(c, a));
   files.push_back("case.pvtc");
   if (!is_preset(c.tf)) {
-    std::ifstream in(c.tf, std::ios::binary);
-    std::stringstream tf;
-    tf << in.rdbuf();
-    write_text(dir / "tf.json", tf.str());
+    write_text(dir / "tf.json", read_text_file(c.tf, "the transfer function file"));
     files.push_back("tf.json");
   }
   write_text(dir / "suite.json", suite_json(r, ctx));
@@ -412,14 +407,14 @@ std::vector<std::string> write_reproducer(const std::filesystem::path& dir, cons
     << c.size.to_string() << " (" << c.size.voxels() << " voxels) |\n";
   o << "| steps | " << r.original.steps << ", rendered " << r.original.render_steps.size() << " | " << a.step_count()
     << ", rendered 1 |\n";
-  const uint32_t pixels = c.region[2] ? c.region[2] * c.region[3] : c.width * c.height;
+  const uint32_t pixels = c.drawn_width() * c.drawn_height();
   o << "| pixels drawn | " << r.original.width << "x" << r.original.height << " | " << pixels << " ("
     << (c.region[2] ? std::to_string(c.region[2]) + "x" + std::to_string(c.region[3]) + " at " +
                           std::to_string(c.region[0]) + "," + std::to_string(c.region[1]) + " of a " +
                           std::to_string(c.width) + "x" + std::to_string(c.height) + " view"
                     : std::to_string(c.width) + "x" + std::to_string(c.height))
     << ") |\n";
-  o << "| slices | " << slice_count(r.original) << " | " << slice_count(c) << " |\n";
+  o << "| slices | " << r.original.slice_count() << " | " << c.slice_count() << " |\n";
   char rot[256];
   std::snprintf(rot, sizeof rot, "(%g, %g, %g), scale %g | (%g, %g, %g), scale %g", r.original.rotate[0],
                 r.original.rotate[1], r.original.rotate[2], r.original.scale, c.rotate[0], c.rotate[1], c.rotate[2],

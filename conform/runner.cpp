@@ -345,12 +345,10 @@ struct DefectCheck {
 DefectCheck check_known_defects(const FrameCase& c, DataCache& cache, const reference::DriverModel& model, bool exact,
                                 CaseResult& res) {
   DefectCheck out;
-  model.defects.for_each([&](const reference::DriverDefect& d) {
-    if (reference::DefectSet{d.id}.reaches(c.format)) out.reaching.add(d.id);
-  });
+  out.reaching = model.defects.reaching(c.format);
   if (out.reaching.empty()) return out;
   const Animation& a = cache.animation(c);
-  const reference::DriverModel clean = model.with_defects(model.defects.minus(out.reaching));
+  const reference::DriverModel clean = model.without(out.reaching);
   size_t i = 0;
   for_each_step(
       c, cache, clean, [](const CaseStep&) {},
@@ -582,10 +580,7 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
         const bool known = res.probe->model_matches(want) || !res.probe->matched.empty() || res.probe->passed;
         const bool exact = res.probe->model_matches(want);
         // The row's known defects this probe measures: the driver may match the row's model only with them.
-        reference::DefectSet measured;
-        model.defects.for_each([&](const reference::DriverDefect& d) {
-          if (d.probe == c.probe.probe) measured.add(d.id);
-        });
+        const reference::DefectSet measured = model.defects.measured_by(c.probe.probe);
         const auto needed = res.probe->defects_needed(want);
         const bool defect = !exact && needed && !needed->empty() && measured.contains(*needed);
         res.verdict = exact                         ? CaseVerdict::BitExact

@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
-#include <sstream>
 #include <type_traits>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +13,7 @@
 #include "reference/driver_model.h"
 #include "reference/transfer_function.h"
 #include "util/error.h"
+#include "util/text_file.h"
 
 namespace pvtc::conform {
 namespace {
@@ -347,11 +346,7 @@ Suite parse_suite(std::string_view text, const std::filesystem::path& source) {
 }
 
 Suite load_suite(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open the suite file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_suite(ss.str(), path);
+  return parse_suite(read_text_file(path, "the suite file"), path);
 }
 
 std::filesystem::path default_suite_dir() {

@@ -48,6 +48,9 @@ struct FrameCase {
   uint32_t width = 48, height = 40;
   // Only this rectangle of the viewport: x, y (rows from the top), width, height; width 0: all of it.
   std::array<uint32_t, 4> region{0, 0, 0, 0};
+  uint32_t drawn_width() const { return region[2] ? region[2] : width; }  // what the frames hold
+  uint32_t drawn_height() const { return region[2] ? region[3] : height; }
+  uint32_t slice_count() const { return slices ? slices : reference::default_slice_count(size); }
   std::string tf = "vorticity";
   reference::FramebufferFormat framebuffer = reference::FramebufferFormat::RGBA8;
   reference::LayerInterpolation layers = reference::LayerInterpolation::Fixed8;

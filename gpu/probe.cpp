@@ -253,7 +253,7 @@ DriverIdentification identify_driver(const std::vector<ProbeResult>& results) {
 std::optional<reference::DriverModel> DriverIdentification::reference_row() const {
   const reference::DriverModel* row = model ? model : closest;
   if (!row || stages.empty()) return std::nullopt;
-  return row->with_defects(row->defects.minus(absent));
+  return row->without(absent);
 }
 
 std::string DriverIdentification::summary() const {

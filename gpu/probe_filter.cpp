@@ -71,15 +71,6 @@ std::string taps_text(const std::array<float, 4>& c, const uint32_t* size, int n
   return out;
 }
 
-// The known defects that the probe named `probe` measures (reference/driver_defect.h): its cases hold the
-// float32 model to them as well as to the model alone.
-reference::DefectSet defects_of_probe(std::string_view probe) {
-  reference::DefectSet d;
-  for (const reference::DriverDefect& x : reference::kDriverDefects)
-    if (x.probe == probe) d.add(x.id);
-  return d;
-}
-
 std::string with_defects_text(reference::DefectSet d) { return " with defect " + d.names(); }
 
 // A float32 filter result as the float32 row reads it back: softpipe's output conversion.
@@ -292,7 +283,7 @@ ProbeResult probe_bilinear(GlContext& ctx, const ProbeOptions& opt) {
 ProbeResult probe_trilinear(GlContext&, const ProbeOptions& opt) {
   ProbeResult r = new_result("trilinear", "R8 GL_TEXTURE_3D via textureLod, GL_LINEAR", reference::Stage::Filter);
   std::mt19937_64 rng(opt.seed + 1);
-  const reference::DefectSet defects = defects_of_probe("trilinear");
+  const reference::DefectSet defects = reference::all_defects().measured_by("trilinear");
   struct Shape {
     uint32_t w, h, d;
     Wrap wrap;

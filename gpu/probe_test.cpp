@@ -31,21 +31,12 @@ bool matched(const ProbeResult& r, const std::string& model) {
   return std::find(r.matched.begin(), r.matched.end(), model) != r.matched.end();
 }
 
-// The known defects of the context's row that probe `r` measures.
-ref::DefectSet row_defects(const ProbeResult& r) {
-  ref::DefectSet d;
-  test::context_model().defects.for_each([&](const ref::DriverDefect& x) {
-    if (x.probe == r.name) d.add(x.id);
-  });
-  return d;
-}
-
 // The probe matches the context's row, with the row's defects where it measures one, and, where the rows
 // differ, not the other software driver's.
 void check_stage(const ProbeResult& r) {
   const std::string want = stage_model(test::context_model(), r.stage);
   const std::string other = stage_model(other_model(), r.stage);
-  const ref::DefectSet known = row_defects(r);
+  const ref::DefectSet known = test::context_model().defects.measured_by(r.name);
   INFO("probe " << r.name << " (stage " << pvtc::reference::to_string(r.stage) << "): want " << want << ", closest "
                 << r.closest << ", known defects '" << known.names() << "'");
   for (const auto& c : r.cases)

@@ -8,10 +8,26 @@ const DriverDefect* find_defect(std::string_view name) {
   return nullptr;
 }
 
-bool DefectSet::reaches(Format f) const {
-  bool any = false;
-  for_each([&](const DriverDefect& d) { any = any || (f == Format::Raw ? d.raw_frames : d.array_frames); });
-  return any;
+DefectSet all_defects() {
+  DefectSet s;
+  for (const DriverDefect& d : kDriverDefects) s.add(d.id);
+  return s;
+}
+
+DefectSet DefectSet::reaching(Format f) const {
+  DefectSet s;
+  for_each([&](const DriverDefect& d) {
+    if (f == Format::Raw ? d.raw_frames : d.array_frames) s.add(d.id);
+  });
+  return s;
+}
+
+DefectSet DefectSet::measured_by(std::string_view probe) const {
+  DefectSet s;
+  for_each([&](const DriverDefect& d) {
+    if (d.probe == probe) s.add(d.id);
+  });
+  return s;
 }
 
 std::string DefectSet::names() const {

@@ -66,6 +66,10 @@ constexpr const DriverDefect& driver_defect(DefectId id) { return kDriverDefects
 // nullptr for an unknown name.
 const DriverDefect* find_defect(std::string_view name);
 
+class DefectSet;
+// Every defect of the table.
+DefectSet all_defects();
+
 // A set of defects, as a driver-model row or an identification holds them.
 class DefectSet {
  public:
@@ -80,8 +84,10 @@ class DefectSet {
   constexpr bool contains(DefectSet o) const { return (bits_ & o.bits_) == o.bits_; }
   constexpr DefectSet minus(DefectSet o) const { return DefectSet(bits_ & ~o.bits_); }
   constexpr bool operator==(const DefectSet&) const = default;
-  // Whether one of the defects reaches frames of `f`.
-  bool reaches(Format f) const;
+  // The defects of the set that reach frames of `f`, and those that probe `probe` (gpu/probe.h) measures.
+  DefectSet reaching(Format f) const;
+  DefectSet measured_by(std::string_view probe) const;
+  bool reaches(Format f) const { return !reaching(f).empty(); }
   // The defects' names, comma separated ("" when empty).
   std::string names() const;
 

@@ -81,6 +81,7 @@ struct DriverModel {
     return m;
   }
   DriverModel without_defects() const { return with_defects({}); }
+  DriverModel without(DefectSet leave_out) const { return with_defects(defects.minus(leave_out)); }
   // "softpipe", or "softpipe with defect softpipe-3d-stale-tile".
   std::string describe() const;
 };

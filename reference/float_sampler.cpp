@@ -25,12 +25,11 @@ ColorF sample_bilinear_f32(const TextureView& t, float s, float tc, uint32_t lay
 }
 
 ColorF sample_trilinear_f32(const TextureView& t, float s, float tc, float r, DefectSet defects) {
-  const FloatTaps z = float_taps_clamp(r, int32_t(t.depth));
-  if (!defects.has(DefectId::SoftpipeStaleTile3d))
-    return lerp_f32(z.w, sample_bilinear_f32(t, s, tc, uint32_t(z.i0)), sample_bilinear_f32(t, s, tc, uint32_t(z.i1)));
   const FloatTaps x = float_taps_clamp(s, int32_t(t.width));
   const FloatTaps y = float_taps_clamp(tc, int32_t(t.height));
-  const auto reads = softpipe_3d_reads(softpipe_3d_taps(x.i0, x.i1, y.i0, y.i1, z.i0, z.i1));
+  const FloatTaps z = float_taps_clamp(r, int32_t(t.depth));
+  auto reads = softpipe_3d_taps(x.i0, x.i1, y.i0, y.i1, z.i0, z.i1);  // x, then y, then z, as the lerps below
+  if (defects.has(DefectId::SoftpipeStaleTile3d)) reads = softpipe_3d_reads(reads);
   ColorF k[8];
   for (size_t i = 0; i < 8; ++i) k[i] = texel_f(t, reads[i].x, reads[i].y, uint32_t(reads[i].z));
   const ColorF b0 = lerp_f32(y.w, lerp_f32(x.w, k[0], k[1]), lerp_f32(x.w, k[2], k[3]));

@@ -313,7 +313,8 @@ class TexelBuffer {
 };
 
 bool skips_empty(const RenderOptions& opt) {
-  return opt.skip_empty && pipeline_kind(opt.model) == PipelineKind::Fixed8 && Fixed8Pipeline::kSkipsEmpty;
+  // The jumps are proven for the fixed-point taps (pipeline.h kSkipsEmpty).
+  return opt.skip_empty && pipeline_kind(opt.model) == PipelineKind::Fixed8;
 }
 
 }  // namespace

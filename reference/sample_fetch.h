@@ -12,7 +12,6 @@
 
 #include <array>
 #include <cstdint>
-#include <type_traits>
 
 #include "codec/ccc.h"
 #include "codec/format.h"
@@ -37,6 +36,7 @@ struct Fixed8Filter {
   };
   static Axis axis(float s, float scale256, int32_t size) { return clamp_taps(s, scale256, size); }
   static const Taps& layers(const TapSet& t) { return t.z; }
+  static Taps& layers(TapSet& t) { return t.z; }
   static Value texel(uint8_t k) { return k; }
   static Value lerp(uint32_t w, Value a, Value b) { return lerp8(w, a, b); }
   static int to8(Value v) { return v; }
@@ -54,6 +54,7 @@ struct Float32Filter {
   };
   static Axis axis(float s, float, int32_t size) { return float_taps_clamp(s, size); }
   static const Taps& layers(const TapSet& t) { return t.layer; }
+  static Taps& layers(TapSet& t) { return t.layer; }
   static Value texel(uint8_t k) { return unorm8_to_float(k); }
   static Value lerp(float w, Value a, Value b) { return lerp_f32(w, a, b); }
   // The shader's to8(x) = int(round(x · 255.0)); GLSL round() is roundEven in Mesa.
@@ -73,6 +74,7 @@ struct NoRecord {
 template <class Filter>
 class ShaderSampler {
  public:
+  using FilterModel = Filter;
   using TapSet = typename Filter::TapSet;
 
   // `defects`: the driver row's defects; those that act on this filter's fetches are applied.
@@ -116,7 +118,7 @@ class ShaderSampler {
       const float st0 = v[0] * sx_, st1 = v[1] * sy_;
       t.x = Filter::axis(st0, xs_, tx_);
       t.y = Filter::axis(st1, ys_, ty_);
-      layers_of(t) = clamp_taps(v[2], zs_, tz_);
+      Filter::layers(t) = clamp_taps(v[2], zs_, tz_);
     }
     return t;
   }
@@ -176,12 +178,6 @@ class ShaderSampler {
   float value(Format f, const Vec3f& v) const { return value(f, taps(f, v)); }
 
  private:
-  static Taps& layers_of(TapSet& t) {
-    if constexpr (std::is_same_v<Filter, Float32Filter>)
-      return t.layer;
-    else
-      return t.z;
-  }
   template <uint32_t C>
   uint8_t at(int32_t i, int32_t j, int32_t k, uint32_t ch) const {
     return texels_[((size_t(k) * uint32_t(ty_) + uint32_t(j)) * uint32_t(tx_) + uint32_t(i)) * C + ch];

@@ -3,7 +3,6 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 
 #include "reference/pipeline.h"
 #include "reference/sample_fetch.h"
@@ -26,19 +25,14 @@ struct TraceRecord {
 // One sample through render_frame()'s own per-sample arithmetic, recording its taps.
 template <class Fetch>
 float traced_value(const Fetch& fetch, Format f, const Vec3f& v, TraceSample& s) {
+  using Filter = typename Fetch::FilterModel;
   const typename Fetch::TapSet t = fetch.taps(f, v);
+  // z: the 3D texture's taps (raw, the filter's weight) or the shader's layers (its 8-bit weight).
   const bool raw = f == Format::Raw;
-  int32_t z0, z1;
-  float wz;
-  if constexpr (std::is_same_v<Fetch, FloatSampleFetch>) {
-    z0 = raw ? t.z.i0 : t.layer.i0, z1 = raw ? t.z.i1 : t.layer.i1;
-    wz = raw ? t.z.w : float(t.layer.w) * (1.0f / 256.0f);
-    s.weights = {t.x.w, t.y.w, wz};
-  } else {
-    z0 = t.z.i0, z1 = t.z.i1;
-    wz = float(t.z.w) * (1.0f / 256.0f);
-    s.weights = {float(t.x.w) * (1.0f / 256.0f), float(t.y.w) * (1.0f / 256.0f), wz};
-  }
+  const Taps& layers = Filter::layers(t);
+  const int32_t z0 = raw ? t.z.i0 : layers.i0, z1 = raw ? t.z.i1 : layers.i1;
+  const float wz = raw ? Filter::weight(t.z) : float(layers.w) * (1.0f / 256.0f);
+  s.weights = {Filter::weight(t.x), Filter::weight(t.y), wz};
   for (int l = 0; l < 2; ++l)
     for (int q = 0; q < 4; ++q)
       s.taps[size_t(l * 4 + q)] = {q & 1 ? t.x.i1 : t.x.i0, q & 2 ? t.y.i1 : t.y.i0, l ? z1 : z0};

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "util/error.h"
+#include "util/text_file.h"
 
 namespace pvtc::reference {
 
@@ -78,12 +77,7 @@ TransferFunction parse_transfer_function(std::string_view json_text, const std::
 }
 
 TransferFunction load_transfer_function(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open the transfer function file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw FileError(path, "read error");
-  return parse_transfer_function(text.str(), path);
+  return parse_transfer_function(read_text_file(path, "the transfer function file"), path);
 }
 
 std::vector<std::string> transfer_preset_names() {

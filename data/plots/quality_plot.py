@@ -6,7 +6,7 @@ the flicker: per step the distance of its PSNR from the mean of its neighbours',
 `pvtc quality` prints. One line per container, so formats compare on one figure.
 
 Usage: /usr/bin/python3 quality_plot.py QUALITY.json OUT.png   (QUALITY.json: a list of `pvtc quality --json`
-reports). Needs Debian's python3-matplotlib."""
+reports, or - for standard input, as pvtc quality --plot hands it). Needs Debian's python3-matplotlib."""
 import json
 import math
 import sys
@@ -31,7 +31,7 @@ def label(report):
 
 
 def main():
-    reports = json.load(open(sys.argv[1]))
+    reports = json.load(sys.stdin if sys.argv[1] == "-" else open(sys.argv[1]))
     out = sys.argv[2]
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(10, 6.4), sharex=True,
                                       gridspec_kw={"height_ratios": [3, 1.4]})
