@@ -18,6 +18,7 @@ struct ImportOptions {
   std::string var, time_dim, dims, grid = "density";
   int component = -1;
   uint32_t frames_per_step = 0;
+  uint64_t library_memory_mib = 0;
 };
 
 inline void add_import_options(CLI::App& app, ImportOptions& o) {
@@ -33,6 +34,10 @@ inline void add_import_options(CLI::App& app, ImportOptions& o) {
   app.add_option("--component", o.component, "OpenVDB vector grids: component 0, 1 or 2")->check(CLI::Range(0, 2));
   app.add_option("--frames-per-step", o.frames_per_step,
                  "DICOM: frames (multi-frame file) or slices (series, in file order) per time step");
+  app.add_option("--library-memory", o.library_memory_mib,
+                 "NetCDF/HDF5/OpenVDB/DICOM: the MiB their library may use to parse the input, in a process of "
+                 "its own (default: 256 plus 16 times the input's size, plus what its validated sizes need)")
+      ->check(CLI::Range(uint64_t(1), uint64_t(1) << 24));
 }
 
 // Fills the options' part of `lo`; UsageError for a bad --fill.
@@ -46,6 +51,7 @@ inline void apply_import_options(const ImportOptions& o, io::LoadOptions& lo) {
   lo.grid = o.grid;
   if (o.component >= 0) lo.component = o.component;
   lo.frames_per_step = o.frames_per_step;
+  lo.library_memory = o.library_memory_mib << 20;
 }
 
 // The import report's fill line, on stdout, when there were any.

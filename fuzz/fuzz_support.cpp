@@ -10,6 +10,8 @@
 #include <string>
 #include <system_error>
 
+#include "util/isolated.h"
+
 namespace pvtc::fuzz {
 
 namespace {
@@ -17,6 +19,10 @@ namespace {
 // One thread for TBB's parallel loops (the decoders use them): a target runs one small input at a time,
 // and worker threads would only contend with the fuzzer for the cores, at a fraction of its speed.
 const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+
+// The parsers in this process, not in a child (util/isolated.h): libFuzzer's coverage and the sanitizers
+// must see inside the libraries, and an abort there is a finding of the library's target.
+const bool in_process = (set_isolation(false), true);
 
 std::filesystem::path make_scratch_dir() {
   std::filesystem::path dir = std::filesystem::temp_directory_path() / ("pvtc-fuzz-" + std::to_string(::getpid()));

@@ -9,6 +9,7 @@
 
 #include "util/checked.h"
 #include "util/error.h"
+#include "util/isolated.h"
 
 namespace pvtc::io {
 
@@ -152,6 +153,8 @@ Loaded read_array_file(const std::filesystem::path& path, const ArraySource& src
     throw FileError(path, describe(v) + " claims " + (stored ? std::to_string(*stored) : std::string("too many")) +
                               " bytes of data, more than the file's " + std::to_string(src.max_data_bytes()) +
                               " can hold (" + src.library() + ")");
+  // Validated: the library's chunks, a step of doubles, and the floats with their copy (util/isolated.h).
+  expect_memory(*stored + uint64_t(extent.voxels()) * sizeof(double) + 2 * *as_float);
 
   Loaded out;
   FloatAnimation& a = out.data;

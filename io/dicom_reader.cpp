@@ -20,6 +20,7 @@
 #include "io/readers.h"
 #include "util/checked.h"
 #include "util/error.h"
+#include "util/isolated.h"
 
 namespace pvtc::io {
 
@@ -133,6 +134,8 @@ Frames read_frames(const std::filesystem::path& path) {
     throw FileError(path, "the header describes " + std::to_string(f.x) + "x" + std::to_string(f.y) + " x " +
                               std::to_string(f.frames) + " frame(s) of " + std::to_string(bytes) +
                               "-byte pixels, more than the file's " + std::to_string(file_bytes) + " bytes can hold");
+  // Validated: the decoded pixels, and their floats in three copies (frames, steps, hand-over).
+  expect_memory(*need + 3 * (*need / bytes) * sizeof(float));
   // GDCM reads a file cut short inside its pixel data without complaint (the missing bytes read as zero):
   // the file must be as long as the meta header and the data set GDCM parsed encode to.
   {

@@ -2,19 +2,36 @@
 #include <string>
 
 #include "io/format_modules.h"
+#include "io/isolated_read.h"
 #include "io/readers.h"
 #include "util/error.h"
 
 namespace pvtc::io {
 
+namespace {
+
+std::vector<std::string> list_dicom(const std::filesystem::path& path, const std::vector<std::filesystem::path>& files,
+                                    const LoadOptions& opt) {
+  auto list = dicom_module().list;
+  return list_isolated({"DICOM", "GDCM", path, files, opt.library_memory}, [&] { return list(files); });
+}
+
+}  // namespace
+
 std::vector<std::string> list_input(const std::filesystem::path& path, const LoadOptions& opt) {
   switch (detect_input(path, opt)) {
-    case InputKind::NetCdf:
-      return netcdf_module().list_netcdf(path);
-    case InputKind::Hdf5:
-      return netcdf_module().list_hdf5(path);
-    case InputKind::Vdb:
-      return vdb_module().list(path);
+    case InputKind::NetCdf: {
+      auto list = netcdf_module().list_netcdf;
+      return list_isolated({"NetCDF", "netCDF-C", path, {path}, opt.library_memory}, [&] { return list(path); });
+    }
+    case InputKind::Hdf5: {
+      auto list = netcdf_module().list_hdf5;
+      return list_isolated({"HDF5", "HDF5", path, {path}, opt.library_memory}, [&] { return list(path); });
+    }
+    case InputKind::Vdb: {
+      auto list = vdb_module().list;
+      return list_isolated({"OpenVDB", "OpenVDB", path, {path}, opt.library_memory}, [&] { return list(path); });
+    }
     case InputKind::Sequence: {
       auto files = sequence_files(path);
       // A DICOM series lists its slices' headers; other files (raw ones need a layout to be detected) by name.
@@ -24,14 +41,14 @@ std::vector<std::string> list_input(const std::filesystem::path& path, const Loa
       } catch (const UsageError&) {
       } catch (const FileError&) {
       }
-      if (dicom) return dicom_module().list(files);
+      if (dicom) return list_dicom(path, files, opt);
       std::vector<std::string> lines{"a numbered sequence of " + std::to_string(files.size()) +
                                      " files, one step each:"};
       for (const auto& f : files) lines.push_back(f.string());
       return lines;
     }
     case InputKind::Dicom:
-      return dicom_module().list({path});
+      return list_dicom(path, {path}, opt);
     case InputKind::Raw:
     case InputKind::Nrrd:
     case InputKind::Nifti:

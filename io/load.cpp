@@ -2,9 +2,11 @@
 #include "io/load.h"
 
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "io/format_modules.h"
+#include "io/isolated_read.h"
 #include "io/readers.h"
 #include "util/error.h"
 
@@ -12,36 +14,56 @@ namespace pvtc::io {
 
 namespace {
 
+// A format library's read, isolated (io/isolated_read.h): the module is loaded here, its parse runs in
+// the child.
+Loaded isolated(const char* format, const char* library, const std::filesystem::path& path,
+                const std::vector<std::filesystem::path>& files, const LoadOptions& opt, const Progress& progress,
+                const std::function<Loaded(const LoadOptions&)>& read) {
+  return read_isolated({format, library, path, files, opt.library_memory}, progress, [&](const Progress& p) {
+    LoadOptions o = opt;
+    o.progress = p;
+    return read(o);
+  });
+}
+
+Loaded read_vdb_files(const std::filesystem::path& path, const std::vector<std::filesystem::path>& files,
+                      const LoadOptions& opt, const Progress& progress) {
+  auto read = vdb_module().read;
+  return isolated("OpenVDB", "OpenVDB", path, files, opt, progress,
+                  [&](const LoadOptions& o) { return read(files, o); });
+}
+
+Loaded read_dicom_files(const std::filesystem::path& path, const std::vector<std::filesystem::path>& files,
+                        const LoadOptions& opt, const Progress& progress) {
+  auto read = dicom_module().read;
+  return isolated("DICOM", "GDCM", path, files, opt, progress, [&](const LoadOptions& o) { return read(files, o); });
+}
+
 // One file (not a sequence) of any kind but the container.
 Loaded read_single(const std::filesystem::path& path, InputKind kind, const LoadOptions& opt,
                    const Progress& progress) {
   switch (kind) {
     case InputKind::Raw:
       return read_raw(path, *opt.raw, progress);
+    // teem and libnifti parse here: guarded from outside (io/isolated_read.h says why), and the main path's
+    // format, whose hand-over would cost more than its read.
     case InputKind::Nrrd:
       return nrrd_module().read(path, progress);
     case InputKind::Nifti:
       return nifti_module().read(path, progress);
     case InputKind::NetCdf: {
-      LoadOptions o = opt;
-      o.progress = progress;
-      return netcdf_module().read_netcdf(path, o);
+      auto read = netcdf_module().read_netcdf;
+      return isolated("NetCDF", "netCDF-C", path, {path}, opt, progress,
+                      [&](const LoadOptions& o) { return read(path, o); });
     }
     case InputKind::Hdf5: {
-      LoadOptions o = opt;
-      o.progress = progress;
-      return netcdf_module().read_hdf5(path, o);
+      auto read = netcdf_module().read_hdf5;
+      return isolated("HDF5", "HDF5", path, {path}, opt, progress, [&](const LoadOptions& o) { return read(path, o); });
     }
-    case InputKind::Vdb: {
-      LoadOptions o = opt;
-      o.progress = progress;
-      return vdb_module().read({path}, o);
-    }
-    case InputKind::Dicom: {
-      LoadOptions o = opt;
-      o.progress = progress;
-      return dicom_module().read({path}, o);
-    }
+    case InputKind::Vdb:
+      return read_vdb_files(path, {path}, opt, progress);
+    case InputKind::Dicom:
+      return read_dicom_files(path, {path}, opt, progress);
     case InputKind::Container:
     case InputKind::Sequence:
       break;
@@ -58,8 +80,8 @@ Loaded read_sequence(const std::filesystem::path& path, const LoadOptions& opt) 
   // So are a DICOM series' slices, sorted by position and temporal position rather than by name.
   if (!files.empty() && !opt.raw) {
     const InputKind first = detect_input(files[0], opt);
-    if (first == InputKind::Vdb) return vdb_module().read(files, opt);
-    if (first == InputKind::Dicom) return dicom_module().read(files, opt);
+    if (first == InputKind::Vdb) return read_vdb_files(path, files, opt, opt.progress);
+    if (first == InputKind::Dicom) return read_dicom_files(path, files, opt, opt.progress);
   }
   LoadOptions per_file = opt;
   if (per_file.raw) {

@@ -44,6 +44,9 @@ struct LoadOptions {
   // bounding box costs nothing in its file, so it is not held to the file's size as other claims are.
   uint64_t max_dense_voxels = uint64_t(1) << 30;
   uint32_t frames_per_step = 0;  // DICOM: frames (or a series' slices) per time step (0: from the file)
+  // NetCDF, HDF5, OpenVDB, DICOM: the memory their library may use to parse the input, in bytes (0: from
+  // the input's size; the parse runs in a child process with that limit, io/isolated_read.h).
+  uint64_t library_memory = 0;
   Progress progress;
 };
 

@@ -11,6 +11,7 @@
 #include "io/readers.h"
 #include "util/checked.h"
 #include "util/error.h"
+#include "util/isolated.h"
 
 namespace pvtc::io {
 
@@ -130,6 +131,7 @@ Loaded read_vdb(const std::vector<std::filesystem::path>& files, const LoadOptio
                                        a.extent.to_string() + " x " + std::to_string(files.size()) +
                                        " step(s), more than the " + std::to_string(opt.max_dense_voxels) +
                                        " voxels that are read");
+  expect_memory(*dense * sizeof(float));  // validated: the dense copy (util/isolated.h)
   a.source_type = grids.front().grid->valueType() == "double" || grids.front().grid->valueType() == "vec3d"
                       ? VoxelType::F64
                       : VoxelType::F32;

@@ -82,15 +82,14 @@ TEST_CASE("a sparse OpenVDB grid too large to make dense is refused before alloc
   samples::vdb_far(dir / "far.vdb");  // two voxels, a 64-billion-voxel box
   CHECK_THAT(file_error_of([&] { load_float(dir / "far.vdb"); }),
              Contains("far.vdb") && Contains("4001x4001x4001") && Contains("more than"));
-#ifndef __SANITIZE_ADDRESS__
-  // A truncated file: OpenVDB 10 reads a size from the cut stream and new[]s it (std::bad_alloc here, a
+  // A truncated file: OpenVDB 10 reads a size from the cut stream and new[]s it (std::bad_alloc, a
   // FileError for the user). Under AddressSanitizer that new[] aborts instead (allocation-size-too-big):
-  // the library's bug (docs/fuzzing.md, "Library findings"), so the sanitizer build leaves this case out.
+  // the library's bug (docs/fuzzing.md, "Library findings"), which the isolated parse (io/isolated_read.h)
+  // turns into the same FileError kind, so the sanitizer build runs this case too.
   auto bytes = pvtc::test::read_bytes(dir / "far.vdb");
   bytes.resize(bytes.size() / 2);
   pvtc::test::write_bytes(dir / "cut.vdb", bytes);
   CHECK_THAT(file_error_of([&] { load_float(dir / "cut.vdb"); }), Contains("cut.vdb"));
-#endif
 }
 
 TEST_CASE("listing shows an OpenVDB file's grids from their metadata") {

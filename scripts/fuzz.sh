@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# scripts/fuzz.sh [--seconds N] [--jobs J] [--seed S] [TARGET...]: builds the libFuzzer targets of fuzz/
+# scripts/fuzz.sh [--seconds N] [--jobs J] [--seed S] [--keep-going] [TARGET...]: builds the libFuzzer targets of fuzz/
 # with clang (build-fuzz, -DPVTC_FUZZ=ON), writes the seed corpora, and runs each target for N seconds
 # (default 600), J targets at a time (default 1), with libFuzzer's random seed S (default: a new one each
 # run; CI fixes it, so that a failure replays). The grown corpus stays in build-fuzz/corpus/TARGET (the next
 # run starts from it), crash inputs go to build-fuzz/artifacts/TARGET/, logs to build-fuzz/logs/TARGET.log.
 # Prints per target: executions, exec/s, final cov/ft, corpus size, exit status, then each finding's
-# report and, base64-encoded, its input (a CI log is then enough to reproduce it). Exits 1 if any target
+# report and, base64-encoded, its input (a CI log is then enough to reproduce it). --keep-going runs each
+# target in libFuzzer's fork mode past its crashes, out-of-memory inputs and timeouts (each kept in
+# artifacts/), so that a long run of a library's target counts its findings instead of stopping at the
+# first; then only their count and kinds are printed. Exits 1 if any target
 # found something (see docs/fuzzing.md to reproduce and keep it as a regression), 64 on bad usage.
 # Targets: container nrrd nifti raw transfer_function suite png (the default, which CI runs), and netcdf hdf5 vdb
 # dicom, run only when named: each finds a bug of its library within seconds (docs/fuzzing.md, "Library findings").
@@ -18,14 +21,16 @@ all_targets=("${default_targets[@]}" netcdf hdf5 vdb dicom)
 seconds=600
 jobs=1
 seed=
+keep_going=0
 targets=()
 
-usage() { sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-64}"; }
+usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-64}"; }
 while [[ $# -gt 0 ]]; do
   case $1 in
     --seconds) [[ ${2:-} =~ ^[0-9]+$ && $2 -gt 0 ]] || usage; seconds=$2; shift 2 ;;
     --jobs) [[ ${2:-} =~ ^[0-9]+$ && $2 -gt 0 ]] || usage; jobs=$2; shift 2 ;;
     --seed) [[ ${2:-} =~ ^[0-9]+$ && $2 -gt 0 ]] || usage; seed=$2; shift 2 ;;
+    --keep-going) keep_going=1; shift ;;
     -h|--help) usage 0 ;;
     -*) echo "fuzz.sh: unknown option $1" >&2; usage ;;
     *) [[ " ${all_targets[*]} " == *" $1 "* ]] || { echo "fuzz.sh: no target '$1' (${all_targets[*]})" >&2; exit 64; }
@@ -62,8 +67,10 @@ run_one() {
   mkdir -p "$corpus" "$artifacts"
   # -timeout: one input running 10 s is a hang; -rss_limit_mb also bounds single allocations (a
   # 100-byte file must not make a reader ask for gigabytes). The outer timeout only guards the harness.
+  local fork=()
+  [[ $keep_going == 1 ]] && fork=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1)
   timeout $((seconds + 300)) "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 ${seed:+-seed=$seed} -artifact_prefix="$artifacts/" "$corpus" "$build/seeds/$t" \
+    "${fork[@]}" -print_final_stats=1 ${seed:+-seed=$seed} -artifact_prefix="$artifacts/" "$corpus" "$build/seeds/$t" \
     >"$build/logs/$t.log" 2>&1 || status=$?
   echo "$status" >"$build/logs/$t.status"
 }
@@ -93,6 +100,13 @@ for t in "${targets[@]}"; do
   printf '%-18s %12s %8s %7s %7s %14s %7s %s\n' "$t" "${execs:-?}" "${rate:-?}" "${cov:-?}" "${ft:-?}" "$corpus" \
     "$status" "$([[ $artifacts -gt 0 ]] && echo "$artifacts input(s) in $build/artifacts/$t" || echo none)"
 done
+if [[ $keep_going == 1 ]]; then  # the kinds of the findings (libFuzzer names each file by its kind)
+  for t in "${targets[@]}"; do
+    echo "$t: $(find "$build/artifacts/$t" -type f -printf '%f\n' | sed 's/-.*//' | sort | uniq -c | tr -s ' ' |
+      paste -sd, || true)"
+  done
+  exit $found
+fi
 # What a finding was and the input itself: libFuzzer's report (crash, leak, timeout, slow unit, ...) and
 # the file as base64 (`base64 -d > input` restores it).
 for t in "${targets[@]}"; do

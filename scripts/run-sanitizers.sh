@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole CTest suite built with AddressSanitizer (LeakSanitizer on) and UndefinedBehaviorSanitizer
 # (docs/robustness.md). Configures build-asan (benchmarks off), builds, runs ctest without the full
-# conformance suite (label conform-full); extra arguments go to ctest (e.g. -L fault, -R util). Any finding
+# conformance suite (label conform-full) and the importer mutants (label mutation); extra arguments go to ctest (e.g. -L fault, -R util). Any finding
 # aborts the test it happens in, so the suite fails.
 # Environment: PVTC_ASAN_BUILD_DIR (default build-asan), PVTC_JOBS.
 set -euo pipefail
@@ -35,8 +35,9 @@ cmake --build "$build" -j "$jobs" >&2
 cd "$build"
 status=0
 # The full conformance suite (label conform-full, minutes of frames per driver) runs in the normal test stage
-# only: under the sanitizers it would take hours and test the same code as the default suite's cases.
-ctest --output-on-failure -j "$jobs" -LE conform-full "$@" || status=$?
+# only: under the sanitizers it would take hours and test the same code as the default suite's cases. So do
+# the importer mutants (thousands of pvtc processes; the fuzz targets run those readers under the sanitizers).
+ctest --output-on-failure -j "$jobs" -LE "conform-full|mutation" "$@" || status=$?
 if compgen -G "$logs/report*" >/dev/null; then
   echo "run-sanitizers: sanitizer reports (in $logs):" >&2
   cat "$logs"/report* >&2

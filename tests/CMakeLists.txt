@@ -6,6 +6,7 @@ target_link_libraries(pvtc_test_main PUBLIC Catch2::Catch2 ZLIB::ZLIB)
 
 add_subdirectory(cli)
 add_subdirectory(fault)   # fault injection: full disk, killed writers, no GL driver
+add_subdirectory(mutation) # hostile input to the importers
 add_subdirectory(browser) # the conformance report in a real browser
 
 # The libraries install with a CMake package config another project can find.

@@ -1,10 +1,12 @@
 # The library's error kinds as Python exceptions: FileError an OSError, UsageError a ValueError,
 # UnsupportedError a RuntimeError, each with the library's message (the one the tool prints).
+import subprocess
+
 import numpy as np
 import pytest
 
 import pvtc
-from conftest import run_cli
+from conftest import BUILD, animation, run_cli
 
 
 def test_the_classes():
@@ -91,3 +93,23 @@ def test_arguments_of_the_wrong_type(tmp_path):
         pvtc.compare(object(), np.zeros((2, 2), np.uint8))
     with pytest.raises(TypeError):
         pvtc.encode(np.zeros((1, 4, 4, 4), np.uint8), 42)
+
+
+def test_a_file_on_which_a_format_library_aborts_is_a_file_error_not_a_dead_interpreter(tmp_path):
+    # GDCM asserts inside its meta-header reader on a DICOM slice cut at 160 bytes; the parse runs in a child
+    # process (io/isolated_read.h), so the interpreter gets the tool's error and goes on.
+    samples = tmp_path / "samples"
+    samples.mkdir()
+    subprocess.run([str(BUILD / "io" / "pvtc_io_samples"), str(samples)], check=True, capture_output=True)
+    slice0 = samples / "heart" / "im0.dcm"
+    slice0.write_bytes(slice0.read_bytes()[:160])
+    status, message = tool_message("encode", samples / "heart", "-o", tmp_path / "t.pvtc")
+    assert status == 4 and "the DICOM library (GDCM) stopped on this file: SIGABRT" in message
+    with pytest.raises(pvtc.FileError) as e:
+        pvtc.encode(str(samples / "heart"), tmp_path / "p.pvtc")
+    # The same message but for the program's name, which the library's assertion prints ("python3: ...").
+    assert str(e.value).split("SIGABRT")[0] == message.split("SIGABRT")[0]
+    assert "Assertion" in str(e.value)
+    assert not (tmp_path / "p.pvtc").exists()
+    # The interpreter is whole: the next call works.
+    pvtc.encode(animation(), tmp_path / "ok.pvtc")

@@ -1,0 +1,307 @@
+#include "io/isolated_read.h"
+
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <bit>
+#include <cstring>
+#include <limits>
+#include <new>
+#include <optional>
+#include <type_traits>
+
+#include "util/error.h"
+#include "util/isolated.h"
+#include "util/module.h"
+
+namespace pvtc::io {
+
+namespace {
+
+// The messages of the child's pipe.
+constexpr char kProgress = 'P';  // u64 done, u64 total, the task's name
+constexpr char kHeader = 'H';    // LoadedHeader
+constexpr char kStep = 'S';      // one step: its StepPacking, then its values so packed
+constexpr char kLine = 'L';      // one line of a listing
+constexpr char kError = 'E';     // ErrorKind, u32 path length, the path, what()
+constexpr char kDone = 'D';
+
+// Both ends are the same program, so the header travels as it lies in memory.
+struct LoadedHeader {
+  Extent3 extent;
+  Spacing3 spacing;
+  VoxelType source_type;
+  bool has_range;
+  ValueRange range;
+  uint64_t file_fill;
+  uint64_t steps;
+};
+
+// A step's values travel in the narrowest type that holds every one of them bit for bit (most inputs are
+// 8- or 16-bit integers widened to float): the hand-over's cost is its copies and the page faults of
+// its buffers, in proportion to its bytes (docs/robustness.md, "Isolated parsers").
+enum class StepPacking : uint8_t { U8, I16, U16, F32 };
+
+template <typename T>
+bool all_exact(const std::vector<float>& v) {
+  for (float f : v) {
+    const float back = float(T(f));
+    // Range first (a cast out of range is undefined), then the bits: -0.0f is not 0.
+    if (!(f >= float(std::numeric_limits<T>::min()) && f <= float(std::numeric_limits<T>::max())) ||
+        std::bit_cast<uint32_t>(back) != std::bit_cast<uint32_t>(f))
+      return false;
+  }
+  return true;
+}
+
+template <typename T>
+void send_packed(ChildWriter& w, StepPacking packing, const std::vector<float>& v) {
+  std::vector<T> packed(v.begin(), v.end());
+  const char head = char(packing);
+  w.send(kStep, &head, 1, packed.data(), packed.size() * sizeof(T));
+}
+
+void send_step(ChildWriter& w, const std::vector<float>& v) {
+  if (all_exact<uint8_t>(v)) return send_packed<uint8_t>(w, StepPacking::U8, v);
+  if (all_exact<int16_t>(v)) return send_packed<int16_t>(w, StepPacking::I16, v);
+  if (all_exact<uint16_t>(v)) return send_packed<uint16_t>(w, StepPacking::U16, v);
+  const char head = char(StepPacking::F32);
+  w.send(kStep, &head, 1, v.data(), v.size() * sizeof(float));
+}
+
+enum class ErrorKind : uint8_t { File, Usage, Module, Unsupported, Memory, Other };
+
+void send_error(ChildWriter& w, ErrorKind kind, const std::string& path, const std::string& what) {
+  std::string payload(1 + 4, '\0');
+  payload[0] = char(kind);
+  const uint32_t n = uint32_t(path.size());
+  std::memcpy(payload.data() + 1, &n, 4);
+  payload += path;
+  payload += what;
+  w.send(kError, payload);
+}
+
+// Runs `work` with every exception turned into an error message: the child's exceptions never escape.
+template <typename Work>
+void guarded(ChildWriter& w, Work&& work) {
+  try {
+    work();
+    w.send(kDone, nullptr, 0);
+  } catch (const FileError& e) {
+    send_error(w, ErrorKind::File, e.file().string(), e.what());
+  } catch (const UsageError& e) {
+    send_error(w, ErrorKind::Usage, "", e.what());
+  } catch (const ModuleError& e) {
+    send_error(w, ErrorKind::Module, "", e.what());
+  } catch (const UnsupportedError& e) {
+    send_error(w, ErrorKind::Unsupported, "", e.what());
+  } catch (const std::bad_alloc&) {
+    send_error(w, ErrorKind::Memory, "", "");
+  } catch (const std::exception& e) {
+    send_error(w, ErrorKind::Other, "", e.what());
+  }
+}
+
+Progress progress_sender(ChildWriter& w) {
+  return [&w](std::string_view what, uint64_t done, uint64_t total) {
+    std::string payload(16, '\0');
+    std::memcpy(payload.data(), &done, 8);
+    std::memcpy(payload.data() + 8, &total, 8);
+    payload += what;
+    w.send(kProgress, payload);
+  };
+}
+
+// Reserves n floats in v with their pages mapped in one call: the hand-over's cost is mostly the page
+// faults of its copy, one per 4 KiB page when the memory is first touched, and they cost about 14 times
+// as much as populating the range at once on the virtual machines measured (docs/robustness.md).
+void reserve_populated(std::vector<float>& v, size_t n) {
+  v.reserve(n);
+#ifdef MADV_POPULATE_WRITE
+  const uintptr_t page = uintptr_t(sysconf(_SC_PAGESIZE));
+  const uintptr_t begin = (uintptr_t(v.data()) + page - 1) / page * page;
+  const uintptr_t end = (uintptr_t(v.data() + n)) / page * page;
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);  // a hint only
+#endif
+}
+
+template <typename T>
+void receive_packed(ParentReader& r, uint64_t bytes, std::vector<float>& s) {
+  if (bytes % sizeof(T) != 0) throw std::runtime_error("an isolated reader sent a malformed step");
+  reserve_populated(s, bytes / sizeof(T));
+  if constexpr (std::is_same_v<T, float>) {
+    s.resize(bytes / sizeof(T));
+    r.read(s.data(), bytes);
+  } else {
+    std::vector<T> packed(bytes / sizeof(T));
+    r.read(packed.data(), bytes);
+    s.resize(packed.size());
+    float* out = s.data();
+    for (size_t i = 0; i < packed.size(); ++i) out[i] = float(packed[i]);  // vectorised, unlike assign()
+  }
+}
+
+void receive_step(ParentReader& r, StepPacking packing, uint64_t bytes, std::vector<float>& s) {
+  switch (packing) {
+    case StepPacking::U8:
+      return receive_packed<uint8_t>(r, bytes, s);
+    case StepPacking::I16:
+      return receive_packed<int16_t>(r, bytes, s);
+    case StepPacking::U16:
+      return receive_packed<uint16_t>(r, bytes, s);
+    case StepPacking::F32:
+      return receive_packed<float>(r, bytes, s);
+  }
+  throw std::runtime_error("an isolated reader sent a step of an unknown packing");
+}
+
+// The parent's side of the messages every call has in common; false for a message it does not know.
+struct Receiver {
+  Receiver(const LibraryCall& c, Progress p) : call(c), progress(std::move(p)) {}
+  const LibraryCall& call;
+  const Progress progress;
+  bool done = false;
+  std::optional<std::pair<ErrorKind, std::pair<std::string, std::string>>> error;
+
+  bool common(ParentReader& r, char tag, uint64_t bytes) {
+    if (tag == kProgress && bytes >= 16) {
+      uint64_t n[2];
+      r.read(n, 16);
+      const std::string what = r.read_string(bytes - 16);
+      report(progress, what, n[0], n[1]);
+    } else if (tag == kError && bytes >= 5) {
+      std::string payload = r.read_string(bytes);
+      uint32_t n;
+      std::memcpy(&n, payload.data() + 1, 4);
+      if (n > payload.size() - 5) throw std::runtime_error("an isolated reader sent a malformed error");
+      error = {ErrorKind(payload[0]), {payload.substr(5, n), payload.substr(5 + n)}};
+    } else if (tag == kDone && bytes == 0) {
+      done = true;
+    } else {
+      return false;
+    }
+    return true;
+  }
+
+  // Throws what the child threw, or describes how it ended without a result.
+  void finish(const ChildEnding& end) const {
+    if (error) {
+      const auto& [kind, text] = *error;
+      const auto& [path, what] = text;
+      switch (kind) {
+        case ErrorKind::File: {
+          // FileError's what() is "path: problem"; the problem alone is rebuilt around the same path.
+          const std::string prefix = path + ": ";
+          throw FileError(path, what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+        }
+        case ErrorKind::Usage:
+          throw UsageError(what);
+        case ErrorKind::Module:
+          throw ModuleError(what);
+        case ErrorKind::Unsupported:
+          throw UnsupportedError(what);
+        case ErrorKind::Memory:
+          throw FileError(call.file, std::string("the ") + call.format + " library (" + call.library +
+                                         ") needed more memory than the " + std::to_string(library_memory(call) >> 20) +
+                                         " MiB it may use for this input (a damaged size field?); "
+                                         "--library-memory MIB allows more");
+        case ErrorKind::Other:
+          throw std::runtime_error(what);
+      }
+    }
+    if (done && end.exited && end.status == 0) return;
+    throw FileError(call.file, std::string("the ") + call.format + " library (" + call.library +
+                                   ") stopped on this file: " + end.describe());
+  }
+};
+
+}  // namespace
+
+uint64_t library_memory(const LibraryCall& call) {
+  if (call.memory > 0) return call.memory;
+  uint64_t bytes = 0;
+  for (const auto& f : call.files) {
+    std::error_code ec;
+    const uint64_t size = std::filesystem::file_size(f, ec);
+    if (!ec) bytes += size;
+  }
+  return kLibraryMemoryBase + kLibraryMemoryPerByte * bytes;
+}
+
+Loaded read_isolated(const LibraryCall& call, const Progress& progress,
+                     const std::function<Loaded(const Progress&)>& read) {
+  if (!isolation_enabled()) return read(progress);
+  Receiver rx(call, progress);
+  Loaded out;
+  const ChildEnding end = run_isolated(
+      library_memory(call),
+      [&](ChildWriter& w) {
+        guarded(w, [&] {
+          Loaded l = read(progress_sender(w));
+          const LoadedHeader h{l.data.extent,
+                               l.data.spacing,
+                               l.data.source_type,
+                               l.recorded_range.has_value(),
+                               l.recorded_range.value_or(ValueRange{}),
+                               l.file_fill,
+                               l.data.steps.size()};
+          w.send(kHeader, &h, sizeof h);
+          for (auto& s : l.data.steps) {
+            send_step(w, s);
+            std::vector<float>().swap(s);  // the parent's copy grows as this one shrinks
+          }
+        });
+      },
+      [&](ParentReader& r) {
+        char tag;
+        uint64_t bytes;
+        std::optional<LoadedHeader> header;
+        while (r.next(tag, bytes)) {
+          if (rx.common(r, tag, bytes)) continue;
+          if (tag == kHeader && bytes == sizeof(LoadedHeader) && !header) {
+            header.emplace();
+            r.read(&*header, bytes);
+            out.data.extent = header->extent;
+            out.data.spacing = header->spacing;
+            out.data.source_type = header->source_type;
+            if (header->has_range) out.recorded_range = header->range;
+            out.file_fill = header->file_fill;
+            out.data.steps.reserve(header->steps);
+          } else if (tag == kStep && header && out.data.steps.size() < header->steps && bytes >= 1) {
+            StepPacking packing;
+            r.read(&packing, 1);
+            receive_step(r, packing, bytes - 1, out.data.steps.emplace_back());
+          } else {
+            throw std::runtime_error("an isolated reader sent an unexpected message");
+          }
+        }
+      });
+  rx.finish(end);
+  return out;
+}
+
+std::vector<std::string> list_isolated(const LibraryCall& call, const std::function<std::vector<std::string>()>& list) {
+  if (!isolation_enabled()) return list();
+  Receiver rx(call, {});
+  std::vector<std::string> lines;
+  const ChildEnding end = run_isolated(
+      library_memory(call),
+      [&](ChildWriter& w) {
+        guarded(w, [&] {
+          for (const std::string& line : list()) w.send(kLine, line);
+        });
+      },
+      [&](ParentReader& r) {
+        char tag;
+        uint64_t bytes;
+        while (r.next(tag, bytes)) {
+          if (rx.common(r, tag, bytes)) continue;
+          if (tag != kLine) throw std::runtime_error("an isolated lister sent an unexpected message");
+          lines.push_back(r.read_string(bytes));
+        }
+      });
+  rx.finish(end);
+  return lines;
+}
+
+}  // namespace pvtc::io
