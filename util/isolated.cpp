@@ -15,6 +15,10 @@
 #include <cstring>
 #include <system_error>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/common_interface_defs.h>
+#endif
+
 namespace pvtc {
 
 namespace {
@@ -80,6 +84,11 @@ void enter_child(int output_fd, uint64_t memory_bytes) {
   ::dup2(output_fd, STDOUT_FILENO);
   ::dup2(output_fd, STDERR_FILENO);
   ::close(output_fd);
+#if defined(__SANITIZE_ADDRESS__)
+  // The child's sanitizer reports into its output, not a log_path file: the parent judges them
+  // (abort_on_sanitizer_report), so that the limit's intended allocation failures are not findings.
+  __sanitizer_set_report_path("stderr");
+#endif
   rlimit none{0, 0};
   ::setrlimit(RLIMIT_CORE, &none);  // an abort here is reported, not dumped into the user's folder
   // The signals end the child as they would a plain program: a crash handler the parent installed (a test
