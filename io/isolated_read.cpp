@@ -71,7 +71,15 @@ void send_step(ChildWriter& w, const std::vector<float>& v) {
 
 enum class ErrorKind : uint8_t { File, Usage, Module, Unsupported, Memory, Other };
 
-void send_error(ChildWriter& w, ErrorKind kind, const std::string& path, const std::string& what) {
+// A message or a listing's line, at most kMaxText bytes: a library's text may quote a string read from the
+// file, of any length.
+constexpr size_t kMaxText = 16 << 10;
+std::string capped(const std::string& s) {
+  return s.size() <= kMaxText ? s : s.substr(0, kMaxText) + " ... (" + std::to_string(s.size()) + " bytes)";
+}
+
+void send_error(ChildWriter& w, ErrorKind kind, const std::string& path, const std::string& what_in) {
+  const std::string what = capped(what_in);
   std::string payload(1 + 4, '\0');
   payload[0] = char(kind);
   const uint32_t n = uint32_t(path.size());
@@ -288,7 +296,7 @@ std::vector<std::string> list_isolated(const LibraryCall& call, const std::funct
       library_memory(call),
       [&](ChildWriter& w) {
         guarded(w, [&] {
-          for (const std::string& line : list()) w.send(kLine, line);
+          for (const std::string& line : list()) w.send(kLine, capped(line));
         });
       },
       [&](ParentReader& r) {

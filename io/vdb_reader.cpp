@@ -27,6 +27,13 @@ struct GridFile {
   openvdb::CoordBBox active;  // empty when the grid has no active voxel
 };
 
+// OpenVDB's message, at most 600 characters: it may quote a string read from the file (a damaged grid
+// type of megabytes was found by the long fuzz run, docs/fuzzing.md).
+std::string library_message(const std::exception& e) {
+  std::string s = e.what();
+  return s.size() > 600 ? s.substr(0, 600) + " ... (" + std::to_string(s.size()) + " characters)" : s;
+}
+
 std::string grid_list(const openvdb::GridPtrVec& grids) {
   std::string s;
   for (const auto& g : grids) s += (s.empty() ? "" : ", ") + g->getName() + " (" + g->valueType() + ")";
@@ -98,7 +105,7 @@ Loaded read_vdb(const std::vector<std::filesystem::path>& files, const LoadOptio
     } catch (const UsageError&) {
       throw;
     } catch (const std::exception& e) {
-      throw FileError(path, std::string("not a readable OpenVDB file (") + e.what() + ")");
+      throw FileError(path, "not a readable OpenVDB file (" + library_message(e) + ")");
     }
     const auto& g = *grids.back().grid;
     const bool vector = g.valueType().rfind("vec3", 0) == 0;
@@ -164,7 +171,7 @@ std::vector<std::string> list_vdb(const std::filesystem::path& path) {
     }
     file.close();
   } catch (const std::exception& e) {
-    throw FileError(path, std::string("not a readable OpenVDB file (") + e.what() + ")");
+    throw FileError(path, "not a readable OpenVDB file (" + library_message(e) + ")");
   }
   return lines;
 }

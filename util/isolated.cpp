@@ -39,6 +39,11 @@ std::atomic<bool>& isolation_switch() {
   return on;
 }
 
+// The child ended (was killed, say) in the middle of a message: run_isolated then reports how it ended.
+struct StreamCut : std::runtime_error {
+  StreamCut() : std::runtime_error("an isolated child ended in the middle of a message") {}
+};
+
 [[noreturn]] void system_failure(const char* what) { throw std::system_error(errno, std::generic_category(), what); }
 
 void write_all(int fd, const void* data, uint64_t bytes) {
@@ -62,7 +67,7 @@ bool read_all(int fd, void* into, uint64_t bytes) {
     if (n < 0) system_failure("reading from an isolated child");
     if (n == 0) {
       if (got == 0) return false;
-      throw std::runtime_error("an isolated child ended in the middle of a message");
+      throw StreamCut();
     }
     got += uint64_t(n);
   }
@@ -191,8 +196,7 @@ bool ParentReader::next(char& tag, uint64_t& bytes) {
 }
 
 void ParentReader::read(void* into, uint64_t bytes) {
-  if (bytes > 0 && !read_all(fd_, into, bytes))
-    throw std::runtime_error("an isolated child ended in the middle of a message");
+  if (bytes > 0 && !read_all(fd_, into, bytes)) throw StreamCut();
 }
 
 std::string ParentReader::read_string(uint64_t bytes) {
@@ -242,7 +246,11 @@ ChildEnding run_isolated(uint64_t memory_bytes, const std::function<void(ChildWr
   }
   to_parent.close();
   ParentReader r(from_child.fd);
-  parent(r);
+  try {
+    parent(r);
+  } catch (const StreamCut&) {
+    // What it sent is incomplete; how it ended says why.
+  }
   // Whatever the parent left unread, so that a child still writing is not blocked on a full pipe.
   for (char buffer[4096];;) {
     const ssize_t n = ::read(from_child.fd, buffer, sizeof buffer);

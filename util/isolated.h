@@ -52,8 +52,9 @@ struct ChildEnding {
 // messages; returns how the child ended once `parent` has returned and the child has been reaped. The
 // child's address space may grow `memory_bytes` beyond its size at the fork (0: no limit; none either
 // where this process already has a hard address-space limit, which then bounds it). `child` must catch
-// its own exceptions: one that escapes ends the child with exit status 125. If `parent` throws, the child
-// is killed and reaped before the exception propagates.
+// its own exceptions: one that escapes ends the child with exit status 125. A stream that ends inside a
+// message (the child killed while sending) ends `parent` there, and the ending says why. If `parent`
+// throws, the child is killed and reaped before the exception propagates.
 ChildEnding run_isolated(uint64_t memory_bytes, const std::function<void(ChildWriter&)>& child,
                          const std::function<void(ParentReader&)>& parent);
 

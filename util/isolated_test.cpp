@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <new>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 using Catch::Matchers::Contains;
@@ -137,4 +138,29 @@ TEST_CASE("isolation is on by default and can be switched off", "[isolated]") {
   pvtc::set_isolation(false);
   CHECK_FALSE(pvtc::isolation_enabled());
   pvtc::set_isolation(true);
+}
+
+TEST_CASE("an isolated child killed while it sends ends the parent's reading, and its ending says so", "[isolated]") {
+  const auto end = pvtc::run_isolated(
+      0,
+      [](ChildWriter& w) {
+        const std::string big(64 << 20, 'v');
+        std::thread([] {
+          std::this_thread::sleep_for(std::chrono::milliseconds(50));
+          std::raise(SIGKILL);
+        }).detach();
+        w.send('x', big);  // blocks on the full pipe until the kill
+      },
+      [](ParentReader& r) {
+        char tag;
+        uint64_t bytes;
+        REQUIRE(r.next(tag, bytes));
+        CHECK(bytes == uint64_t(64) << 20);
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        std::string s(bytes, '\0');
+        r.read(s.data(), bytes);  // ends early: the stream is cut
+        FAIL("the whole message arrived");
+      });
+  CHECK_FALSE(end.exited);
+  CHECK(end.status == SIGKILL);
 }

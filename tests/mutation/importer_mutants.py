@@ -145,6 +145,47 @@ def stage_input(seed_path: Path, data: bytes, target: Path, rng: random.Random) 
     return f"input/{seed_path.name}", how
 
 
+EXTENSIONS = {"dicom": ".dcm", "vdb": ".vdb", "hdf5": ".h5", "netcdf": ".nc"}
+
+
+def replay_findings(args) -> int:
+    """The inputs the fuzz targets found inside the libraries (docs/fuzzing.md): each through encode (refused
+    with exit 4) and import --list (exit 0 or 4), within the time limit and the memory bound, leaving
+    nothing."""
+    pvtc = str(Path(args.pvtc).resolve())
+    work = Path(tempfile.mkdtemp(prefix="pvtc-findings."))
+    failures = []
+    rows = []
+    for f in sorted(Path(args.findings).iterdir()):
+        fmt = f.name.split("-")[0]
+        if fmt not in EXTENSIONS:
+            continue
+        for name, cmd in (("encode", [pvtc, "encode", "in" + EXTENSIONS[fmt], "-o", "out.pvtc"]),
+                          ("list", [pvtc, "import", "--list", "in" + EXTENSIONS[fmt]])):
+            cwd = work / f"{f.name}-{name}"
+            cwd.mkdir()
+            shutil.copy(f, cwd / ("in" + EXTENSIONS[fmt]))
+            r = run(cmd, cwd, args.time_limit)
+            mib = r["rss_kb"] // 1024
+            rows.append(f"{f.name} {name}: exit {r.get('exit', r.get('signal'))}, {r['seconds']} s, {mib} MiB")
+            problems = []
+            # A listing reads the metadata only, which may be whole (vdb-crash's grids are): 0 or 4.
+            if r["hang"] or r.get("exit") not in ((4,) if name == "encode" else (0, 4)):
+                problems.append("ran past the limit" if r["hang"] else f"ended {r.get('exit', r.get('signal'))}")
+            if mib > args.findings_memory_mib:
+                problems.append(f"peak {mib} MiB")
+            leftovers = [x for x in r["leftovers"] if x != "in" + EXTENSIONS[fmt]]
+            if leftovers:
+                problems.append(f"left {leftovers}")
+            if problems:
+                failures.append(f"{f.name} {name}: {'; '.join(problems)}: {r['stderr'].strip()}")
+    print("\n".join(rows))
+    for line in failures:
+        print("FINDING " + line)
+    shutil.rmtree(work)
+    return 1 if failures or not rows else 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--pvtc", required=True)
@@ -160,7 +201,13 @@ def main() -> int:
     ap.add_argument("--only", help="FORMAT:SEED:N, replay one mutant")
     ap.add_argument("--work", help="working folder (default: a new temporary one, removed on success)")
     ap.add_argument("--report", help="write the counts and findings as JSON")
+    ap.add_argument("--findings", help="instead: replay every file of this folder (fuzz/library-findings/, named "
+                                       "FORMAT-...), each of which pvtc encode must refuse with exit 4")
+    ap.add_argument("--findings-memory-mib", type=int, default=512,
+                    help="with --findings: the peak RSS a refusal may take (default 512)")
     args = ap.parse_args()
+    if args.findings:
+        return replay_findings(args)
     formats = args.formats.split(",")
     args.pvtc, args.samples, args.seeds = (str(Path(p).resolve()) for p in (args.pvtc, args.samples, args.seeds))
     if any(f not in FORMATS for f in formats) or args.mutants < 1 or args.jobs < 1:
