@@ -212,7 +212,7 @@ struct Receiver {
           throw FileError(call.file, std::string("the ") + call.format + " library (" + call.library +
                                          ") needed more memory than the " + std::to_string(library_memory(call) >> 20) +
                                          " MiB it may use for this input (a damaged size field?); "
-                                         "--library-memory MIB allows more");
+                                         "pvtc's --library-memory raises the limit");
         case ErrorKind::Other:
           throw std::runtime_error(what);
       }

@@ -133,8 +133,10 @@ std::string output_tail(int fd) {
 // where malloc would return null).
 void abort_on_sanitizer_report([[maybe_unused]] int fd) {
 #if defined(__SANITIZE_ADDRESS__)
-  std::string all(size_t(std::min<off_t>(::lseek(fd, 0, SEEK_END), off_t(1) << 20)), '\0');
-  if (all.empty() || ::pread(fd, all.data(), all.size(), 0) != ssize_t(all.size())) return;
+  const off_t size = ::lseek(fd, 0, SEEK_END);
+  if (size <= 0) return;
+  std::string all(size_t(std::min<off_t>(size, off_t(1) << 20)), '\0');
+  if (::pread(fd, all.data(), all.size(), 0) != ssize_t(all.size())) return;
   const auto has = [&](const char* s) { return all.find(s) != std::string::npos; };
   const bool report = has("ERROR: AddressSanitizer") || has("ERROR: LeakSanitizer") || has("runtime error:");
   const bool memory = has("allocation-size-too-big") || has("out-of-memory") || has("out of memory") ||
