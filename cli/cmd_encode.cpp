@@ -114,7 +114,9 @@ int run(const Args& a, bool raw_given) {
 
 std::function<int()> setup(CLI::App& app) {
   auto a = std::make_shared<Args>();
-  app.add_option("input", a->input, "Input animation: raw, NRRD, NIfTI, a numbered sequence or a container")
+  app.add_option("input", a->input,
+                 "Input animation: raw, NRRD, NIfTI, NetCDF, HDF5, OpenVDB (a file or a sequence), DICOM (a "
+                 "file or a series), a numbered sequence or a container (docs/importers.md)")
       ->required();
   app.add_option("-o,--output", a->output, "Output container (.pvtc)")->required();
   app.add_option("-f,--format", a->format, "Payload format: raw, pvtc or epvtc")->capture_default_str();

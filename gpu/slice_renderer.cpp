@@ -242,7 +242,7 @@ std::vector<uint8_t> SliceRenderer::render(const GroupTexture& texture, uint32_t
 }
 
 void SliceRenderer::draw(const GroupTexture& texture, uint32_t channel) {
-  const GLuint prog = use_program(texture, channel, false);
+  use_program(texture, channel, false);  // bound, its uniforms set: the program itself is not needed here
   target_.bind();
   PVTC_GL(glDisable(GL_DEPTH_TEST));
   PVTC_GL(glDisable(GL_DITHER));

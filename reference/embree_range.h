@@ -1,7 +1,7 @@
-// Per-pixel slice ranges from Embree ray queries (issue 5 item 5): the volume's box, widened by a margin,
-// as a closed triangle mesh in normalised volume coordinates; each pixel's ray v(k) = c + k·dk (k the slice
-// index, as a continuous parameter) is traced forwards for the entry and backwards for the exit. The range
-// is then widened by two slices against Embree's fp32 arithmetic; the renderer's exact inside test decides.
+// Per-pixel slice ranges from Embree ray queries (`--slice-range embree`, docs/reference.md): the volume's box,
+// widened by a margin, as a closed triangle mesh in normalised volume coordinates; each pixel's ray v(k) = c + k·dk (k
+// the slice index, as a continuous parameter) is traced forwards for the entry and backwards for the exit. The range is
+// then widened by two slices against Embree's fp32 arithmetic; the renderer's exact inside test decides.
 #pragma once
 
 #include <memory>

@@ -1,4 +1,4 @@
-// The ideal renderer (SPEC §8, issue 5 item 4): what the slice renderers approximate, without quantisation
+// The ideal renderer (SPEC §8): what the slice renderers approximate, without quantisation
 // anywhere. It reads the original (uncompressed, even float) voxels, filters them trilinearly in double,
 // evaluates the transfer function between its control points (not the 8-bit table), corrects opacity with
 // the same formula as the table, α' = 1 − (1 − α)^(Δs/Δs₀), and composites premultiplied colour in double.
