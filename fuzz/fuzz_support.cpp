@@ -22,7 +22,7 @@ const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelis
 
 // The parsers in this process, not in a child (util/isolated.h): libFuzzer's coverage and the sanitizers
 // must see inside the libraries, and an abort there is a finding of the library's target.
-const bool in_process = (set_isolation(false), true);
+[[maybe_unused]] const bool in_process = (set_isolation(false), true);
 
 std::filesystem::path make_scratch_dir() {
   std::filesystem::path dir = std::filesystem::temp_directory_path() / ("pvtc-fuzz-" + std::to_string(::getpid()));

@@ -3,9 +3,9 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
-#include <limits>
 #include <new>
 #include <optional>
 #include <type_traits>
@@ -42,16 +42,20 @@ struct LoadedHeader {
 // its buffers, in proportion to its bytes (docs/robustness.md, "Isolated parsers").
 enum class StepPacking : uint8_t { U8, I16, U16, F32 };
 
-template <typename T>
-bool all_exact(const std::vector<float>& v) {
+// One pass: every value an integer (bit for bit: not -0.0f, not NaN) within int16 or uint16's range, and
+// their least and greatest; then the narrowest type that holds them all.
+StepPacking packing_of(const std::vector<float>& v) {
+  float lo = 0, hi = 0;
   for (float f : v) {
-    const float back = float(T(f));
-    // Range first (a cast out of range is undefined), then the bits: -0.0f is not 0.
-    if (!(f >= float(std::numeric_limits<T>::min()) && f <= float(std::numeric_limits<T>::max())) ||
-        std::bit_cast<uint32_t>(back) != std::bit_cast<uint32_t>(f))
-      return false;
+    if (!(f >= -32768.0f && f <= 65535.0f)) return StepPacking::F32;  // range first: the cast below
+    if (std::bit_cast<uint32_t>(float(int32_t(f))) != std::bit_cast<uint32_t>(f)) return StepPacking::F32;
+    lo = std::min(lo, f);
+    hi = std::max(hi, f);
   }
-  return true;
+  if (lo >= 0 && hi <= 255) return StepPacking::U8;
+  if (hi <= 32767) return StepPacking::I16;
+  if (lo >= 0) return StepPacking::U16;
+  return StepPacking::F32;
 }
 
 template <typename T>
@@ -62,9 +66,16 @@ void send_packed(ChildWriter& w, StepPacking packing, const std::vector<float>& 
 }
 
 void send_step(ChildWriter& w, const std::vector<float>& v) {
-  if (all_exact<uint8_t>(v)) return send_packed<uint8_t>(w, StepPacking::U8, v);
-  if (all_exact<int16_t>(v)) return send_packed<int16_t>(w, StepPacking::I16, v);
-  if (all_exact<uint16_t>(v)) return send_packed<uint16_t>(w, StepPacking::U16, v);
+  switch (packing_of(v)) {
+    case StepPacking::U8:
+      return send_packed<uint8_t>(w, StepPacking::U8, v);
+    case StepPacking::I16:
+      return send_packed<int16_t>(w, StepPacking::I16, v);
+    case StepPacking::U16:
+      return send_packed<uint16_t>(w, StepPacking::U16, v);
+    case StepPacking::F32:
+      break;
+  }
   const char head = char(StepPacking::F32);
   w.send(kStep, &head, 1, v.data(), v.size() * sizeof(float));
 }

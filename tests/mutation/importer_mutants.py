@@ -125,12 +125,15 @@ def commands(pvtc: str, fmt: str, input_name: str) -> dict[str, list[str]]:
     return cmds
 
 
-def stage_input(seed_path: Path, data: bytes, target: Path, rng: random.Random) -> tuple[str, str]:
-    """Copies the seed (a file with its companions, or a series folder) into target/input with one file
-    replaced by `data`'s mutant; returns the input's name for the command line and what was mutated."""
+def stage_input(seed_path: Path, target: Path, rng: random.Random | None) -> tuple[str, str]:
+    """Copies the seed (a file with its companions, or a series folder) into target/input, with one file
+    replaced by a mutant drawn from `rng` (none: the valid seed); returns the input's name for the command
+    line and what was mutated."""
     dest = target / "input"
     if seed_path.is_dir():
         shutil.copytree(seed_path, dest)
+        if rng is None:
+            return "input", "valid"
         files = sorted(p for p in dest.iterdir() if p.is_file())
         victim = files[rng.randrange(len(files))]
         mutant, how = mutate(victim.read_bytes(), rng)
@@ -138,9 +141,11 @@ def stage_input(seed_path: Path, data: bytes, target: Path, rng: random.Random) 
         return "input", f"{victim.name}: {how}"
     dest.mkdir()
     for companion in seed_path.parent.iterdir():  # detached NRRD data, the .img of a NIfTI pair
-        if companion.is_file() and companion.stem == seed_path.stem and companion != seed_path:
+        if companion.is_file() and companion.stem == seed_path.stem:
             shutil.copy(companion, dest / companion.name)
-    mutant, how = mutate(data, rng)
+    if rng is None:
+        return f"input/{seed_path.name}", "valid"
+    mutant, how = mutate(seed_path.read_bytes(), rng)
     (dest / seed_path.name).write_bytes(mutant)
     return f"input/{seed_path.name}", how
 
@@ -244,25 +249,13 @@ def main() -> int:
         fmt, seed, index = job
         seed_path = files / seed
         target = runs_dir / f"{fmt}-{seed.replace('/', '_')}-{index}"
-        rng = random.Random(f"{fmt}:{seed}:{index}")
         results = {}
-        for name, _ in commands(args.pvtc, fmt, "x").items():
+        for name in commands(args.pvtc, fmt, "x"):
             cwd = target / name
             cwd.mkdir(parents=True)
-            if index < 0:
-                if seed_path.is_dir():
-                    shutil.copytree(seed_path, cwd / "input")
-                    input_name, how = "input", "valid"
-                else:
-                    (cwd / "input").mkdir()
-                    for companion in seed_path.parent.iterdir():
-                        if companion.is_file() and companion.stem == seed_path.stem:
-                            shutil.copy(companion, cwd / "input" / companion.name)
-                    input_name, how = f"input/{seed_path.name}", "valid"
-            else:
-                rng = random.Random(f"{fmt}:{seed}:{index}")  # the same mutant for both commands
-                input_name, how = stage_input(seed_path, seed_path.read_bytes() if seed_path.is_file() else b"",
-                                              cwd, rng)
+            # Seeded afresh for each command: both see the same mutant.
+            rng = random.Random(f"{fmt}:{seed}:{index}") if index >= 0 else None
+            input_name, how = stage_input(seed_path, cwd, rng)
             results[name] = run(commands(args.pvtc, fmt, input_name)[name], cwd, args.time_limit)
             results[name]["mutation"] = how
         return job, results
