@@ -58,12 +58,20 @@ Group make_group(const std::string& dataset, Extent3 extent, Format format) {
 }
 
 struct Result {
-  double gl_s = 0, ref_s = 0, ref_embree_s = 0, ref_noskip_s = 0, decode_s = 0;
-  size_t differing_bytes = 0, embree_differing_bytes = 0, visible = 0;
+  double gl_s = 0, ref_s = 0, ref_scalar_s = 0, ref_embree_s = 0, ref_noskip_s = 0, decode_s = 0;
+  size_t differing_bytes = 0, scalar_differing_bytes = 0, embree_differing_bytes = 0, visible = 0;
 };
 
-// Best of `reps` timed frames each (after one untimed GL frame that compiles the shader).
-Result run_case(gpu::GlContext& ctx, const Group& grp, const reference::Scene& scene, int reps, bool embree) {
+reference::RenderOptions options(reference::SliceRangeMethod range, bool skip, reference::PixelLoop loop) {
+  reference::RenderOptions o{range, skip};
+  o.loop = loop;
+  return o;
+}
+
+// Best of `reps` timed frames each (after one untimed GL frame that compiles the shader); the reference with
+// `loop` and, interleaved, with the scalar loop (its model).
+Result run_case(gpu::GlContext& ctx, const Group& grp, const reference::Scene& scene, int reps, bool embree,
+                reference::PixelLoop loop) {
   const uint32_t channel = grp.format == Format::Raw ? 0 : 1;
   Result r;
   gpu::GroupTexture tex(ctx, grp.format, grp.extent);
@@ -80,20 +88,25 @@ Result run_case(gpu::GlContext& ctx, const Group& grp, const reference::Scene& s
   const reference::FrameVolume vol =
       reference::frame_volume_group(grp.format, grp.extent, grp.payload, channel, DecodeProfile::Llvmpipe);
   r.decode_s = seconds_since(td);
-  std::vector<uint8_t> ref;
-  r.ref_s = r.ref_embree_s = 1e30;
+  std::vector<uint8_t> ref, scalar;
+  r.ref_s = r.ref_scalar_s = r.ref_embree_s = 1e30;
   for (int i = 0; i < reps; ++i) {
     auto t = clock_type::now();
-    ref = reference::render_frame(scene, vol, {reference::SliceRangeMethod::Analytic, true});
+    ref = reference::render_frame(scene, vol, options(reference::SliceRangeMethod::Analytic, true, loop));
     r.ref_s = std::min(r.ref_s, seconds_since(t));
+    t = clock_type::now();
+    scalar = reference::render_frame(
+        scene, vol, options(reference::SliceRangeMethod::Analytic, true, reference::PixelLoop::Scalar));
+    r.ref_scalar_s = std::min(r.ref_scalar_s, seconds_since(t));
   }
   for (size_t i = 0; i < gl.size(); ++i) r.differing_bytes += gl[i] != ref[i];
+  for (size_t i = 0; i < gl.size(); ++i) r.scalar_differing_bytes += gl[i] != scalar[i];
   for (size_t i = 3; i < gl.size(); i += 4) r.visible += gl[i] != 0;
   if (embree) {
     std::vector<uint8_t> emb;
     for (int i = 0; i < reps; ++i) {
       auto t = clock_type::now();
-      emb = reference::render_frame(scene, vol, {reference::SliceRangeMethod::Embree, true});
+      emb = reference::render_frame(scene, vol, options(reference::SliceRangeMethod::Embree, true, loop));
       r.ref_embree_s = std::min(r.ref_embree_s, seconds_since(t));
     }
     for (size_t i = 0; i < gl.size(); ++i) r.embree_differing_bytes += gl[i] != emb[i];
@@ -101,7 +114,7 @@ Result run_case(gpu::GlContext& ctx, const Group& grp, const reference::Scene& s
     r.ref_noskip_s = 1e30;
     for (int i = 0; i < reps; ++i) {
       auto t = clock_type::now();
-      emb = reference::render_frame(scene, vol, {reference::SliceRangeMethod::Analytic, false});
+      emb = reference::render_frame(scene, vol, options(reference::SliceRangeMethod::Analytic, false, loop));
       r.ref_noskip_s = std::min(r.ref_noskip_s, seconds_since(t));
     }
     for (size_t i = 0; i < gl.size(); ++i) r.embree_differing_bytes += gl[i] != emb[i];
@@ -110,7 +123,8 @@ Result run_case(gpu::GlContext& ctx, const Group& grp, const reference::Scene& s
 }
 
 // The reference frame alone, without a GL context (for profiling, e.g. under callgrind): best of `reps`.
-double reference_only(const Group& grp, const reference::Scene& scene, int reps, double& decode_s) {
+double reference_only(const Group& grp, const reference::Scene& scene, int reps, reference::PixelLoop loop,
+                      double& decode_s) {
   const uint32_t channel = grp.format == Format::Raw ? 0 : 1;
   const auto td = clock_type::now();
   const reference::FrameVolume vol =
@@ -122,8 +136,9 @@ double reference_only(const Group& grp, const reference::Scene& scene, int reps,
     stats = {};
     const auto t = clock_type::now();
     const std::clock_t c = std::clock();  // CPU time of all threads: less sensitive to other load than wall time
-    const std::vector<uint8_t> img =
-        reference::render_frame(scene, vol, {reference::SliceRangeMethod::Analytic, true, &stats});
+    reference::RenderOptions o = options(reference::SliceRangeMethod::Analytic, true, loop);
+    o.stats = &stats;
+    const std::vector<uint8_t> img = reference::render_frame(scene, vol, o);
     best_cpu = std::min(best_cpu, double(std::clock() - c) / CLOCKS_PER_SEC);
     best = std::min(best, seconds_since(t));
   }
@@ -138,7 +153,7 @@ double reference_only(const Group& grp, const reference::Scene& scene, int reps,
 
 int main(int argc, char** argv) {
   CLI::App app{"Reference renderer vs the GL slice renderer on llvmpipe: one frame each, same scene"};
-  std::string dataset = "vortex", format_name = "epvtc", tf = "vorticity", json_path;
+  std::string dataset = "vortex", format_name = "epvtc", tf = "vorticity", json_path, loop_name = "best";
   uint32_t volume = 256, size = 512, slices = 443;
   int reps = 2;
   bool sweep = false, sweep_512 = false, ref_only = false;
@@ -156,8 +171,12 @@ int main(int argc, char** argv) {
   app.add_flag("--sweep", sweep, "Also vary image size, slice count and volume size (64³..256³)");
   app.add_flag("--sweep-512", sweep_512, "With --sweep, include a 512³ volume");
   app.add_option("--json", json_path, "Write the results as JSON");
+  app.add_option("--loop", loop_name, "The reference's pixel loop (the scalar loop is timed beside it)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(reference::pixel_loop_names()));
   app.add_flag("--reference-only", ref_only, "Time the reference frame alone (no GL, nothing compared), for profiling");
   CLI11_PARSE(app, argc, argv);
+  const reference::PixelLoop loop = reference::resolve_pixel_loop(*reference::parse_pixel_loop(loop_name));
   // The benchmark's view of a volume: the --rotate and --tf given, a square image, unit spacing.
   auto scene_of = [&](Extent3 extent, uint32_t image, uint32_t slice_count) {
     reference::SceneParams p;
@@ -173,7 +192,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "  generated and encoded %s %u^3 in %.1f s\n", dataset.c_str(), volume, seconds_since(t));
     const reference::Scene scene = scene_of(grp.extent, size, slices);
     double decode_s = 0;
-    const double ref_s = reference_only(grp, scene, reps, decode_s);
+    const double ref_s = reference_only(grp, scene, reps, loop, decode_s);
     std::printf("reference only: %u^3 %s, %u^2, %u slices: %.1f ms (texel decode %.1f ms, not included)\n", volume,
                 format_name.c_str(), size, slices, ref_s * 1e3, decode_s * 1e3);
     return 0;
@@ -183,10 +202,11 @@ int main(int argc, char** argv) {
   if (!std::getenv("LP_NUM_THREADS")) setenv("LP_NUM_THREADS", std::to_string(cores).c_str(), 1);
   gpu::GlContext ctx(gpu::ContextOptions{});
   const Format format = *parse_format(format_name);
-  std::printf("renderer: %s, LP_NUM_THREADS=%s; reference: %u TBB threads\n", ctx.info().renderer.c_str(),
-              std::getenv("LP_NUM_THREADS"), cores);
-  std::printf("%-8s %-7s %-7s %-7s %10s %10s %10s %8s %10s %6s\n", "volume", "format", "image", "slices", "gl_ms",
-              "ref_ms", "embree_ms", "speedup", "diff_bytes", "cover");
+  std::printf("renderer: %s, LP_NUM_THREADS=%s; reference: %u TBB threads, %s pixel loop\n",
+              ctx.info().renderer.c_str(), std::getenv("LP_NUM_THREADS"), cores,
+              std::string(reference::to_string(loop)).c_str());
+  std::printf("%-8s %-7s %-7s %-7s %10s %10s %10s %10s %8s %8s %10s %6s\n", "volume", "format", "image", "slices",
+              "gl_ms", "ref_ms", "scalar_ms", "embree_ms", "speedup", "packet", "diff_bytes", "cover");
   std::map<uint32_t, Group> groups;
   nlohmann::json out = nlohmann::json::array();
   int failures = 0;
@@ -197,29 +217,34 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "  generated and encoded %s %u^3 in %.1f s\n", dataset.c_str(), n, seconds_since(t));
     }
     const reference::Scene scene = scene_of({n, n, n}, img, sl);
-    const Result r = run_case(ctx, groups.at(n), scene, reps, embree);
+    const Result r = run_case(ctx, groups.at(n), scene, reps, embree, loop);
     const double cover = double(r.visible) / (double(img) * img);
     char emb[32] = "-";
     if (embree) std::snprintf(emb, sizeof emb, "%.1f", r.ref_embree_s * 1e3);
-    std::printf("%-8s %-7s %-7s %-7u %10.1f %10.1f %10s %7.1fx %10zu %5.0f%%\n", (std::to_string(n) + "^3").c_str(),
-                format_name.c_str(), (std::to_string(img) + "^2").c_str(), sl, r.gl_s * 1e3, r.ref_s * 1e3, emb,
-                r.gl_s / r.ref_s, r.differing_bytes + r.embree_differing_bytes, 100 * cover);
+    const size_t differing = r.differing_bytes + r.scalar_differing_bytes + r.embree_differing_bytes;
+    std::printf("%-8s %-7s %-7s %-7u %10.1f %10.1f %10.1f %10s %7.1fx %7.2fx %10zu %5.0f%%\n",
+                (std::to_string(n) + "^3").c_str(), format_name.c_str(), (std::to_string(img) + "^2").c_str(), sl,
+                r.gl_s * 1e3, r.ref_s * 1e3, r.ref_scalar_s * 1e3, emb, r.gl_s / r.ref_s, r.ref_scalar_s / r.ref_s,
+                differing, 100 * cover);
     if (embree)
       std::printf("  (this case without empty-space skipping: reference %.1f ms, %.1fx; texel decode %.1f ms)\n",
                   r.ref_noskip_s * 1e3, r.gl_s / r.ref_noskip_s, r.decode_s * 1e3);
     std::fflush(stdout);
-    failures += r.differing_bytes + r.embree_differing_bytes != 0;
+    failures += differing != 0;
     out.push_back({{"volume", n},
                    {"format", format_name},
                    {"image", img},
                    {"slices", sl},
                    {"gl_s", r.gl_s},
+                   {"pixel_loop", reference::to_string(loop)},
                    {"reference_s", r.ref_s},
+                   {"reference_scalar_s", r.ref_scalar_s},
                    {"reference_embree_s", embree ? r.ref_embree_s : -1.0},
                    {"reference_no_skip_s", embree ? r.ref_noskip_s : -1.0},
                    {"texel_decode_s", r.decode_s},
                    {"speedup", r.gl_s / r.ref_s},
                    {"differing_bytes", r.differing_bytes},
+                   {"scalar_differing_bytes", r.scalar_differing_bytes},
                    {"embree_differing_bytes", r.embree_differing_bytes},
                    {"covered_pixels", r.visible}});
   };

@@ -41,11 +41,13 @@ const std::map<std::string, reference::IdealIntegration> kIntegrations{
 
 struct Args {
   std::string input, output = "render.png";
-  std::string renderer_word = "gl", range_word = "analytic", ideal_word = "slices", texture_word = "array";
+  std::string renderer_word = "gl", range_word = "analytic", ideal_word = "slices", texture_word = "array",
+              loop_word = "best";
   Renderer renderer = Renderer::Gl;
   SceneOptions scene;
   GlOptions gl;
   reference::SliceRangeMethod range = reference::SliceRangeMethod::Analytic;
+  reference::PixelLoop loop = reference::PixelLoop::Best;
   reference::IdealIntegration ideal = reference::IdealIntegration::Slices;
   Texture texture = Texture::Array;
   std::string original, reference_model;
@@ -96,6 +98,7 @@ Frame render_reference(const Args& a, const ContainerReader& reader, const refer
   if (a.without_defects) ro.model = ro.model.without_defects();
   reference::check_renders(ro.model, scene.width, scene.height);
   ro.range = a.range;
+  ro.loop = a.loop;
   reference::RenderTimings t;
   reference::RenderStats stats;
   ro.timings = &t;
@@ -177,6 +180,11 @@ std::function<int()> setup(CLI::App& app) {
                  "reference: how each pixel finds its slices: analytic, embree or all (the same image; speed only)")
       ->capture_default_str()
       ->check(CLI::IsMember(kSliceRanges));
+  app.add_option("--pixel-loop", a->loop_word,
+                 "reference: the pixel loop: best (avx2 where the CPU has it, else sse2), scalar (the model, a "
+                 "pixel at a time), sse2 or avx2 (eight pixels at a time; the same image, speed only)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(reference::pixel_loop_names()));
   app.add_option("--original", a->original,
                  "ideal: the original (uncompressed, e.g. float NRRD) data the container was made from")
       ->check(CLI::ExistingPath);
@@ -188,6 +196,7 @@ std::function<int()> setup(CLI::App& app) {
     a->renderer = kRenderers.at(a->renderer_word);
     a->texture = kTextures.at(a->texture_word);
     a->range = kSliceRanges.at(a->range_word);
+    a->loop = *reference::parse_pixel_loop(a->loop_word);
     a->ideal = kIntegrations.at(a->ideal_word);
     if (a->without_defects && a->renderer != Renderer::Reference)
       throw UsageError("--without-defects applies to --renderer reference only (the driver draws its defects)");

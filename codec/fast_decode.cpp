@@ -8,6 +8,7 @@
 
 #include "codec/block_decode.h"
 #include "codec/ccc.h"
+#include "util/cpu.h"
 #include "util/endian.h"
 
 #if defined(__SSE2__)
@@ -21,15 +22,6 @@ constexpr std::pair<DecodeKernel, std::string_view> kKernelNames[] = {
     {DecodeKernel::Best, "best"}, {DecodeKernel::Plain, "plain"}, {DecodeKernel::Table, "table"},
     {DecodeKernel::Sse2, "sse2"}, {DecodeKernel::Avx2, "avx2"},
 };
-
-bool cpu_has_avx2() {
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-  static const bool has = __builtin_cpu_supports("avx2");
-  return has;
-#else
-  return false;
-#endif
-}
 }  // namespace
 
 std::string_view to_string(DecodeKernel k) {

@@ -7,11 +7,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include <tbb/blocked_range.h>
 #include <tbb/blocked_range2d.h>
@@ -24,8 +27,10 @@
 #include "reference/empty_space.h"
 #include "reference/fast_taps.h"
 #include "reference/fixed8_color.h"
+#include "reference/packet_loop.h"
 #include "reference/pipeline.h"
 #include "reference/sample_fetch.h"
+#include "util/cpu.h"
 #include "util/error.h"
 
 namespace pvtc::reference {
@@ -116,6 +121,41 @@ SliceRange AnalyticSliceRanges::operator()(uint32_t px, uint32_t py) const {
 
 namespace {
 
+// For a sample at slice k whose first taps (i, j, l) are in an empty brick of `level` (coarsest_empty() >= 0):
+// the last slice the pixel's loop may jump to, every sample after k up to it having its first taps in the cube
+// of empty bricks around that brick (level 0, or 1 where its brick of level 1 is empty); a level-2 brick may
+// reach further.
+uint32_t empty_jump(const EmptySpace& empty, const BrickRay& ray, int level, uint32_t k, int32_t i, int32_t j,
+                    int32_t l) {
+  uint32_t jump_to = ray.last_slice_in_box(k, empty.empty_cube(level == 0 ? 0 : 1, i, j, l));
+  if (level == 2) jump_to = std::max(jump_to, ray.last_slice_in_brick(k, i, j, l, kBrickShift[2]));
+  return jump_to;
+}
+
+// The slices of pixel (px, py) whose samples are inside the volume: within the pixel's range (and the slices
+// that can reach a brick that is not empty), found from both ends. They are consecutive (slice_geometry.h: v
+// is monotone in k), so the loop over them needs no test per slice.
+template <typename Ranges>
+SliceRange inside_slices(const SliceGeometry& g, const Ranges& ranges, const OccupiedSlices* occupied, uint32_t px,
+                         uint32_t py) {
+  SliceRange range = ranges(px, py);
+  if (occupied) {
+    const SliceRange o = occupied->at(px, py);
+    range = {std::max(range.first, o.first), std::min(range.last, o.last)};
+  }
+  const auto inside = [&](uint32_t k) { return inside_volume(volume_coordinate(g.slices[k], g.du, g.dv, px, py)); };
+  while (range.first < range.last && !inside(range.first)) ++range.first;
+  while (range.last > range.first && !inside(range.last - 1)) --range.last;
+  return range;
+}
+
+void add_stats(RenderStats& to, const RenderStats& from) {
+  to.samples_tested += from.samples_tested;
+  to.samples_filtered += from.samples_filtered;
+  for (size_t l = 0; l < to.jumps.size(); ++l) to.jumps[l] += from.jumps[l];
+}
+
+// The model: a pixel at a time, each sample through the pipeline's scalar steps.
 template <Format F, typename Pipeline, typename Ranges>
 void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pipeline::Fetch& fetch,
                   const EmptySpace* empty, const Ranges& ranges, std::vector<uint8_t>& img, RenderStats* stats) {
@@ -132,11 +172,7 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pip
         RenderStats local;
         for (uint32_t py = r.rows().begin(); py < r.rows().end(); ++py)
           for (uint32_t px = r.cols().begin(); px < r.cols().end(); ++px) {
-            SliceRange range = ranges(px, py);
-            if (occupied) {  // only the slices that can reach a brick that is not empty
-              const SliceRange o = occupied->at(px, py);
-              range = {std::max(range.first, o.first), std::min(range.last, o.last)};
-            }
+            const SliceRange range = inside_slices(g, ranges, occupied ? &*occupied : nullptr, px, py);
             // The shader's x = fx·du and y = fy·dv do not depend on the slice.
             const float fx = float(px) + 0.5f, fy = float(py) + 0.5f;
             const Vec3f xu{fx * g.du[0], fx * g.du[1], fx * g.du[2]};
@@ -144,36 +180,21 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pip
             const BrickRay ray = empty ? BrickRay(rays, fx, fy) : BrickRay();
             typename Pipeline::Color dst = Pipeline::clear();
             uint64_t tested = 0, filtered = 0;
-            const auto coordinate = [&](uint32_t k) {
+            for (uint32_t k = range.first; k < range.last; ++k) {
               const Vec3f& b = g.slices[k].base;
               Vec3f v;
               for (int a = 0; a < 3; ++a) {
                 const float s = b[a] + xu[a];
                 v[a] = s + yv[a];
               }
-              return v;
-            };
-            // The slices inside the volume are consecutive (slice_geometry.h: v is monotone in k): found
-            // from both ends of the range, the loop needs no test per slice.
-            uint32_t first = range.first, last = range.last;
-            while (first < last && !inside_volume(coordinate(first))) ++first;
-            while (last > first && !inside_volume(coordinate(last - 1))) --last;
-            for (uint32_t k = first; k < last; ++k) {
-              const Vec3f v = coordinate(k);
               ++tested;
               const auto t = fetch.template taps<F>(v);
               if constexpr (Pipeline::kSkipsEmpty)
                 if (empty) {
                   const int level = empty->coarsest_empty(t.x.i0, t.y.i0, t.z.i0);
-                  if (level >= 0) {  // src (0, 0, 0, 0): dst unchanged; so are the next slices in the same brick
+                  if (level >= 0) {  // src (0, 0, 0, 0): dst unchanged; so are the next slices up to the jump
                     ++local.jumps[size_t(level)];
-                    // Or in the cube of empty bricks around it (level 0, or 1 where its brick of level 1 is
-                    // empty); a level-2 brick may reach further.
-                    uint32_t jump_to =
-                        ray.last_slice_in_box(k, empty->empty_cube(level == 0 ? 0 : 1, t.x.i0, t.y.i0, t.z.i0));
-                    if (level == 2)
-                      jump_to = std::max(jump_to, ray.last_slice_in_brick(k, t.x.i0, t.y.i0, t.z.i0, kBrickShift[2]));
-                    k = jump_to;
+                    k = empty_jump(*empty, ray, level, k, t.x.i0, t.y.i0, t.z.i0);
                     continue;
                   }
                 }
@@ -187,11 +208,126 @@ void render_tiles(const Scene& scene, const SliceGeometry& g, const typename Pip
           }
         if (stats) {
           const std::lock_guard<std::mutex> lock(stats_mutex);
-          stats->samples_tested += local.samples_tested;
-          stats->samples_filtered += local.samples_filtered;
-          for (size_t l = 0; l < local.jumps.size(); ++l) stats->jumps[l] += local.jumps[l];
+          add_stats(*stats, local);
         }
       });
+}
+
+// The packet loop's view of one packet's empty-space jumps (packet_loop.h PacketFrame::jump); a lane's ray is
+// made at its first jump.
+struct PacketJumps {
+  const EmptySpace* empty = nullptr;
+  const BrickRay::Frame* frame = nullptr;
+  uint32_t px = 0, py = 0;
+  std::array<BrickRay, kPacketLanes> rays;
+  std::array<bool, kPacketLanes> made{};
+  RenderStats* stats = nullptr;
+};
+
+uint32_t packet_jump(void* context, uint32_t lane, uint32_t k, int32_t i, int32_t j, int32_t l) {
+  PacketJumps& c = *static_cast<PacketJumps*>(context);
+  if (!c.made[lane]) {
+    c.rays[lane] = BrickRay(*c.frame, float(c.px + lane) + 0.5f, float(c.py) + 0.5f);
+    c.made[lane] = true;
+  }
+  const int level = c.empty->coarsest_empty(i, j, l);  // >= 0: the finest brick is empty
+  ++c.stats->jumps[size_t(level)];
+  return empty_jump(*c.empty, c.rays[lane], level, k, i, j, l);
+}
+
+// PacketFrame::source: the premultiplied source colour of each 8-bit result (and E-PVTC alpha mix), through
+// the same value and lookup as the scalar loop.
+template <Format F>
+std::vector<uint32_t> packet_sources(const Texel* table, const Fixed8Pipeline::Fetch& fetch) {
+  const uint32_t alphas = F == Format::EPVTC ? 256 : 1;
+  std::vector<uint32_t> words(256 * alphas);
+  for (uint32_t c = 0; c < 256; ++c)
+    for (uint32_t a = 0; a < alphas; ++a) {
+      const Texel t = Fixed8Pipeline::lookup(table, fetch.template fixed8_value<F>(int(c), int(a)));
+      std::memcpy(&words[c * alphas + a], t.data(), 4);
+    }
+  return words;
+}
+
+// The same frame as render_tiles<Fixed8Pipeline> through the packet loop `loop`; false (nothing drawn) where
+// the packet loop does not draw this fetch or texture.
+template <typename Ranges>
+bool render_packets(const Scene& scene, const SliceGeometry& g, const FrameTexels& volume,
+                    const Fixed8Pipeline::Fetch& fetch, const EmptySpace* empty, const Ranges& ranges, PixelLoop loop,
+                    std::vector<uint8_t>& img, RenderStats* stats) {
+  PacketFrame frame;
+  if (!fetch.describe(frame)) return false;
+  const Format f = volume.format;
+  const uint64_t bytes = volume.texture.voxels() * volume.channels;
+  if (bytes < 4 || bytes > uint64_t(INT32_MAX)) return false;  // the lanes' offsets are int32
+  frame.texels = volume.data;
+  frame.bytes = int32_t(bytes);
+  frame.row_stride = int32_t(volume.texture.x * volume.channels);
+  frame.layer_stride = int32_t(uint64_t(volume.texture.x) * volume.texture.y * volume.channels);
+  std::array<std::vector<float>, 3> base;
+  for (size_t a = 0; a < 3; ++a) {
+    base[a].resize(g.slices.size());
+    for (size_t k = 0; k < g.slices.size(); ++k) base[a][k] = g.slices[k].base[a];
+    frame.base[a] = base[a].data();
+    frame.du[a] = g.du[a];
+    frame.dv[a] = g.dv[a];
+  }
+  const Texel* table = scene.transfer.data();
+  const std::vector<uint32_t> sources = f == Format::Raw    ? packet_sources<Format::Raw>(table, fetch)
+                                        : f == Format::PVTC ? packet_sources<Format::PVTC>(table, fetch)
+                                                            : packet_sources<Format::EPVTC>(table, fetch);
+  frame.source = sources.data();
+  const BrickRay::Frame rays(g, fetch.texel_scale(f));
+  std::optional<OccupiedSlices> occupied;
+  std::vector<uint8_t> empty_table;
+  if (empty) {
+    occupied.emplace(*empty, g, rays, scene.width, scene.height);
+    empty_table = empty->empty_table(0);
+    empty_table.resize(empty_table.size() + 3, 0);  // fetch_word reads a word at each brick's byte
+    frame.empty = empty_table.data();
+    const Extent3 bricks = empty->bricks(0);
+    frame.empty_nx = bricks.x;
+    frame.empty_ny = bricks.y;
+    frame.empty_shift = kBrickShift[0];
+    frame.jump = packet_jump;
+  }
+  const auto kernel = loop == PixelLoop::Avx2 ? render_packet_avx2 : render_packet_sse2;
+  const uint32_t packets_x = (scene.width + kPacketLanes - 1) / kPacketLanes;
+  std::mutex stats_mutex;
+  tbb::parallel_for(tbb::blocked_range2d<uint32_t>(0, scene.height, 16, 0, packets_x, 2),
+                    [&](const tbb::blocked_range2d<uint32_t>& r) {
+                      RenderStats local;
+                      PacketJumps jumps;
+                      jumps.empty = empty;
+                      jumps.frame = &rays;
+                      jumps.stats = &local;
+                      for (uint32_t py = r.rows().begin(); py < r.rows().end(); ++py)
+                        for (uint32_t q = r.cols().begin(); q < r.cols().end(); ++q) {
+                          Packet p;
+                          p.px = q * kPacketLanes;
+                          p.py = py;
+                          p.lanes = std::min(kPacketLanes, scene.width - p.px);
+                          p.out = img.data() + (size_t(py) * scene.width + p.px) * 4;
+                          p.jump_context = &jumps;
+                          jumps.px = p.px;
+                          jumps.py = py;
+                          jumps.made = {};
+                          for (uint32_t l = 0; l < p.lanes; ++l) {
+                            const SliceRange range =
+                                inside_slices(g, ranges, occupied ? &*occupied : nullptr, p.px + l, py);
+                            p.first[l] = range.first;
+                            p.last[l] = range.last;
+                          }
+                          kernel(f, frame, p);
+                          local.samples_tested += p.tested;
+                          local.samples_filtered += p.filtered;
+                        }
+                      if (stats) {
+                        const std::lock_guard<std::mutex> lock(stats_mutex);
+                        add_stats(*stats, local);
+                      }
+                    });
+  return true;
 }
 
 struct AllSlices {
@@ -212,25 +348,83 @@ void render_format(const Scene& scene, Format f, const SliceGeometry& g, const t
   }
 }
 
+template <typename Pipeline, typename Ranges>
+void render_ranges(const Scene& scene, const FrameTexels& volume, const SliceGeometry& g,
+                   const typename Pipeline::Fetch& fetch, const EmptySpace* skip, const Ranges& ranges,
+                   const RenderOptions& opt, std::vector<uint8_t>& img) {
+  if constexpr (std::is_same_v<Pipeline, Fixed8Pipeline>) {
+    const PixelLoop loop = resolve_pixel_loop(opt.loop);
+    if (loop != PixelLoop::Scalar && render_packets(scene, g, volume, fetch, skip, ranges, loop, img, opt.stats))
+      return;
+  }
+  render_format<Pipeline>(scene, volume.format, g, fetch, skip, ranges, img, opt.stats);
+}
+
 template <typename Pipeline>
 void render_with(const Scene& scene, const FrameTexels& volume, const SliceGeometry& g, const EmptySpace* skip,
                  const RenderOptions& opt, std::vector<uint8_t>& img) {
   const typename Pipeline::Fetch fetch(scene, volume, opt.model.defects);
-  const Format f = volume.format;
   switch (opt.range) {
     case SliceRangeMethod::All:
-      render_format<Pipeline>(scene, f, g, fetch, skip, AllSlices{uint32_t(g.slices.size())}, img, opt.stats);
+      render_ranges<Pipeline>(scene, volume, g, fetch, skip, AllSlices{uint32_t(g.slices.size())}, opt, img);
       break;
     case SliceRangeMethod::Analytic:
-      render_format<Pipeline>(scene, f, g, fetch, skip, AnalyticSliceRanges(g), img, opt.stats);
+      render_ranges<Pipeline>(scene, volume, g, fetch, skip, AnalyticSliceRanges(g), opt, img);
       break;
     case SliceRangeMethod::Embree:
-      render_format<Pipeline>(scene, f, g, fetch, skip, EmbreeSliceRanges(g), img, opt.stats);
+      render_ranges<Pipeline>(scene, volume, g, fetch, skip, EmbreeSliceRanges(g), opt, img);
       break;
   }
 }
 
 }  // namespace
+
+namespace {
+constexpr std::pair<PixelLoop, std::string_view> kPixelLoopNames[] = {
+    {PixelLoop::Best, "best"}, {PixelLoop::Scalar, "scalar"}, {PixelLoop::Sse2, "sse2"}, {PixelLoop::Avx2, "avx2"}};
+}  // namespace
+
+std::string_view to_string(PixelLoop loop) {
+  for (const auto& [l, name] : kPixelLoopNames)
+    if (l == loop) return name;
+  return "unknown";
+}
+
+std::optional<PixelLoop> parse_pixel_loop(std::string_view name) {
+  for (const auto& [l, n] : kPixelLoopNames)
+    if (n == name) return l;
+  return std::nullopt;
+}
+
+std::vector<std::string> pixel_loop_names() {
+  std::vector<std::string> names;
+  for (const auto& [l, n] : kPixelLoopNames) names.emplace_back(n);
+  return names;
+}
+
+bool pixel_loop_available(PixelLoop loop) {
+  switch (loop) {
+    case PixelLoop::Best:
+    case PixelLoop::Scalar:
+      return true;
+    case PixelLoop::Sse2:
+#if defined(__SSE2__)
+      return true;
+#else
+      return false;
+#endif
+    case PixelLoop::Avx2:
+      return cpu_has_avx2();
+  }
+  return false;
+}
+
+PixelLoop resolve_pixel_loop(PixelLoop loop) {
+  if (loop != PixelLoop::Best) return loop;
+  if (pixel_loop_available(PixelLoop::Avx2)) return PixelLoop::Avx2;
+  if (pixel_loop_available(PixelLoop::Sse2)) return PixelLoop::Sse2;
+  return PixelLoop::Scalar;
+}
 
 bool float_tiles_resident(uint32_t width, uint32_t height) {
   // softpipe's colour cache: 64×64-pixel float tiles in 50 slots, tile (tx, ty) in slot (tx + 5·ty) mod 50.
@@ -260,6 +454,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+void check_loop(PixelLoop loop) {
+  if (!pixel_loop_available(loop))
+    throw UnsupportedError("the " + std::string(to_string(loop)) + " pixel loop does not run on this CPU or build");
+}
 
 void check_frame(const Scene& scene, Extent3 extent) {
   if (scene.framebuffer != FramebufferFormat::RGBA8)
@@ -325,6 +524,7 @@ std::vector<uint8_t> render_frame(const Scene& scene, const FrameVolume& volume,
       volume.channels != (volume.format == Format::EPVTC ? 2u : 1u))
     throw std::invalid_argument("render_frame: the frame volume's texel count does not match its size");
   check_renders(opt.model, scene.width, scene.height);
+  check_loop(opt.loop);
   std::optional<EmptySpace> empty;
   if (skips_empty(opt)) {
     const auto t0 = Clock::now();
@@ -346,6 +546,7 @@ std::vector<uint8_t> render_frame(const Scene& scene, const FrameGroup& group, c
     throw std::invalid_argument("render_frame: channel " + std::to_string(group.channel) + " of a " +
                                 std::string(to_string(group.format)) + " group");
   check_renders(opt.model, scene.width, scene.height);
+  check_loop(opt.loop);
   std::optional<EmptySpace> empty;
   if (skips_empty(opt)) {
     const auto t0 = Clock::now();

@@ -9,7 +9,10 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "codec/format.h"
@@ -71,6 +74,25 @@ enum class SliceRangeMethod : uint8_t {
   Embree = 2,    // the same from an Embree ray query against the box (reference/embree_range.h)
 };
 
+// Which loop draws a frame's pixels under the fixed8 pipeline (docs/reference.md, "The packet loop"). Scalar
+// is the model, a pixel at a time; the packet loops draw eight pixels of a row per slice in SIMD lanes, the
+// same bytes and the same RenderStats (renderer_test.cpp). Frames the packet loop does not draw (the float32
+// pipeline, float layer interpolation, a defect in the fetch, texels of 2 GiB or more) take the scalar loop
+// whatever is asked.
+enum class PixelLoop : uint8_t {
+  Best = 0,    // the fastest this CPU runs: Avx2, else Sse2, else Scalar
+  Scalar = 1,  // the model
+  Sse2 = 2,    // x86-64 baseline: two 4-lane registers
+  Avx2 = 3,    // where the CPU has AVX2: one 8-lane register, hardware gathers
+};
+std::string_view to_string(PixelLoop loop);
+std::optional<PixelLoop> parse_pixel_loop(std::string_view name);
+std::vector<std::string> pixel_loop_names();  // in the enum's order
+// Whether this build and CPU run `loop` (Best and Scalar always do).
+bool pixel_loop_available(PixelLoop loop);
+// Best resolved to a concrete loop; any other unchanged.
+PixelLoop resolve_pixel_loop(PixelLoop loop);
+
 // What one frame's loop did (RenderOptions::stats): the slices it looked at and what became of them.
 struct RenderStats {
   uint64_t samples_tested = 0;      // samples inside the volume that were looked at (not those jumped over)
@@ -99,6 +121,7 @@ struct RenderOptions {
   // (pipeline.h): a row none draws is UnsupportedError.
   DriverModel model = kDriverModels[0];
   RenderTimings* timings = nullptr;  // if set, filled in
+  PixelLoop loop = PixelLoop::Best;  // UnsupportedError if not pixel_loop_available()
 };
 
 // A slice index range [first, last) of scene slices (back to front).

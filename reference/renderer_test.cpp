@@ -146,3 +146,132 @@ TEST_CASE("brick skipping is exact for rays nearly parallel to the axes and bric
     CHECK(render_frame(s, vol, {SliceRangeMethod::Analytic, true}) == all);
   }
 }
+
+namespace {
+
+bool same_stats(const RenderStats& a, const RenderStats& b) {
+  return a.samples_tested == b.samples_tested && a.samples_filtered == b.samples_filtered && a.jumps == b.jumps &&
+         a.blocks_decoded == b.blocks_decoded && a.blocks == b.blocks;
+}
+
+// The packet loops this CPU runs.
+std::vector<PixelLoop> packet_loops() {
+  std::vector<PixelLoop> loops;
+  for (PixelLoop l : {PixelLoop::Sse2, PixelLoop::Avx2})
+    if (pixel_loop_available(l)) loops.push_back(l);
+  return loops;
+}
+
+}  // namespace
+
+// The packet loop (packet_loop.h) against the scalar loop, its model: the same bytes and the same samples
+// tested, filtered and jumped over, pixel for pixel. Viewports 1, 3, 5 and 17 pixels wide leave packets
+// partly outside the image; 16 and 33 put tile edges inside and at the end of packets; the zoomed-out views
+// cross the volume's silhouette inside packets, so some lanes have no slices or start later.
+TEST_CASE("the packet loops draw the scalar loop's bytes and samples", "[reference][renderer][packet]") {
+  const std::vector<PixelLoop> loops = packet_loops();
+#if defined(__SSE2__)
+  REQUIRE(!loops.empty());
+#endif
+  const Extent3 e{13, 10, 7};
+  struct View {
+    std::array<double, 3> rot;
+    double scale;
+    uint32_t w, h;
+  };
+  const View views[] = {{{20, 35, 10}, 1.0, 1, 9},  {{0, 0, 0}, 1.0, 3, 7},     {{-33, 71, 152}, 0.8, 5, 5},
+                        {{90, 0, 0}, 1.3, 17, 23},  {{45, 45, 0}, 2.0, 16, 16}, {{31, 17, 0}, 0.5, 33, 18},
+                        {{0, 1e-3, 0}, 0.7, 24, 17}};
+  for (Format f : {Format::Raw, Format::PVTC, Format::EPVTC})
+    for (CccFormula ccc : {CccFormula::Exact, CccFormula::Thesis}) {
+      if (f != Format::EPVTC && ccc == CccFormula::Thesis) continue;
+      const FrameVolume vol = make_volume(f, e, ccc, f == Format::Raw ? 0 : 2);
+      for (const View& view : views)
+        for (bool skip : {false, true}) {
+          SceneParams p;
+          p.rotation_deg = view.rot;
+          p.scale = view.scale;
+          p.width = view.w;
+          p.height = view.h;
+          p.ccc = ccc;
+          const Scene s = make_scene(e, {1, 1.2, 1.5}, transfer_preset("vorticity"), p);
+          INFO(to_string(f) << " " << s.to_string() << " skip " << skip);
+          RenderStats scalar_stats;
+          RenderOptions scalar{SliceRangeMethod::Analytic, skip, &scalar_stats};
+          scalar.loop = PixelLoop::Scalar;
+          const auto want = render_frame(s, vol, scalar);
+          for (PixelLoop loop : loops) {
+            INFO(to_string(loop));
+            RenderStats stats;
+            RenderOptions o{SliceRangeMethod::Analytic, skip, &stats};
+            o.loop = loop;
+            CHECK(render_frame(s, vol, o) == want);
+            CHECK(same_stats(stats, scalar_stats));
+          }
+        }
+    }
+}
+
+TEST_CASE("the packet loops decode on demand and fall back where they do not draw", "[reference][renderer][packet]") {
+  const Extent3 e{41, 36, 33};
+  SceneParams p;
+  p.rotation_deg = {31, 17, 0};
+  p.width = 45;
+  p.height = 29;
+  p.slices = 120;
+  for (Format f : {Format::Raw, Format::PVTC, Format::EPVTC}) {
+    const auto s0 = blob(e, 4), s1 = blob(e, 5), s2 = blob(e, 6);
+    std::vector<uint8_t> payload = s0;
+    if (f != Format::Raw) {
+      const std::span<const uint8_t> spans[] = {s0, s1, s2};
+      EncodeOptions eo;
+      eo.format = f;
+      eo.quality = Quality::Fast;
+      eo.profile = DecodeProfile::Llvmpipe;
+      payload = encode_group(eo, e, spans);
+    }
+    const FrameGroup group{f, e, payload, f == Format::Raw ? 0u : 1u};
+    for (LayerInterpolation layers : {LayerInterpolation::Fixed8, LayerInterpolation::Float}) {
+      p.layers = layers;
+      const Scene s = make_scene(e, {}, transfer_preset("vorticity"), p);
+      INFO(to_string(f) << " " << s.to_string());
+      RenderStats scalar_stats;
+      RenderOptions scalar{SliceRangeMethod::Analytic, true, &scalar_stats};
+      scalar.loop = PixelLoop::Scalar;
+      const auto want = render_frame(s, group, scalar);
+      CHECK(visible(want) > 50);
+      for (PixelLoop loop : packet_loops()) {
+        RenderStats stats;
+        RenderOptions o{SliceRangeMethod::Analytic, true, &stats};
+        o.loop = loop;
+        CHECK(render_frame(s, group, o) == want);
+        CHECK(same_stats(stats, scalar_stats));
+      }
+    }
+  }
+  // Texels too few for a word: the scalar loop draws them whatever is asked.
+  const FrameVolume tiny = make_volume(Format::Raw, {1, 3, 1}, CccFormula::Exact, 0);
+  const Scene s = make_scene({1, 3, 1}, {}, transfer_preset("vorticity"), {});
+  RenderOptions o;
+  o.loop = PixelLoop::Scalar;
+  const auto want = render_frame(s, tiny, o);
+  for (PixelLoop loop : packet_loops()) {
+    o.loop = loop;
+    CHECK(render_frame(s, tiny, o) == want);
+  }
+}
+
+TEST_CASE("a pixel loop the CPU does not run is refused", "[reference][renderer][packet]") {
+  CHECK(resolve_pixel_loop(PixelLoop::Best) != PixelLoop::Best);
+  CHECK(pixel_loop_available(resolve_pixel_loop(PixelLoop::Best)));
+  const FrameVolume vol = make_volume(Format::Raw, {8, 8, 8}, CccFormula::Exact, 0);
+  const Scene s = make_scene({8, 8, 8}, {}, transfer_preset("fire"), {});
+  for (PixelLoop loop : {PixelLoop::Sse2, PixelLoop::Avx2}) {
+    RenderOptions o;
+    o.loop = loop;
+    if (pixel_loop_available(loop))
+      CHECK_NOTHROW(render_frame(s, vol, o));
+    else
+      CHECK_THROWS_AS(render_frame(s, vol, o), UnsupportedError);
+  }
+}

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <type_traits>
 
 #include "codec/ccc.h"
 #include "codec/format.h"
@@ -19,6 +20,7 @@
 #include "reference/fast_taps.h"
 #include "reference/float_sampler.h"
 #include "reference/output_conversion.h"
+#include "reference/packet_loop.h"
 #include "reference/renderer.h"
 #include "reference/scene.h"
 #include "reference/slice_geometry.h"
@@ -95,6 +97,28 @@ class ShaderSampler {
     sy_ = float(double(vol.extent.y) / vol.texture.y);
   }
 
+  // The fetch's constants and whether it is the plain fixed8 fetch (no defect, 8-bit layer mixing), for the
+  // packet loop (packet_loop.h), which draws only that.
+  bool describe(PacketFrame& f) const {
+    f.size[0] = tx_;
+    f.size[1] = ty_;
+    f.size[2] = tz_;
+    f.tap_scale[0] = xs_;
+    f.tap_scale[1] = ys_;
+    f.tap_scale[2] = zs_;
+    f.st_scale[0] = sx_;
+    f.st_scale[1] = sy_;
+    return std::is_same_v<Filter, Fixed8Filter> && fixed_layers_ && !stale_tiles_;
+  }
+
+  // The value the shader looks the transfer function up at, from a fixed8 sample's 8-bit result c (for
+  // E-PVTC with the 8-bit mix a of the CCC alpha): what value<F>() returns for it.
+  template <Format F>
+  float fixed8_value(int c, int a) const {
+    if constexpr (F == Format::EPVTC) return ccc_correct_fixed8(ccc_, c, a);
+    return unorm8_to_float(uint8_t(c));
+  }
+
   // Texture coordinate × size per unit of v along each axis, in double: v → taps' t·size (for brick jumps).
   std::array<double, 3> texel_scale(Format f) const {
     const bool raw = f == Format::Raw;
@@ -138,12 +162,12 @@ class ShaderSampler {
         rec.interpolated(c);
         if constexpr (F == Format::PVTC) {
           rec.filtered(ca, cb, 255, 255);
-          return float(c) * (1.0f / 255.0f);
+          return fixed8_value<F>(c, 255);
         } else {
           const typename Filter::Value ka = bilinear<C>(t.x, t.y, l.i0, 1), kb = bilinear<C>(t.x, t.y, l.i1, 1);
           const int aa = Filter::to8(ka), ab = Filter::to8(kb);
           rec.filtered(ca, cb, aa, ab);
-          return ccc_correct_fixed8(ccc_, c, lerp8(w, uint8_t(aa), uint8_t(ab)));
+          return fixed8_value<F>(c, lerp8(w, uint8_t(aa), uint8_t(ab)));
         }
       }
       const float wf = float(w) * (1.0f / 256.0f);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # ctest-labels: gl
-# End to end: `pvtc render` through OpenGL and through the CPU reference writes the same PNG on llvmpipe;
+# End to end: `pvtc render` through OpenGL and through the CPU reference, with each of its pixel loops,
+# writes the same PNG on llvmpipe;
 # `--texture vtc` on a driver without GL_NV_texture_compression_vtc fails with status 5 naming the extension
 # and leaves no output; vtc with the reference or with a raw file is a usage error (64); an output whose
 # directory does not exist fails (4) before rendering.
@@ -14,6 +15,21 @@ view=(--step 2 --rotate 10 -20 5 --size 40x36)
 expect_status 0 "$pvtc" render e.pvtc "${view[@]}" -o gl.png
 expect_status 0 "$pvtc" render e.pvtc --renderer reference "${view[@]}" -o ref.png
 cmp -s gl.png ref.png || fail "gl and reference PNGs differ"
+# Every pixel loop the CPU runs draws the same image (the scalar loop is the model); an unknown one is a usage
+# error, one the CPU lacks is refused (exit 5) and leaves no file.
+for loop in scalar sse2 avx2; do
+  rm -f loop.png
+  st=0
+  "$pvtc" render e.pvtc --renderer reference --pixel-loop $loop "${view[@]}" -o loop.png 2>err.txt || st=$?
+  if [ $st = 5 ]; then
+    grep -q "pixel loop does not run on this CPU" err.txt || fail "--pixel-loop $loop refusal: $(cat err.txt)"
+    [ ! -e loop.png ] || fail "a refused --pixel-loop $loop left loop.png"
+  else
+    [ $st = 0 ] || fail "--pixel-loop $loop: exit $st: $(cat err.txt)"
+    cmp -s gl.png loop.png || fail "--pixel-loop $loop differs from gl"
+  fi
+done
+expect_status 64 "$pvtc" render e.pvtc --renderer reference --pixel-loop avx512 -o x.png
 if "$pvtc" gpuinfo | grep -q 'GL_NV_texture_compression_vtc *no'; then
   expect_status 5 "$pvtc" render e.pvtc --texture vtc "${view[@]}" -o vtc.png
   grep -q "GL_NV_texture_compression_vtc" err.txt || fail "vtc refusal does not name the extension: $(cat err.txt)"
@@ -27,4 +43,4 @@ grep -q "no/such/dir/x.png: cannot be written: no/such/dir is not a directory" e
   fail "an unwritable output is not named: $(cat err.txt)"
 expect_status 64 "$pvtc" render e.pvtc --texture vtc --renderer reference -o x.png
 expect_status 64 "$pvtc" render r.pvtc --texture vtc -o x.png
-echo "gl == reference; --texture vtc refused or rendered as the driver allows; usage errors 64"
+echo "gl == reference with every pixel loop; --texture vtc refused or rendered as the driver allows; usage errors 64"
