@@ -53,10 +53,9 @@ std::string did_you_mean(std::string_view word, const std::vector<Command>& comm
 
 // glibc maps every block of 128 KiB or more on its own and unmaps it when it is freed, and trims the heap's
 // top past 128 KiB: each frame-sized buffer of a command (the empty-space planes, the image, the PNG
-// encoder's state) came in as fresh pages, and a first touch costs 8–11 µs a page on the project's VM. Kept
-// in the heap, a buffer reuses the pages of one freed before it: a one-shot 128³ `pvtc render` (22 ms) takes
-// 5 % less (docs/bench-oneshot.md). Blocks past 32 MiB (whole decoded volumes) are still mapped, and given
-// back, one by one.
+// encoder's state) would come in as fresh pages, each first touch a page fault. Kept in the heap, a buffer
+// reuses the pages of one freed before it (measured: docs/bench-oneshot.md, "2026-12-22"). Blocks past
+// 32 MiB (whole decoded volumes) are still mapped, and given back, one by one.
 void keep_freed_memory() {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
@@ -100,8 +99,8 @@ int main(int argc, char** argv) {
 
   auto& registry = command_registry();
   std::sort(registry.begin(), registry.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
-  // Only the command named is given its options: building all of them took half of the 1 ms between main()
-  // and the parsed command line, at every start. The words before the command can only be flags (--help,
+  // Only the command named is given its options: building all of them was a large part of every start's
+  // time between main() and the parsed command line. The words before the command can only be flags (--help,
   // --version), so the first other word names it; the other commands are there by name and summary, which
   // is what the top-level help lists.
   const auto named = std::find_if(argv + 1, argv + argc, [](const char* a) { return a[0] != '-'; });

@@ -100,11 +100,9 @@ bool encode(PngState& s, Sink& sink, const Shape& shape, std::vector<png_bytep>&
                                         PNG_COLOR_TYPE_RGB_ALPHA};
   png_set_write_fn(s.png, &sink, &append, &flush);
   // zlib's run-length strategy and the Up filter on every row: rendered frames are runs of transparent
-  // black around smooth colour, where RLE matches what level 3's search finds. On a 512×512 RGBA frame of
-  // the vortex 3.2 ms and 65.6 kB, against 5.9 ms and 67.8 kB for level 3 with Paeth and 22.9 ms and 56.4 kB
-  // for level 6 with libpng's adaptive choice of filter; 256×256: 0.9 ms and 18.6 kB against 1.6 ms and
-  // 19.3 kB (best of 5 each, libpng 1.6.39, zlib 1.2.13). A render's image is written once, and the user
-  // waits for it.
+  // black around smooth colour, where RLE matches what level 3's search finds, in about half its time and
+  // no larger (level 6: seven times slower, 14 % smaller; docs/bench-oneshot.md, "2026-12-17"). A render's
+  // image is written once, and the user waits for it.
   png_set_compression_level(s.png, 1);
   png_set_compression_strategy(s.png, Z_RLE);
   png_set_filter(s.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);

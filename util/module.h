@@ -1,10 +1,10 @@
 // Modules: parts of the program that need a large library (OpenImageIO, OpenVDB, GDCM, netCDF/HDF5, teem,
 // NIfTI) built as shared objects of their own and loaded the first time a command needs one.
 //
-// Why: a process that links all of them spends 0.4–0.6 s in the dynamic loader before main() (271 shared
-// libraries, 162 000 symbol bindings; OpenImageIO alone brings 260), which is most of a one-shot
-// `pvtc render`. Loaded on demand, a command pays only for the libraries of the files it really reads or
-// writes, and a machine without, say, OpenVDB still runs everything but the OpenVDB importer.
+// Why: a process that links all of them spends most of a one-shot `pvtc render` in the dynamic loader before
+// main() (measured: docs/architecture.md, "Modules"; docs/bench-oneshot.md). Loaded on demand, a command pays
+// only for the libraries of the files it really reads or writes, and a machine without, say, OpenVDB still
+// runs everything but the OpenVDB importer.
 //
 // A module is found as libpvtc_module_NAME.so in, in order: the directories of $PVTC_MODULE_PATH
 // (colon-separated), LIBDIR/pvtc beside the running program's bin/ (an installed pvtc finds its own, wherever

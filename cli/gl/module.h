@@ -1,8 +1,8 @@
 // The OpenGL side of the command-line tool as a module (util/module.h): the commands that draw through GL
 // (play, probe, gpuinfo), render's --renderer gl and the driver that conform runs its suites against. The
-// pvtc executable links no GL library: libepoxy, libEGL and libGLdispatch, 1.6 ms of every process's start
-// on the project's VM (`pvtc --version` 6.1 → 4.5 ms), are loaded with this module by the commands that make
-// a context (docs/architecture.md). The module and pvtc share C++ types (CLI::App, conform::Driver), which
+// pvtc executable links no GL library, so the commands that draw nothing do not pay for loading libepoxy,
+// libEGL and libGLdispatch at start (measured: docs/bench-oneshot.md, "2026-12-22"; docs/architecture.md).
+// The module and pvtc share C++ types (CLI::App, conform::Driver), which
 // the module ABI check (util/module.h) makes safe: both come from the same build.
 #pragma once
 
