@@ -65,8 +65,11 @@ done
 groups_of() { "$pvtc" info "$1" | sed -n 's/^steps *[0-9]* in \([0-9]*\) groups$/\1/p'; }
 [[ $(groups_of v-raw.pvtc) == 5 && $(groups_of v-pvtc.pvtc) == 2 && $(groups_of v-epvtc.pvtc) == 2 ]] ||
   fail "group counts $(groups_of v-raw.pvtc) $(groups_of v-pvtc.pvtc) $(groups_of v-epvtc.pvtc)"
-"$pvtc" info --json v-pvtc.pvtc | grep -q '"decoded_bytes": 1920,' || fail "a PVTC group is not 6*5*8*8 bytes"
-"$pvtc" info --json v-epvtc.pvtc | grep -q '"decoded_bytes": 3840,' || fail "an E-PVTC group is not 6*5*8*16 bytes"
+# Into files, not a pipe: under pipefail, grep -q leaving at its first match can end the writer with SIGPIPE.
+"$pvtc" info --json v-pvtc.pvtc > info.json
+grep -q '"decoded_bytes": 1920,' info.json || fail "a PVTC group is not 6*5*8*8 bytes"
+"$pvtc" info --json v-epvtc.pvtc > info.json
+grep -q '"decoded_bytes": 3840,' info.json || fail "an E-PVTC group is not 6*5*8*16 bytes"
 "$pvtc" export v-epvtc.pvtc --group 1 -o e1.dds > /dev/null
 [[ $(stat -c %s e1.dds) == $((128 + 3840)) ]] || fail "e1.dds has $(stat -c %s e1.dds) bytes"
 [[ $(head -c 88 e1.dds | tail -c 4) == DXT3 ]] || fail "e1.dds is not DXT3"

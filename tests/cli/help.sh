@@ -14,7 +14,8 @@ commands=$(sed -n '/^Subcommands:/,$p' out.txt | awk 'NR > 1 && NF >= 2 { print 
 n=$(echo "$commands" | wc -w)
 ((n >= 20)) || fail "--help lists $n commands: $commands"
 for c in render encode conform play probe; do
-  echo "$commands" | grep -qx "$c" || fail "--help does not list $c"
+  # A here-string, not a pipe: under pipefail, grep -q leaving at its first match can fail echo with SIGPIPE.
+  grep -qx "$c" <<<"$commands" || fail "--help does not list $c"
 done
 for c in $commands; do
   run 0 "$c" --help

@@ -30,7 +30,8 @@ for loop in scalar sse2 avx2; do
   fi
 done
 expect_status 64 "$pvtc" render e.pvtc --renderer reference --pixel-loop avx512 -o x.png
-if "$pvtc" gpuinfo | grep -q 'GL_NV_texture_compression_vtc *no'; then
+"$pvtc" gpuinfo > gpuinfo.txt  # a file, not a pipe: grep -q leaving early could end pvtc with SIGPIPE
+if grep -q 'GL_NV_texture_compression_vtc *no' gpuinfo.txt; then
   expect_status 5 "$pvtc" render e.pvtc --texture vtc "${view[@]}" -o vtc.png
   grep -q "GL_NV_texture_compression_vtc" err.txt || fail "vtc refusal does not name the extension: $(cat err.txt)"
   [ ! -e vtc.png ] || fail "a refused render left vtc.png"
