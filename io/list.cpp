@@ -10,10 +10,11 @@ namespace pvtc::io {
 
 namespace {
 
+// The format libraries' modules are loaded in the child that parses (inside list_isolated's callback), as in
+// load.cpp: the parent never holds a library's threads when it forks.
 std::vector<std::string> list_dicom(const std::filesystem::path& path, const std::vector<std::filesystem::path>& files,
                                     const LoadOptions& opt) {
-  auto list = dicom_module().list;
-  return list_isolated({"DICOM", "GDCM", path, files, opt.library_memory}, [&] { return list(files); });
+  return list_isolated({"DICOM", "GDCM", path, files, opt.library_memory}, [&] { return dicom_module().list(files); });
 }
 
 }  // namespace
@@ -21,16 +22,16 @@ std::vector<std::string> list_dicom(const std::filesystem::path& path, const std
 std::vector<std::string> list_input(const std::filesystem::path& path, const LoadOptions& opt) {
   switch (detect_input(path, opt)) {
     case InputKind::NetCdf: {
-      auto list = netcdf_module().list_netcdf;
-      return list_isolated({"NetCDF", "netCDF-C", path, {path}, opt.library_memory}, [&] { return list(path); });
+      return list_isolated({"NetCDF", "netCDF-C", path, {path}, opt.library_memory},
+                           [&] { return netcdf_module().list_netcdf(path); });
     }
     case InputKind::Hdf5: {
-      auto list = netcdf_module().list_hdf5;
-      return list_isolated({"HDF5", "HDF5", path, {path}, opt.library_memory}, [&] { return list(path); });
+      return list_isolated({"HDF5", "HDF5", path, {path}, opt.library_memory},
+                           [&] { return netcdf_module().list_hdf5(path); });
     }
     case InputKind::Vdb: {
-      auto list = vdb_module().list;
-      return list_isolated({"OpenVDB", "OpenVDB", path, {path}, opt.library_memory}, [&] { return list(path); });
+      return list_isolated({"OpenVDB", "OpenVDB", path, {path}, opt.library_memory},
+                           [&] { return vdb_module().list(path); });
     }
     case InputKind::Sequence: {
       auto files = sequence_files(path);

@@ -14,8 +14,12 @@ namespace pvtc::io {
 
 namespace {
 
-// A format library's read, isolated (io/isolated_read.h): the module is loaded here, its parse runs in
-// the child.
+// A format library's read, isolated (io/isolated_read.h): `read` loads the library's module and parses, both
+// in the child. Loaded in the parent, a module whose library starts threads when it is loaded (OpenVDB's
+// log4cplus starts a thread pool) had those threads running while the parent forked: one of them in the
+// allocator at that moment leaves its lock taken in the child. glibc's malloc takes its locks around fork;
+// the sanitizers' allocator (GCC 12) does not, and the child hung (cli:import_formats under ASan, 1 run in 4
+// with four in parallel).
 Loaded isolated(const char* format, const char* library, const std::filesystem::path& path,
                 const std::vector<std::filesystem::path>& files, const LoadOptions& opt, const Progress& progress,
                 const std::function<Loaded(const LoadOptions&)>& read) {
@@ -28,15 +32,14 @@ Loaded isolated(const char* format, const char* library, const std::filesystem::
 
 Loaded read_vdb_files(const std::filesystem::path& path, const std::vector<std::filesystem::path>& files,
                       const LoadOptions& opt, const Progress& progress) {
-  auto read = vdb_module().read;
   return isolated("OpenVDB", "OpenVDB", path, files, opt, progress,
-                  [&](const LoadOptions& o) { return read(files, o); });
+                  [&](const LoadOptions& o) { return vdb_module().read(files, o); });
 }
 
 Loaded read_dicom_files(const std::filesystem::path& path, const std::vector<std::filesystem::path>& files,
                         const LoadOptions& opt, const Progress& progress) {
-  auto read = dicom_module().read;
-  return isolated("DICOM", "GDCM", path, files, opt, progress, [&](const LoadOptions& o) { return read(files, o); });
+  return isolated("DICOM", "GDCM", path, files, opt, progress,
+                  [&](const LoadOptions& o) { return dicom_module().read(files, o); });
 }
 
 // One file (not a sequence) of any kind but the container.
@@ -52,13 +55,12 @@ Loaded read_single(const std::filesystem::path& path, InputKind kind, const Load
     case InputKind::Nifti:
       return nifti_module().read(path, progress);
     case InputKind::NetCdf: {
-      auto read = netcdf_module().read_netcdf;
       return isolated("NetCDF", "netCDF-C", path, {path}, opt, progress,
-                      [&](const LoadOptions& o) { return read(path, o); });
+                      [&](const LoadOptions& o) { return netcdf_module().read_netcdf(path, o); });
     }
     case InputKind::Hdf5: {
-      auto read = netcdf_module().read_hdf5;
-      return isolated("HDF5", "HDF5", path, {path}, opt, progress, [&](const LoadOptions& o) { return read(path, o); });
+      return isolated("HDF5", "HDF5", path, {path}, opt, progress,
+                      [&](const LoadOptions& o) { return netcdf_module().read_hdf5(path, o); });
     }
     case InputKind::Vdb:
       return read_vdb_files(path, {path}, opt, progress);
