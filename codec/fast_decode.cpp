@@ -10,6 +10,7 @@
 #include "codec/ccc.h"
 #include "util/cpu.h"
 #include "util/endian.h"
+#include "util/name_table.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -18,23 +19,15 @@
 namespace pvtc {
 
 namespace {
-constexpr std::pair<DecodeKernel, std::string_view> kKernelNames[] = {
+constexpr NameEntry<DecodeKernel> kKernelNames[] = {
     {DecodeKernel::Best, "best"}, {DecodeKernel::Plain, "plain"}, {DecodeKernel::Table, "table"},
     {DecodeKernel::Sse2, "sse2"}, {DecodeKernel::Avx2, "avx2"},
 };
 }  // namespace
 
-std::string_view to_string(DecodeKernel k) {
-  for (const auto& [kernel, name] : kKernelNames)
-    if (kernel == k) return name;
-  return "unknown";
-}
+std::string_view to_string(DecodeKernel k) { return name_in(kKernelNames, k, "unknown"); }
 
-std::optional<DecodeKernel> parse_decode_kernel(std::string_view name) {
-  for (const auto& [kernel, n] : kKernelNames)
-    if (n == name) return kernel;
-  return std::nullopt;
-}
+std::optional<DecodeKernel> parse_decode_kernel(std::string_view name) { return value_in(kKernelNames, name); }
 
 bool kernel_available(DecodeKernel k) {
   switch (k) {

@@ -15,6 +15,7 @@
 #include "reference/renderer.h"
 #include "reference/transfer_function.h"
 #include "util/error.h"
+#include "util/name_table.h"
 
 namespace pvtc::conform {
 namespace {
@@ -221,35 +222,23 @@ constexpr uint32_t kStageSamples = 4096;
 
 namespace {
 
-constexpr std::pair<CaseVerdict, std::string_view> kVerdicts[] = {{CaseVerdict::BitExact, "bit-exact"},
-                                                                  {CaseVerdict::WithinBounds, "within-bounds"},
-                                                                  {CaseVerdict::KnownDefect, "known-defect"},
-                                                                  {CaseVerdict::Failed, "failed"}};
-constexpr std::pair<Outcome, std::string_view> kOutcomes[] = {{Outcome::Pass, "pass"},
-                                                              {Outcome::Failure, "failure"},
-                                                              {Outcome::Expected, "expected"},
-                                                              {Outcome::UnexpectedPass, "unexpected-pass"},
-                                                              {Outcome::NewFailure, "new-failure"}};
+constexpr NameEntry<CaseVerdict> kVerdicts[] = {{CaseVerdict::BitExact, "bit-exact"},
+                                                {CaseVerdict::WithinBounds, "within-bounds"},
+                                                {CaseVerdict::KnownDefect, "known-defect"},
+                                                {CaseVerdict::Failed, "failed"}};
+constexpr NameEntry<Outcome> kOutcomes[] = {{Outcome::Pass, "pass"},
+                                            {Outcome::Failure, "failure"},
+                                            {Outcome::Expected, "expected"},
+                                            {Outcome::UnexpectedPass, "unexpected-pass"},
+                                            {Outcome::NewFailure, "new-failure"}};
 
 }  // namespace
 
-std::string_view to_string(CaseVerdict v) {
-  for (const auto& [k, name] : kVerdicts)
-    if (k == v) return name;
-  return "failed";
-}
+std::string_view to_string(CaseVerdict v) { return name_in(kVerdicts, v, "failed"); }
 
-std::optional<CaseVerdict> parse_verdict(std::string_view name) {
-  for (const auto& [k, n] : kVerdicts)
-    if (n == name) return k;
-  return std::nullopt;
-}
+std::optional<CaseVerdict> parse_verdict(std::string_view name) { return value_in(kVerdicts, name); }
 
-std::string_view to_string(Outcome o) {
-  for (const auto& [k, name] : kOutcomes)
-    if (k == o) return name;
-  return "failure";
-}
+std::string_view to_string(Outcome o) { return name_in(kOutcomes, o, "failure"); }
 
 Outcome plain_outcome(CaseVerdict v) {
   return v == CaseVerdict::BitExact || v == CaseVerdict::WithinBounds ? Outcome::Pass : Outcome::Failure;

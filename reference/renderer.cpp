@@ -32,6 +32,7 @@
 #include "reference/sample_fetch.h"
 #include "util/cpu.h"
 #include "util/error.h"
+#include "util/name_table.h"
 
 namespace pvtc::reference {
 
@@ -380,21 +381,13 @@ void render_with(const Scene& scene, const FrameTexels& volume, const SliceGeome
 }  // namespace
 
 namespace {
-constexpr std::pair<PixelLoop, std::string_view> kPixelLoopNames[] = {
+constexpr NameEntry<PixelLoop> kPixelLoopNames[] = {
     {PixelLoop::Best, "best"}, {PixelLoop::Scalar, "scalar"}, {PixelLoop::Sse2, "sse2"}, {PixelLoop::Avx2, "avx2"}};
 }  // namespace
 
-std::string_view to_string(PixelLoop loop) {
-  for (const auto& [l, name] : kPixelLoopNames)
-    if (l == loop) return name;
-  return "unknown";
-}
+std::string_view to_string(PixelLoop loop) { return name_in(kPixelLoopNames, loop, "unknown"); }
 
-std::optional<PixelLoop> parse_pixel_loop(std::string_view name) {
-  for (const auto& [l, n] : kPixelLoopNames)
-    if (n == name) return l;
-  return std::nullopt;
-}
+std::optional<PixelLoop> parse_pixel_loop(std::string_view name) { return value_in(kPixelLoopNames, name); }
 
 std::vector<std::string> pixel_loop_names() {
   std::vector<std::string> names;
