@@ -25,9 +25,14 @@ int run(const Args& a) {
   ContainerReader r = ContainerReader::open(a.input);
   const ContainerHeader& h = r.header();
   const DecodeOptions d = decode_options_for(h, a.profile, a.no_ccc);
-  const Animation out = decode_container(r, d, terminal_progress());
-  io::save_nrrd(a.output, out);
-  std::printf("%s: %u steps of %s decoded under the %s profile%s\n", a.output.c_str(), out.step_count(),
+  // A group at a time, written as it is decoded.
+  const StepSource decoded = decoded_steps(r, d);
+  const Progress progress = terminal_progress();
+  io::save_nrrd(a.output, StepSource{decoded.extent, decoded.spacing, decoded.range, decoded.steps, [&](uint32_t t) {
+                                       report(progress, "decoding", t + 1, decoded.steps);
+                                       return decoded.read(t);
+                                     }});
+  std::printf("%s: %u steps of %s decoded under the %s profile%s\n", a.output.c_str(), decoded.steps,
               h.extent.to_string().c_str(), std::string(to_string(d.profile)).c_str(),
               h.format == Format::EPVTC
                   ? (d.apply_ccc ? (", CCC " + std::string(to_string(d.ccc))).c_str() : ", CCC not applied")

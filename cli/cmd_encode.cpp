@@ -12,6 +12,7 @@
 #include "container/container.h"
 #include "container/header_bytes.h"
 #include "container/write.h"
+#include "io/animation_stream.h"
 #include "io/load.h"
 #include "util/error.h"
 
@@ -94,20 +95,26 @@ int run(const Args& a, bool raw_given) {
     load.raw = raw;
   }
   apply_import_options(a.import, load);
-  io::LoadReport report;
-  Animation anim = io::load_animation(a.input, load, &report);
-  if (anim.step_count() == 0) throw FileError(a.input, "holds no time steps");
+  // Streamed: the steps are read (after the range pass) as the groups that need them are encoded.
+  io::AnimationStream stream = io::AnimationStream::open(a.input, load);
+  if (stream.step_count() == 0) throw FileError(a.input, "holds no time steps");
+  StepSource source{stream.extent(), stream.spacing(), stream.range(), stream.step_count(),
+                    [&](uint32_t t) { return stream.step(t); }};
 
   // An input whose values the container cannot hold (say a NaN spacing) is the input's fault, not a bug.
-  if (std::string problem = container_layout::header_problem(header_for(anim, opt, *stage1)); !problem.empty())
+  if (std::string problem = container_layout::header_problem(header_for(source, opt, *stage1)); !problem.empty())
     throw FileError(a.input, "cannot be stored in a container: " + problem);
-  write_animation(a.output, anim, opt, *stage1, terminal_progress());
+  write_stream(a.output, source, opt, *stage1, terminal_progress());
   ContainerReader written = ContainerReader::open(a.output);
-  double raw_bytes = double(anim.extent.voxels()) * anim.step_count();
+  double raw_bytes = double(source.extent.voxels()) * source.steps;
   std::printf("%s: %s %s, %u steps in %u groups, stage 1 %s, %llu bytes (%.2f:1 against 8-bit voxels)\n",
-              a.output.c_str(), std::string(to_string(opt.format)).c_str(), anim.extent.to_string().c_str(),
-              anim.step_count(), written.group_count(), std::string(to_string(*stage1)).c_str(),
+              a.output.c_str(), std::string(to_string(opt.format)).c_str(), source.extent.to_string().c_str(),
+              source.steps, written.group_count(), std::string(to_string(*stage1)).c_str(),
               (unsigned long long)written.file_size(), raw_bytes / double(written.file_size()));
+  std::printf("  range %.6g .. %.6g (%s)\n", source.range.min, source.range.max,
+              std::string(io::to_string(stream.range_source())).c_str());
+  io::LoadReport report;
+  report.fill = stream.fill();
   print_fill(report, load);
   return kOk;
 }

@@ -7,6 +7,7 @@
 #include "cli/exit_status.h"
 #include "cli/import_options.h"
 #include "cli/progress_bar.h"
+#include "io/animation_stream.h"
 #include "io/load.h"
 #include "io/options.h"
 #include "util/error.h"
@@ -72,12 +73,16 @@ int run(const Options& o) {
                 f.step_count(), std::string(to_string(f.source_type)).c_str());
     print_fill(report, lo);
   } else {
-    Animation a = io::load_animation(o.input, lo, &report);
+    // Streamed: a step at a time after the range pass (io/animation_stream.h).
+    io::AnimationStream stream = io::AnimationStream::open(o.input, lo);
+    StepSource a{stream.extent(), stream.spacing(), stream.range(), stream.step_count(),
+                 [&](uint32_t t) { return stream.step(t); }};
     if (spacing) a.spacing = *spacing;
     io::save_nrrd(o.output, a);
+    report.fill = stream.fill();
     std::printf("%s: %s x %u steps, uint8 (source %s, range %.6g .. %.6g)\n", o.output.c_str(),
-                a.extent.to_string().c_str(), a.step_count(), std::string(to_string(a.range.source_type)).c_str(),
-                a.range.min, a.range.max);
+                a.extent.to_string().c_str(), a.steps, std::string(to_string(a.range.source_type)).c_str(), a.range.min,
+                a.range.max);
     print_fill(report, lo);
   }
   return kOk;

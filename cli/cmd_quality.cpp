@@ -22,6 +22,7 @@
 #include "container/container.h"
 #include "container/decode.h"
 #include "container/quality.h"
+#include "io/animation_stream.h"
 #include "io/load.h"
 #include "util/error.h"
 
@@ -142,17 +143,20 @@ int run(const Args& a) {
   if (!a.plot.empty()) compare::check_image_output(a.plot);  // before the work, not after it
   io::LoadOptions load;
   load.progress = terminal_progress();
-  const Animation orig = io::load_animation(a.original, load);
+  // Streamed: each container is compared a step at a time (after the range pass), re-reading the original.
+  io::AnimationStream stream = io::AnimationStream::open(a.original, load);
+  const StepSource orig{stream.extent(), stream.spacing(), stream.range(), stream.step_count(),
+                        [&](uint32_t t) { return stream.step(t); }};
   std::vector<std::string> reports;
   for (size_t i = 0; i < a.inputs.size(); ++i) {
     const std::string& input = a.inputs[i];
     ContainerReader r = ContainerReader::open(input);
     const ContainerHeader& h = r.header();
     const DecodeOptions d = decode_options_for(h, a.profile, a.no_ccc);
-    if (orig.extent != h.extent || orig.step_count() != h.steps) {
+    if (orig.extent != h.extent || orig.steps != h.steps) {
       std::fprintf(stderr, "pvtc: %s holds %s x %u steps, %s holds %s x %u steps\n", input.c_str(),
                    h.extent.to_string().c_str(), h.steps, a.original.c_str(), orig.extent.to_string().c_str(),
-                   orig.step_count());
+                   orig.steps);
       return kSizeMismatch;
     }
     const ContainerQuality q = measure_quality(r, orig, d, terminal_progress());

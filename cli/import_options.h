@@ -4,7 +4,9 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "io/fill.h"
@@ -19,6 +21,7 @@ struct ImportOptions {
   int component = -1;
   uint32_t frames_per_step = 0;
   uint64_t library_memory_mib = 0;
+  std::string range;  // "LO:HI", empty: the range pass
 };
 
 inline void add_import_options(CLI::App& app, ImportOptions& o) {
@@ -38,6 +41,26 @@ inline void add_import_options(CLI::App& app, ImportOptions& o) {
                  "NetCDF/HDF5/OpenVDB/DICOM: the MiB their library may use to parse the input, in a process of "
                  "its own (default: 256 plus 16 times the input's size, plus what its validated sizes need)")
       ->check(CLI::Range(uint64_t(1), uint64_t(1) << 24));
+  app.add_option("--range", o.range,
+                 "Normalise over LO:HI (values outside clamp) instead of the animation's own range, which takes a "
+                 "first pass over every step (docs/importers.md, \"Bounded memory\")");
+}
+
+// "LO:HI" with finite LO < HI; UsageError otherwise.
+inline io::GivenRange parse_range(const std::string& text) {
+  const size_t colon = text.find(':');
+  char* end_lo = nullptr;
+  char* end_hi = nullptr;
+  io::GivenRange r;
+  if (colon != std::string::npos) {
+    const std::string lo = text.substr(0, colon), hi = text.substr(colon + 1);
+    r.min = std::strtod(lo.c_str(), &end_lo);
+    r.max = std::strtod(hi.c_str(), &end_hi);
+    if (!lo.empty() && !hi.empty() && *end_lo == '\0' && *end_hi == '\0' && std::isfinite(r.min) &&
+        std::isfinite(r.max) && r.min < r.max)
+      return r;
+  }
+  throw UsageError("--range '" + text + "' is not LO:HI with finite numbers LO < HI");
 }
 
 // Fills the options' part of `lo`; UsageError for a bad --fill.
@@ -52,6 +75,7 @@ inline void apply_import_options(const ImportOptions& o, io::LoadOptions& lo) {
   if (o.component >= 0) lo.component = o.component;
   lo.frames_per_step = o.frames_per_step;
   lo.library_memory = o.library_memory_mib << 20;
+  if (!o.range.empty()) lo.range = parse_range(o.range);
 }
 
 // The import report's fill line, on stdout, when there were any.

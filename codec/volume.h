@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -49,6 +50,17 @@ struct Animation {
   std::span<const uint8_t> step(uint32_t t) const { return steps.at(t); }
   // Throws std::invalid_argument if a step's size does not match the extent.
   void validate() const;
+};
+
+// An animation handed out a step at a time (a file streamed by io::AnimationStream): what a writer needs to
+// write one without holding it.
+struct StepSource {
+  Extent3 extent;
+  Spacing3 spacing;
+  ValueRange range;
+  uint32_t steps = 0;
+  // Step t's 8-bit voxels; called from one thread at a time, each step once, in increasing order.
+  std::function<std::vector<uint8_t>(uint32_t t)> read;
 };
 
 // The original data in floating point (any source type widens to float exactly except int/float64

@@ -1,5 +1,7 @@
 #include "container/decode.h"
 
+#include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "codec/profile.h"
@@ -55,6 +57,32 @@ Animation decode_container(const ContainerReader& reader, const DecodeOptions& o
     throw FileError(reader.path(), "its groups hold " + std::to_string(a.steps.size()) + " steps, the header says " +
                                        std::to_string(h.steps));
   return a;
+}
+
+StepSource decoded_steps(const ContainerReader& reader, const DecodeOptions& opt) {
+  const ContainerHeader& h = reader.header();
+  require_block_layout(reader);
+  struct Cache {
+    GroupBuffers buffers;
+    uint32_t group = UINT32_MAX;
+    std::vector<std::vector<uint8_t>> steps;
+  };
+  auto cache = std::make_shared<Cache>();
+  return {h.extent, h.spacing, h.range, h.steps, [&reader, opt, cache](uint32_t t) {
+            const ContainerHeader& h = reader.header();
+            if (t >= h.steps) throw std::out_of_range("decoded_steps: step " + std::to_string(t));
+            const uint32_t g = group_of_step(h.format, t);
+            if (g != cache->group) {
+              cache->group = UINT32_MAX;
+              try {
+                cache->steps = decode_group(h.format, h.extent, reader.read_group_into(g, cache->buffers), opt);
+              } catch (const std::invalid_argument& e) {
+                throw FileError(reader.path(), describe_group(h, g) + " cannot be decoded: " + e.what());
+              }
+              cache->group = g;
+            }
+            return cache->steps[channel_of_step(h.format, t)];
+          }};
 }
 
 std::vector<uint8_t> decode_step(const ContainerReader& reader, uint32_t step, const DecodeOptions& opt) {

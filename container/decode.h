@@ -20,6 +20,12 @@ DecodeOptions decode_options_for(const ContainerHeader& h, std::string_view prof
 // (including a VTC-layout file, which only the GPU decodes).
 Animation decode_container(const ContainerReader& reader, const DecodeOptions& opt, const Progress& progress = {});
 
+// The real steps of the file decoded under `opt`, a group at a time (the last group decoded is kept), for
+// writers and comparisons that take a step at a time: memory is one group, whatever the step count. Any
+// order works; increasing order decodes each group once. Errors as decode_container(). `reader` must outlive
+// the source.
+StepSource decoded_steps(const ContainerReader& reader, const DecodeOptions& opt);
+
 // One real step of the file (its group decoded, the other channels dropped): UsageError for a step the file
 // lacks, FileError as decode_container().
 std::vector<uint8_t> decode_step(const ContainerReader& reader, uint32_t step, const DecodeOptions& opt);

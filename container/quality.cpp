@@ -18,13 +18,12 @@ nlohmann::json stats_json(const ErrorStats& s) {
 
 }  // namespace
 
-ContainerQuality measure_quality(const ContainerReader& r, const Animation& orig, const DecodeOptions& opt,
+ContainerQuality measure_quality(const ContainerReader& r, const StepSource& orig, const DecodeOptions& opt,
                                  const Progress& progress) {
   const ContainerHeader& h = r.header();
-  if (orig.extent != h.extent || orig.step_count() != h.steps)
+  if (orig.extent != h.extent || orig.steps != h.steps)
     throw UsageError(r.path().string() + " holds " + h.extent.to_string() + " x " + std::to_string(h.steps) +
-                     " steps, the original " + orig.extent.to_string() + " x " + std::to_string(orig.step_count()) +
-                     " steps");
+                     " steps, the original " + orig.extent.to_string() + " x " + std::to_string(orig.steps) + " steps");
   ContainerQuality q;
   q.decode = opt;
   q.steps_per_group = format_info(h.format).steps_per_group;
@@ -41,13 +40,20 @@ ContainerQuality measure_quality(const ContainerReader& r, const Animation& orig
     for (uint32_t c = 0; c < q.steps_per_group; ++c) {
       const uint32_t t = g * q.steps_per_group + c;
       if (t >= h.steps) break;  // padding channels repeat the last step
-      q.stats.steps.push_back(compare_voxels(orig.step(t), steps[c]));
+      q.stats.steps.push_back(compare_voxels(orig.read(t), steps[c]));
       q.stats.overall += q.stats.steps.back();
       q.channel[c] += q.stats.steps.back();
     }
     report(progress, "comparing", g + 1, r.group_count());
   }
   return q;
+}
+
+ContainerQuality measure_quality(const ContainerReader& r, const Animation& orig, const DecodeOptions& opt,
+                                 const Progress& progress) {
+  const StepSource steps{orig.extent, orig.spacing, orig.range, orig.step_count(),
+                         [&](uint32_t t) { return orig.steps.at(t); }};
+  return measure_quality(r, steps, opt, progress);
 }
 
 std::string quality_json(const ContainerHeader& h, const ContainerQuality& q, const std::string& file,

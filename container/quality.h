@@ -23,6 +23,9 @@ struct ContainerQuality {
 // Decodes every group under `opt` and compares each real step with `original`'s. UsageError when the
 // original's extent or step count differs from the file's (callers that report a size mismatch check
 // first); FileError naming the file and the group when a group cannot be decoded. Progress "comparing".
+// The original is read a step at a time, in order (a stream: memory is a group and a step).
+ContainerQuality measure_quality(const ContainerReader& reader, const StepSource& original, const DecodeOptions& opt,
+                                 const Progress& progress = {});
 ContainerQuality measure_quality(const ContainerReader& reader, const Animation& original, const DecodeOptions& opt,
                                  const Progress& progress = {});
 

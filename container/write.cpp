@@ -10,18 +10,27 @@
 
 namespace pvtc {
 
-void write_container(const std::filesystem::path& path, const ContainerHeader& header, const GroupProducer& produce,
-                     const Progress& progress) {
+namespace {
+
+// A group's steps as read: shared, so a padded last group holds its repeated step once.
+using GroupSteps = std::vector<std::shared_ptr<const std::vector<uint8_t>>>;
+using GroupRead = std::function<GroupSteps(uint32_t group)>;
+using GroupEncode = std::function<std::vector<uint8_t>(uint32_t group, GroupSteps steps)>;
+
+// The pipeline both writers share: `read` in group order on one thread, `encode` and stage 1 on several,
+// written in group order; at most `tokens` groups in flight.
+void write_groups(const std::filesystem::path& path, const ContainerHeader& header, size_t tokens,
+                  const GroupRead& read, const GroupEncode& encode, const Progress& progress) {
   ContainerWriter writer(path, header);
   const uint32_t groups = uint32_t(container_layout::groups_for(header.format, header.steps));
   const uint64_t decoded = *group_bytes(header.format, header.extent);
   uint32_t next = 0;
-  // Enough groups in flight to keep every thread busy, few enough to bound memory.
-  const size_t tokens = 2 * std::max(1u, std::thread::hardware_concurrency());
-  // The stored bytes live in slots owned here, not in the items passed between filters: when a filter throws,
-  // oneTBB cancels the pipeline without destroying the items buffered between filters, which leaked them.
-  // At most `tokens` groups are in flight and they enter in order, so group g can use slot g % tokens.
+  // The stored bytes and the steps read live in slots owned here, not in the items passed between filters:
+  // when a filter throws, oneTBB cancels the pipeline without destroying the items buffered between filters,
+  // which leaked them. At most `tokens` groups are in flight and they enter in order, so group g can use slot
+  // g % tokens.
   std::vector<std::vector<uint8_t>> slots(tokens);
+  std::vector<GroupSteps> inputs(tokens);
   report(progress, "encode", 0, groups);
   tbb::parallel_pipeline(
       tokens,
@@ -30,9 +39,11 @@ void write_container(const std::filesystem::path& path, const ContainerHeader& h
           fc.stop();
           return 0;
         }
+        if (read) inputs[next % tokens] = read(next);
         return next++;
       }) & tbb::make_filter<uint32_t, uint32_t>(tbb::filter_mode::parallel, [&](uint32_t g) {
-        std::vector<uint8_t> payload = produce(g);
+        std::vector<uint8_t> payload = encode(g, std::move(inputs[g % tokens]));
+        inputs[g % tokens] = {};
         if (payload.size() != decoded)
           throw std::invalid_argument(describe_group(header, g) + " was built with " + std::to_string(payload.size()) +
                                       " bytes where " + std::to_string(decoded) + " are expected");
@@ -47,17 +58,72 @@ void write_container(const std::filesystem::path& path, const ContainerHeader& h
   writer.commit();
 }
 
-ContainerHeader header_for(const Animation& a, const EncodeOptions& opt, Stage1 stage1) {
+}  // namespace
+
+void write_container(const std::filesystem::path& path, const ContainerHeader& header, const GroupProducer& produce,
+                     const Progress& progress) {
+  // Enough groups in flight to keep every thread busy, few enough to bound memory.
+  const size_t tokens = 2 * std::max(1u, std::thread::hardware_concurrency());
+  write_groups(
+      path, header, tokens, {}, [&](uint32_t g, GroupSteps) { return produce(g); }, progress);
+}
+
+void write_stream(const std::filesystem::path& path, const StepSource& source, const EncodeOptions& opt, Stage1 stage1,
+                  const Progress& progress) {
+  const ContainerHeader h = header_for(source, opt, stage1);
+  const uint32_t per_group = format_info(opt.format).steps_per_group;
+  std::shared_ptr<const std::vector<uint8_t>> last;  // the step read last, which padding repeats
+  uint32_t last_step = UINT32_MAX;
+  auto read = [&](uint32_t g) {
+    GroupSteps steps;
+    for (uint32_t c = 0; c < per_group; ++c) {
+      const uint32_t t = group_step(opt.format, g, c, h.steps);
+      if (t != last_step) {
+        if (last_step != UINT32_MAX && t != last_step + 1)
+          throw std::logic_error("write_stream: step " + std::to_string(t) + " out of order");
+        std::vector<uint8_t> voxels = source.read(t);
+        if (voxels.size() != h.extent.voxels())
+          throw std::invalid_argument("write_stream: step " + std::to_string(t) + " has " +
+                                      std::to_string(voxels.size()) + " voxels where " +
+                                      std::to_string(h.extent.voxels()) + " are expected");
+        last = std::make_shared<const std::vector<uint8_t>>(std::move(voxels));
+        last_step = t;
+      }
+      steps.push_back(last);
+    }
+    return steps;
+  };
+  auto encode = [&](uint32_t, GroupSteps steps) {
+    std::vector<std::span<const uint8_t>> views;
+    for (const auto& s : steps) views.emplace_back(*s);
+    return encode_group(opt, h.extent, views);
+  };
+  // Two groups: one read while the other encodes, the encoding itself parallel (codec/group_codec.h).
+  write_groups(path, h, 2, read, encode, progress);
+}
+
+namespace {
+ContainerHeader header(Extent3 extent, Spacing3 spacing, ValueRange range, uint32_t steps, const EncodeOptions& opt,
+                       Stage1 stage1) {
   ContainerHeader h;
   h.format = opt.format;
   h.layout = opt.format == Format::Raw ? Layout::Linear : Layout::BlockArray;
   h.stage1 = stage1;
-  h.extent = a.extent;
-  h.spacing = a.spacing;
-  h.steps = a.step_count();
-  h.range = a.range;
+  h.extent = extent;
+  h.spacing = spacing;
+  h.steps = steps;
+  h.range = range;
   h.encoding = opt;
   return h;
+}
+}  // namespace
+
+ContainerHeader header_for(const Animation& a, const EncodeOptions& opt, Stage1 stage1) {
+  return header(a.extent, a.spacing, a.range, a.step_count(), opt, stage1);
+}
+
+ContainerHeader header_for(const StepSource& s, const EncodeOptions& opt, Stage1 stage1) {
+  return header(s.extent, s.spacing, s.range, s.steps, opt, stage1);
 }
 
 void write_animation(const std::filesystem::path& path, const Animation& a, const EncodeOptions& opt, Stage1 stage1,

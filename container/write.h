@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "codec/group_codec.h"
@@ -25,6 +26,13 @@ void write_container(const std::filesystem::path& path, const ContainerHeader& h
 
 // The header for an animation encoded with `opt` (layout: linear for raw, block-array otherwise).
 ContainerHeader header_for(const Animation& a, const EncodeOptions& opt, Stage1 stage1);
+ContainerHeader header_for(const StepSource& s, const EncodeOptions& opt, Stage1 stage1);
+
+// A streamed animation into a container, byte-identical to write_animation() of the same steps. The steps
+// are read in order on one thread while earlier groups encode, and at most two groups' steps are held (a
+// group's encoding is parallel in itself), so memory does not grow with the number of steps.
+void write_stream(const std::filesystem::path& path, const StepSource& source, const EncodeOptions& opt, Stage1 stage1,
+                  const Progress& progress = {});
 
 // An animation into a container: each group from group_step() and encode_group() (codec/group_codec.h).
 void write_animation(const std::filesystem::path& path, const Animation& a, const EncodeOptions& opt, Stage1 stage1,

@@ -3,9 +3,9 @@
 # links none of those libraries.
 pvtc_add_library(io
   SOURCES load.cpp detect.cpp sequence.cpp raw_reader.cpp format_modules.cpp container_input.cpp voxel_convert.cpp
-          options.cpp fill.cpp stderr_capture.cpp list.cpp isolated_read.cpp
+          options.cpp fill.cpp stderr_capture.cpp list.cpp isolated_read.cpp step_reader.cpp animation_stream.cpp
   PUBLIC_DEPS pvtc::codec pvtc::util
-  PRIVATE_DEPS pvtc::container)
+  PRIVATE_DEPS pvtc::container ZLIB::ZLIB)
 
 pvtc_add_module(nrrd ENTRY module_nrrd.cpp SOURCES nrrd_reader.cpp nrrd_writer.cpp teem_support.cpp
   LIBS pvtc::io pvtc_teem BZip2::BZip2)
@@ -19,7 +19,7 @@ set(PVTC_IO_BUILTINS pvtc_builtin_nrrd pvtc_builtin_nifti pvtc_builtin_netcdf pv
     PARENT_SCOPE)
 
 pvtc_add_tests(io_tests
-  SOURCES raw_reader_test.cpp nrrd_test.cpp nifti_test.cpp sequence_test.cpp load_test.cpp options_test.cpp fill_test.cpp netcdf_test.cpp hdf5_test.cpp vdb_test.cpp dicom_test.cpp list_test.cpp container_input_test.cpp isolated_read_test.cpp
+  SOURCES raw_reader_test.cpp nrrd_test.cpp nifti_test.cpp sequence_test.cpp load_test.cpp options_test.cpp fill_test.cpp netcdf_test.cpp hdf5_test.cpp vdb_test.cpp dicom_test.cpp list_test.cpp container_input_test.cpp isolated_read_test.cpp animation_stream_test.cpp
   LIBS pvtc::io pvtc_io_samples pvtc::container pvtc_netcdf pvtc_hdf5 ZLIB::ZLIB BZip2::BZip2)
 
 # Sample files written by the format libraries' own writers (io/samples.h): for io_tests, the fuzz seeds,

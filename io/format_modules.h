@@ -17,6 +17,8 @@ struct NrrdModule {
   Loaded (*read)(const std::filesystem::path&, const Progress&);
   void (*write_codes)(const std::filesystem::path&, const Animation&);
   void (*write_floats)(const std::filesystem::path&, const FloatAnimation&);
+  std::optional<NrrdDataLayout> (*data_layout)(const std::filesystem::path&);
+  void (*write_stream)(const std::filesystem::path&, const StepSource&);
 };
 
 // nifti2: NIfTI-1 and NIfTI-2.

@@ -3,8 +3,10 @@
 
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <string>
 
+#include "io/animation_stream.h"
 #include "io/format_modules.h"
 #include "io/isolated_read.h"
 #include "io/readers.h"
@@ -75,16 +77,21 @@ Loaded read_single(const std::filesystem::path& path, InputKind kind, const Load
                   "a DICOM series)");
 }
 
-Loaded read_sequence(const std::filesystem::path& path, const LoadOptions& opt) {
-  std::vector<std::filesystem::path> files = sequence_files(path);
-  check_step_count(path, files.size());
-  // OpenVDB steps are sparse: they share the union of their bounding boxes, so they are read together.
-  // So are a DICOM series' slices, sorted by position and temporal position rather than by name.
-  if (!files.empty() && !opt.raw) {
-    const InputKind first = detect_input(files[0], opt);
-    if (first == InputKind::Vdb) return read_vdb_files(path, files, opt, opt.progress);
-    if (first == InputKind::Dicom) return read_dicom_files(path, files, opt, opt.progress);
-  }
+// The files of a sequence that are read together (OpenVDB, DICOM), or nullopt when each is a step of its own.
+// OpenVDB steps are sparse: they share the union of their bounding boxes, so they are read together. So are a
+// DICOM series' slices, sorted by position and temporal position rather than by name.
+std::optional<Loaded> read_sequence_together(const std::filesystem::path& path,
+                                             const std::vector<std::filesystem::path>& files, const LoadOptions& opt) {
+  if (files.empty() || opt.raw) return std::nullopt;
+  const InputKind first = detect_input(files[0], opt);
+  if (first == InputKind::Vdb) return read_vdb_files(path, files, opt, opt.progress);
+  if (first == InputKind::Dicom) return read_dicom_files(path, files, opt, opt.progress);
+  return std::nullopt;
+}
+
+// A sequence of files of one step each, read a file at a time.
+std::unique_ptr<StepReader> sequence_reader(const std::filesystem::path& path, std::vector<std::filesystem::path> files,
+                                            const LoadOptions& opt) {
   LoadOptions per_file = opt;
   if (per_file.raw) {
     if (per_file.raw->steps != 1 && per_file.raw->steps != files.size())
@@ -92,30 +99,26 @@ Loaded read_sequence(const std::filesystem::path& path, const LoadOptions& opt) 
                        " raw files needs one step per file, not " + std::to_string(per_file.raw->steps));
     per_file.raw->steps = 1;
   }
-  Loaded out;
-  std::optional<ValueRange> common_range;
-  for (size_t i = 0; i < files.size(); ++i) {
-    Loaded one = read_single(files[i], detect_input(files[i], per_file), per_file, {});
-    if (one.data.step_count() != 1)
-      throw FileError(files[i], "holds " + std::to_string(one.data.step_count()) +
-                                    " steps; each file of a sequence must hold one step");
-    if (i == 0) {
-      out.data.extent = one.data.extent;
-      out.data.spacing = one.data.spacing;
-      out.data.source_type = one.data.source_type;
-      common_range = one.recorded_range;
-    } else {
-      if (one.data.extent != out.data.extent)
-        throw FileError(files[i], "is " + one.data.extent.to_string() + " voxels, but the sequence's first file " +
-                                      files[0].filename().string() + " is " + out.data.extent.to_string());
-      if (one.recorded_range != common_range) common_range.reset();
-    }
-    out.file_fill += one.file_fill;
-    out.data.steps.push_back(std::move(one.data.steps[0]));
-    report(opt.progress, "reading files", i + 1, files.size());
+  per_file.progress = {};
+  ReadFile read = [per_file](const std::filesystem::path& file) {
+    return read_single(file, detect_input(file, per_file), per_file, {});
+  };
+  StepLayout first;
+  if (!files.empty()) {
+    Loaded one = read(files[0]);
+    check_sequence_step(files, 0, one, one.data.extent);
+    first = {one.data.extent, one.data.spacing, one.data.source_type, uint32_t(files.size()), one.recorded_range};
   }
-  out.recorded_range = common_range;
-  return out;
+  return sequence_steps(std::move(files), first, std::move(read));
+}
+
+Loaded read_sequence(const std::filesystem::path& path, const LoadOptions& opt) {
+  std::vector<std::filesystem::path> files = sequence_files(path);
+  check_step_count(path, files.size());
+  if (auto together = read_sequence_together(path, files, opt)) return std::move(*together);
+  return read_all(*sequence_reader(path, std::move(files), opt), [&](std::string_view, uint64_t done, uint64_t total) {
+    report(opt.progress, "reading files", done, total);
+  });
 }
 
 Loaded read_any(const std::filesystem::path& path, const LoadOptions& opt) {
@@ -125,6 +128,28 @@ Loaded read_any(const std::filesystem::path& path, const LoadOptions& opt) {
 }
 
 }  // namespace
+
+std::unique_ptr<StepReader> open_step_reader(const std::filesystem::path& path, const LoadOptions& opt) {
+  const InputKind kind = detect_input(path, opt);
+  switch (kind) {
+    case InputKind::Raw:
+      return raw_steps(path, *opt.raw);
+    case InputKind::Nrrd:
+      if (auto data = nrrd_module().data_layout(path)) return nrrd_steps(path, *data);
+      break;
+    case InputKind::Sequence: {
+      std::vector<std::filesystem::path> files = sequence_files(path);
+      check_step_count(path, files.size());
+      if (auto together = read_sequence_together(path, files, opt)) return whole_steps(files, std::move(*together));
+      return sequence_reader(path, std::move(files), opt);
+    }
+    case InputKind::Container:
+      throw std::invalid_argument("open_step_reader: a container is decoded, not read (io/animation_stream.h)");
+    default:
+      break;
+  }
+  return whole_steps({path}, read_single(path, kind, opt, opt.progress));
+}
 
 void check_step_count(const std::filesystem::path& path, uint64_t steps) {
   if (steps > kMaxLoadSteps)
@@ -154,42 +179,17 @@ FloatAnimation load_float(const std::filesystem::path& path, const LoadOptions& 
 }
 
 Animation load_animation(const std::filesystem::path& path, const LoadOptions& opt, LoadReport* report) {
-  if (detect_input(path, opt) == InputKind::Container) return read_container(path, opt.progress);
-  Loaded l = read_any(path, opt);
-  if (l.data.steps.empty()) throw FileError(path, "holds no steps");
-  // 8-bit input is kept as it is (SPEC §1 normalises wider input only); a file written by
-  // save_nrrd(Animation) also brings back its recorded range.
-  auto are_codes = [&] {
-    for (const auto& s : l.data.steps)
-      for (float v : s)
-        if (!(v >= 0 && v <= 255 && v == std::floor(v))) return false;
-    return true;
-  };
-  if ((l.recorded_range || l.data.source_type == VoxelType::U8) && are_codes()) {
-    Animation a;
-    a.extent = l.data.extent;
-    a.spacing = l.data.spacing;
-    a.range = l.recorded_range.value_or(ValueRange{0, 255, VoxelType::U8});
-    a.steps.resize(l.data.steps.size());
-    for (size_t t = 0; t < l.data.steps.size(); ++t) {
-      a.steps[t].resize(l.data.steps[t].size());
-      for (size_t i = 0; i < l.data.steps[t].size(); ++i) a.steps[t][i] = uint8_t(l.data.steps[t][i]);
-    }
-    return a;
-  }
-  // Fill voxels first (they are NaN until then), then the range of the valid ones.
-  const FillResult fill = apply_fill(l.data, opt.fill, l.file_fill, path);
-  if (report) report->fill = fill;
-  l.data.validate();
+  AnimationStream stream = AnimationStream::open(path, opt);
   Animation a;
-  a.extent = l.data.extent;
-  a.spacing = l.data.spacing;
-  a.range = {fill.valid_min, fill.valid_max, l.data.source_type};
-  a.steps.resize(l.data.steps.size());
-  for (size_t t = 0; t < l.data.steps.size(); ++t) {
-    a.steps[t].resize(l.data.steps[t].size());
-    for (size_t i = 0; i < l.data.steps[t].size(); ++i) a.steps[t][i] = quantize_value(l.data.steps[t][i], a.range);
+  a.extent = stream.extent();
+  a.spacing = stream.spacing();
+  a.range = stream.range();
+  a.steps.reserve(stream.step_count());
+  for (uint32_t t = 0; t < stream.step_count(); ++t) {
+    a.steps.push_back(stream.step(t));
+    pvtc::report(opt.progress, "reading", t + 1, stream.step_count());
   }
+  if (report) report->fill = stream.fill();
   return a;
 }
 

@@ -31,6 +31,11 @@ struct RawLayout {
 // importer checks its header against it before reading voxels (the player streams and has no limit).
 inline constexpr uint32_t kMaxLoadSteps = 1u << 16;
 
+// A range to normalise over instead of the range pass's (io/animation_stream.h).
+struct GivenRange {
+  double min = 0, max = 0;
+};
+
 struct LoadOptions {
   std::optional<RawLayout> raw;  // required for .raw files (and accepted for any headerless file)
   FillPolicy fill;               // what NaN, ±Inf and the file's own fill values become (io/fill.h)
@@ -47,6 +52,9 @@ struct LoadOptions {
   // NetCDF, HDF5, OpenVDB, DICOM: the memory their library may use to parse the input, in bytes (0: from
   // the input's size; the parse runs in a child process with that limit, io/isolated_read.h).
   uint64_t library_memory = 0;
+  // Normalise to 8 bits over [min, max] (voxels outside clamp) instead of the animation's own range, which
+  // needs a pass over every step before the first can be quantised.
+  std::optional<GivenRange> range;
   Progress progress;
 };
 
@@ -62,8 +70,9 @@ struct LoadReport {
 FloatAnimation load_float(const std::filesystem::path& path, const LoadOptions& opt = {}, LoadReport* report = nullptr);
 
 // The same, normalised to 8 bits over the whole animation (SPEC §1), over the range of the valid voxels
-// only: fill voxels take the code of their replacement, clamped to 0..255. A container file is decoded
-// (ideal profile) instead of normalised again.
+// only (or opt.range): fill voxels take the code of their replacement, clamped to 0..255. A container file
+// is decoded (ideal profile) instead of normalised again. AnimationStream (io/animation_stream.h) read to
+// the end; commands that need a step at a time use the stream itself.
 Animation load_animation(const std::filesystem::path& path, const LoadOptions& opt = {}, LoadReport* report = nullptr);
 
 // What an input holds, from its metadata only (pvtc import --list): NetCDF variables and HDF5 datasets
@@ -75,5 +84,7 @@ std::vector<std::string> list_input(const std::filesystem::path& path, const Loa
 // original range (as key/value pairs) recorded. Written atomically.
 void save_nrrd(const std::filesystem::path& path, const Animation& a);
 void save_nrrd(const std::filesystem::path& path, const FloatAnimation& a);
+// The same as save_nrrd(Animation) of the steps, a step at a time (pvtc import of a stream).
+void save_nrrd(const std::filesystem::path& path, const StepSource& s);
 
 }  // namespace pvtc::io

@@ -175,9 +175,14 @@ uint64_t bzip2_decoded_bytes(const DataSegment& s, uint64_t enough) {
   return total;
 }
 
+// The header's facts the reader needs for streaming; filled by precheck().
+std::optional<NrrdDataLayout> streamable(const std::filesystem::path& path, const Nrrd* n, const NrrdIoState* nio,
+                                         const std::vector<DataSegment>& segments, Extent3 extent, uint32_t steps);
+
 // Reads the header only, from our own FILE so that for attached raw data the position where the data
 // starts is known and the file's length can be checked against the header before anything is allocated.
-void precheck(const std::filesystem::path& path) {
+// Returns where the data are when they can be read a step at a time (NrrdDataLayout).
+std::optional<NrrdDataLayout> precheck(const std::filesystem::path& path) {
   std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
   if (!f) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
   // Only NRRD itself goes to teem: nrrdRead also tries its text, PNM, VTK, PNG and EPS readers on a file
@@ -206,7 +211,7 @@ void precheck(const std::filesystem::path& path) {
     const uint64_t held = segments[0].bytes;
     if (held != needed)
       throw FileError(path, described + ", the file holds " + std::to_string(held) + " bytes after the header");
-    return;
+    return streamable(path, n.get(), nio.get(), segments, extent, steps);
   }
   // teem allocates the header's claim before it reads a byte of data, so the claim is held to what the
   // stored bytes can decode to (a 100-byte gzip file claiming 8 GB was found by fuzz/nrrd_fuzz).
@@ -234,9 +239,44 @@ void precheck(const std::filesystem::path& path) {
   if (needed > most)
     throw FileError(path, described + ", more than the " + std::to_string(stored) + " stored bytes of " +
                               nio->encoding->name + " data can hold (at most " + std::to_string(most) + ")");
+  return streamable(path, n.get(), nio.get(), segments, extent, steps);
+}
+
+// Voxel type and spacing as read_nrrd() gives them; the source type a recorded range implies.
+void describe_layout(const std::filesystem::path& path, const Nrrd* n, StepLayout& l) {
+  const VoxelType type = *voxel_type(n->type);
+  l.spacing = {axis_spacing(n, 0), axis_spacing(n, 1), axis_spacing(n, 2)};
+  // An 8-bit file with a recorded range holds codes of that range (load_animation keeps them as they
+  // are); its values as read are the codes themselves, of type uint8.
+  if (type == VoxelType::U8) l.recorded_range = recorded_range(path, n);
+  l.source_type = l.recorded_range ? VoxelType::U8 : recorded_source_type(path, n).value_or(type);
+}
+
+std::optional<NrrdDataLayout> streamable(const std::filesystem::path& path, const Nrrd* n, const NrrdIoState* nio,
+                                         const std::vector<DataSegment>& segments, Extent3 extent, uint32_t steps) {
+  const bool raw = nio->encoding == nrrdEncodingRaw, gzip = nio->encoding == nrrdEncodingGzip;
+  if (!(raw || gzip) || segments.size() != 1 || segments[0].file != path || nio->byteSkip != 0 || nio->lineSkip != 0)
+    return std::nullopt;
+  const VoxelType type = *voxel_type(n->type);
+  // Multi-byte data need a known byte order (teem refuses the file without one, and so does read_nrrd).
+  if (voxel_bytes(type) > 1 && nio->endian != airEndianLittle && nio->endian != airEndianBig) return std::nullopt;
+  NrrdDataLayout d;
+  d.layout.extent = extent;
+  d.layout.steps = steps;
+  describe_layout(path, n, d.layout);
+  d.stored_type = type;
+  d.big_endian = voxel_bytes(type) > 1 && nio->endian == airEndianBig;
+  d.gzip = gzip;
+  d.data_offset = segments[0].start;
+  return d;
 }
 
 }  // namespace
+
+std::optional<NrrdDataLayout> nrrd_data_layout(const std::filesystem::path& path) {
+  nrrdStateVerboseIO = 0;
+  return precheck(path);
+}
 
 Loaded read_nrrd(const std::filesystem::path& path, const Progress& progress) {
   nrrdStateVerboseIO = 0;
@@ -255,11 +295,11 @@ Loaded read_nrrd(const std::filesystem::path& path, const Progress& progress) {
   Loaded out;
   FloatAnimation& a = out.data;
   a.extent = extent;
-  a.spacing = {axis_spacing(n.get(), 0), axis_spacing(n.get(), 1), axis_spacing(n.get(), 2)};
-  // An 8-bit file with a recorded range holds codes of that range (load_animation keeps them as they
-  // are); its values as read are the codes themselves, of type uint8.
-  if (type == VoxelType::U8) out.recorded_range = recorded_range(path, n.get());
-  a.source_type = out.recorded_range ? VoxelType::U8 : recorded_source_type(path, n.get()).value_or(type);
+  StepLayout described;
+  describe_layout(path, n.get(), described);
+  a.spacing = described.spacing;
+  out.recorded_range = described.recorded_range;
+  a.source_type = described.source_type;
   const auto* bytes = static_cast<const uint8_t*>(n->data);
   const uint64_t step_bytes = extent.voxels() * voxel_bytes(type);
   a.steps.resize(steps);

@@ -58,33 +58,52 @@ std::string nrrd_header(const std::filesystem::path& path, int nrrd_type, const 
   return header;
 }
 
-template <typename T>
-void write_nrrd(const std::filesystem::path& path, int nrrd_type, Extent3 extent, Spacing3 spacing,
-                const std::vector<std::vector<T>>& steps,
-                const std::vector<std::pair<std::string, std::string>>& keys) {
-  if (steps.empty()) throw std::invalid_argument("save_nrrd: an animation of 0 steps cannot be written");
+// `steps` volumes from step(t), each of extent.voxels() values of T, written after the header as they come.
+template <typename T, typename Step>
+void write_nrrd(const std::filesystem::path& path, int nrrd_type, Extent3 extent, Spacing3 spacing, uint32_t steps,
+                const Step& step, const std::vector<std::pair<std::string, std::string>>& keys) {
+  if (steps == 0) throw std::invalid_argument("save_nrrd: an animation of 0 steps cannot be written");
   if (extent.voxels() == 0) throw std::invalid_argument("save_nrrd: the extent " + extent.to_string() + " is empty");
-  std::string header = nrrd_header(path, nrrd_type, steps[0].data(), extent, uint32_t(steps.size()), spacing, keys);
+  const T any = 0;
+  std::string header = nrrd_header(path, nrrd_type, &any, extent, steps, spacing, keys);
   AtomicFile out(path);
   out.write(header.data(), header.size());
-  for (const auto& s : steps) out.write(s.data(), s.size() * sizeof(T));
+  for (uint32_t t = 0; t < steps; ++t) {
+    const auto& s = step(t);
+    if (s.size() != extent.voxels())
+      throw std::invalid_argument("save_nrrd: step " + std::to_string(t) + " has " + std::to_string(s.size()) +
+                                  " voxels, the extent " + extent.to_string() + " has " +
+                                  std::to_string(extent.voxels()));
+    out.write(s.data(), s.size() * sizeof(T));
+  }
   out.commit();
+}
+
+// What save_nrrd(Animation) records beside the codes (read back by the NRRD reader).
+std::vector<std::pair<std::string, std::string>> code_keys(const ValueRange& r) {
+  return {{kKeyRangeMin, exact_number(r.min)},
+          {kKeyRangeMax, exact_number(r.max)},
+          {kKeySourceType, std::string(to_string(r.source_type))}};
 }
 
 }  // namespace
 
+void write_nrrd_stream(const std::filesystem::path& path, const StepSource& s) {
+  write_nrrd<uint8_t>(path, nrrdTypeUChar, s.extent, s.spacing, s.steps, s.read, code_keys(s.range));
+}
+
 void write_nrrd_codes(const std::filesystem::path& path, const Animation& a) {
   a.validate();
-  write_nrrd(path, nrrdTypeUChar, a.extent, a.spacing, a.steps,
-             {{kKeyRangeMin, exact_number(a.range.min)},
-              {kKeyRangeMax, exact_number(a.range.max)},
-              {kKeySourceType, std::string(to_string(a.range.source_type))}});
+  write_nrrd<uint8_t>(
+      path, nrrdTypeUChar, a.extent, a.spacing, a.step_count(),
+      [&](uint32_t t) -> const std::vector<uint8_t>& { return a.steps[t]; }, code_keys(a.range));
 }
 
 void write_nrrd_floats(const std::filesystem::path& path, const FloatAnimation& a) {
   a.validate();
-  write_nrrd(path, nrrdTypeFloat, a.extent, a.spacing, a.steps,
-             {{kKeySourceType, std::string(to_string(a.source_type))}});
+  write_nrrd<float>(path, nrrdTypeFloat, a.extent, a.spacing, a.step_count(),
+                    [&](uint32_t t) -> const std::vector<float>& { return a.steps[t]; },
+                    {{kKeySourceType, std::string(to_string(a.source_type))}});
 }
 
 }  // namespace pvtc::io

@@ -1,20 +1,15 @@
 // Headerless raw files: the layout comes from the caller; the file's length must match it exactly, so
-// a wrong size, type or step count is caught instead of read as garbage.
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <memory>
+// a wrong size, type or step count is caught instead of read as garbage (raw_steps(), io/step_reader.cpp).
+
 #include <string>
-#include <vector>
 
 #include "io/readers.h"
-#include "io/voxel_convert.h"
 #include "util/checked.h"
 #include "util/error.h"
 
 namespace pvtc::io {
 
-Loaded read_raw(const std::filesystem::path& path, const RawLayout& layout, const Progress& progress) {
+std::unique_ptr<StepReader> raw_steps(const std::filesystem::path& path, const RawLayout& layout) {
   const Extent3 e = layout.extent;
   if (e.x == 0 || e.y == 0 || e.z == 0) throw FileError(path, "the raw size " + e.to_string() + " is empty");
   if (layout.steps == 0) throw FileError(path, "a raw file needs at least one step");
@@ -35,28 +30,12 @@ Loaded read_raw(const std::filesystem::path& path, const RawLayout& layout, cons
   if (found != *expected)
     throw FileError(path, "the raw layout " + described + " needs " + std::to_string(*expected) +
                               " bytes, the file holds " + std::to_string(found));
+  StepLayout l{e, layout.spacing, layout.type, layout.steps, std::nullopt};
+  return file_steps(path, l, layout.type, layout.big_endian, layout.header_bytes);
+}
 
-  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
-  if (!f) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
-  if (layout.header_bytes > 0 && fseeko(f.get(), off_t(layout.header_bytes), SEEK_SET) != 0)
-    throw FileError(path, std::string("cannot skip the header: ") + std::strerror(errno));
-
-  Loaded out;
-  FloatAnimation& a = out.data;
-  a.extent = e;
-  a.spacing = layout.spacing;
-  a.source_type = layout.type;
-  a.steps.resize(layout.steps);
-  std::vector<uint8_t> buffer(*step_bytes);
-  for (uint32_t t = 0; t < layout.steps; ++t) {
-    if (std::fread(buffer.data(), 1, buffer.size(), f.get()) != buffer.size())
-      throw FileError(path, "read failed in step " + std::to_string(t) + ": " +
-                                (std::ferror(f.get()) ? std::strerror(errno) : "unexpected end of file"));
-    a.steps[t].resize(e.voxels());
-    convert_to_float(buffer.data(), layout.type, layout.big_endian, e.voxels(), a.steps[t].data());
-    report(progress, "reading", t + 1, layout.steps);
-  }
-  return out;
+Loaded read_raw(const std::filesystem::path& path, const RawLayout& layout, const Progress& progress) {
+  return read_all(*raw_steps(path, layout), progress);
 }
 
 }  // namespace pvtc::io

@@ -7,12 +7,15 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "codec/volume.h"
 #include "io/load.h"
+#include "io/step_reader.h"
 
 namespace pvtc::io {
 
@@ -27,8 +30,11 @@ struct Loaded {
 
 Loaded read_raw(const std::filesystem::path& path, const RawLayout& layout, const Progress& progress);
 Loaded read_nrrd(const std::filesystem::path& path, const Progress& progress);
+// The header read and checked as read_nrrd() does; where the voxels are when they stream (step_reader.h).
+std::optional<NrrdDataLayout> nrrd_data_layout(const std::filesystem::path& path);
 // save_nrrd()'s two forms (io/load.h), through teem.
 void write_nrrd_codes(const std::filesystem::path& path, const Animation& a);
+void write_nrrd_stream(const std::filesystem::path& path, const StepSource& s);  // save_nrrd(StepSource)
 void write_nrrd_floats(const std::filesystem::path& path, const FloatAnimation& a);
 Loaded read_nifti(const std::filesystem::path& path, const Progress& progress);
 // NetCDF-3 files (io/netcdf_reader.cpp) and HDF5 files (netCDF-4 through libnetcdf, others through
@@ -48,6 +54,23 @@ Loaded read_dicom(const std::vector<std::filesystem::path>& files, const LoadOpt
 std::vector<std::string> list_dicom_series(const std::vector<std::filesystem::path>& files);  // headers only
 // A container file decoded with the ideal profile (and the CCC formula it was encoded for).
 Animation read_container(const std::filesystem::path& path, const Progress& progress);
+
+// The step readers (io/step_reader.cpp) open_step_reader() chooses from. A raw file's layout is checked
+// against its length first.
+std::unique_ptr<StepReader> raw_steps(const std::filesystem::path& path, const RawLayout& layout);
+// Stored voxels at `offset` + t · (a step's bytes): a raw file, a NRRD's attached raw data.
+std::unique_ptr<StepReader> file_steps(const std::filesystem::path& path, const StepLayout& layout, VoxelType stored,
+                                       bool big_endian, uint64_t offset);
+std::unique_ptr<StepReader> nrrd_steps(const std::filesystem::path& path, const NrrdDataLayout& data);
+// One step a file, read by `read`; `first` is the layout of the first file with steps = files.size().
+using ReadFile = std::function<Loaded(const std::filesystem::path&)>;
+std::unique_ptr<StepReader> sequence_steps(std::vector<std::filesystem::path> files, StepLayout first, ReadFile read);
+std::unique_ptr<StepReader> whole_steps(std::vector<std::filesystem::path> files, Loaded loaded);
+// Throws FileError unless file t of a sequence held one step of the first file's extent.
+void check_sequence_step(const std::vector<std::filesystem::path>& files, uint32_t t, const Loaded& one,
+                         Extent3 first_extent);
+// Every step of `r`, as the whole-file readers return them.
+Loaded read_all(StepReader& r, const Progress& progress);
 
 // Deflate expands at most 1032-fold (a 258-byte match coded in 2 bits): a gzip stream of n bytes holds at
 // most 1032·n. Compressed inputs' claims are held to it before a library allocates them.

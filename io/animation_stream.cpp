@@ -1,0 +1,208 @@
+#include "io/animation_stream.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "container/container.h"
+#include "container/decode.h"
+#include "io/readers.h"
+#include "util/error.h"
+
+namespace pvtc::io {
+
+namespace {
+
+// Voxels converted at a time: a step's floats are never held whole (a 512³ float step is 512 MB).
+constexpr uint64_t kChunkVoxels = uint64_t(1) << 20;
+
+// What the range pass finds in the voxels of every step.
+struct Scan {
+  double lo = INFINITY, hi = -INFINITY;
+  uint64_t non_finite = 0, file_fill = 0;
+  bool codes = true;  // every voxel an integer in 0..255
+};
+
+void scan(std::span<const float> step, Scan& s) {
+  for (float v : step) {
+    if (!std::isfinite(v)) {
+      ++s.non_finite;
+      s.codes = false;
+      continue;
+    }
+    s.lo = std::min(s.lo, double(v));
+    s.hi = std::max(s.hi, double(v));
+    s.codes = s.codes && v >= 0 && v <= 255 && v == std::floor(v);
+  }
+}
+
+std::string fill_refusal(const FillCount& c) {
+  return "holds " + std::to_string(c.non_finite) + " NaN or infinite value(s) and " + std::to_string(c.file_fill) +
+         " of its own fill values, which cannot be normalised; choose what they become with --fill "
+         "min|max|zero|VALUE";
+}
+
+// The fill value under `policy` for a range [lo, hi] (none_valid: no voxel had a value).
+double fill_value(const FillPolicy& policy, double lo, double hi, bool none_valid) {
+  switch (policy.mode) {
+    case FillMode::Min:
+      return none_valid ? 0 : lo;
+    case FillMode::Max:
+      return none_valid ? 0 : hi;
+    case FillMode::Zero:
+      return 0;
+    case FillMode::Value:
+      return policy.value;
+    case FillMode::Error:
+      break;
+  }
+  return 0;
+}
+
+// apply_fill()'s result (io/fill.h) from a scan instead of the data; the same rules and message.
+FillResult settle_fill(const Scan& s, const FillPolicy& policy, const std::filesystem::path& path) {
+  FillResult r;
+  r.count.file_fill = std::min(s.file_fill, s.non_finite);
+  r.count.non_finite = s.non_finite - r.count.file_fill;
+  const bool none_valid = s.lo > s.hi;
+  if (s.non_finite == 0) {
+    r.valid_min = none_valid ? 0 : s.lo, r.valid_max = none_valid ? 0 : s.hi;
+    return r;
+  }
+  if (policy.mode == FillMode::Error) throw FileError(path, fill_refusal(r.count));
+  r.fill_value = fill_value(policy, s.lo, s.hi, none_valid);
+  r.valid_min = none_valid ? r.fill_value : s.lo;
+  r.valid_max = none_valid ? r.fill_value : s.hi;
+  return r;
+}
+
+}  // namespace
+
+std::string_view to_string(RangeSource s) {
+  switch (s) {
+    case RangeSource::Scanned:
+      return "range pass";
+    case RangeSource::Given:
+      return "given";
+    case RangeSource::Codes:
+      return "8-bit codes";
+    case RangeSource::Container:
+      return "container";
+  }
+  return "?";
+}
+
+// A container input: its groups decoded with the ideal profile (container/decode.h).
+struct AnimationStream::Container {
+  ContainerReader reader;
+  StepSource steps;
+};
+
+AnimationStream::AnimationStream(AnimationStream&&) noexcept = default;
+AnimationStream& AnimationStream::operator=(AnimationStream&&) noexcept = default;
+AnimationStream::~AnimationStream() = default;
+
+bool AnimationStream::streams() const { return container_ || reader_->streams(); }
+
+AnimationStream AnimationStream::open(const std::filesystem::path& path, const LoadOptions& opt) {
+  AnimationStream s;
+  s.path_ = path;
+  s.policy_ = opt.fill;
+  if (detect_input(path, opt) == InputKind::Container) {
+    s.container_ = std::make_unique<Container>(Container{ContainerReader::open(path), {}});
+    Container& c = *s.container_;
+    DecodeOptions ideal;  // the ideal profile: a container as input stands for the data it was made from
+    ideal.ccc = c.reader.header().encoding.ccc;
+    c.steps = decoded_steps(c.reader, ideal);  // refers to c.reader, which stays where it is
+    s.extent_ = c.steps.extent, s.spacing_ = c.steps.spacing, s.range_ = c.steps.range, s.steps_ = c.steps.steps;
+    s.source_ = RangeSource::Container;
+    return s;
+  }
+  s.reader_ = open_step_reader(path, opt);
+  const StepLayout& l = s.reader_->layout();
+  s.extent_ = l.extent, s.spacing_ = l.spacing, s.steps_ = l.steps;
+  if (s.steps_ == 0) throw FileError(path, "holds no steps");
+  for (const auto& f : s.reader_->files()) {
+    std::error_code ec;
+    Stamp st{f, std::filesystem::file_size(f, ec), std::filesystem::last_write_time(f, ec)};
+    if (!ec) s.stamps_.push_back(st);
+  }
+  s.scratch_.resize(std::min(s.extent_.voxels(), kChunkVoxels));
+  if (opt.range) {
+    s.source_ = RangeSource::Given;
+    s.range_ = {opt.range->min, opt.range->max, l.source_type};
+    s.fill_.valid_min = opt.range->min, s.fill_.valid_max = opt.range->max;
+    s.fill_.fill_value = fill_value(opt.fill, opt.range->min, opt.range->max, false);
+    s.counted_.assign(s.steps_, false);
+    return s;
+  }
+  Scan found;
+  const uint64_t voxels = s.extent_.voxels();
+  for (uint32_t t = 0; t < s.steps_; ++t) {
+    for (uint64_t first = 0; first < voxels; first += kChunkVoxels) {
+      std::span<float> chunk(s.scratch_.data(), std::min(kChunkVoxels, voxels - first));
+      found.file_fill += s.reader_->read(t, first, chunk);
+      scan(chunk, found);
+    }
+    report(opt.progress, "range pass", t + 1, s.steps_);
+  }
+  // 8-bit input is kept as it is (SPEC §1 normalises wider input only); a file written by save_nrrd(Animation)
+  // also brings back its recorded range (a sequence's is known now that every file was read).
+  if ((l.recorded_range || l.source_type == VoxelType::U8) && found.codes) {
+    s.source_ = RangeSource::Codes;
+    s.range_ = l.recorded_range.value_or(ValueRange{0, 255, VoxelType::U8});
+    return s;
+  }
+  s.fill_ = settle_fill(found, opt.fill, path);
+  s.range_ = {s.fill_.valid_min, s.fill_.valid_max, l.source_type};
+  return s;
+}
+
+void AnimationStream::check_unchanged() const {
+  for (const Stamp& st : stamps_) {
+    std::error_code ec;
+    const uint64_t size = std::filesystem::file_size(st.file, ec);
+    const auto mtime = std::filesystem::last_write_time(st.file, ec);
+    if (ec || size != st.size || mtime != st.mtime)
+      throw FileError(st.file,
+                      "changed while it was read (its size or modification time is not what it was when "
+                      "reading began); read it again once it is complete");
+  }
+}
+
+std::vector<uint8_t> AnimationStream::step(uint32_t t) {
+  if (t >= steps_) throw std::out_of_range("AnimationStream::step " + std::to_string(t));
+  if (container_) return container_->steps.read(t);
+  if (reader_->streams()) check_unchanged();
+  const uint64_t voxels = extent_.voxels();
+  std::vector<uint8_t> out(voxels);
+  const uint8_t fill_code = quantize_value(double(float(fill_.fill_value)), range_);
+  uint64_t non_finite = 0, file_fill = 0;
+  for (uint64_t first = 0; first < voxels; first += kChunkVoxels) {
+    std::span<float> chunk(scratch_.data(), std::min(kChunkVoxels, voxels - first));
+    file_fill += reader_->read(t, first, chunk);
+    uint8_t* o = out.data() + first;
+    if (source_ == RangeSource::Codes) {
+      for (size_t i = 0; i < chunk.size(); ++i) o[i] = uint8_t(chunk[i]);
+      continue;
+    }
+    for (size_t i = 0; i < chunk.size(); ++i) {
+      const float v = chunk[i];
+      if (std::isfinite(v)) {
+        o[i] = quantize_value(v, range_);
+      } else {
+        ++non_finite;
+        o[i] = fill_code;
+      }
+    }
+  }
+  if (source_ == RangeSource::Given && !counted_[t]) {
+    counted_[t] = true;
+    FillCount c{non_finite - std::min(file_fill, non_finite), std::min(file_fill, non_finite)};
+    if (non_finite > 0 && policy_.mode == FillMode::Error) throw FileError(path_, fill_refusal(c));
+    fill_.count.non_finite += c.non_finite;
+    fill_.count.file_fill += c.file_fill;
+  }
+  return out;
+}
+
+}  // namespace pvtc::io

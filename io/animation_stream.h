@@ -1,0 +1,82 @@
+// An input as 8-bit steps read on demand (docs/importers.md, "Bounded memory"): the SPEC §1 normalisation
+// of load_animation() without holding the animation. The range over the whole animation comes from a first
+// pass over the steps (the range pass), from the caller (--range), or, for 8-bit codes, from the file; the
+// steps are then read, filled and quantised one at a time, so memory is a step's floats and what the caller
+// keeps. load_animation() is this stream read to the end.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "codec/volume.h"
+#include "io/fill.h"
+#include "io/load.h"
+
+namespace pvtc::io {
+
+class StepReader;
+
+// Where the 8-bit range came from (pvtc encode and info say which).
+enum class RangeSource {
+  Scanned,    // the range pass: minimum and maximum of the valid voxels of every step
+  Given,      // the caller's (--range LO:HI)
+  Codes,      // 8-bit voxels kept as they are (uint8 input, or codes with the range a file records)
+  Container,  // a container's own header (its decoded codes)
+};
+std::string_view to_string(RangeSource s);
+
+class AnimationStream {
+ public:
+  // Opens `path` and, unless opt.range is given, runs the range pass. Throws as load_animation() does.
+  static AnimationStream open(const std::filesystem::path& path, const LoadOptions& opt);
+  AnimationStream(AnimationStream&&) noexcept;
+  AnimationStream& operator=(AnimationStream&&) noexcept;
+  ~AnimationStream();
+
+  Extent3 extent() const { return extent_; }
+  Spacing3 spacing() const { return spacing_; }
+  const ValueRange& range() const { return range_; }
+  uint32_t step_count() const { return steps_; }
+  RangeSource range_source() const { return source_; }
+  // Whether the steps are read from the file as they are asked for (false: the input was read whole at open).
+  bool streams() const;
+
+  // Step t's 8-bit codes. Not thread-safe; increasing t streams cheaply. Throws FileError if an input file
+  // changed since the range pass (size or modification time), or, under FillMode::Error with a given range,
+  // at the first fill voxel.
+  std::vector<uint8_t> step(uint32_t t);
+
+  // The fill voxels met, with the range's fill value: after the range pass, all of them; with a given range,
+  // those of the steps read so far.
+  const FillResult& fill() const { return fill_; }
+
+ private:
+  AnimationStream() = default;
+  void check_unchanged() const;
+
+  std::filesystem::path path_;
+  std::unique_ptr<StepReader> reader_;  // null for a container
+  struct Container;
+  std::unique_ptr<Container> container_;
+  Extent3 extent_;
+  Spacing3 spacing_;
+  ValueRange range_;
+  uint32_t steps_ = 0;
+  RangeSource source_ = RangeSource::Scanned;
+  FillPolicy policy_;
+  FillResult fill_;
+  std::vector<bool> counted_;  // steps whose fill voxels are in fill_ (a given range counts them as it goes)
+  struct Stamp {
+    std::filesystem::path file;
+    uint64_t size = 0;
+    std::filesystem::file_time_type mtime;
+  };
+  std::vector<Stamp> stamps_;
+  std::vector<float> scratch_;
+};
+
+}  // namespace pvtc::io
