@@ -2,12 +2,9 @@
 
 #include <unistd.h>
 #include <cctype>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "compare/image_io.h"
 #include "compare/report.h"
@@ -16,76 +13,6 @@
 
 namespace pvtc::conform {
 namespace {
-
-using json = nlohmann::ordered_json;
-
-// JSON has no infinity: an identical frame's PSNR is written as null (as nlohmann-json writes non-finite).
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-json metrics_json(const compare::Metrics& m) {
-  return {{"max_error", m.max.error},
-          {"max_at", {m.max.x, m.max.y, m.max.channel}},
-          {"mean_error", m.mean_error},
-          {"rmse", m.rmse},
-          {"psnr", number(m.psnr)},
-          {"ssim", number(m.ssim)},
-          {"differing_pixels", m.fail.pixels},
-          {"differing_percent", m.fail.percent}};
-}
-
-std::string kind_name(Case::Kind k) { return k == Case::Kind::Probe ? "probe" : "frame"; }
-
-json block_json(const BlockRef& b) { return json::array({b.group, b.bx, b.by, b.z}); }
-
-json diagnosis_json(const PixelDiagnosis& d, const std::string& block_map_file) {
-  json j{{"pixel", {d.pixel.x, d.pixel.y}},    {"channel", d.pixel.channel}, {"difference", d.pixel.difference},
-         {"reference", d.reference},           {"driver", d.driver},         {"final", d.final_colour},
-         {"original_final", d.original_colour}};
-  json samples = json::array();
-  for (const DiagnosisSample& s : d.samples)
-    samples.push_back({{"slice", s.slice},
-                       {"v", s.v},
-                       {"block", block_json(s.block)},
-                       {"value", s.value},
-                       {"original_value", s.original_value},
-                       {"tf", s.tf},
-                       {"dst", s.dst},
-                       {"contribution", s.contribution}});
-  j["samples"] = samples;
-  json blocks = json::array();
-  for (const DiagnosisBlock& b : d.blocks)
-    blocks.push_back({{"block", block_json(b.block)}, {"samples", b.samples}, {"weight", b.weight}});
-  j["blocks"] = blocks;
-  if (!block_map_file.empty()) j["block_map"] = {{"image", block_map_file}, {"slice", d.block_map_slice}};
-  j["container"] = d.container.empty() ? json(nullptr) : json(d.container);
-  j["block_command"] = d.block_command.empty() ? json(nullptr) : json(d.block_command);
-  return j;
-}
-
-json frame_json(const FrameCase& c) {
-  return {
-      {"dataset", c.dataset},
-      {"data", c.data.empty() ? json(nullptr) : json(c.data)},
-      {"size", {c.size.x, c.size.y, c.size.z}},
-      {"steps", c.steps},
-      {"seed", c.seed},
-      {"render_steps", c.render_steps},
-      {"format", std::string(to_string(c.format))},
-      {"quality", std::string(to_string(c.quality))},
-      {"encode_profile", std::string(to_string(c.encode_profile))},
-      {"reference_profile", c.reference_profile ? json(std::string(to_string(*c.reference_profile))) : json(nullptr)},
-      {"ccc", std::string(to_string(c.ccc))},
-      {"rotate", c.rotate},
-      {"scale", c.scale},
-      {"slices", c.slices},
-      {"image", {c.width, c.height}},
-      {"region", c.region[2] ? json(c.region) : json(nullptr)},
-      {"tf", c.tf},
-      {"framebuffer", std::string(reference::to_string(c.framebuffer))},
-      {"layers", std::string(reference::to_string(c.layers))},
-      {"expect", std::string(to_string(c.expect))},
-      {"tolerance_lsb", c.tolerance_lsb}};
-}
 
 void write_text(const std::filesystem::path& p, const std::string& s) {
   write_file_atomic(p, {reinterpret_cast<const uint8_t*>(s.data()), s.size()});
@@ -159,107 +86,13 @@ std::string png_data_uri(const compare::ConstImageView& image) {
   return "data:image/png;base64," + base64(bytes);
 }
 
+std::string kind_name(Case::Kind k) { return k == Case::Kind::Probe ? "probe" : "frame"; }
+
 std::string image_file(const std::string& case_name, uint32_t step, std::string_view kind) {
   std::string safe;
   for (char c : case_name)
     safe += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ? c : '_';
   return "images/" + safe + "-step" + std::to_string(step) + "-" + std::string(kind) + ".png";
-}
-
-std::string to_json(const SuiteResult& r, bool with_images) {
-  json j;
-  j["suite"] = r.suite;
-  j["description"] = r.description;
-  j["driver"] = r.driver;
-  j["reference_model"] = r.reference_model;
-  j["identification"] = r.identification;
-  j["reference_profile"] = r.reference_profile.empty() ? json(nullptr) : json(r.reference_profile);
-  j["suite_option"] = r.suite_option;
-  j["driver_option"] = r.driver_option;
-  j["seconds"] = r.seconds;
-  j["passed"] = r.passed();
-  j["counts"] = {{"bit-exact", r.count(CaseVerdict::BitExact)},
-                 {"within-bounds", r.count(CaseVerdict::WithinBounds)},
-                 {"known-defect", r.count(CaseVerdict::KnownDefect)},
-                 {"failed", r.count(CaseVerdict::Failed)},
-                 {"skipped", r.skipped.size()}};
-  // With a fails list (--expect): what it expected and what came of it.
-  j["fails_list"] = r.fails_list.empty() ? json(nullptr) : json(r.fails_list);
-  j["outcomes"] = {{"pass", r.count(Outcome::Pass)},
-                   {"failure", r.count(Outcome::Failure)},
-                   {"expected", r.count(Outcome::Expected)},
-                   {"unexpected-pass", r.count(Outcome::UnexpectedPass)},
-                   {"new-failure", r.count(Outcome::NewFailure)}};
-  j["skipped"] = r.skipped;  // not run: not for the reference's driver model (the cases' "models")
-  json cases = json::array();
-  for (const CaseResult& c : r.cases) {
-    json o{{"name", c.name},
-           {"kind", kind_name(c.kind)},
-           {"verdict", std::string(to_string(c.verdict))},
-           {"first_stage", c.first_stage == reference::Stage::None
-                               ? json(nullptr)
-                               : json(std::string(reference::to_string(c.first_stage)))},
-           {"message", c.message},
-           {"seconds", c.seconds},
-           {"description", c.description},
-           {"outcome", std::string(to_string(c.outcome))},
-           {"expected", c.expected.empty() ? json(nullptr) : json(c.expected)}};
-    if (c.verdict == CaseVerdict::KnownDefect) {
-      json d = json::array();
-      c.defects.for_each([&](const reference::DriverDefect& x) { d.push_back(std::string(x.name)); });
-      o["defects"] = d;
-    }
-    if (c.kind == Case::Kind::Frame && (c.verdict == CaseVerdict::KnownDefect || c.verdict == CaseVerdict::Failed))
-      o["reduce_command"] = reduce_command(r, c);
-    if (c.frame) o["frame"] = frame_json(*c.frame);
-    if (!c.steps.empty()) {
-      json steps = json::array();
-      for (const StepResult& s : c.steps) {
-        json m = metrics_json(s.metrics);
-        m["step"] = s.step;
-        if (with_images && s.differing_pixels && !s.reference.empty())
-          m["images"] = {{"reference", image_file(c.name, s.step, "reference")},
-                         {"driver", image_file(c.name, s.step, "driver")},
-                         {"difference", image_file(c.name, s.step, "difference")}};
-        if (s.diagnosis)
-          m["diagnosis"] = diagnosis_json(*s.diagnosis, with_images && !s.diagnosis->block_map.empty()
-                                                            ? image_file(c.name, s.step, "blockmap")
-                                                            : std::string());
-        steps.push_back(m);
-      }
-      o["steps"] = steps;
-    }
-    if (!c.stages.empty()) {
-      json st = json::array();
-      for (const StageCheck& s : c.stages) {
-        json e{{"stage", std::string(reference::to_string(s.stage))},
-               {"probe", s.probe},
-               {"exact", s.exact},
-               {"within_bounds", s.within_bounds},
-               {"detail", s.detail}};
-        if (s.block) e["block"] = block_json(*s.block);
-        st.push_back(e);
-      }
-      o["stages"] = st;
-    }
-    if (c.probe) {
-      json pc = json::array();
-      for (const gpu::ProbeCase& p : c.probe->cases)
-        pc.push_back({{"name", p.name},
-                      {"model", p.model},
-                      {"defects", p.defects.names()},
-                      {"must_match", p.must_match()},
-                      {"role", std::string(gpu::to_string(p.role))},
-                      {"samples", p.samples},
-                      {"mismatches", p.mismatches},
-                      {"max_abs_diff", p.max_abs_diff},
-                      {"worst", p.worst}});
-      o["probe"] = {{"name", c.probe->name}, {"passed", c.probe->passed}, {"cases", pc}, {"notes", c.probe->notes}};
-    }
-    cases.push_back(o);
-  }
-  j["cases"] = cases;
-  return j.dump(2) + "\n";
 }
 
 std::string to_junit(const SuiteResult& r) {

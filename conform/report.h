@@ -39,6 +39,12 @@ std::string matrix_parameter(const CaseResult& c);
 // The column of a run: the driver's short name ("llvmpipe"), with the reference profile when forced.
 std::string matrix_column(const SuiteResult& r);
 
+// A case's kind in the reports: "probe" or "frame".
+std::string kind_name(Case::Kind k);
+// Where write_reports stores an image of step `step` of a case (kind: reference, driver, difference or
+// blockmap), relative to the report's directory: images/CASE-stepT-KIND.png, the case's name made file-safe.
+std::string image_file(const std::string& case_name, uint32_t step, std::string_view kind);
+
 // Helpers, exposed for tests.
 std::string base64(std::span<const uint8_t> bytes);
 std::string xml_escape(std::string_view s);
