@@ -495,6 +495,101 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
   }
 }
 
+// A probe case: the probe's stage against the reference model's entry for it, the known defects it measures,
+// and where a probe fails, whether the output conversion (which every probe reads through) is to blame.
+void run_probe_case(const ProbeCaseSpec& spec, Driver& driver, const reference::DriverModel& model, CaseResult& res) {
+  gpu::ProbeOptions po;
+  po.samples = spec.samples;
+  po.seed = spec.seed;
+  res.probe = driver.probe(spec.probe, po);
+  // Bit-exact where the probe's stage matches the reference model's entry; a model with no entry
+  // (bounds, unknown) accepts any explained or bounded result.
+  const std::string want = gpu::stage_model(model, res.probe->stage);
+  const bool known = res.probe->model_matches(want) || !res.probe->matched.empty() || res.probe->passed;
+  const bool exact = res.probe->model_matches(want);
+  // The row's known defects this probe measures: the driver may match the row's model only with them.
+  const reference::DefectSet measured = model.defects.measured_by(spec.probe);
+  const auto needed = res.probe->defects_needed(want);
+  const bool defect = !exact && needed && !needed->empty() && measured.contains(*needed);
+  res.verdict = exact                         ? CaseVerdict::BitExact
+                : defect                      ? CaseVerdict::KnownDefect
+                : (!model.renders() && known) ? CaseVerdict::WithinBounds
+                                              : CaseVerdict::Failed;
+  if (defect) {
+    res.defects = *needed;
+    res.first_stage = res.probe->stage;
+  }
+  std::string blame;
+  if (res.verdict == CaseVerdict::Failed) {
+    res.first_stage = res.probe->stage;
+    // Every probe reads its result through the output conversion: where that differs from the model,
+    // it is the stage to blame (reference/stage.h).
+    if (res.probe->stage != reference::Stage::Output) {
+      gpu::ProbeOptions so;
+      so.samples = kStageSamples;
+      const gpu::ProbeResult out = driver.probe("output", so);
+      if (!out.model_matches(gpu::stage_model(model, reference::Stage::Output))) {
+        res.first_stage = reference::Stage::Output;
+        blame = "; the output probe differs too, and every probe reads its result through the output conversion";
+      }
+    }
+  }
+  res.message = "probe " + spec.probe + ": " +
+                (exact    ? "the driver is " + want + ", as model " + std::string(model.name) + " says"
+                 : defect ? "the driver is " + want + " with known defect " + needed->names() + ", as model " +
+                                model.describe() + " says"
+                          : "model " + std::string(model.name) + " says " + want + ", the driver is not");
+  for (const auto& n : res.probe->notes) res.message += "; " + n;
+  res.message += blame;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The driver model the reference follows: the forced one, else the one the probes identify; a driver no row
+// explains bit for bit is compared with the closest row that renders (a driver with one broken stage is its
+// own row but that stage, so the stage is what fails), else with llvmpipe's arithmetic. `identification`:
+// what the run says of that choice.
+reference::DriverModel reference_model(Driver& driver, const RunOptions& opt, std::string& identification) {
+  if (opt.reference_model) {
+    identification = "driver model " + std::string(opt.reference_model->name) + " forced (--reference-model)";
+    return *opt.reference_model;
+  }
+  const gpu::DriverIdentification id = identify(driver);
+  identification = id.summary();
+  // The identified row with the defects the probes found (or the closest row's, likewise).
+  if (const auto row = id.reference_row(); row && row->renders()) return *row;
+  return reference::kDriverModels[0];
+}
+
+// One case of a suite, timed; an error is the case's failure at stage "setup".
+CaseResult run_case(const Case& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
+                    const RunOptions& opt) {
+  CaseResult res;
+  res.name = c.name;
+  res.description = c.description;
+  res.kind = c.kind;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    if (c.kind == Case::Kind::Probe) {
+      run_probe_case(c.probe, driver, model, res);
+    } else {
+      FrameCase fc = c.frame;
+      if (opt.reference_profile) fc.reference_profile = *opt.reference_profile;
+      res.frame = fc;
+      run_frame_case(fc, driver, cache, model, opt.case_files, res);
+    }
+  } catch (const std::exception& e) {
+    res.verdict = CaseVerdict::Failed;
+    res.first_stage = reference::Stage::Setup;
+    res.message = e.what();
+  }
+  res.seconds = seconds_since(t0);
+  res.outcome = plain_outcome(res.verdict);
+  return res;
+}
+
 }  // namespace
 
 CaseResult run_frame(const FrameCase& c, Driver& driver, const reference::DriverModel& model) {
@@ -516,25 +611,12 @@ std::vector<compare::Image> reference_frames(const FrameCase& c, const reference
 }
 
 SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt) {
-  using clock = std::chrono::steady_clock;
-  const auto t_suite = clock::now();
+  const auto t_suite = std::chrono::steady_clock::now();
   SuiteResult out;
   out.suite = suite.name;
   out.description = suite.description;
   out.driver = driver.description();
-  // The reference follows the forced model, else the one the probes identify; a driver no row explains
-  // bit for bit is compared with the closest row that renders (a driver with one broken stage is its own
-  // row but that stage, so the stage is what fails), else with llvmpipe's arithmetic.
-  reference::DriverModel model = reference::kDriverModels[0];
-  if (opt.reference_model) {
-    model = *opt.reference_model;
-    out.identification = "driver model " + std::string(model.name) + " forced (--reference-model)";
-  } else {
-    const gpu::DriverIdentification id = identify(driver);
-    out.identification = id.summary();
-    // The identified row with the defects the probes found (or the closest row's, likewise).
-    if (const auto row = id.reference_row(); row && row->renders()) model = *row;
-  }
+  const reference::DriverModel model = reference_model(driver, opt, out.identification);
   out.reference_model = model.describe();
   out.suite_option = opt.suite_option;
   out.driver_option = opt.driver_option;
@@ -550,78 +632,15 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
   DataCache cache;
   for (size_t i = 0; i < cases.size(); ++i) {
     cache.trim();
-    const Case& c = *cases[i];
     report(opt.progress, "conformance", i, cases.size());
-    CaseResult res;
-    res.name = c.name;
-    res.description = c.description;
-    res.kind = c.kind;
-    const auto t0 = clock::now();
-    try {
-      if (c.kind == Case::Kind::Probe) {
-        gpu::ProbeOptions po;
-        po.samples = c.probe.samples;
-        po.seed = c.probe.seed;
-        res.probe = driver.probe(c.probe.probe, po);
-        // Bit-exact where the probe's stage matches the reference model's entry; a model with no entry
-        // (bounds, unknown) accepts any explained or bounded result.
-        const std::string want = gpu::stage_model(model, res.probe->stage);
-        const bool known = res.probe->model_matches(want) || !res.probe->matched.empty() || res.probe->passed;
-        const bool exact = res.probe->model_matches(want);
-        // The row's known defects this probe measures: the driver may match the row's model only with them.
-        const reference::DefectSet measured = model.defects.measured_by(c.probe.probe);
-        const auto needed = res.probe->defects_needed(want);
-        const bool defect = !exact && needed && !needed->empty() && measured.contains(*needed);
-        res.verdict = exact                         ? CaseVerdict::BitExact
-                      : defect                      ? CaseVerdict::KnownDefect
-                      : (!model.renders() && known) ? CaseVerdict::WithinBounds
-                                                    : CaseVerdict::Failed;
-        if (defect) {
-          res.defects = *needed;
-          res.first_stage = res.probe->stage;
-        }
-        std::string blame;
-        if (res.verdict == CaseVerdict::Failed) {
-          res.first_stage = res.probe->stage;
-          // Every probe reads its result through the output conversion: where that differs from the model,
-          // it is the stage to blame (reference/stage.h).
-          if (res.probe->stage != reference::Stage::Output) {
-            gpu::ProbeOptions so;
-            so.samples = kStageSamples;
-            const gpu::ProbeResult out = driver.probe("output", so);
-            if (!out.model_matches(gpu::stage_model(model, reference::Stage::Output))) {
-              res.first_stage = reference::Stage::Output;
-              blame = "; the output probe differs too, and every probe reads its result through the output conversion";
-            }
-          }
-        }
-        res.message = "probe " + c.probe.probe + ": " +
-                      (exact    ? "the driver is " + want + ", as model " + std::string(model.name) + " says"
-                       : defect ? "the driver is " + want + " with known defect " + needed->names() + ", as model " +
-                                      model.describe() + " says"
-                                : "model " + std::string(model.name) + " says " + want + ", the driver is not");
-        for (const auto& n : res.probe->notes) res.message += "; " + n;
-        res.message += blame;
-      } else {
-        FrameCase fc = c.frame;
-        if (opt.reference_profile) fc.reference_profile = *opt.reference_profile;
-        res.frame = fc;
-        run_frame_case(fc, driver, cache, model, opt.case_files, res);
-      }
-    } catch (const std::exception& e) {
-      res.verdict = CaseVerdict::Failed;
-      res.first_stage = reference::Stage::Setup;
-      res.message = e.what();
-    }
-    res.seconds = std::chrono::duration<double>(clock::now() - t0).count();
-    res.outcome = plain_outcome(res.verdict);
+    CaseResult res = run_case(*cases[i], driver, cache, model, opt);
     if (opt.on_case) opt.on_case(res);
     const bool stop = opt.fail_fast && res.verdict == CaseVerdict::Failed;
     out.cases.push_back(std::move(res));
     if (stop) break;
   }
   report(opt.progress, "conformance", cases.size(), cases.size());
-  out.seconds = std::chrono::duration<double>(clock::now() - t_suite).count();
+  out.seconds = seconds_since(t_suite);
   return out;
 }
 
