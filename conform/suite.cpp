@@ -158,56 +158,71 @@ bool valid_fragment(const std::string& s) {
   });
 }
 
-// Expands matrix `m` (docs/conformance.md, "Case matrices") by cartesian product of its axes, the first
-// axis varying slowest; a case is named NAME-FRAG1/FRAG2/... from its entries' non-empty "name"s.
-void expand_matrix(const json& m, size_t index, const json& named_axes, const json& defaults,
-                   const std::filesystem::path& source, std::vector<RawCase>& out,
-                   std::vector<ExcludedCase>& excluded) {
+// One matrix's errors: FileError naming the matrix and the field.
+class MatrixErrors {
+ public:
+  MatrixErrors(const std::filesystem::path& source, const std::string& name)
+      : source_(source), where_("matrix '" + name + "'") {}
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+    throw FileError(source_, where_ + ": \"" + field + "\": " + problem);
+  }
+  const std::string& where() const { return where_; }
+
+ private:
+  const std::filesystem::path& source_;
+  std::string where_;
+};
+
+// Each axis of a matrix: a list of entries, an entry an object with a "name" fragment and case fields.
+struct Axis {
+  std::string label;  // for errors: the axis's name or its position
+  const json* entries;
+};
+
+// The matrix's own fields: its name (returned), the known keys, "description", "base" and "axes" present.
+std::string check_matrix(const json& m, size_t index, const std::filesystem::path& source) {
   if (!m.is_object() || !m.contains("name") || !m["name"].is_string() || m["name"].get<std::string>().empty())
     throw FileError(source, "matrix " + std::to_string(index) + " needs a non-empty \"name\" string");
   const std::string mname = m["name"].get<std::string>();
-  const std::string where = "matrix '" + mname + "'";
-  const auto fail = [&](const std::string& field, const std::string& problem) {
-    throw FileError(source, where + ": \"" + field + "\": " + problem);
-  };
-  if (!valid_fragment(mname)) fail("name", "use letters, digits and . _ + - only");
+  const MatrixErrors err(source, mname);
+  if (!valid_fragment(mname)) err.fail("name", "use letters, digits and . _ + - only");
   for (const auto& [k, v] : m.items())
     if (k != "name" && k != "description" && k != "base" && k != "axes" && k != "exclude")
-      fail(k, "not a matrix field (name, description, base, axes, exclude)");
-  if (m.contains("description") && !m["description"].is_string()) fail("description", "must be a string");
+      err.fail(k, "not a matrix field (name, description, base, axes, exclude)");
+  if (m.contains("description") && !m["description"].is_string()) err.fail("description", "must be a string");
   const json base = m.value("base", json::object());
-  if (!base.is_object()) fail("base", "must be an object of case fields");
-  if (base.contains("name")) fail("base", "cannot set \"name\" (the axes name the cases)");
+  if (!base.is_object()) err.fail("base", "must be an object of case fields");
+  if (base.contains("name")) err.fail("base", "cannot set \"name\" (the axes name the cases)");
   if (!m.contains("axes") || !m["axes"].is_array() || m["axes"].empty())
-    fail("axes", "must be a non-empty array of axes (arrays of entries, or names of the suite's \"axes\")");
+    err.fail("axes", "must be a non-empty array of axes (arrays of entries, or names of the suite's \"axes\")");
+  return mname;
+}
 
-  // Each axis: a list of entries, an entry an object with a "name" fragment and case fields.
-  struct Axis {
-    std::string label;  // for errors: the axis's name or its position
-    const json* entries;
-  };
+// The matrix's axes, inline or named in the suite's "axes", their entries checked; capped in product.
+std::vector<Axis> matrix_axes(const json& m, const json& named_axes, const MatrixErrors& err) {
   std::vector<Axis> axes;
   for (size_t a = 0; a < m["axes"].size(); ++a) {
     const json& ax = m["axes"][a];
     Axis axis{"axis " + std::to_string(a), &ax};
     if (ax.is_string()) {
       const std::string n = ax.get<std::string>();
-      if (!named_axes.contains(n)) fail("axes", "axis '" + n + "' is not in the suite's \"axes\"");
+      if (!named_axes.contains(n)) err.fail("axes", "axis '" + n + "' is not in the suite's \"axes\"");
       axis = {"axis '" + n + "'", &named_axes[n]};
     }
     const json& entries = *axis.entries;
-    if (!entries.is_array() || entries.empty()) fail("axes", axis.label + " must be a non-empty array of entries");
+    if (!entries.is_array() || entries.empty()) err.fail("axes", axis.label + " must be a non-empty array of entries");
     std::set<std::string> fragments;
     for (size_t e = 0; e < entries.size(); ++e) {
       const json& en = entries[e];
       const std::string at = axis.label + " entry " + std::to_string(e);
       if (!en.is_object() || !en.contains("name") || !en["name"].is_string())
-        fail("axes", at + " needs a \"name\" string (its part of the case names; may be empty)");
+        err.fail("axes", at + " needs a \"name\" string (its part of the case names; may be empty)");
       const std::string frag = en["name"].get<std::string>();
-      if (!valid_fragment(frag)) fail("axes", at + " '" + frag + "': use letters, digits and . _ + - only");
-      if (!fragments.insert(frag).second) fail("axes", at + ": the name '" + frag + "' appears twice in " + axis.label);
+      if (!valid_fragment(frag)) err.fail("axes", at + " '" + frag + "': use letters, digits and . _ + - only");
+      if (!fragments.insert(frag).second)
+        err.fail("axes", at + ": the name '" + frag + "' appears twice in " + axis.label);
       if (en.contains("description") && !en["description"].is_string())
-        fail("axes", at + ": \"description\" must be a string");
+        err.fail("axes", at + ": \"description\" must be a string");
     }
     axes.push_back(axis);
   }
@@ -216,55 +231,81 @@ void expand_matrix(const json& m, size_t index, const json& named_axes, const js
   size_t product = 1;
   for (const Axis& axis : axes)
     if ((product *= axis.entries->size()) > kMaxCases)
-      fail("axes", "expands to more than " + std::to_string(kMaxCases) + " cases");
+      err.fail("axes", "expands to more than " + std::to_string(kMaxCases) + " cases");
+  return axes;
+}
+
+// The matrix's "exclude" entries, checked.
+json matrix_excludes(const json& m, const MatrixErrors& err) {
   const json exclude = m.value("exclude", json::array());
-  if (!exclude.is_array()) fail("exclude", "must be an array of {fields..., \"reason\"}");
+  if (!exclude.is_array()) err.fail("exclude", "must be an array of {fields..., \"reason\"}");
   for (const json& x : exclude) {
     if (!x.is_object() || !x.contains("reason") || !x["reason"].is_string() || x["reason"].get<std::string>().empty())
-      fail("exclude", "every entry needs a \"reason\" string (say why the combination is not run)");
-    if (x.size() < 2) fail("exclude", "an entry names at least one field (or \"match\", a glob on the case name)");
-    if (x.contains("match") && !x["match"].is_string()) fail("exclude", "\"match\" must be a glob string");
+      err.fail("exclude", "every entry needs a \"reason\" string (say why the combination is not run)");
+    if (x.size() < 2) err.fail("exclude", "an entry names at least one field (or \"match\", a glob on the case name)");
+    if (x.contains("match") && !x["match"].is_string()) err.fail("exclude", "\"match\" must be a glob string");
   }
+  return exclude;
+}
 
+// The case of one combination (entry at[a] of axis a): its name, and the matrix's base with the entries'
+// fields over it, each field set by one axis at most.
+RawCase combination(const json& m, const std::string& mname, const std::vector<Axis>& axes,
+                    const std::vector<size_t>& at, const MatrixErrors& err) {
+  json fields = m.value("base", json::object());
+  std::map<std::string, std::string> set_by;  // field -> the axis entry that set it
+  std::string name = mname, description;
+  bool first = true;
+  for (size_t a = 0; a < axes.size(); ++a) {
+    const json& en = (*axes[a].entries)[at[a]];
+    const std::string frag = en["name"].get<std::string>();
+    if (!frag.empty()) name += (first ? "-" : "/") + frag, first = false;
+    if (en.contains("description"))
+      description += (description.empty() ? "" : "; ") + en["description"].get<std::string>();
+    for (const auto& [k, v] : en.items()) {
+      if (k == "name" || k == "description") continue;
+      const std::string who = axes[a].label + " entry '" + frag + "'";
+      if (const auto it = set_by.find(k); it != set_by.end())
+        err.fail(k, "set by " + it->second + " and by " + who + " (one axis per field)");
+      set_by.emplace(k, who);
+      fields[k] = v;
+    }
+  }
+  if (description.empty()) description = m.value("description", "");
+  fields["description"] = description;
+  return {name, std::move(fields), err.where()};
+}
+
+// The first "exclude" entry that matches case `name` with `merged` fields (the defaults under its own), or
+// null.
+const json* excluded_by(const json& exclude, const std::string& name, const json& merged) {
+  for (const json& x : exclude) {
+    bool hit = !x.contains("match") || matches(x["match"].get<std::string>(), name);
+    for (const auto& [k, v] : x.items())
+      if (k != "reason" && k != "match") hit = hit && merged.contains(k) && merged[k] == v;
+    if (hit) return &x;
+  }
+  return nullptr;
+}
+
+// Expands matrix `m` (docs/conformance.md, "Case matrices") by cartesian product of its axes, the first
+// axis varying slowest; a case is named NAME-FRAG1/FRAG2/... from its entries' non-empty "name"s.
+void expand_matrix(const json& m, size_t index, const json& named_axes, const json& defaults,
+                   const std::filesystem::path& source, std::vector<RawCase>& out,
+                   std::vector<ExcludedCase>& excluded) {
+  const std::string mname = check_matrix(m, index, source);
+  const MatrixErrors err(source, mname);
+  const std::vector<Axis> axes = matrix_axes(m, named_axes, err);
+  const json exclude = matrix_excludes(m, err);
   std::vector<size_t> at(axes.size(), 0);
   for (;;) {
-    json fields = base;
-    std::map<std::string, std::string> set_by;  // field -> the axis entry that set it
-    std::string name = mname, description;
-    bool first = true;
-    for (size_t a = 0; a < axes.size(); ++a) {
-      const json& en = (*axes[a].entries)[at[a]];
-      const std::string frag = en["name"].get<std::string>();
-      if (!frag.empty()) name += (first ? "-" : "/") + frag, first = false;
-      if (en.contains("description"))
-        description += (description.empty() ? "" : "; ") + en["description"].get<std::string>();
-      for (const auto& [k, v] : en.items()) {
-        if (k == "name" || k == "description") continue;
-        const std::string who = axes[a].label + " entry '" + frag + "'";
-        if (const auto it = set_by.find(k); it != set_by.end())
-          fail(k, "set by " + it->second + " and by " + who + " (one axis per field)");
-        set_by.emplace(k, who);
-        fields[k] = v;
-      }
-    }
-    if (description.empty()) description = m.value("description", "");
-    fields["description"] = description;
+    RawCase rc = combination(m, mname, axes, at, err);
     json merged = defaults;
-    merged.update(fields);
-    const json* why = nullptr;
-    for (const json& x : exclude) {
-      bool hit = !x.contains("match") || matches(x["match"].get<std::string>(), name);
-      for (const auto& [k, v] : x.items())
-        if (k != "reason" && k != "match") hit = hit && merged.contains(k) && merged[k] == v;
-      if (hit) {
-        why = &x;
-        break;
-      }
-    }
-    if (why)
-      excluded.push_back({name, (*why)["reason"].get<std::string>()});
+    merged.update(rc.fields);
+    if (const json* why = excluded_by(exclude, rc.name, merged))
+      excluded.push_back({rc.name, (*why)["reason"].get<std::string>()});
     else
-      out.push_back({name, std::move(fields), where});
+      out.push_back(std::move(rc));
     // Next combination: the last axis varies fastest.
     size_t a = axes.size();
     while (a > 0 && ++at[a - 1] == axes[a - 1].entries->size()) at[--a] = 0;
