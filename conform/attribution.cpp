@@ -84,6 +84,86 @@ std::optional<Finding> check_upload(Format format, Extent3 extent, uint32_t grou
   return f;
 }
 
+namespace {
+
+// What differs in one slice's readout, and in which stage; nullopt: nothing (so far).
+struct SliceDifference {
+  Stage stage;
+  std::string what;
+};
+using MaybeDifference = std::optional<SliceDifference>;
+
+// The shader's own arithmetic before the texture unit, the same under every model: the volume coordinate,
+// the inside test, the texture coordinate and (arrays) the layers. `inside`: the reference's inside test.
+MaybeDifference coordinates_differ(const gpu::SliceReadout& r, const reference::Vec3f& v,
+                                   const reference::SampleFetch& fetch, Format format, bool& inside) {
+  static const char* axis[] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a)
+    if (r.bits[gpu::kReadVx + a] != bits_of(v[a]))
+      return SliceDifference{Stage::Coordinates, std::string("volume coordinate v.") + axis[a] + " is " +
+                                                     hex_float(r.bits[gpu::kReadVx + a]) + ", the reference's " +
+                                                     hex_float(bits_of(v[a]))};
+  inside = reference::inside_volume(v);
+  if (inside != r.inside())
+    return SliceDifference{Stage::Coordinates, std::string("the sample is ") + (r.inside() ? "inside" : "outside") +
+                                                   " the volume on the driver, " + (inside ? "inside" : "outside") +
+                                                   " in the reference"};
+  if (!inside) return std::nullopt;
+  const bool array = format != Format::Raw;
+  const std::array<float, 3> tc = fetch.texture_coordinate(format, v);
+  static const char* tc_name[] = {array ? "st.x" : "v.x", array ? "st.y" : "v.y", array ? "zs" : "v.z"};
+  for (int a = 0; a < 3; ++a)
+    if (r.bits[gpu::kReadTx + a] != bits_of(tc[a]))
+      return SliceDifference{Stage::Coordinates, std::string("texture coordinate ") + tc_name[a] + " is " +
+                                                     hex_float(r.bits[gpu::kReadTx + a]) + ", the reference's " +
+                                                     hex_float(bits_of(tc[a]))};
+  if (array) {
+    const reference::SampleTaps taps = fetch.taps(format, v);
+    const uint32_t want = uint32_t(taps.z.i0) | uint32_t(taps.z.i1) << 11 | uint32_t(taps.z.w) << 22;
+    if (r.bits[gpu::kReadLayer] != want)
+      return SliceDifference{Stage::Layer,
+                             "layers " + layer_text(r.bits[gpu::kReadLayer]) + ", the reference's " + layer_text(want)};
+  }
+  return std::nullopt;
+}
+
+// The values after the texture unit against the model's trace of the same sample: the filtered layers and
+// their interpolation (arrays), the transfer-function coordinate and colour.
+MaybeDifference values_differ(const gpu::SliceReadout& r, const reference::TraceSample& s,
+                              const reference::Scene& scene, Format format) {
+  const bool array = format != Format::Raw;
+  const Stage value_stage = format == Format::EPVTC ? Stage::Ccc : array ? Stage::Layer : Stage::Filter;
+  if (array) {
+    const std::array<uint8_t, 4>& l = s.filtered;
+    const uint32_t want = uint32_t(l[0]) | uint32_t(l[1]) << 8 | uint32_t(l[2]) << 16 | uint32_t(l[3]) << 24;
+    const uint32_t got = r.bits[gpu::kReadFiltered];
+    if (got != want) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "filtered layers (channel %u, %u; alpha %u, %u), the reference's (%u, %u; %u, %u)",
+                    got & 255, (got >> 8) & 255, (got >> 16) & 255, got >> 24, l[0], l[1], l[2], l[3]);
+      return SliceDifference{Stage::Filter, buf};
+    }
+    if (scene.layers == reference::LayerInterpolation::Fixed8 && r.bits[gpu::kReadInterpolated] != s.interpolated)
+      return SliceDifference{Stage::Layer, "layer interpolation " + std::to_string(r.bits[gpu::kReadInterpolated]) +
+                                               ", the reference's " + std::to_string(s.interpolated)};
+  }
+  if (r.bits[gpu::kReadValue] != bits_of(s.value)) {
+    std::string what = "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) + ", the reference's " +
+                       hex_float(bits_of(s.value));
+    if (!array) what += " (" + taps_text(s) + ")";
+    return SliceDifference{value_stage, what};
+  }
+  if (r.tf != s.tf) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "transfer-function colour (%d, %d, %d, %d), the reference's (%d, %d, %d, %d)",
+                  r.tf[0], r.tf[1], r.tf[2], r.tf[3], s.tf[0], s.tf[1], s.tf[2], s.tf[3]);
+    return SliceDifference{Stage::Transfer, buf};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<Finding> check_readout(const reference::Scene& scene, const reference::FrameVolume& volume,
                                      const reference::DriverModel& model, Format format,
                                      const std::vector<gpu::SliceReadout>& readout, uint32_t px, uint32_t py) {
@@ -92,8 +172,6 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
   const reference::SampleFetch fetch(scene, volume);  // the coordinates and layers: the shader's, any model
   // The values after the texture unit under the model's own filter and blend (defects included).
   const reference::PixelTrace trace = reference::trace_pixel(scene, volume, px, py, {}, model);
-  size_t next_sample = 0;
-  const bool array = format != Format::Raw;
   auto finding = [&](Stage s, uint32_t slice, const std::string& what) {
     Finding f;
     f.stage = s;
@@ -105,69 +183,19 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
     return finding(
         Stage::Composite, 0,
         std::to_string(readout.size()) + " slices read out, the scene has " + std::to_string(geo.slices.size()));
+  size_t next_sample = 0;
   for (uint32_t k = 0; k < readout.size(); ++k) {
     const gpu::SliceReadout& r = readout[k];
-    const reference::Vec3f v = reference::volume_coordinate(geo.slices[k], geo.du, geo.dv, px, py);
     if (!r.drawn()) return finding(Stage::Composite, k, "the slice ran no fragment");
-    static const char* axis[] = {"x", "y", "z"};
-    for (int a = 0; a < 3; ++a)
-      if (r.bits[gpu::kReadVx + a] != bits_of(v[a]))
-        return finding(Stage::Coordinates, k,
-                       std::string("volume coordinate v.") + axis[a] + " is " + hex_float(r.bits[gpu::kReadVx + a]) +
-                           ", the reference's " + hex_float(bits_of(v[a])));
-    const bool inside = reference::inside_volume(v);
-    if (inside != r.inside())
-      return finding(Stage::Coordinates, k,
-                     std::string("the sample is ") + (r.inside() ? "inside" : "outside") +
-                         " the volume on the driver, " + (inside ? "inside" : "outside") + " in the reference");
+    bool inside = false;
+    const reference::Vec3f v = reference::volume_coordinate(geo.slices[k], geo.du, geo.dv, px, py);
+    if (const MaybeDifference d = coordinates_differ(r, v, fetch, format, inside)) return finding(d->stage, k, d->what);
     if (!inside) continue;
-    const std::array<float, 3> tc = fetch.texture_coordinate(format, v);
-    static const char* tc_name[] = {array ? "st.x" : "v.x", array ? "st.y" : "v.y", array ? "zs" : "v.z"};
-    for (int a = 0; a < 3; ++a)
-      if (r.bits[gpu::kReadTx + a] != bits_of(tc[a]))
-        return finding(Stage::Coordinates, k,
-                       std::string("texture coordinate ") + tc_name[a] + " is " + hex_float(r.bits[gpu::kReadTx + a]) +
-                           ", the reference's " + hex_float(bits_of(tc[a])));
-    const reference::SampleTaps taps = fetch.taps(format, v);
-    if (array) {
-      const uint32_t want = uint32_t(taps.z.i0) | uint32_t(taps.z.i1) << 11 | uint32_t(taps.z.w) << 22;
-      if (r.bits[gpu::kReadLayer] != want)
-        return finding(Stage::Layer, k,
-                       "layers " + layer_text(r.bits[gpu::kReadLayer]) + ", the reference's " + layer_text(want));
-    }
     // The trace lists the inside samples back to front: this slice's is the next one.
     while (next_sample < trace.samples.size() && trace.samples[next_sample].slice < k) ++next_sample;
     if (next_sample >= trace.samples.size() || trace.samples[next_sample].slice != k) continue;
-    const reference::TraceSample& s = trace.samples[next_sample];
-    const Stage value_stage = format == Format::EPVTC ? Stage::Ccc : array ? Stage::Layer : Stage::Filter;
-    if (array) {
-      const std::array<uint8_t, 4>& l = s.filtered;
-      const uint32_t want = uint32_t(l[0]) | uint32_t(l[1]) << 8 | uint32_t(l[2]) << 16 | uint32_t(l[3]) << 24;
-      const uint32_t got = r.bits[gpu::kReadFiltered];
-      if (got != want) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf,
-                      "filtered layers (channel %u, %u; alpha %u, %u), the reference's (%u, %u; %u, %u)", got & 255,
-                      (got >> 8) & 255, (got >> 16) & 255, got >> 24, l[0], l[1], l[2], l[3]);
-        return finding(Stage::Filter, k, buf);
-      }
-      if (scene.layers == reference::LayerInterpolation::Fixed8 && r.bits[gpu::kReadInterpolated] != s.interpolated)
-        return finding(Stage::Layer, k,
-                       "layer interpolation " + std::to_string(r.bits[gpu::kReadInterpolated]) + ", the reference's " +
-                           std::to_string(s.interpolated));
-    }
-    if (r.bits[gpu::kReadValue] != bits_of(s.value)) {
-      std::string what = "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) + ", the reference's " +
-                         hex_float(bits_of(s.value));
-      if (!array) what += " (" + taps_text(s) + ")";
-      return finding(value_stage, k, what);
-    }
-    if (r.tf != s.tf) {
-      char buf[128];
-      std::snprintf(buf, sizeof buf, "transfer-function colour (%d, %d, %d, %d), the reference's (%d, %d, %d, %d)",
-                    r.tf[0], r.tf[1], r.tf[2], r.tf[3], s.tf[0], s.tf[1], s.tf[2], s.tf[3]);
-      return finding(Stage::Transfer, k, buf);
-    }
+    if (const MaybeDifference d = values_differ(r, trace.samples[next_sample], scene, format))
+      return finding(d->stage, k, d->what);
   }
   return std::nullopt;
 }
