@@ -78,110 +78,92 @@ void widen(const char* bytes, size_t n, float* out) {
   }
 }
 
-Frames read_frames(const std::filesystem::path& path) {
-  gdcm_messages();
-  Frames f;
-  f.path = path;
-  gdcm::ImageReader reader;
-  reader.SetFileName(path.c_str());
-  if (!reader.Read()) throw FileError(path, "not a readable DICOM image" + gdcm_said());
-  const gdcm::Image& im = reader.GetImage();
-  const gdcm::PixelFormat& pf = im.GetPixelFormat();
-  const gdcm::TransferSyntax& ts = im.GetTransferSyntax();
-  if (pf.GetSamplesPerPixel() != 1)
-    throw FileError(path, std::to_string(pf.GetSamplesPerPixel()) +
-                              " samples per pixel (colour); only single-sample (monochrome) images are read");
-  const unsigned nd = im.GetNumberOfDimensions();
-  f.x = im.GetDimension(0);
-  f.y = im.GetDimension(1);
-  f.frames = nd >= 3 ? im.GetDimension(2) : 1;
-  if (f.x == 0 || f.y == 0 || f.frames == 0) throw FileError(path, "an image of no pixels");
-  size_t bytes = 0;
+// The bytes of one pixel of scalar type `pf`, and the voxel type it converts to without loss (`type` is
+// left as it is, F32, where a float holds it).
+size_t pixel_bytes(const gdcm::PixelFormat& pf, VoxelType& type, const std::filesystem::path& path) {
   switch (pf.GetScalarType()) {
     case gdcm::PixelFormat::UINT8:
-      f.type = VoxelType::U8, bytes = 1;
-      break;
+      type = VoxelType::U8;
+      return 1;
     case gdcm::PixelFormat::INT8:
-      bytes = 1;
-      break;
+      return 1;
     case gdcm::PixelFormat::UINT16:
-      f.type = VoxelType::U16, bytes = 2;
-      break;
+      type = VoxelType::U16;
+      return 2;
     case gdcm::PixelFormat::INT16:
-      f.type = VoxelType::I16, bytes = 2;
-      break;
+      type = VoxelType::I16;
+      return 2;
     case gdcm::PixelFormat::UINT32:
     case gdcm::PixelFormat::INT32:
-      f.type = VoxelType::F64, bytes = 4;
-      break;
+      type = VoxelType::F64;
+      return 4;
     case gdcm::PixelFormat::FLOAT32:
-      bytes = 4;
-      break;
+      return 4;
     case gdcm::PixelFormat::FLOAT64:
-      f.type = VoxelType::F64, bytes = 8;
-      break;
+      type = VoxelType::F64;
+      return 8;
     default:
       throw FileError(path, "pixel format with " + std::to_string(pf.GetBitsAllocated()) +
                                 " bits allocated is not supported (8, 16, 32 and 64 are)");
   }
-  // The decoded size is held to what the file can hold before it is allocated: its length when the pixel
-  // data are stored as they are, deflate's 1032-fold bound when they are compressed.
+}
+
+// The decoded size of the pixel data, held to what the file can hold before it is allocated: its length
+// when the pixel data are stored as they are, deflate's 1032-fold bound when they are compressed.
+uint64_t checked_pixel_size(const gdcm::ImageReader& reader, const Frames& f, size_t bytes) {
+  const gdcm::Image& im = reader.GetImage();
+  const gdcm::TransferSyntax& ts = im.GetTransferSyntax();
   std::error_code ec;
-  const uint64_t file_bytes = std::filesystem::file_size(path, ec);
+  const uint64_t file_bytes = std::filesystem::file_size(f.path, ec);
   const auto need = checked_product(f.x, f.y, f.frames, bytes);
   const uint64_t most = ts.IsEncapsulated() ? file_bytes * kMaxDeflateRatio : file_bytes;
   if (!need || *need > most || im.GetBufferLength() != *need)
-    throw FileError(path, "the header describes " + std::to_string(f.x) + "x" + std::to_string(f.y) + " x " +
-                              std::to_string(f.frames) + " frame(s) of " + std::to_string(bytes) +
-                              "-byte pixels, more than the file's " + std::to_string(file_bytes) + " bytes can hold");
+    throw FileError(f.path, "the header describes " + std::to_string(f.x) + "x" + std::to_string(f.y) + " x " +
+                                std::to_string(f.frames) + " frame(s) of " + std::to_string(bytes) +
+                                "-byte pixels, more than the file's " + std::to_string(file_bytes) + " bytes can hold");
   // Validated: the decoded pixels, and their floats in three copies (frames, steps, hand-over).
   expect_memory(*need + 3 * (*need / bytes) * sizeof(float));
   // GDCM reads a file cut short inside its pixel data without complaint (the missing bytes read as zero):
   // the file must be as long as the meta header and the data set GDCM parsed encode to.
-  {
-    const gdcm::File& file = reader.GetFile();
-    const uint64_t encoded = uint64_t(file.GetHeader().GetFullLength()) +
-                             uint32_t(ts.GetNegociatedType() == gdcm::TransferSyntax::Implicit
-                                          ? file.GetDataSet().GetLength<gdcm::ImplicitDataElement>()
-                                          : file.GetDataSet().GetLength<gdcm::ExplicitDataElement>());
-    if (!ts.IsEncapsulated() && encoded > file_bytes)
-      throw FileError(path, "holds " + std::to_string(file_bytes) +
+  const gdcm::File& file = reader.GetFile();
+  const uint64_t encoded = uint64_t(file.GetHeader().GetFullLength()) +
+                           uint32_t(ts.GetNegociatedType() == gdcm::TransferSyntax::Implicit
+                                        ? file.GetDataSet().GetLength<gdcm::ImplicitDataElement>()
+                                        : file.GetDataSet().GetLength<gdcm::ExplicitDataElement>());
+  if (!ts.IsEncapsulated() && encoded > file_bytes)
+    throw FileError(f.path, "holds " + std::to_string(file_bytes) +
                                 " bytes, but its elements (pixel data included) "
                                 "take " +
                                 std::to_string(encoded) + " (a truncated file?)");
-  }
-  std::vector<char> buffer(*need);
-  if (!im.GetBuffer(buffer.data()))
-    throw FileError(path, std::string("the pixel data in transfer syntax ") + ts.GetString() + " (" +
-                              gdcm::TransferSyntax::GetTSString(ts) +
-                              ") cannot be decoded here (GDCM lacks the codec, or the data are damaged)" + gdcm_said());
-  f.values.resize(size_t(*need / bytes));
+  return *need;
+}
+
+// The decoded pixels of scalar type `pf` as floats.
+void widen_pixels(const gdcm::PixelFormat& pf, const std::vector<char>& buffer, std::vector<float>& values) {
   switch (pf.GetScalarType()) {
     case gdcm::PixelFormat::UINT8:
-      widen<uint8_t>(buffer.data(), f.values.size(), f.values.data());
-      break;
+      return widen<uint8_t>(buffer.data(), values.size(), values.data());
     case gdcm::PixelFormat::INT8:
-      widen<int8_t>(buffer.data(), f.values.size(), f.values.data());
-      break;
+      return widen<int8_t>(buffer.data(), values.size(), values.data());
     case gdcm::PixelFormat::UINT16:
-      widen<uint16_t>(buffer.data(), f.values.size(), f.values.data());
-      break;
+      return widen<uint16_t>(buffer.data(), values.size(), values.data());
     case gdcm::PixelFormat::INT16:
-      widen<int16_t>(buffer.data(), f.values.size(), f.values.data());
-      break;
+      return widen<int16_t>(buffer.data(), values.size(), values.data());
     case gdcm::PixelFormat::UINT32:
-      widen<uint32_t>(buffer.data(), f.values.size(), f.values.data());
-      break;
+      return widen<uint32_t>(buffer.data(), values.size(), values.data());
     case gdcm::PixelFormat::INT32:
-      widen<int32_t>(buffer.data(), f.values.size(), f.values.data());
-      break;
+      return widen<int32_t>(buffer.data(), values.size(), values.data());
     case gdcm::PixelFormat::FLOAT32:
-      widen<float>(buffer.data(), f.values.size(), f.values.data());
-      break;
+      return widen<float>(buffer.data(), values.size(), values.data());
     default:
-      widen<double>(buffer.data(), f.values.size(), f.values.data());
-      break;
+      return widen<double>(buffer.data(), values.size(), values.data());
   }
+}
+
+// Where the frames lie and what they mean: the rescale (applied to the values), spacing, origin, slice
+// normal and the series' tags.
+void read_placement(const gdcm::ImageReader& reader, Frames& f) {
+  const gdcm::Image& im = reader.GetImage();
   f.slope = std::isfinite(im.GetSlope()) && im.GetSlope() != 0 ? im.GetSlope() : 1;
   f.intercept = std::isfinite(im.GetIntercept()) ? im.GetIntercept() : 0;
   if (f.slope != 1 || f.intercept != 0) {
@@ -203,6 +185,35 @@ Frames read_frames(const std::filesystem::path& path) {
   f.temporal = int_tag<0x0020, 0x0100>(ds, -1);
   f.temporal_positions = int_tag<0x0020, 0x0105>(ds, 0);
   f.instance = int_tag<0x0020, 0x0013>(ds, 0);
+}
+
+Frames read_frames(const std::filesystem::path& path) {
+  gdcm_messages();
+  Frames f;
+  f.path = path;
+  gdcm::ImageReader reader;
+  reader.SetFileName(path.c_str());
+  if (!reader.Read()) throw FileError(path, "not a readable DICOM image" + gdcm_said());
+  const gdcm::Image& im = reader.GetImage();
+  const gdcm::PixelFormat& pf = im.GetPixelFormat();
+  const gdcm::TransferSyntax& ts = im.GetTransferSyntax();
+  if (pf.GetSamplesPerPixel() != 1)
+    throw FileError(path, std::to_string(pf.GetSamplesPerPixel()) +
+                              " samples per pixel (colour); only single-sample (monochrome) images are read");
+  const unsigned nd = im.GetNumberOfDimensions();
+  f.x = im.GetDimension(0);
+  f.y = im.GetDimension(1);
+  f.frames = nd >= 3 ? im.GetDimension(2) : 1;
+  if (f.x == 0 || f.y == 0 || f.frames == 0) throw FileError(path, "an image of no pixels");
+  const size_t bytes = pixel_bytes(pf, f.type, path);
+  std::vector<char> buffer(checked_pixel_size(reader, f, bytes));
+  if (!im.GetBuffer(buffer.data()))
+    throw FileError(path, std::string("the pixel data in transfer syntax ") + ts.GetString() + " (" +
+                              gdcm::TransferSyntax::GetTSString(ts) +
+                              ") cannot be decoded here (GDCM lacks the codec, or the data are damaged)" + gdcm_said());
+  f.values.resize(buffer.size() / bytes);
+  widen_pixels(pf, buffer, f.values);
+  read_placement(reader, f);
   gdcm_said();  // warnings of a file that was read are dropped
   return f;
 }
