@@ -359,16 +359,20 @@ DefectCheck check_known_defects(const FrameCase& c, DataCache& cache, const refe
   return out;
 }
 
-void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
-                    const std::filesystem::path& case_files, CaseResult& res) {
-  const Animation& a = cache.animation(c);
-  const auto& groups = cache.groups(c);
-  uint64_t differing = 0;
-  double worst = 0;
-  // The first differing step, kept for the attribution below.
-  std::optional<uint32_t> first_step;
+// The driver's frames of a case against the reference's: one StepResult each (diagnosed where it differs),
+// and what the attribution needs of the first differing step.
+struct FrameComparison {
+  uint64_t differing = 0;              // pixels, over the steps
+  double worst = 0;                    // LSB
+  std::optional<uint32_t> first_step;  // the index in res.steps of the first differing step
   std::optional<reference::Scene> first_scene;
   const reference::FrameVolume* first_volume = nullptr;
+};
+
+FrameComparison compare_frames(const FrameCase& c, Driver& driver, DataCache& cache,
+                               const reference::DriverModel& model, CaseResult& res) {
+  const Animation& a = cache.animation(c);
+  FrameComparison out;
   compare::Image driver_image;
   for_each_step(
       c, cache, model,
@@ -390,23 +394,23 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
           add_block_map(*s.diagnosis, c.format, a.extent, cs.payload, cs.channel, a.step(cs.step),
                         case_decode(c, model));
         }
-        differing += s.differing_pixels;
-        worst = std::max(worst, s.metrics.max.error);
-        if (s.differing_pixels && !first_step) {
-          first_step = uint32_t(res.steps.size());
-          first_scene = *cs.scene;
-          first_volume = cs.volume;
+        out.differing += s.differing_pixels;
+        out.worst = std::max(out.worst, s.metrics.max.error);
+        if (s.differing_pixels && !out.first_step) {
+          out.first_step = uint32_t(res.steps.size());
+          out.first_scene = *cs.scene;
+          out.first_volume = cs.volume;
         }
         res.steps.push_back(std::move(s));
       });
-  const std::string what = std::to_string(c.render_steps.size()) + " frame(s) of " +
-                           (c.animation || !c.data.empty() ? std::string("data") : c.dataset) + " " +
-                           a.extent.to_string() + " " + std::string(to_string(c.format)) + ", reference model " +
-                           std::string(model.name) + ", decode profile " +
-                           std::string(to_string(c.reference_profile.value_or(model.decode)));
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%llu differing pixels, max %g LSB", (unsigned long long)differing, worst);
-  const DefectCheck dc = check_known_defects(c, cache, model, differing == 0, res);
+  return out;
+}
+
+// The verdicts the row's known defects decide (`what`: the frames compared, `buf`: how they differ): a known
+// defect, bit-exact, or a failure where the driver draws the frame without the defect the probes measured.
+// False: none of these, the difference is to be attributed.
+bool judge_known_defects(const DefectCheck& dc, uint64_t differing, const std::string& what, char (&buf)[96],
+                         CaseResult& res) {
   const reference::DefectSet& reaching = dc.reaching;
   const uint64_t clean_differing = dc.differing;
   const double clean_worst = dc.worst;
@@ -422,13 +426,13 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
     std::snprintf(buf, sizeof buf, "%llu pixels differ, max %g LSB", (unsigned long long)clean_differing, clean_worst);
     res.message = what + ": identical to the reference with known defect " + reaching.names() + "; without it " + buf +
                   " (the driver draws the defect)";
-    return;
+    return true;
   }
   if (differing == 0) {
     res.verdict = CaseVerdict::BitExact;
     res.message = what + ": identical";
     if (!reaching.empty()) res.message += " (known defect " + reaching.names() + " does not reach these pixels)";
-    return;
+    return true;
   }
   if (!reaching.empty() && clean_differing == 0) {
     // The driver draws the frame without the defect the probes measured: the row's prediction is wrong.
@@ -436,11 +440,20 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
     res.first_stage = defect_stage();
     res.message = what + ": " + buf + "; the driver draws the frame of the row without known defect " +
                   reaching.names() + ", which the probes measured (a defect that depends on more than the model knows)";
-    return;
+    return true;
   }
+  return false;
+}
+
+// A difference no known defect explains: the stage checks, then the frame's own evidence (the driver's copy
+// of the blocks, the shader's values at the worst pixel), and the first differing stage and verdict.
+void attribute_difference(const FrameCase& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
+                          const FrameComparison& fc, const std::string& what, const char* buf, CaseResult& res) {
+  const Animation& a = cache.animation(c);
+  const auto& groups = cache.groups(c);
   res.stages = check_stages(c, driver, model);
   // The frame's own evidence: the driver's copy of the blocks, then the shader's values at the worst pixel.
-  const StepResult& fs = res.steps[*first_step];
+  const StepResult& fs = res.steps[*fc.first_step];
   const uint32_t group = group_of_step(c.format, fs.step);
   const auto& payload = groups[group];
   const uint32_t channel = channel_of_step(c.format, fs.step);
@@ -460,8 +473,8 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
   const WorstPixel wp = *worst_pixel(fs.reference, fs.driver);
   const uint32_t px = wp.x, py = uint32_t(fs.reference.height()) - 1 - wp.y;
   const auto finding =
-      check_readout(*first_scene, *first_volume, model, c.format,
-                    driver.readout(*first_scene, c.format, a.extent, payload, channel, px, py), px, py);
+      check_readout(*fc.first_scene, *fc.first_volume, model, c.format,
+                    driver.readout(*fc.first_scene, c.format, a.extent, payload, channel, px, py), px, py);
   // A readout difference is bounded where the stage is the driver's (filter, transfer: the probes' bounds
   // decide) or where it lies downstream of a stage already found differing (that stage's bound decides; the
   // frame's own tolerance still applies).
@@ -470,7 +483,7 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
   add(finding, "readout",
       finding &&
           (upstream || finding->stage == reference::Stage::Filter || finding->stage == reference::Stage::Transfer));
-  bool bounded = worst <= c.tolerance_lsb;
+  bool bounded = fc.worst <= c.tolerance_lsb;
   for (const StageCheck& s : res.stages) {
     if (!s.exact && (res.first_stage == reference::Stage::None || s.stage < res.first_stage)) res.first_stage = s.stage;
     bounded = bounded && s.within_bounds;
@@ -483,16 +496,37 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
     res.message += " (the case expects bit-exact)";
   else if (!bounded)
     res.message += " (outside the bounds)";
-  if (!case_files.empty() && c.format != Format::Raw) {
-    const std::filesystem::path file = case_files / (res.name + ".pvtc");
-    try {
-      write_case_container(file, c, a, groups);
-      for (StepResult& s : res.steps)
-        if (s.diagnosis) set_container(*s.diagnosis, file.string(), c.reference_profile.value_or(model.decode));
-    } catch (const std::exception& e) {
-      res.message += std::string("; the case's container was not written: ") + e.what();
-    }
+}
+
+// The case's encoded animation, for the `pvtc block` commands of its diagnoses (PVTC / E-PVTC only).
+void write_case_file(const FrameCase& c, DataCache& cache, const reference::DriverModel& model,
+                     const std::filesystem::path& case_files, CaseResult& res) {
+  if (case_files.empty() || c.format == Format::Raw) return;
+  const std::filesystem::path file = case_files / (res.name + ".pvtc");
+  try {
+    write_case_container(file, c, cache.animation(c), cache.groups(c));
+    for (StepResult& s : res.steps)
+      if (s.diagnosis) set_container(*s.diagnosis, file.string(), c.reference_profile.value_or(model.decode));
+  } catch (const std::exception& e) {
+    res.message += std::string("; the case's container was not written: ") + e.what();
   }
+}
+
+void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
+                    const std::filesystem::path& case_files, CaseResult& res) {
+  const Animation& a = cache.animation(c);
+  const FrameComparison fc = compare_frames(c, driver, cache, model, res);
+  const std::string what = std::to_string(c.render_steps.size()) + " frame(s) of " +
+                           (c.animation || !c.data.empty() ? std::string("data") : c.dataset) + " " +
+                           a.extent.to_string() + " " + std::string(to_string(c.format)) + ", reference model " +
+                           std::string(model.name) + ", decode profile " +
+                           std::string(to_string(c.reference_profile.value_or(model.decode)));
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%llu differing pixels, max %g LSB", (unsigned long long)fc.differing, fc.worst);
+  const DefectCheck dc = check_known_defects(c, cache, model, fc.differing == 0, res);
+  if (judge_known_defects(dc, fc.differing, what, buf, res)) return;
+  attribute_difference(c, driver, cache, model, fc, what, buf, res);
+  write_case_file(c, cache, model, case_files, res);
 }
 
 // A probe case: the probe's stage against the reference model's entry for it, the known defects it measures,
