@@ -3,8 +3,9 @@
 // named once per direction, next to its reading. Writing keeps the keys in the order written (ordered_json:
 // the files stay byte for byte what they were); reading keeps what older results may lack optional (the
 // opt_* helpers and the contains() checks), and every other key required, as they always were.
-// The structs whose JSON names image files beside result.json (a step's images, a diagnosis's block map)
-// take that context as a third argument, since an ADL pair cannot.
+// The pairs are static rather than in an unnamed namespace: argument-dependent lookup finds them only in
+// their struct's own namespace. The structs whose JSON names image files beside result.json (a step's
+// images, a diagnosis's block map) take that context as a third argument, which an ADL pair cannot.
 #include <cmath>
 #include <limits>
 
@@ -61,7 +62,7 @@ ojson stage_or_null(reference::Stage s) {
 
 namespace compare {
 
-void to_json(ojson& j, const Metrics& m) {
+static void to_json(ojson& j, const Metrics& m) {
   j = {{"max_error", m.max.error},
        {"max_at", {m.max.x, m.max.y, m.max.channel}},
        {"mean_error", m.mean_error},
@@ -71,7 +72,7 @@ void to_json(ojson& j, const Metrics& m) {
        {"differing_pixels", m.fail.pixels},
        {"differing_percent", m.fail.percent}};
 }
-void from_json(const json& j, Metrics& m) {
+static void from_json(const json& j, Metrics& m) {
   m.max.error = opt_number(j, "max_error");
   const auto at = j.at("max_at").get<std::array<int, 3>>();
   m.max.x = at[0], m.max.y = at[1], m.max.channel = at[2];
@@ -87,7 +88,7 @@ void from_json(const json& j, Metrics& m) {
 
 namespace gpu {
 
-void to_json(ojson& j, const ProbeCase& p) {
+static void to_json(ojson& j, const ProbeCase& p) {
   j = {{"name", p.name},
        {"model", p.model},
        {"defects", p.defects.names()},
@@ -98,7 +99,7 @@ void to_json(ojson& j, const ProbeCase& p) {
        {"max_abs_diff", p.max_abs_diff},
        {"worst", p.worst}};
 }
-void from_json(const json& j, ProbeCase& p) {
+static void from_json(const json& j, ProbeCase& p) {
   p.name = opt_text(j, "name");
   p.model = opt_text(j, "model");
   p.worst = opt_text(j, "worst");
@@ -113,10 +114,10 @@ void from_json(const json& j, ProbeCase& p) {
 }
 
 // What the JSON does not carry (the stage, the matched models) stays empty.
-void to_json(ojson& j, const ProbeResult& r) {
+static void to_json(ojson& j, const ProbeResult& r) {
   j = {{"name", r.name}, {"passed", r.passed}, {"cases", r.cases}, {"notes", r.notes}};
 }
-void from_json(const json& j, ProbeResult& r) {
+static void from_json(const json& j, ProbeResult& r) {
   r.name = opt_text(j, "name");
   r.passed = j.at("passed").get<bool>();
   r.notes = j.at("notes").get<std::vector<std::string>>();
@@ -127,13 +128,13 @@ void from_json(const json& j, ProbeResult& r) {
 
 namespace conform {
 
-void to_json(ojson& j, const BlockRef& b) { j = ojson::array({b.group, b.bx, b.by, b.z}); }
-void from_json(const json& j, BlockRef& b) {
+static void to_json(ojson& j, const BlockRef& b) { j = ojson::array({b.group, b.bx, b.by, b.z}); }
+static void from_json(const json& j, BlockRef& b) {
   const auto v = j.get<std::array<uint32_t, 4>>();
   b = {v[0], v[1], v[2], v[3]};
 }
 
-void to_json(ojson& j, const DiagnosisSample& s) {
+static void to_json(ojson& j, const DiagnosisSample& s) {
   j = {{"slice", s.slice},
        {"v", s.v},
        {"block", s.block},
@@ -143,7 +144,7 @@ void to_json(ojson& j, const DiagnosisSample& s) {
        {"dst", s.dst},
        {"contribution", s.contribution}};
 }
-void from_json(const json& j, DiagnosisSample& s) {
+static void from_json(const json& j, DiagnosisSample& s) {
   s.slice = j.at("slice").get<uint32_t>();
   s.v = j.at("v").get<std::array<float, 3>>();
   s.block = j.at("block").get<BlockRef>();
@@ -154,15 +155,15 @@ void from_json(const json& j, DiagnosisSample& s) {
   s.contribution = j.at("contribution").get<std::array<int32_t, 4>>();
 }
 
-void to_json(ojson& j, const DiagnosisBlock& b) {
+static void to_json(ojson& j, const DiagnosisBlock& b) {
   j = {{"block", b.block}, {"samples", b.samples}, {"weight", b.weight}};
 }
-void from_json(const json& j, DiagnosisBlock& b) {
+static void from_json(const json& j, DiagnosisBlock& b) {
   b = {j.at("block").get<BlockRef>(), j.at("samples").get<uint32_t>(), j.at("weight").get<double>()};
 }
 
 // `block_map_file`: the name of the block map's image beside result.json; empty: none written.
-void to_json(ojson& j, const PixelDiagnosis& d, const std::string& block_map_file) {
+static void to_json(ojson& j, const PixelDiagnosis& d, const std::string& block_map_file) {
   j = {{"pixel", {d.pixel.x, d.pixel.y}},    {"channel", d.pixel.channel}, {"difference", d.pixel.difference},
        {"reference", d.reference},           {"driver", d.driver},         {"final", d.final_colour},
        {"original_final", d.original_colour}};
@@ -173,7 +174,7 @@ void to_json(ojson& j, const PixelDiagnosis& d, const std::string& block_map_fil
   j["block_command"] = text_or_null(d.block_command);
 }
 // `dir`: where the block map's image lies.
-void from_json(const json& j, PixelDiagnosis& d, const std::filesystem::path& dir) {
+static void from_json(const json& j, PixelDiagnosis& d, const std::filesystem::path& dir) {
   const auto px = j.at("pixel").get<std::array<uint32_t, 2>>();
   d.pixel = {px[0], px[1], j.at("channel").get<int>(), j.at("difference").get<int>()};
   d.reference = j.at("reference").get<std::array<int, 4>>();
@@ -191,7 +192,7 @@ void from_json(const json& j, PixelDiagnosis& d, const std::filesystem::path& di
 }
 
 // `case_name` non-empty: the step names its images (image_file) where it has them.
-void to_json(ojson& j, const StepResult& s, const std::string& case_name) {
+static void to_json(ojson& j, const StepResult& s, const std::string& case_name) {
   j = s.metrics;
   j["step"] = s.step;
   const bool images = !case_name.empty();
@@ -203,7 +204,7 @@ void to_json(ojson& j, const StepResult& s, const std::string& case_name) {
     to_json(j["diagnosis"], *s.diagnosis,
             images && !s.diagnosis->block_map.empty() ? image_file(case_name, s.step, "blockmap") : std::string());
 }
-void from_json(const json& j, StepResult& s, const std::filesystem::path& dir) {
+static void from_json(const json& j, StepResult& s, const std::filesystem::path& dir) {
   s.step = j.at("step").get<uint32_t>();
   s.metrics = j.get<compare::Metrics>();
   s.differing_pixels = s.metrics.fail.pixels;
@@ -215,7 +216,7 @@ void from_json(const json& j, StepResult& s, const std::filesystem::path& dir) {
   if (j.contains("diagnosis")) from_json(j["diagnosis"], s.diagnosis.emplace(), dir);
 }
 
-void to_json(ojson& j, const StageCheck& s) {
+static void to_json(ojson& j, const StageCheck& s) {
   j = {{"stage", std::string(reference::to_string(s.stage))},
        {"probe", s.probe},
        {"exact", s.exact},
@@ -223,7 +224,7 @@ void to_json(ojson& j, const StageCheck& s) {
        {"detail", s.detail}};
   if (s.block) j["block"] = *s.block;
 }
-void from_json(const json& j, StageCheck& s) {
+static void from_json(const json& j, StageCheck& s) {
   s.stage = stage_of(j.at("stage"));
   s.probe = opt_text(j, "probe");
   s.exact = j.at("exact").get<bool>();
@@ -232,7 +233,7 @@ void from_json(const json& j, StageCheck& s) {
   if (j.contains("block")) s.block = j["block"].get<BlockRef>();
 }
 
-void to_json(ojson& j, const FrameCase& c) {
+static void to_json(ojson& j, const FrameCase& c) {
   j = {
       {"dataset", c.dataset},
       {"data", text_or_null(c.data)},
@@ -256,7 +257,7 @@ void to_json(ojson& j, const FrameCase& c) {
       {"expect", std::string(to_string(c.expect))},
       {"tolerance_lsb", c.tolerance_lsb}};
 }
-void from_json(const json& j, FrameCase& c) {
+static void from_json(const json& j, FrameCase& c) {
   c.dataset = j.at("dataset").get<std::string>();
   if (j.contains("data") && j["data"].is_string()) c.data = j["data"].get<std::string>();
   const auto size = j.at("size").get<std::array<uint32_t, 3>>();
@@ -284,7 +285,7 @@ void from_json(const json& j, FrameCase& c) {
 }
 
 // `run`: the result the case belongs to (its reduce command); `with_images`: the steps name their images.
-void to_json(ojson& j, const CaseResult& c, const SuiteResult& run, bool with_images) {
+static void to_json(ojson& j, const CaseResult& c, const SuiteResult& run, bool with_images) {
   j = {{"name", c.name},
        {"kind", std::string(kind_name(c.kind))},
        {"verdict", std::string(to_string(c.verdict))},
@@ -310,7 +311,7 @@ void to_json(ojson& j, const CaseResult& c, const SuiteResult& run, bool with_im
   if (c.probe) j["probe"] = *c.probe;
 }
 // `dir`: where the steps' images lie.
-void from_json(const json& j, CaseResult& c, const std::filesystem::path& dir) {
+static void from_json(const json& j, CaseResult& c, const std::filesystem::path& dir) {
   c.name = j.at("name").get<std::string>();
   c.description = opt_text(j, "description");
   c.kind = opt_text(j, "kind") == kind_name(Case::Kind::Probe) ? Case::Kind::Probe : Case::Kind::Frame;
@@ -332,7 +333,7 @@ void from_json(const json& j, CaseResult& c, const std::filesystem::path& dir) {
   if (j.contains("probe")) c.probe = j["probe"].get<gpu::ProbeResult>();
 }
 
-void to_json(ojson& j, const SuiteResult& r, bool with_images) {
+static void to_json(ojson& j, const SuiteResult& r, bool with_images) {
   j = {{"suite", r.suite},
        {"description", r.description},
        {"driver", r.driver},
@@ -361,7 +362,7 @@ void to_json(ojson& j, const SuiteResult& r, bool with_images) {
 }
 // `dir`: the directory of result.json, where its images lie. The counts and outcomes are not read: they
 // follow from the cases.
-void from_json(const json& j, SuiteResult& r, const std::filesystem::path& dir) {
+static void from_json(const json& j, SuiteResult& r, const std::filesystem::path& dir) {
   r.suite = j.at("suite").get<std::string>();
   r.description = opt_text(j, "description");
   r.driver = j.at("driver").get<std::string>();
