@@ -359,16 +359,20 @@ DefectCheck check_known_defects(const FrameCase& c, DataCache& cache, const refe
   return out;
 }
 
-void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
-                    const std::filesystem::path& case_files, CaseResult& res) {
-  const Animation& a = cache.animation(c);
-  const auto& groups = cache.groups(c);
-  uint64_t differing = 0;
-  double worst = 0;
-  // The first differing step, kept for the attribution below.
-  std::optional<uint32_t> first_step;
+// The driver's frames of a case against the reference's: one StepResult each (diagnosed where it differs),
+// and what the attribution needs of the first differing step.
+struct FrameComparison {
+  uint64_t differing = 0;              // pixels, over the steps
+  double worst = 0;                    // LSB
+  std::optional<uint32_t> first_step;  // the index in res.steps of the first differing step
   std::optional<reference::Scene> first_scene;
   const reference::FrameVolume* first_volume = nullptr;
+};
+
+FrameComparison compare_frames(const FrameCase& c, Driver& driver, DataCache& cache,
+                               const reference::DriverModel& model, CaseResult& res) {
+  const Animation& a = cache.animation(c);
+  FrameComparison out;
   compare::Image driver_image;
   for_each_step(
       c, cache, model,
@@ -390,23 +394,23 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
           add_block_map(*s.diagnosis, c.format, a.extent, cs.payload, cs.channel, a.step(cs.step),
                         case_decode(c, model));
         }
-        differing += s.differing_pixels;
-        worst = std::max(worst, s.metrics.max.error);
-        if (s.differing_pixels && !first_step) {
-          first_step = uint32_t(res.steps.size());
-          first_scene = *cs.scene;
-          first_volume = cs.volume;
+        out.differing += s.differing_pixels;
+        out.worst = std::max(out.worst, s.metrics.max.error);
+        if (s.differing_pixels && !out.first_step) {
+          out.first_step = uint32_t(res.steps.size());
+          out.first_scene = *cs.scene;
+          out.first_volume = cs.volume;
         }
         res.steps.push_back(std::move(s));
       });
-  const std::string what = std::to_string(c.render_steps.size()) + " frame(s) of " +
-                           (c.animation || !c.data.empty() ? std::string("data") : c.dataset) + " " +
-                           a.extent.to_string() + " " + std::string(to_string(c.format)) + ", reference model " +
-                           std::string(model.name) + ", decode profile " +
-                           std::string(to_string(c.reference_profile.value_or(model.decode)));
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%llu differing pixels, max %g LSB", (unsigned long long)differing, worst);
-  const DefectCheck dc = check_known_defects(c, cache, model, differing == 0, res);
+  return out;
+}
+
+// The verdicts the row's known defects decide (`what`: the frames compared, `buf`: how they differ): a known
+// defect, bit-exact, or a failure where the driver draws the frame without the defect the probes measured.
+// False: none of these, the difference is to be attributed.
+bool judge_known_defects(const DefectCheck& dc, uint64_t differing, const std::string& what, char (&buf)[96],
+                         CaseResult& res) {
   const reference::DefectSet& reaching = dc.reaching;
   const uint64_t clean_differing = dc.differing;
   const double clean_worst = dc.worst;
@@ -422,13 +426,13 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
     std::snprintf(buf, sizeof buf, "%llu pixels differ, max %g LSB", (unsigned long long)clean_differing, clean_worst);
     res.message = what + ": identical to the reference with known defect " + reaching.names() + "; without it " + buf +
                   " (the driver draws the defect)";
-    return;
+    return true;
   }
   if (differing == 0) {
     res.verdict = CaseVerdict::BitExact;
     res.message = what + ": identical";
     if (!reaching.empty()) res.message += " (known defect " + reaching.names() + " does not reach these pixels)";
-    return;
+    return true;
   }
   if (!reaching.empty() && clean_differing == 0) {
     // The driver draws the frame without the defect the probes measured: the row's prediction is wrong.
@@ -436,11 +440,20 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
     res.first_stage = defect_stage();
     res.message = what + ": " + buf + "; the driver draws the frame of the row without known defect " +
                   reaching.names() + ", which the probes measured (a defect that depends on more than the model knows)";
-    return;
+    return true;
   }
+  return false;
+}
+
+// A difference no known defect explains: the stage checks, then the frame's own evidence (the driver's copy
+// of the blocks, the shader's values at the worst pixel), and the first differing stage and verdict.
+void attribute_difference(const FrameCase& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
+                          const FrameComparison& fc, const std::string& what, const char* buf, CaseResult& res) {
+  const Animation& a = cache.animation(c);
+  const auto& groups = cache.groups(c);
   res.stages = check_stages(c, driver, model);
   // The frame's own evidence: the driver's copy of the blocks, then the shader's values at the worst pixel.
-  const StepResult& fs = res.steps[*first_step];
+  const StepResult& fs = res.steps[*fc.first_step];
   const uint32_t group = group_of_step(c.format, fs.step);
   const auto& payload = groups[group];
   const uint32_t channel = channel_of_step(c.format, fs.step);
@@ -460,8 +473,8 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
   const WorstPixel wp = *worst_pixel(fs.reference, fs.driver);
   const uint32_t px = wp.x, py = uint32_t(fs.reference.height()) - 1 - wp.y;
   const auto finding =
-      check_readout(*first_scene, *first_volume, model, c.format,
-                    driver.readout(*first_scene, c.format, a.extent, payload, channel, px, py), px, py);
+      check_readout(*fc.first_scene, *fc.first_volume, model, c.format,
+                    driver.readout(*fc.first_scene, c.format, a.extent, payload, channel, px, py), px, py);
   // A readout difference is bounded where the stage is the driver's (filter, transfer: the probes' bounds
   // decide) or where it lies downstream of a stage already found differing (that stage's bound decides; the
   // frame's own tolerance still applies).
@@ -470,7 +483,7 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
   add(finding, "readout",
       finding &&
           (upstream || finding->stage == reference::Stage::Filter || finding->stage == reference::Stage::Transfer));
-  bool bounded = worst <= c.tolerance_lsb;
+  bool bounded = fc.worst <= c.tolerance_lsb;
   for (const StageCheck& s : res.stages) {
     if (!s.exact && (res.first_stage == reference::Stage::None || s.stage < res.first_stage)) res.first_stage = s.stage;
     bounded = bounded && s.within_bounds;
@@ -483,16 +496,132 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
     res.message += " (the case expects bit-exact)";
   else if (!bounded)
     res.message += " (outside the bounds)";
-  if (!case_files.empty() && c.format != Format::Raw) {
-    const std::filesystem::path file = case_files / (res.name + ".pvtc");
-    try {
-      write_case_container(file, c, a, groups);
-      for (StepResult& s : res.steps)
-        if (s.diagnosis) set_container(*s.diagnosis, file.string(), c.reference_profile.value_or(model.decode));
-    } catch (const std::exception& e) {
-      res.message += std::string("; the case's container was not written: ") + e.what();
+}
+
+// The case's encoded animation, for the `pvtc block` commands of its diagnoses (PVTC / E-PVTC only).
+void write_case_file(const FrameCase& c, DataCache& cache, const reference::DriverModel& model,
+                     const std::filesystem::path& case_files, CaseResult& res) {
+  if (case_files.empty() || c.format == Format::Raw) return;
+  const std::filesystem::path file = case_files / (res.name + ".pvtc");
+  try {
+    write_case_container(file, c, cache.animation(c), cache.groups(c));
+    for (StepResult& s : res.steps)
+      if (s.diagnosis) set_container(*s.diagnosis, file.string(), c.reference_profile.value_or(model.decode));
+  } catch (const std::exception& e) {
+    res.message += std::string("; the case's container was not written: ") + e.what();
+  }
+}
+
+void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
+                    const std::filesystem::path& case_files, CaseResult& res) {
+  const Animation& a = cache.animation(c);
+  const FrameComparison fc = compare_frames(c, driver, cache, model, res);
+  const std::string what = std::to_string(c.render_steps.size()) + " frame(s) of " +
+                           (c.animation || !c.data.empty() ? std::string("data") : c.dataset) + " " +
+                           a.extent.to_string() + " " + std::string(to_string(c.format)) + ", reference model " +
+                           std::string(model.name) + ", decode profile " +
+                           std::string(to_string(c.reference_profile.value_or(model.decode)));
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%llu differing pixels, max %g LSB", (unsigned long long)fc.differing, fc.worst);
+  const DefectCheck dc = check_known_defects(c, cache, model, fc.differing == 0, res);
+  if (judge_known_defects(dc, fc.differing, what, buf, res)) return;
+  attribute_difference(c, driver, cache, model, fc, what, buf, res);
+  write_case_file(c, cache, model, case_files, res);
+}
+
+// A probe case: the probe's stage against the reference model's entry for it, the known defects it measures,
+// and where a probe fails, whether the output conversion (which every probe reads through) is to blame.
+void run_probe_case(const ProbeCaseSpec& spec, Driver& driver, const reference::DriverModel& model, CaseResult& res) {
+  gpu::ProbeOptions po;
+  po.samples = spec.samples;
+  po.seed = spec.seed;
+  res.probe = driver.probe(spec.probe, po);
+  // Bit-exact where the probe's stage matches the reference model's entry; a model with no entry
+  // (bounds, unknown) accepts any explained or bounded result.
+  const std::string want = gpu::stage_model(model, res.probe->stage);
+  const bool known = res.probe->model_matches(want) || !res.probe->matched.empty() || res.probe->passed;
+  const bool exact = res.probe->model_matches(want);
+  // The row's known defects this probe measures: the driver may match the row's model only with them.
+  const reference::DefectSet measured = model.defects.measured_by(spec.probe);
+  const auto needed = res.probe->defects_needed(want);
+  const bool defect = !exact && needed && !needed->empty() && measured.contains(*needed);
+  res.verdict = exact                         ? CaseVerdict::BitExact
+                : defect                      ? CaseVerdict::KnownDefect
+                : (!model.renders() && known) ? CaseVerdict::WithinBounds
+                                              : CaseVerdict::Failed;
+  if (defect) {
+    res.defects = *needed;
+    res.first_stage = res.probe->stage;
+  }
+  std::string blame;
+  if (res.verdict == CaseVerdict::Failed) {
+    res.first_stage = res.probe->stage;
+    // Every probe reads its result through the output conversion: where that differs from the model,
+    // it is the stage to blame (reference/stage.h).
+    if (res.probe->stage != reference::Stage::Output) {
+      gpu::ProbeOptions so;
+      so.samples = kStageSamples;
+      const gpu::ProbeResult out = driver.probe("output", so);
+      if (!out.model_matches(gpu::stage_model(model, reference::Stage::Output))) {
+        res.first_stage = reference::Stage::Output;
+        blame = "; the output probe differs too, and every probe reads its result through the output conversion";
+      }
     }
   }
+  res.message = "probe " + spec.probe + ": " +
+                (exact    ? "the driver is " + want + ", as model " + std::string(model.name) + " says"
+                 : defect ? "the driver is " + want + " with known defect " + needed->names() + ", as model " +
+                                model.describe() + " says"
+                          : "model " + std::string(model.name) + " says " + want + ", the driver is not");
+  for (const auto& n : res.probe->notes) res.message += "; " + n;
+  res.message += blame;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The driver model the reference follows: the forced one, else the one the probes identify; a driver no row
+// explains bit for bit is compared with the closest row that renders (a driver with one broken stage is its
+// own row but that stage, so the stage is what fails), else with llvmpipe's arithmetic. `identification`:
+// what the run says of that choice.
+reference::DriverModel reference_model(Driver& driver, const RunOptions& opt, std::string& identification) {
+  if (opt.reference_model) {
+    identification = "driver model " + std::string(opt.reference_model->name) + " forced (--reference-model)";
+    return *opt.reference_model;
+  }
+  const gpu::DriverIdentification id = identify(driver);
+  identification = id.summary();
+  // The identified row with the defects the probes found (or the closest row's, likewise).
+  if (const auto row = id.reference_row(); row && row->renders()) return *row;
+  return reference::kDriverModels[0];
+}
+
+// One case of a suite, timed; an error is the case's failure at stage "setup".
+CaseResult run_case(const Case& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
+                    const RunOptions& opt) {
+  CaseResult res;
+  res.name = c.name;
+  res.description = c.description;
+  res.kind = c.kind;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    if (c.kind == Case::Kind::Probe) {
+      run_probe_case(c.probe, driver, model, res);
+    } else {
+      FrameCase fc = c.frame;
+      if (opt.reference_profile) fc.reference_profile = *opt.reference_profile;
+      res.frame = fc;
+      run_frame_case(fc, driver, cache, model, opt.case_files, res);
+    }
+  } catch (const std::exception& e) {
+    res.verdict = CaseVerdict::Failed;
+    res.first_stage = reference::Stage::Setup;
+    res.message = e.what();
+  }
+  res.seconds = seconds_since(t0);
+  res.outcome = plain_outcome(res.verdict);
+  return res;
 }
 
 }  // namespace
@@ -516,25 +645,12 @@ std::vector<compare::Image> reference_frames(const FrameCase& c, const reference
 }
 
 SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt) {
-  using clock = std::chrono::steady_clock;
-  const auto t_suite = clock::now();
+  const auto t_suite = std::chrono::steady_clock::now();
   SuiteResult out;
   out.suite = suite.name;
   out.description = suite.description;
   out.driver = driver.description();
-  // The reference follows the forced model, else the one the probes identify; a driver no row explains
-  // bit for bit is compared with the closest row that renders (a driver with one broken stage is its own
-  // row but that stage, so the stage is what fails), else with llvmpipe's arithmetic.
-  reference::DriverModel model = reference::kDriverModels[0];
-  if (opt.reference_model) {
-    model = *opt.reference_model;
-    out.identification = "driver model " + std::string(model.name) + " forced (--reference-model)";
-  } else {
-    const gpu::DriverIdentification id = identify(driver);
-    out.identification = id.summary();
-    // The identified row with the defects the probes found (or the closest row's, likewise).
-    if (const auto row = id.reference_row(); row && row->renders()) model = *row;
-  }
+  const reference::DriverModel model = reference_model(driver, opt, out.identification);
   out.reference_model = model.describe();
   out.suite_option = opt.suite_option;
   out.driver_option = opt.driver_option;
@@ -550,78 +666,15 @@ SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt)
   DataCache cache;
   for (size_t i = 0; i < cases.size(); ++i) {
     cache.trim();
-    const Case& c = *cases[i];
     report(opt.progress, "conformance", i, cases.size());
-    CaseResult res;
-    res.name = c.name;
-    res.description = c.description;
-    res.kind = c.kind;
-    const auto t0 = clock::now();
-    try {
-      if (c.kind == Case::Kind::Probe) {
-        gpu::ProbeOptions po;
-        po.samples = c.probe.samples;
-        po.seed = c.probe.seed;
-        res.probe = driver.probe(c.probe.probe, po);
-        // Bit-exact where the probe's stage matches the reference model's entry; a model with no entry
-        // (bounds, unknown) accepts any explained or bounded result.
-        const std::string want = gpu::stage_model(model, res.probe->stage);
-        const bool known = res.probe->model_matches(want) || !res.probe->matched.empty() || res.probe->passed;
-        const bool exact = res.probe->model_matches(want);
-        // The row's known defects this probe measures: the driver may match the row's model only with them.
-        const reference::DefectSet measured = model.defects.measured_by(c.probe.probe);
-        const auto needed = res.probe->defects_needed(want);
-        const bool defect = !exact && needed && !needed->empty() && measured.contains(*needed);
-        res.verdict = exact                         ? CaseVerdict::BitExact
-                      : defect                      ? CaseVerdict::KnownDefect
-                      : (!model.renders() && known) ? CaseVerdict::WithinBounds
-                                                    : CaseVerdict::Failed;
-        if (defect) {
-          res.defects = *needed;
-          res.first_stage = res.probe->stage;
-        }
-        std::string blame;
-        if (res.verdict == CaseVerdict::Failed) {
-          res.first_stage = res.probe->stage;
-          // Every probe reads its result through the output conversion: where that differs from the model,
-          // it is the stage to blame (reference/stage.h).
-          if (res.probe->stage != reference::Stage::Output) {
-            gpu::ProbeOptions so;
-            so.samples = kStageSamples;
-            const gpu::ProbeResult out = driver.probe("output", so);
-            if (!out.model_matches(gpu::stage_model(model, reference::Stage::Output))) {
-              res.first_stage = reference::Stage::Output;
-              blame = "; the output probe differs too, and every probe reads its result through the output conversion";
-            }
-          }
-        }
-        res.message = "probe " + c.probe.probe + ": " +
-                      (exact    ? "the driver is " + want + ", as model " + std::string(model.name) + " says"
-                       : defect ? "the driver is " + want + " with known defect " + needed->names() + ", as model " +
-                                      model.describe() + " says"
-                                : "model " + std::string(model.name) + " says " + want + ", the driver is not");
-        for (const auto& n : res.probe->notes) res.message += "; " + n;
-        res.message += blame;
-      } else {
-        FrameCase fc = c.frame;
-        if (opt.reference_profile) fc.reference_profile = *opt.reference_profile;
-        res.frame = fc;
-        run_frame_case(fc, driver, cache, model, opt.case_files, res);
-      }
-    } catch (const std::exception& e) {
-      res.verdict = CaseVerdict::Failed;
-      res.first_stage = reference::Stage::Setup;
-      res.message = e.what();
-    }
-    res.seconds = std::chrono::duration<double>(clock::now() - t0).count();
-    res.outcome = plain_outcome(res.verdict);
+    CaseResult res = run_case(*cases[i], driver, cache, model, opt);
     if (opt.on_case) opt.on_case(res);
     const bool stop = opt.fail_fast && res.verdict == CaseVerdict::Failed;
     out.cases.push_back(std::move(res));
     if (stop) break;
   }
   report(opt.progress, "conformance", cases.size(), cases.size());
-  out.seconds = std::chrono::duration<double>(clock::now() - t_suite).count();
+  out.seconds = seconds_since(t_suite);
   return out;
 }
 
