@@ -63,10 +63,22 @@ void keep_freed_memory() {
 #endif
 }
 
+// A request field as the flag that sets it: "{raw_type}" is --raw-type, "{renderer=gl}" --renderer gl.
+// The one field whose flag is not its name: encode's -f.
+std::string as_flag(std::string_view field, std::string_view value) {
+  std::string flag = field == "format" ? "-f" : "--" + std::string(field);
+  for (char& c : flag)
+    if (c == '_') c = '-';
+  return value.empty() ? flag : flag + " " + std::string(value);
+}
+
 // The one place where an error a command threw becomes a message and an exit status.
 int report_error(const std::exception_ptr& error) {
   try {
     std::rethrow_exception(error);
+  } catch (const pvtc::FieldError& e) {  // a library's message, in the CLI's words (util/error.h)
+    std::fprintf(stderr, "pvtc: error: %s\n", e.spelled(as_flag).c_str());
+    return kUsage;
   } catch (const pvtc::UsageError& e) {
     std::fprintf(stderr, "pvtc: error: %s\n", e.what());
     return kUsage;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace pvtc {
 
@@ -12,6 +13,21 @@ namespace pvtc {
 class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// A usage problem in a caller's parameters, whose message names them as "{field}" or "{field=value}" (the
+// request's field names, in snake case): a library never spells a front end's words. what() writes them as
+// Python's keywords do ("field", "field='value'"); the CLI writes them as its flags ("--field value",
+// cli/main.cpp), so one message serves both (docs/architecture.md, "Conventions").
+class FieldError : public UsageError {
+ public:
+  explicit FieldError(std::string text);
+  // The message with each "{field}" or "{field=value}" replaced by `spell(field, value)` (value empty
+  // for the first form).
+  std::string spelled(std::string (*spell)(std::string_view field, std::string_view value)) const;
+
+ private:
+  std::string text_;
 };
 
 // Input that is malformed, truncated, corrupt or inconsistent, or a file that cannot be read or written.
