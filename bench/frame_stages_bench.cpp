@@ -62,8 +62,8 @@ int main(int argc, char** argv) {
   p.width = width;
   p.height = height;
   p.slices = slices;
-  const reference::Scene scene =
-      reference::make_scene(h.extent, h.spacing, reference::resolve_transfer_function("vorticity"), p);
+  const reference::Scene scene = reference::make_scene(
+      h.extent, h.spacing, reference::resolve_transfer_function(std::string(reference::kDefaultTransferFunction)), p);
   const std::vector<uint8_t> payload = reader.read_group(group_of_step(h.format, step));
   const reference::FrameGroup group{h.format, h.extent, payload, channel_of_step(h.format, step)};
 

@@ -47,7 +47,8 @@ std::vector<uint8_t> render(const ContainerReader& reader, const std::string& re
   p.height = h;
   p.ccc = hd.encoding.ccc;
   p.step = step;
-  const reference::TransferFunction tf = reference::resolve_transfer_function("vorticity");
+  const reference::TransferFunction tf =
+      reference::resolve_transfer_function(std::string(reference::kDefaultTransferFunction));
   const reference::Scene scene = reference::make_scene(hd.extent, hd.spacing, tf, p);
   const uint32_t channel = channel_of_step(hd.format, step);
   const std::vector<uint8_t> payload = reader.read_group(group_of_step(hd.format, step));

@@ -153,7 +153,8 @@ double reference_only(const Group& grp, const reference::Scene& scene, int reps,
 
 int main(int argc, char** argv) {
   CLI::App app{"Reference renderer vs the GL slice renderer on llvmpipe: one frame each, same scene"};
-  std::string dataset = "vortex", format_name = "epvtc", tf = "vorticity", json_path, loop_name = "best";
+  std::string dataset = "vortex", format_name = "epvtc", tf{reference::kDefaultTransferFunction}, json_path,
+              loop_name = "best";
   uint32_t volume = 256, size = 512, slices = 443;
   int reps = 2;
   bool sweep = false, sweep_512 = false, ref_only = false;

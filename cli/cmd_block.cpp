@@ -35,7 +35,7 @@ std::function<int()> setup(CLI::App& app) {
       "--profile", a->profile,
       "Decode profile for the decoded values (" + profile_names() + "; default: the one the file was encoded for)");
   app.add_option("--ccc", a->ccc, "E-PVTC correction formula: exact or thesis (default: the file's)")
-      ->check(CLI::IsMember({"exact", "thesis"}));
+      ->check(CLI::IsMember(name_list(kCccNames)));
   app.add_option("--original", a->original, "The animation the file was encoded from (any input pvtc encode takes)")
       ->check(CLI::ExistingPath);
   app.add_flag("--json", a->json, "Print JSON instead of text");
@@ -46,11 +46,7 @@ std::function<int()> setup(CLI::App& app) {
       throw UnsupportedError(a->input + ": layout " + std::string(to_string(h.layout)) + " is not inspected (only " +
                              std::string(to_string(Layout::BlockArray)) + ")");
     DecodeProfile profile = h.encoding.profile;
-    if (!a->profile.empty()) {
-      const auto p = parse_profile(a->profile);
-      if (!p) throw UsageError("--profile: unknown decode profile '" + a->profile + "' (see pvtc formats)");
-      profile = *p;
-    }
+    if (!a->profile.empty()) profile = pvtc::profile(a->profile);
     const CccFormula ccc = a->ccc.empty() ? h.encoding.ccc : *parse_ccc(a->ccc);
     const conform::BlockRef ref = parse_block(a->block, a->group);
     if (ref.group >= reader.group_count())

@@ -51,11 +51,7 @@ std::function<int()> setup(CLI::App& app) {
     DecodeOptions opt;
     opt.profile = h.encoding.profile;
     opt.ccc = h.encoding.ccc;
-    if (!a->profile.empty()) {
-      const auto p = parse_profile(a->profile);
-      if (!p) throw UsageError("--profile: unknown decode profile '" + a->profile + "' (see pvtc formats)");
-      opt.profile = *p;
-    }
+    if (!a->profile.empty()) opt.profile = profile(a->profile);
     const Animation original = io::load_animation(a->original);
     if (original.extent != h.extent || original.step_count() != h.steps)
       throw UsageError(a->original + " (" + original.extent.to_string() + ", " + std::to_string(original.step_count()) +

@@ -89,13 +89,7 @@ std::function<int()> setup(CLI::App& app) {
     if (a->suite.empty() == a->result.empty())
       throw UsageError("give the case's --suite or a --result file, one of them");
     Source src = find_case(*a);
-    if (!a->reference_profile.empty()) {
-      const auto p = parse_profile(a->reference_profile);
-      if (!p)
-        throw UsageError("--reference-profile: unknown decode profile '" + a->reference_profile + "' (" +
-                         profile_names() + ")");
-      src.frame.reference_profile = *p;
-    }
+    if (!a->reference_profile.empty()) src.frame.reference_profile = profile(a->reference_profile, "reference_profile");
     if (!a->result.empty() && a->gl.driver == "auto" && !src.driver_option.empty()) a->gl.driver = src.driver_option;
     std::string output = a->output;
     if (output.empty()) {

@@ -12,28 +12,13 @@ const FormatInfo& format_info(Format f) {
   throw std::invalid_argument("unknown format code " + std::to_string(int(f)));
 }
 
-std::optional<Format> parse_format(std::string_view name) {
-  for (const auto& info : kFormats)
-    if (info.name == name) return info.format;
-  return std::nullopt;
-}
+std::optional<Format> parse_format(std::string_view name) { return value_in(kFormats, name); }
 
 std::string_view to_string(Format f) { return format_info(f).name; }
 
-namespace {
-constexpr std::string_view kLayoutNames[] = {"linear", "block-array", "vtc"};
-}
+std::string_view to_string(Layout l) { return name_in(kLayoutNames, l, "unknown"); }
 
-std::string_view to_string(Layout l) {
-  size_t i = size_t(l);
-  return i < std::size(kLayoutNames) ? kLayoutNames[i] : "unknown";
-}
-
-std::optional<Layout> parse_layout(std::string_view name) {
-  for (size_t i = 0; i < std::size(kLayoutNames); ++i)
-    if (kLayoutNames[i] == name) return Layout(i);
-  return std::nullopt;
-}
+std::optional<Layout> parse_layout(std::string_view name) { return value_in(kLayoutNames, name); }
 
 uint32_t group_count(Format f, uint32_t steps) {
   uint64_t n = format_info(f).steps_per_group;

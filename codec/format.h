@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "codec/volume.h"
+#include "util/name_table.h"
 
 namespace pvtc {
 
@@ -41,6 +42,13 @@ inline constexpr FormatInfo kFormats[] = {
     {Format::PVTC, "pvtc", "BC1", 3, 4, 8, "DXT1", "three steps in the R, G, B channels of DXT1/BC1"},
     {Format::EPVTC, "epvtc", "BC2", 3, 4, 16, "DXT3", "PVTC colour plus a per-voxel 4-bit correction code (DXT3/BC2)"},
 };
+
+// The table's value and name, for util/name_table.h's lookups (names_of(kFormats): "raw, pvtc or epvtc").
+constexpr Format entry_value(const FormatInfo& i) { return i.format; }
+constexpr std::string_view entry_name(const FormatInfo& i) { return i.name; }
+
+inline constexpr NameEntry<Layout> kLayoutNames[] = {
+    {Layout::Linear, "linear"}, {Layout::BlockArray, "block-array"}, {Layout::VtcBricks, "vtc"}};
 
 const FormatInfo& format_info(Format f);
 std::optional<Format> parse_format(std::string_view name);

@@ -15,24 +15,9 @@
 
 namespace pvtc {
 
-std::optional<Quality> parse_quality(std::string_view name) {
-  if (name == "fast") return Quality::Fast;
-  if (name == "high") return Quality::High;
-  if (name == "max") return Quality::Max;
-  return std::nullopt;
-}
+std::optional<Quality> parse_quality(std::string_view name) { return value_in(kQualityNames, name); }
 
-std::string_view to_string(Quality q) {
-  switch (q) {
-    case Quality::Fast:
-      return "fast";
-    case Quality::High:
-      return "high";
-    case Quality::Max:
-      return "max";
-  }
-  return "unknown";
-}
+std::string_view to_string(Quality q) { return name_in(kQualityNames, q, "unknown"); }
 
 namespace {
 void check_steps(Format f, Extent3 extent, std::span<const std::span<const uint8_t>> steps) {

@@ -10,27 +10,14 @@ const ProfileInfo& profile_info(DecodeProfile p) {
   return kProfiles[size_t(p)];  // row i is DecodeProfile(i) (static_assert in profile.h)
 }
 
-std::optional<DecodeProfile> parse_profile(std::string_view name) {
-  for (const auto& info : kProfiles)
-    if (info.name == name) return info.profile;
-  return std::nullopt;
-}
+std::optional<DecodeProfile> parse_profile(std::string_view name) { return value_in(kProfiles, name); }
 
-std::string profile_names(std::string_view last_separator) {
-  std::string out;
-  for (size_t i = 0; i < kProfileCount; ++i) {
-    if (i > 0) out += i + 1 == kProfileCount ? last_separator : std::string_view(", ");
-    out += kProfiles[i].name;
-  }
-  return out;
-}
+DecodeProfile profile(std::string_view name, std::string_view field) { return parse_or_throw(kProfiles, name, field); }
 
-std::optional<CccFormula> parse_ccc(std::string_view name) {
-  if (name == "exact") return CccFormula::Exact;
-  if (name == "thesis") return CccFormula::Thesis;
-  return std::nullopt;
-}
+std::string profile_names(std::string_view last_separator) { return names_of(kProfiles, last_separator); }
 
-std::string_view to_string(CccFormula f) { return f == CccFormula::Exact ? "exact" : "thesis"; }
+std::optional<CccFormula> parse_ccc(std::string_view name) { return value_in(kCccNames, name); }
+
+std::string_view to_string(CccFormula f) { return name_in(kCccNames, f, "thesis"); }
 
 }  // namespace pvtc

@@ -10,6 +10,8 @@
 #include <string>
 #include <string_view>
 
+#include "util/name_table.h"
+
 namespace pvtc {
 
 enum class DecodeProfile : uint8_t { Ideal = 0, Llvmpipe = 1, Nvidia = 2, Amd = 3, Intel = 4 };
@@ -39,8 +41,15 @@ constexpr bool rows_in_enum_order(std::span<const ProfileInfo> rows) {
 }
 static_assert(rows_in_enum_order(kProfiles), "kProfiles: row i must be DecodeProfile(i)");
 
+// The table's value and name, for util/name_table.h's lookups.
+constexpr DecodeProfile entry_value(const ProfileInfo& i) { return i.profile; }
+constexpr std::string_view entry_name(const ProfileInfo& i) { return i.name; }
+
 const ProfileInfo& profile_info(DecodeProfile p);
 std::optional<DecodeProfile> parse_profile(std::string_view name);
+// The profile named `name`, or a FieldError "{field} must be ideal, llvmpipe, ... or intel, not 'name'"
+// (`field`: the parameter that gave the name, as util/error.h's FieldError spells it).
+DecodeProfile profile(std::string_view name, std::string_view field = "profile");
 inline std::string_view to_string(DecodeProfile p) { return profile_info(p).name; }
 // The profile names in table order for help texts and messages: "ideal, llvmpipe, nvidia, amd, intel", the
 // last one joined by `last_separator` (" or " gives "..., amd or intel").
@@ -51,6 +60,7 @@ enum class CccFormula : uint8_t {
   Exact = 0,   // v' = v + a*(15/255) - 7/255: correction (k - 7)/255, exactly -7..+8 LSB (default)
   Thesis = 1,  // v' = v + a/16 - 7/255 (thesis eq. 4.6): correction k/240 - 7/255
 };
+inline constexpr NameEntry<CccFormula> kCccNames[] = {{CccFormula::Exact, "exact"}, {CccFormula::Thesis, "thesis"}};
 std::optional<CccFormula> parse_ccc(std::string_view name);
 std::string_view to_string(CccFormula f);
 

@@ -8,21 +8,7 @@ namespace pvtc {
 
 std::string Extent3::to_string() const { return std::to_string(x) + "x" + std::to_string(y) + "x" + std::to_string(z); }
 
-std::string_view to_string(VoxelType t) {
-  switch (t) {
-    case VoxelType::U8:
-      return "uint8";
-    case VoxelType::I16:
-      return "int16";
-    case VoxelType::U16:
-      return "uint16";
-    case VoxelType::F32:
-      return "float32";
-    case VoxelType::F64:
-      return "float64";
-  }
-  return "unknown";
-}
+std::string_view to_string(VoxelType t) { return name_in(kVoxelTypeNames, t, "unknown"); }
 
 size_t voxel_bytes(VoxelType t) {
   switch (t) {

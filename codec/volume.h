@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "util/name_table.h"
+
 namespace pvtc {
 
 struct Extent3 {
@@ -27,6 +29,11 @@ struct Spacing3 {
 
 // The voxel type the data had before it was normalised to 8 bits.
 enum class VoxelType : uint8_t { U8 = 0, I16 = 1, U16 = 2, F32 = 3, F64 = 4 };
+inline constexpr NameEntry<VoxelType> kVoxelTypeNames[] = {{VoxelType::U8, "uint8"},
+                                                           {VoxelType::I16, "int16"},
+                                                           {VoxelType::U16, "uint16"},
+                                                           {VoxelType::F32, "float32"},
+                                                           {VoxelType::F64, "float64"}};
 std::string_view to_string(VoxelType t);
 size_t voxel_bytes(VoxelType t);
 

@@ -19,8 +19,13 @@ namespace pvtc {
 
 // Stage-1 (CPU, lossless) codec applied to each group payload.
 enum class Stage1 : uint8_t { None = 0, Lzo1x1 = 1, Lzo1x999 = 2 };
-std::string_view to_string(Stage1 s);                       // "none", "lzo1x-1", "lzo1x-999"
-std::optional<Stage1> parse_stage1(std::string_view name);  // also accepts the CLI names "fast", "best"
+// The names in files and reports, and the effort words of `pvtc encode --lzo` and pvtc.encode(lzo=).
+inline constexpr NameEntry<Stage1> kStage1Names[] = {
+    {Stage1::None, "none"}, {Stage1::Lzo1x1, "lzo1x-1"}, {Stage1::Lzo1x999, "lzo1x-999"}};
+inline constexpr NameEntry<Stage1> kStage1Efforts[] = {
+    {Stage1::None, "none"}, {Stage1::Lzo1x1, "fast"}, {Stage1::Lzo1x999, "best"}};
+std::string_view to_string(Stage1 s);                       // by kStage1Names
+std::optional<Stage1> parse_stage1(std::string_view name);  // either table's names
 
 struct ContainerHeader {
   Format format = Format::Raw;

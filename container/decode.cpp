@@ -12,9 +12,9 @@ DecodeOptions decode_options_for(const ContainerHeader& h, std::string_view prof
   if (profile == "auto") {
     d.profile = h.encoding.profile;
   } else {
-    auto p = parse_profile(profile);
+    const auto p = parse_profile(profile);
     if (!p)
-      throw UsageError("--profile must be auto, " + profile_names(" or ") + ", not '" + std::string(profile) + "'");
+      throw FieldError("{profile} must be auto, " + profile_names(" or ") + ", not '" + std::string(profile) + "'");
     d.profile = *p;
   }
   d.ccc = h.encoding.ccc;

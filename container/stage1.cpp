@@ -8,23 +8,11 @@
 
 namespace pvtc {
 
-std::string_view to_string(Stage1 s) {
-  switch (s) {
-    case Stage1::None:
-      return "none";
-    case Stage1::Lzo1x1:
-      return "lzo1x-1";
-    case Stage1::Lzo1x999:
-      return "lzo1x-999";
-  }
-  return "unknown";
-}
+std::string_view to_string(Stage1 s) { return name_in(kStage1Names, s, "unknown"); }
 
 std::optional<Stage1> parse_stage1(std::string_view name) {
-  if (name == "none") return Stage1::None;
-  if (name == "lzo1x-1" || name == "fast") return Stage1::Lzo1x1;
-  if (name == "lzo1x-999" || name == "best") return Stage1::Lzo1x999;
-  return std::nullopt;
+  if (const auto s = value_in(kStage1Names, name)) return s;
+  return value_in(kStage1Efforts, name);
 }
 
 namespace {

@@ -198,7 +198,8 @@ class Playback {
   // The scene and renderer, then the staging buffers, then the loaders: everything before the clock starts.
   void prepare() {
     describe(st_, reader_, ctx_, opt_, threaded_);
-    const reference::TransferFunction tf = opt_.tf.points.empty() ? reference::transfer_preset("vorticity") : opt_.tf;
+    const reference::TransferFunction tf =
+        opt_.tf.points.empty() ? reference::transfer_preset(reference::kDefaultTransferFunction) : opt_.tf;
     const reference::Scene scene = reference::make_scene(h_.extent, h_.spacing, tf, params_);
     st_.slices = scene.slices;
     if (opt_.render) renderer_.emplace(ctx_, scene);

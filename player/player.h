@@ -49,7 +49,7 @@ struct PlayOptions {
   const std::atomic<bool>* stop = nullptr;
   uint32_t width = 256, height = 256;
   uint32_t slices = 0;             // 0: the volume's diagonal
-  reference::TransferFunction tf;  // empty points: the "vorticity" preset
+  reference::TransferFunction tf;  // empty points: the default preset (reference::kDefaultTransferFunction)
   Pipeline pipeline = Pipeline::Threaded;
   CacheMode cache = CacheMode::Warm;
   IoMode io = IoMode::Cached;  // Direct: groups read with O_DIRECT, every read cold (container.h)

@@ -62,11 +62,7 @@ py::object conform(const std::string& suite_name, const std::string& filter,
   gpu::ContextOptions copt;
   copt.device = device;
   copt.driver = gpu::parse_mesa_driver(driver);
-  if (reference_profile) {
-    const auto p = parse_profile(*reference_profile);
-    if (!p) throw UsageError("reference_profile: unknown decode profile '" + *reference_profile + "'");
-    opt.reference_profile = *p;
-  }
+  if (reference_profile) opt.reference_profile = profile(*reference_profile, "reference_profile");
   std::string report;
   {
     py::gil_scoped_release unlocked;

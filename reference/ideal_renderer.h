@@ -19,6 +19,8 @@ enum class IdealIntegration : uint8_t {
   Slices = 0,    // the scene's view-aligned slices, back to front
   RayMarch = 1,  // samples every `march_step` along the ray from where it enters the box to where it leaves
 };
+inline constexpr NameEntry<IdealIntegration> kIdealIntegrationNames[] = {{IdealIntegration::Slices, "slices"},
+                                                                         {IdealIntegration::RayMarch, "march"}};
 
 struct IdealOptions {
   IdealIntegration integration = IdealIntegration::Slices;

@@ -380,20 +380,11 @@ void render_with(const Scene& scene, const FrameTexels& volume, const SliceGeome
 
 }  // namespace
 
-namespace {
-constexpr NameEntry<PixelLoop> kPixelLoopNames[] = {
-    {PixelLoop::Best, "best"}, {PixelLoop::Scalar, "scalar"}, {PixelLoop::Sse2, "sse2"}, {PixelLoop::Avx2, "avx2"}};
-}  // namespace
-
 std::string_view to_string(PixelLoop loop) { return name_in(kPixelLoopNames, loop, "unknown"); }
 
 std::optional<PixelLoop> parse_pixel_loop(std::string_view name) { return value_in(kPixelLoopNames, name); }
 
-std::vector<std::string> pixel_loop_names() {
-  std::vector<std::string> names;
-  for (const auto& [l, n] : kPixelLoopNames) names.emplace_back(n);
-  return names;
-}
+std::vector<std::string> pixel_loop_names() { return name_list(kPixelLoopNames); }
 
 bool pixel_loop_available(PixelLoop loop) {
   switch (loop) {

@@ -73,6 +73,8 @@ enum class SliceRangeMethod : uint8_t {
   Analytic = 1,  // the ray's entry and exit through the box, in double, widened by a proven error margin
   Embree = 2,    // the same from an Embree ray query against the box (reference/embree_range.h)
 };
+inline constexpr NameEntry<SliceRangeMethod> kSliceRangeNames[] = {
+    {SliceRangeMethod::Analytic, "analytic"}, {SliceRangeMethod::Embree, "embree"}, {SliceRangeMethod::All, "all"}};
 
 // Which loop draws a frame's pixels under the fixed8 pipeline (docs/reference.md, "The packet loop"). Scalar
 // is the model, a pixel at a time; the packet loops draw eight pixels of a row per slice in SIMD lanes, the
@@ -85,6 +87,8 @@ enum class PixelLoop : uint8_t {
   Sse2 = 2,    // x86-64 baseline: two 4-lane registers
   Avx2 = 3,    // where the CPU has AVX2: one 8-lane register, hardware gathers
 };
+inline constexpr NameEntry<PixelLoop> kPixelLoopNames[] = {
+    {PixelLoop::Best, "best"}, {PixelLoop::Scalar, "scalar"}, {PixelLoop::Sse2, "sse2"}, {PixelLoop::Avx2, "avx2"}};
 std::string_view to_string(PixelLoop loop);
 std::optional<PixelLoop> parse_pixel_loop(std::string_view name);
 std::vector<std::string> pixel_loop_names();  // in the enum's order

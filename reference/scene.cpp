@@ -26,12 +26,10 @@ std::optional<FramebufferFormat> parse_framebuffer_format(std::string_view name)
   return std::nullopt;
 }
 
-std::string_view to_string(LayerInterpolation l) { return l == LayerInterpolation::Fixed8 ? "fixed8" : "float"; }
+std::string_view to_string(LayerInterpolation l) { return name_in(kLayerInterpolationNames, l, "float"); }
 
 std::optional<LayerInterpolation> parse_layer_interpolation(std::string_view name) {
-  if (name == "fixed8") return LayerInterpolation::Fixed8;
-  if (name == "float") return LayerInterpolation::Float;
-  return std::nullopt;
+  return value_in(kLayerInterpolationNames, name);
 }
 
 uint32_t default_slice_count(Extent3 v) {

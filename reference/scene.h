@@ -25,8 +25,10 @@ enum class LayerInterpolation : uint8_t {
   Fixed8 = 0,  // the 8-bit fixed-point weights of hardware trilinear, in integers: equals a 3D fetch
   Float = 1,   // a plain float mix()
 };
+inline constexpr NameEntry<LayerInterpolation> kLayerInterpolationNames[] = {{LayerInterpolation::Fixed8, "fixed8"},
+                                                                             {LayerInterpolation::Float, "float"}};
 std::string_view to_string(LayerInterpolation l);
-std::optional<LayerInterpolation> parse_layer_interpolation(std::string_view name);  // "fixed8", "float"
+std::optional<LayerInterpolation> parse_layer_interpolation(std::string_view name);  // by kLayerInterpolationNames
 
 struct Scene {
   Extent3 volume;                               // voxels

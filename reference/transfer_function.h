@@ -32,6 +32,8 @@ struct TransferFunction {
 TransferFunction parse_transfer_function(std::string_view json_text, const std::filesystem::path& source);
 TransferFunction load_transfer_function(const std::filesystem::path& path);
 
+// The transfer function of a render that names none (pvtc render --tf, pvtc.render(tf=), the suites').
+inline constexpr std::string_view kDefaultTransferFunction = "vorticity";
 // The presets of data/tf/ by file stem, sorted.
 std::vector<std::string> transfer_preset_names();
 // Throws pvtc::UsageError naming the presets when `name` is not one.

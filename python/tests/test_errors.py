@@ -57,7 +57,8 @@ def test_usage_errors(tmp_path):
     c = pvtc.encode(data, tmp_path / "b.pvtc", format="raw")
     with pytest.raises(pvtc.UsageError, match="step 2: .* has 2 steps"):
         c.decode(2)
-    with pytest.raises(pvtc.UsageError, match="--profile must be auto, ideal"):
+    # The library names the keyword, never the tool's flag (pvtc decode --profile).
+    with pytest.raises(pvtc.UsageError, match="^profile must be auto, ideal"):
         c.decode(0, profile="s3tc")
     with pytest.raises(pvtc.UsageError, match="renderer must be one of gl, reference, ideal"):
         pvtc.render(c, renderer="vulkan")
