@@ -53,13 +53,14 @@ add_subdirectory(data)
 add_subdirectory(reference)
 add_subdirectory(gpu)
 add_subdirectory(compare)
+add_subdirectory(request)  # the front ends' requests, above io, reference and gpu's driver names
 add_subdirectory(conform)
 add_subdirectory(player)
 add_subdirectory(fuzz)     # the libFuzzer targets, or their replay tests (docs/fuzzing.md)
 
 # The tool and the benchmarks link every library.
 set(PVTC_ALL_LIBRARIES pvtc::util pvtc::codec pvtc::container pvtc::io pvtc::data pvtc::reference pvtc::gpu
-    pvtc::compare pvtc::conform pvtc::player)
+    pvtc::compare pvtc::conform pvtc::player pvtc::request)
 add_subdirectory(cli)
 add_subdirectory(python)   # the Python module, where python3-dev and pybind11-dev are found (docs/python.md)
 if(PVTC_BUILD_BENCH)

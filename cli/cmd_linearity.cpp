@@ -7,6 +7,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "cli/scene_options.h"
 #include "codec/block_decode.h"
 #include "container/container.h"
 #include "reference/linearity.h"
@@ -18,11 +19,10 @@ namespace pvtc::cli {
 namespace {
 
 struct Args {
-  std::string input, tf = "vorticity", ccc, size = "256x256";
-  uint32_t step = 0, slices = 0;
-  std::vector<double> rotate{0, 0, 0};
-  double scale = 1.0;
+  std::string input;
+  SceneOptions scene;  // no --layers or --region: fixed8 layers, the whole view
   bool json = false;
+  Args() { scene.size = "256x256"; }
 };
 
 nlohmann::json to_json(const reference::DifferenceStats& s) {
@@ -56,42 +56,27 @@ void print(const char* name, const reference::DifferenceStats& s) {
 std::function<int()> setup(CLI::App& app) {
   auto a = std::make_shared<Args>();
   app.add_option("FILE", a->input, "E-PVTC container file")->required()->check(CLI::ExistingFile);
-  app.add_option("--step", a->step, "Animation step")->capture_default_str();
-  app.add_option("--rotate", a->rotate, "View rotation about X, Y, Z in degrees")->expected(3)->capture_default_str();
-  app.add_option("--scale", a->scale, "Orthographic zoom")->capture_default_str();
-  app.add_option("--size", a->size, "Viewport WIDTHxHEIGHT in pixels")->capture_default_str();
-  app.add_option("--slices", a->slices, "View-aligned slices (0: the volume's diagonal in voxels)")
+  SceneOptions& o = a->scene;
+  app.add_option("--step", o.step, "Animation step")->capture_default_str();
+  app.add_option("--rotate", o.rotation, "View rotation about X, Y, Z in degrees")->expected(3)->capture_default_str();
+  app.add_option("--scale", o.scale, "Orthographic zoom")->capture_default_str();
+  app.add_option("--size", o.size, "Viewport WIDTHxHEIGHT in pixels")->capture_default_str();
+  app.add_option("--slices", o.slices, "View-aligned slices (0: the volume's diagonal in voxels)")
       ->capture_default_str();
-  app.add_option("--tf", a->tf, "Transfer function preset or JSON file (for the image comparison)")
+  app.add_option("--tf", o.tf, "Transfer function preset or JSON file (for the image comparison)")
       ->capture_default_str();
-  app.add_option("--ccc", a->ccc, "Correction formula: exact or thesis (default: the file's)")
-      ->check(CLI::IsMember({"exact", "thesis"}));
+  app.add_option("--ccc", o.ccc, "Correction formula: exact or thesis (default: the file's)")
+      ->check(CLI::IsMember(name_list(kCccNames)));
   app.add_flag("--json", a->json, "Print the report as JSON");
   return [a] {
     const ContainerReader reader = ContainerReader::open(a->input);
     const ContainerHeader& h = reader.header();
     if (h.format != Format::EPVTC)
       throw UsageError(a->input + " is " + std::string(to_string(h.format)) + "; linearity needs an E-PVTC file");
-    if (a->step >= h.steps)
-      throw UsageError("--step " + std::to_string(a->step) + ": " + a->input + " has " + std::to_string(h.steps) +
-                       " steps");
-    unsigned w = 0, hgt = 0;
-    char extra = 0;
-    if (std::sscanf(a->size.c_str(), "%ux%u%c", &w, &hgt, &extra) != 2 || w == 0 || hgt == 0)
-      throw UsageError("--size must be WIDTHxHEIGHT (got '" + a->size + "')");
-    reference::SceneParams p;
-    p.rotation_deg = {a->rotate[0], a->rotate[1], a->rotate[2]};
-    p.scale = a->scale;
-    p.width = w;
-    p.height = hgt;
-    p.slices = a->slices;
-    p.ccc = a->ccc.empty() ? h.encoding.ccc : *parse_ccc(a->ccc);
-    p.step = a->step;
-    const reference::Scene scene =
-        reference::make_scene(h.extent, h.spacing, reference::resolve_transfer_function(a->tf), p);
-    const GroupBytes payload = reader.load_group(group_of_step(h.format, a->step));
+    const reference::Scene scene = make_scene(a->scene, h, a->input);
+    const GroupBytes payload = reader.load_group(group_of_step(h.format, a->scene.step));
     const auto texels = decode_group_texels(h.format, h.extent, payload.bytes(), DecodeProfile::Llvmpipe);
-    const auto r = reference::measure_linearity(scene, h.extent, texels, channel_of_step(h.format, a->step));
+    const auto r = reference::measure_linearity(scene, h.extent, texels, channel_of_step(h.format, a->scene.step));
     if (a->json) {
       nlohmann::json j{
           {"file", a->input},

@@ -163,7 +163,7 @@ std::function<int()> setup(CLI::App& app) {
                                          std::to_string(a->scene.step));
       original = std::move(orig.steps[a->scene.step]);
     }
-    reference::DriverModel model = reference_model_for(a->gl, a->reference_model);
+    reference::DriverModel model = request::reference_model(a->reference_model, a->gl.driver);
     if (a->without_defects) model = model.without_defects();
     reference::check_renders(model, scene.width, scene.height);
     const bool fixed8 = model.filter == reference::FilterModel::Fixed8;

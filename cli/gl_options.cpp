@@ -1,6 +1,5 @@
 #include "cli/gl_options.h"
 
-#include "gpu/probe.h"
 #include "util/error.h"
 
 namespace pvtc::cli {
@@ -21,11 +20,6 @@ gpu::ContextOptions context_options(const GlOptions& o, bool debug) {
   opt.debug = debug;
   opt.driver = gpu::parse_mesa_driver(o.driver);
   return opt;
-}
-
-const reference::DriverModel& reference_model_for(const GlOptions& o, const std::string& name) {
-  if (!name.empty()) return reference::driver_model(name);
-  return gpu::default_model(gpu::parse_mesa_driver(o.driver));
 }
 
 }  // namespace pvtc::cli

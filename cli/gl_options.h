@@ -22,8 +22,4 @@ void add_gl_options(CLI::App& app, GlOptions& o);
 // UnsupportedError (exit 5) for a driver this machine does not offer.
 gpu::ContextOptions context_options(const GlOptions& o, bool debug = true);
 
-// The driver model the reference follows: `name` if given (UsageError for an unknown one), else the one of
-// the software --driver (llvmpipe for auto).
-const reference::DriverModel& reference_model_for(const GlOptions& o, const std::string& name);
-
 }  // namespace pvtc::cli

@@ -4,6 +4,7 @@
 
 #include "reference/transfer_function.h"
 #include "util/error.h"
+#include "util/name_table.h"
 
 namespace pvtc::cli {
 
@@ -11,7 +12,7 @@ void add_scene_options(CLI::App& app, SceneOptions& o) {
   std::string presets;
   for (const auto& n : reference::transfer_preset_names()) presets += (presets.empty() ? "" : ", ") + n;
   app.add_option("--step", o.step, "Animation step to render")->capture_default_str();
-  app.add_option("--rotate", o.rotate, "View rotation about X, Y, Z in degrees")->expected(3)->capture_default_str();
+  app.add_option("--rotate", o.rotation, "View rotation about X, Y, Z in degrees")->expected(3)->capture_default_str();
   app.add_option("--scale", o.scale, "Orthographic zoom (1: the bounding sphere fills the view)")
       ->capture_default_str();
   app.add_option("--size", o.size, "Viewport WIDTHxHEIGHT in pixels")->capture_default_str();
@@ -23,32 +24,18 @@ void add_scene_options(CLI::App& app, SceneOptions& o) {
   app.add_option("--tf", o.tf, "Transfer function: a preset (" + presets + ") or a JSON file")->capture_default_str();
   app.add_option("--layers", o.layers, "PVTC/E-PVTC layer interpolation: fixed8 (as hardware trilinear) or float")
       ->capture_default_str()
-      ->check(CLI::IsMember({"fixed8", "float"}));
-  app.add_option("--ccc", o.ccc, "E-PVTC correction formula: exact or thesis (default: the file's)")
-      ->check(CLI::IsMember({"exact", "thesis"}));
-}
-
-std::pair<uint32_t, uint32_t> parse_size(const std::string& s) {
-  unsigned w = 0, h = 0;
-  char extra = 0;
-  if (std::sscanf(s.c_str(), "%ux%u%c", &w, &h, &extra) != 2 || w == 0 || h == 0)
-    throw UsageError("--size must be WIDTHxHEIGHT, e.g. 512x512 (got '" + s + "')");
-  return {w, h};
+      ->check(CLI::IsMember(name_list(reference::kLayerInterpolationNames)));
+  app.add_option("--ccc", o.ccc, "E-PVTC correction formula: " + names_of(kCccNames) + " (default: the file's)")
+      ->check(CLI::IsMember(name_list(kCccNames)));
 }
 
 reference::Scene make_scene(const SceneOptions& o, const ContainerHeader& h, const std::string& input) {
-  if (o.step >= h.steps)
-    throw UsageError("--step " + std::to_string(o.step) + ": " + input + " has " + std::to_string(h.steps) + " steps");
-  const auto [width, height] = parse_size(o.size);
-  reference::SceneParams p;
-  p.rotation_deg = {o.rotate[0], o.rotate[1], o.rotate[2]};
-  p.scale = o.scale;
+  request::SceneRequest s = o;
+  s.rotate = {o.rotation[0], o.rotation[1], o.rotation[2]};
+  reference::SceneParams p = request::scene_params(s, h, input);
+  const auto [width, height] = request::parse_size(o.size);
   p.width = width;
   p.height = height;
-  p.slices = o.slices;
-  p.layers = *reference::parse_layer_interpolation(o.layers);
-  p.ccc = o.ccc.empty() ? h.encoding.ccc : *parse_ccc(o.ccc);
-  p.step = o.step;
   if (!o.region.empty()) {
     unsigned x = 0, y = 0, w = 0, hh = 0;
     char extra = 0;
@@ -58,7 +45,7 @@ reference::Scene make_scene(const SceneOptions& o, const ContainerHeader& h, con
                        "')");
     p.region = {x, height - y - hh, w, hh};  // the scene counts rows from the bottom
   }
-  return reference::make_scene(h.extent, h.spacing, reference::resolve_transfer_function(o.tf), p);
+  return request::make_scene(p, s, h);
 }
 
 }  // namespace pvtc::cli

@@ -12,36 +12,18 @@
 #include "io/load.h"
 #include "python/arrays.h"
 #include "python/bindings.h"
+#include "request/encode_request.h"
 #include "util/error.h"
 
 namespace pvtc::python {
 namespace {
 
-EncodeOptions encode_options(const std::string& format, const std::string& quality, const std::string& profile,
-                             const std::string& ccc, bool even_precision) {
-  EncodeOptions o;
-  const auto f = parse_format(format);
-  if (!f) throw UsageError("format must be raw, pvtc or epvtc, not '" + format + "'");
-  o.format = *f;
-  const auto q = parse_quality(quality);
-  if (!q) throw UsageError("quality must be fast, high or max, not '" + quality + "'");
-  o.quality = *q;
-  const auto p = parse_profile(profile);
-  if (!p) throw UsageError("profile must be one of " + profile_names() + ", not '" + profile + "'");
-  o.profile = *p;
-  const auto c = parse_ccc(ccc);
-  if (!c) throw UsageError("ccc must be exact or thesis, not '" + ccc + "'");
-  o.ccc = *c;
-  o.even_precision = even_precision;
-  return o;
-}
-
 Container encode(const py::object& data, const py::object& path, const std::string& format, const std::string& quality,
                  const std::string& lzo, const std::string& profile, const std::string& ccc, bool even_precision,
                  const std::array<double, 3>& spacing) {
-  const EncodeOptions opt = encode_options(format, quality, profile, ccc, even_precision);
-  const auto stage1 = parse_stage1(lzo);
-  if (!stage1) throw UsageError("lzo must be none, fast or best, not '" + lzo + "'");
+  const request::EncodeRequest request{format, quality, profile, ccc, lzo, even_precision};
+  const EncodeOptions opt = request::encode_options(request);
+  const Stage1 stage1 = request::stage1(request);
   const std::string output = fspath(path);
   Animation anim;
   std::string input = "the array";
@@ -60,11 +42,11 @@ Container encode(const py::object& data, const py::object& path, const std::stri
     py::gil_scoped_release unlocked;
     if (anim.step_count() == 0) throw FileError(input, "holds no time steps");
     // As `pvtc encode`: a file's values the container cannot hold are the file's fault, an array's the caller's.
-    if (std::string problem = container_layout::header_problem(header_for(anim, opt, *stage1)); !problem.empty()) {
+    if (std::string problem = container_layout::header_problem(header_for(anim, opt, stage1)); !problem.empty()) {
       if (from_file) throw FileError(input, "cannot be stored in a container: " + problem);
       throw UsageError(input + " cannot be stored in a container: " + problem);
     }
-    write_animation(output, anim, opt, *stage1);
+    write_animation(output, anim, opt, stage1);
   }
   Container c;
   c.reader = reader_of(path, &c.name);
@@ -74,9 +56,10 @@ Container encode(const py::object& data, const py::object& path, const std::stri
 }  // namespace
 
 void register_encode(py::module_& m) {
-  m.def("encode", &encode, py::arg("data"), py::arg("path"), py::arg("format") = "pvtc", py::arg("quality") = "high",
-        py::arg("lzo") = "none", py::arg("profile") = "ideal", py::arg("ccc") = "exact",
-        py::arg("even_precision") = false, py::arg("spacing") = std::array<double, 3>{1, 1, 1},
+  const request::EncodeRequest d;  // the defaults, pvtc encode's
+  m.def("encode", &encode, py::arg("data"), py::arg("path"), py::arg("format") = d.format,
+        py::arg("quality") = d.quality, py::arg("lzo") = d.lzo, py::arg("profile") = d.profile, py::arg("ccc") = d.ccc,
+        py::arg("even_precision") = d.even_precision, py::arg("spacing") = std::array<double, 3>{1, 1, 1},
         "Encodes an animation into a container file and returns it opened, as `pvtc encode`: data is a "
         "(T, Z, Y, X) or (Z, Y, X) array (uint8 kept as it is; int16, uint16, float32, float64 normalised to "
         "0..255 over the whole animation, SPEC §1) or the path of any file pvtc encode reads. format raw, pvtc "

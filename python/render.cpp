@@ -21,66 +21,40 @@
 #include "reference/renderer.h"
 #include "reference/scene.h"
 #include "reference/transfer_function.h"
+#include "request/render_request.h"
 #include "util/error.h"
+#include "util/name_table.h"
 
 namespace pvtc::python {
 namespace {
 
-struct RenderArgs {
-  uint32_t step = 0;
-  std::string renderer;
-  reference::SceneParams scene;
-  std::string tf;
-  gpu::ContextOptions gl;                         // device and driver
-  const reference::DriverModel* model = nullptr;  // the reference's arithmetic
-  std::string texture, slice_range, ideal;
-  double march_step = 0.25;
-};
-
-void require_one_of(const std::string& what, const std::string& value, std::initializer_list<const char*> allowed) {
-  std::string list;
-  for (const char* a : allowed) {
-    if (value == a) return;
-    list += (list.empty() ? "" : ", ") + std::string(a);
-  }
-  throw UsageError(what + " must be one of " + list + ", not '" + value + "'");
-}
-
 // `original`: the ideal renderer's step of the uncompressed data.
-std::vector<uint8_t> render_rgba8(const ContainerReader& reader, const RenderArgs& a, std::span<const float> original,
+std::vector<uint8_t> render_rgba8(const ContainerReader& reader, const request::RenderRequest& r,
+                                  const request::RenderChoice& c, std::span<const float> original,
                                   reference::Scene& scene) {
   const ContainerHeader& h = reader.header();
-  if (a.step >= h.steps)
-    throw UsageError("step " + std::to_string(a.step) + ": " + reader.path().string() + " has " +
-                     std::to_string(h.steps) + " steps");
-  const reference::TransferFunction tf = reference::resolve_transfer_function(a.tf);
-  scene = reference::make_scene(h.extent, h.spacing, tf, a.scene);
-  const uint32_t channel = channel_of_step(h.format, a.step);
-  if (a.renderer == "ideal") {
-    reference::IdealOptions io;
-    io.integration = a.ideal == "march" ? reference::IdealIntegration::RayMarch : reference::IdealIntegration::Slices;
-    io.march_step = a.march_step;
-    return reference::to_rgba8(reference::render_ideal(scene, tf, original, h.range, io));
-  }
+  scene = request::make_scene(request::scene_params(r.scene, h, reader.path().string()), r.scene, h);
+  const uint32_t channel = channel_of_step(h.format, r.scene.step);
+  if (c.renderer == request::Renderer::Ideal)
+    return reference::to_rgba8(reference::render_ideal(scene, reference::resolve_transfer_function(r.scene.tf),
+                                                       original, h.range, request::ideal_options(r, c)));
   // Read, not mapped (ContainerReader::load_group): in a long-lived interpreter another process truncating the
   // file mid-render must be a FileError, not a SIGBUS that ends the session.
-  const std::vector<uint8_t> payload = reader.read_group(group_of_step(h.format, a.step));
-  if (a.renderer == "reference") {
+  const std::vector<uint8_t> payload = reader.read_group(group_of_step(h.format, r.scene.step));
+  if (c.renderer == request::Renderer::Reference) {
     // The driver model's whole arithmetic, its S3TC decoder included, so the image equals that driver's;
     // decoded on demand, as pvtc render does (only the blocks that samples outside empty bricks read).
-    reference::RenderOptions ro;
-    ro.model = *a.model;
-    reference::check_renders(ro.model, scene.width, scene.height);
-    ro.range = a.slice_range == "embree" ? reference::SliceRangeMethod::Embree
-               : a.slice_range == "all"  ? reference::SliceRangeMethod::All
-                                         : reference::SliceRangeMethod::Analytic;
     const reference::FrameGroup group{h.format, h.extent, payload, channel};
-    return reference::render_frame(scene, group, ro);
+    return reference::render_frame(scene, group, request::reference_options(r, c, scene));
   }
-  gpu::GlContext ctx(a.gl);
-  if (a.texture == "vtc" && h.format == Format::Raw)
-    throw UsageError("texture='vtc' is for PVTC/E-PVTC files; " + reader.path().string() + " is raw");
-  gpu::GroupTexture texture(ctx, h.format, h.extent, a.texture == "vtc" ? Layout::VtcBricks : Layout::BlockArray);
+  gpu::ContextOptions gl;
+  gl.device = r.device;
+  gl.driver = gpu::parse_mesa_driver(r.driver);
+  gpu::GlContext ctx(gl);
+  const bool vtc = c.texture == request::Texture::Vtc;
+  if (vtc && h.format == Format::Raw)
+    throw FieldError("{texture=vtc} is for PVTC/E-PVTC files; " + reader.path().string() + " is raw");
+  gpu::GroupTexture texture(ctx, h.format, h.extent, vtc ? Layout::VtcBricks : Layout::BlockArray);
   gpu::SliceRenderer renderer(ctx, scene);
   texture.upload(payload);
   return renderer.render(texture, channel);
@@ -91,47 +65,38 @@ py::array_t<uint8_t> render(const py::object& container, uint32_t step, const st
                             const std::string& tf, double scale, const std::string& layers,
                             const std::optional<std::string>& ccc, int device, const std::string& driver,
                             const std::string& texture, const std::string& slice_range, const py::object& original,
-                            const std::string& ideal, double march_step, const std::string& reference_model) {
-  RenderArgs a;
-  a.step = step;
-  a.renderer = renderer;
-  require_one_of("renderer", renderer, {"gl", "reference", "ideal"});
-  require_one_of("texture", texture, {"array", "vtc"});
-  require_one_of("slice_range", slice_range, {"analytic", "embree", "all"});
-  require_one_of("ideal", ideal, {"slices", "march"});
-  if (texture == "vtc" && renderer != "gl")
-    throw UsageError("texture='vtc' applies to renderer='gl' only (the reference models the 2D-array path)");
-  a.gl.device = device;
-  a.gl.driver = gpu::parse_mesa_driver(driver);
-  a.model = reference_model.empty() ? &gpu::default_model(a.gl.driver) : &reference::driver_model(reference_model);
+                            const std::string& ideal, double march_step, const std::string& reference_model,
+                            const std::string& pixel_loop) {
+  request::RenderRequest r;
+  r.scene.step = step;
+  r.scene.rotate = rotate;
+  r.scene.width = size[0];
+  r.scene.height = size[1];
+  r.scene.slices = slices;
+  r.scene.tf = tf;
+  r.scene.scale = scale;
+  r.scene.layers = layers;
+  r.scene.ccc = ccc.value_or("");
+  r.renderer = renderer;
+  r.device = device;
+  r.driver = driver;
+  r.texture = texture;
+  r.slice_range = slice_range;
+  r.ideal = ideal;
+  r.march_step = march_step;
+  r.reference_model = reference_model;
+  r.pixel_loop = pixel_loop;
+  const request::RenderChoice c = request::choose(r);
+  gpu::parse_mesa_driver(driver);  // an unknown driver or model before any work
+  request::reference_model(reference_model, driver);
   if (size[0] == 0 || size[1] == 0) throw UsageError("size must be (width, height) of at least one pixel");
-  const auto layer_mode = reference::parse_layer_interpolation(layers);
-  if (!layer_mode) throw UsageError("layers must be fixed8 or float, not '" + layers + "'");
   std::string name;
   const auto reader = reader_of(container, &name);
   const ContainerHeader& h = reader->header();
-  std::optional<CccFormula> ccc_formula;
-  if (ccc) {
-    ccc_formula = parse_ccc(*ccc);
-    if (!ccc_formula) throw UsageError("ccc must be exact or thesis, not '" + *ccc + "'");
-  }
-  a.scene.rotation_deg = rotate;
-  a.scene.scale = scale;
-  a.scene.width = size[0];
-  a.scene.height = size[1];
-  a.scene.slices = slices;
-  a.scene.layers = *layer_mode;
-  a.scene.ccc = ccc_formula.value_or(h.encoding.ccc);
-  a.scene.step = step;
-  a.tf = tf;
-  a.texture = texture;
-  a.slice_range = slice_range;
-  a.ideal = ideal;
-  a.march_step = march_step;
 
   FloatAnimation orig;
   std::span<const float> original_step;
-  if (renderer == "ideal") {
+  if (c.renderer == request::Renderer::Ideal) {
     if (original.is_none()) throw UsageError("renderer='ideal' needs original= (the uncompressed data or its path)");
     std::string what = "original";
     bool one_step = false;  // a (Z, Y, X) array: the step to render itself
@@ -154,7 +119,7 @@ py::array_t<uint8_t> render(const py::object& container, uint32_t step, const st
   {
     py::gil_scoped_release unlocked;
     reference::Scene scene;
-    rgba = render_rgba8(*reader, a, original_step, scene);
+    rgba = render_rgba8(*reader, r, c, original_step, scene);
     compare::flip_rows(rgba, size_t(scene.width) * 4);  // row 0 at the top, as the image file `pvtc render` writes
   }
   return to_numpy(std::move(rgba), {py::ssize_t(size[1]), py::ssize_t(size[0]), 4});
@@ -163,21 +128,26 @@ py::array_t<uint8_t> render(const py::object& container, uint32_t step, const st
 }  // namespace
 
 void register_render(py::module_& m) {
-  m.def("render", &render, py::arg("container"), py::arg("step") = 0, py::arg("renderer") = "gl",
-        py::arg("rotate") = std::array<double, 3>{0, 0, 0}, py::arg("size") = std::array<uint32_t, 2>{512, 512},
-        py::arg("slices") = 0, py::arg("tf") = "vorticity", py::arg("scale") = 1.0, py::arg("layers") = "fixed8",
-        py::arg("ccc") = py::none(), py::arg("device") = -1, py::arg("driver") = "auto", py::arg("texture") = "array",
-        py::arg("slice_range") = "analytic", py::arg("original") = py::none(), py::arg("ideal") = "slices",
-        py::arg("march_step") = 0.25, py::arg("reference_model") = "",
-        "Renders one step of a container (a pvtc.Container or a path) as `pvtc render` does and returns the "
-        "(H, W, 4) uint8 RGBA image, row 0 at the top (as the PNG). renderer: gl (OpenGL slice renderer), "
-        "reference (CPU, bit-exact with gl under the driver's model: llvmpipe, softpipe) or ideal (double precision "
-        "from original=, the "
-        "uncompressed data as an array, (Z, Y, X) for this step or (T, Z, Y, X), or its path). rotate: degrees "
-        "about X, Y, Z; size: (width, height); slices: 0 for the volume's diagonal; tf: a preset "
-        "(pvtc.transfer_functions()) or a JSON file; ccc: exact or thesis (default: the file's); device: EGL "
-        "device index, -1 for Mesa's surfaceless platform; driver: auto, llvmpipe or softpipe (Mesa's software "
-        "drivers, surfaceless); reference_model: the driver model the reference follows (default: the driver's).");
+  const request::RenderRequest d;  // the defaults, pvtc render's
+  static const std::string doc =
+      "Renders one step of a container (a pvtc.Container or a path) as `pvtc render` does and returns the "
+      "(H, W, 4) uint8 RGBA image, row 0 at the top (as the PNG). renderer: gl (OpenGL slice renderer), "
+      "reference (CPU, bit-exact with gl under the driver's model: llvmpipe, softpipe) or ideal (double precision "
+      "from original=, the "
+      "uncompressed data as an array, (Z, Y, X) for this step or (T, Z, Y, X), or its path). rotate: degrees "
+      "about X, Y, Z; size: (width, height); slices: 0 for the volume's diagonal; tf: a preset "
+      "(pvtc.transfer_functions()) or a JSON file; ccc: exact or thesis (default: the file's); device: EGL "
+      "device index, -1 for Mesa's surfaceless platform; driver: auto, llvmpipe or softpipe (Mesa's software "
+      "drivers, surfaceless); reference_model: the driver model the reference follows (default: the driver's); "
+      "pixel_loop: the reference's pixel loop, " +
+      names_of(reference::kPixelLoopNames) + " (the same image, speed only).";
+  m.def("render", &render, py::arg("container"), py::arg("step") = d.scene.step, py::arg("renderer") = d.renderer,
+        py::arg("rotate") = d.scene.rotate, py::arg("size") = std::array<uint32_t, 2>{d.scene.width, d.scene.height},
+        py::arg("slices") = d.scene.slices, py::arg("tf") = d.scene.tf, py::arg("scale") = d.scene.scale,
+        py::arg("layers") = d.scene.layers, py::arg("ccc") = py::none(), py::arg("device") = d.device,
+        py::arg("driver") = d.driver, py::arg("texture") = d.texture, py::arg("slice_range") = d.slice_range,
+        py::arg("original") = py::none(), py::arg("ideal") = d.ideal, py::arg("march_step") = d.march_step,
+        py::arg("reference_model") = d.reference_model, py::arg("pixel_loop") = d.pixel_loop, doc.c_str());
   m.def("transfer_functions", &reference::transfer_preset_names, "The transfer-function presets, by name");
 }
 

@@ -60,7 +60,7 @@ def test_usage_errors(tmp_path):
     # The library names the keyword, never the tool's flag (pvtc decode --profile).
     with pytest.raises(pvtc.UsageError, match="^profile must be auto, ideal"):
         c.decode(0, profile="s3tc")
-    with pytest.raises(pvtc.UsageError, match="renderer must be one of gl, reference, ideal"):
+    with pytest.raises(pvtc.UsageError, match="^renderer must be gl, reference or ideal, not 'vulkan'$"):
         pvtc.render(c, renderer="vulkan")
     with pytest.raises(pvtc.UsageError, match="needs original="):
         pvtc.render(c, renderer="ideal")

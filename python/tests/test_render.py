@@ -56,6 +56,19 @@ def test_ideal_gives_the_tools_png(files):
     assert np.array_equal(one_step, expected)
 
 
+def test_a_named_pixel_loop_draws_the_default_loops_bytes(files):
+    # pixel_loop is speed only (pvtc render --pixel-loop): the scalar model and the SSE2 packet loop give the
+    # bytes of the default (best) loop; a name not in the table is a UsageError listing it.
+    d, _ = files
+    args = dict(renderer="reference", step=1, rotate=(15, -40, 10), size=SIZE)
+    best = pvtc.render(d / "epvtc.pvtc", **args)
+    assert best[..., 3].max() > 0
+    for loop in ["scalar", "sse2"]:
+        assert np.array_equal(pvtc.render(d / "epvtc.pvtc", pixel_loop=loop, **args), best)
+    with pytest.raises(pvtc.UsageError, match="^pixel_loop must be best, scalar, sse2 or avx2, not 'neon'$"):
+        pvtc.render(d / "epvtc.pvtc", pixel_loop="neon", **args)
+
+
 def test_gl_equals_the_reference_on_llvmpipe(files):
     d, _ = files
     args = dict(step=3, rotate=(-30, 60, 0), size=SIZE)

@@ -1,0 +1,21 @@
+#include "request/encode_request.h"
+
+#include "codec/profile.h"
+#include "codec/quality.h"
+#include "util/name_table.h"
+
+namespace pvtc::request {
+
+EncodeOptions encode_options(const EncodeRequest& r) {
+  EncodeOptions o;
+  o.format = parse_or_throw(kFormats, r.format, "format");
+  o.quality = parse_or_throw(kQualityNames, r.quality, "quality");
+  o.profile = profile(r.profile);
+  o.ccc = parse_or_throw(kCccNames, r.ccc, "ccc");
+  o.even_precision = r.even_precision;
+  return o;
+}
+
+Stage1 stage1(const EncodeRequest& r) { return parse_or_throw(kStage1Efforts, r.lzo, "lzo"); }
+
+}  // namespace pvtc::request
