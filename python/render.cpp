@@ -1,17 +1,17 @@
 // pvtc.render(): one step of a container through the OpenGL slice renderer (gl), the CPU reference
 // (reference; bit-exact with gl on llvmpipe) or the double-precision ideal renderer (ideal), the same library
-// calls and the same scene as `pvtc render`, so the image equals its PNG pixel for pixel.
-#include <algorithm>
+// calls and the same scene as `pvtc render`, so the image equals its PNG pixel for pixel. Its words, defaults
+// and checks are the request layer's (request/render_request.h), which `pvtc render` reads too; the GL path is
+// here, not behind the tool's gl module, since the Python module links the GL libraries.
 #include <optional>
 #include <span>
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include "codec/profile.h"
 #include "compare/image.h"
 #include "container/container.h"
-#include "gpu/probe.h"
+#include "gpu/context.h"
 #include "gpu/slice_renderer.h"
 #include "gpu/volume_texture.h"
 #include "io/load.h"

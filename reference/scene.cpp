@@ -5,25 +5,20 @@
 #include <cstdio>
 
 #include "util/error.h"
+#include "util/name_table.h"
 
 namespace pvtc::reference {
 
-std::string_view to_string(FramebufferFormat f) {
-  switch (f) {
-    case FramebufferFormat::RGBA8:
-      return "rgba8";
-    case FramebufferFormat::RGBA16F:
-      return "rgba16f";
-    case FramebufferFormat::RGBA32F:
-      return "rgba32f";
-  }
-  return "?";
-}
+namespace {
+constexpr NameEntry<FramebufferFormat> kFramebufferFormatNames[] = {{FramebufferFormat::RGBA8, "rgba8"},
+                                                                    {FramebufferFormat::RGBA16F, "rgba16f"},
+                                                                    {FramebufferFormat::RGBA32F, "rgba32f"}};
+}  // namespace
+
+std::string_view to_string(FramebufferFormat f) { return name_in(kFramebufferFormatNames, f, "?"); }
 
 std::optional<FramebufferFormat> parse_framebuffer_format(std::string_view name) {
-  for (auto f : {FramebufferFormat::RGBA8, FramebufferFormat::RGBA16F, FramebufferFormat::RGBA32F})
-    if (to_string(f) == name) return f;
-  return std::nullopt;
+  return value_in(kFramebufferFormatNames, name);
 }
 
 std::string_view to_string(LayerInterpolation l) { return name_in(kLayerInterpolationNames, l, "float"); }
