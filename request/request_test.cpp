@@ -38,12 +38,7 @@ TEST_CASE("an encode request's defaults are the encoder's", "[request]") {
 }
 
 TEST_CASE("an encode request's words come from the tables", "[request]") {
-  EncodeRequest r;
-  r.format = "epvtc";
-  r.quality = "max";
-  r.profile = "amd";
-  r.ccc = "thesis";
-  r.lzo = "best";
+  EncodeRequest r{"epvtc", "max", "amd", "thesis", "best", false};  // format, quality, profile, ccc, lzo
   const EncodeOptions o = encode_options(r);
   CHECK(o.format == Format::EPVTC);
   CHECK(o.quality == Quality::Max);
