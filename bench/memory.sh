@@ -18,10 +18,12 @@ mkdir -p "$data"
 
 # One line per run: build, command, input, peak RSS in MB, seconds.
 measure() {
-  local label=$1 pvtc=$2 what=$3 input=$4
+  local label=$1 what=$2 input=$3 pvtc=$4
   shift 4
   local t
-  t=$( { /usr/bin/time -f '%M %e' "$pvtc" "$@" >/dev/null 2>/dev/null; } 2>&1 | tail -1)
+  /usr/bin/time -o "$out/time.txt" -f '%M %e' "$pvtc" "$@" >/dev/null 2>"$out/stderr.txt" ||
+    { echo "FAILED ($label): $what on $input: $(tail -3 "$out/stderr.txt")" >&2; }
+  t=$(tail -1 "$out/time.txt")
   printf '| %s | %s | %s | %.0f | %s |\n' "$label" "$what" "$input" "$(echo "$t" | awk '{print $1 / 1024}')" \
     "$(echo "$t" | awk '{print $2}')"
 }

@@ -30,7 +30,7 @@ struct Args {
 
 int run(const Args& a, bool raw_given) {
   const EncodeOptions opt = request::encode_options(a.encode);
-  const std::optional<Stage1> stage1 = request::stage1(a.encode);
+  const Stage1 stage1 = request::stage1(a.encode);
   std::error_code ec;
   if (std::filesystem::equivalent(a.input, a.output, ec))
     throw UsageError("the output " + a.output + " is the input itself; choose another name");
@@ -46,14 +46,14 @@ int run(const Args& a, bool raw_given) {
                     [&](uint32_t t) { return stream.step(t); }};
 
   // An input whose values the container cannot hold (say a NaN spacing) is the input's fault, not a bug.
-  if (std::string problem = container_layout::header_problem(header_for(source, opt, *stage1)); !problem.empty())
+  if (std::string problem = container_layout::header_problem(header_for(source, opt, stage1)); !problem.empty())
     throw FileError(a.input, "cannot be stored in a container: " + problem);
-  write_stream(a.output, source, opt, *stage1, terminal_progress());
+  write_stream(a.output, source, opt, stage1, terminal_progress());
   ContainerReader written = ContainerReader::open(a.output);
   double raw_bytes = double(source.extent.voxels()) * source.steps;
   std::printf("%s: %s %s, %u steps in %u groups, stage 1 %s, %llu bytes (%.2f:1 against 8-bit voxels)\n",
               a.output.c_str(), std::string(to_string(opt.format)).c_str(), source.extent.to_string().c_str(),
-              source.steps, written.group_count(), std::string(to_string(*stage1)).c_str(),
+              source.steps, written.group_count(), std::string(to_string(stage1)).c_str(),
               (unsigned long long)written.file_size(), raw_bytes / double(written.file_size()));
   std::printf("  range %.6g .. %.6g (%s)\n", source.range.min, source.range.max,
               std::string(io::to_string(stream.range_source())).c_str());

@@ -9,6 +9,7 @@
 #include "codec/profile.h"
 #include "container/header_bytes.h"
 #include "container/write.h"
+#include "io/animation_stream.h"
 #include "io/load.h"
 #include "python/arrays.h"
 #include "python/bindings.h"
@@ -25,28 +26,31 @@ Container encode(const py::object& data, const py::object& path, const std::stri
   const EncodeOptions opt = request::encode_options(request);
   const Stage1 stage1 = request::stage1(request);
   const std::string output = fspath(path);
-  Animation anim;
   std::string input = "the array";
   const bool from_file = is_path(data);
+  // As `pvtc encode`: a file's values the container cannot hold are the file's fault, an array's the caller's.
+  auto write = [&](const StepSource& source) {
+    if (source.steps == 0) throw FileError(input, "holds no time steps");
+    if (std::string problem = container_layout::header_problem(header_for(source, opt, stage1)); !problem.empty()) {
+      if (from_file) throw FileError(input, "cannot be stored in a container: " + problem);
+      throw UsageError(input + " cannot be stored in a container: " + problem);
+    }
+    write_stream(output, source, opt, stage1);
+  };
   if (from_file) {
     input = fspath(data);
     std::error_code ec;
     if (std::filesystem::equivalent(input, output, ec))
       throw UsageError("the output " + output + " is the input itself; choose another name");
     py::gil_scoped_release unlocked;
-    anim = io::load_animation(input);
+    // A file streams a step at a time, as in `pvtc encode` (io/animation_stream.h).
+    io::AnimationStream stream = io::AnimationStream::open(input, {});
+    write({stream.extent(), stream.spacing(), stream.range(), stream.step_count(),
+           [&](uint32_t t) { return stream.step(t); }});
   } else {
-    anim = animation_from_array(as_array(data, "data"), Spacing3{spacing[0], spacing[1], spacing[2]});
-  }
-  {
+    Animation anim = animation_from_array(as_array(data, "data"), Spacing3{spacing[0], spacing[1], spacing[2]});
     py::gil_scoped_release unlocked;
-    if (anim.step_count() == 0) throw FileError(input, "holds no time steps");
-    // As `pvtc encode`: a file's values the container cannot hold are the file's fault, an array's the caller's.
-    if (std::string problem = container_layout::header_problem(header_for(anim, opt, stage1)); !problem.empty()) {
-      if (from_file) throw FileError(input, "cannot be stored in a container: " + problem);
-      throw UsageError(input + " cannot be stored in a container: " + problem);
-    }
-    write_animation(output, anim, opt, stage1);
+    write({anim.extent, anim.spacing, anim.range, anim.step_count(), [&](uint32_t t) { return anim.steps.at(t); }});
   }
   Container c;
   c.reader = reader_of(path, &c.name);
