@@ -23,7 +23,7 @@ std::string hex_float(uint32_t bits) {
   float f;
   std::memcpy(&f, &bits, 4);
   char buf[48];
-  if (bits == gpu::kNoFragment) return "no fragment";
+  if (bits == reference::kNoFragment) return "no fragment";
   std::snprintf(buf, sizeof buf, "%.9g (0x%08x)", double(f), bits);
   return buf;
 }
@@ -39,7 +39,7 @@ std::string taps_text(const reference::TraceSample& s) {
 }
 
 std::string layer_text(uint32_t bits) {
-  if (bits == gpu::kNoFragment) return "no fragment";
+  if (bits == reference::kNoFragment) return "no fragment";
   return "i0 " + std::to_string(bits & 2047) + ", i1 " + std::to_string((bits >> 11) & 2047) + ", w " +
          std::to_string(bits >> 22);
 }
@@ -86,7 +86,7 @@ std::optional<Finding> check_upload(Format format, Extent3 extent, uint32_t grou
 
 std::optional<Finding> check_readout(const reference::Scene& scene, const reference::FrameVolume& volume,
                                      const reference::DriverModel& model, Format format,
-                                     const std::vector<gpu::SliceReadout>& readout, uint32_t px, uint32_t py) {
+                                     const std::vector<reference::SliceReadout>& readout, uint32_t px, uint32_t py) {
   if (readout.empty()) return std::nullopt;
   const reference::SliceGeometry geo = reference::slice_geometry(scene);
   const reference::SampleFetch fetch(scene, volume);  // the coordinates and layers: the shader's, any model
@@ -106,15 +106,15 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
         Stage::Composite, 0,
         std::to_string(readout.size()) + " slices read out, the scene has " + std::to_string(geo.slices.size()));
   for (uint32_t k = 0; k < readout.size(); ++k) {
-    const gpu::SliceReadout& r = readout[k];
+    const reference::SliceReadout& r = readout[k];
     const reference::Vec3f v = reference::volume_coordinate(geo.slices[k], geo.du, geo.dv, px, py);
     if (!r.drawn()) return finding(Stage::Composite, k, "the slice ran no fragment");
     static const char* axis[] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a)
-      if (r.bits[gpu::kReadVx + a] != bits_of(v[a]))
+      if (r.bits[reference::kReadVx + a] != bits_of(v[a]))
         return finding(Stage::Coordinates, k,
-                       std::string("volume coordinate v.") + axis[a] + " is " + hex_float(r.bits[gpu::kReadVx + a]) +
-                           ", the reference's " + hex_float(bits_of(v[a])));
+                       std::string("volume coordinate v.") + axis[a] + " is " +
+                           hex_float(r.bits[reference::kReadVx + a]) + ", the reference's " + hex_float(bits_of(v[a])));
     const bool inside = reference::inside_volume(v);
     if (inside != r.inside())
       return finding(Stage::Coordinates, k,
@@ -124,16 +124,17 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
     const std::array<float, 3> tc = fetch.texture_coordinate(format, v);
     static const char* tc_name[] = {array ? "st.x" : "v.x", array ? "st.y" : "v.y", array ? "zs" : "v.z"};
     for (int a = 0; a < 3; ++a)
-      if (r.bits[gpu::kReadTx + a] != bits_of(tc[a]))
+      if (r.bits[reference::kReadTx + a] != bits_of(tc[a]))
         return finding(Stage::Coordinates, k,
-                       std::string("texture coordinate ") + tc_name[a] + " is " + hex_float(r.bits[gpu::kReadTx + a]) +
-                           ", the reference's " + hex_float(bits_of(tc[a])));
+                       std::string("texture coordinate ") + tc_name[a] + " is " +
+                           hex_float(r.bits[reference::kReadTx + a]) + ", the reference's " +
+                           hex_float(bits_of(tc[a])));
     const reference::SampleTaps taps = fetch.taps(format, v);
     if (array) {
       const uint32_t want = uint32_t(taps.z.i0) | uint32_t(taps.z.i1) << 11 | uint32_t(taps.z.w) << 22;
-      if (r.bits[gpu::kReadLayer] != want)
+      if (r.bits[reference::kReadLayer] != want)
         return finding(Stage::Layer, k,
-                       "layers " + layer_text(r.bits[gpu::kReadLayer]) + ", the reference's " + layer_text(want));
+                       "layers " + layer_text(r.bits[reference::kReadLayer]) + ", the reference's " + layer_text(want));
     }
     // The trace lists the inside samples back to front: this slice's is the next one.
     while (next_sample < trace.samples.size() && trace.samples[next_sample].slice < k) ++next_sample;
@@ -143,7 +144,7 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
     if (array) {
       const std::array<uint8_t, 4>& l = s.filtered;
       const uint32_t want = uint32_t(l[0]) | uint32_t(l[1]) << 8 | uint32_t(l[2]) << 16 | uint32_t(l[3]) << 24;
-      const uint32_t got = r.bits[gpu::kReadFiltered];
+      const uint32_t got = r.bits[reference::kReadFiltered];
       if (got != want) {
         char buf[160];
         std::snprintf(buf, sizeof buf,
@@ -151,14 +152,15 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
                       (got >> 8) & 255, (got >> 16) & 255, got >> 24, l[0], l[1], l[2], l[3]);
         return finding(Stage::Filter, k, buf);
       }
-      if (scene.layers == reference::LayerInterpolation::Fixed8 && r.bits[gpu::kReadInterpolated] != s.interpolated)
+      if (scene.layers == reference::LayerInterpolation::Fixed8 &&
+          r.bits[reference::kReadInterpolated] != s.interpolated)
         return finding(Stage::Layer, k,
-                       "layer interpolation " + std::to_string(r.bits[gpu::kReadInterpolated]) + ", the reference's " +
-                           std::to_string(s.interpolated));
+                       "layer interpolation " + std::to_string(r.bits[reference::kReadInterpolated]) +
+                           ", the reference's " + std::to_string(s.interpolated));
     }
-    if (r.bits[gpu::kReadValue] != bits_of(s.value)) {
-      std::string what = "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) + ", the reference's " +
-                         hex_float(bits_of(s.value));
+    if (r.bits[reference::kReadValue] != bits_of(s.value)) {
+      std::string what = "transfer-function coordinate " + hex_float(r.bits[reference::kReadValue]) +
+                         ", the reference's " + hex_float(bits_of(s.value));
       if (!array) what += " (" + taps_text(s) + ")";
       return finding(value_stage, k, what);
     }

@@ -1,6 +1,6 @@
 // Where in the pipeline a frame first differs (docs/conformance.md, "Stage attribution"): the evidence of
 // one differing frame — the driver's copy of the frame's blocks, and the slice shader's intermediate
-// values at the worst pixel (gpu::SliceReadout) — set against what the reference computes at the same
+// values at the worst pixel (reference::SliceReadout) — set against what the reference computes at the same
 // point, stage by stage in reference::Stage order. The driver's own stages (filter, blend, ...) are
 // judged by the probes (runner.cpp); this judges the frame's data and the shader.
 #pragma once
@@ -14,10 +14,10 @@
 #include "codec/format.h"
 #include "compare/image.h"
 #include "conform/block_inspect.h"
-#include "gpu/slice_renderer.h"
 #include "reference/driver_model.h"
 #include "reference/renderer.h"
 #include "reference/scene.h"
+#include "reference/slice_readout.h"
 #include "reference/stage.h"
 
 namespace pvtc::conform {
@@ -42,6 +42,6 @@ std::optional<Finding> check_upload(Format format, Extent3 extent, uint32_t grou
 // every model.
 std::optional<Finding> check_readout(const reference::Scene& scene, const reference::FrameVolume& volume,
                                      const reference::DriverModel& model, Format format,
-                                     const std::vector<gpu::SliceReadout>& readout, uint32_t px, uint32_t py);
+                                     const std::vector<reference::SliceReadout>& readout, uint32_t px, uint32_t py);
 
 }  // namespace pvtc::conform

@@ -173,13 +173,13 @@ TEST_CASE("the frame's upload and slice readouts agree with the reference; an al
           INFO(found->detail);
           CHECK(found->stage == want);
         };
-        altered(gpu::kReadVy, reference::Stage::Coordinates);
-        altered(gpu::kReadTz, reference::Stage::Coordinates);
-        if (f != Format::Raw) altered(gpu::kReadLayer, reference::Stage::Layer);
-        if (f != Format::Raw) altered(gpu::kReadFiltered, reference::Stage::Filter);
-        altered(gpu::kReadValue, f == Format::EPVTC  ? reference::Stage::Ccc
-                                 : f == Format::PVTC ? reference::Stage::Layer
-                                                     : reference::Stage::Filter);
+        altered(reference::kReadVy, reference::Stage::Coordinates);
+        altered(reference::kReadTz, reference::Stage::Coordinates);
+        if (f != Format::Raw) altered(reference::kReadLayer, reference::Stage::Layer);
+        if (f != Format::Raw) altered(reference::kReadFiltered, reference::Stage::Filter);
+        altered(reference::kReadValue, f == Format::EPVTC  ? reference::Stage::Ccc
+                                       : f == Format::PVTC ? reference::Stage::Layer
+                                                           : reference::Stage::Filter);
       }
     }
 }

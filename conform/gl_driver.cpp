@@ -3,6 +3,7 @@
 
 #include "conform/runner.h"
 #include "gpu/context.h"
+#include "gpu/probe.h"
 #include "gpu/slice_renderer.h"
 #include "gpu/volume_texture.h"
 #include "util/error.h"
@@ -35,9 +36,9 @@ class GlDriver final : public Driver {
     return texture.read_back();
   }
 
-  std::vector<gpu::SliceReadout> readout(const reference::Scene& scene, Format format, Extent3 extent,
-                                         std::span<const uint8_t> payload, uint32_t channel, uint32_t px,
-                                         uint32_t py) override {
+  std::vector<reference::SliceReadout> readout(const reference::Scene& scene, Format format, Extent3 extent,
+                                               std::span<const uint8_t> payload, uint32_t channel, uint32_t px,
+                                               uint32_t py) override {
     ctx_.make_current();
     gpu::GroupTexture texture(ctx_, format, extent);
     texture.upload(payload);
@@ -47,11 +48,7 @@ class GlDriver final : public Driver {
 
   gpu::ProbeResult probe(const std::string& name, const gpu::ProbeOptions& opt) override {
     const gpu::ProbeInfo* p = gpu::find_probe(name);
-    if (!p) {
-      std::string names;
-      for (const auto& q : gpu::probes()) names += (names.empty() ? "" : ", ") + std::string(q.name);
-      throw UsageError("no probe named '" + name + "' (probes: " + names + ")");
-    }
+    if (!p) throw UsageError("no probe named '" + name + "' (probes: " + gpu::probe_names() + ")");
     // A probe is a pure function of the driver and its options: run each once per driver.
     const std::string key = name + " " + std::to_string(opt.samples) + " " + std::to_string(opt.seed);
     if (auto it = probes_.find(key); it != probes_.end()) return it->second;

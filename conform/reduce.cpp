@@ -280,7 +280,7 @@ float float_of(uint32_t u) {
 }
 
 // The differing pixels of the reduced case's step, and for a filter-stage finding on a raw volume the
-// fetches whose results differ, read out of the driver's shader (gpu::SliceReadout) and set against the
+// fetches whose results differ, read out of the driver's shader (reference::SliceReadout) and set against the
 // model without the defects.
 void gather(ReduceResult& out, Driver& driver) {
   const FrameCase& c = out.reduced;
@@ -309,11 +309,11 @@ void gather(ReduceResult& out, Driver& driver) {
     const reference::PixelTrace trace = reference::trace_pixel(scene, volume, p.x, py, {}, clean);
     for (const reference::TraceSample& t : trace.samples) {
       if (t.slice >= readout.size() || !readout[t.slice].inside()) continue;
-      const uint32_t got = readout[t.slice].bits[gpu::kReadValue];
+      const uint32_t got = readout[t.slice].bits[reference::kReadValue];
       if (got == bits_of(t.value)) continue;
       FetchValues f;
       f.x = p.x, f.y = p.y, f.slice = t.slice;
-      for (int i = 0; i < 3; ++i) f.coordinate[size_t(i)] = float_of(readout[t.slice].bits[gpu::kReadTx + i]);
+      for (int i = 0; i < 3; ++i) f.coordinate[size_t(i)] = float_of(readout[t.slice].bits[reference::kReadTx + i]);
       for (size_t i = 0; i < 8; ++i) f.taps[i] = t.taps[i];
       f.actual = reference::unorm8_from_float(float_of(got));
       f.expected = reference::unorm8_from_float(t.value);

@@ -34,8 +34,8 @@ class ReferenceDriver final : public Driver {
     return r;
   }
   std::vector<uint8_t> uploaded(Format, Extent3, std::span<const uint8_t>) override { return {}; }
-  std::vector<gpu::SliceReadout> readout(const reference::Scene&, Format, Extent3, std::span<const uint8_t>, uint32_t,
-                                         uint32_t, uint32_t) override {
+  std::vector<reference::SliceReadout> readout(const reference::Scene&, Format, Extent3, std::span<const uint8_t>,
+                                               uint32_t, uint32_t, uint32_t) override {
     return {};
   }
 

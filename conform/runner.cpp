@@ -213,10 +213,31 @@ StageCheck judge_probe(reference::Stage stage, const gpu::ProbeResult& r, const 
   return s;
 }
 
-// The stage probes and the sample count they run with in a conformance run (cached per driver).
-constexpr const char* kStageProbes[] = {"s3tc",  "fp32",     "bilinear", "trilinear",
-                                        "layer", "transfer", "output",   "blend"};
+// The sample count the stage probes run with in a conformance run (cached per driver).
 constexpr uint32_t kStageSamples = 4096;
+
+// Which probe checks which stage is the probe table's (gpu/probe_rows.h, ProbeRow::checks); here is only the
+// order: the stages a differing frame is checked at, as its report lists them, and the order the driver is
+// identified in, which is the order the identification's sentence names differing stages in. The two differ
+// in blend and output only, as they always have.
+constexpr reference::Stage kCheckOrder[] = {
+    reference::Stage::Decode,   reference::Stage::Coordinates, reference::Stage::Filter, reference::Stage::Layer,
+    reference::Stage::Transfer, reference::Stage::Blend,       reference::Stage::Output};
+constexpr reference::Stage kIdentifyOrder[] = {
+    reference::Stage::Decode,   reference::Stage::Coordinates, reference::Stage::Filter, reference::Stage::Layer,
+    reference::Stage::Transfer, reference::Stage::Output,      reference::Stage::Blend};
+
+template <size_t N>
+constexpr bool every_probe_ordered(const reference::Stage (&order)[N]) {
+  for (const gpu::ProbeRow& row : gpu::kProbeRows) {
+    int n = 0;
+    for (reference::Stage s : order) n += s == row.checks;
+    if (n != 1) return false;
+  }
+  return true;
+}
+static_assert(every_probe_ordered(kCheckOrder) && every_probe_ordered(kIdentifyOrder),
+              "every probe's stage must be in both orders once");
 
 }  // namespace
 
@@ -275,7 +296,9 @@ gpu::DriverIdentification identify(Driver& driver) {
   gpu::ProbeOptions po;
   po.samples = kStageSamples;
   std::vector<gpu::ProbeResult> results;
-  for (const char* name : kStageProbes) results.push_back(driver.probe(name, po));
+  for (reference::Stage stage : kIdentifyOrder)
+    for (const gpu::ProbeRow& row : gpu::kProbeRows)
+      if (row.checks == stage) results.push_back(driver.probe(std::string(row.name), po));
   return gpu::identify_driver(results);
 }
 
@@ -284,30 +307,30 @@ std::vector<StageCheck> check_stages(const FrameCase& c, Driver& driver, const r
   po.samples = kStageSamples;
   std::vector<StageCheck> out;
   const bool blocks = c.format != Format::Raw;
-  if (blocks) {
-    // Decode: does the driver decode exactly as the reference's profile does (both formats and paths)?
-    const gpu::ProbeResult r = driver.probe("s3tc", po);
-    const std::string want(to_string(c.reference_profile.value_or(model.decode)));
-    StageCheck s;
-    s.stage = reference::Stage::Decode;
-    s.probe = "s3tc";
-    s.exact = r.model_matches(want);
-    s.within_bounds = r.passed;  // a profile matched exactly or every value is within the D3D11 bound
-    for (const gpu::ProbeCase& pc : r.cases)
-      if (pc.model == want && !pc.exact()) {
-        s.detail = pc.name + ": " + std::to_string(pc.mismatches) + " of " + std::to_string(pc.samples) +
-                   " texels differ, max " + std::to_string(pc.max_abs_diff) + " LSB";
-        break;
+  for (reference::Stage stage : kCheckOrder)
+    for (const gpu::ProbeRow& row : gpu::kProbeRows) {
+      if (row.checks != stage || !gpu::checks_frame(row, blocks)) continue;
+      const gpu::ProbeResult r = driver.probe(std::string(row.name), po);
+      if (stage != reference::Stage::Decode) {
+        out.push_back(judge_probe(stage, r, model));
+        continue;
       }
-    for (const auto& n : r.notes) s.detail += (s.detail.empty() ? "" : "; ") + n;
-    out.push_back(s);
-  }
-  out.push_back(judge_probe(reference::Stage::Coordinates, driver.probe("fp32", po), model));
-  out.push_back(judge_probe(reference::Stage::Filter, driver.probe(blocks ? "bilinear" : "trilinear", po), model));
-  if (blocks) out.push_back(judge_probe(reference::Stage::Layer, driver.probe("layer", po), model));
-  out.push_back(judge_probe(reference::Stage::Transfer, driver.probe("transfer", po), model));
-  out.push_back(judge_probe(reference::Stage::Blend, driver.probe("blend", po), model));
-  out.push_back(judge_probe(reference::Stage::Output, driver.probe("output", po), model));
+      // Decode: does the driver decode exactly as the reference's profile does (both formats and paths)?
+      const std::string want(to_string(c.reference_profile.value_or(model.decode)));
+      StageCheck s;
+      s.stage = stage;
+      s.probe = row.name;
+      s.exact = r.model_matches(want);
+      s.within_bounds = r.passed;  // a profile matched exactly or every value is within the D3D11 bound
+      for (const gpu::ProbeCase& pc : r.cases)
+        if (pc.model == want && !pc.exact()) {
+          s.detail = pc.name + ": " + std::to_string(pc.mismatches) + " of " + std::to_string(pc.samples) +
+                     " texels differ, max " + std::to_string(pc.max_abs_diff) + " LSB";
+          break;
+        }
+      for (const auto& n : r.notes) s.detail += (s.detail.empty() ? "" : "; ") + n;
+      out.push_back(s);
+    }
   return out;
 }
 

@@ -17,13 +17,17 @@
 #include "conform/block_inspect.h"
 #include "conform/diagnosis.h"
 #include "conform/suite.h"
-#include "gpu/context.h"
-#include "gpu/probe.h"
-#include "gpu/slice_renderer.h"
+#include "gpu/driver_identification.h"
+#include "gpu/probe_result.h"
 #include "reference/driver_model.h"
 #include "reference/scene.h"
+#include "reference/slice_readout.h"
 #include "reference/stage.h"
 #include "util/progress.h"
+
+namespace pvtc::gpu {
+struct ContextOptions;  // gpu/context.h: only make_gl_driver's callers, which make a context, need it whole
+}  // namespace pvtc::gpu
 
 namespace pvtc::conform {
 
@@ -41,13 +45,13 @@ class Driver {
   virtual std::vector<uint8_t> uploaded(Format format, Extent3 extent, std::span<const uint8_t> payload) = 0;
   // The slice shader's intermediate values at pixel (px, py) (row 0 at the bottom) of the frame render()
   // draws with the same arguments; empty where the driver cannot say.
-  virtual std::vector<gpu::SliceReadout> readout(const reference::Scene& scene, Format format, Extent3 extent,
-                                                 std::span<const uint8_t> payload, uint32_t channel, uint32_t px,
-                                                 uint32_t py) = 0;
+  virtual std::vector<reference::SliceReadout> readout(const reference::Scene& scene, Format format, Extent3 extent,
+                                                       std::span<const uint8_t> payload, uint32_t channel, uint32_t px,
+                                                       uint32_t py) = 0;
 };
 
 // The OpenGL slice renderer and probes on an EGL context.
-std::unique_ptr<Driver> make_gl_driver(const gpu::ContextOptions& options = {});
+std::unique_ptr<Driver> make_gl_driver(const gpu::ContextOptions& options);
 
 // What a case shows (docs/conformance.md, "Verdicts"):
 //  - bit-exact: the driver's result equals the reference's under the driver's row;

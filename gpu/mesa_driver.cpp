@@ -2,7 +2,7 @@
 // driver (the reference's default model, the conformance runner) then link no GL library (cli/gl/module.h).
 #include <string>
 
-#include "gpu/context.h"
+#include "gpu/mesa_driver.h"
 #include "util/error.h"
 
 namespace pvtc::gpu {

@@ -29,8 +29,7 @@ uint8_t mul_rounded(uint8_t a, uint8_t b) { return uint8_t((2 * a * b + 255) / 5
 
 }  // namespace
 
-ProbeResult probe_output(GlContext&, const ProbeOptions& opt) {
-  ProbeResult r = new_result("output", "fragment output conversion to RGBA8, blending off", reference::Stage::Output);
+void probe_output(GlContext&, const ProbeOptions& opt, ProbeResult& r) {
   std::mt19937_64 rng(opt.seed + 8);
   {
     SamplePass pass;
@@ -44,8 +43,8 @@ ProbeResult probe_output(GlContext&, const ProbeOptions& opt) {
         pass.inputs.push_back({(k(rng) + 0.5f) / 255.0f, (k(rng) + 0.5f) / 255.0f, k(rng) * (1.0f / 255.0f), u(rng)});
     }
     const auto got = run_sample_pass(pass);
-    CaseRecorder rec("output conversion vs clamp(RNE(x * 255))", "rne");
-    CaseRecorder trunc("output conversion vs clamp(floor(x * 255 + 0.5))", "");
+    CaseRecorder rec("output conversion vs clamp(RNE(x * 255))", reference::OutputModel::NearestEven);
+    CaseRecorder trunc("output conversion vs clamp(floor(x * 255 + 0.5))", std::nullopt);
     for (size_t i = 0; i < got.size(); ++i) {
       const auto& x = pass.inputs[i];
       const auto describe = [&] {
@@ -63,12 +62,10 @@ ProbeResult probe_output(GlContext&, const ProbeOptions& opt) {
     r.cases.push_back(rec.finish());
     r.cases.push_back(trunc.finish());
   }
-  settle(r, {"rne"});
-  return r;
+  settle(r, {reference::OutputModel::NearestEven});
 }
 
-ProbeResult probe_blend(GlContext&, const ProbeOptions& opt) {
-  ProbeResult r = new_result("blend", "RGBA8 blending", reference::Stage::Blend);
+void probe_blend(GlContext&, const ProbeOptions& opt, ProbeResult& r) {
   std::mt19937_64 rng(opt.seed + 4);
 
   for (bool premultiplied : {true, false}) {
@@ -90,9 +87,9 @@ ProbeResult probe_blend(GlContext&, const ProbeOptions& opt) {
     pass.dst_factor = GL_ONE_MINUS_SRC_ALPHA;
     const auto got = run_sample_pass(pass);
     const std::string name = premultiplied ? "(ONE, ONE_MINUS_SRC_ALPHA)" : "(SRC_ALPHA, ONE_MINUS_SRC_ALPHA)";
-    CaseRecorder model(name + " vs fixed8 M(a, b) model", "fixed8");
-    CaseRecorder model_f32(name + " vs float32 model", "float32");
-    CaseRecorder ideal(name + " vs round(a*b/255)", "");
+    CaseRecorder model(name + " vs fixed8 M(a, b) model", reference::BlendModel::Fixed8);
+    CaseRecorder model_f32(name + " vs float32 model", reference::BlendModel::Float32);
+    CaseRecorder ideal(name + " vs round(a*b/255)", std::nullopt);
     for (size_t i = 0; i < got.size(); ++i) {
       const Texel& s = src[i];
       const Texel& d = dst[i];
@@ -115,8 +112,7 @@ ProbeResult probe_blend(GlContext&, const ProbeOptions& opt) {
     r.cases.push_back(model_f32.finish());
     r.cases.push_back(ideal.finish());
   }
-  settle(r, {"fixed8", "float32"});
-  return r;
+  settle(r, {reference::BlendModel::Fixed8, reference::BlendModel::Float32});
 }
 
 }  // namespace pvtc::gpu

@@ -106,10 +106,10 @@ void bilinear_case(ProbeResult& result, uint32_t w, uint32_t h, GLenum filter, W
                            (filter == GL_LINEAR ? "linear " : "nearest ") + wrap_name(wrap);
   // softpipe's float32 model is known for GL_LINEAR with CLAMP_TO_EDGE, the renderers' only case.
   const bool float_model = filter == GL_LINEAR && wrap == Wrap::ClampToEdge;
-  CaseRecorder model(base + " vs fixed8 model", "fixed8");
-  CaseRecorder model_f32(base + " vs float32 model", "float32");
-  CaseRecorder contrast(base + " vs exact float, rounded", "");
-  CaseRecorder bounds(base + " vs d3d11-minimum bounds", std::string(kBoundsModel));
+  CaseRecorder model(base + " vs fixed8 model", reference::FilterModel::Fixed8);
+  CaseRecorder model_f32(base + " vs float32 model", reference::FilterModel::Float32);
+  CaseRecorder contrast(base + " vs exact float, rounded", std::nullopt);
+  CaseRecorder bounds(base + " vs d3d11-minimum bounds", reference::FilterModel::Bounds);
   for (uint32_t i = 0; i < opt.samples; ++i) {
     const auto describe = [&] { return coord_text(pass.inputs[i], 2); };
     if (filter == GL_LINEAR) {
@@ -168,8 +168,8 @@ void s3tc_bilinear_case(ProbeResult& result, bool dxt3, const ProbeOptions& opt,
   const auto got = run_sample_pass(pass);
   const TextureView view{texels.data(), 4, w, h, 1}, view_f32{texels_f32.data(), 4, w, h, 1};
   const std::string base = std::string(dxt3 ? "dxt3" : "dxt1") + " 20x12 linear clamp_to_edge";
-  CaseRecorder model(base + " vs fixed8 model (llvmpipe decode)", "fixed8");
-  CaseRecorder model_f32(base + " vs float32 model (ideal decode)", "float32");
+  CaseRecorder model(base + " vs fixed8 model (llvmpipe decode)", reference::FilterModel::Fixed8);
+  CaseRecorder model_f32(base + " vs float32 model (ideal decode)", reference::FilterModel::Float32);
   for (uint32_t i = 0; i < opt.samples; ++i) {
     const auto describe = [&] { return coord_text(pass.inputs[i], 2); };
     model.add(got[i], reference::sample_bilinear(view, s[i], t[i], 0, Wrap::ClampToEdge), describe);
@@ -233,9 +233,11 @@ void array_case(ProbeResult& result, const char* kind, uint32_t w, uint32_t h, u
   const uint32_t size[2] = {w, h};
   const std::string base = std::string(kind) + " array " + std::to_string(w) + "x" + std::to_string(h) + "x" +
                            std::to_string(layers) + " linear clamp_to_edge";
-  CaseRecorder model(base + (rgba8 ? " vs fixed8 model" : " vs fixed8 model (llvmpipe decode)"), "fixed8");
-  CaseRecorder model_f32(base + (rgba8 ? " vs float32 model" : " vs float32 model (ideal decode)"), "float32");
-  CaseRecorder bounds(base + " vs d3d11-minimum bounds", std::string(kBoundsModel));
+  CaseRecorder model(base + (rgba8 ? " vs fixed8 model" : " vs fixed8 model (llvmpipe decode)"),
+                     reference::FilterModel::Fixed8);
+  CaseRecorder model_f32(base + (rgba8 ? " vs float32 model" : " vs float32 model (ideal decode)"),
+                         reference::FilterModel::Float32);
+  CaseRecorder bounds(base + " vs d3d11-minimum bounds", reference::FilterModel::Bounds);
   for (uint32_t i = 0; i < opt.samples; ++i) {
     const auto& in = pass.inputs[i];
     const uint32_t layer = uint32_t(in[2]);
@@ -258,9 +260,7 @@ void array_case(ProbeResult& result, const char* kind, uint32_t w, uint32_t h, u
 
 }  // namespace
 
-ProbeResult probe_bilinear(GlContext& ctx, const ProbeOptions& opt) {
-  ProbeResult r =
-      new_result("bilinear", "RGBA8 GL_TEXTURE_2D via textureLod into an RGBA8 FBO", reference::Stage::Filter);
+void probe_bilinear(GlContext& ctx, const ProbeOptions& opt, ProbeResult& r) {
   std::mt19937_64 rng(opt.seed);
   bilinear_case(r, 13, 7, GL_LINEAR, Wrap::ClampToEdge, opt, rng, true);
   bilinear_case(r, 16, 8, GL_LINEAR, Wrap::Repeat, opt, rng, false);
@@ -276,12 +276,10 @@ ProbeResult probe_bilinear(GlContext& ctx, const ProbeOptions& opt) {
   } else {
     r.notes.push_back("no GL_EXT_texture_compression_s3tc: the DXT1/DXT3 filtering cases were not run");
   }
-  settle(r, {"fixed8", "float32"});
-  return r;
+  settle(r, {reference::FilterModel::Fixed8, reference::FilterModel::Float32});
 }
 
-ProbeResult probe_trilinear(GlContext&, const ProbeOptions& opt) {
-  ProbeResult r = new_result("trilinear", "R8 GL_TEXTURE_3D via textureLod, GL_LINEAR", reference::Stage::Filter);
+void probe_trilinear(GlContext&, const ProbeOptions& opt, ProbeResult& r) {
   std::mt19937_64 rng(opt.seed + 1);
   const reference::DefectSet defects = reference::all_defects().measured_by("trilinear");
   struct Shape {
@@ -324,10 +322,11 @@ ProbeResult probe_trilinear(GlContext&, const ProbeOptions& opt) {
     // softpipe's float32 model, and its defects, are known for CLAMP_TO_EDGE, the renderers' only case.
     const bool float_model = wrap == Wrap::ClampToEdge;
     const bool with_defects = float_model && !defects.empty();
-    CaseRecorder model(base + " vs fixed8 model", "fixed8");
-    CaseRecorder model_f32(base + " vs float32 model", "float32");
-    CaseRecorder model_f32d(base + " vs float32 model" + with_defects_text(defects), "float32", 4, defects);
-    CaseRecorder bounds(base + " vs d3d11-minimum bounds", std::string(kBoundsModel));
+    CaseRecorder model(base + " vs fixed8 model", reference::FilterModel::Fixed8);
+    CaseRecorder model_f32(base + " vs float32 model", reference::FilterModel::Float32);
+    CaseRecorder model_f32d(base + " vs float32 model" + with_defects_text(defects), reference::FilterModel::Float32, 4,
+                            defects);
+    CaseRecorder bounds(base + " vs d3d11-minimum bounds", reference::FilterModel::Bounds);
     for (uint32_t i = 0; i < opt.samples; ++i) {
       const auto& in = pass.inputs[i];
       const auto describe = [&](bool f32) {
@@ -348,13 +347,10 @@ ProbeResult probe_trilinear(GlContext&, const ProbeOptions& opt) {
     if (with_defects) r.cases.push_back(model_f32d.finish());
     r.cases.push_back(bounds.finish());
   }
-  settle(r, {"fixed8", "float32"});
-  return r;
+  settle(r, {reference::FilterModel::Fixed8, reference::FilterModel::Float32});
 }
 
-ProbeResult probe_transfer(GlContext&, const ProbeOptions& opt) {
-  ProbeResult r =
-      new_result("transfer", "256-entry RGBA8 GL_TEXTURE_1D, GL_LINEAR, CLAMP_TO_EDGE", reference::Stage::Transfer);
+void probe_transfer(GlContext&, const ProbeOptions& opt, ProbeResult& r) {
   std::mt19937_64 rng(opt.seed + 2);
   reference::TransferTable table;
   for (auto& e : table)
@@ -376,8 +372,8 @@ ProbeResult probe_transfer(GlContext&, const ProbeOptions& opt) {
   for (float x : s) pass.inputs.push_back({x, 0, 0, 0});
   pass.bind = [&](GLuint) { bind_texture_unit(0, tex.get(), GL_TEXTURE_1D); };
   const auto got = run_sample_pass(pass);
-  CaseRecorder model("rgba8 256 linear clamp_to_edge vs fixed8 model", "fixed8");
-  CaseRecorder model_f32("rgba8 256 linear clamp_to_edge vs float32 model", "float32");
+  CaseRecorder model("rgba8 256 linear clamp_to_edge vs fixed8 model", reference::FilterModel::Fixed8);
+  CaseRecorder model_f32("rgba8 256 linear clamp_to_edge vs float32 model", reference::FilterModel::Float32);
   for (size_t i = 0; i < s.size(); ++i) {
     const auto describe = [&] { return coord_text(pass.inputs[i], 1); };
     model.add(got[i], reference::transfer_lookup(table, s[i]), describe);
@@ -386,8 +382,7 @@ ProbeResult probe_transfer(GlContext&, const ProbeOptions& opt) {
   }
   r.cases.push_back(model.finish());
   r.cases.push_back(model_f32.finish());
-  settle(r, {"fixed8", "float32"});
-  return r;
+  settle(r, {reference::FilterModel::Fixed8, reference::FilterModel::Float32});
 }
 
 }  // namespace pvtc::gpu

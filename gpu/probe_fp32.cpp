@@ -26,8 +26,7 @@ float unfused(float a, float b, float c) {
 
 }  // namespace
 
-ProbeResult probe_fp32(GlContext& ctx, const ProbeOptions& opt) {
-  ProbeResult r = new_result("fp32", "fp32 a*b + c in a fragment shader: fused or not", reference::Stage::Fp32);
+void probe_fp32(GlContext& ctx, const ProbeOptions& opt, ProbeResult& r) {
   std::mt19937_64 rng(opt.seed + 7);
   std::uniform_real_distribution<float> u(-4.0f, 4.0f);
   std::vector<std::array<float, 4>> inputs;
@@ -56,8 +55,12 @@ ProbeResult probe_fp32(GlContext& ctx, const ProbeOptions& opt) {
                 "  o_color = vec4(uvec4(bits & 255u, (bits >> 8) & 255u, (bits >> 16) & 255u, bits >> 24)) / 255.0;";
     pass.inputs = inputs;
     const auto got = run_sample_pass(pass);
-    CaseRecorder vs_unfused(std::string(var.name) + " vs unfused", var.must_match ? "unfused" : "");
-    CaseRecorder vs_fused(std::string(var.name) + " vs fused", var.must_match ? "fused" : "");
+    CaseRecorder vs_unfused(
+        std::string(var.name) + " vs unfused",
+        var.must_match ? std::optional<reference::StageModel>(reference::Fp32Model::Unfused) : std::nullopt);
+    CaseRecorder vs_fused(
+        std::string(var.name) + " vs fused",
+        var.must_match ? std::optional<reference::StageModel>(reference::Fp32Model::Fused) : std::nullopt);
     for (size_t i = 0; i < inputs.size(); ++i) {
       const auto& x = inputs[i];
       const auto describe = [&] {
@@ -72,8 +75,7 @@ ProbeResult probe_fp32(GlContext& ctx, const ProbeOptions& opt) {
     r.cases.push_back(vs_fused.finish());
   }
   r.notes.push_back("max |diff| is in bytes of the float's bit pattern; any mismatch means a different rounding");
-  settle(r, {"unfused", "fused"});
-  return r;
+  settle(r, {reference::Fp32Model::Unfused, reference::Fp32Model::Fused});
 }
 
 }  // namespace pvtc::gpu

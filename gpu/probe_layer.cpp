@@ -15,8 +15,7 @@ namespace {
 reference::Texel layer_colour(uint32_t k) { return {uint8_t(k * 29 + 3), uint8_t(250 - k * 13), uint8_t(k), 255}; }
 }  // namespace
 
-ProbeResult probe_layer(GlContext&, const ProbeOptions& opt) {
-  ProbeResult r = new_result("layer", "GL_TEXTURE_2D_ARRAY layer selection", reference::Stage::Layer);
+void probe_layer(GlContext&, const ProbeOptions& opt, ProbeResult& r) {
   constexpr uint32_t kSize = 4, kLayers = 8;
   std::vector<uint8_t> texels;
   for (uint32_t k = 0; k < kLayers; ++k)
@@ -50,8 +49,8 @@ ProbeResult probe_layer(GlContext&, const ProbeOptions& opt) {
     pass.bind = [&](GLuint) { bind_texture_unit(0, tex.get(), GL_TEXTURE_2D_ARRAY); };
     const auto got = run_sample_pass(pass);
     const std::string f = filter == GL_LINEAR ? "linear" : "nearest";
-    CaseRecorder rne(f + " vs RNE(r)", "rne");
-    CaseRecorder spec(f + " vs floor(r + 0.5) (GL spec)", "half-up");
+    CaseRecorder rne(f + " vs RNE(r)", reference::LayerModel::NearestEven);
+    CaseRecorder spec(f + " vs floor(r + 0.5) (GL spec)", reference::LayerModel::HalfUp);
     for (size_t i = 0; i < layers.size(); ++i) {
       const auto describe = [&] {
         char buf[48];
@@ -64,8 +63,7 @@ ProbeResult probe_layer(GlContext&, const ProbeOptions& opt) {
     r.cases.push_back(rne.finish());
     r.cases.push_back(spec.finish());
   }
-  settle(r, {"rne", "half-up"});
-  return r;
+  settle(r, {reference::LayerModel::NearestEven, reference::LayerModel::HalfUp});
 }
 
 }  // namespace pvtc::gpu

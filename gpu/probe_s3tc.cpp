@@ -98,8 +98,7 @@ std::string where(size_t idx) {
 
 }  // namespace
 
-ProbeResult probe_s3tc(GlContext& ctx, const ProbeOptions& opt) {
-  ProbeResult r = new_result("s3tc", "DXT1/DXT3 decode on GL_TEXTURE_2D_ARRAY", reference::Stage::Decode);
+void probe_s3tc(GlContext& ctx, const ProbeOptions& opt, ProbeResult& r) {
   ctx.require_extension("GL_EXT_texture_compression_s3tc", "the S3TC decode probe");
   uint64_t outside_bound = 0, channels_checked = 0;
   int worst_vs_ideal = 0;
@@ -139,7 +138,7 @@ ProbeResult probe_s3tc(GlContext& ctx, const ProbeOptions& opt) {
       for (int path = 0; path < 2; ++path) {
         const auto& got = path == 0 ? fetched : got_image;
         CaseRecorder rec(fmt + (path == 0 ? " texelFetch" : " glGetTexImage") + " vs " + std::string(prof.name),
-                         std::string(prof.name));
+                         prof.profile);
         for (size_t i = 0; i < got.size(); ++i) rec.add(got[i], want.texels[i], [&] { return where(i); });
         r.cases.push_back(rec.finish());
         if (prof.profile == DecodeProfile::Ideal) {  // the D3D11 bound is around the exact palette
@@ -157,15 +156,14 @@ ProbeResult probe_s3tc(GlContext& ctx, const ProbeOptions& opt) {
       }
     }
   }
-  std::vector<std::string> names;
-  for (const auto& p : kProfiles) names.emplace_back(p.name);
-  settle(r, names);  // the profiles matched exactly, DXT1 and DXT3, texelFetch and glGetTexImage
+  std::vector<reference::StageModel> profiles;
+  for (const auto& p : kProfiles) profiles.emplace_back(p.profile);
+  settle(r, profiles);  // the profiles matched exactly, DXT1 and DXT3, texelFetch and glGetTexImage
   char buf[160];
   std::snprintf(buf, sizeof buf, "vs ideal: max deviation %d LSB; %llu of %llu channel values outside the D3D11 bound",
                 worst_vs_ideal, (unsigned long long)outside_bound, (unsigned long long)channels_checked);
   r.notes.push_back(buf);
   r.passed = r.passed || outside_bound == 0;  // an unknown decoder still passes within the D3D11 bound
-  return r;
 }
 
 }  // namespace pvtc::gpu

@@ -1,6 +1,8 @@
 // Probe verdicts without a GL context: a probe's verdict is decided by its cases' roles and models, never by
 // their display names (renaming a case keeps every verdict), and identify_driver() puts stage verdicts
 // together into the driver-model row they match.
+#include <set>
+
 #include <catch2/catch.hpp>
 
 #include "gpu/probe.h"
@@ -8,8 +10,14 @@
 namespace pvtc::gpu {
 namespace {
 
-ProbeCase make_case(std::string name, std::string model, uint64_t mismatches, reference::DefectSet defects = {}) {
-  CaseRecorder rec(std::move(name), std::move(model), 4, defects);
+using reference::BlendModel;
+using reference::FilterModel;
+using reference::LayerModel;
+using reference::StageModel;
+
+ProbeCase make_case(std::string name, std::optional<StageModel> model, uint64_t mismatches,
+                    reference::DefectSet defects = {}) {
+  CaseRecorder rec(std::move(name), model, 4, defects);
   ProbeCase c = rec.finish();
   c.samples = 100;
   c.mismatches = mismatches;
@@ -20,10 +28,10 @@ ProbeCase make_case(std::string name, std::string model, uint64_t mismatches, re
 // differs too (it decides nothing).
 ProbeResult filter_probe() {
   ProbeResult r = new_result("bilinear", "test", reference::Stage::Filter);
-  r.cases = {make_case("a vs fixed8", "fixed8", 0), make_case("b vs float32", "float32", 7),
-             make_case("c vs d3d11-minimum bounds", std::string(kBoundsModel), 0),
-             make_case("d vs exact float", "", 40)};
-  settle(r, {"fixed8", "float32"});
+  r.cases = {make_case("a vs fixed8", FilterModel::Fixed8, 0), make_case("b vs float32", FilterModel::Float32, 7),
+             make_case("c vs d3d11-minimum bounds", FilterModel::Bounds, 0),
+             make_case("d vs exact float", std::nullopt, 40)};
+  settle(r, {FilterModel::Fixed8, FilterModel::Float32});
   return r;
 }
 
@@ -43,7 +51,7 @@ TEST_CASE("a probe case's role comes from its model, and verdicts read roles and
   ProbeResult renamed = filter_probe();
   for (auto& c : renamed.cases) c.name = "renamed " + std::to_string(c.samples) + " " + c.name.substr(2);
   std::swap(renamed.cases[0].name, renamed.cases[2].name);  // a bound case now named like a model case
-  settle(renamed, {"fixed8", "float32"});
+  settle(renamed, {FilterModel::Fixed8, FilterModel::Float32});
   CHECK(renamed.matched == r.matched);
   CHECK(renamed.closest == r.closest);
   CHECK(renamed.model_matches("fixed8") == r.model_matches("fixed8"));
@@ -54,20 +62,20 @@ TEST_CASE("a probe case's role comes from its model, and verdicts read roles and
   CHECK_FALSE(renamed.bounds_match());
   renamed.cases[2].mismatches = 0;
   renamed.cases[3].mismatches = 1000;
-  settle(renamed, {"fixed8", "float32"});
+  settle(renamed, {FilterModel::Fixed8, FilterModel::Float32});
   CHECK(renamed.passed);
 }
 
 TEST_CASE("identify_driver names the row whose every measured stage matches", "[probe]") {
   ProbeResult layer = new_result("layer", "test", reference::Stage::Layer);
-  layer.cases = {make_case("x", "rne", 0), make_case("y", "half-up", 5)};
-  settle(layer, {"rne", "half-up"});
+  layer.cases = {make_case("x", LayerModel::NearestEven, 0), make_case("y", LayerModel::HalfUp, 5)};
+  settle(layer, {LayerModel::NearestEven, LayerModel::HalfUp});
   const DriverIdentification id = identify_driver({filter_probe(), layer});
   REQUIRE(id.model);
   CHECK(std::string(id.model->name) == "llvmpipe");  // fixed8 filter, RNE layers
 
-  layer.cases = {make_case("x", "rne", 5), make_case("y", "half-up", 0)};
-  settle(layer, {"rne", "half-up"});
+  layer.cases = {make_case("x", LayerModel::NearestEven, 5), make_case("y", LayerModel::HalfUp, 0)};
+  settle(layer, {LayerModel::NearestEven, LayerModel::HalfUp});
   const DriverIdentification mixed = identify_driver({filter_probe(), layer});
   CHECK_FALSE(mixed.model);  // fixed8 with half-up layers is no row
   REQUIRE(mixed.closest);
@@ -82,18 +90,19 @@ constexpr reference::DefectSet kStaleTile{reference::DefectId::SoftpipeStaleTile
 // only with the stale-tile defect where `defect_shows`, else float32 alone (the defect's model then differs).
 std::vector<ProbeResult> softpipe_probes(bool defect_shows) {
   ProbeResult bilinear = new_result("bilinear", "test", reference::Stage::Filter);
-  bilinear.cases = {make_case("a", "fixed8", 9), make_case("b", "float32", 0)};
-  settle(bilinear, {"fixed8", "float32"});
+  bilinear.cases = {make_case("a", FilterModel::Fixed8, 9), make_case("b", FilterModel::Float32, 0)};
+  settle(bilinear, {FilterModel::Fixed8, FilterModel::Float32});
   ProbeResult trilinear = new_result("trilinear", "test", reference::Stage::Filter);
-  trilinear.cases = {make_case("a", "fixed8", 9), make_case("b", "float32", defect_shows ? 12 : 0),
-                     make_case("c", "float32", defect_shows ? 0 : 12, kStaleTile)};
-  settle(trilinear, {"fixed8", "float32"});
+  trilinear.cases = {make_case("a", FilterModel::Fixed8, 9),
+                     make_case("b", FilterModel::Float32, defect_shows ? 12 : 0),
+                     make_case("c", FilterModel::Float32, defect_shows ? 0 : 12, kStaleTile)};
+  settle(trilinear, {FilterModel::Fixed8, FilterModel::Float32});
   ProbeResult layer = new_result("layer", "test", reference::Stage::Layer);
-  layer.cases = {make_case("x", "rne", 5), make_case("y", "half-up", 0)};
-  settle(layer, {"rne", "half-up"});
+  layer.cases = {make_case("x", LayerModel::NearestEven, 5), make_case("y", LayerModel::HalfUp, 0)};
+  settle(layer, {LayerModel::NearestEven, LayerModel::HalfUp});
   ProbeResult blend = new_result("blend", "test", reference::Stage::Blend);
-  blend.cases = {make_case("x", "fixed8", 5), make_case("y", "float32", 0)};
-  settle(blend, {"fixed8", "float32"});
+  blend.cases = {make_case("x", BlendModel::Fixed8, 5), make_case("y", BlendModel::Float32, 0)};
+  settle(blend, {BlendModel::Fixed8, BlendModel::Float32});
   return {bilinear, trilinear, layer, blend};
 }
 
@@ -134,11 +143,26 @@ TEST_CASE("a model that matches only with a known defect fails the probe and nam
   // A row without that defect (llvmpipe's) does not explain a float32-with-defect stage.
   std::vector<ProbeResult> other = shown;
   for (auto& r : other)
-    if (r.stage == reference::Stage::Layer) r.cases = {make_case("x", "rne", 0), make_case("y", "half-up", 5)};
+    if (r.stage == reference::Stage::Layer)
+      r.cases = {make_case("x", LayerModel::NearestEven, 0), make_case("y", LayerModel::HalfUp, 5)};
   for (auto& r : other)
-    settle(r, r.stage == reference::Stage::Layer ? std::vector<std::string>{"rne", "half-up"}
-                                                 : std::vector<std::string>{"fixed8", "float32"});
+    settle(r, r.stage == reference::Stage::Layer ? std::vector<StageModel>{LayerModel::NearestEven, LayerModel::HalfUp}
+              : r.stage == reference::Stage::Blend
+                  ? std::vector<StageModel>{BlendModel::Fixed8, BlendModel::Float32}
+                  : std::vector<StageModel>{FilterModel::Fixed8, FilterModel::Float32});
   CHECK_FALSE(identify_driver(other).model);
+}
+
+TEST_CASE("the probe table: one row per name, results named after their row", "[probe]") {
+  std::set<std::string_view> names;
+  for (const ProbeRow& row : kProbeRows) {
+    CHECK(names.insert(row.name).second);
+    const ProbeResult r = new_result(row);
+    CHECK(r.name == row.name);
+    CHECK(r.summary == row.summary);
+    CHECK(r.stage == row.stage);
+  }
+  CHECK(probe_names() == "bilinear, trilinear, layer, transfer, output, blend, s3tc, fp32");
 }
 
 }  // namespace pvtc::gpu

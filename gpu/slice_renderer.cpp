@@ -8,6 +8,8 @@
 #include "util/error.h"
 
 namespace pvtc::gpu {
+
+using reference::kReadoutValues;
 namespace {
 
 const char* kVertexShader = R"(

@@ -13,7 +13,7 @@ endforeach()
 configure_file(transfer_presets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/transfer_presets.cpp @ONLY)
 
 pvtc_add_library(reference
-  SOURCES driver_model.cpp driver_defect.cpp pipeline.cpp fixed_point_filter.cpp float_filter.cpp float_sampler.cpp filter_bounds.cpp transfer_table.cpp transfer_function.cpp scene.cpp slice_geometry.cpp
+  SOURCES driver_model.cpp stage_model.cpp driver_defect.cpp pipeline.cpp fixed_point_filter.cpp float_filter.cpp float_sampler.cpp filter_bounds.cpp transfer_table.cpp transfer_function.cpp scene.cpp slice_geometry.cpp
           renderer.cpp packet_loop_sse2.cpp packet_loop_avx2.cpp empty_space.cpp embree_range.cpp ideal_renderer.cpp linearity.cpp trace.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/transfer_presets.cpp
   PUBLIC_DEPS pvtc::codec pvtc::util

@@ -4,62 +4,24 @@
 
 namespace pvtc::reference {
 
-std::string_view to_string(FilterModel m) {
-  switch (m) {
-    case FilterModel::Fixed8:
-      return "fixed8";
-    case FilterModel::Float32:
-      return "float32";
-    case FilterModel::Bounds:
-      return "bounds";
+std::optional<StageModel> model_of(const DriverModel& m, Stage stage) {
+  switch (stage) {
+    case Stage::Decode:
+      return m.decode;
+    case Stage::Filter:
+    case Stage::Transfer:  // a 1D texture filtered like the volume
+      return m.filter;
+    case Stage::Layer:
+      return m.layer;
+    case Stage::Blend:
+      return m.blend;
+    case Stage::Output:
+      return m.output;
+    case Stage::Fp32:
+      return m.fp32;
+    default:
+      return std::nullopt;
   }
-  return "?";
-}
-
-std::string_view to_string(LayerModel m) {
-  switch (m) {
-    case LayerModel::NearestEven:
-      return "rne";
-    case LayerModel::HalfUp:
-      return "half-up";
-    case LayerModel::Unknown:
-      return "unknown";
-  }
-  return "?";
-}
-
-std::string_view to_string(BlendModel m) {
-  switch (m) {
-    case BlendModel::Fixed8:
-      return "fixed8";
-    case BlendModel::Float32:
-      return "float32";
-    case BlendModel::Unknown:
-      return "unknown";
-  }
-  return "?";
-}
-
-std::string_view to_string(OutputModel m) {
-  switch (m) {
-    case OutputModel::NearestEven:
-      return "rne";
-    case OutputModel::Unknown:
-      return "unknown";
-  }
-  return "?";
-}
-
-std::string_view to_string(Fp32Model m) {
-  switch (m) {
-    case Fp32Model::Unfused:
-      return "unfused";
-    case Fp32Model::Fused:
-      return "fused";
-    case Fp32Model::Unknown:
-      return "unknown";
-  }
-  return "?";
 }
 
 std::string DriverModel::describe() const {

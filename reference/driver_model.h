@@ -1,6 +1,6 @@
 // Driver models: the whole arithmetic of one OpenGL implementation as one table row, in the manner of
 // codec/profile.h's decode profiles (SPEC §3, §7, §11). A row names, per stage, which of the stage models
-// beside it the driver follows: S3TC decode (a decode profile), filtering (8-bit fixed point, or float32
+// of stage_model.h the driver follows: S3TC decode (a decode profile), filtering (8-bit fixed point, or float32
 // with its exact order of operations), array-layer selection, blending with its output conversion, and
 // whether fp32 a·b + c is fused. The probes (gpu/probe.h) measure each stage and name the row that matches
 // bit for bit; the reference renderer draws a frame under a row. Rows whose stages are not public carry
@@ -14,44 +14,10 @@
 
 #include "codec/profile.h"
 #include "reference/driver_defect.h"
+#include "reference/stage.h"
+#include "reference/stage_model.h"
 
 namespace pvtc::reference {
-
-// How textureLod with GL_LINEAR filters RGBA8, R8 and S3TC texels.
-enum class FilterModel : uint8_t {
-  Fixed8 = 0,   // llvmpipe: u = RNE(fp32(s · fp32(size · 256))) − 128, 8-bit weights, lerps rounded to 8 bits
-  Float32 = 1,  // softpipe: u = clamp(fp32(s · size), 0, size) − 0.5, w = u − floor(u), lerp a + w·(b − a) in
-                // fp32 on k · fp32(1/255), x then y then z (reference/float_sampler.h)
-  Bounds = 2,   // not public: 8 sub-texel bits, checked against the d3d11-minimum bounds
-};
-// How a GL_TEXTURE_2D_ARRAY fetch picks its layer from r (reference/layer_select.h).
-enum class LayerModel : uint8_t {
-  NearestEven = 0,  // RNE(r): llvmpipe
-  HalfUp = 1,       // floor(fp32(r + 0.5)): softpipe, and the GL specification's formula
-  Unknown = 2,
-};
-// How a fragment is blended with (ONE, ONE_MINUS_SRC_ALPHA) into an RGBA8 target.
-enum class BlendModel : uint8_t {
-  Fixed8 = 0,   // llvmpipe: the source rounded to 8 bits, M(a, b) products, saturating sums (reference/blend.h)
-  Float32 = 1,  // softpipe: clamp01(s) + D·(1 − s.a) in fp32 on a float framebuffer tile, clamped; the tile is
-                // converted to 8 bits when written back (reference/blend.h, blend_over_f32)
-  Unknown = 2,
-};
-// How a float becomes an RGBA8 value in the framebuffer. softpipe's float_to_ubyte, the low byte of
-// fp32(fp32(x · 255/256) + 2^15), is the same function as llvmpipe's: scaling by 256 is exact, so the
-// second step rounds fp32(x · 255) to an integer, ties to even (output_conversion.h).
-enum class OutputModel : uint8_t {
-  NearestEven = 0,  // clamp(RNE(fp32(x · 255)), 0, 255)
-  Unknown = 1,
-};
-// Whether fp32 a·b + c in a shader is one rounding or two.
-enum class Fp32Model : uint8_t { Unfused = 0, Fused = 1, Unknown = 2 };
-
-std::string_view to_string(FilterModel m);  // "fixed8", "float32", "bounds"
-std::string_view to_string(LayerModel m);   // "rne", "half-up", "unknown"
-std::string_view to_string(BlendModel m);   // "fixed8", "float32", "unknown"
-std::string_view to_string(OutputModel m);  // "rne", "unknown"
-std::string_view to_string(Fp32Model m);    // "unfused", "fused", "unknown"
 
 struct DriverModel {
   std::string_view name;  // as on the command line: "llvmpipe", "softpipe", ...
@@ -105,6 +71,9 @@ inline constexpr DriverModel kDriverModels[] = {
     {"intel", DecodeProfile::Intel, FilterModel::Bounds, LayerModel::Unknown, BlendModel::Unknown, OutputModel::Unknown,
      Fp32Model::Unknown, "decode: icbc; the rest not public"},
 };
+
+// The model the row gives `stage` (nullopt where the row has nothing to say about it: coordinates, CCC, ...).
+std::optional<StageModel> model_of(const DriverModel& m, Stage stage);
 
 const DriverModel& llvmpipe_model();
 // nullptr for an unknown name.

@@ -37,3 +37,35 @@ TEST_CASE("softpipe's colour tiles stay resident up to 320x640 and collide beyon
   CHECK_NOTHROW(check_renders(driver_model("llvmpipe"), 4096, 4096));
   CHECK_THROWS_AS(check_renders(driver_model("nvidia"), 8, 8), pvtc::UnsupportedError);
 }
+
+TEST_CASE("stage models: one name each within a stage, and every row's models named by the same table",
+          "[driver-model]") {
+  // Names are unique within an enum (two stages may share one: fixed8 filter and fixed8 blend).
+  const auto unique = [](std::initializer_list<StageModel> models) {
+    std::set<std::string_view> names;
+    for (const StageModel& m : models) {
+      CHECK(to_string(m) != "?");
+      names.insert(to_string(m));
+    }
+    return names.size() == models.size();
+  };
+  CHECK(unique({FilterModel::Fixed8, FilterModel::Float32, FilterModel::Bounds}));
+  CHECK(unique({LayerModel::NearestEven, LayerModel::HalfUp, LayerModel::Unknown}));
+  CHECK(unique({BlendModel::Fixed8, BlendModel::Float32, BlendModel::Unknown}));
+  CHECK(unique({OutputModel::NearestEven, OutputModel::Unknown}));
+  CHECK(unique({Fp32Model::Unfused, Fp32Model::Fused, Fp32Model::Unknown}));
+  CHECK(StageModel(FilterModel::Fixed8) != StageModel(BlendModel::Fixed8));
+  CHECK(is_bound(FilterModel::Bounds));
+  CHECK_FALSE(is_bound(FilterModel::Float32));
+  for (const DriverModel& row : kDriverModels) {
+    CHECK(model_of(row, Stage::Decode) == StageModel(row.decode));
+    CHECK(model_of(row, Stage::Filter) == StageModel(row.filter));
+    CHECK(model_of(row, Stage::Transfer) == StageModel(row.filter));
+    CHECK(model_of(row, Stage::Layer) == StageModel(row.layer));
+    CHECK(model_of(row, Stage::Blend) == StageModel(row.blend));
+    CHECK(model_of(row, Stage::Output) == StageModel(row.output));
+    CHECK(model_of(row, Stage::Fp32) == StageModel(row.fp32));
+    CHECK_FALSE(model_of(row, Stage::Coordinates));
+  }
+  CHECK(to_string(StageModel(pvtc::DecodeProfile::Llvmpipe)) == pvtc::to_string(pvtc::DecodeProfile::Llvmpipe));
+}

@@ -46,8 +46,7 @@ std::function<int()> setup(CLI::App& app) {
     uint64_t seed = 1;
   };
   auto a = std::make_shared<Args>();
-  std::string names;
-  for (const auto& p : gpu::probes()) names += (names.empty() ? "" : ", ") + std::string(p.name);
+  const std::string names = gpu::probe_names();
   app.add_flag("--json", a->json, "Print the results as JSON on stdout");
   add_gl_options(app, a->gl);
   app.add_option("--probe", a->names, "Run only these probes (repeatable): " + names);
