@@ -1,9 +1,9 @@
 # The pvtc executable: one file per subcommand (cmd_*.cpp), each registering itself.
 file(GLOB command_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp")
 # The window of pvtc play (cli/gl/play_window.cpp): GLFW 3 from Debian's libglfw3-dev, in the window module
-# (cli/window_module.h), which only its header links.
+# (cli/gl/window_module.h), which only its header links.
 pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
-pvtc_add_module(window ENTRY window_module.cpp SOURCES window_glfw.cpp LIBS pvtc::util PkgConfig::GLFW3)
+pvtc_add_module(window ENTRY gl/window_module.cpp SOURCES gl/window_glfw.cpp LIBS pvtc::util PkgConfig::GLFW3)
 # The OpenGL side of the tool (cli/gl/module.h): the GL commands, render --renderer gl and conform's driver,
 # with the GL libraries they bring; pvtc lists the commands (gl_commands.cpp) and loads it when one runs.
 pvtc_add_module(gl ENTRY gl/module_entry.cpp

@@ -6,7 +6,7 @@
 #include "cli/command.h"
 #include "cli/exit_status.h"
 #include "cli/gl/module.h"
-#include "cli/window_module.h"
+#include "cli/gl/window_module.h"
 #include "codec/format.h"
 #include "codec/profile.h"
 #include "compare/image_module.h"

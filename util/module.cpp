@@ -73,8 +73,8 @@ const void* load_module(const std::string& name, const std::string& purpose) {
   if (auto it = r.loaded.find(name); it != r.loaded.end()) return it->second.table;
 
   if (auto it = r.builtin.find(name); it != r.builtin.end()) {
-    const void* table = it->second(PVTC_MODULE_ABI);
-    if (!table) throw ModuleError("the built-in module '" + name + "' was built for another ABI");
+    const void* table = it->second(module_build_id());
+    if (!table) throw ModuleError("the built-in module '" + name + "' comes from another build");
     r.loaded[name] = {table, "built in"};
     return table;
   }
@@ -98,10 +98,10 @@ const void* load_module(const std::string& name, const std::string& purpose) {
       continue;
     }
     auto entry = reinterpret_cast<ModuleEntry>(dlsym(handle, symbol.c_str()));
-    const void* table = entry ? entry(PVTC_MODULE_ABI) : nullptr;
+    const void* table = entry ? entry(module_build_id()) : nullptr;
     if (!table) {
       tried += "\n  " + path.string() +
-               (entry ? ": built by another version or compiler (ABI differs)" : ": has no " + symbol + "()");
+               (entry ? ": from another build (its build id differs)" : ": has no " + symbol + "()");
       dlclose(handle);
       continue;
     }

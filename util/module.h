@@ -10,9 +10,9 @@
 // (colon-separated), LIBDIR/pvtc beside the running program's bin/ (an installed pvtc finds its own, wherever
 // its prefix went; a program in the build tree has none there), the build tree's modules/ directory, and the
 // configured prefix's LIBDIR/pvtc. It exports one
-// C function, pvtc_module_NAME(abi), that returns its table of functions (a struct the caller and the module
-// share through a header) when `abi` is the one it was built with, and null otherwise: a module of another
-// build is skipped, never called. A program may also link a module in (tests, fuzz targets); it registers
+// C function, pvtc_module_NAME(build_id), that returns its table of functions (a struct the caller and the
+// module share through a header) when `build_id` is its own (module_build_id), and null otherwise: a module of
+// another build is skipped, never called. A program may also link a module in (tests, fuzz targets); it registers
 // itself at start-up and is used without dlopen.
 #pragma once
 
@@ -25,9 +25,12 @@
 
 namespace pvtc {
 
-// The ABI a module must have been built with: the project version and the compiler. Modules share C++
-// types with the program (std::vector, std::filesystem::path, the project's structs), so both must agree.
-#define PVTC_MODULE_ABI "pvtc " PVTC_MODULE_VERSION " / " __VERSION__
+// The build a module must come from. Modules share C++ types with the program (std::vector,
+// std::filesystem::path, the project's structs), so both must be compiled from the same sources with the same
+// compiler and options: the id is made when the build tree is first configured (util/CMakeLists.txt) and
+// compiled into pvtc::util, whose copy in a module is the module's own. The version and compiler alone, the
+// check before, let through a module of another tree built with other options or other sources.
+const char* module_build_id();
 
 using ModuleEntry = const void* (*)(const char* abi);
 
@@ -62,8 +65,9 @@ struct BuiltinModule {
 
 // Defines module NAME's entry, returning `table` (a static object of the module's API struct). Compiled
 // with PVTC_MODULE_BUILTIN (the module linked into a program), it registers the entry instead of exporting it.
-#define PVTC_MODULE_RETURN_IF_ABI(table) \
-  return std::string_view(abi) == std::string_view(PVTC_MODULE_ABI) ? static_cast<const void*>(&(table)) : nullptr
+#define PVTC_MODULE_RETURN_IF_ABI(table)                                                                           \
+  return std::string_view(abi) == std::string_view(::pvtc::module_build_id()) ? static_cast<const void*>(&(table)) \
+                                                                              : nullptr
 #ifdef PVTC_MODULE_BUILTIN
 #define PVTC_MODULE(NAME, table)                                                                   \
   namespace {                                                                                      \

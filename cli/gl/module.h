@@ -2,8 +2,8 @@
 // (play, probe, gpuinfo), render's --renderer gl and the driver that conform runs its suites against. The
 // pvtc executable links no GL library, so the commands that draw nothing do not pay for loading libepoxy,
 // libEGL and libGLdispatch at start (measured: docs/bench-oneshot.md, "2026-12-22"; docs/architecture.md).
-// The module and pvtc share C++ types (CLI::App, conform::Driver), which
-// the module ABI check (util/module.h) makes safe: both come from the same build.
+// The module and pvtc share C++ types (CLI::App, conform::Driver), which the module's build id check
+// (util/module.h module_build_id) makes safe: both come from the same build tree.
 #pragma once
 
 #include <cstdint>

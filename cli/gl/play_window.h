@@ -2,7 +2,7 @@
 // context in which the player renders exactly as it does headless (gpu::SliceRenderer into its own
 // framebuffer object); each frame is then blitted 1:1 into the window, so the window shows the headless
 // frame bit for bit. Keyboard and mouse events go to a player::PlayControls. GLFW itself is in the window
-// module (cli/window_module.h), loaded when a window is opened.
+// module (cli/gl/window_module.h), loaded when a window is opened.
 #pragma once
 
 #include <cstdint>
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/window_module.h"
+#include "cli/gl/window_module.h"
 #include "gpu/context.h"
 #include "gpu/slice_renderer.h"
 #include "player/play_controls.h"

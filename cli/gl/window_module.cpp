@@ -1,5 +1,5 @@
-// The window module's entry (cli/window_module.h).
-#include "cli/window_module.h"
+// The window module's entry (cli/gl/window_module.h).
+#include "cli/gl/window_module.h"
 
 #include "util/module.h"
 

@@ -1,7 +1,7 @@
-// The window module's GLFW side (cli/window_module.h): window, context, events. Nothing here calls OpenGL.
+// The window module's GLFW side (cli/gl/window_module.h): window, context, events. Nothing here calls OpenGL.
 #include <string>
 
-#include "cli/window_module.h"
+#include "cli/gl/window_module.h"
 
 #define GLFW_INCLUDE_NONE  // no GL header: this file makes no GL calls
 #include <GLFW/glfw3.h>

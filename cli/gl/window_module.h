@@ -1,4 +1,4 @@
-// cli/ internal: the window module (util/module.h, cli/window_glfw.cpp). GLFW and the X11 and Wayland
+// cli/ internal: the window module (util/module.h, cli/gl/window_glfw.cpp). GLFW and the X11 and Wayland
 // client libraries it brings (seven shared objects, ~1.4 ms of every process's start-up) are loaded only
 // when `pvtc play` opens a window; the OpenGL side of the window (cli/gl/play_window.cpp) is in the gl module.
 #pragma once
