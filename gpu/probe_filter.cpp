@@ -9,11 +9,11 @@
 #include "gpu/probe.h"
 #include "gpu/probe_inputs.h"
 #include "gpu/sample_pass.h"
+#include "reference/exact_filter.h"
 #include "reference/fast_taps.h"
 #include "reference/filter_bounds.h"
-#include "reference/fixed_point_filter.h"
-#include "reference/float_filter.h"
-#include "reference/float_sampler.h"
+#include "reference/fixed8_filter.h"
+#include "reference/float32_filter.h"
 #include "reference/transfer_table.h"
 
 namespace pvtc::gpu {

@@ -7,7 +7,7 @@
 
 #include "gpu/probe_inputs.h"
 #include "reference/fast_taps.h"
-#include "reference/float_sampler.h"
+#include "reference/float32_filter.h"
 
 namespace pvtc::gpu {
 

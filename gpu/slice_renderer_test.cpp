@@ -11,7 +11,7 @@
 #include "codec/group_codec.h"
 #include "gpu/gl_test_context.h"
 #include "reference/blend.h"
-#include "reference/fixed_point_filter.h"
+#include "reference/fixed8_filter.h"
 #include "reference/output_conversion.h"
 
 using namespace pvtc;

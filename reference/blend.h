@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "reference/float_sampler.h"
+#include "reference/float32_filter.h"
 #include "reference/texel.h"
 
 namespace pvtc::reference {

@@ -1,6 +1,6 @@
 // Inline forms of the fixed-point model's hottest steps for the reference renderer: linear_taps under
 // CLAMP_TO_EDGE and the llvmpipe precision, lerp_fixed, and the transfer lookup. They are the same arithmetic
-// as fixed_point_filter.cpp for every coordinate the renderer passes (|s · size · 256| < 2^30, not NaN);
+// as fixed8_filter.cpp for every coordinate the renderer passes (|s · size · 256| < 2^30, not NaN);
 // renderer_test.cpp checks them against it.
 #pragma once
 

@@ -5,8 +5,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "reference/fixed_point_filter.h"
-#include "reference/float_filter.h"
+#include "reference/exact_filter.h"
+#include "reference/fixed8_filter.h"
 
 using namespace pvtc::reference;
 

@@ -1,5 +1,5 @@
 // Precision as data (dEQP style): how one implementation turns a coordinate into taps and weights and
-// how it rounds each lerp. The fixed-point filter (fixed_point_filter.h) is parameterised by it, so the
+// how it rounds each lerp. The fixed-point filter (fixed8_filter.h) is parameterised by it, so the
 // same code models llvmpipe exactly and can bracket a driver whose arithmetic is not public.
 #pragma once
 

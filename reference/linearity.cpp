@@ -8,8 +8,8 @@
 #include <tbb/parallel_for.h>
 
 #include "codec/ccc.h"
-#include "reference/fixed_point_filter.h"
-#include "reference/float_filter.h"
+#include "reference/exact_filter.h"
+#include "reference/fixed8_filter.h"
 #include "reference/renderer.h"
 #include "reference/slice_geometry.h"
 

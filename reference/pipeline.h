@@ -12,7 +12,7 @@
 #include "reference/driver_model.h"
 #include "reference/fast_taps.h"
 #include "reference/fixed8_color.h"
-#include "reference/float_sampler.h"
+#include "reference/float32_filter.h"
 #include "reference/sample_fetch.h"
 #include "reference/transfer_table.h"
 

@@ -1,5 +1,5 @@
 // The reference renderer's own invariants (the comparison with GL is gpu/render_matrix_test.cpp): its inline
-// filter steps equal fixed_point_filter.cpp, and every slice-range method and empty-space skipping give the
+// filter steps equal fixed8_filter.cpp, and every slice-range method and empty-space skipping give the
 // same bytes as drawing every slice, at any thread count.
 #include "reference/renderer.h"
 #include "tests/support/noisy_blob.h"
@@ -11,7 +11,7 @@
 
 #include "codec/group_codec.h"
 #include "reference/fast_taps.h"
-#include "reference/fixed_point_filter.h"
+#include "reference/fixed8_filter.h"
 #include "reference/transfer_function.h"
 #include "util/error.h"
 

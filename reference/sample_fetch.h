@@ -18,7 +18,7 @@
 #include "codec/format.h"
 #include "reference/driver_defect.h"
 #include "reference/fast_taps.h"
-#include "reference/float_sampler.h"
+#include "reference/float32_filter.h"
 #include "reference/output_conversion.h"
 #include "reference/packet_loop.h"
 #include "reference/renderer.h"
@@ -46,7 +46,7 @@ struct Fixed8Filter {
   static float weight(const Axis& a) { return float(a.w) * (1.0f / 256.0f); }
 };
 
-// FilterModel::Float32 (softpipe, SPEC §11; float_sampler.h): fp32 weights and lerps on k · fp32(1/255).
+// FilterModel::Float32 (softpipe, SPEC §11; float32_filter.h): fp32 weights and lerps on k · fp32(1/255).
 struct Float32Filter {
   using Axis = FloatTaps;
   using Value = float;

@@ -16,7 +16,7 @@ namespace pvtc::reference {
 enum class FilterModel : uint8_t {
   Fixed8 = 0,   // llvmpipe: u = RNE(fp32(s · fp32(size · 256))) − 128, 8-bit weights, lerps rounded to 8 bits
   Float32 = 1,  // softpipe: u = clamp(fp32(s · size), 0, size) − 0.5, w = u − floor(u), lerp a + w·(b − a) in
-                // fp32 on k · fp32(1/255), x then y then z (reference/float_sampler.h)
+                // fp32 on k · fp32(1/255), x then y then z (reference/float32_filter.h)
   Bounds = 2,   // not public: 8 sub-texel bits, checked against the d3d11-minimum bounds
 };
 // How a GL_TEXTURE_2D_ARRAY fetch picks its layer from r (reference/layer_select.h).

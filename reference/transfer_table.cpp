@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "reference/fixed_point_filter.h"
+#include "reference/fixed8_filter.h"
 
 namespace pvtc::reference {
 

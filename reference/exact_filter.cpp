@@ -1,4 +1,4 @@
-#include "reference/float_filter.h"
+#include "reference/exact_filter.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,7 @@
-// The float filter model: exact weights, no quantisation, in double precision. It is what the ideal
-// renderer uses and what a driver filtering in float would approach; results are in 8-bit units
-// (0..255) so they compare directly with the fixed-point model.
+// The exact filter model: exact weights, no quantisation, in double precision. No driver row follows it (the
+// rows' filter models are fixed8_filter.h, float32_filter.h and the bounds of filter_bounds.h, named after
+// FilterModel's values): it is what the ideal renderer uses and what a driver filtering in float would
+// approach; results are in 8-bit units (0..255) so they compare directly with the fixed-point model.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-#include "reference/float_sampler.h"
+#include "reference/float32_filter.h"
 
 #include <random>
 #include <vector>
@@ -6,7 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "reference/blend.h"
-#include "reference/float_filter.h"
+#include "reference/exact_filter.h"
 
 using namespace pvtc::reference;
 

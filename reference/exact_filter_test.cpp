@@ -1,4 +1,4 @@
-#include "reference/float_filter.h"
+#include "reference/exact_filter.h"
 
 #include <cmath>
 #include <random>
@@ -6,7 +6,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "reference/fixed_point_filter.h"
+#include "reference/fixed8_filter.h"
 
 using namespace pvtc::reference;
 

@@ -3,7 +3,7 @@
 // − 0.5, i0 = floor(u), w = u − floor(u), taps i0 and i0 + 1 clamped to [0, size − 1]; texels as
 // k · fp32(1/255); lerp(w, a, b) = a + w·(b − a); x first, then y, then z. (The order of operations was read
 // from Mesa's sp_tex_sample.c and is what the probes hold the driver to; docs/driver-models.md.)
-// The fixed-point model beside it is fixed_point_filter.h; the double-precision one float_filter.h.
+// The fixed-point model beside it is fixed8_filter.h; the double-precision one exact_filter.h.
 #pragma once
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "reference/float_sampler.h"
+#include "reference/float32_filter.h"
 
 #include "reference/softpipe_tile_cache.h"
 

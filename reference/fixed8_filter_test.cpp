@@ -1,4 +1,4 @@
-#include "reference/fixed_point_filter.h"
+#include "reference/fixed8_filter.h"
 
 #include <algorithm>
 #include <random>
