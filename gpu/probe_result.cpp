@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "util/name_table.h"
+
 namespace pvtc::gpu {
 
 const ProbeCase* ProbeResult::find(std::string_view case_name) const {
@@ -22,17 +24,12 @@ CaseRecorder::CaseRecorder(std::string name, std::optional<reference::StageModel
   c_.defects = defects;
 }
 
-std::string_view to_string(CaseRole r) {
-  switch (r) {
-    case CaseRole::Model:
-      return "model";
-    case CaseRole::Bound:
-      return "bound";
-    case CaseRole::Info:
-      break;
-  }
-  return "info";
-}
+namespace {
+constexpr NameEntry<CaseRole> kCaseRoles[] = {
+    {CaseRole::Model, "model"}, {CaseRole::Bound, "bound"}, {CaseRole::Info, "info"}};
+}  // namespace
+
+std::string_view to_string(CaseRole r) { return name_in(kCaseRoles, r, "info"); }
 
 bool ProbeResult::model_matches(std::string_view model) const { return model_matches(model, {}); }
 
