@@ -71,7 +71,6 @@ struct ProbeResult {
   const ProbeCase* find(std::string_view case_name) const;
   // Whether every decisive case of `model` alone is exact (false when the probe has none for it).
   bool model_matches(std::string_view model) const;
-  bool model_matches(const reference::StageModel& model) const { return model_matches(reference::to_string(model)); }
   // Whether every case of `model` with exactly `defects` is exact (false when the probe has none).
   bool model_matches(std::string_view model, reference::DefectSet defects) const;
   // The defects `model` needs here: empty when it matches alone, nullopt when it matches with none.
