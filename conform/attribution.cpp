@@ -23,7 +23,7 @@ std::string hex_float(uint32_t bits) {
   float f;
   std::memcpy(&f, &bits, 4);
   char buf[48];
-  if (bits == gpu::kNoFragment) return "no fragment";
+  if (bits == reference::kNoFragment) return "no fragment";
   std::snprintf(buf, sizeof buf, "%.9g (0x%08x)", double(f), bits);
   return buf;
 }
@@ -39,7 +39,7 @@ std::string taps_text(const reference::TraceSample& s) {
 }
 
 std::string layer_text(uint32_t bits) {
-  if (bits == gpu::kNoFragment) return "no fragment";
+  if (bits == reference::kNoFragment) return "no fragment";
   return "i0 " + std::to_string(bits & 2047) + ", i1 " + std::to_string((bits >> 11) & 2047) + ", w " +
          std::to_string(bits >> 22);
 }
@@ -95,13 +95,13 @@ using MaybeDifference = std::optional<SliceDifference>;
 
 // The shader's own arithmetic before the texture unit, the same under every model: the volume coordinate,
 // the inside test, the texture coordinate and (arrays) the layers. `inside`: the reference's inside test.
-MaybeDifference coordinates_differ(const gpu::SliceReadout& r, const reference::Vec3f& v,
+MaybeDifference coordinates_differ(const reference::SliceReadout& r, const reference::Vec3f& v,
                                    const reference::SampleFetch& fetch, Format format, bool& inside) {
   static const char* axis[] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a)
-    if (r.bits[gpu::kReadVx + a] != bits_of(v[a]))
+    if (r.bits[reference::kReadVx + a] != bits_of(v[a]))
       return SliceDifference{Stage::Coordinates, std::string("volume coordinate v.") + axis[a] + " is " +
-                                                     hex_float(r.bits[gpu::kReadVx + a]) + ", the reference's " +
+                                                     hex_float(r.bits[reference::kReadVx + a]) + ", the reference's " +
                                                      hex_float(bits_of(v[a]))};
   inside = reference::inside_volume(v);
   if (inside != r.inside())
@@ -113,42 +113,42 @@ MaybeDifference coordinates_differ(const gpu::SliceReadout& r, const reference::
   const std::array<float, 3> tc = fetch.texture_coordinate(format, v);
   static const char* tc_name[] = {array ? "st.x" : "v.x", array ? "st.y" : "v.y", array ? "zs" : "v.z"};
   for (int a = 0; a < 3; ++a)
-    if (r.bits[gpu::kReadTx + a] != bits_of(tc[a]))
+    if (r.bits[reference::kReadTx + a] != bits_of(tc[a]))
       return SliceDifference{Stage::Coordinates, std::string("texture coordinate ") + tc_name[a] + " is " +
-                                                     hex_float(r.bits[gpu::kReadTx + a]) + ", the reference's " +
+                                                     hex_float(r.bits[reference::kReadTx + a]) + ", the reference's " +
                                                      hex_float(bits_of(tc[a]))};
   if (array) {
     const reference::SampleTaps taps = fetch.taps(format, v);
     const uint32_t want = uint32_t(taps.z.i0) | uint32_t(taps.z.i1) << 11 | uint32_t(taps.z.w) << 22;
-    if (r.bits[gpu::kReadLayer] != want)
+    if (r.bits[reference::kReadLayer] != want)
       return SliceDifference{Stage::Layer,
-                             "layers " + layer_text(r.bits[gpu::kReadLayer]) + ", the reference's " + layer_text(want)};
+                             "layers " + layer_text(r.bits[reference::kReadLayer]) + ", the reference's " + layer_text(want)};
   }
   return std::nullopt;
 }
 
 // The values after the texture unit against the model's trace of the same sample: the filtered layers and
 // their interpolation (arrays), the transfer-function coordinate and colour.
-MaybeDifference values_differ(const gpu::SliceReadout& r, const reference::TraceSample& s,
+MaybeDifference values_differ(const reference::SliceReadout& r, const reference::TraceSample& s,
                               const reference::Scene& scene, Format format) {
   const bool array = format != Format::Raw;
   const Stage value_stage = format == Format::EPVTC ? Stage::Ccc : array ? Stage::Layer : Stage::Filter;
   if (array) {
     const std::array<uint8_t, 4>& l = s.filtered;
     const uint32_t want = uint32_t(l[0]) | uint32_t(l[1]) << 8 | uint32_t(l[2]) << 16 | uint32_t(l[3]) << 24;
-    const uint32_t got = r.bits[gpu::kReadFiltered];
+    const uint32_t got = r.bits[reference::kReadFiltered];
     if (got != want) {
       char buf[160];
       std::snprintf(buf, sizeof buf, "filtered layers (channel %u, %u; alpha %u, %u), the reference's (%u, %u; %u, %u)",
                     got & 255, (got >> 8) & 255, (got >> 16) & 255, got >> 24, l[0], l[1], l[2], l[3]);
       return SliceDifference{Stage::Filter, buf};
     }
-    if (scene.layers == reference::LayerInterpolation::Fixed8 && r.bits[gpu::kReadInterpolated] != s.interpolated)
-      return SliceDifference{Stage::Layer, "layer interpolation " + std::to_string(r.bits[gpu::kReadInterpolated]) +
+    if (scene.layers == reference::LayerInterpolation::Fixed8 && r.bits[reference::kReadInterpolated] != s.interpolated)
+      return SliceDifference{Stage::Layer, "layer interpolation " + std::to_string(r.bits[reference::kReadInterpolated]) +
                                                ", the reference's " + std::to_string(s.interpolated)};
   }
-  if (r.bits[gpu::kReadValue] != bits_of(s.value)) {
-    std::string what = "transfer-function coordinate " + hex_float(r.bits[gpu::kReadValue]) + ", the reference's " +
+  if (r.bits[reference::kReadValue] != bits_of(s.value)) {
+    std::string what = "transfer-function coordinate " + hex_float(r.bits[reference::kReadValue]) + ", the reference's " +
                        hex_float(bits_of(s.value));
     if (!array) what += " (" + taps_text(s) + ")";
     return SliceDifference{value_stage, what};
@@ -166,7 +166,7 @@ MaybeDifference values_differ(const gpu::SliceReadout& r, const reference::Trace
 
 std::optional<Finding> check_readout(const reference::Scene& scene, const reference::FrameVolume& volume,
                                      const reference::DriverModel& model, Format format,
-                                     const std::vector<gpu::SliceReadout>& readout, uint32_t px, uint32_t py) {
+                                     const std::vector<reference::SliceReadout>& readout, uint32_t px, uint32_t py) {
   if (readout.empty()) return std::nullopt;
   const reference::SliceGeometry geo = reference::slice_geometry(scene);
   const reference::SampleFetch fetch(scene, volume);  // the coordinates and layers: the shader's, any model
@@ -185,7 +185,7 @@ std::optional<Finding> check_readout(const reference::Scene& scene, const refere
         std::to_string(readout.size()) + " slices read out, the scene has " + std::to_string(geo.slices.size()));
   size_t next_sample = 0;
   for (uint32_t k = 0; k < readout.size(); ++k) {
-    const gpu::SliceReadout& r = readout[k];
+    const reference::SliceReadout& r = readout[k];
     if (!r.drawn()) return finding(Stage::Composite, k, "the slice ran no fragment");
     bool inside = false;
     const reference::Vec3f v = reference::volume_coordinate(geo.slices[k], geo.du, geo.dv, px, py);
