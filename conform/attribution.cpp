@@ -121,8 +121,8 @@ MaybeDifference coordinates_differ(const reference::SliceReadout& r, const refer
     const reference::SampleTaps taps = fetch.taps(format, v);
     const uint32_t want = uint32_t(taps.z.i0) | uint32_t(taps.z.i1) << 11 | uint32_t(taps.z.w) << 22;
     if (r.bits[reference::kReadLayer] != want)
-      return SliceDifference{Stage::Layer,
-                             "layers " + layer_text(r.bits[reference::kReadLayer]) + ", the reference's " + layer_text(want)};
+      return SliceDifference{Stage::Layer, "layers " + layer_text(r.bits[reference::kReadLayer]) +
+                                               ", the reference's " + layer_text(want)};
   }
   return std::nullopt;
 }
@@ -144,12 +144,13 @@ MaybeDifference values_differ(const reference::SliceReadout& r, const reference:
       return SliceDifference{Stage::Filter, buf};
     }
     if (scene.layers == reference::LayerInterpolation::Fixed8 && r.bits[reference::kReadInterpolated] != s.interpolated)
-      return SliceDifference{Stage::Layer, "layer interpolation " + std::to_string(r.bits[reference::kReadInterpolated]) +
+      return SliceDifference{Stage::Layer, "layer interpolation " +
+                                               std::to_string(r.bits[reference::kReadInterpolated]) +
                                                ", the reference's " + std::to_string(s.interpolated)};
   }
   if (r.bits[reference::kReadValue] != bits_of(s.value)) {
-    std::string what = "transfer-function coordinate " + hex_float(r.bits[reference::kReadValue]) + ", the reference's " +
-                       hex_float(bits_of(s.value));
+    std::string what = "transfer-function coordinate " + hex_float(r.bits[reference::kReadValue]) +
+                       ", the reference's " + hex_float(bits_of(s.value));
     if (!array) what += " (" + taps_text(s) + ")";
     return SliceDifference{value_stage, what};
   }
