@@ -59,7 +59,7 @@ gen="$build/cli/pvtc"
   done
   if [[ ${BIG:-1} != 0 ]]; then
     big="$data/float-512-24.raw"
-    [[ -f $big ]] || python3 - "$big" <<'EOF'
+    [[ -f $big ]] || /usr/bin/python3 - "$big" <<'EOF'
 # 24 steps of a moving smooth field, float32, x fastest: written a step at a time (numpy).
 import sys
 import numpy as np

@@ -18,6 +18,7 @@
 #include "codec/quality.h"
 #include "codec/volume.h"
 #include "reference/scene.h"
+#include "reference/transfer_function.h"
 
 namespace pvtc::conform {
 
@@ -51,7 +52,7 @@ struct FrameCase {
   uint32_t drawn_width() const { return region[2] ? region[2] : width; }  // what the frames hold
   uint32_t drawn_height() const { return region[2] ? region[3] : height; }
   uint32_t slice_count() const { return slices ? slices : reference::default_slice_count(size); }
-  std::string tf = "vorticity";
+  std::string tf = std::string(reference::kDefaultTransferFunction);
   reference::FramebufferFormat framebuffer = reference::FramebufferFormat::RGBA8;
   reference::LayerInterpolation layers = reference::LayerInterpolation::Fixed8;
   Expectation expect = Expectation::Exact;

@@ -47,7 +47,9 @@ void write_groups(const std::filesystem::path& path, const ContainerHeader& head
         if (payload.size() != decoded)
           throw std::invalid_argument(describe_group(header, g) + " was built with " + std::to_string(payload.size()) +
                                       " bytes where " + std::to_string(decoded) + " are expected");
-        slots[g % tokens] = stage1_compress(header.stage1, payload);
+        // Without stage 1 the payload is what is stored: moved, not copied.
+        slots[g % tokens] =
+            header.stage1 == Stage1::None ? std::move(payload) : stage1_compress(header.stage1, payload);
         return g;
       }) & tbb::make_filter<uint32_t, void>(tbb::filter_mode::serial_in_order, [&](uint32_t g) {
         std::vector<uint8_t>& stored = slots[g % tokens];

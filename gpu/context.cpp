@@ -206,8 +206,8 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
   Impl& m = *impl_;
   const char* client = client_extensions();
   if (options.driver != MesaDriver::Auto && options.device >= 0)
-    throw UsageError("--driver " + std::string(to_string(options.driver)) +
-                     " names a Mesa software driver on the surfaceless platform; it does not combine with --device");
+    throw FieldError("{driver=" + std::string(to_string(options.driver)) +
+                     "} names a Mesa software driver on the surfaceless platform; it does not combine with {device}");
   select_mesa_driver(options.driver);
   if (options.device >= 0) {
     const auto devices = egl_devices();

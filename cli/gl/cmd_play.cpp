@@ -37,7 +37,8 @@ constexpr const char* kControls =
     "T next transfer function, R reset the view, Esc/Q quit\n";
 
 struct Args {
-  std::string input, size = "256x256", tf = "vorticity", pipeline = "threaded", cache = "warm", io = "cached";
+  std::string input, size = "256x256", tf = std::string(reference::kDefaultTransferFunction), pipeline = "threaded",
+                     cache = "warm", io = "cached";
   std::string json;
   std::string window = "auto", on_error = "stop", screenshot;
   uint64_t frames = 0, screenshot_frame = 0;
