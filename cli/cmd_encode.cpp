@@ -11,6 +11,7 @@
 #include "codec/profile.h"
 #include "container/container.h"
 #include "container/header_bytes.h"
+#include "container/part.h"
 #include "container/write.h"
 #include "io/animation_stream.h"
 #include "io/load.h"
@@ -23,6 +24,7 @@ namespace {
 
 struct Args {
   std::string input, output;
+  std::string part;  // "K/N": one part of the groups, into a part file for pvtc merge
   request::EncodeRequest encode;
   request::RawRequest raw;  // headerless raw input (io::RawLayout)
   ImportOptions import;
@@ -34,6 +36,9 @@ int run(const Args& a, bool raw_given) {
   std::error_code ec;
   if (std::filesystem::equivalent(a.input, a.output, ec))
     throw UsageError("the output " + a.output + " is the input itself; choose another name");
+  std::optional<PartSpec> part;
+  if (!a.part.empty() && !(part = parse_part(a.part)))
+    throw UsageError("--part wants K/N with 1 <= K <= N (e.g. 2/8), not '" + a.part + "'");
 
   io::LoadOptions load;
   load.progress = terminal_progress();
@@ -48,6 +53,17 @@ int run(const Args& a, bool raw_given) {
   // An input whose values the container cannot hold (say a NaN spacing) is the input's fault, not a bug.
   if (std::string problem = container_layout::header_problem(header_for(source, opt, stage1)); !problem.empty())
     throw FileError(a.input, "cannot be stored in a container: " + problem);
+  if (part) {
+    write_part(a.output, source, opt, stage1, *part, stream.input_id(), terminal_progress());
+    const auto [first, end] = part_groups(container_layout::groups_for(opt.format, source.steps), *part);
+    std::printf("%s: part %u of %u, groups %u..%u of %llu (%s %s, %u steps); join the parts with pvtc merge\n",
+                a.output.c_str(), part->part, part->parts, first, end,
+                (unsigned long long)container_layout::groups_for(opt.format, source.steps),
+                std::string(to_string(opt.format)).c_str(), source.extent.to_string().c_str(), source.steps);
+    std::printf("  range %.6g .. %.6g (%s)\n", source.range.min, source.range.max,
+                std::string(io::to_string(stream.range_source())).c_str());
+    return kOk;
+  }
   write_stream(a.output, source, opt, stage1, terminal_progress());
   ContainerReader written = ContainerReader::open(a.output);
   double raw_bytes = double(source.extent.voxels()) * source.steps;
@@ -69,7 +85,10 @@ std::function<int()> setup(CLI::App& app) {
                  "Input animation: raw, NRRD, NIfTI, NetCDF, HDF5, OpenVDB (a file or a sequence), DICOM (a "
                  "file or a series), a numbered sequence or a container (docs/importers.md)")
       ->required();
-  app.add_option("-o,--output", a->output, "Output container (.pvtc)")->required();
+  app.add_option("-o,--output", a->output, "Output container (.pvtc), or with --part the part file")->required();
+  app.add_option("--part", a->part,
+                 "Encode part K of N of the groups (1 <= K <= N) into a part file; pvtc merge joins the N parts "
+                 "into the container one encode would write (docs/importers.md, \"Encoding in parts\")");
   app.add_option("-f,--format", a->encode.format, "Payload format: " + names_of(kFormats))->capture_default_str();
   app.add_option("--quality", a->encode.quality, "Encoder effort: " + names_of(kQualityNames))->capture_default_str();
   app.add_option("--profile", a->encode.profile, "Decode profile the encoder optimises for (see 'pvtc formats')")

@@ -12,6 +12,7 @@
 #include "codec/group_codec.h"
 #include "codec/volume.h"
 #include "container/container.h"
+#include "container/part.h"
 #include "util/progress.h"
 
 namespace pvtc {
@@ -29,10 +30,17 @@ ContainerHeader header_for(const Animation& a, const EncodeOptions& opt, Stage1 
 ContainerHeader header_for(const StepSource& s, const EncodeOptions& opt, Stage1 stage1);
 
 // A streamed animation into a container, byte-identical to write_animation() of the same steps. The steps
-// are read in order on one thread while earlier groups encode, and at most two groups' steps are held (a
-// group's encoding is parallel in itself), so memory does not grow with the number of steps.
+// are read in order on one thread while the previous group encodes, and at most two groups' steps are held
+// (one where two would pass 512 MiB; a group's encoding is parallel in itself), so memory does not grow with
+// the number of steps.
 void write_stream(const std::filesystem::path& path, const StepSource& source, const EncodeOptions& opt, Stage1 stage1,
                   const Progress& progress = {});
+
+// Part `part` of a streamed encode (container/part.h): the groups part_groups() gives it, read, encoded and
+// stage-1 compressed as write_stream() does, into a part file that merge_parts() joins with the others.
+// `input_id` names the input, so that parts of different inputs are not merged.
+void write_part(const std::filesystem::path& path, const StepSource& source, const EncodeOptions& opt, Stage1 stage1,
+                PartSpec part, const std::string& input_id, const Progress& progress = {});
 
 // An animation into a container: each group from group_step() and encode_group() (codec/group_codec.h).
 void write_animation(const std::filesystem::path& path, const Animation& a, const EncodeOptions& opt, Stage1 stage1,

@@ -157,6 +157,20 @@ AnimationStream AnimationStream::open(const std::filesystem::path& path, const L
   return s;
 }
 
+std::string AnimationStream::input_id() const {
+  uint64_t bytes = 0;
+  size_t files = stamps_.size();
+  if (container_) {
+    std::error_code ec;
+    bytes = std::filesystem::file_size(path_, ec);
+    files = 1;
+  }
+  for (const Stamp& st : stamps_) bytes += st.size;
+  const std::filesystem::path name = path_.filename().empty() ? path_.parent_path().filename() : path_.filename();
+  return name.string() + ", " + std::to_string(bytes) + " bytes in " + std::to_string(files) +
+         (files == 1 ? " file" : " files");
+}
+
 void AnimationStream::check_unchanged() const {
   for (const Stamp& st : stamps_) {
     std::error_code ec;

@@ -42,6 +42,8 @@ class AnimationStream {
   const ValueRange& range() const { return range_; }
   uint32_t step_count() const { return steps_; }
   RangeSource range_source() const { return source_; }
+  // The input as encode parts compare it across machines: its name and how many bytes its files hold.
+  std::string input_id() const;
   // Whether the steps are read from the file as they are asked for (false: the input was read whole at open).
   bool streams() const;
 
