@@ -15,81 +15,23 @@ namespace {
 // Voxels converted at a time: a step's floats are never held whole (a 512³ float step is 512 MB).
 constexpr uint64_t kChunkVoxels = uint64_t(1) << 20;
 
-// What the range pass finds in the voxels of every step.
+// What the range pass finds in the voxels of every step: the fill scan, and whether every voxel is an
+// integer in 0..255 (8-bit input kept as it is).
 struct Scan {
-  double lo = INFINITY, hi = -INFINITY;
-  uint64_t non_finite = 0, file_fill = 0;
-  bool codes = true;  // every voxel an integer in 0..255
+  FillScan fill;
+  bool codes = true;
 };
 
 void scan(std::span<const float> step, Scan& s) {
   for (float v : step) {
-    if (!std::isfinite(v)) {
-      ++s.non_finite;
-      s.codes = false;
-      continue;
-    }
-    s.lo = std::min(s.lo, double(v));
-    s.hi = std::max(s.hi, double(v));
-    s.codes = s.codes && v >= 0 && v <= 255 && v == std::floor(v);
+    s.fill.add(v);
+    s.codes = s.codes && v >= 0 && v <= 255 && v == std::floor(v);  // NaN fails
   }
-}
-
-std::string fill_refusal(const FillCount& c) {
-  return "holds " + std::to_string(c.non_finite) + " NaN or infinite value(s) and " + std::to_string(c.file_fill) +
-         " of its own fill values, which cannot be normalised; choose what they become with --fill "
-         "min|max|zero|VALUE";
-}
-
-// The fill value under `policy` for a range [lo, hi] (none_valid: no voxel had a value).
-double fill_value(const FillPolicy& policy, double lo, double hi, bool none_valid) {
-  switch (policy.mode) {
-    case FillMode::Min:
-      return none_valid ? 0 : lo;
-    case FillMode::Max:
-      return none_valid ? 0 : hi;
-    case FillMode::Zero:
-      return 0;
-    case FillMode::Value:
-      return policy.value;
-    case FillMode::Error:
-      break;
-  }
-  return 0;
-}
-
-// apply_fill()'s result (io/fill.h) from a scan instead of the data; the same rules and message.
-FillResult settle_fill(const Scan& s, const FillPolicy& policy, const std::filesystem::path& path) {
-  FillResult r;
-  r.count.file_fill = std::min(s.file_fill, s.non_finite);
-  r.count.non_finite = s.non_finite - r.count.file_fill;
-  const bool none_valid = s.lo > s.hi;
-  if (s.non_finite == 0) {
-    r.valid_min = none_valid ? 0 : s.lo, r.valid_max = none_valid ? 0 : s.hi;
-    return r;
-  }
-  if (policy.mode == FillMode::Error) throw FileError(path, fill_refusal(r.count));
-  r.fill_value = fill_value(policy, s.lo, s.hi, none_valid);
-  r.valid_min = none_valid ? r.fill_value : s.lo;
-  r.valid_max = none_valid ? r.fill_value : s.hi;
-  return r;
 }
 
 }  // namespace
 
-std::string_view to_string(RangeSource s) {
-  switch (s) {
-    case RangeSource::Scanned:
-      return "range pass";
-    case RangeSource::Given:
-      return "given";
-    case RangeSource::Codes:
-      return "8-bit codes";
-    case RangeSource::Container:
-      return "container";
-  }
-  return "?";
-}
+std::string_view to_string(RangeSource s) { return name_in(kRangeSourceNames, s, "?"); }
 
 // A container input: its groups decoded with the ideal profile (container/decode.h).
 struct AnimationStream::Container {
@@ -140,7 +82,7 @@ AnimationStream AnimationStream::open(const std::filesystem::path& path, const L
   for (uint32_t t = 0; t < s.steps_; ++t) {
     for (uint64_t first = 0; first < voxels; first += kChunkVoxels) {
       std::span<float> chunk(s.scratch_.data(), std::min(kChunkVoxels, voxels - first));
-      found.file_fill += s.reader_->read(t, first, chunk);
+      found.fill.file_fill += s.reader_->read(t, first, chunk);
       scan(chunk, found);
     }
     report(opt.progress, "range pass", t + 1, s.steps_);
@@ -152,7 +94,7 @@ AnimationStream AnimationStream::open(const std::filesystem::path& path, const L
     s.range_ = l.recorded_range.value_or(ValueRange{0, 255, VoxelType::U8});
     return s;
   }
-  s.fill_ = settle_fill(found, opt.fill, path);
+  s.fill_ = settle_fill(found.fill, opt.fill, path);
   s.range_ = {s.fill_.valid_min, s.fill_.valid_max, l.source_type};
   return s;
 }

@@ -15,6 +15,7 @@
 #include "codec/volume.h"
 #include "io/fill.h"
 #include "io/load.h"
+#include "util/name_table.h"
 
 namespace pvtc::io {
 
@@ -27,7 +28,11 @@ enum class RangeSource {
   Codes,      // 8-bit voxels kept as they are (uint8 input, or codes with the range a file records)
   Container,  // a container's own header (its decoded codes)
 };
-std::string_view to_string(RangeSource s);
+inline constexpr NameEntry<RangeSource> kRangeSourceNames[] = {{RangeSource::Scanned, "range pass"},
+                                                               {RangeSource::Given, "given"},
+                                                               {RangeSource::Codes, "8-bit codes"},
+                                                               {RangeSource::Container, "container"}};
+std::string_view to_string(RangeSource s);  // by kRangeSourceNames
 
 class AnimationStream {
  public:

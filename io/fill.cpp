@@ -39,50 +39,52 @@ std::string to_string(const FillPolicy& p) {
   return buf;
 }
 
-FillResult apply_fill(FloatAnimation& a, const FillPolicy& policy, uint64_t file_fill,
-                      const std::filesystem::path& path) {
-  FillResult r;
-  double lo = INFINITY, hi = -INFINITY;
-  uint64_t bad = 0;
-  for (const auto& s : a.steps)
-    for (float v : s) {
-      if (!std::isfinite(v)) {
-        ++bad;
-        continue;
-      }
-      lo = std::min(lo, double(v));
-      hi = std::max(hi, double(v));
-    }
-  r.count.file_fill = std::min(file_fill, bad);
-  r.count.non_finite = bad - r.count.file_fill;
-  if (bad == 0) {
-    r.valid_min = lo > hi ? 0 : lo, r.valid_max = lo > hi ? 0 : hi;
-    return r;
-  }
-  if (policy.mode == FillMode::Error)
-    throw FileError(path, "holds " + std::to_string(r.count.non_finite) + " NaN or infinite value(s) and " +
-                              std::to_string(r.count.file_fill) +
-                              " of its own fill values, which cannot be normalised; choose what they become "
-                              "with --fill min|max|zero|VALUE");
-  const bool none_valid = lo > hi;
+std::string fill_refusal(const FillCount& c) {
+  return "holds " + std::to_string(c.non_finite) + " NaN or infinite value(s) and " + std::to_string(c.file_fill) +
+         " of its own fill values, which cannot be normalised; choose what they become with --fill "
+         "min|max|zero|VALUE";
+}
+
+double fill_value(const FillPolicy& policy, double lo, double hi, bool none_valid) {
   switch (policy.mode) {
     case FillMode::Min:
-      r.fill_value = none_valid ? 0 : lo;
-      break;
+      return none_valid ? 0 : lo;
     case FillMode::Max:
-      r.fill_value = none_valid ? 0 : hi;
-      break;
+      return none_valid ? 0 : hi;
     case FillMode::Zero:
-      r.fill_value = 0;
-      break;
+      return 0;
     case FillMode::Value:
-      r.fill_value = policy.value;
-      break;
+      return policy.value;
     case FillMode::Error:
       break;
   }
-  r.valid_min = none_valid ? r.fill_value : lo;
-  r.valid_max = none_valid ? r.fill_value : hi;
+  return 0;
+}
+
+FillResult settle_fill(const FillScan& s, const FillPolicy& policy, const std::filesystem::path& path) {
+  FillResult r;
+  r.count.file_fill = std::min(s.file_fill, s.non_finite);
+  r.count.non_finite = s.non_finite - r.count.file_fill;
+  const bool none_valid = s.lo > s.hi;
+  if (s.non_finite == 0) {
+    r.valid_min = none_valid ? 0 : s.lo, r.valid_max = none_valid ? 0 : s.hi;
+    return r;
+  }
+  if (policy.mode == FillMode::Error) throw FileError(path, fill_refusal(r.count));
+  r.fill_value = fill_value(policy, s.lo, s.hi, none_valid);
+  r.valid_min = none_valid ? r.fill_value : s.lo;
+  r.valid_max = none_valid ? r.fill_value : s.hi;
+  return r;
+}
+
+FillResult apply_fill(FloatAnimation& a, const FillPolicy& policy, uint64_t file_fill,
+                      const std::filesystem::path& path) {
+  FillScan scan;
+  scan.file_fill = file_fill;
+  for (const auto& s : a.steps)
+    for (float v : s) scan.add(v);
+  const FillResult r = settle_fill(scan, policy, path);
+  if (r.count.total() == 0) return r;
   const float f = float(r.fill_value);
   for (auto& s : a.steps)
     for (float& v : s)

@@ -4,6 +4,8 @@
 // counts every non-finite voxel, computes the range of the others, and replaces the fill voxels.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -41,6 +43,29 @@ struct FillResult {
   double valid_min = 0, valid_max = 0;
   double fill_value = 0;
 };
+
+// What a pass over the voxels found before any policy applies: the range of the finite ones, how many were
+// not finite, and how many of those the reader counted as the file's own fill values.
+struct FillScan {
+  double lo = INFINITY, hi = -INFINITY;
+  uint64_t non_finite = 0, file_fill = 0;
+  void add(float v) {
+    if (!std::isfinite(v)) {
+      ++non_finite;
+    } else {
+      lo = std::min(lo, double(v));
+      hi = std::max(hi, double(v));
+    }
+  }
+};
+
+// The policy applied to a scan: the counts, the valid range and the fill value. Throws FileError naming `path`
+// under FillMode::Error when there is any fill voxel (fill_refusal's message).
+FillResult settle_fill(const FillScan& scan, const FillPolicy& policy, const std::filesystem::path& path);
+// The fill value under `policy` for a valid range [lo, hi] (none_valid: no voxel had a value).
+double fill_value(const FillPolicy& policy, double lo, double hi, bool none_valid);
+// "holds N NaN or infinite value(s) and M of its own fill values, which cannot be normalised; ...".
+std::string fill_refusal(const FillCount& count);
 
 // Counts the non-finite voxels of `a` (file_fill of them were the file's own fill values, already NaN),
 // throws FileError naming `path` under FillMode::Error when there is any, and otherwise replaces them by
