@@ -1,5 +1,7 @@
 #include "cli/gl_options.h"
 
+#include <CLI/CLI.hpp>
+
 #include "util/error.h"
 
 namespace pvtc::cli {

@@ -2,11 +2,14 @@
 // (render, probe, conform, play, gpuinfo): one definition of --device and --driver, their help and checks.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <string>
 
 #include "gpu/context.h"
 #include "reference/driver_model.h"
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace pvtc::cli {
 

@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
   // is what the top-level help lists.
   const auto named = std::find_if(argv + 1, argv + argc, [](const char* a) { return a[0] != '-'; });
   std::vector<std::pair<CLI::App*, std::function<int()>>> actions;
-  try {  // a command of a module loads it here (cli/gl_commands.cpp), which can fail
+  try {  // what a command's setup throws is reported like what its action throws
     for (const auto& cmd : registry) {
       CLI::App* sub = app.add_subcommand(cmd.name, cmd.summary);
       if (named != argv + argc && cmd.name == *named) actions.emplace_back(sub, cmd.setup(*sub));

@@ -43,43 +43,33 @@ void print_context(const gpu::GlInfo& info) {
   }
 }
 
-std::function<int()> setup(CLI::App& app) {
-  auto gl = std::make_shared<GlOptions>();
-  auto list = std::make_shared<bool>(false);
-  auto all = std::make_shared<bool>(false);
-  add_gl_options(app, *gl);
-  app.add_flag("--list", *list, "List the EGL devices and the renderer each one gives");
-  app.add_flag("--all-extensions", *all, "Print every GL extension of the context");
-  return [=] {
-    if (*list) {
-      const auto devices = gpu::list_egl_devices();
-      std::printf("%zu EGL device(s):\n", devices.size());
-      for (const auto& d : devices) {
-        std::string renderer;
-        try {
-          gpu::ContextOptions opt;
-          opt.device = d.index;
-          opt.debug = false;
-          gpu::GlContext ctx(opt);
-          renderer = ctx.info().renderer + ", OpenGL " + ctx.info().version;
-        } catch (const std::exception& e) {
-          renderer = std::string("no usable OpenGL context: ") + e.what();
-        }
-        std::printf("  %d: %s%s%s\n      %s\n", d.index, d.software ? "software (Mesa)" : "hardware",
-                    d.drm_device.empty() ? "" : ", ", d.drm_device.c_str(), renderer.c_str());
-      }
-      return int(kOk);
-    }
-    gpu::GlContext ctx(context_options(*gl));
-    print_context(ctx.info());
-    if (*all)
-      for (const auto& e : ctx.info().extensions) std::printf("  %s\n", e.c_str());
-    return int(kOk);
-  };
-}
-
 }  // namespace
 
-std::function<int()> gl::setup_gpuinfo(CLI::App& app) { return setup(app); }
+int gl::gpuinfo(const GpuinfoArgs& a) {
+  if (a.list) {
+    const auto devices = gpu::list_egl_devices();
+    std::printf("%zu EGL device(s):\n", devices.size());
+    for (const auto& d : devices) {
+      std::string renderer;
+      try {
+        gpu::ContextOptions opt;
+        opt.device = d.index;
+        opt.debug = false;
+        gpu::GlContext ctx(opt);
+        renderer = ctx.info().renderer + ", OpenGL " + ctx.info().version;
+      } catch (const std::exception& e) {
+        renderer = std::string("no usable OpenGL context: ") + e.what();
+      }
+      std::printf("  %d: %s%s%s\n      %s\n", d.index, d.software ? "software (Mesa)" : "hardware",
+                  d.drm_device.empty() ? "" : ", ", d.drm_device.c_str(), renderer.c_str());
+    }
+    return int(kOk);
+  }
+  gpu::GlContext ctx(context_options(a.gl));
+  print_context(ctx.info());
+  if (a.all_extensions)
+    for (const auto& e : ctx.info().extensions) std::printf("  %s\n", e.c_str());
+  return int(kOk);
+}
 
 }  // namespace pvtc::cli

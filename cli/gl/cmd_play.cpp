@@ -36,17 +36,6 @@ constexpr const char* kControls =
     "controls: drag (left button) turns the view, space play/pause, left/right step back/forward, "
     "T next transfer function, R reset the view, Esc/Q quit\n";
 
-struct Args {
-  std::string input, size = "256x256", tf = std::string(reference::kDefaultTransferFunction), pipeline = "threaded",
-                     cache = "warm", io = "cached";
-  std::string json;
-  std::string window = "auto", on_error = "stop", screenshot;
-  uint64_t frames = 0, screenshot_frame = 0;
-  bool loop = false, no_render = false;
-  uint32_t slices = 0, loaders = 2, ring = 4;
-  GlOptions gl;
-};
-
 std::pair<uint32_t, uint32_t> parse_size(const std::string& s) {
   unsigned w = 0, h = 0;
   char extra = 0;
@@ -69,62 +58,8 @@ std::vector<std::pair<std::string, reference::TransferFunction>> tf_cycle(const 
   return out;
 }
 
-void add_options(CLI::App& app, Args& a) {
-  std::string presets;
-  for (const auto& n : reference::transfer_preset_names()) presets += (presets.empty() ? "" : ", ") + n;
-  app.add_option("FILE", a.input, "Container file (pvtc encode/import)")->required()->check(CLI::ExistingFile);
-  auto* frames = app.add_option("--frames", a.frames,
-                                "Frames to play (0: every step once; in a window: until quit); frame f shows step "
-                                "f mod T")
-                     ->capture_default_str();
-  app.add_flag("--loop", a.loop, "Play until interrupted (Ctrl-C), then print the statistics")->excludes(frames);
-  app.add_option("--size", a.size, "Viewport WIDTHxHEIGHT in pixels (SPEC §10: 256x256 for 128³ data)")
-      ->capture_default_str();
-  app.add_option("--slices", a.slices, "View-aligned slices (0: the volume's diagonal in voxels)")
-      ->capture_default_str();
-  app.add_option("--tf", a.tf, "Transfer function: a preset (" + presets + ") or a JSON file")->capture_default_str();
-  app.add_option("--pipeline", a.pipeline,
-                 "threaded: loader threads read and decompress ahead of the GL thread; serial: one stage after another")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"serial", "threaded"}));
-  app.add_option("--loaders", a.loaders, "Loader threads (threaded pipeline)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 64));
-  app.add_option("--ring", a.ring, "Decoded groups staged at most (threaded pipeline)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1024));
-  app.add_option(
-         "--cache", a.cache,
-         "cold: drop the file from the OS cache first (posix_fadvise DONTNEED; checked with mincore); warm: leave it")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"cold", "warm"}));
-  app.add_option("--io", a.io,
-                 "How groups are read: cached, through the OS page cache; direct, with O_DIRECT (every read comes from "
-                 "the disk and fills no cache, whatever --cache says; the file system must support it)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"cached", "direct"}));
-  app.add_flag("--no-render", a.no_render, "Time the data path alone: load and upload every group, render nothing");
-  app.add_option("--json", a.json, "Write the statistics, every frame's timings included, as JSON to this file");
-  add_gl_options(app, a.gl);
-  app.add_option("--window", a.window,
-                 "on: show the frames in a window (GLFW; exit 5 without a display); auto: a window if DISPLAY or "
-                 "WAYLAND_DISPLAY is set and one opens, else headless; off: headless. Controls: drag turns the view, "
-                 "space play/pause, left/right step, T transfer function, R reset view, Esc/Q quit")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "on", "off"}));
-  app.add_option("--screenshot", a.screenshot,
-                 "Write frame --screenshot-frame as PNG: read from the window's framebuffer in a window, from the "
-                 "renderer's framebuffer headless (the two are equal byte for byte)");
-  app.add_option("--screenshot-frame", a.screenshot_frame, "The frame --screenshot saves")->capture_default_str();
-  app.add_option("--on-error", a.on_error,
-                 "A group that cannot be played (checksum mismatch, short read, bad LZO stream): stop (exit 4), or "
-                 "skip its frames, report each skipped group and exit 1 at the end")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"stop", "skip"}));
-}
-
 // The player's options from the command line (the callbacks are set by run()).
-player::PlayOptions play_options(const Args& a, uint32_t width, uint32_t height) {
+player::PlayOptions play_options(const PlayArgs& a, uint32_t width, uint32_t height) {
   player::PlayOptions opt;
   opt.frames = a.frames;
   opt.loop = a.loop;
@@ -145,9 +80,9 @@ player::PlayOptions play_options(const Args& a, uint32_t width, uint32_t height)
 }
 
 // A window's context comes from the display's GL (GLFW), not from the surfaceless platform --driver picks.
-bool software_driver(const Args& a) { return a.gl.driver != "auto"; }
+bool software_driver(const PlayArgs& a) { return a.gl.driver != "auto"; }
 
-void check_window_args(const Args& a) {
+void check_window_args(const PlayArgs& a) {
   if (!a.screenshot.empty() && a.no_render) throw UsageError("--screenshot needs rendered frames (drop --no-render)");
   if (a.window == "on" && a.no_render) throw UsageError("--window on shows nothing with --no-render");
   if (a.window == "on" && software_driver(a))
@@ -155,7 +90,7 @@ void check_window_args(const Args& a) {
 }
 
 // The window, when asked for and possible (null: play headless); its context replaces the headless one.
-std::unique_ptr<PlayWindow> open_window(const Args& a, uint32_t width, uint32_t height,
+std::unique_ptr<PlayWindow> open_window(const PlayArgs& a, uint32_t width, uint32_t height,
                                         player::PlayControls& controls) {
   const auto set = [](const char* v) {
     const char* s = std::getenv(v);
@@ -178,7 +113,7 @@ using TfCycle = std::vector<std::pair<std::string, reference::TransferFunction>>
 
 // The window's frames: what the controls ask for, until quit, Ctrl-C or the last frame. Paused, it waits
 // for events (0.1 s at a time, so Ctrl-C is seen) instead of rendering.
-std::function<bool(player::FrameRequest&)> window_frames(const Args& a, PlayWindow& window,
+std::function<bool(player::FrameRequest&)> window_frames(const PlayArgs& a, PlayWindow& window,
                                                          player::PlayControls& controls, const TfCycle& cycle,
                                                          uint64_t last_frame) {
   return [&a, &window, &controls, &cycle, last_frame, preset = uint32_t(0), requests = uint64_t(0),
@@ -202,7 +137,7 @@ std::function<bool(player::FrameRequest&)> window_frames(const Args& a, PlayWind
   };
 }
 
-void write_outputs(const Args& a, const player::PlayStats& stats, bool shot_written) {
+void write_outputs(const PlayArgs& a, const player::PlayStats& stats, bool shot_written) {
   std::fputs(stats.to_text().c_str(), stdout);
   if (!a.json.empty()) {
     const std::string j = stats.to_json();
@@ -213,7 +148,7 @@ void write_outputs(const Args& a, const player::PlayStats& stats, bool shot_writ
                                       std::to_string(stats.frames) + " frames shown)");
 }
 
-int run(const Args& a) {
+int run(const PlayArgs& a) {
   const auto [width, height] = parse_size(a.size);
   player::PlayOptions opt = play_options(a, width, height);
   const bool shot = !a.screenshot.empty();
@@ -267,14 +202,8 @@ int run(const Args& a) {
   return int(stats.skipped_groups ? kWarning : kOk);
 }
 
-std::function<int()> setup(CLI::App& app) {
-  auto a = std::make_shared<Args>();
-  add_options(app, *a);
-  return [a] { return run(*a); };
-}
-
 }  // namespace
 
-std::function<int()> gl::setup_play(CLI::App& app) { return setup(app); }
+int gl::play(const PlayArgs& args) { return run(args); }
 
 }  // namespace pvtc::cli

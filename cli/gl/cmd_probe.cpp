@@ -37,68 +37,49 @@ void print(const gpu::ProbeResult& r) {
     std::printf("  FAILURE (no candidate model matches)\n\n");
 }
 
-std::function<int()> setup(CLI::App& app) {
-  struct Args {
-    bool json = false;
-    GlOptions gl;
-    std::vector<std::string> names;
-    uint32_t samples = 65536;
-    uint64_t seed = 1;
-  };
-  auto a = std::make_shared<Args>();
-  const std::string names = gpu::probe_names();
-  app.add_flag("--json", a->json, "Print the results as JSON on stdout");
-  add_gl_options(app, a->gl);
-  app.add_option("--probe", a->names, "Run only these probes (repeatable): " + names);
-  app.add_option("--samples", a->samples, "Random samples per case")
-      ->capture_default_str()
-      ->check(CLI::Range(1u, 1u << 22));
-  app.add_option("--seed", a->seed, "Seed of the random inputs")->capture_default_str();
-  return [a, names] {
-    std::vector<const gpu::ProbeInfo*> chosen;
-    for (const auto& n : a->names) {
-      const gpu::ProbeInfo* p = gpu::find_probe(n);
-      if (!p) throw UsageError("unknown probe '" + n + "' (probes: " + names + ")");
-      chosen.push_back(p);
-    }
-    if (chosen.empty())
-      for (const auto& p : gpu::probes()) chosen.push_back(&p);
-    gpu::GlContext ctx(context_options(a->gl));
-    if (!a->json)
-      std::printf("renderer: %s, OpenGL %s (%s)\n\n", ctx.info().renderer.c_str(), ctx.info().version.c_str(),
-                  ctx.info().platform.c_str());
-    const Progress progress = terminal_progress();
-    gpu::ProbeOptions po;
-    po.samples = a->samples;
-    po.seed = a->seed;
-    bool all_passed = true;
-    std::vector<gpu::ProbeResult> results;
-    for (size_t i = 0; i < chosen.size(); ++i) {
-      report(progress, "probe " + std::string(chosen[i]->name), i, chosen.size());
-      results.push_back(chosen[i]->run(ctx, po));
-      const gpu::ProbeResult& r = results.back();
-      all_passed = all_passed && r.passed;
-      if (!a->json) print(r);
-    }
-    report(progress, "probes", chosen.size(), chosen.size());
-    if (a->json) {
-      std::printf("%s\n", gpu::probe_report_json(ctx.info(), results).c_str());
-    } else {
-      // Per stage the model that matched, then the row of the driver-model table they add up to.
-      const gpu::DriverIdentification id = gpu::identify_driver(results);
-      for (const auto& st : id.stages)
-        std::printf("%-10s %s\n", (std::string(reference::to_string(st.stage)) + ":").c_str(),
-                    !st.matched.empty()        ? st.matched.front().c_str()
-                    : !st.with_defects.empty() ? match_text(st.with_defects.front()).c_str()
-                                               : ("no model matches (closest " + st.closest + ")").c_str());
-      std::printf("%s\n%s\n", id.summary().c_str(), all_passed ? "all probes PASS" : "some probes FAILED");
-    }
-    return int(all_passed ? kOk : kFailure);
-  };
-}
-
 }  // namespace
 
-std::function<int()> gl::setup_probe(CLI::App& app) { return setup(app); }
+int gl::probe(const ProbeArgs& a) {
+  const std::string names = gpu::probe_names();
+  std::vector<const gpu::ProbeInfo*> chosen;
+  for (const auto& n : a.names) {
+    const gpu::ProbeInfo* p = gpu::find_probe(n);
+    if (!p) throw UsageError("unknown probe '" + n + "' (probes: " + names + ")");
+    chosen.push_back(p);
+  }
+  if (chosen.empty())
+    for (const auto& p : gpu::probes()) chosen.push_back(&p);
+  gpu::GlContext ctx(context_options(a.gl));
+  if (!a.json)
+    std::printf("renderer: %s, OpenGL %s (%s)\n\n", ctx.info().renderer.c_str(), ctx.info().version.c_str(),
+                ctx.info().platform.c_str());
+  const Progress progress = terminal_progress();
+  gpu::ProbeOptions po;
+  po.samples = a.samples;
+  po.seed = a.seed;
+  bool all_passed = true;
+  std::vector<gpu::ProbeResult> results;
+  for (size_t i = 0; i < chosen.size(); ++i) {
+    report(progress, "probe " + std::string(chosen[i]->name), i, chosen.size());
+    results.push_back(chosen[i]->run(ctx, po));
+    const gpu::ProbeResult& r = results.back();
+    all_passed = all_passed && r.passed;
+    if (!a.json) print(r);
+  }
+  report(progress, "probes", chosen.size(), chosen.size());
+  if (a.json) {
+    std::printf("%s\n", gpu::probe_report_json(ctx.info(), results).c_str());
+  } else {
+    // Per stage the model that matched, then the row of the driver-model table they add up to.
+    const gpu::DriverIdentification id = gpu::identify_driver(results);
+    for (const auto& st : id.stages)
+      std::printf("%-10s %s\n", (std::string(reference::to_string(st.stage)) + ":").c_str(),
+                  !st.matched.empty()        ? st.matched.front().c_str()
+                  : !st.with_defects.empty() ? match_text(st.with_defects.front()).c_str()
+                                             : ("no model matches (closest " + st.closest + ")").c_str());
+    std::printf("%s\n%s\n", id.summary().c_str(), all_passed ? "all probes PASS" : "some probes FAILED");
+  }
+  return int(all_passed ? kOk : kFailure);
+}
 
 }  // namespace pvtc::cli

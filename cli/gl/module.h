@@ -1,21 +1,20 @@
 // The OpenGL side of the command-line tool as a module (util/module.h): the commands that draw through GL
-// (play, probe, gpuinfo), render's --renderer gl and the driver that conform runs its suites against. The
-// pvtc executable links no GL library, so the commands that draw nothing do not pay for loading libepoxy,
-// libEGL and libGLdispatch at start (measured: docs/bench-oneshot.md, "2026-12-22"; docs/architecture.md).
-// The module and pvtc share C++ types (CLI::App, conform::Driver), which the module's build id check
-// (util/module.h module_build_id) makes safe: both come from the same build tree.
+// (play, probe, gpuinfo), render's --renderer gl and the driver that conform runs its suites against. pvtc
+// links no GL library, so the commands that draw nothing do not load libepoxy, libEGL and libGLdispatch
+// (why, and what it costs: docs/architecture.md, "Modules").
+// What crosses the dlopen boundary: plain structs (the commands' options, cli/gl_args.h, parsed by pvtc; a
+// frame to render and the frame rendered) and the driver factory. The build id check (util/module.h
+// module_build_id) keeps their layout one: both sides come from the same build tree.
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
+#include "cli/gl_args.h"
 #include "codec/format.h"
 #include "codec/volume.h"
 #include "conform/runner.h"
@@ -44,10 +43,11 @@ struct GlFrameRequest {
   bool vtc = false;  // GL_TEXTURE_3D in NV_texture_compression_vtc's brick order; else the 2D array
 };
 
+// Each command's entry returns its exit status (cli/exit_status.h); errors are thrown as in every command.
 struct GlModule {
-  std::function<int()> (*setup_play)(CLI::App& app);
-  std::function<int()> (*setup_probe)(CLI::App& app);
-  std::function<int()> (*setup_gpuinfo)(CLI::App& app);
+  int (*play)(const PlayArgs& args);
+  int (*probe)(const ProbeArgs& args);
+  int (*gpuinfo)(const GpuinfoArgs& args);
   RenderedFrame (*render)(const GlFrameRequest& request);  // stages: context, upload, render
   std::unique_ptr<conform::Driver> (*make_driver)(const gpu::ContextOptions& options);
 };
@@ -60,9 +60,9 @@ const GlModule& gl_module(const std::string& purpose);
 
 // The module's functions (cli/gl/*.cpp).
 namespace gl {
-std::function<int()> setup_play(CLI::App& app);
-std::function<int()> setup_probe(CLI::App& app);
-std::function<int()> setup_gpuinfo(CLI::App& app);
+int play(const PlayArgs& args);
+int probe(const ProbeArgs& args);
+int gpuinfo(const GpuinfoArgs& args);
 RenderedFrame render(const GlFrameRequest& request);
 }  // namespace gl
 

@@ -4,7 +4,8 @@
 #include "util/module.h"
 
 namespace {
-const pvtc::cli::GlModule kTable{&pvtc::cli::gl::setup_play, &pvtc::cli::gl::setup_probe, &pvtc::cli::gl::setup_gpuinfo,
-                                 &pvtc::cli::gl::render, &pvtc::conform::make_gl_driver};
+const pvtc::cli::GlModule kTable{
+    &pvtc::cli::gl::play, &pvtc::cli::gl::probe, &pvtc::cli::gl::gpuinfo,
+    &pvtc::cli::gl::render, &pvtc::conform::make_gl_driver};
 }
 PVTC_MODULE(gl, kTable)

@@ -34,6 +34,13 @@ grep -qx libpvtc_module_gl.so <<< "$loaded" || fail "a GL render did not load th
 trace=$(LD_DEBUG=files "$pvtc" render v.pvtc --renderer gl --size 32x32 -o g.png 2>&1 >/dev/null)
 grep -q 'file=libepoxy.so.0 .*needed by .*libpvtc_module_gl.so' <<< "$trace" || fail "libepoxy did not come with the gl module"
 cmp -s f.png g.png || fail "the GL frame differs from the reference's"
+# pvtc parses the GL commands' options itself (cli/gl_args.h): their help loads nothing, their run the module.
+for cmd in play probe gpuinfo; do
+  loaded=$(opened "$pvtc" $cmd --help)
+  grep -qE "$large" <<< "$loaded" && fail "pvtc $cmd --help loaded: $loaded"
+done
+loaded=$(opened "$pvtc" gpuinfo)
+grep -qx libpvtc_module_gl.so <<< "$loaded" || fail "pvtc gpuinfo did not load the gl module: $loaded"
 
 # Another image format goes through the OpenImageIO module, and reads back as the PNG did.
 loaded=$(opened "$pvtc" render v.pvtc --renderer reference --size 32x32 -o f.tif)
