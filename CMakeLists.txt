@@ -55,6 +55,7 @@ add_subdirectory(gpu)
 add_subdirectory(compare)
 add_subdirectory(request)  # the front ends' requests, above io, reference and gpu's driver names
 add_subdirectory(conform)
+add_subdirectory(conform_gl)  # the OpenGL driver conform judges, apart so conform links no GL code of its own
 add_subdirectory(player)
 add_subdirectory(fuzz)     # the libFuzzer targets, or their replay tests (docs/fuzzing.md)
 

@@ -4,13 +4,13 @@ file(GLOB command_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.c
 # (cli/gl/window_module.h), which only its header links.
 pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
 pvtc_add_module(window ENTRY gl/window_module.cpp SOURCES gl/window_glfw.cpp LIBS pvtc::util PkgConfig::GLFW3)
-# The OpenGL side of the tool (cli/gl/module.h): the GL commands, render --renderer gl and conform's driver,
-# with the GL libraries they bring; pvtc lists the commands and parses their options (gl_commands.cpp,
-# gl_args.cpp) and loads it when one runs.
+# The OpenGL side of the tool (cli/gl/module.h): the GL commands, render --renderer gl and conform's driver
+# (conform_gl/), with the GL libraries they bring; pvtc lists the commands and parses their options
+# (gl_commands.cpp, gl_args.cpp) and loads it when one runs.
 pvtc_add_module(gl ENTRY gl/module_entry.cpp
   SOURCES gl/cmd_play.cpp gl/cmd_probe.cpp gl/cmd_gpuinfo.cpp gl/play_window.cpp gl/render.cpp gl_options.cpp
           progress_bar.cpp
-  LIBS pvtc::conform pvtc::player pvtc::gpu pvtc::compare pvtc::reference pvtc::util CLI11::CLI11
+  LIBS pvtc::conform_gl pvtc::conform pvtc::player pvtc::gpu pvtc::compare pvtc::reference pvtc::util CLI11::CLI11
        nlohmann_json::nlohmann_json TBB::tbb)
 add_executable(pvtc main.cpp gl_args.cpp gl_commands.cpp gl_options.cpp progress_bar.cpp scene_options.cpp
   ${command_sources})

@@ -1,7 +1,7 @@
 # conform/: the per-block artefact debugger and the conformance suite framework (SPEC §3, §7, §9):
 # cases from data/suites/*.json, run through the reference and the GL renderer, judged and reported.
 pvtc_add_library(conform
-  SOURCES attribution.cpp block_inspect.cpp block_map.cpp diagnosis.cpp expectations.cpp reduce.cpp repro.cpp suite.cpp runner.cpp gl_driver.cpp report.cpp
+  SOURCES attribution.cpp block_inspect.cpp block_map.cpp diagnosis.cpp expectations.cpp reduce.cpp repro.cpp suite.cpp runner.cpp report.cpp
           report_html.cpp report_json.cpp golden.cpp
   PUBLIC_DEPS pvtc::gpu pvtc::reference pvtc::compare pvtc::codec pvtc::util
   PRIVATE_DEPS pvtc::data pvtc::container pvtc::io nlohmann_json::nlohmann_json TBB::tbb)
@@ -12,15 +12,3 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/suites/ DESTINATION share/pvtc/suit
 pvtc_add_tests(conform_tests
   SOURCES block_inspect_test.cpp diagnosis_test.cpp expectations_test.cpp reduce_test.cpp report_test.cpp suite_test.cpp
   LIBS pvtc::conform pvtc::container pvtc::io)
-
-# Needs a GL context (llvmpipe): fails, never skips, without one (docs/gpu.md). The [softpipe] cases run a
-# second time on softpipe.
-pvtc_add_tests(conform_gl_tests
-  SOURCES conform_gl_test.cpp
-  LIBS pvtc::conform
-  LABELS gl conformance)
-if(PVTC_BUILD_TESTS)
-  add_test(NAME conform_gl_tests:softpipe COMMAND conform_gl_tests "[softpipe]")
-  set_tests_properties(conform_gl_tests:softpipe PROPERTIES ENVIRONMENT "PVTC_TEST_DRIVER=softpipe"
-                       LABELS "gl;conformance;softpipe" TIMEOUT 600)
-endif()

@@ -25,13 +25,10 @@
 #include "reference/stage.h"
 #include "util/progress.h"
 
-namespace pvtc::gpu {
-struct ContextOptions;  // gpu/context.h: only make_gl_driver's callers, which make a context, need it whole
-}  // namespace pvtc::gpu
-
 namespace pvtc::conform {
 
-// The implementation under test: renders frames and runs the stage probes. GlDriver is the OpenGL one.
+// The implementation under test: renders frames and runs the stage probes. The OpenGL one is
+// conform_gl::make_driver's (conform_gl/gl_driver.h).
 class Driver {
  public:
   virtual ~Driver() = default;
@@ -49,9 +46,6 @@ class Driver {
                                                        std::span<const uint8_t> payload, uint32_t channel, uint32_t px,
                                                        uint32_t py) = 0;
 };
-
-// The OpenGL slice renderer and probes on an EGL context.
-std::unique_ptr<Driver> make_gl_driver(const gpu::ContextOptions& options);
 
 // What a case shows (docs/conformance.md, "Verdicts"):
 //  - bit-exact: the driver's result equals the reference's under the driver's row;

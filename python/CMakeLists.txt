@@ -30,7 +30,8 @@ set_target_properties(pvtc_python PROPERTIES OUTPUT_NAME pvtc LIBRARY_OUTPUT_DIR
 target_include_directories(pvtc_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(pvtc_python PRIVATE PVTC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pvtc_python PRIVATE
-  pvtc::request pvtc::container pvtc::io pvtc::reference pvtc::gpu pvtc::compare pvtc::conform pvtc::codec pvtc::util)
+  pvtc::request pvtc::container pvtc::io pvtc::reference pvtc::gpu pvtc::compare pvtc::conform_gl pvtc::conform
+  pvtc::codec pvtc::util)
 
 # cmake --install puts the module into the prefix's site-packages (PREFIX/lib/pythonX.Y/site-packages, the
 # layout of CPython and of a venv); Debian's /usr/local wants -DPVTC_PYTHON_INSTALL_DIR=lib/python3/dist-packages.

@@ -1,17 +1,18 @@
 // The OpenGL implementation under test: gpu/'s slice renderer and probes on one EGL context.
+#include "conform_gl/gl_driver.h"
+
 #include <map>
 
-#include "conform/runner.h"
 #include "gpu/context.h"
 #include "gpu/probe.h"
 #include "gpu/slice_renderer.h"
 #include "gpu/volume_texture.h"
 #include "util/error.h"
 
-namespace pvtc::conform {
+namespace pvtc::conform_gl {
 namespace {
 
-class GlDriver final : public Driver {
+class GlDriver final : public conform::Driver {
  public:
   explicit GlDriver(const gpu::ContextOptions& options) : ctx_(options) {}
 
@@ -63,8 +64,8 @@ class GlDriver final : public Driver {
 
 }  // namespace
 
-std::unique_ptr<Driver> make_gl_driver(const gpu::ContextOptions& options) {
+std::unique_ptr<conform::Driver> make_driver(const gpu::ContextOptions& options) {
   return std::make_unique<GlDriver>(options);
 }
 
-}  // namespace pvtc::conform
+}  // namespace pvtc::conform_gl

@@ -15,6 +15,7 @@
 #include "conform/report.h"
 #include "conform/runner.h"
 #include "conform/suite.h"
+#include "conform_gl/gl_driver.h"
 #include "data/generators/datasets.h"
 #include "gpu/context.h"
 #include "reference/renderer.h"
@@ -44,7 +45,7 @@ bool test_on_softpipe() {
 std::unique_ptr<Driver> test_driver() {
   gpu::ContextOptions copt;
   copt.driver = test_on_softpipe() ? gpu::MesaDriver::Softpipe : gpu::MesaDriver::Llvmpipe;
-  return make_gl_driver(copt);
+  return conform_gl::make_driver(copt);
 }
 
 const CaseResult& find(const SuiteResult& r, const std::string& name) {
