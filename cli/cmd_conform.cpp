@@ -156,7 +156,7 @@ int run(const Args& a) {
   std::optional<conform::FailsList> fails;
   if (!a.expect.empty()) fails = conform::load_fails_list(a.expect);  // its errors before any case runs
   const conform::RunOptions opt = run_options(a, shard);
-  const auto driver = gl_module("pvtc conform").make_driver(context_options(a.gl));
+  const auto driver = gl_module("pvtc conform").make_backend(context_options(a.gl));
   std::fprintf(stderr, "suite %s on %s\n", suite.name.c_str(), driver->description().c_str());
   conform::SuiteResult r = conform::run_suite(suite, *driver, opt);
   if (fails) conform::apply_fails_list(r, *fails);

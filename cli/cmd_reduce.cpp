@@ -96,7 +96,7 @@ std::function<int()> setup(CLI::App& app) {
       output = "reduce-";
       for (char ch : a->case_name) output += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' ? ch : '_';
     }
-    const auto driver = gl_module("pvtc reduce").make_driver(context_options(a->gl));
+    const auto driver = gl_module("pvtc reduce").make_backend(context_options(a->gl));
     std::fprintf(stderr, "reduce %s case %s on %s\n", src.suite.c_str(), a->case_name.c_str(),
                  driver->description().c_str());
     reference::DriverModel model = reference::kDriverModels[0];

@@ -71,7 +71,7 @@ std::string size_text(const FrameCase& c) {
 
 class Reducer {
  public:
-  Reducer(Driver& driver, const reference::DriverModel& model, const ReduceOptions& opt)
+  Reducer(Backend& driver, const reference::DriverModel& model, const ReduceOptions& opt)
       : driver_(driver), model_(model), opt_(opt) {}
 
   std::optional<CaseResult> run(const FrameCase& c) {
@@ -258,7 +258,7 @@ class Reducer {
   uint32_t runs() const { return runs_; }
 
  private:
-  Driver& driver_;
+  Backend& driver_;
   reference::DriverModel model_;
   ReduceOptions opt_;
   Symptom want_;
@@ -282,7 +282,7 @@ float float_of(uint32_t u) {
 // The differing pixels of the reduced case's step, and for a filter-stage finding on a raw volume the
 // fetches whose results differ, read out of the driver's shader (reference::SliceReadout) and set against the
 // model without the defects.
-void gather(ReduceResult& out, Driver& driver) {
+void gather(ReduceResult& out, Backend& driver) {
   const FrameCase& c = out.reduced;
   const StepResult& s = out.result.steps.front();
   for (int y = 0; y < s.reference.height(); ++y)
@@ -328,7 +328,7 @@ void gather(ReduceResult& out, Driver& driver) {
 
 }  // namespace
 
-ReduceResult reduce_case(const FrameCase& c, Driver& driver, const reference::DriverModel& model,
+ReduceResult reduce_case(const FrameCase& c, Backend& driver, const reference::DriverModel& model,
                          const ReduceOptions& opt) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();

@@ -77,7 +77,7 @@ struct ReduceResult {
 };
 
 // Reduces frame case `c` on `driver` under `model` (the row with the defects the probes found).
-ReduceResult reduce_case(const FrameCase& c, Driver& driver, const reference::DriverModel& model,
+ReduceResult reduce_case(const FrameCase& c, Backend& driver, const reference::DriverModel& model,
                          const ReduceOptions& opt = {});
 
 }  // namespace pvtc::conform

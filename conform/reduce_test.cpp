@@ -15,9 +15,9 @@ namespace pvtc::conform {
 namespace {
 
 // Renders with the reference under `model`; `noise` adds a random change to one pixel of every frame.
-class ReferenceDriver final : public Driver {
+class ReferenceBackend final : public Backend {
  public:
-  ReferenceDriver(reference::DriverModel model, bool noise) : model_(model), noise_(noise) {}
+  ReferenceBackend(reference::DriverModel model, bool noise) : model_(model), noise_(noise) {}
   std::string description() const override { return "reference as a driver (" + model_.describe() + ")"; }
   std::vector<uint8_t> render(const reference::Scene& scene, Format format, Extent3 extent,
                               std::span<const uint8_t> payload, uint32_t channel) override {
@@ -60,7 +60,7 @@ FrameCase wide_raw() {
 
 TEST_CASE("reduce: a known defect shrinks to a handful of voxels and pixels and keeps its stage", "[conform][reduce]") {
   const reference::DriverModel& softpipe = reference::driver_model("softpipe");
-  ReferenceDriver driver(softpipe, false);
+  ReferenceBackend driver(softpipe, false);
   std::vector<std::string> log;
   ReduceOptions opt;
   opt.log = [&](const std::string& l) { log.push_back(l); };
@@ -96,11 +96,11 @@ TEST_CASE("reduce: a known defect shrinks to a handful of voxels and pixels and 
 TEST_CASE("reduce: a case that passes, and one the driver does not draw the same twice, are not reduced",
           "[conform][reduce]") {
   const reference::DriverModel& softpipe = reference::driver_model("softpipe");
-  ReferenceDriver clean(softpipe.without_defects(), false);
+  ReferenceBackend clean(softpipe.without_defects(), false);
   const ReduceResult passes = reduce_case(wide_raw(), clean, softpipe.without_defects());
   CHECK(passes.status == ReduceStatus::Passes);
   CHECK_THAT(passes.message, Catch::Contains("nothing to reduce"));
-  ReferenceDriver noisy(softpipe, true);
+  ReferenceBackend noisy(softpipe, true);
   const ReduceResult random = reduce_case(wide_raw(), noisy, softpipe);
   CHECK(random.status == ReduceStatus::NotDeterministic);
   CHECK_THAT(random.message, Catch::Contains("not deterministic"));

@@ -16,7 +16,7 @@ namespace pvtc::conform {
 struct ReproContext {
   std::string suite, case_name;  // where the case came from (README, suite file)
   std::string driver_option;     // the --driver word of the renders (llvmpipe, softpipe, auto)
-  std::string driver;            // the driver's description (Driver::description)
+  std::string driver;            // the driver's description (Backend::description)
 };
 
 // Writes the folder `dir` (created; files replaced one by one, each atomically). Returns the names of the

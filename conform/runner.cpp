@@ -292,7 +292,7 @@ std::string reduce_command(const SuiteResult& r, const CaseResult& c) {
          (r.reference_profile.empty() ? "" : " --reference-profile " + r.reference_profile) + " -o " + dir;
 }
 
-gpu::DriverIdentification identify(Driver& driver) {
+gpu::DriverIdentification identify(Backend& driver) {
   gpu::ProbeOptions po;
   po.samples = kStageSamples;
   std::vector<gpu::ProbeResult> results;
@@ -302,7 +302,7 @@ gpu::DriverIdentification identify(Driver& driver) {
   return gpu::identify_driver(results);
 }
 
-std::vector<StageCheck> check_stages(const FrameCase& c, Driver& driver, const reference::DriverModel& model) {
+std::vector<StageCheck> check_stages(const FrameCase& c, Backend& driver, const reference::DriverModel& model) {
   gpu::ProbeOptions po;
   po.samples = kStageSamples;
   std::vector<StageCheck> out;
@@ -392,7 +392,7 @@ struct FrameComparison {
   const reference::FrameVolume* first_volume = nullptr;
 };
 
-FrameComparison compare_frames(const FrameCase& c, Driver& driver, DataCache& cache,
+FrameComparison compare_frames(const FrameCase& c, Backend& driver, DataCache& cache,
                                const reference::DriverModel& model, CaseResult& res) {
   const Animation& a = cache.animation(c);
   FrameComparison out;
@@ -470,7 +470,7 @@ bool judge_known_defects(const DefectCheck& dc, uint64_t differing, const std::s
 
 // A difference no known defect explains: the stage checks, then the frame's own evidence (the driver's copy
 // of the blocks, the shader's values at the worst pixel), and the first differing stage and verdict.
-void attribute_difference(const FrameCase& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
+void attribute_difference(const FrameCase& c, Backend& driver, DataCache& cache, const reference::DriverModel& model,
                           const FrameComparison& fc, const std::string& what, const char* buf, CaseResult& res) {
   const Animation& a = cache.animation(c);
   const auto& groups = cache.groups(c);
@@ -535,7 +535,7 @@ void write_case_file(const FrameCase& c, DataCache& cache, const reference::Driv
   }
 }
 
-void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
+void run_frame_case(const FrameCase& c, Backend& driver, DataCache& cache, const reference::DriverModel& model,
                     const std::filesystem::path& case_files, CaseResult& res) {
   const Animation& a = cache.animation(c);
   const FrameComparison fc = compare_frames(c, driver, cache, model, res);
@@ -554,7 +554,7 @@ void run_frame_case(const FrameCase& c, Driver& driver, DataCache& cache, const 
 
 // A probe case: the probe's stage against the reference model's entry for it, the known defects it measures,
 // and where a probe fails, whether the output conversion (which every probe reads through) is to blame.
-void run_probe_case(const ProbeCaseSpec& spec, Driver& driver, const reference::DriverModel& model, CaseResult& res) {
+void run_probe_case(const ProbeCaseSpec& spec, Backend& driver, const reference::DriverModel& model, CaseResult& res) {
   gpu::ProbeOptions po;
   po.samples = spec.samples;
   po.seed = spec.seed;
@@ -608,7 +608,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // explains bit for bit is compared with the closest row that renders (a driver with one broken stage is its
 // own row but that stage, so the stage is what fails), else with llvmpipe's arithmetic. `identification`:
 // what the run says of that choice.
-reference::DriverModel reference_model(Driver& driver, const RunOptions& opt, std::string& identification) {
+reference::DriverModel reference_model(Backend& driver, const RunOptions& opt, std::string& identification) {
   if (opt.reference_model) {
     identification = "driver model " + std::string(opt.reference_model->name) + " forced (--reference-model)";
     return *opt.reference_model;
@@ -621,7 +621,7 @@ reference::DriverModel reference_model(Driver& driver, const RunOptions& opt, st
 }
 
 // One case of a suite, timed; an error is the case's failure at stage "setup".
-CaseResult run_case(const Case& c, Driver& driver, DataCache& cache, const reference::DriverModel& model,
+CaseResult run_case(const Case& c, Backend& driver, DataCache& cache, const reference::DriverModel& model,
                     const RunOptions& opt) {
   CaseResult res;
   res.name = c.name;
@@ -649,7 +649,7 @@ CaseResult run_case(const Case& c, Driver& driver, DataCache& cache, const refer
 
 }  // namespace
 
-CaseResult run_frame(const FrameCase& c, Driver& driver, const reference::DriverModel& model) {
+CaseResult run_frame(const FrameCase& c, Backend& driver, const reference::DriverModel& model) {
   DataCache cache;
   CaseResult res;
   res.kind = Case::Kind::Frame;
@@ -667,7 +667,7 @@ std::vector<compare::Image> reference_frames(const FrameCase& c, const reference
   return out;
 }
 
-SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt) {
+SuiteResult run_suite(const Suite& suite, Backend& driver, const RunOptions& opt) {
   const auto t_suite = std::chrono::steady_clock::now();
   SuiteResult out;
   out.suite = suite.name;

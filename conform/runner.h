@@ -28,10 +28,11 @@
 namespace pvtc::conform {
 
 // The implementation under test: renders frames and runs the stage probes. The OpenGL one is
-// conform_gl::make_driver's (conform_gl/gl_driver.h).
-class Driver {
+// conform_gl::make_backend's (conform_gl/gl_backend.h). A backend, so that "driver" names one thing in
+// the code: the GL implementation it runs on (gpu::MesaDriver, reference::DriverModel's rows).
+class Backend {
  public:
-  virtual ~Driver() = default;
+  virtual ~Backend() = default;
   virtual std::string description() const = 0;  // e.g. "gl: llvmpipe (LLVM 15.0.6, 256 bits), 4.5 ..."
   // width × height RGBA8 pixels, row 0 at the bottom, of step `channel` of a group payload.
   virtual std::vector<uint8_t> render(const reference::Scene& scene, Format format, Extent3 extent,
@@ -147,11 +148,11 @@ struct RunOptions {
 
 // Runs the matching cases in order; a case that throws is recorded as failed at stage "setup" with the
 // error's message, except UnsupportedError from creating the driver, which propagates.
-SuiteResult run_suite(const Suite& suite, Driver& driver, const RunOptions& opt = {});
+SuiteResult run_suite(const Suite& suite, Backend& driver, const RunOptions& opt = {});
 
 // One frame case alone, judged under `model` as run_suite() judges it (pvtc reduce): verdict, first stage,
 // defects, the steps' images and diagnoses. Errors propagate.
-CaseResult run_frame(const FrameCase& c, Driver& driver, const reference::DriverModel& model);
+CaseResult run_frame(const FrameCase& c, Backend& driver, const reference::DriverModel& model);
 
 // A frame case's voxels: c.animation, the file c.data, or the data set generated (FileError, UsageError).
 Animation case_animation(const FrameCase& c);
@@ -167,10 +168,10 @@ std::vector<compare::Image> reference_frames(const FrameCase& c,
 
 // The frame difference attribution alone: the stages a frame of `c` goes through, checked in order against
 // `model`'s entry for each.
-std::vector<StageCheck> check_stages(const FrameCase& c, Driver& driver,
+std::vector<StageCheck> check_stages(const FrameCase& c, Backend& driver,
                                      const reference::DriverModel& model = reference::kDriverModels[0]);
 
 // Runs every stage probe on `driver` and names the driver model they match.
-gpu::DriverIdentification identify(Driver& driver);
+gpu::DriverIdentification identify(Backend& driver);
 
 }  // namespace pvtc::conform

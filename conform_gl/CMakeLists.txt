@@ -1,7 +1,7 @@
-# conform_gl/: the OpenGL implementation the conformance runner judges (conform::Driver over gpu/'s slice
+# conform_gl/: the OpenGL implementation the conformance runner judges (conform::Backend over gpu/'s slice
 # renderer and probes), for the gl module (cli/gl/module.h) and the Python module; conform/ itself calls no GL.
 pvtc_add_library(conform_gl
-  SOURCES gl_driver.cpp
+  SOURCES gl_backend.cpp
   PUBLIC_DEPS pvtc::conform pvtc::gpu
   PRIVATE_DEPS pvtc::util)
 

@@ -15,7 +15,7 @@
 #include "conform/report.h"
 #include "conform/runner.h"
 #include "conform/suite.h"
-#include "conform_gl/gl_driver.h"
+#include "conform_gl/gl_backend.h"
 #include "data/generators/datasets.h"
 #include "gpu/context.h"
 #include "reference/renderer.h"
@@ -42,10 +42,10 @@ bool test_on_softpipe() {
   return env && std::string_view(env) == "softpipe";
 }
 
-std::unique_ptr<Driver> test_driver() {
+std::unique_ptr<Backend> test_driver() {
   gpu::ContextOptions copt;
   copt.driver = test_on_softpipe() ? gpu::MesaDriver::Softpipe : gpu::MesaDriver::Llvmpipe;
-  return conform_gl::make_driver(copt);
+  return conform_gl::make_backend(copt);
 }
 
 const CaseResult& find(const SuiteResult& r, const std::string& name) {

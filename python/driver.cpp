@@ -8,7 +8,7 @@
 #include "conform/report.h"
 #include "conform/runner.h"
 #include "conform/suite.h"
-#include "conform_gl/gl_driver.h"
+#include "conform_gl/gl_backend.h"
 #include "gpu/context.h"
 #include "gpu/probe.h"
 #include "gpu/probe_report.h"
@@ -68,7 +68,7 @@ py::object conform(const std::string& suite_name, const std::string& filter,
   {
     py::gil_scoped_release unlocked;
     const conform::Suite suite = conform::resolve_suite(suite_name, conform::default_suite_dir());
-    const auto gl = conform_gl::make_driver(copt);
+    const auto gl = conform_gl::make_backend(copt);
     const conform::SuiteResult r = conform::run_suite(suite, *gl, opt);
     if (r.cases.empty()) throw UsageError("filter '" + filter + "' matches no case of suite " + suite.name);
     if (report_dir) conform::write_reports(*report_dir, r);

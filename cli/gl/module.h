@@ -1,9 +1,9 @@
 // The OpenGL side of the command-line tool as a module (util/module.h): the commands that draw through GL
-// (play, probe, gpuinfo), render's --renderer gl and the driver that conform runs its suites against. pvtc
-// links no GL library, so the commands that draw nothing do not load libepoxy, libEGL and libGLdispatch
-// (why, and what it costs: docs/architecture.md, "Modules").
+// (play, probe, gpuinfo), render's --renderer gl and the backend conform runs its suites on
+// (conform::Backend). pvtc links no GL library, so the commands that draw nothing do not load libepoxy,
+// libEGL and libGLdispatch (why, and what it costs: docs/architecture.md, "Modules").
 // What crosses the dlopen boundary: plain structs (the commands' options, cli/gl_args.h, parsed by pvtc; a
-// frame to render and the frame rendered) and the driver factory. The build id check (util/module.h
+// frame to render and the frame rendered) and the backend factory. The build id check (util/module.h
 // module_build_id) keeps their layout one: both sides come from the same build tree.
 #pragma once
 
@@ -49,7 +49,7 @@ struct GlModule {
   int (*probe)(const ProbeArgs& args);
   int (*gpuinfo)(const GpuinfoArgs& args);
   RenderedFrame (*render)(const GlFrameRequest& request);  // stages: context, upload, render
-  std::unique_ptr<conform::Driver> (*make_driver)(const gpu::ContextOptions& options);
+  std::unique_ptr<conform::Backend> (*make_backend)(const gpu::ContextOptions& options);
 };
 
 inline constexpr const char* kGlModuleName = "gl";

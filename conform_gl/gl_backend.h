@@ -1,6 +1,6 @@
-// The OpenGL implementation the conformance runner judges (conform::Driver): gpu/'s slice renderer and
+// The OpenGL implementation the conformance runner judges (conform::Backend): gpu/'s slice renderer and
 // probes on one EGL context. Its own library so that conform/ stays code that knows no GL: the gl module
-// (cli/gl/module.h make_driver) and the Python module link it, pvtc does not.
+// (cli/gl/module.h make_backend) and the Python module link it, pvtc does not.
 #pragma once
 
 #include <memory>
@@ -11,6 +11,6 @@
 namespace pvtc::conform_gl {
 
 // A context made as `options` say (pvtc::UnsupportedError where this machine has no such driver).
-std::unique_ptr<conform::Driver> make_driver(const gpu::ContextOptions& options);
+std::unique_ptr<conform::Backend> make_backend(const gpu::ContextOptions& options);
 
 }  // namespace pvtc::conform_gl

@@ -1,5 +1,5 @@
 // The OpenGL implementation under test: gpu/'s slice renderer and probes on one EGL context.
-#include "conform_gl/gl_driver.h"
+#include "conform_gl/gl_backend.h"
 
 #include <map>
 
@@ -12,9 +12,9 @@
 namespace pvtc::conform_gl {
 namespace {
 
-class GlDriver final : public conform::Driver {
+class GlBackend final : public conform::Backend {
  public:
-  explicit GlDriver(const gpu::ContextOptions& options) : ctx_(options) {}
+  explicit GlBackend(const gpu::ContextOptions& options) : ctx_(options) {}
 
   std::string description() const override {
     const gpu::GlInfo& i = ctx_.info();
@@ -64,8 +64,8 @@ class GlDriver final : public conform::Driver {
 
 }  // namespace
 
-std::unique_ptr<conform::Driver> make_driver(const gpu::ContextOptions& options) {
-  return std::make_unique<GlDriver>(options);
+std::unique_ptr<conform::Backend> make_backend(const gpu::ContextOptions& options) {
+  return std::make_unique<GlBackend>(options);
 }
 
 }  // namespace pvtc::conform_gl
