@@ -1,19 +1,20 @@
 // The OpenGL implementation under test: gpu/'s slice renderer and probes on one EGL context.
+#include "conform_gl/gl_backend.h"
+
 #include <map>
 
-#include "conform/runner.h"
 #include "gpu/context.h"
 #include "gpu/probe.h"
 #include "gpu/slice_renderer.h"
 #include "gpu/volume_texture.h"
 #include "util/error.h"
 
-namespace pvtc::conform {
+namespace pvtc::conform_gl {
 namespace {
 
-class GlDriver final : public Driver {
+class GlBackend final : public conform::Backend {
  public:
-  explicit GlDriver(const gpu::ContextOptions& options) : ctx_(options) {}
+  explicit GlBackend(const gpu::ContextOptions& options) : ctx_(options) {}
 
   std::string description() const override {
     const gpu::GlInfo& i = ctx_.info();
@@ -63,8 +64,8 @@ class GlDriver final : public Driver {
 
 }  // namespace
 
-std::unique_ptr<Driver> make_gl_driver(const gpu::ContextOptions& options) {
-  return std::make_unique<GlDriver>(options);
+std::unique_ptr<conform::Backend> make_backend(const gpu::ContextOptions& options) {
+  return std::make_unique<GlBackend>(options);
 }
 
-}  // namespace pvtc::conform
+}  // namespace pvtc::conform_gl
