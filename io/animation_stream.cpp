@@ -113,8 +113,12 @@ std::string AnimationStream::input_id() const {
          (files == 1 ? " file" : " files");
 }
 
-void AnimationStream::check_unchanged() const {
-  for (const Stamp& st : stamps_) {
+void AnimationStream::check_unchanged(uint32_t t) const {
+  // A file a step (a sequence): only step t's file is read now, so only it is checked; stat-ing every file
+  // before every step made a long sequence quadratic.
+  const bool per_step = stamps_.size() == steps_;
+  for (size_t i = per_step ? t : 0; i < (per_step ? size_t(t) + 1 : stamps_.size()); ++i) {
+    const Stamp& st = stamps_[i];
     std::error_code ec;
     const uint64_t size = std::filesystem::file_size(st.file, ec);
     const auto mtime = std::filesystem::last_write_time(st.file, ec);
@@ -128,7 +132,7 @@ void AnimationStream::check_unchanged() const {
 std::vector<uint8_t> AnimationStream::step(uint32_t t) {
   if (t >= steps_) throw std::out_of_range("AnimationStream::step " + std::to_string(t));
   if (container_) return container_->steps.read(t);
-  if (reader_->streams()) check_unchanged();
+  if (reader_->streams()) check_unchanged(t);
   const uint64_t voxels = extent_.voxels();
   std::vector<uint8_t> out(voxels);
   const uint8_t fill_code = quantize_value(double(float(fill_.fill_value)), range_);

@@ -63,7 +63,7 @@ class AnimationStream {
 
  private:
   AnimationStream() = default;
-  void check_unchanged() const;
+  void check_unchanged(uint32_t t) const;  // before step t is read
 
   std::filesystem::path path_;
   std::unique_ptr<StepReader> reader_;  // null for a container

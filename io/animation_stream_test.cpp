@@ -143,6 +143,17 @@ TEST_CASE("an input that changes between the range pass and the steps is refused
   std::filesystem::last_write_time(dir / "v.raw",
                                    std::filesystem::last_write_time(dir / "v.raw") + std::chrono::seconds(2));
   CHECK_THROWS_WITH(s.step(1), Contains("changed while it was read"));
+
+  // A sequence: the file of the step being read is checked.
+  std::filesystem::create_directory(dir / "seq");
+  for (int t = 0; t < 2; ++t)
+    pvtc::test::write_bytes(dir / "seq" / ("s" + std::to_string(t) + ".raw"), bytes_of(std::vector<float>{1, 2}));
+  o.raw->steps = 1;
+  AnimationStream q = AnimationStream::open(dir / "seq", o);
+  CHECK_NOTHROW(q.step(0));
+  pvtc::test::write_bytes(dir / "seq" / "s1.raw", bytes_of(std::vector<float>{1, 2, 3}));
+  CHECK_NOTHROW(q.step(0));
+  CHECK_THROWS_WITH(q.step(1), Contains("s1.raw") && Contains("changed while it was read"));
 }
 
 TEST_CASE("write_stream makes the bytes write_animation makes, padding and every format included") {
