@@ -89,7 +89,8 @@ std::function<int()> setup(CLI::App& app) {
   app.add_option("--part", a->part,
                  "Encode part K of N of the groups (1 <= K <= N) into a part file; pvtc merge joins the N parts "
                  "into the container one encode would write (docs/importers.md, \"Encoding in parts\")");
-  app.add_option("-f,--format", a->encode.format, "Payload format: " + names_of(kFormats))->capture_default_str();
+  app.add_option("-f,--format", a->encode.format, "Payload format: " + names_of(kFormatFamilies))
+      ->capture_default_str();
   app.add_option("--quality", a->encode.quality, "Encoder effort: " + names_of(kQualityNames))->capture_default_str();
   app.add_option("--profile", a->encode.profile, "Decode profile the encoder optimises for (see 'pvtc formats')")
       ->capture_default_str();

@@ -22,7 +22,7 @@ std::function<int()> setup(CLI::App& app) {
     std::printf("formats:\n");
     for (const auto& f : kFormats)
       std::printf("  %-6s %-4s %u steps/group, %2u-byte %ux%u blocks  %.*s\n", f.name.data(), f.block_codec.data(),
-                  f.steps_per_group, f.block_bytes, f.block_width, f.block_width, int(f.description.size()),
+                  f.steps_per_group, f.block_bytes, f.block.x, f.block.y, int(f.description.size()),
                   f.description.data());
     std::printf("decode profiles:\n");
     for (const auto& p : kProfiles)

@@ -30,20 +30,31 @@ uint32_t group_step(Format f, uint32_t group, uint32_t channel, uint32_t steps) 
   return steps == 0 ? 0 : uint32_t(std::min<uint64_t>(t, steps - 1));
 }
 
-Extent3 padded_extent(Format f, Extent3 e) {
-  uint32_t b = format_info(f).block_width;
-  auto up = [b](uint32_t v) { return (v + b - 1) / b * b; };
-  return {up(e.x), up(e.y), e.z};
+std::optional<Format> astc_format(Footprint block, uint32_t steps_per_group) {
+  for (const auto& info : kFormats)
+    if (info.family == FormatFamily::Astc && info.block == block && info.steps_per_group == steps_per_group)
+      return info.format;
+  return std::nullopt;
 }
 
-uint32_t blocks_x(Format f, Extent3 e) { return padded_extent(f, e).x / format_info(f).block_width; }
-uint32_t blocks_y(Format f, Extent3 e) { return padded_extent(f, e).y / format_info(f).block_width; }
+namespace {
+// ceil(v / b) without the wrap of (v + b - 1) near 2^32.
+uint32_t blocks_along(uint32_t v, uint32_t b) { return v / b + (v % b != 0); }
+}  // namespace
+
+Extent3 padded_extent(Format f, Extent3 e) {
+  Footprint b = format_info(f).block;
+  return {blocks_along(e.x, b.x) * b.x, blocks_along(e.y, b.y) * b.y, blocks_along(e.z, b.z) * b.z};
+}
+
+uint32_t blocks_x(Format f, Extent3 e) { return blocks_along(e.x, format_info(f).block.x); }
+uint32_t blocks_y(Format f, Extent3 e) { return blocks_along(e.y, format_info(f).block.y); }
+uint32_t blocks_z(Format f, Extent3 e) { return blocks_along(e.z, format_info(f).block.z); }
 
 std::optional<uint64_t> group_bytes(Format f, Extent3 e) {
   const FormatInfo& info = format_info(f);
-  if (f == Format::Raw) return checked_product(e.x, e.y, e.z);
-  return checked_product(uint64_t(e.x / info.block_width + (e.x % info.block_width != 0)),
-                         uint64_t(e.y / info.block_width + (e.y % info.block_width != 0)), e.z, info.block_bytes);
+  return checked_product(uint64_t(blocks_x(f, e)), uint64_t(blocks_y(f, e)), uint64_t(blocks_z(f, e)),
+                         uint64_t(info.block_bytes));
 }
 
 }  // namespace pvtc

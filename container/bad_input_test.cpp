@@ -69,8 +69,10 @@ TEST_CASE("wrong magic and wrong version", "[container][bad-input]") {
   bad[0] = 'X';
   CHECK(contains(open_error(dir, bad), "no \"PVTC\" magic"));
   bad = file;
-  store_le16(bad.data() + cl::kVersionAt, 2);
-  CHECK(contains(open_error(dir, bad), "unsupported container format version 2"));
+  store_le16(bad.data() + cl::kVersionAt, cl::kMaxVersion + 1);
+  CHECK(contains(open_error(dir, bad), "unsupported container format version " + std::to_string(cl::kMaxVersion + 1)));
+  store_le16(bad.data() + cl::kVersionAt, 0);
+  CHECK(contains(open_error(dir, bad), "unsupported container format version 0"));
 }
 
 TEST_CASE("unknown enum values are rejected even under a valid header checksum", "[container][bad-input]") {
@@ -81,7 +83,7 @@ TEST_CASE("unknown enum values are rejected even under a valid header checksum",
     uint8_t value;
     const char* message;
   };
-  for (Case c : {Case{cl::kFormatAt, 7, "unknown format code 7"}, Case{cl::kLayoutAt, 9, "unknown layout code 9"},
+  for (Case c : {Case{cl::kFormatAt, 200, "unknown format code 200"}, Case{cl::kLayoutAt, 9, "unknown layout code 9"},
                  Case{cl::kStage1At, 3, "unknown stage-1 codec code 3"},
                  Case{cl::kSourceTypeAt, 5, "unknown source voxel type code 5"},
                  Case{cl::kQualityAt, 3, "unknown quality code 3"},
@@ -93,6 +95,18 @@ TEST_CASE("unknown enum values are rejected even under a valid header checksum",
     test::reseal_header(bad);
     CHECK(contains(open_error(dir, bad), c.message));
   }
+}
+
+TEST_CASE("a format newer than the header's version is refused", "[container][bad-input]") {
+  test::TempDir dir;
+  auto bad = valid_file(dir);  // version 1
+  bad[cl::kFormatAt] = uint8_t(Format::Astc5x5Rgba);
+  bad[cl::kLayoutAt] = uint8_t(Layout::BlockArray);
+  test::reseal_header(bad);
+  CHECK(contains(open_error(dir, bad), "format astc-5x5-rgba needs container format version 2, the header says 1"));
+  bad[cl::kVersionAt] = 3;
+  test::reseal_header(bad);
+  CHECK(contains(open_error(dir, bad), "unsupported container format version 3 (this build reads versions 1 to 2)"));
 }
 
 TEST_CASE("a damaged header or index fails its checksum", "[container][bad-input]") {

@@ -32,6 +32,8 @@ uint64_t groups_for(Format f, uint32_t steps) {
   return (uint64_t(steps) + n - 1) / n;
 }
 
+uint16_t required_version(const ContainerHeader& h) { return format_info(h.format).container_version; }
+
 std::optional<uint64_t> payload_start(uint64_t groups) {
   auto index = checked_mul(groups, kEntryBytes);
   if (!index) return std::nullopt;
@@ -70,7 +72,7 @@ std::string header_problem(const ContainerHeader& h) {
 HeaderBytes encode_header(const ContainerHeader& h, uint64_t file_bytes) {
   HeaderBytes b{};
   std::memcpy(b.data() + kMagicAt, kMagic, 4);
-  store_le16(b.data() + kVersionAt, kVersion);
+  store_le16(b.data() + kVersionAt, required_version(h));
   store_le16(b.data() + kHeaderBytesAt, uint16_t(kHeaderBytes));
   b[kFormatAt] = uint8_t(h.format);
   b[kLayoutAt] = uint8_t(h.layout);
@@ -102,8 +104,9 @@ std::string decode_header(std::span<const uint8_t> bytes, DecodedHeader& out) {
     return "truncated: " + num(bytes.size()) + " bytes, shorter than the " + num(kHeaderBytes) + "-byte header";
   const uint8_t* p = bytes.data();
   uint16_t version = load_le16(p + kVersionAt);
-  if (version != kVersion)
-    return "unsupported container format version " + num(version) + " (this build reads version " + num(kVersion) + ")";
+  if (version < kMinVersion || version > kMaxVersion)
+    return "unsupported container format version " + num(version) + " (this build reads versions " + num(kMinVersion) +
+           " to " + num(kMaxVersion) + ")";
   if (load_le16(p + kHeaderBytesAt) != kHeaderBytes)
     return "a header size of " + num(load_le16(p + kHeaderBytesAt)) + " bytes where version 1 has " + num(kHeaderBytes);
   uint64_t want = load_le64(p + kHeaderChecksumAt), got = checksum({p, kHeaderChecksumAt});
@@ -127,6 +130,9 @@ std::string decode_header(std::span<const uint8_t> bytes, DecodedHeader& out) {
   h.range.min = load_le_f64(p + kRangeAt);
   h.range.max = load_le_f64(p + kRangeAt + 8);
   if (std::string problem = header_problem(h); !problem.empty()) return problem;
+  if (version < required_version(h))
+    return "format " + std::string(to_string(h.format)) + " needs container format version " +
+           num(required_version(h)) + ", the header says " + num(version);
   out.group_count = load_le32(p + kGroupCountAt);
   if (out.group_count != groups_for(h.format, h.steps))
     return "the header records " + num(out.group_count) + " groups where " + num(h.steps) + " " +

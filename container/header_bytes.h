@@ -17,6 +17,9 @@ using HeaderBytes = std::array<uint8_t, kHeaderBytes>;
 // Includes the header checksum.
 HeaderBytes encode_header(const ContainerHeader& h, uint64_t file_bytes);
 
+// The lowest container format version that holds this header's values.
+uint16_t required_version(const ContainerHeader& h);
+
 // The first problem of the header's values (enums, sizes, products, layout for the format), or "".
 std::string header_problem(const ContainerHeader& h);
 

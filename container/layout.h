@@ -9,7 +9,10 @@
 namespace pvtc::container_layout {
 
 inline constexpr uint8_t kMagic[4] = {'P', 'V', 'T', 'C'};
-inline constexpr uint16_t kVersion = 1;
+// Versions this build reads. A writer writes the lowest version that can hold the file (required_version in
+// container/header_bytes.h), so a file that needs nothing new keeps version 1 and its bytes; version 2 adds
+// the ASTC payload formats (codec/format.h's container_version column).
+inline constexpr uint16_t kMinVersion = 1, kMaxVersion = 2;
 
 // Fixed header, 96 bytes; all fields little-endian.
 inline constexpr uint64_t kMagicAt = 0;            // 4 bytes "PVTC"

@@ -25,9 +25,10 @@ std::optional<std::string> not_a_container(const std::filesystem::path& path) {
   uint8_t head[6] = {};
   in.read(reinterpret_cast<char*>(head), sizeof head);
   if (in.gcount() < 4 || !std::equal(head, head + 4, cl::kMagic)) return "not a PVTC container (no \"PVTC\" magic)";
-  if (in.gcount() == 6 && load_le16(head + cl::kVersionAt) != cl::kVersion)
-    return "unsupported container format version " + std::to_string(load_le16(head + cl::kVersionAt)) +
-           " (this build reads version " + std::to_string(cl::kVersion) + ")";
+  uint16_t version = load_le16(head + cl::kVersionAt);
+  if (in.gcount() == 6 && (version < cl::kMinVersion || version > cl::kMaxVersion))
+    return "unsupported container format version " + std::to_string(version) + " (this build reads versions " +
+           std::to_string(cl::kMinVersion) + " to " + std::to_string(cl::kMaxVersion) + ")";
   return std::nullopt;
 }
 

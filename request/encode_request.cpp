@@ -8,7 +8,19 @@ namespace pvtc::request {
 
 EncodeOptions encode_options(const EncodeRequest& r) {
   EncodeOptions o;
-  o.format = parse_or_throw(kFormats, r.format, "format");
+  switch (parse_or_throw(kFormatFamilies, r.format, "format")) {
+    case FormatFamily::Raw:
+      o.format = Format::Raw;
+      break;
+    case FormatFamily::PVTC:
+      o.format = Format::PVTC;
+      break;
+    case FormatFamily::EPVTC:
+      o.format = Format::EPVTC;
+      break;
+    case FormatFamily::Astc:
+      throw FieldError("{format} astc is not available yet (issue 26)");
+  }
   o.quality = parse_or_throw(kQualityNames, r.quality, "quality");
   o.profile = profile(r.profile);
   o.ccc = parse_or_throw(kCccNames, r.ccc, "ccc");

@@ -43,7 +43,7 @@ def test_a_file_that_is_not_a_container(tmp_path):
 
 def test_usage_errors(tmp_path):
     data = np.zeros((2, 4, 4, 4), np.uint8)
-    with pytest.raises(pvtc.UsageError, match="format must be raw, pvtc or epvtc, not 'dxt5'"):
+    with pytest.raises(pvtc.UsageError, match="format must be raw, pvtc, epvtc or astc, not 'dxt5'"):
         pvtc.encode(data, tmp_path / "a.pvtc", format="dxt5")
     with pytest.raises(ValueError, match="lzo must be none, fast or best"):
         pvtc.encode(data, tmp_path / "a.pvtc", lzo="max")
