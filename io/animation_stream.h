@@ -27,11 +27,13 @@ enum class RangeSource {
   Given,      // the caller's (--range LO:HI)
   Codes,      // 8-bit voxels kept as they are (uint8 input, or codes with the range a file records)
   Container,  // a container's own header (its decoded codes)
+  Metadata,   // the file's own statement of its range (StepLayout::metadata_range)
 };
 inline constexpr NameEntry<RangeSource> kRangeSourceNames[] = {{RangeSource::Scanned, "range pass"},
                                                                {RangeSource::Given, "given"},
                                                                {RangeSource::Codes, "8-bit codes"},
-                                                               {RangeSource::Container, "container"}};
+                                                               {RangeSource::Container, "container"},
+                                                               {RangeSource::Metadata, "file metadata"}};
 std::string_view to_string(RangeSource s);  // by kRangeSourceNames
 
 class AnimationStream {

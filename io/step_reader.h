@@ -25,6 +25,9 @@ struct StepLayout {
   // The 8-bit range a file written by save_nrrd(Animation) records (its voxels are codes of that range).
   // A sequence's is the range every file records, final once each step has been read.
   std::optional<ValueRange> recorded_range;
+  // The value range the file states for its data variable (CF's valid_range or actual_range, NIfTI's
+  // cal_min/cal_max, ...), where it states one: a range source that needs no range pass.
+  std::optional<ValueRange> metadata_range;
 };
 
 class StepReader {
