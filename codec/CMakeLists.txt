@@ -1,7 +1,8 @@
 pvtc_add_library(codec
   SOURCES volume.cpp format.cpp profile.cpp palette.cpp block_decode.cpp block_encode.cpp block_error.cpp
           block_cluster_fit.cpp block_descent.cpp group_codec.cpp metrics.cpp vtc_layout.cpp packed_palette.cpp
-          fast_decode.cpp fast_decode_avx2.cpp
+          fast_decode.cpp fast_decode_avx2.cpp astc_ise.cpp astc_partition.cpp astc_endpoints.cpp
+          astc_block.cpp astc_model.cpp astc_decode.cpp
   PUBLIC_DEPS pvtc::util
   PRIVATE_DEPS TBB::tbb)
 # The block encoder's inner loops (palette errors, partition scans) are written to vectorise; -O3 lets GCC
@@ -13,3 +14,8 @@ pvtc_add_tests(codec_tests
           block_encode_test.cpp group_codec_test.cpp metrics_test.cpp vtc_layout_test.cpp fast_decode_test.cpp
           block_range_test.cpp
   LIBS pvtc::codec)
+# The ASTC decoder's oracle is ARM's libastcenc: linked to this test executable only, never to the decoder.
+find_package(astcenc REQUIRED)
+pvtc_add_tests(codec_astc_tests
+  SOURCES astc_decode_test.cpp
+  LIBS pvtc::codec astcenc::astcenc)
