@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "codec/astc_ise.h"
+#include "codec/astc_partition.h"
 #include "util/error.h"
 
 namespace pvtc::astc {
@@ -234,6 +235,17 @@ std::string to_string(const BlockInfo& info) {
     out += part.error ? ", error colour (HDR mode in the LDR profile)\n"
                       : ", endpoints " + rgba_text(part.e0) + " .. " + rgba_text(part.e1) + "\n";
   }
+  if (info.partition_count > 1) {
+    out += "  partition of each texel:\n";
+    const bool small_block = fp.texels() < 31;
+    for (uint32_t z = 0; z < fp.z; ++z)
+      for (uint32_t y = 0; y < fp.y; ++y) {
+        out += "    ";
+        for (uint32_t x = 0; x < fp.x; ++x)
+          out += char('0' + partition_of(info.partition_seed, info.partition_count, x, y, z, small_block));
+        out += "\n";
+      }
+  }
   for (uint32_t plane = 0; plane < (info.dual_plane ? 2u : 1u); ++plane) {
     out += "  weights plane " + std::to_string(plane) + " (0..64):\n";
     for (uint32_t z = 0; z < g.z; ++z)
@@ -243,6 +255,20 @@ std::string to_string(const BlockInfo& info) {
         out += "\n";
       }
   }
+  return out;
+}
+
+std::string summary(const BlockInfo& info) {
+  if (info.kind == BlockKind::VoidExtent) return "void extent";
+  if (info.kind == BlockKind::Error) return "error: " + std::string(name_in(kBlockErrorNames, info.error, "?"));
+  std::string out =
+      std::to_string(info.partition_count) + (info.partition_count > 1 ? " partitions (CEM " : " partition (CEM ");
+  for (uint32_t p = 0; p < info.partition_count; ++p) out += (p ? ", " : "") + std::to_string(info.partitions[p].cem);
+  const Footprint& g = info.grid;
+  out += "), grid " + std::to_string(g.x) + "x" + std::to_string(g.y) + "x" + std::to_string(g.z) + ", " +
+         std::to_string(kIseRanges[info.weight_range].levels) + "-level weights";
+  if (info.dual_plane) out += ", dual plane " + std::string(1, "RGBA"[info.plane2_component]);
+  if (info.error == BlockError::HdrEndpointMode) out += ", HDR endpoint mode (error colour)";
   return out;
 }
 

@@ -92,7 +92,12 @@ void require_astc_footprint(Footprint fp);
 // Parses one block for footprint `fp` (an ASTC footprint, else UsageError). Never throws on block content.
 BlockInfo explain_block(std::span<const uint8_t, 16> block, Footprint fp);
 
-// A multi-line text rendering of `info`: kind, mode, grid, ranges, partitions, endpoints, weights.
+// A multi-line text rendering of `info`: kind, mode, grid, ranges, partitions, endpoints, each texel's
+// partition, weights.
 std::string to_string(const BlockInfo& info);
+
+// One line for a block map: "void extent", "error: <why>", or "2 partitions (CEM 8, 9), grid 4x4x1,
+// 12-level weights, dual plane A".
+std::string summary(const BlockInfo& info);
 
 }  // namespace pvtc::astc

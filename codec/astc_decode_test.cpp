@@ -415,23 +415,40 @@ TEST_CASE("astc: a void extent and an error block, explained and decoded", "[ast
   CHECK(bad.kind == BlockKind::Error);
   CHECK(bad.error == BlockError::ReservedBlockMode);
   CHECK(to_string(bad).find("error (reserved block mode)") != std::string::npos);
+  CHECK(summary(bad) == "error: reserved block mode");
+  CHECK(summary(info) == "void extent");
   decode_block(bad, Model::Float16, rgba);
   for (int i = 0; i < 16; ++i) CHECK(std::equal(kErrorColour.begin(), kErrorColour.end(), &rgba[4 * i]));
 }
 
-TEST_CASE("astc: an encoded block explained", "[astc]") {
-  Astcenc encoder({8, 8, 1}, ASTCENC_PRE_FAST);
+TEST_CASE("astc: encoded blocks explained", "[astc]") {
+  // Hard edges between few colours: the encoder uses several partitions for some blocks.
+  Astcenc encoder({6, 6, 1}, ASTCENC_PRE_FAST);
   std::mt19937 rng(7);
-  const auto blocks = encoder.compress(test_image(5, 8, 8, 1, rng), 8, 8, 1);
-  const BlockInfo info = explain_block(std::span<const uint8_t, 16>(blocks.data(), 16), {8, 8, 1});
-  REQUIRE(info.kind == BlockKind::Normal);
-  const std::string text = to_string(info);
-  INFO(text);
-  CHECK(text.find("ASTC 8x8 block: block mode " + std::to_string(info.block_mode)) == 0);
-  CHECK(text.find("weight grid " + std::to_string(info.grid.x) + "x" + std::to_string(info.grid.y) + "x1") !=
-        std::string::npos);
-  CHECK(text.find("  partition 0: CEM " + std::to_string(info.partitions[0].cem)) != std::string::npos);
-  CHECK(text.find("weights plane 0 (0..64):") != std::string::npos);
+  const auto blocks = encoder.compress(test_image(5, 48, 48, 1, rng), 48, 48, 1);
+  bool saw_partitions = false;
+  for (size_t b = 0; b < blocks.size(); b += 16) {
+    const BlockInfo info = explain_block(std::span<const uint8_t, 16>(blocks.data() + b, 16), {6, 6, 1});
+    if (info.kind != BlockKind::Normal) continue;
+    const std::string text = to_string(info);
+    INFO(text);
+    CHECK(text.find("ASTC 6x6 block: block mode " + std::to_string(info.block_mode)) == 0);
+    CHECK(text.find("weight grid " + std::to_string(info.grid.x) + "x" + std::to_string(info.grid.y) + "x1") !=
+          std::string::npos);
+    CHECK(text.find("  partition 0: CEM " + std::to_string(info.partitions[0].cem)) != std::string::npos);
+    CHECK(text.find("weights plane 0 (0..64):") != std::string::npos);
+    CHECK(summary(info).find(std::to_string(info.partition_count) + " partition") == 0);
+    const size_t map = text.find("partition of each texel:\n");
+    CHECK((map != std::string::npos) == (info.partition_count > 1));
+    if (map == std::string::npos) continue;
+    saw_partitions = true;
+    // 6 rows of 6 digits, each naming a partition below the count.
+    const std::string row = text.substr(map + 25, 11);
+    CHECK(row.substr(0, 4) == "    ");
+    for (char c : row.substr(4, 6)) CHECK((c >= '0' && c < char('0' + info.partition_count)));
+    CHECK(row[10] == '\n');
+  }
+  CHECK(saw_partitions);
 }
 
 TEST_CASE("astc: decode_image is the blocks decoded one by one, cropped at the edges", "[astc]") {
