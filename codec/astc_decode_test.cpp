@@ -391,6 +391,17 @@ TEST_CASE("astc: the decode models' last step, known values", "[astc]") {
     CHECK(to_unorm8(k.c, Model::Float16) == k.float16);
     CHECK(to_unorm8(k.c, Model::DecodeModeUnorm8) == k.unorm8);
   }
+  // Over every C: the integer last steps against the test's own conversions of FP16(C), and the claim the
+  // decode-unorm8 oracle rests on, that FP16(C) still tells C's top byte.
+  uint32_t differing = 0;
+  for (uint32_t c = 0; c < 65536; ++c) {
+    const uint16_t h = to_float16_bits(uint16_t(c));
+    differing += to_unorm8(uint16_t(c), Model::Astcenc) != float16_oracle(h);
+    differing += to_unorm8(uint16_t(c), Model::Float16) != float16_oracle(h);
+    differing += decode_unorm8_oracle(h) != (c >> 8);
+    differing += to_unorm8(uint16_t(c), Model::DecodeModeUnorm8) != (c >> 8);
+  }
+  CHECK(differing == 0);
   CHECK(value_in(kModelNames, "decode-unorm8") == Model::DecodeModeUnorm8);
   CHECK(name_in(kModelNames, Model::Astcenc, "?") == "astcenc");
 }

@@ -11,11 +11,12 @@
 //                     an HDR endpoint mode decodes to (254, 0, 254, 254), not magenta (its error endpoints
 //                     expand to 0xFF00); the other models give magenta there, as the specification says.
 //   DecodeModeUnorm8  EXT_texture_compression_astc_decode_mode with GL_RGBA8 (VK_EXT_astc_decode_mode's
-//                     R8G8B8A8_UNORM): the top 8 bits of C, C >> 8. The extension keeps the e·257 expansion
-//                     for linear formats (only sRGB expands as e·256 + 0x80).
+//                     R8G8B8A8_UNORM): the top 8 bits of C, C >> 8. The Data Format Specification expands
+//                     linear endpoints as e·257 in every decode mode (e·256 + 0x80 is sRGB's expansion).
 //   Float16           the specification's default FP16 result (as Astcenc) converted to UNORM8 with
 //                     round-to-nearest-even: what a GL implementation that decodes to half floats and then
-//                     stores RGBA8 gives.
+//                     stores RGBA8 gives. It gives the same 8 bits as Astcenc for every C (f·255 has one
+//                     tie, f = 0.5, which both round to 128): the two differ only on HDR-mode partitions.
 // Void-extent colours are 16-bit values too and go through the same last step.
 #pragma once
 
