@@ -493,3 +493,26 @@ TEST_CASE("astc: bad arguments are usage errors naming the problem", "[astc]") {
   CHECK_THROWS_WITH(decode_block(std::span<const uint8_t, 16>(block), {4, 4, 1}, Model::Astcenc, small),
                     Catch::Contains("block of 16 RGBA texels"));
 }
+
+TEST_CASE("astc: unquantisation tables span their range evenly and symmetrically", "[astc]") {
+  // Properties of the specification's tables: each range's values, sorted, rise from 0 to the top (64 for
+  // weights, 255 for endpoints), are symmetric about the middle (x and top − x), and stay within 1.5 of even
+  // spacing (the wrong constants found while writing the decoder broke the last).
+  auto check = [](uint8_t range, uint32_t top, auto unquantise) {
+    const IseRange& r = kIseRanges[range];
+    std::vector<uint32_t> values;
+    for (uint32_t v = 0; v < r.levels; ++v) values.push_back(unquantise(range, uint8_t(v)));
+    std::vector<uint32_t> sorted = values;
+    std::sort(sorted.begin(), sorted.end());
+    INFO("range " << r.levels << " levels");
+    CHECK(sorted.front() == 0);
+    CHECK(sorted.back() == top);
+    for (uint32_t i = 0; i < r.levels; ++i) {
+      CHECK(sorted[i] + sorted[r.levels - 1 - i] == top);
+      CHECK(std::abs(double(sorted[i]) - double(i) * top / (r.levels - 1)) < 1.5);
+      if (i > 0) CHECK(sorted[i] > sorted[i - 1]);
+    }
+  };
+  for (uint8_t range = 0; range < kWeightRangeCount; ++range) check(range, 64, unquantise_weight);
+  for (uint8_t range = kMinColourRange; range < kIseRangeCount; ++range) check(range, 255, unquantise_colour);
+}
