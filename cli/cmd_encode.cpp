@@ -16,6 +16,7 @@
 #include "io/animation_stream.h"
 #include "io/load.h"
 #include "request/encode_request.h"
+#include "request/range_origin.h"
 #include "request/raw_request.h"
 #include "util/error.h"
 
@@ -50,11 +51,12 @@ int run(const Args& a, bool raw_given) {
   StepSource source{stream.extent(), stream.spacing(), stream.range(), stream.step_count(),
                     [&](uint32_t t) { return stream.step(t); }};
 
+  const RangeOrigin origin = request::range_origin(stream.range_source(), a.input);
   // An input whose values the container cannot hold (say a NaN spacing) is the input's fault, not a bug.
-  if (std::string problem = container_layout::header_problem(header_for(source, opt, stage1)); !problem.empty())
+  if (std::string problem = container_layout::header_problem(header_for(source, opt, stage1, origin)); !problem.empty())
     throw FileError(a.input, "cannot be stored in a container: " + problem);
   if (part) {
-    write_part(a.output, source, opt, stage1, *part, stream.input_id(), terminal_progress());
+    write_part(a.output, source, opt, stage1, origin, *part, stream.input_id(), terminal_progress());
     const auto [first, end] = part_groups(container_layout::groups_for(opt.format, source.steps), *part);
     std::printf("%s: part %u of %u, groups %u..%u of %llu (%s %s, %u steps); join the parts with pvtc merge\n",
                 a.output.c_str(), part->part, part->parts, first, end,
@@ -64,7 +66,7 @@ int run(const Args& a, bool raw_given) {
                 std::string(io::to_string(stream.range_source())).c_str());
     return kOk;
   }
-  write_stream(a.output, source, opt, stage1, terminal_progress());
+  write_stream(a.output, source, opt, stage1, origin, terminal_progress());
   ContainerReader written = ContainerReader::open(a.output);
   double raw_bytes = double(source.extent.voxels()) * source.steps;
   std::printf("%s: %s %s, %u steps in %u groups, stage 1 %s, %llu bytes (%.2f:1 against 8-bit voxels)\n",

@@ -6,4 +6,5 @@ pvtc_add_library(container
   PRIVATE_DEPS PkgConfig::LZO2 PkgConfig::XXHASH TBB::tbb nlohmann_json::nlohmann_json)
 pvtc_add_tests(container_tests
   SOURCES container_test.cpp bad_input_test.cpp byte_flip_test.cpp direct_read_test.cpp dds_test.cpp part_test.cpp
+          range_origin_test.cpp
   LIBS pvtc::container TBB::tbb OpenImageIO::OpenImageIO)

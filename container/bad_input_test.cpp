@@ -83,18 +83,41 @@ TEST_CASE("unknown enum values are rejected even under a valid header checksum",
     uint8_t value;
     const char* message;
   };
-  for (Case c : {Case{cl::kFormatAt, 200, "unknown format code 200"}, Case{cl::kLayoutAt, 9, "unknown layout code 9"},
-                 Case{cl::kStage1At, 3, "unknown stage-1 codec code 3"},
-                 Case{cl::kSourceTypeAt, 5, "unknown source voxel type code 5"},
-                 Case{cl::kQualityAt, 3, "unknown quality code 3"},
-                 Case{cl::kProfileAt, 5, "unknown decode profile code 5"}, Case{cl::kCccAt, 2, "unknown CCC formula"},
-                 Case{cl::kFlagsAt, 2, "unknown flag bits"}, Case{cl::kLayoutAt, 1, "does not fit format raw"}}) {
+  for (Case c :
+       {Case{cl::kFormatAt, 200, "unknown format code 200"}, Case{cl::kLayoutAt, 9, "unknown layout code 9"},
+        Case{cl::kStage1At, 3, "unknown stage-1 codec code 3"},
+        Case{cl::kSourceTypeAt, 5, "unknown source voxel type code 5"},
+        Case{cl::kQualityAt, 3, "unknown quality code 3"}, Case{cl::kProfileAt, 5, "unknown decode profile code 5"},
+        Case{cl::kCccAt, 2, "unknown CCC formula"}, Case{cl::kFlagsAt, 2, "unknown flag bits"},
+        Case{cl::kFlagsAt, 8, "unknown flag bits 8"}, Case{cl::kFlagsAt, 0x80, "unknown flag bits 128"},
+        Case{cl::kLayoutAt, 1, "does not fit format raw"}}) {
     CAPTURE(c.message);
     auto bad = file;
     bad[c.at] = c.value;
     test::reseal_header(bad);
     CHECK(contains(open_error(dir, bad), c.message));
   }
+}
+
+TEST_CASE("the range's origin (flags bits 1-2) only in version 2, and only its three codes", "[container][bad-input]") {
+  test::TempDir dir;
+  auto bad = valid_file(dir);  // version 1, flags 0
+  for (uint8_t flags : {0x02, 0x04, 0x06, 0x03}) {
+    CAPTURE(int(flags));
+    bad[cl::kFlagsAt] = flags;
+    test::reseal_header(bad);
+    CHECK(contains(open_error(dir, bad), "unknown flag bits " + std::to_string(flags) + " in a version-1 header"));
+  }
+  store_le16(bad.data() + cl::kVersionAt, 2);
+  bad[cl::kFlagsAt] = 0x06;  // origin code 3
+  test::reseal_header(bad);
+  CHECK(contains(open_error(dir, bad), "unknown range origin code 3"));
+  bad[cl::kFlagsAt] = 0x0A;  // bit 3 beside origin "given"
+  test::reseal_header(bad);
+  CHECK(contains(open_error(dir, bad), "unknown flag bits 10 in the header"));
+  bad[cl::kFlagsAt] = 0x04;
+  test::reseal_header(bad);
+  CHECK(open_error(dir, bad).empty());
 }
 
 TEST_CASE("a format newer than the header's version is refused", "[container][bad-input]") {

@@ -27,6 +27,16 @@ inline constexpr NameEntry<Stage1> kStage1Efforts[] = {
 std::string_view to_string(Stage1 s);                       // by kStage1Names
 std::optional<Stage1> parse_stage1(std::string_view name);  // either table's names
 
+// Where the header's 8-bit range came from (flags bits 1-2; `pvtc info` says which). Data: from the voxels
+// (a range pass, or 8-bit codes kept as they are), what every version-1 file means; Given: the caller's
+// (`pvtc encode --range LO:HI`); Metadata: the input file's own statement of it (valid_range, actual_range
+// and the like). Any but Data needs container format version 2. The container's own words: io's
+// RangeSource maps to it in request/ (container/ does not know io/).
+enum class RangeOrigin : uint8_t { Data = 0, Given = 1, Metadata = 2 };
+inline constexpr NameEntry<RangeOrigin> kRangeOriginNames[] = {
+    {RangeOrigin::Data, "data"}, {RangeOrigin::Given, "given"}, {RangeOrigin::Metadata, "metadata"}};
+std::string_view to_string(RangeOrigin o);  // by kRangeOriginNames
+
 struct ContainerHeader {
   Format format = Format::Raw;
   Layout layout = Layout::Linear;
@@ -35,6 +45,7 @@ struct ContainerHeader {
   Spacing3 spacing;
   uint32_t steps = 0;  // real steps T; groups = group_count(format, steps)
   ValueRange range;    // original value range (SPEC §1)
+  RangeOrigin range_origin = RangeOrigin::Data;
   // How the payloads were encoded (recorded so decoders apply the matching CCC formula).
   EncodeOptions encoding;
 };

@@ -1,11 +1,16 @@
 #include "container/header_bytes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "codec/profile.h"
 #include "util/checked.h"
 #include "util/endian.h"
+
+namespace pvtc {
+std::string_view to_string(RangeOrigin o) { return name_in(kRangeOriginNames, o, "unknown"); }
+}  // namespace pvtc
 
 namespace pvtc::container_layout {
 
@@ -32,7 +37,10 @@ uint64_t groups_for(Format f, uint32_t steps) {
   return (uint64_t(steps) + n - 1) / n;
 }
 
-uint16_t required_version(const ContainerHeader& h) { return format_info(h.format).container_version; }
+uint16_t required_version(const ContainerHeader& h) {
+  const uint16_t origin = h.range_origin == RangeOrigin::Data ? 1 : 2;
+  return std::max(format_info(h.format).container_version, origin);
+}
 
 std::optional<uint64_t> payload_start(uint64_t groups) {
   auto index = checked_mul(groups, kEntryBytes);
@@ -50,6 +58,8 @@ std::string header_problem(const ContainerHeader& h) {
   if (uint8_t(h.encoding.quality) > uint8_t(Quality::Max))
     return "unknown quality code " + num(uint8_t(h.encoding.quality));
   if (!known_profile(h.encoding.profile)) return "unknown decode profile code " + num(uint8_t(h.encoding.profile));
+  if (uint8_t(h.range_origin) > uint8_t(RangeOrigin::Metadata))
+    return "unknown range origin code " + num(uint8_t(h.range_origin));
   if (uint8_t(h.encoding.ccc) > uint8_t(CccFormula::Thesis))
     return "unknown CCC formula code " + num(uint8_t(h.encoding.ccc));
   if (h.encoding.format != h.format) return "the encoding options name another format than the header";
@@ -81,7 +91,8 @@ HeaderBytes encode_header(const ContainerHeader& h, uint64_t file_bytes) {
   b[kQualityAt] = uint8_t(h.encoding.quality);
   b[kProfileAt] = uint8_t(h.encoding.profile);
   b[kCccAt] = uint8_t(h.encoding.ccc);
-  b[kFlagsAt] = h.encoding.even_precision ? kFlagEvenPrecision : 0;
+  b[kFlagsAt] = uint8_t((h.encoding.even_precision ? kFlagEvenPrecision : 0) |
+                        (uint8_t(h.range_origin) << kFlagRangeOriginShift));
   store_le32(b.data() + kExtentAt, h.extent.x);
   store_le32(b.data() + kExtentAt + 4, h.extent.y);
   store_le32(b.data() + kExtentAt + 8, h.extent.z);
@@ -122,8 +133,12 @@ std::string decode_header(std::span<const uint8_t> bytes, DecodedHeader& out) {
   h.encoding.profile = DecodeProfile(p[kProfileAt]);
   h.encoding.ccc = CccFormula(p[kCccAt]);
   uint8_t flags = p[kFlagsAt];
-  if (flags & ~kFlagEvenPrecision) return "unknown flag bits " + num(flags) + " in the header";
+  if (flags & ~(kFlagEvenPrecision | kFlagRangeOriginMask)) return "unknown flag bits " + num(flags) + " in the header";
+  // Bits 1-2 came with version 2: in a version-1 file they are as unknown as bits 3-7.
+  if (version < 2 && (flags & kFlagRangeOriginMask))
+    return "unknown flag bits " + num(flags) + " in a version-1 header (bits 1-2, the range's origin, need version 2)";
   h.encoding.even_precision = (flags & kFlagEvenPrecision) != 0;
+  h.range_origin = RangeOrigin((flags & kFlagRangeOriginMask) >> kFlagRangeOriginShift);
   h.extent = {load_le32(p + kExtentAt), load_le32(p + kExtentAt + 4), load_le32(p + kExtentAt + 8)};
   h.steps = load_le32(p + kStepsAt);
   h.spacing = {load_le_f64(p + kSpacingAt), load_le_f64(p + kSpacingAt + 8), load_le_f64(p + kSpacingAt + 16)};

@@ -25,7 +25,10 @@ std::string info_json(const ContainerReader& r, const std::string& file) {
   j["extent"] = {h.extent.x, h.extent.y, h.extent.z};
   j["spacing"] = {h.spacing.x, h.spacing.y, h.spacing.z};
   j["steps"] = h.steps;
-  j["range"] = {{"min", h.range.min}, {"max", h.range.max}, {"source_type", to_string(h.range.source_type)}};
+  j["range"] = {{"min", h.range.min},
+                {"max", h.range.max},
+                {"source_type", to_string(h.range.source_type)},
+                {"origin", to_string(h.range_origin)}};
   j["encoding"] = {{"quality", to_string(h.encoding.quality)},
                    {"profile", to_string(h.encoding.profile)},
                    {"ccc", to_string(h.encoding.ccc)},

@@ -11,7 +11,8 @@ namespace pvtc::container_layout {
 inline constexpr uint8_t kMagic[4] = {'P', 'V', 'T', 'C'};
 // Versions this build reads. A writer writes the lowest version that can hold the file (required_version in
 // container/header_bytes.h), so a file that needs nothing new keeps version 1 and its bytes; version 2 adds
-// the ASTC payload formats (codec/format.h's container_version column).
+// the ASTC payload formats (codec/format.h's container_version column) and the range's origin (flags bits
+// 1-2).
 inline constexpr uint16_t kMinVersion = 1, kMaxVersion = 2;
 
 // Fixed header, 96 bytes; all fields little-endian.
@@ -25,7 +26,7 @@ inline constexpr uint64_t kSourceTypeAt = 11;      // u8 VoxelType of the origin
 inline constexpr uint64_t kQualityAt = 12;         // u8 Quality
 inline constexpr uint64_t kProfileAt = 13;         // u8 DecodeProfile targeted by the encoder
 inline constexpr uint64_t kCccAt = 14;             // u8 CccFormula
-inline constexpr uint64_t kFlagsAt = 15;           // u8, bit 0: even precision; other bits must be 0
+inline constexpr uint64_t kFlagsAt = 15;           // u8, bit 0: even precision; bits 1-2 (version 2): RangeOrigin
 inline constexpr uint64_t kExtentAt = 16;          // 3 x u32: X, Y, Z (true size, not padded)
 inline constexpr uint64_t kStepsAt = 28;           // u32 T
 inline constexpr uint64_t kGroupCountAt = 32;      // u32, == group_count(format, T)
@@ -37,6 +38,7 @@ inline constexpr uint64_t kHeaderChecksumAt = 88;  // u64 XXH3-64 of bytes [0, 8
 inline constexpr uint64_t kHeaderBytes = 96;
 
 inline constexpr uint8_t kFlagEvenPrecision = 1;
+inline constexpr uint8_t kFlagRangeOriginShift = 1, kFlagRangeOriginMask = 0x06;  // bits 1-2; bits 3-7 must be 0
 
 // The index starts at kHeaderBytes: group_count entries, then the XXH3-64 of all entry bytes.
 inline constexpr uint64_t kEntryBytes = 32;  // u64 offset, u64 stored size, u64 decoded size, u64 checksum

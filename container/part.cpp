@@ -207,7 +207,7 @@ void merge_parts(const std::vector<std::filesystem::path>& parts, const std::fil
                        first.input_id + ")");
     if (cl::encode_header(p.header, 0) != header)
       throw UsageError(name + " is a part of an encode with other settings than " + first.path.string() +
-                       " (format, options, stage 1, size, steps or range differ)");
+                       " (format, options, stage 1, size, steps, range or its origin differ)");
     if (p.part.parts != first.part.parts)
       throw UsageError(name + " is " + part_name(p.part) + ", " + first.path.string() + " " + part_name(first.part));
     if (auto [it, added] = by_part.emplace(p.part.part, i); !added)

@@ -143,14 +143,24 @@ size_t stream_tokens(const ContainerHeader& h) {
 
 void write_stream(const std::filesystem::path& path, const StepSource& source, const EncodeOptions& opt, Stage1 stage1,
                   const Progress& progress) {
-  const ContainerHeader h = header_for(source, opt, stage1);
+  write_stream(path, source, opt, stage1, RangeOrigin::Data, progress);
+}
+
+void write_stream(const std::filesystem::path& path, const StepSource& source, const EncodeOptions& opt, Stage1 stage1,
+                  RangeOrigin origin, const Progress& progress) {
+  const ContainerHeader h = header_for(source, opt, stage1, origin);
   const StreamStages stages = stream_stages(h, source, opt);
   write_file(path, h, stream_tokens(h), stages.read, stages.encode, progress);
 }
 
 void write_part(const std::filesystem::path& path, const StepSource& source, const EncodeOptions& opt, Stage1 stage1,
                 PartSpec part, const std::string& input_id, const Progress& progress) {
-  const ContainerHeader h = header_for(source, opt, stage1);
+  write_part(path, source, opt, stage1, RangeOrigin::Data, part, input_id, progress);
+}
+
+void write_part(const std::filesystem::path& path, const StepSource& source, const EncodeOptions& opt, Stage1 stage1,
+                RangeOrigin origin, PartSpec part, const std::string& input_id, const Progress& progress) {
+  const ContainerHeader h = header_for(source, opt, stage1, origin);
   const auto [first, end] = part_groups(container_layout::groups_for(h.format, h.steps), part);
   PartWriter writer(path, h, part, first, end - first, input_id);
   const StreamStages stages = stream_stages(h, source, opt);
@@ -180,8 +190,10 @@ ContainerHeader header_for(const Animation& a, const EncodeOptions& opt, Stage1 
   return header(a.extent, a.spacing, a.range, a.step_count(), opt, stage1);
 }
 
-ContainerHeader header_for(const StepSource& s, const EncodeOptions& opt, Stage1 stage1) {
-  return header(s.extent, s.spacing, s.range, s.steps, opt, stage1);
+ContainerHeader header_for(const StepSource& s, const EncodeOptions& opt, Stage1 stage1, RangeOrigin origin) {
+  ContainerHeader h = header(s.extent, s.spacing, s.range, s.steps, opt, stage1);
+  h.range_origin = origin;
+  return h;
 }
 
 void write_animation(const std::filesystem::path& path, const Animation& a, const EncodeOptions& opt, Stage1 stage1,

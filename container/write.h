@@ -27,7 +27,9 @@ void write_container(const std::filesystem::path& path, const ContainerHeader& h
 
 // The header for an animation encoded with `opt` (layout: linear for raw, block-array otherwise).
 ContainerHeader header_for(const Animation& a, const EncodeOptions& opt, Stage1 stage1);
-ContainerHeader header_for(const StepSource& s, const EncodeOptions& opt, Stage1 stage1);
+// A stream's range may come from elsewhere than its voxels (RangeOrigin), which the header records.
+ContainerHeader header_for(const StepSource& s, const EncodeOptions& opt, Stage1 stage1,
+                           RangeOrigin origin = RangeOrigin::Data);
 
 // A streamed animation into a container, byte-identical to write_animation() of the same steps. The steps
 // are read in order on one thread while the previous group encodes, and at most two groups' steps are held
@@ -35,12 +37,17 @@ ContainerHeader header_for(const StepSource& s, const EncodeOptions& opt, Stage1
 // the number of steps.
 void write_stream(const std::filesystem::path& path, const StepSource& source, const EncodeOptions& opt, Stage1 stage1,
                   const Progress& progress = {});
+// The same, with the header recording where the source's range came from (Data: the call above).
+void write_stream(const std::filesystem::path& path, const StepSource& source, const EncodeOptions& opt, Stage1 stage1,
+                  RangeOrigin origin, const Progress& progress = {});
 
 // Part `part` of a streamed encode (container/part.h): the groups part_groups() gives it, read, encoded and
 // stage-1 compressed as write_stream() does, into a part file that merge_parts() joins with the others.
 // `input_id` names the input, so that parts of different inputs are not merged.
 void write_part(const std::filesystem::path& path, const StepSource& source, const EncodeOptions& opt, Stage1 stage1,
                 PartSpec part, const std::string& input_id, const Progress& progress = {});
+void write_part(const std::filesystem::path& path, const StepSource& source, const EncodeOptions& opt, Stage1 stage1,
+                RangeOrigin origin, PartSpec part, const std::string& input_id, const Progress& progress = {});
 
 // An animation into a container: each group from group_step() and encode_group() (codec/group_codec.h).
 void write_animation(const std::filesystem::path& path, const Animation& a, const EncodeOptions& opt, Stage1 stage1,

@@ -17,6 +17,7 @@
 #include "python/arrays.h"
 #include "python/bindings.h"
 #include "request/encode_request.h"
+#include "request/range_origin.h"
 #include "util/error.h"
 
 namespace pvtc::python {
@@ -40,16 +41,18 @@ py::object encode(const py::object& data, const py::object& path, const std::str
   std::string input_id;
   const bool from_file = is_path(data);
   // As `pvtc encode`: a file's values the container cannot hold are the file's fault, an array's the caller's.
+  RangeOrigin origin = RangeOrigin::Data;  // an array's range is its data's; a file says (request/range_origin.h)
   auto write = [&](const StepSource& source) {
     if (source.steps == 0) throw FileError(input, "holds no time steps");
-    if (std::string problem = container_layout::header_problem(header_for(source, opt, stage1)); !problem.empty()) {
+    if (std::string problem = container_layout::header_problem(header_for(source, opt, stage1, origin));
+        !problem.empty()) {
       if (from_file) throw FileError(input, "cannot be stored in a container: " + problem);
       throw UsageError(input + " cannot be stored in a container: " + problem);
     }
     if (spec)
-      write_part(output, source, opt, stage1, *spec, input_id);
+      write_part(output, source, opt, stage1, origin, *spec, input_id);
     else
-      write_stream(output, source, opt, stage1);
+      write_stream(output, source, opt, stage1, origin);
   };
   if (from_file) {
     input = fspath(data);
@@ -60,6 +63,7 @@ py::object encode(const py::object& data, const py::object& path, const std::str
     // A file streams a step at a time, as in `pvtc encode` (io/animation_stream.h).
     io::AnimationStream stream = io::AnimationStream::open(input, {});
     input_id = stream.input_id();
+    origin = request::range_origin(stream.range_source(), input);
     write({stream.extent(), stream.spacing(), stream.range(), stream.step_count(),
            [&](uint32_t t) { return stream.step(t); }});
   } else {
