@@ -11,7 +11,7 @@ pvtc_add_module(nrrd ENTRY module_nrrd.cpp SOURCES nrrd_reader.cpp nrrd_writer.c
   LIBS pvtc::io pvtc_teem BZip2::BZip2)
 pvtc_add_module(nifti ENTRY module_nifti.cpp SOURCES nifti_reader.cpp LIBS pvtc::io pvtc_nifti2 ZLIB::ZLIB)
 pvtc_add_module(netcdf ENTRY module_netcdf.cpp SOURCES array_source.cpp netcdf_reader.cpp hdf5_reader.cpp
-  LIBS pvtc::io pvtc_netcdf pvtc_hdf5)
+  zarr_store.cpp LIBS pvtc::io pvtc_netcdf pvtc_hdf5 nlohmann_json::nlohmann_json)
 pvtc_add_module(vdb ENTRY module_vdb.cpp SOURCES vdb_reader.cpp LIBS pvtc::io pvtc_openvdb)
 pvtc_add_module(dicom ENTRY module_dicom.cpp SOURCES dicom_reader.cpp LIBS pvtc::io pvtc_gdcm)
 # All five linked in, for programs that must not dlopen (the fuzz targets).

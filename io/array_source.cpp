@@ -235,7 +235,9 @@ Loaded read_hdf5(const std::filesystem::path& path, const LoadOptions& opt) {
 
 std::vector<std::string> list_netcdf(const std::filesystem::path& path) {
   auto lines = list_arrays(*open_netcdf(path));
-  lines.insert(lines.begin(), "NetCDF-3 variables (name(dimension=size, ...; * unlimited) type):");
+  lines.insert(lines.begin(), is_zarr_store(path)
+                                  ? "Zarr arrays, through NCZarr (name(dimension=size, ...) type):"
+                                  : "NetCDF-3 variables (name(dimension=size, ...; * unlimited) type):");
   return lines;
 }
 

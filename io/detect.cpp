@@ -29,8 +29,24 @@ uint32_t load_be32(const uint8_t* p) {
 
 }  // namespace
 
+bool is_zarr_store(const std::filesystem::path& path) {
+  std::error_code ec;
+  return std::filesystem::is_directory(path, ec) &&
+         (std::filesystem::exists(path / ".zgroup", ec) || std::filesystem::exists(path / ".zarray", ec));
+}
+
+uint64_t directory_bytes(const std::filesystem::path& dir) {
+  uint64_t bytes = 0;
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(dir, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
+    if (it->is_regular_file(ec)) bytes += it->file_size(ec);
+  return bytes;
+}
+
 InputKind detect_input(const std::filesystem::path& path, const LoadOptions& opt) {
   std::error_code ec;
+  if (is_zarr_store(path)) return InputKind::NetCdf;
   if (std::filesystem::is_directory(path, ec)) return InputKind::Sequence;
   if (!std::filesystem::exists(path, ec)) {
     if (is_sequence_pattern(path)) return InputKind::Sequence;

@@ -10,6 +10,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "io/readers.h"
 #include "util/error.h"
 #include "util/isolated.h"
 #include "util/module.h"
@@ -241,7 +242,8 @@ uint64_t library_memory(const LibraryCall& call) {
   uint64_t bytes = 0;
   for (const auto& f : call.files) {
     std::error_code ec;
-    const uint64_t size = std::filesystem::file_size(f, ec);
+    // A Zarr store is a directory: its chunks are what the library reads.
+    const uint64_t size = is_zarr_store(f) ? directory_bytes(f) : std::filesystem::file_size(f, ec);
     if (!ec) bytes += size;
   }
   return kLibraryMemoryBase + kLibraryMemoryPerByte * bytes;

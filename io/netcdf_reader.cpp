@@ -1,14 +1,17 @@
-// NetCDF input through libnetcdf: classic, 64-bit-offset and CDF-5 files (netCDF-3) and netCDF-4 (which
-// is HDF5 underneath; detect.cpp sends an HDF5 file here when it carries netCDF-4's _NCProperties). The
+// NetCDF input through libnetcdf: classic, 64-bit-offset and CDF-5 files (netCDF-3), netCDF-4 (which is
+// HDF5 underneath; detect.cpp sends an HDF5 file here when it carries netCDF-4's _NCProperties) and Zarr
+// stores (through NCZarr, io/zarr_store.h). The
 // file is described as ArrayVars (io/array_source.h): the root group's variables by name, those of
 // sub-groups by path ("/group/var").
 #include <netcdf.h>
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <system_error>
 
 #include "io/array_source.h"
+#include "io/zarr_store.h"
 #include "util/error.h"
 
 namespace pvtc::io {
@@ -97,14 +100,18 @@ std::string text_attribute(int ncid, int varid, const char* name) {
 class NetcdfSource final : public ArraySource {
  public:
   explicit NetcdfSource(const std::filesystem::path& path) : path_(path) {
-    if (int rc = nc_open(path.c_str(), NC_NOWRITE, &ncid_); rc != NC_NOERR)
-      throw FileError(path, std::string("not a readable NetCDF file (") + nc_strerror(rc) + ")");
+    // A Zarr store is a directory, named to NCZarr by URL (io/zarr_store.h).
+    if (is_zarr_store(path)) zarr_ = open_zarr_store(path);
+    const std::string name = zarr_ ? zarr_->url : path.string();
+    if (int rc = nc_open(name.c_str(), NC_NOWRITE, &ncid_); rc != NC_NOERR)
+      throw FileError(path, std::string(zarr_ ? "not a Zarr store NCZarr reads (" : "not a readable NetCDF file (") +
+                                nc_strerror(rc) + ")");
     try {
       int format = 0;
       check(nc_inq_format(ncid_, &format), "reading its format");
       compressible_ = format == NC_FORMAT_NETCDF4 || format == NC_FORMAT_NETCDF4_CLASSIC;
       std::error_code ec;
-      file_bytes_ = std::filesystem::file_size(path, ec);
+      file_bytes_ = zarr_ ? zarr_->bytes : std::filesystem::file_size(path, ec);
       describe_group(ncid_, "");
     } catch (...) {
       nc_close(ncid_);
@@ -114,7 +121,7 @@ class NetcdfSource final : public ArraySource {
   ~NetcdfSource() override { nc_close(ncid_); }
 
   const std::vector<ArrayVar>& variables() const override { return vars_; }
-  std::string library() const override { return "NetCDF"; }
+  std::string library() const override { return zarr_ ? "NCZarr" : "NetCDF"; }
   uint64_t max_data_bytes() const override { return compressible_ ? file_bytes_ * kMaxDeflateRatio : file_bytes_; }
 
   void read(const ArrayVar& var, const std::vector<uint64_t>& start, const std::vector<uint64_t>& count,
@@ -168,6 +175,7 @@ class NetcdfSource final : public ArraySource {
       if (auto a = number_attribute(gid, varid, "scale_factor"); !a.empty()) v.scale_factor = a[0];
       if (auto a = number_attribute(gid, varid, "add_offset"); !a.empty()) v.add_offset = a[0];
       auto fill = number_attribute(gid, varid, "_FillValue");
+      if (zarr_ && zarr_->fill.count(v.name)) fill = {zarr_->fill.at(v.name)};
       if (fill.empty() && type == NC_FLOAT) fill = {kDefaultFillFloat};
       if (fill.empty() && type == NC_DOUBLE) fill = {kDefaultFillDouble};
       v.fill_values = fill;
@@ -190,6 +198,7 @@ class NetcdfSource final : public ArraySource {
   }
 
   std::filesystem::path path_;
+  std::optional<ZarrStore> zarr_;
   int ncid_ = -1;
   bool compressible_ = false;
   uint64_t file_bytes_ = 0;

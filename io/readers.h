@@ -87,8 +87,13 @@ void check_step_count(const std::filesystem::path& path, uint64_t steps);
 // The kinds of input load_float() tells apart.
 enum class InputKind { Raw, Nrrd, Nifti, Container, Sequence, NetCdf, Hdf5, Vdb, Dicom };
 
-// Decides by content (magic numbers), then by name; a directory or a name with one printf-style
-// integer conversion that is not itself a file is a sequence. Throws FileError for a missing file.
+// A directory holding a Zarr v2 group or array at its top (.zgroup or .zarray): read as NetCDF, through NCZarr.
+bool is_zarr_store(const std::filesystem::path& path);
+// The bytes of every regular file under `dir` (a store's chunks and metadata); 0 for what cannot be read.
+uint64_t directory_bytes(const std::filesystem::path& dir);
+
+// Decides by content (magic numbers), then by name; a Zarr store is NetCDF; another directory or a name with one
+// printf-style integer conversion that is not itself a file is a sequence. Throws FileError for a missing file.
 InputKind detect_input(const std::filesystem::path& path, const LoadOptions& opt);
 
 // The files of a numbered sequence, in step order: a directory's regular files in natural order
