@@ -14,6 +14,10 @@ set_target_properties(pvtc_no_direct_io PROPERTIES COMPILE_OPTIONS "" LINK_OPTIO
 add_library(pvtc_no_module MODULE no_module.c)
 target_link_libraries(pvtc_no_module PRIVATE ${CMAKE_DL_LIBS})
 set_target_properties(pvtc_no_module PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "" PREFIX "lib")
+# The LD_PRELOAD shim of disk_full_stream.sh: a disk that fills (write and pwrite fail with ENOSPC).
+add_library(pvtc_disk_full MODULE disk_full.c)
+target_link_libraries(pvtc_disk_full PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(pvtc_disk_full PROPERTIES COMPILE_OPTIONS "" LINK_OPTIONS "" PREFIX "lib")
 # The LD_PRELOAD library of seeded GL faults (gl_faults.cpp; gl_faults.sh, scripts/fault-table.sh).
 add_library(pvtc_gl_faults MODULE gl_faults.cpp)
 target_link_libraries(pvtc_gl_faults PRIVATE PkgConfig::EPOXY)
@@ -31,6 +35,6 @@ foreach(script ${fault_tests})
   endforeach()
   add_test(NAME fault:${name} COMMAND bash ${script} $<TARGET_FILE:pvtc> $<TARGET_FILE:pvtc_fail_fsync>
                                               $<TARGET_FILE:pvtc_no_direct_io> $<TARGET_FILE:pvtc_gl_faults>
-                                              $<TARGET_FILE:pvtc_no_module>)
+                                              $<TARGET_FILE:pvtc_no_module> $<TARGET_FILE:pvtc_disk_full>)
   set_tests_properties(fault:${name} PROPERTIES LABELS "${labels}" TIMEOUT 600)
 endforeach()
