@@ -8,6 +8,8 @@
 source "$(dirname "$0")/lib.sh"
 full_shim=$(realpath "${6:?usage: disk_full_stream.sh PVTC FSYNC_SHIM DIRECT_SHIM GL_FAULTS NO_MODULE DISK_FULL}")
 here_dir=$(pwd -P)
+# Under ASan the shim is preloaded before the sanitizer runtime; it interposes two libc calls only.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0"
 
 # with_full_disk KB command...: the command with KB KiB free under this directory.
 with_full_disk() {
