@@ -1,9 +1,9 @@
 // The range's origin in the header's flags (bits 1-2): a range from the data keeps a file at version 1 and
 // its bytes; given or metadata ranges make version 2, read back as written, carried through parts.
 #include <catch2/catch.hpp>
-#include <cmath>
 
 #include "container/container.h"
+#include "container/forge_test.h"
 #include "container/header_bytes.h"
 #include "container/json_report.h"
 #include "container/layout.h"
@@ -18,16 +18,7 @@ namespace cl = pvtc::container_layout;
 
 namespace {
 
-Animation animation(uint32_t steps) {
-  Animation a;
-  a.extent = {11, 7, 5};
-  a.range = {-3, 9, VoxelType::F32};
-  for (uint32_t t = 0; t < steps; ++t) {
-    a.steps.emplace_back(a.extent.voxels());
-    for (size_t i = 0; i < a.steps[t].size(); ++i) a.steps[t][i] = uint8_t((i * 7 + t * 31) % 256);
-  }
-  return a;
-}
+Animation animation(uint32_t steps) { return test::small_animation({11, 7, 5}, steps); }
 
 StepSource source_of(const Animation& a) {
   return {a.extent, a.spacing, a.range, a.step_count(), [&a](uint32_t t) { return a.steps.at(t); }};

@@ -15,19 +15,11 @@
 #include <sys/types.h>
 #include <unistd.h>
 
+#include "fd_under_dir.h"
+
 static atomic_llong used;
 
-static int under_full_dir(int fd) {
-  const char* dir = getenv("PVTC_FAULT_FULL_DIR");
-  if (!dir || !*dir) return 0;
-  char link[64], path[PATH_MAX];
-  snprintf(link, sizeof link, "/proc/self/fd/%d", fd);
-  ssize_t n = readlink(link, path, sizeof path - 1);
-  if (n <= 0) return 0;
-  path[n] = '\0';
-  size_t len = strlen(dir);
-  return strncmp(path, dir, len) == 0 && path[len] == '/';
-}
+static int under_full_dir(int fd) { return fd_under_dir(fd, getenv("PVTC_FAULT_FULL_DIR")); }
 
 /* How many of `count` bytes still fit (0: none, so ENOSPC); count itself outside the full directory. */
 static size_t room(int fd, size_t count) {

@@ -11,17 +11,9 @@
 #include <string.h>
 #include <unistd.h>
 
-static int under_fault_dir(int fd) {
-  const char* dir = getenv("PVTC_FAULT_FSYNC_DIR");
-  if (!dir || !*dir) return 0;
-  char link[64], path[PATH_MAX];
-  snprintf(link, sizeof link, "/proc/self/fd/%d", fd);
-  ssize_t n = readlink(link, path, sizeof path - 1);
-  if (n <= 0) return 0;
-  path[n] = '\0';
-  size_t len = strlen(dir);
-  return strncmp(path, dir, len) == 0 && (path[len] == '/' || path[len] == '\0');
-}
+#include "fd_under_dir.h"
+
+static int under_fault_dir(int fd) { return fd_under_dir(fd, getenv("PVTC_FAULT_FSYNC_DIR")); }
 
 /* ENOSPC for a file under the fault directory, else the real call `name` (looked up once in *real). */
 static int fail_or_call(int fd, int (**real)(int), const char* name) {
