@@ -9,7 +9,7 @@
 #include "compare/image_io.h"
 #include "conform/block_map.h"
 #include "container/container.h"
-#include "io/load.h"
+#include "io/animation_stream.h"
 #include "util/error.h"
 
 namespace pvtc::cli {
@@ -52,15 +52,17 @@ std::function<int()> setup(CLI::App& app) {
     opt.profile = h.encoding.profile;
     opt.ccc = h.encoding.ccc;
     if (!a->profile.empty()) opt.profile = profile(a->profile);
-    const Animation original = io::load_animation(a->original);
-    if (original.extent != h.extent || original.step_count() != h.steps)
-      throw UsageError(a->original + " (" + original.extent.to_string() + ", " + std::to_string(original.step_count()) +
-                       " steps) does not match " + a->input + " (" + h.extent.to_string() + ", " +
-                       std::to_string(h.steps) + " steps)");
+    // Streamed (io/animation_stream.h): only the step mapped is held, not the original animation.
+    io::AnimationStream original = io::AnimationStream::open(a->original, {});
+    if (original.extent() != h.extent || original.step_count() != h.steps)
+      throw UsageError(a->original + " (" + original.extent().to_string() + ", " +
+                       std::to_string(original.step_count()) + " steps) does not match " + a->input + " (" +
+                       h.extent.to_string() + ", " + std::to_string(h.steps) + " steps)");
     const uint32_t group = group_of_step(h.format, a->step);
     const auto decoded = decode_group(h.format, h.extent, reader.load_group(group).bytes(), opt);
     const auto& step = decoded[channel_of_step(h.format, a->step)];
-    const std::span<const uint8_t> orig = original.step(a->step);
+    const std::vector<uint8_t> original_step = original.step(a->step);
+    const std::span<const uint8_t> orig = original_step;
     const uint32_t z = a->slice >= 0 ? uint32_t(a->slice) : conform::worst_slice(h.extent, orig, step);
     const conform::SliceBlockMap m = conform::slice_block_map(h.extent, orig, step, z);
     const auto metric = a->metric == "max" ? compare::BlockMetric::max : compare::BlockMetric::rmse;
