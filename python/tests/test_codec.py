@@ -31,6 +31,17 @@ def test_encode_defaults_are_the_tools(tmp_path, anim):
     assert (tmp_path / "py.pvtc").read_bytes() == (tmp_path / "cli.pvtc").read_bytes()
 
 
+def test_the_range_origin_is_the_tools(tmp_path, anim):
+    # An array's range is its data's; a container encoded with --range passes "given" on, as pvtc encode does.
+    assert pvtc.encode(anim, tmp_path / "a.pvtc").info["range"]["origin"] == "data"
+    write_nrrd(tmp_path / "in.nrrd", anim.astype(np.float32))
+    run_cli("encode", tmp_path / "in.nrrd", "--range", "0:300", "-o", tmp_path / "given.pvtc")
+    run_cli("encode", tmp_path / "given.pvtc", "-f", "raw", "-o", tmp_path / "cli.pvtc")
+    c = pvtc.encode(str(tmp_path / "given.pvtc"), tmp_path / "py.pvtc", format="raw")
+    assert c.info["range"]["origin"] == "given"
+    assert (tmp_path / "py.pvtc").read_bytes() == (tmp_path / "cli.pvtc").read_bytes()
+
+
 def test_strided_and_byte_swapped_arrays_encode_as_their_contiguous_copy(tmp_path):
     big = animation(steps=3, z=8, y=12, x=26, dtype=np.float32)
     view = big[:, ::2, :, ::2]  # not contiguous
