@@ -19,17 +19,8 @@ struct Args {
 double ratio(double a, double b) { return b > 0 ? a / b : 0; }
 
 // How the range line says where the range came from (the JSON has the origin's name).
-const char* range_origin_words(RangeOrigin o) {
-  switch (o) {
-    case RangeOrigin::Given:
-      return "--range";
-    case RangeOrigin::Metadata:
-      return "the input's metadata";
-    case RangeOrigin::Data:
-      break;
-  }
-  return "the data";
-}
+constexpr NameEntry<RangeOrigin> kRangeOriginWords[] = {
+    {RangeOrigin::Data, "the data"}, {RangeOrigin::Given, "--range"}, {RangeOrigin::Metadata, "the input's metadata"}};
 
 int run(const Args& a) {
   ContainerReader r = ContainerReader::open(a.file);
@@ -51,7 +42,7 @@ int run(const Args& a) {
               h.spacing.z);
   std::printf("steps       %u in %u groups\n", h.steps, r.group_count());
   std::printf("range       %g .. %g (originally %s, from %s)\n", h.range.min, h.range.max,
-              s(h.range.source_type).c_str(), range_origin_words(h.range_origin));
+              s(h.range.source_type).c_str(), name_in(kRangeOriginWords, h.range_origin, "?").data());
   std::printf("encoding    quality %s, profile %s, ccc %s, even precision %s\n", s(h.encoding.quality).c_str(),
               s(h.encoding.profile).c_str(), s(h.encoding.ccc).c_str(), h.encoding.even_precision ? "on" : "off");
   std::printf("\n%7s %-9s %12s %12s %8s\n", "group", "steps", "stored", "decoded", "ratio");

@@ -15,7 +15,7 @@ namespace pvtc::io {
 
 struct ZarrStore {
   std::string url;     // what nc_open takes: "file:///abs/store.zarr#mode=zarr,file" (pure Zarr, a directory)
-  uint64_t bytes = 0;  // of every file in the store: what its uncompressed chunks can hold
+  uint64_t bytes = 0;  // of every file in the store, for the size check and the child's memory
   // Each array's fill_value (.zarray; NCZarr keeps it out of the attributes), by the name the netCDF
   // reader gives the variable ("temp", or "/group/temp" in a sub-group); absent where it is null.
   std::map<std::string, double> fill;
