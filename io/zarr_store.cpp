@@ -68,8 +68,16 @@ ZarrStore open_zarr_store(const std::filesystem::path& dir) {
     if (name.find('/') != std::string::npos) name = "/" + name;  // a sub-group's, as netcdf_reader.cpp names it
     const nlohmann::json meta = nlohmann::json::parse(read_text_file(it->path()), nullptr, false);
     if (!meta.is_object()) throw FileError(it->path(), "not a Zarr array's metadata (not a JSON object)");
-    if (std::string why = misread(meta); !why.empty()) throw FileError(dir, "Zarr array '" + name + "' " + why);
-    if (auto f = fill_value(meta.value("fill_value", nlohmann::json()))) store.fill[name] = *f;
+    std::string why;
+    std::optional<double> fill;
+    try {
+      why = misread(meta);
+      fill = fill_value(meta.value("fill_value", nlohmann::json()));
+    } catch (const nlohmann::json::exception& e) {  // a field of the wrong JSON type
+      throw FileError(it->path(), std::string("not a Zarr array's metadata (") + e.what() + ")");
+    }
+    if (!why.empty()) throw FileError(dir, "Zarr array '" + name + "' " + why);
+    if (fill) store.fill[name] = *fill;
   }
   if (ec) throw FileError(dir, "cannot read the Zarr store: " + ec.message());
   return store;

@@ -87,4 +87,19 @@ grep -q "5 in 2 groups" out.txt || fail "pvtc info: $(cat out.txt)"
 run 4 encode packed.zarr --var packed -o packed.pvtc
 grep -q "Zarr array 'packed' is compressed (blosc)" err.txt || fail "compressed store: $(cat err.txt)"
 [[ ! -e packed.pvtc ]] || fail "a refused store left packed.pvtc"
+# A big-endian dtype (NCZarr does not swap it) and a bare array (no group) are refused too; damaged metadata
+# is a file error naming the .zarray.
+py "
+import zarr
+g = zarr.open_group('be.zarr', mode='w')
+g.create_dataset('v', shape=(2, 3, 3, 3), dtype='>i2', compressor=None)[:] = 1
+zarr.open('bare.zarr', mode='w', shape=(2, 3, 3, 3), dtype='<f4', compressor=None)[:] = 1
+"
+run 4 encode be.zarr -o be.pvtc
+grep -q "Zarr array 'v' has dtype >i2" err.txt || fail "big-endian store: $(cat err.txt)"
+run 4 encode bare.zarr -o bare.pvtc
+grep -q "a bare Zarr array" err.txt || fail "bare array: $(cat err.txt)"
+echo '{"zarr_format": "two"}' > be.zarr/v/.zarray
+run 4 encode be.zarr -o be.pvtc
+grep -q "be.zarr/v/.zarray: not a Zarr array's metadata" err.txt || fail "damaged .zarray: $(cat err.txt)"
 finish
