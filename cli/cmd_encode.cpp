@@ -83,9 +83,10 @@ int run(const Args& a, bool raw_given) {
 
 std::function<int()> setup(CLI::App& app) {
   auto a = std::make_shared<Args>();
-  app.add_option("input", a->input,
-                 "Input animation: raw, NRRD, NIfTI, NetCDF, HDF5, OpenVDB (a file or a sequence), DICOM (a "
-                 "file or a series), a numbered sequence or a container (docs/importers.md)")
+  app.add_option(
+         "input", a->input,
+         "Input animation: raw, NRRD, NIfTI, NetCDF, HDF5, Zarr (a store), OpenVDB (a file or a sequence), DICOM (a "
+         "file or a series), a numbered sequence or a container (docs/importers.md)")
       ->required();
   app.add_option("-o,--output", a->output, "Output container (.pvtc), or with --part the part file")->required();
   app.add_option("--part", a->part,

@@ -92,7 +92,8 @@ std::function<int()> setup(CLI::App& app) {
   auto o = std::make_shared<Options>();
   app.footer(
       "Inputs: NRRD (.nrrd/.nhdr, 3D or 4D with time as the 4th axis), NIfTI-1 (.nii, .nii.gz; dim[4] = time), "
-      "NetCDF 3/4 and HDF5 (a 3D/4D variable: --var, --time-dim, --dims), OpenVDB (--grid, --component; a "
+      "NetCDF 3/4, HDF5 and Zarr v2 stores (a 3D/4D variable: --var, --time-dim, --dims), OpenVDB (--grid, "
+      "--component; a "
       "file or a sequence of them), DICOM (a series in a folder or a multi-frame file; --frames-per-step), "
       "headerless raw files (give --raw-size and the other --raw-* options), a PVTC container (decoded), a "
       "directory of one-step files (natural order) or a printf pattern such as 'step%03d.nrrd'.\n"
