@@ -43,7 +43,8 @@ inline void add_import_options(CLI::App& app, ImportOptions& o) {
       ->check(CLI::Range(uint64_t(1), uint64_t(1) << 24));
   app.add_option("--range", o.range,
                  "Normalise over LO:HI (values outside clamp) instead of the animation's own range, which takes a "
-                 "first pass over every step (docs/importers.md, \"Bounded memory\")");
+                 "first pass over every step; 'file': over the range the file states (NetCDF/HDF5 actual_range or "
+                 "valid_range, NIfTI cal_min/cal_max) (docs/importers.md, \"Bounded memory\")");
 }
 
 // "LO:HI" with finite LO < HI; UsageError otherwise.
@@ -75,7 +76,10 @@ inline void apply_import_options(const ImportOptions& o, io::LoadOptions& lo) {
   if (o.component >= 0) lo.component = o.component;
   lo.frames_per_step = o.frames_per_step;
   lo.library_memory = o.library_memory_mib << 20;
-  if (!o.range.empty()) lo.range = parse_range(o.range);
+  if (o.range == "file")
+    lo.range_from_file = true;
+  else if (!o.range.empty())
+    lo.range = parse_range(o.range);
 }
 
 // The import report's fill line, on stdout, when there were any.

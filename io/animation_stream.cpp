@@ -69,11 +69,21 @@ AnimationStream AnimationStream::open(const std::filesystem::path& path, const L
     if (!ec) s.stamps_.push_back(st);
   }
   s.scratch_.resize(std::min(s.extent_.voxels(), kChunkVoxels));
-  if (opt.range) {
-    s.source_ = RangeSource::Given;
-    s.range_ = {opt.range->min, opt.range->max, l.source_type};
-    s.fill_.valid_min = opt.range->min, s.fill_.valid_max = opt.range->max;
-    s.fill_.fill_value = fill_value(opt.fill, opt.range->min, opt.range->max, false);
+  std::optional<GivenRange> given = opt.range;
+  if (opt.range_from_file) {
+    if (!l.metadata_problem.empty()) throw FileError(path, l.metadata_problem + "; --range file cannot use it");
+    if (!l.metadata_range)
+      throw UsageError(path.string() +
+                       ": states no range of its own (NetCDF/HDF5 actual_range, valid_range or valid_min with "
+                       "valid_max; NIfTI cal_min < cal_max) for --range file; give --range LO:HI, or leave --range "
+                       "out for a pass over the data");
+    given = GivenRange{l.metadata_range->min, l.metadata_range->max};
+  }
+  if (given) {
+    s.source_ = opt.range ? RangeSource::Given : RangeSource::Metadata;
+    s.range_ = {given->min, given->max, l.source_type};
+    s.fill_.valid_min = given->min, s.fill_.valid_max = given->max;
+    s.fill_.fill_value = fill_value(opt.fill, given->min, given->max, false);
     s.counted_.assign(s.steps_, false);
     return s;
   }
@@ -155,7 +165,7 @@ std::vector<uint8_t> AnimationStream::step(uint32_t t) {
       }
     }
   }
-  if (source_ == RangeSource::Given && !counted_[t]) {
+  if ((source_ == RangeSource::Given || source_ == RangeSource::Metadata) && !counted_[t]) {
     counted_[t] = true;
     FillCount c{non_finite - std::min(file_fill, non_finite), std::min(file_fill, non_finite)};
     if (non_finite > 0 && policy_.mode == FillMode::Error) throw FileError(path_, fill_refusal(c));

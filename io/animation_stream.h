@@ -38,7 +38,8 @@ std::string_view to_string(RangeSource s);  // by kRangeSourceNames
 
 class AnimationStream {
  public:
-  // Opens `path` and, unless opt.range is given, runs the range pass. Throws as load_animation() does.
+  // Opens `path` and, unless opt.range is given or opt.range_from_file takes the file's, runs the range pass.
+  // Throws as load_animation() does.
   static AnimationStream open(const std::filesystem::path& path, const LoadOptions& opt);
   AnimationStream(AnimationStream&&) noexcept;
   AnimationStream& operator=(AnimationStream&&) noexcept;
@@ -59,8 +60,8 @@ class AnimationStream {
   // at the first fill voxel.
   std::vector<uint8_t> step(uint32_t t);
 
-  // The fill voxels met, with the range's fill value: after the range pass, all of them; with a given range,
-  // those of the steps read so far.
+  // The fill voxels met, with the range's fill value: after the range pass, all of them; with a given range
+  // (or the file's), those of the steps read so far.
   const FillResult& fill() const { return fill_; }
 
  private:

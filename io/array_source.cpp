@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "util/checked.h"
@@ -131,76 +132,149 @@ std::string describe(const ArrayVar& v) {
   return s + ") " + v.type;
 }
 
-Loaded read_array_file(const std::filesystem::path& path, const ArraySource& src, const LoadOptions& opt) {
-  const ArrayVar& v = choose_variable(path, src, opt.variable);
-  if (!v.numeric) throw FileError(path, describe(v) + " is not numeric");
-  if (v.dims.size() != 3 && v.dims.size() != 4)
-    throw FileError(path, describe(v) + " has " + std::to_string(v.dims.size()) +
-                              " dimensions; a volume animation needs 3 (z, y, x) or 4 (time, z, y, x)");
-  const auto roles = dimension_roles(path, v, opt);
-  for (const auto& d : v.dims)
-    if (d.size == 0 || d.size > std::numeric_limits<uint32_t>::max())
-      throw FileError(
-          path, describe(v) + ": dimension '" + d.name + "' of " + std::to_string(d.size) + " is not a usable size");
-  const uint64_t steps = roles[0] >= 0 ? v.dims[roles[0]].size : 1;
-  check_step_count(path, steps);
-  const Extent3 extent{uint32_t(v.dims[roles[3]].size), uint32_t(v.dims[roles[2]].size),
-                       uint32_t(v.dims[roles[1]].size)};
-  // Every size the file claims is held to what it can store before a byte is allocated.
-  const auto stored = checked_product(extent.x, extent.y, extent.z, steps, v.element_bytes);
-  const auto as_float = checked_product(extent.x, extent.y, extent.z, steps, sizeof(float));
-  if (!stored || !as_float || *stored > src.max_data_bytes())
-    throw FileError(path, describe(v) + " claims " + (stored ? std::to_string(*stored) : std::string("too many")) +
-                              " bytes of data, more than the file's " + std::to_string(src.max_data_bytes()) +
-                              " can hold (" + src.library() + ")");
-  // Validated: the library's chunks, a step of doubles, and the floats with their copy (util/isolated.h).
-  expect_memory(*stored + uint64_t(extent.voxels()) * sizeof(double) + 2 * *as_float);
-
-  Loaded out;
-  FloatAnimation& a = out.data;
-  a.extent = extent;
-  a.spacing = {1, 1, 1};
-  a.source_type = source_type(v);
+std::optional<ValueRange> stated_range(const ArrayVar& v, VoxelType source_type, std::string& problem) {
   const double scale = v.scale_factor.value_or(1), offset = v.add_offset.value_or(0);
-  // Where each stored element goes: its index along each dimension times that role's stride (x fastest).
-  std::vector<uint64_t> stride(v.dims.size(), 0);
-  stride[roles[3]] = 1;
-  stride[roles[2]] = extent.x;
-  stride[roles[1]] = uint64_t(extent.x) * extent.y;
-  std::vector<uint64_t> start(v.dims.size(), 0), count(v.dims.size());
-  for (size_t i = 0; i < v.dims.size(); ++i) count[i] = v.dims[i].size;
-  if (roles[0] >= 0) count[roles[0]] = 1;
-  std::vector<double> buffer(extent.voxels());
-  a.steps.resize(steps);
-  for (uint64_t t = 0; t < steps; ++t) {
-    if (roles[0] >= 0) start[roles[0]] = t;
-    src.read(v, start, count, buffer.data());
-    auto& s = a.steps[t];
-    s.resize(extent.voxels());
-    std::vector<uint64_t> idx(v.dims.size(), 0);
-    uint64_t at = 0;
-    for (double raw : buffer) {
-      const bool missing = std::find(v.fill_values.begin(), v.fill_values.end(), raw) != v.fill_values.end() ||
-                           (v.valid_min && raw < *v.valid_min) || (v.valid_max && raw > *v.valid_max);
-      if (missing) {
-        ++out.file_fill;
-        s[at] = NAN;
-      } else {
-        s[at] = float(raw * scale + offset);
+  double lo, hi;
+  std::string what;
+  if (!v.actual_range.empty()) {
+    // CF: actual_range holds the unpacked data's minimum and maximum.
+    if (v.actual_range.size() != 2) {
+      problem = describe(v) + ": actual_range holds " + std::to_string(v.actual_range.size()) +
+                " values, not a minimum and a maximum";
+      return std::nullopt;
+    }
+    lo = v.actual_range[0], hi = v.actual_range[1];
+    what = "actual_range";
+  } else if (v.valid_min && v.valid_max) {
+    // In the stored (packed) units, as the values it marks missing are compared: scaled as the values are.
+    lo = double(float(*v.valid_min * scale + offset)), hi = double(float(*v.valid_max * scale + offset));
+    if (scale < 0) std::swap(lo, hi);
+    what = "valid_range (or valid_min, valid_max)";
+  } else {
+    return std::nullopt;
+  }
+  if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi) {
+    char text[128];
+    std::snprintf(text, sizeof text, " %.9g .. %.9g", lo, hi);
+    problem = describe(v) + ": its " + what + text + " is not a range (a finite minimum not above a finite maximum)";
+    return std::nullopt;
+  }
+  return ValueRange{lo, hi, source_type};
+}
+
+namespace {
+
+// The variable's steps: every size checked at open; each read a hyperslab of whole z slices.
+class ArraySteps final : public StepReader {
+ public:
+  ArraySteps(const std::filesystem::path& path, std::unique_ptr<ArraySource> src, const LoadOptions& opt)
+      : path_(path), src_(std::move(src)), v_(choose_variable(path, *src_, opt.variable)) {
+    const ArrayVar& v = v_;
+    if (!v.numeric) throw FileError(path, describe(v) + " is not numeric");
+    if (v.dims.size() != 3 && v.dims.size() != 4)
+      throw FileError(path, describe(v) + " has " + std::to_string(v.dims.size()) +
+                                " dimensions; a volume animation needs 3 (z, y, x) or 4 (time, z, y, x)");
+    roles_ = dimension_roles(path, v, opt);
+    for (const auto& d : v.dims)
+      if (d.size == 0 || d.size > std::numeric_limits<uint32_t>::max())
+        throw FileError(
+            path, describe(v) + ": dimension '" + d.name + "' of " + std::to_string(d.size) + " is not a usable size");
+    const uint64_t steps = roles_[0] >= 0 ? v.dims[roles_[0]].size : 1;
+    check_step_count(path, steps);
+    const Extent3 extent{uint32_t(v.dims[roles_[3]].size), uint32_t(v.dims[roles_[2]].size),
+                         uint32_t(v.dims[roles_[1]].size)};
+    // Every size the file claims is held to what it can store before a byte is allocated.
+    const auto stored = checked_product(extent.x, extent.y, extent.z, steps, v.element_bytes);
+    const auto as_float = checked_product(extent.x, extent.y, extent.z, steps, sizeof(float));
+    if (!stored || !as_float || *stored > src_->max_data_bytes())
+      throw FileError(path, describe(v) + " claims " + (stored ? std::to_string(*stored) : std::string("too many")) +
+                                " bytes of data, more than the file's " + std::to_string(src_->max_data_bytes()) +
+                                " can hold (" + src_->library() + ")");
+    // Validated: the library's chunks (a chunk may span every step) and a step's doubles and floats
+    // (util/isolated.h).
+    expect_memory(*stored + uint64_t(extent.voxels()) * (sizeof(double) + sizeof(float)));
+    layout_.extent = extent;
+    layout_.spacing = {1, 1, 1};
+    layout_.source_type = source_type(v);
+    layout_.steps = uint32_t(steps);
+    layout_.metadata_range = stated_range(v, layout_.source_type, layout_.metadata_problem);
+    scale_ = v.scale_factor.value_or(1), offset_ = v.add_offset.value_or(0);
+    // Where each stored element goes: its index along each dimension times that role's stride (x fastest).
+    stride_.assign(v.dims.size(), 0);
+    stride_[roles_[3]] = 1;
+    stride_[roles_[2]] = extent.x;
+    stride_[roles_[1]] = uint64_t(extent.x) * extent.y;
+  }
+  const StepLayout& layout() const override { return layout_; }
+  bool streams() const override { return true; }
+  std::vector<std::filesystem::path> files() const override { return {path_}; }
+
+  uint64_t read(uint32_t t, uint64_t first, std::span<float> out) override {
+    if (out.empty()) return 0;
+    const ArrayVar& v = v_;
+    const size_t rank = v.dims.size();
+    // The z slices that hold voxels [first, first + out.size()), x fastest.
+    const uint64_t plane = uint64_t(layout_.extent.x) * layout_.extent.y;
+    const uint64_t z0 = first / plane, z1 = (first + out.size() - 1) / plane + 1;
+    std::vector<uint64_t> start(rank, 0), count(rank);
+    for (size_t i = 0; i < rank; ++i) count[i] = v.dims[i].size;
+    if (roles_[0] >= 0) start[roles_[0]] = t, count[roles_[0]] = 1;
+    start[roles_[1]] = z0, count[roles_[1]] = z1 - z0;
+    buffer_.resize((z1 - z0) * plane);
+    src_->read(v, start, count, buffer_.data());
+    // `at` runs over the slab's voxels, x fastest; those in [lo, hi) are the ones asked for.
+    const uint64_t lo = first - z0 * plane, hi = lo + out.size();
+    float* o = out.data() - lo;
+    std::vector<uint64_t> idx(rank, 0);
+    uint64_t at = 0, file_fill = 0;
+    for (double raw : buffer_) {
+      if (at >= lo && at < hi) {
+        const bool missing = std::find(v.fill_values.begin(), v.fill_values.end(), raw) != v.fill_values.end() ||
+                             (v.valid_min && raw < *v.valid_min) || (v.valid_max && raw > *v.valid_max);
+        if (missing) {
+          ++file_fill;
+          o[at] = NAN;
+        } else {
+          o[at] = float(raw * scale_ + offset_);
+        }
       }
       // The next element in C order: advance the fastest dimension, carrying into slower ones.
-      for (int d = int(v.dims.size()) - 1; d >= 0; --d) {
+      for (int d = int(rank) - 1; d >= 0; --d) {
         if (++idx[d] < count[d]) {
-          at += stride[d];
+          at += stride_[d];
           break;
         }
-        at -= stride[d] * (count[d] - 1);
+        at -= stride_[d] * (count[d] - 1);
         idx[d] = 0;
       }
     }
-    report(opt.progress, "reading", t + 1, steps);
+    return file_fill;
   }
-  return out;
+
+ private:
+  std::filesystem::path path_;
+  std::unique_ptr<ArraySource> src_;
+  const ArrayVar& v_;  // in src_
+  std::array<int, 4> roles_{};
+  StepLayout layout_;
+  double scale_ = 1, offset_ = 0;
+  std::vector<uint64_t> stride_;
+  std::vector<double> buffer_;
+};
+
+}  // namespace
+
+std::unique_ptr<StepReader> array_steps(const std::filesystem::path& path, std::unique_ptr<ArraySource> source,
+                                        const LoadOptions& opt) {
+  return std::make_unique<ArraySteps>(path, std::move(source), opt);
+}
+
+Loaded read_array_file(const std::filesystem::path& path, std::unique_ptr<ArraySource> source, const LoadOptions& opt) {
+  auto steps = array_steps(path, std::move(source), opt);
+  // The whole animation's floats and their copy, validated by array_steps.
+  const StepLayout& l = steps->layout();
+  expect_memory(2 * l.extent.voxels() * l.steps * sizeof(float));
+  return read_all(*steps, opt.progress);
 }
 
 namespace {
@@ -226,11 +300,19 @@ std::vector<std::string> list_arrays(const ArraySource& src) {
 }  // namespace
 
 Loaded read_netcdf(const std::filesystem::path& path, const LoadOptions& opt) {
-  return read_array_file(path, *open_netcdf(path), opt);
+  return read_array_file(path, open_netcdf(path), opt);
 }
 
 Loaded read_hdf5(const std::filesystem::path& path, const LoadOptions& opt) {
-  return read_array_file(path, is_netcdf4(path) ? *open_netcdf(path) : *open_hdf5(path), opt);
+  return read_array_file(path, is_netcdf4(path) ? open_netcdf(path) : open_hdf5(path), opt);
+}
+
+std::unique_ptr<StepReader> netcdf_steps(const std::filesystem::path& path, const LoadOptions& opt) {
+  return array_steps(path, open_netcdf(path), opt);
+}
+
+std::unique_ptr<StepReader> hdf5_steps(const std::filesystem::path& path, const LoadOptions& opt) {
+  return array_steps(path, is_netcdf4(path) ? open_netcdf(path) : open_hdf5(path), opt);
 }
 
 std::vector<std::string> list_netcdf(const std::filesystem::path& path) {

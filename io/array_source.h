@@ -31,7 +31,8 @@ struct ArrayVar {
   bool coordinate = false;  // a coordinate variable or dimension scale (never chosen as the volume)
   uint64_t element_bytes = 0;
   std::optional<double> scale_factor, add_offset, valid_min, valid_max;
-  std::vector<double> fill_values;  // _FillValue and every missing_value, in the stored (packed) units
+  std::vector<double> fill_values;   // _FillValue and every missing_value, in the stored (packed) units
+  std::vector<double> actual_range;  // CF's actual_range as the file holds it (in unpacked units), if any
 };
 
 class ArraySource {
@@ -53,7 +54,17 @@ std::unique_ptr<ArraySource> open_hdf5(const std::filesystem::path& path);
 // "temp(time=4, depth=3, lat=5, lon=6) float32": how listings and errors show a variable.
 std::string describe(const ArrayVar& v);
 
-// The volume animation of the variable opt.variable (or the only 3D/4D one) of `source`.
-Loaded read_array_file(const std::filesystem::path& path, const ArraySource& source, const LoadOptions& opt);
+// The volume animation of the variable opt.variable (or the only 3D/4D one) of `source`, a step (or part of
+// one) at a time: each read() is one hyperslab of the z slices that hold the voxels asked for. Every check
+// is made when it is opened, before anything is allocated.
+std::unique_ptr<StepReader> array_steps(const std::filesystem::path& path, std::unique_ptr<ArraySource> source,
+                                        const LoadOptions& opt);
+// The same read whole.
+Loaded read_array_file(const std::filesystem::path& path, std::unique_ptr<ArraySource> source, const LoadOptions& opt);
+
+// The range a variable states for its values, in unpacked units (docs/importers.md, "The file's own range"):
+// actual_range, else valid_range or valid_min with valid_max (scaled as the values are); nullopt where it
+// states none, or where it is not a range (min > max, not finite, not two values): `problem` then says why.
+std::optional<ValueRange> stated_range(const ArrayVar& v, VoxelType source_type, std::string& problem);
 
 }  // namespace pvtc::io

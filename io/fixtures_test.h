@@ -45,6 +45,7 @@ struct NiftiFields {
   int16_t bitpix = 8;
   float pixdim[8] = {1, 1, 1, 1, 1, 1, 1, 1};
   float scl_slope = 0, scl_inter = 0;
+  float cal_max = 0, cal_min = 0;
 };
 
 // A single-file NIfTI-1 (.nii): 348-byte header, 4 bytes of empty extension flags, data at offset 352.
@@ -65,6 +66,9 @@ inline std::vector<uint8_t> nifti1_file(const NiftiFields& f, const std::vector<
   put<float>(h, 352.0f, big_endian);  // vox_offset at byte 108
   put<float>(h, f.scl_slope, big_endian);
   put<float>(h, f.scl_inter, big_endian);
+  at(124);
+  put<float>(h, f.cal_max, big_endian);
+  put<float>(h, f.cal_min, big_endian);
   at(344);
   h.insert(h.end(), {'n', '+', '1', '\0'});
   h.insert(h.end(), {0, 0, 0, 0});  // no extensions

@@ -24,6 +24,7 @@ struct NrrdModule {
 // nifti2: NIfTI-1 and NIfTI-2.
 struct NiftiModule {
   Loaded (*read)(const std::filesystem::path&, const Progress&);
+  std::unique_ptr<StepReader> (*steps)(const std::filesystem::path&);
 };
 
 // netCDF and HDF5 (netCDF-4 files are HDF5 files read through netCDF).
@@ -32,6 +33,8 @@ struct NetcdfModule {
   Loaded (*read_hdf5)(const std::filesystem::path&, const LoadOptions&);
   std::vector<std::string> (*list_netcdf)(const std::filesystem::path&);
   std::vector<std::string> (*list_hdf5)(const std::filesystem::path&);
+  std::unique_ptr<StepReader> (*netcdf_steps)(const std::filesystem::path&, const LoadOptions&);
+  std::unique_ptr<StepReader> (*hdf5_steps)(const std::filesystem::path&, const LoadOptions&);
 };
 
 // OpenVDB: one step per file.

@@ -216,6 +216,7 @@ class Hdf5Source final : public ArraySource {
     if (auto r = number_attribute(ds, "valid_range"); r.size() == 2) v.valid_min = r[0], v.valid_max = r[1];
     if (auto r = number_attribute(ds, "valid_min"); !r.empty()) v.valid_min = r[0];
     if (auto r = number_attribute(ds, "valid_max"); !r.empty()) v.valid_max = r[0];
+    v.actual_range = number_attribute(ds, "actual_range");
     H5Eclear2(H5E_DEFAULT);
     vars_.push_back(std::move(v));
   }

@@ -5,9 +5,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "io/animation_stream.h"
 #include "io/fixtures_test.h"
 #include "io/load.h"
+#include "io/stream_check_test.h"
 #include "tests/support/temp_dir.h"
+#include "util/isolated.h"
 
 using namespace pvtc;
 using namespace pvtc::io;
@@ -204,4 +207,40 @@ TEST_CASE("a damaged HDF5 file is a FileError with HDF5's reason") {
   bytes.resize(600);
   pvtc::test::write_bytes(dir / "cut.h5", bytes);
   CHECK_THAT(file_error_of([&] { load_float(dir / "cut.h5", var("/grid/u16")); }), Contains("cut.h5"));
+}
+
+TEST_CASE("an HDF5 dataset streams a hyperslab at a time, in a child or here: the whole read's values") {
+  pvtc::test::TempDir dir;
+  write_file(dir / "sim.h5");
+  const bool isolated = GENERATE(true, false);
+  set_isolation(isolated);
+  INFO((isolated ? "isolated" : "in-process"));
+  check_streams_as_whole(dir / "sim.h5", var("/fields/density"), {1, 14, 15, 16, 31});  // NaN, _FillValue
+  check_streams_as_whole(dir / "sim.h5", var("/grid/u16"), {1, 7, 15});                 // big-endian, 3D
+  check_streams_as_whole(dir / "sim.h5", var("/scaled"), {2, 16});                      // packed
+  set_isolation(true);
+}
+
+TEST_CASE("--range file takes an HDF5 dataset's actual_range") {
+  pvtc::test::TempDir dir;
+  write_file(dir / "sim.h5");
+  hid_t f = H5Fopen((dir / "sim.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  hid_t ds = H5Dopen2(f, "/fields/density", H5P_DEFAULT);
+  const hsize_t two = 2;
+  hid_t space = H5Screate_simple(1, &two, nullptr);
+  hid_t a = H5Acreate2(ds, "actual_range", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+  const double r[2] = {-4, 250};
+  H5OK(H5Awrite(a, H5T_NATIVE_DOUBLE, r));
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Dclose(ds);
+  H5Fclose(f);
+  LoadOptions o = var("density");
+  o.range_from_file = true;
+  AnimationStream s = AnimationStream::open(dir / "sim.h5", o);
+  CHECK(s.range_source() == RangeSource::Metadata);
+  CHECK(s.range() == ValueRange{-4, 250, VoxelType::F32});
+  o.variable = "/grid/u16";  // states none
+  CHECK_THROWS_AS(AnimationStream::open(dir / "sim.h5", o), UsageError);
 }

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <new>
 #include <optional>
+#include <span>
 #include <type_traits>
 
 #include "util/error.h"
@@ -25,6 +26,18 @@ constexpr char kStep = 'S';      // one step: its StepPacking, then its values s
 constexpr char kLine = 'L';      // one line of a listing
 constexpr char kError = 'E';     // ErrorKind, u32 path length, the path, what()
 constexpr char kDone = 'D';
+constexpr char kLayout = 'Y';  // LayoutHeader, then StepLayout::metadata_problem
+constexpr char kChunk = 'C';   // u64 file fill voxels, then the values as a kStep
+
+// A StepLayout as it travels.
+struct LayoutHeader {
+  Extent3 extent;
+  Spacing3 spacing;
+  VoxelType source_type;
+  uint32_t steps;
+  bool has_recorded, has_metadata;
+  ValueRange recorded, metadata;
+};
 
 // Both ends are the same program, so the header travels as it lies in memory.
 struct LoadedHeader {
@@ -297,6 +310,108 @@ Loaded read_isolated(const LibraryCall& call, const Progress& progress,
       });
   rx.finish(end);
   return out;
+}
+
+namespace {
+
+// A child per read(): the library's state lives only as long as one answer (docs/robustness.md,
+// "Isolated parsers", has the cost).
+class IsolatedSteps final : public StepReader {
+ public:
+  IsolatedSteps(const LibraryCall& call, std::function<std::unique_ptr<StepReader>()> open)
+      : call_(call), open_(std::move(open)) {
+    Receiver rx(call_, {});
+    std::optional<LayoutHeader> h;
+    std::string problem;
+    const ChildEnding end = run_isolated(
+        library_memory(call_),
+        [&](ChildWriter& w) {
+          guarded(w, [&] {
+            const StepLayout l = open_()->layout();
+            const LayoutHeader out{l.extent,
+                                   l.spacing,
+                                   l.source_type,
+                                   l.steps,
+                                   l.recorded_range.has_value(),
+                                   l.metadata_range.has_value(),
+                                   l.recorded_range.value_or(ValueRange{}),
+                                   l.metadata_range.value_or(ValueRange{})};
+            const std::string problem = capped(l.metadata_problem);
+            w.send(kLayout, &out, sizeof out, problem.data(), problem.size());
+          });
+        },
+        [&](ParentReader& r) {
+          char tag;
+          uint64_t bytes;
+          while (r.next(tag, bytes)) {
+            if (rx.common(r, tag, bytes)) continue;
+            if (tag != kLayout || bytes < sizeof(LayoutHeader) || h)
+              throw std::runtime_error("an isolated reader sent an unexpected message");
+            r.read(&h.emplace(), sizeof(LayoutHeader));
+            problem = r.read_string(bytes - sizeof(LayoutHeader));
+          }
+        });
+    rx.finish(end);
+    if (!h) throw std::runtime_error("an isolated reader sent no layout");
+    layout_ = {h->extent, h->spacing, h->source_type, h->steps, std::nullopt, std::nullopt, problem};
+    if (h->has_recorded) layout_.recorded_range = h->recorded;
+    if (h->has_metadata) layout_.metadata_range = h->metadata;
+  }
+  const StepLayout& layout() const override { return layout_; }
+  bool streams() const override { return true; }
+  std::vector<std::filesystem::path> files() const override { return call_.files; }
+
+  uint64_t read(uint32_t t, uint64_t first, std::span<float> out) override {
+    Receiver rx(call_, {});
+    uint64_t file_fill = 0;
+    bool got = false;
+    const ChildEnding end = run_isolated(
+        library_memory(call_),
+        [&](ChildWriter& w) {
+          guarded(w, [&] {
+            std::vector<float> values(out.size());
+            const uint64_t fill = open_()->read(t, first, values);
+            w.send(kChunk, &fill, sizeof fill);
+            send_step(w, values);
+          });
+        },
+        [&](ParentReader& r) {
+          char tag;
+          uint64_t bytes;
+          while (r.next(tag, bytes)) {
+            if (rx.common(r, tag, bytes)) continue;
+            if (tag == kChunk && bytes == sizeof file_fill && !got) {
+              r.read(&file_fill, bytes);
+            } else if (tag == kStep && bytes >= 1 && !got) {
+              StepPacking packing;
+              r.read(&packing, 1);
+              receive_step(r, packing, bytes - 1, values_);
+              if (values_.size() != out.size()) throw std::runtime_error("an isolated reader sent a malformed step");
+              got = true;
+            } else {
+              throw std::runtime_error("an isolated reader sent an unexpected message");
+            }
+          }
+        });
+    rx.finish(end);
+    if (!got) throw std::runtime_error("an isolated reader sent no voxels");
+    std::copy(values_.begin(), values_.end(), out.begin());
+    return file_fill;
+  }
+
+ private:
+  LibraryCall call_;
+  std::function<std::unique_ptr<StepReader>()> open_;
+  StepLayout layout_;
+  std::vector<float> values_;
+};
+
+}  // namespace
+
+std::unique_ptr<StepReader> isolated_steps(const LibraryCall& call,
+                                           const std::function<std::unique_ptr<StepReader>()>& open) {
+  if (!isolation_enabled()) return open();
+  return std::make_unique<IsolatedSteps>(call, open);
 }
 
 std::vector<std::string> list_isolated(const LibraryCall& call, const std::function<std::vector<std::string>()>& list) {

@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <functional>
+#include <span>
 
 #include "io/load.h"
 #include "io/samples.h"
@@ -139,4 +141,83 @@ TEST_CASE("a library's memory is bounded by the input's size and what its header
 #endif
   // The file itself still reads within the default limit (its pixels are validated, then expected).
   CHECK(load_float(dir / "frames.dcm").step_count() == 1);
+}
+
+namespace {
+
+// A reader of one 4x1x1 step whose read() does what `act` says, for the isolated stream's endings.
+class ScriptedSteps final : public StepReader {
+ public:
+  explicit ScriptedSteps(std::function<void()> act) : act_(std::move(act)) {
+    layout_.extent = {4, 1, 1};
+    layout_.steps = 2;
+    layout_.metadata_range = ValueRange{-1, 7, VoxelType::F32};
+  }
+  const StepLayout& layout() const override { return layout_; }
+  bool streams() const override { return true; }
+  std::vector<std::filesystem::path> files() const override { return {}; }
+  uint64_t read(uint32_t t, uint64_t first, std::span<float> out) override {
+    act_();
+    for (size_t i = 0; i < out.size(); ++i) out[i] = float(10 * t + first + i) + 0.5f;
+    return t;
+  }
+
+ private:
+  std::function<void()> act_;
+  StepLayout layout_;
+};
+
+}  // namespace
+
+TEST_CASE("an isolated step reader answers each read from a child, with the layout and values of its reader",
+          "[isolated]") {
+  pvtc::test::TempDir dir;
+  const LibraryCall call{"NetCDF", "netCDF-C", dir / "x.nc", {}, 0};
+  auto r = isolated_steps(call, [] { return std::make_unique<ScriptedSteps>([] {}); });
+  CHECK(r->layout().extent == Extent3{4, 1, 1});
+  CHECK(r->layout().steps == 2);
+  CHECK(r->layout().metadata_range == ValueRange{-1, 7, VoxelType::F32});
+  std::vector<float> v(3);
+  CHECK(r->read(1, 1, v) == 1);
+  CHECK(v == std::vector<float>{11.5f, 12.5f, 13.5f});
+}
+
+TEST_CASE("an isolated step reader's errors and crashes mid-stream keep their kind and text", "[isolated]") {
+  pvtc::test::TempDir dir;
+  const LibraryCall call{"NetCDF", "netCDF-C", dir / "x.nc", {}, 5 << 20};
+  std::vector<float> v(4);
+  // A library that aborts while reading a step (not while opening): the ending, named as for a whole read.
+  auto aborts = isolated_steps(call, [] { return std::make_unique<ScriptedSteps>([] { std::abort(); }); });
+  CHECK_THROWS_WITH(aborts->read(0, 0, v),
+                    Contains("x.nc: the NetCDF library (netCDF-C) stopped on this file: SIGABRT"));
+  auto usage = isolated_steps(
+      call, [] { return std::make_unique<ScriptedSteps>([] { throw UsageError("x.nc: --var names nothing"); }); });
+  CHECK_THROWS_MATCHES(usage->read(1, 0, v), UsageError, Catch::Matchers::Message("x.nc: --var names nothing"));
+#if !defined(__SANITIZE_ADDRESS__)
+  auto greedy = isolated_steps(call, [] {
+    return std::make_unique<ScriptedSteps>([] {
+      std::vector<char> big(uint64_t(1) << 30);
+      volatile char last = big.back();
+      (void)last;
+    });
+  });
+  CHECK_THROWS_WITH(greedy->read(0, 0, v),
+                    Contains("x.nc: the NetCDF library (netCDF-C) needed more memory than the 5 MiB"));
+#endif
+
+  // A real file damaged after the stream opened: the error of reading the damaged file whole.
+  samples::netcdf_ocean(dir / "ocean.nc", false);
+  std::unique_ptr<StepReader> r = open_step_reader(dir / "ocean.nc", {});
+  REQUIRE(r->streams());
+  std::vector<float> step(r->layout().extent.voxels());
+  r->read(0, 0, step);
+  truncate_file(dir / "ocean.nc", std::filesystem::file_size(dir / "ocean.nc") / 2);
+  std::string whole;
+  try {
+    in_process([&] { return load_float(dir / "ocean.nc"); });
+  } catch (const FileError& e) {
+    whole = e.what();
+  }
+  REQUIRE_FALSE(whole.empty());
+  CHECK_THROWS_MATCHES(r->read(r->layout().steps - 1, 0, step), FileError, Catch::Matchers::Message(whole));
 }

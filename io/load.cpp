@@ -107,7 +107,13 @@ std::unique_ptr<StepReader> sequence_reader(const std::filesystem::path& path, s
   if (!files.empty()) {
     Loaded one = read(files[0]);
     check_sequence_step(files, 0, one, one.data.extent);
-    first = {one.data.extent, one.data.spacing, one.data.source_type, uint32_t(files.size()), one.recorded_range};
+    first = {one.data.extent,
+             one.data.spacing,
+             one.data.source_type,
+             uint32_t(files.size()),
+             one.recorded_range,
+             std::nullopt,
+             {}};
   }
   return sequence_steps(std::move(files), first, std::move(read));
 }
@@ -137,6 +143,15 @@ std::unique_ptr<StepReader> open_step_reader(const std::filesystem::path& path, 
     case InputKind::Nrrd:
       if (auto data = nrrd_module().data_layout(path)) return nrrd_steps(path, *data);
       break;
+    case InputKind::Nifti:
+      if (auto steps = nifti_module().steps(path)) return steps;
+      break;
+    case InputKind::NetCdf:
+      return isolated_steps({"NetCDF", "netCDF-C", path, {path}, opt.library_memory},
+                            [path, opt] { return netcdf_module().netcdf_steps(path, opt); });
+    case InputKind::Hdf5:
+      return isolated_steps({"HDF5", "HDF5", path, {path}, opt.library_memory},
+                            [path, opt] { return netcdf_module().hdf5_steps(path, opt); });
     case InputKind::Sequence: {
       std::vector<std::filesystem::path> files = sequence_files(path);
       check_step_count(path, files.size());

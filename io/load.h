@@ -55,6 +55,9 @@ struct LoadOptions {
   // Normalise to 8 bits over [min, max] (voxels outside clamp) instead of the animation's own range, which
   // needs a pass over every step before the first can be quantised.
   std::optional<GivenRange> range;
+  // Normalise over the range the file states for its data (--range file: StepLayout::metadata_range), with
+  // no range pass; a file that states none is a usage error.
+  bool range_from_file = false;
   Progress progress;
 };
 

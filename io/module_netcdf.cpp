@@ -3,7 +3,7 @@
 #include "util/module.h"
 
 namespace {
-const pvtc::io::NetcdfModule kTable{&pvtc::io::read_netcdf, &pvtc::io::read_hdf5, &pvtc::io::list_netcdf,
-                                    &pvtc::io::list_hdf5};
+const pvtc::io::NetcdfModule kTable{&pvtc::io::read_netcdf, &pvtc::io::read_hdf5,    &pvtc::io::list_netcdf,
+                                    &pvtc::io::list_hdf5,   &pvtc::io::netcdf_steps, &pvtc::io::hdf5_steps};
 }
 PVTC_MODULE(netcdf, kTable)

@@ -3,6 +3,6 @@
 #include "util/module.h"
 
 namespace {
-const pvtc::io::NiftiModule kTable{&pvtc::io::read_nifti};
+const pvtc::io::NiftiModule kTable{&pvtc::io::read_nifti, &pvtc::io::nifti_steps};
 }
 PVTC_MODULE(nifti, kTable)

@@ -175,6 +175,7 @@ class NetcdfSource final : public ArraySource {
       if (auto r = number_attribute(gid, varid, "valid_range"); r.size() == 2) v.valid_min = r[0], v.valid_max = r[1];
       if (auto r = number_attribute(gid, varid, "valid_min"); !r.empty()) v.valid_min = r[0];
       if (auto r = number_attribute(gid, varid, "valid_max"); !r.empty()) v.valid_max = r[0];
+      v.actual_range = number_attribute(gid, varid, "actual_range");
       vars_.push_back(std::move(v));
       ids_.push_back({gid, varid});
     }

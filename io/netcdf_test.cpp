@@ -1,11 +1,15 @@
 // NetCDF input, on files written at test time by libnetcdf's own C API (netCDF-3 classic and netCDF-4).
 #include <netcdf.h>
 #include <catch2/catch.hpp>
+#include <functional>
 
+#include "io/animation_stream.h"
 #include "io/fixtures_test.h"
 #include "io/load.h"
 #include "io/readers.h"
+#include "io/stream_check_test.h"
 #include "tests/support/temp_dir.h"
+#include "util/isolated.h"
 
 using namespace pvtc;
 using namespace pvtc::io;
@@ -66,6 +70,32 @@ void write_classic(const std::filesystem::path& p, int mode) {
     const double hours = 6.0 * t;
     NC(nc_put_var1_double(nc, vtime, &t, &hours));
   }
+  NC(nc_close(nc));
+}
+
+// u(depth, t, lat, lon) uint16, deflated, time "t" by its axis attribute (not first, not unlimited),
+// valid_range 0..60000 with one value outside it.
+void write_model(const std::filesystem::path& p) {
+  int nc, dz, dt, dy, dx, vtime, vu;
+  NC(nc_create(p.c_str(), NC_NETCDF4 | NC_CLOBBER, &nc));
+  NC(nc_def_dim(nc, "depth", Z, &dz));
+  NC(nc_def_dim(nc, "t", T, &dt));
+  NC(nc_def_dim(nc, "lat", Y, &dy));
+  NC(nc_def_dim(nc, "lon", X, &dx));
+  NC(nc_def_var(nc, "t", NC_DOUBLE, 1, &dt, &vtime));
+  NC(nc_put_att_text(nc, vtime, "axis", 1, "T"));
+  int d4[4] = {dz, dt, dy, dx};
+  NC(nc_def_var(nc, "u", NC_USHORT, 4, d4, &vu));
+  NC(nc_def_var_deflate(nc, vu, 0, 1, 4));
+  const unsigned short range[2] = {0, 60000};
+  NC(nc_put_att_ushort(nc, vu, "valid_range", NC_USHORT, 2, range));
+  std::vector<unsigned short> u;
+  for (size_t z = 0; z < Z; ++z)
+    for (size_t t = 0; t < T; ++t)
+      for (size_t y = 0; y < Y; ++y)
+        for (size_t x = 0; x < X; ++x) u.push_back((unsigned short)value(t, z, y, x));
+  u[1] = 65000;  // outside valid_range: missing
+  NC(nc_put_var_ushort(nc, vu, u.data()));
   NC(nc_close(nc));
 }
 
@@ -140,27 +170,7 @@ TEST_CASE("a netCDF file with several volumes wants --var, and lists them") {
 TEST_CASE("netCDF-4: a CF time axis that is neither first nor unlimited, --time-dim, --dims, valid_range, uint16") {
   pvtc::test::TempDir dir;
   const auto p = dir / "model.nc";
-  int nc, dz, dt, dy, dx, vtime, vu;
-  NC(nc_create(p.c_str(), NC_NETCDF4 | NC_CLOBBER, &nc));
-  NC(nc_def_dim(nc, "depth", Z, &dz));
-  NC(nc_def_dim(nc, "t", T, &dt));
-  NC(nc_def_dim(nc, "lat", Y, &dy));
-  NC(nc_def_dim(nc, "lon", X, &dx));
-  NC(nc_def_var(nc, "t", NC_DOUBLE, 1, &dt, &vtime));
-  NC(nc_put_att_text(nc, vtime, "axis", 1, "T"));
-  int d4[4] = {dz, dt, dy, dx};
-  NC(nc_def_var(nc, "u", NC_USHORT, 4, d4, &vu));
-  NC(nc_def_var_deflate(nc, vu, 0, 1, 4));
-  const unsigned short range[2] = {0, 60000};
-  NC(nc_put_att_ushort(nc, vu, "valid_range", NC_USHORT, 2, range));
-  std::vector<unsigned short> u;
-  for (size_t z = 0; z < Z; ++z)
-    for (size_t t = 0; t < T; ++t)
-      for (size_t y = 0; y < Y; ++y)
-        for (size_t x = 0; x < X; ++x) u.push_back((unsigned short)value(t, z, y, x));
-  u[1] = 65000;  // outside valid_range: missing
-  NC(nc_put_var_ushort(nc, vu, u.data()));
-  NC(nc_close(nc));
+  write_model(p);
 
   LoadReport report;
   LoadOptions o;
@@ -227,4 +237,125 @@ TEST_CASE("a truncated or damaged NetCDF file is a FileError naming it") {
   CHECK_THAT(file_error_of([&] { load_float(dir / "cut.nc", var("temp")); }), Contains("cut.nc"));
   pvtc::test::write_bytes(dir / "junk.nc", {'C', 'D', 'F', 1, 0xff, 0xff, 0xff, 0xff});
   CHECK_THAT(file_error_of([&] { load_float(dir / "junk.nc"); }), Contains("junk.nc"));
+}
+
+TEST_CASE("a NetCDF variable streams a hyperslab at a time, in a child or here: the whole read's values") {
+  pvtc::test::TempDir dir;
+  const bool isolated = GENERATE(true, false);
+  set_isolation(isolated);
+  for (int mode : {0, NC_64BIT_OFFSET, NC_NETCDF4}) {
+    INFO("mode " << mode << (isolated ? ", isolated" : ", in-process"));
+    write_classic(dir / "ocean.nc", mode);
+    check_streams_as_whole(dir / "ocean.nc", var("temp"), {1, 13, 35, 50});  // _FillValue
+    LoadOptions salt = var("salt");                                          // packed, missing_value
+    salt.fill = {FillMode::Value, -5};
+    check_streams_as_whole(dir / "ocean.nc", salt, {1, 34, 36, 100});
+  }
+  // valid_range, a time dimension that is neither first nor unlimited, and the axes transposed.
+  write_model(dir / "model.nc");
+  LoadOptions o;
+  o.fill = {FillMode::Max};
+  check_streams_as_whole(dir / "model.nc", o, {1, 13, 35, 50});
+  o.dims = "depth,t,lat,lon";
+  check_streams_as_whole(dir / "model.nc", o, {1, 13, 35, 50});
+  set_isolation(true);
+}
+
+namespace {
+
+// v(time, z, y, x) float32 or int16, 4 steps of X·Y·Z with value(), and the attributes `attrs` writes.
+void write_with(const std::filesystem::path& p, nc_type type, const std::function<void(int nc, int v)>& attrs) {
+  int nc, dt, dz, dy, dx, v;
+  NC(nc_create(p.c_str(), NC_CLOBBER, &nc));
+  NC(nc_def_dim(nc, "time", T, &dt));
+  NC(nc_def_dim(nc, "z", Z, &dz));
+  NC(nc_def_dim(nc, "y", Y, &dy));
+  NC(nc_def_dim(nc, "x", X, &dx));
+  int d4[4] = {dt, dz, dy, dx};
+  NC(nc_def_var(nc, "v", type, 4, d4, &v));
+  attrs(nc, v);
+  NC(nc_enddef(nc));
+  std::vector<float> vals;
+  for (size_t t = 0; t < T; ++t)
+    for (size_t i = 0; i < X * Y * Z; ++i) vals.push_back(float((t * 100 + i) % 3000));
+  NC(nc_put_var_float(nc, v, vals.data()));
+  NC(nc_close(nc));
+}
+
+LoadOptions from_file() {
+  LoadOptions o;
+  o.range_from_file = true;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("--range file takes a NetCDF variable's actual_range, valid_range or valid_min/valid_max") {
+  pvtc::test::TempDir dir;
+  const auto p = dir / "v.nc";
+  write_with(p, NC_FLOAT, [](int nc, int v) {
+    const float r[2] = {2, 500};
+    NC(nc_put_att_float(nc, v, "actual_range", NC_FLOAT, 2, r));
+    const float valid[2] = {-1, 1000};  // actual_range is preferred: it is the data's
+    NC(nc_put_att_float(nc, v, "valid_range", NC_FLOAT, 2, valid));
+  });
+  AnimationStream s = AnimationStream::open(p, from_file());
+  CHECK(s.range_source() == RangeSource::Metadata);
+  CHECK(s.range() == ValueRange{2, 500, VoxelType::F32});
+  // The same codes as the range given by hand, values outside it clamped.
+  LoadOptions given;
+  given.range = GivenRange{2, 500};
+  AnimationStream g = AnimationStream::open(p, given);
+  for (uint32_t t = 0; t < T; ++t) CHECK(s.step(t) == g.step(t));
+  CHECK(s.step(0)[0] == 0);  // value 0, below 2
+  // Without --range the range pass runs, whatever the file says.
+  AnimationStream scanned = AnimationStream::open(p, {});
+  CHECK(scanned.range_source() == RangeSource::Scanned);
+  CHECK(scanned.range().min == 0);
+
+  // valid_range in packed units: scaled as the values are (0.5 · v + 10).
+  write_with(p, NC_SHORT, [](int nc, int v) {
+    const short r[2] = {0, 3000};
+    NC(nc_put_att_short(nc, v, "valid_range", NC_SHORT, 2, r));
+    const float scale = 0.5f, offset = 10;
+    NC(nc_put_att_float(nc, v, "scale_factor", NC_FLOAT, 1, &scale));
+    NC(nc_put_att_float(nc, v, "add_offset", NC_FLOAT, 1, &offset));
+  });
+  CHECK(AnimationStream::open(p, from_file()).range() == ValueRange{10, 1510, VoxelType::F32});
+  write_with(p, NC_SHORT, [](int nc, int v) {
+    const short lo = 5, hi = 2000;
+    NC(nc_put_att_short(nc, v, "valid_min", NC_SHORT, 1, &lo));
+    NC(nc_put_att_short(nc, v, "valid_max", NC_SHORT, 1, &hi));
+  });
+  AnimationStream m = AnimationStream::open(p, from_file());
+  CHECK(m.range() == ValueRange{5, 2000, VoxelType::I16});
+  // Values outside the valid range are the file's fill values (--fill min: code 0), counted as read.
+  for (uint32_t t = 0; t < T; ++t) m.step(t);
+  CHECK(m.fill().count.file_fill > 0);
+  CHECK(m.fill().count.file_fill == AnimationStream::open(p, {}).fill().count.file_fill);
+}
+
+TEST_CASE("--range file on a NetCDF variable that states no range, or one that is not a range") {
+  pvtc::test::TempDir dir;
+  const auto p = dir / "v.nc";
+  write_with(p, NC_FLOAT, [](int nc, int v) {
+    const float lo = 1;  // valid_min alone bounds nothing above
+    NC(nc_put_att_float(nc, v, "valid_min", NC_FLOAT, 1, &lo));
+  });
+  CHECK_THROWS_MATCHES(AnimationStream::open(p, from_file()), UsageError,
+                       Catch::Matchers::Predicate<UsageError>([](const UsageError& e) {
+                         return std::string(e.what()).find("states no range of its own") != std::string::npos;
+                       }));
+  write_with(p, NC_FLOAT, [](int nc, int v) {
+    const float r[2] = {500, 2};
+    NC(nc_put_att_float(nc, v, "actual_range", NC_FLOAT, 2, r));
+  });
+  CHECK_THAT(file_error_of([&] { AnimationStream::open(p, from_file()); }),
+             Contains("v.nc") && Contains("actual_range 500 .. 2 is not a range"));
+  CHECK(AnimationStream::open(p, {}).range_source() == RangeSource::Scanned);  // ignored without --range file
+  write_with(p, NC_FLOAT, [](int nc, int v) {
+    const float r[3] = {1, 2, 3};
+    NC(nc_put_att_float(nc, v, "actual_range", NC_FLOAT, 3, r));
+  });
+  CHECK_THAT(file_error_of([&] { AnimationStream::open(p, from_file()); }), Contains("actual_range holds 3 values"));
 }

@@ -88,9 +88,34 @@ void precheck_header(const std::filesystem::path& path) {
                   "either byte order");
 }
 
-}  // namespace
+// The header, read and checked by libnifti and against the file's length before any voxel is read.
+struct NiftiHeader {
+  NiftiImage im;
+  VoxelType type = VoxelType::U8;
+  Extent3 extent;
+  uint32_t steps = 0;
+  bool at_end = false;  // the data are the file's last bytes (a negative offset)
+  uint64_t data_bytes = 0;
+  int64_t file_bytes = 0;  // of im->iname; compressed where gzip
+  StepLayout layout() const {
+    StepLayout l;
+    l.extent = extent;
+    l.spacing = {spacing_of(im->pixdim[1]), spacing_of(im->pixdim[2]), spacing_of(im->pixdim[3])};
+    l.source_type = scaled() ? VoxelType::F32 : type;
+    l.steps = steps;
+    // cal_min/cal_max: the display range, in the scaled values' units, when it is one (both 0: unset).
+    const double lo = im->cal_min, hi = im->cal_max;
+    if (std::isfinite(lo) && std::isfinite(hi) && hi > lo) l.metadata_range = ValueRange{lo, hi, l.source_type};
+    return l;
+  }
+  // Scaled data are real values whatever the stored type; NIfTI says a slope of 0 means "unscaled".
+  bool scaled() const {
+    const double slope = im->scl_slope, inter = im->scl_inter;
+    return std::isfinite(slope) && slope != 0 && std::isfinite(inter) && (slope != 1 || inter != 0);
+  }
+};
 
-Loaded read_nifti(const std::filesystem::path& path, const Progress& progress) {
+NiftiHeader read_header(const std::filesystem::path& path) {
   nifti_set_debug_level(0);
   precheck_header(path);
   // libnifti prints its reasons to stderr ("** ERROR: ..."); they go into the error message instead.
@@ -149,10 +174,19 @@ Loaded read_nifti(const std::filesystem::path& path, const Progress& progress) {
     if (size < 0 || !needed || !most || *needed > *most)
       throw FileError(im->iname, described + "more than the " + std::to_string(size) + " compressed bytes can hold");
   }
+  return {std::move(im), *type, extent, steps, at_end, *data_bytes, size};
+}
+
+}  // namespace
+
+Loaded read_nifti(const std::filesystem::path& path, const Progress& progress) {
+  NiftiHeader h = read_header(path);
+  nifti_image* im = h.im.get();
+  std::string said;
   int loaded;
   {
     StderrCapture capture;
-    loaded = nifti_image_load(im.get());
+    loaded = nifti_image_load(im);
     said = capture.text();
   }
   if (loaded != 0 || im->data == nullptr)
@@ -161,25 +195,45 @@ Loaded read_nifti(const std::filesystem::path& path, const Progress& progress) {
 
   Loaded out;
   FloatAnimation& a = out.data;
-  a.extent = extent;
-  a.spacing = {spacing_of(im->pixdim[1]), spacing_of(im->pixdim[2]), spacing_of(im->pixdim[3])};
-  // Scaled data are real values whatever the stored type; NIfTI says a slope of 0 means "unscaled".
+  const StepLayout l = h.layout();
+  a.extent = l.extent;
+  a.spacing = l.spacing;
+  a.source_type = l.source_type;
+  out.metadata_range = l.metadata_range;
   const double slope = im->scl_slope, inter = im->scl_inter;
-  const bool scaled = std::isfinite(slope) && slope != 0 && std::isfinite(inter) && (slope != 1 || inter != 0);
-  a.source_type = scaled ? VoxelType::F32 : *type;
+  const bool scaled = h.scaled();
   const auto* bytes = static_cast<const uint8_t*>(im->data);
-  const uint64_t step_bytes = extent.voxels() * voxel_bytes(*type);
-  a.steps.resize(steps);
-  for (uint32_t t = 0; t < steps; ++t) {
+  const uint64_t step_bytes = l.extent.voxels() * voxel_bytes(h.type);
+  a.steps.resize(l.steps);
+  for (uint32_t t = 0; t < l.steps; ++t) {
     auto& s = a.steps[t];
-    s.resize(extent.voxels());
+    s.resize(l.extent.voxels());
     // libnifti has swapped the data to this host's byte order.
-    convert_to_float(bytes + t * step_bytes, *type, !host_is_little_endian(), s.size(), s.data());
+    convert_to_float(bytes + t * step_bytes, h.type, !host_is_little_endian(), s.size(), s.data());
     if (scaled)
       for (float& v : s) v = float(slope * double(v) + inter);
-    report(progress, "reading", t + 1, steps);
+    report(progress, "reading", t + 1, l.steps);
   }
   return out;
+}
+
+std::unique_ptr<StepReader> nifti_steps(const std::filesystem::path& path) {
+  const NiftiHeader h = read_header(path);
+  const nifti_image* im = h.im.get();
+  const bool gz = nifti_is_gzfile(im->iname);
+  if (gz && h.at_end) return nullptr;  // where the data start is known only once the stream is inflated
+  // libnifti has read the header only; the voxels are in the file's byte order.
+  NrrdDataLayout d;
+  d.layout = h.layout();
+  d.stored_type = h.type;
+  d.big_endian = im->byteorder == 2;  // libnifti's MSB_FIRST, defined for its own sources only
+  d.gzip = gz;
+  if (gz)
+    d.inflated_offset = uint64_t(im->iname_offset);  // the whole file is one gzip stream, header included
+  else
+    d.data_offset = h.at_end ? uint64_t(h.file_bytes) - h.data_bytes : uint64_t(im->iname_offset);
+  std::unique_ptr<StepReader> r = nrrd_steps(im->iname, d);
+  return h.scaled() ? scaled_steps(std::move(r), im->scl_slope, im->scl_inter) : std::move(r);
 }
 
 }  // namespace pvtc::io

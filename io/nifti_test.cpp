@@ -1,7 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include "io/animation_stream.h"
 #include "io/fixtures_test.h"
 #include "io/load.h"
+#include "io/stream_check_test.h"
 #include "tests/support/temp_dir.h"
 
 using namespace pvtc;
@@ -212,4 +214,55 @@ TEST_CASE("libnifti's own error lines are part of the FileError") {
   pvtc::test::write_bytes(dir / "dt.nii", nifti1_file(f, {1, 2, 3, 4}));
   CHECK_THAT(file_error_of([&] { load_float(dir / "dt.nii"); }),
              Contains("dt.nii") && Contains("(libnifti: ** ERROR") && Contains("bad datatype"));
+}
+
+TEST_CASE("a NIfTI file streams a step at a time, plain or gzip, either byte order, scaled or not") {
+  pvtc::test::TempDir dir;
+  // 40x30x20 int16 x 3 steps: 24000 voxels a step, so chunks of 1000 and 7001 cross slices and steps.
+  NiftiFields f;
+  int16_t dim[8] = {4, 40, 30, 20, 3, 1, 1, 1};
+  std::copy(dim, dim + 8, f.dim);
+  f.datatype = 4;  // DT_INT16
+  f.bitpix = 16;
+  std::vector<int16_t> v;
+  for (int i = 0; i < 40 * 30 * 20 * 3; ++i) v.push_back(int16_t((i * 37) % 20011 - 9000));
+  for (bool big : {false, true})
+    for (bool scaled : {false, true}) {
+      f.scl_slope = scaled ? 0.25f : 0;
+      f.scl_inter = scaled ? 3 : 0;
+      INFO((big ? "big" : "little") << "-endian, " << (scaled ? "scaled" : "unscaled"));
+      const std::vector<uint8_t> file = nifti1_file(f, bytes_of(v, big), big);
+      pvtc::test::write_bytes(dir / "a.nii", file);
+      write_gzip(dir / "a.nii.gz", file);
+      check_streams_as_whole(dir / "a.nii", {}, {1000, 7001});
+      check_streams_as_whole(dir / "a.nii.gz", {}, {1000, 7001});
+    }
+  // A gzip file read out of order starts its stream again.
+  std::unique_ptr<StepReader> r = open_step_reader(dir / "a.nii.gz", {});
+  std::vector<float> late(10), early(10);
+  r->read(2, 5, late);
+  r->read(0, 5, early);
+  const FloatAnimation whole = load_float(dir / "a.nii.gz");
+  CHECK(std::equal(late.begin(), late.end(), whole.steps[2].begin() + 5));
+  CHECK(std::equal(early.begin(), early.end(), whole.steps[0].begin() + 5));
+}
+
+TEST_CASE("NIfTI cal_min/cal_max are the file's range where cal_max > cal_min") {
+  pvtc::test::TempDir dir;
+  NiftiFields f = fields_4d();
+  f.cal_min = -20;
+  f.cal_max = 700;
+  pvtc::test::write_bytes(dir / "a.nii", nifti1_file(f, bytes_of(values_4d())));
+  LoadOptions o;
+  o.range_from_file = true;
+  AnimationStream s = AnimationStream::open(dir / "a.nii", o);
+  CHECK(s.range_source() == RangeSource::Metadata);
+  CHECK(s.range() == ValueRange{-20, 700, VoxelType::F32});
+  CHECK(AnimationStream::open(dir / "a.nii", {}).range_source() == RangeSource::Scanned);
+  for (auto [lo, hi] : {std::pair{0.0f, 0.0f}, {-20.0f, -20.0f}, {5.0f, -30.0f}}) {  // unset, empty, reversed
+    f.cal_min = lo;
+    f.cal_max = hi;
+    pvtc::test::write_bytes(dir / "a.nii", nifti1_file(f, bytes_of(values_4d())));
+    CHECK_THROWS_AS(AnimationStream::open(dir / "a.nii", o), UsageError);
+  }
 }

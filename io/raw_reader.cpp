@@ -30,7 +30,7 @@ std::unique_ptr<StepReader> raw_steps(const std::filesystem::path& path, const R
   if (found != *expected)
     throw FileError(path, "the raw layout " + described + " needs " + std::to_string(*expected) +
                               " bytes, the file holds " + std::to_string(found));
-  StepLayout l{e, layout.spacing, layout.type, layout.steps, std::nullopt};
+  StepLayout l{e, layout.spacing, layout.type, layout.steps, std::nullopt, std::nullopt, {}};
   return file_steps(path, l, layout.type, layout.big_endian, layout.header_bytes);
 }
 

@@ -26,6 +26,7 @@ struct Loaded {
   std::optional<ValueRange> recorded_range;
   // How many voxels held the file's own fill values (already NaN in `data`; io/fill.h).
   uint64_t file_fill = 0;
+  std::optional<ValueRange> metadata_range;  // StepLayout::metadata_range
 };
 
 Loaded read_raw(const std::filesystem::path& path, const RawLayout& layout, const Progress& progress);
@@ -37,11 +38,18 @@ void write_nrrd_codes(const std::filesystem::path& path, const Animation& a);
 void write_nrrd_stream(const std::filesystem::path& path, const StepSource& s);  // save_nrrd(StepSource)
 void write_nrrd_floats(const std::filesystem::path& path, const FloatAnimation& a);
 Loaded read_nifti(const std::filesystem::path& path, const Progress& progress);
+// The same a step at a time, from the file (memory-mapped where uncompressed, inflated as it goes where
+// gzip); nullptr for the one layout that is read whole (a .nii.gz whose data are its last bytes).
+std::unique_ptr<StepReader> nifti_steps(const std::filesystem::path& path);
 // NetCDF-3 files (io/netcdf_reader.cpp) and HDF5 files (netCDF-4 through libnetcdf, others through
 // libhdf5), through io/array_source.h.
 Loaded read_netcdf(const std::filesystem::path& path, const LoadOptions& opt);
 Loaded read_hdf5(const std::filesystem::path& path, const LoadOptions& opt);
-bool is_netcdf4(const std::filesystem::path& path);  // an HDF5 file written by netCDF-4 (hdf5_reader.cpp)
+bool is_netcdf4(const std::filesystem::path& path);
+// The same a step at a time: each read one hyperslab (io/array_source.h).
+std::unique_ptr<StepReader> netcdf_steps(const std::filesystem::path& path, const LoadOptions& opt);
+std::unique_ptr<StepReader> hdf5_steps(const std::filesystem::path& path,
+                                       const LoadOptions& opt);  // an HDF5 file written by netCDF-4 (hdf5_reader.cpp)
 // pvtc import --list: the variables of a NetCDF-3 file, the datasets (or netCDF-4 variables) of an HDF5 file,
 // a heading line first.
 std::vector<std::string> list_netcdf(const std::filesystem::path& path);
@@ -62,6 +70,8 @@ std::unique_ptr<StepReader> raw_steps(const std::filesystem::path& path, const R
 std::unique_ptr<StepReader> file_steps(const std::filesystem::path& path, const StepLayout& layout, VoxelType stored,
                                        bool big_endian, uint64_t offset);
 std::unique_ptr<StepReader> nrrd_steps(const std::filesystem::path& path, const NrrdDataLayout& data);
+// `in`'s values as scale · v + offset (the layout, with its source type, is `in`'s).
+std::unique_ptr<StepReader> scaled_steps(std::unique_ptr<StepReader> in, double scale, double offset);
 // One step a file, read by `read`; `first` is the layout of the first file with steps = files.size().
 using ReadFile = std::function<Loaded(const std::filesystem::path&)>;
 std::unique_ptr<StepReader> sequence_steps(std::vector<std::filesystem::path> files, StepLayout first, ReadFile read);

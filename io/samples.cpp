@@ -58,6 +58,35 @@ void netcdf_ocean(const std::filesystem::path& path, bool netcdf4) {
   nc(nc_close(id));
 }
 
+void netcdf_bench(const std::filesystem::path& path, int n, int steps) {
+  int id, dt, dz, dy, dx, v;
+  nc(nc_create(path.c_str(), NC_CLOBBER | NC_64BIT_OFFSET, &id));
+  nc(nc_def_dim(id, "time", NC_UNLIMITED, &dt));
+  nc(nc_def_dim(id, "z", size_t(n), &dz));
+  nc(nc_def_dim(id, "y", size_t(n), &dy));
+  nc(nc_def_dim(id, "x", size_t(n), &dx));
+  int d4[4] = {dt, dz, dy, dx};
+  nc(nc_def_var(id, "density", NC_SHORT, 4, d4, &v));
+  const float scale = 0.001f;
+  nc(nc_put_att_float(id, v, "scale_factor", NC_FLOAT, 1, &scale));
+  nc(nc_enddef(id));
+  std::vector<short> data(size_t(n) * n * n);
+  for (int t = 0; t < steps; ++t) {
+    const double phase = 0.2 * t;
+    size_t i = 0;
+    for (int z = 0; z < n; ++z)
+      for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+          const double fx = 2.0 * x / n - 1, fy = 2.0 * y / n - 1, fz = 2.0 * z / n - 1;
+          const double f = std::sin(4 * fx + phase) * std::cos(3 * fy - phase) + 0.5 * std::sin(5 * fz + 2 * phase);
+          data[i++] = short(std::lround(f * 1000));
+        }
+    size_t start[4] = {size_t(t), 0, 0, 0}, count[4] = {1, size_t(n), size_t(n), size_t(n)};
+    nc(nc_put_vara_short(id, v, start, count, data.data()));
+  }
+  nc(nc_close(id));
+}
+
 void hdf5_fields(const std::filesystem::path& path) {
   constexpr hsize_t T = 3, Z = 5, Y = 4, X = 6;
   hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);

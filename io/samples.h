@@ -13,6 +13,10 @@ namespace pvtc::io::samples {
 float ocean_value(int t, int z, int y, int x);
 void netcdf_ocean(const std::filesystem::path& path, bool netcdf4);
 
+// NetCDF-3 (64-bit offset) for the memory benchmark (bench/memory.sh): density(time, z, y, x) int16 of `steps`
+// steps of n^3, packed with scale_factor 0.001 (a smooth moving field in -1.5 .. 1.5), written a step at a time.
+void netcdf_bench(const std::filesystem::path& path, int n, int steps);
+
 // HDF5: /fields/density (time, z, y, x) float32 of 3 steps of 6x4x5, chunked and deflated, with one NaN
 // (voxel 0 of step 1); density = ocean_value(t, z, y, x).
 void hdf5_fields(const std::filesystem::path& path);

@@ -1,6 +1,7 @@
 // pvtc_io_samples OUTDIR: the sample files of io/samples.h, for the CLI tests (tests/cli/import_formats.sh):
 // ocean.nc (netCDF-3), ocean4.nc (netCDF-4), fields.h5, smoke/smoke_0..2.vdb, heart/ (a 4D DICOM series of
 // 3 steps x 4 slices), frames.dcm (6 frames).
+// pvtc_io_samples --bench-netcdf OUT.nc N STEPS: the memory benchmark's NetCDF input (samples::netcdf_bench).
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -9,6 +10,15 @@
 #include "io/samples.h"
 
 int main(int argc, char** argv) {
+  if (argc == 5 && std::string(argv[1]) == "--bench-netcdf") {
+    try {
+      pvtc::io::samples::netcdf_bench(argv[2], std::stoi(argv[3]), std::stoi(argv[4]));
+      return 0;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "pvtc_io_samples: %s\n", e.what());
+      return 1;
+    }
+  }
   if (argc != 2) {
     std::fprintf(stderr, "usage: pvtc_io_samples OUTDIR\n");
     return 64;

@@ -65,7 +65,7 @@ class GzipSteps final : public StepReader {
   std::vector<std::filesystem::path> files() const override { return {path_}; }
   uint64_t read(uint32_t t, uint64_t first, std::span<float> out) override {
     const size_t vb = voxel_bytes(d_.stored_type);
-    const uint64_t at = (uint64_t(t) * d_.layout.extent.voxels() + first) * vb;
+    const uint64_t at = d_.inflated_offset + (uint64_t(t) * d_.layout.extent.voxels() + first) * vb;
     if (at < position_) rewind();
     while (position_ < at) {  // skipped data are inflated and dropped
       buffer_.resize(std::min<uint64_t>(at - position_, 1 << 20));
@@ -121,6 +121,26 @@ class GzipSteps final : public StepReader {
   std::vector<uint8_t> buffer_;
 };
 
+// Another reader's values as scale · v + offset, in double as the whole read computes them (NIfTI's
+// scl_slope and scl_inter).
+class ScaledSteps final : public StepReader {
+ public:
+  ScaledSteps(std::unique_ptr<StepReader> in, double scale, double offset)
+      : in_(std::move(in)), scale_(scale), offset_(offset) {}
+  const StepLayout& layout() const override { return in_->layout(); }
+  bool streams() const override { return in_->streams(); }
+  std::vector<std::filesystem::path> files() const override { return in_->files(); }
+  uint64_t read(uint32_t t, uint64_t first, std::span<float> out) override {
+    const uint64_t fill = in_->read(t, first, out);
+    for (float& v : out) v = float(scale_ * double(v) + offset_);
+    return fill;
+  }
+
+ private:
+  std::unique_ptr<StepReader> in_;
+  double scale_, offset_;
+};
+
 // A file a step, each read whole when its step is asked for. A range is recorded for the sequence only if
 // every file records the same one, so it is known once every file has been read.
 class SequenceSteps final : public StepReader {
@@ -172,7 +192,7 @@ class WholeSteps final : public StepReader {
   WholeSteps(std::vector<std::filesystem::path> files, Loaded loaded)
       : files_(std::move(files)), loaded_(std::move(loaded)) {
     const FloatAnimation& a = loaded_.data;
-    layout_ = {a.extent, a.spacing, a.source_type, a.step_count(), loaded_.recorded_range};
+    layout_ = {a.extent, a.spacing, a.source_type, a.step_count(), loaded_.recorded_range, loaded_.metadata_range, {}};
   }
   const StepLayout& layout() const override { return layout_; }
   bool streams() const override { return false; }
@@ -212,6 +232,10 @@ std::unique_ptr<StepReader> nrrd_steps(const std::filesystem::path& path, const 
   return file_steps(path, d.layout, d.stored_type, d.big_endian, d.data_offset);
 }
 
+std::unique_ptr<StepReader> scaled_steps(std::unique_ptr<StepReader> in, double scale, double offset) {
+  return std::make_unique<ScaledSteps>(std::move(in), scale, offset);
+}
+
 std::unique_ptr<StepReader> sequence_steps(std::vector<std::filesystem::path> files, StepLayout first, ReadFile read) {
   return std::make_unique<SequenceSteps>(std::move(files), first, std::move(read));
 }
@@ -233,6 +257,7 @@ Loaded read_all(StepReader& r, const Progress& progress) {
     report(progress, "reading", t + 1, l.steps);
   }
   out.recorded_range = l.recorded_range;  // a sequence's is known once every file was read
+  out.metadata_range = l.metadata_range;
   return out;
 }
 

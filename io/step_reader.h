@@ -28,6 +28,9 @@ struct StepLayout {
   // The value range the file states for its data variable (CF's valid_range or actual_range, NIfTI's
   // cal_min/cal_max, ...), where it states one: a range source that needs no range pass.
   std::optional<ValueRange> metadata_range;
+  // Why a statement the file makes is not a range (actual_range 5 .. 1, say), where it is not; the
+  // stream's --range file refuses it then, other reads ignore it.
+  std::string metadata_problem;
 };
 
 class StepReader {
@@ -52,12 +55,14 @@ std::unique_ptr<StepReader> open_step_reader(const std::filesystem::path& path, 
 
 // Where the voxels of a NRRD file are, when they can be read a step at a time without teem: data attached
 // to the header, raw or gzip, with no byte or line skips (the NRRD module reads and checks the header).
+// NIfTI's voxels are described the same way (its module reads the header through libnifti).
 struct NrrdDataLayout {
   StepLayout layout;
   VoxelType stored_type = VoxelType::U8;
   bool big_endian = false;
   bool gzip = false;
-  uint64_t data_offset = 0;
+  uint64_t data_offset = 0;      // where the stored (raw or gzip) data start in the file
+  uint64_t inflated_offset = 0;  // gzip: inflated bytes before the voxels (a .nii.gz's header, in the stream)
 };
 
 }  // namespace pvtc::io
