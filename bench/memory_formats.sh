@@ -11,18 +11,7 @@ out=${2:-/tmp/pvtc-memory-formats}
 before=${3:-}
 size=${SIZE:-128}
 mkdir -p "$out/data"
-[[ -x /usr/bin/time ]] || { echo "needs GNU time (/usr/bin/time, Debian package time)" >&2; exit 1; }
-
-measure() {
-  local label=$1 what=$2 input=$3 pvtc=$4
-  shift 4
-  local t
-  /usr/bin/time -o "$out/time.txt" -f '%M %e' "$pvtc" "$@" >/dev/null 2>"$out/stderr.txt" ||
-    { echo "FAILED ($label): $what on $input: $(tail -3 "$out/stderr.txt")" >&2; }
-  t=$(tail -1 "$out/time.txt")
-  printf '| %s | %s | %s | %.0f | %s |\n' "$label" "$what" "$input" "$(echo "$t" | awk '{print $1 / 1024}')" \
-    "$(echo "$t" | awk '{print $2}')"
-}
+source "$(dirname "$0")/memory_lib.sh"
 
 # A NIfTI-1 .nii of int16 steps: the 352-byte header by hand (io/fixtures_test.h's layout), then the voxels.
 write_nifti() {

@@ -221,7 +221,7 @@ TEST_CASE("an HDF5 dataset streams a hyperslab at a time, in a child or here: th
   set_isolation(true);
 }
 
-TEST_CASE("--range file takes an HDF5 dataset's actual_range") {
+TEST_CASE("the file's own range (--range file) from an HDF5 dataset's actual_range") {
   pvtc::test::TempDir dir;
   write_file(dir / "sim.h5");
   hid_t f = H5Fopen((dir / "sim.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);

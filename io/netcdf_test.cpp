@@ -282,15 +282,12 @@ void write_with(const std::filesystem::path& p, nc_type type, const std::functio
   NC(nc_close(nc));
 }
 
-LoadOptions from_file() {
-  LoadOptions o;
-  o.range_from_file = true;
-  return o;
-}
+const LoadOptions from_file{.range_from_file = true};
 
 }  // namespace
 
-TEST_CASE("--range file takes a NetCDF variable's actual_range, valid_range or valid_min/valid_max") {
+TEST_CASE(
+    "the file's own range (--range file) from a NetCDF variable's actual_range, valid_range or valid_min/valid_max") {
   pvtc::test::TempDir dir;
   const auto p = dir / "v.nc";
   write_with(p, NC_FLOAT, [](int nc, int v) {
@@ -299,7 +296,7 @@ TEST_CASE("--range file takes a NetCDF variable's actual_range, valid_range or v
     const float valid[2] = {-1, 1000};  // actual_range is preferred: it is the data's
     NC(nc_put_att_float(nc, v, "valid_range", NC_FLOAT, 2, valid));
   });
-  AnimationStream s = AnimationStream::open(p, from_file());
+  AnimationStream s = AnimationStream::open(p, from_file);
   CHECK(s.range_source() == RangeSource::Metadata);
   CHECK(s.range() == ValueRange{2, 500, VoxelType::F32});
   // The same codes as the range given by hand, values outside it clamped.
@@ -321,13 +318,13 @@ TEST_CASE("--range file takes a NetCDF variable's actual_range, valid_range or v
     NC(nc_put_att_float(nc, v, "scale_factor", NC_FLOAT, 1, &scale));
     NC(nc_put_att_float(nc, v, "add_offset", NC_FLOAT, 1, &offset));
   });
-  CHECK(AnimationStream::open(p, from_file()).range() == ValueRange{10, 1510, VoxelType::F32});
+  CHECK(AnimationStream::open(p, from_file).range() == ValueRange{10, 1510, VoxelType::F32});
   write_with(p, NC_SHORT, [](int nc, int v) {
     const short lo = 5, hi = 2000;
     NC(nc_put_att_short(nc, v, "valid_min", NC_SHORT, 1, &lo));
     NC(nc_put_att_short(nc, v, "valid_max", NC_SHORT, 1, &hi));
   });
-  AnimationStream m = AnimationStream::open(p, from_file());
+  AnimationStream m = AnimationStream::open(p, from_file);
   CHECK(m.range() == ValueRange{5, 2000, VoxelType::I16});
   // Values outside the valid range are the file's fill values (--fill min: code 0), counted as read.
   for (uint32_t t = 0; t < T; ++t) m.step(t);
@@ -335,14 +332,14 @@ TEST_CASE("--range file takes a NetCDF variable's actual_range, valid_range or v
   CHECK(m.fill().count.file_fill == AnimationStream::open(p, {}).fill().count.file_fill);
 }
 
-TEST_CASE("--range file on a NetCDF variable that states no range, or one that is not a range") {
+TEST_CASE("the file's own range (--range file) of a NetCDF variable that states no range, or one that is not a range") {
   pvtc::test::TempDir dir;
   const auto p = dir / "v.nc";
   write_with(p, NC_FLOAT, [](int nc, int v) {
     const float lo = 1;  // valid_min alone bounds nothing above
     NC(nc_put_att_float(nc, v, "valid_min", NC_FLOAT, 1, &lo));
   });
-  CHECK_THROWS_MATCHES(AnimationStream::open(p, from_file()), UsageError,
+  CHECK_THROWS_MATCHES(AnimationStream::open(p, from_file), UsageError,
                        Catch::Matchers::Predicate<UsageError>([](const UsageError& e) {
                          return std::string(e.what()).find("states no range of its own") != std::string::npos;
                        }));
@@ -350,12 +347,12 @@ TEST_CASE("--range file on a NetCDF variable that states no range, or one that i
     const float r[2] = {500, 2};
     NC(nc_put_att_float(nc, v, "actual_range", NC_FLOAT, 2, r));
   });
-  CHECK_THAT(file_error_of([&] { AnimationStream::open(p, from_file()); }),
+  CHECK_THAT(file_error_of([&] { AnimationStream::open(p, from_file); }),
              Contains("v.nc") && Contains("actual_range 500 .. 2 is not a range"));
   CHECK(AnimationStream::open(p, {}).range_source() == RangeSource::Scanned);  // ignored without --range file
   write_with(p, NC_FLOAT, [](int nc, int v) {
     const float r[3] = {1, 2, 3};
     NC(nc_put_att_float(nc, v, "actual_range", NC_FLOAT, 3, r));
   });
-  CHECK_THAT(file_error_of([&] { AnimationStream::open(p, from_file()); }), Contains("actual_range holds 3 values"));
+  CHECK_THAT(file_error_of([&] { AnimationStream::open(p, from_file); }), Contains("actual_range holds 3 values"));
 }

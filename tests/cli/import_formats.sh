@@ -35,6 +35,10 @@ run 0 import ocean.nc --fill 50 --float -o f.nrrd
 has out.txt "set to 50 (50)"
 run 64 import ocean.nc --fill mean -o x.nrrd
 has err.txt "--fill 'mean'"
+# --range file: ocean.nc states no range of its own (a usage error, nothing written).
+run 64 encode ocean.nc --range file -f raw -o x.pvtc
+has err.txt "ocean.nc: states no range of its own"
+[[ ! -e x.pvtc ]] || fail "a refused encode left x.pvtc"
 # HDF5: one NaN; a dataset path; a wrong path lists the volumes.
 run 0 import fields.h5 --var /fields/density -o h.nrrd
 has out.txt "1 fill voxels (1 NaN/Inf, 0 file fill values)"
