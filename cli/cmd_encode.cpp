@@ -7,6 +7,7 @@
 #include "cli/exit_status.h"
 #include "cli/import_options.h"
 #include "cli/progress_bar.h"
+#include "codec/astc_footprints.h"
 #include "codec/format.h"
 #include "codec/profile.h"
 #include "container/container.h"
@@ -30,8 +31,10 @@ struct Args {
   ImportOptions import;
 };
 
-int run(const Args& a, bool raw_given) {
+int run(const Args& a, bool raw_given, bool astc_given) {
   const EncodeOptions opt = request::encode_options(a.encode);
+  if (astc_given && !is_astc(opt.format))
+    throw UsageError("--footprint and --group-steps apply to -f astc only, not -f " + a.encode.format);
   const Stage1 stage1 = request::stage1(a.encode);
   std::error_code ec;
   if (std::filesystem::equivalent(a.input, a.output, ec))
@@ -91,6 +94,13 @@ std::function<int()> setup(CLI::App& app) {
                  "into the container one encode would write (docs/importers.md, \"Encoding in parts\")");
   app.add_option("-f,--format", a->encode.format, "Payload format: " + names_of(kFormatFamilies))
       ->capture_default_str();
+  auto* footprint =
+      app.add_option("--footprint", a->encode.footprint,
+                     "astc: block footprint WxH (4x4 to 12x12) or WxHxD (3x3x3 to 6x6x6): " + astc_footprint_names())
+          ->capture_default_str();
+  auto* group_steps =
+      app.add_option("--group-steps", a->encode.group_steps, "astc: steps per group, 3 (in R, G, B) or 4 (R, G, B, A)")
+          ->capture_default_str();
   app.add_option("--quality", a->encode.quality, "Encoder effort: " + names_of(kQualityNames))->capture_default_str();
   app.add_option("--profile", a->encode.profile, "Decode profile the encoder optimises for (see 'pvtc formats')")
       ->capture_default_str();
@@ -110,14 +120,14 @@ std::function<int()> setup(CLI::App& app) {
   raw_options.push_back(
       raw->add_option("--raw-header-bytes", a->raw.header_bytes, "Bytes to skip at the start")->capture_default_str());
   raw_options.push_back(raw->add_flag("--raw-big-endian", a->raw.big_endian, "Multi-byte voxels are big-endian"));
-  return [a, raw_options] {
+  return [a, raw_options, footprint, group_steps] {
     bool raw_given = false;
     for (auto* o : raw_options) raw_given = raw_given || o->count() > 0;
-    return run(*a, raw_given);
+    return run(*a, raw_given, footprint->count() > 0 || group_steps->count() > 0);
   };
 }
 
-PVTC_COMMAND(encode, "encode", "Encode an animation into a container (raw, PVTC or E-PVTC, optional LZO)", setup);
+PVTC_COMMAND(encode, "encode", "Encode an animation into a container (raw, PVTC, E-PVTC or ASTC, optional LZO)", setup);
 
 }  // namespace
 }  // namespace pvtc::cli

@@ -1,12 +1,14 @@
 // pvtc formats: the format and decode-profile tables, as the code uses them, and the modules (util/module.h)
 // with where each was found, or why it could not be loaded.
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
 #include "cli/gl/module.h"
 #include "cli/gl/window_module.h"
+#include "codec/astc_footprints.h"
 #include "codec/format.h"
 #include "codec/profile.h"
 #include "compare/image_module.h"
@@ -17,13 +19,28 @@
 namespace pvtc::cli {
 namespace {
 
+// The ASTC rows, one line per footprint with both step packings (48 rows in the table), under the family's name.
+void print_astc_rows() {
+  std::printf("  astc   ASTC -f astc --footprint WxH|WxHxD --group-steps 3|4, 16-byte blocks, container version 2\n");
+  for (const auto& f : kFormats) {
+    if (!is_astc(f.format) || f.steps_per_group != 3) continue;
+    const std::optional<Format> rgba = astc_format(f.block, 4);
+    const double bits = 128.0 / f.block.texels();  // bits per texel; per step: over 3 or 4 steps
+    std::printf("    %-6s %s  3 steps: %-15s %.2f bits/voxel/step  4 steps: %-16s %.2f bits/voxel/step\n",
+                footprint_name(f.block).c_str(), f.block.z == 1 ? "2D" : "3D", f.name.data(), bits / 3,
+                rgba ? format_info(*rgba).name.data() : "-", bits / 4);
+  }
+}
+
 std::function<int()> setup(CLI::App& app) {
   return [] {
     std::printf("formats:\n");
     for (const auto& f : kFormats)
-      std::printf("  %-6s %-4s %u steps/group, %2u-byte %ux%u blocks  %.*s\n", f.name.data(), f.block_codec.data(),
-                  f.steps_per_group, f.block_bytes, f.block.x, f.block.y, int(f.description.size()),
-                  f.description.data());
+      if (!is_astc(f.format))
+        std::printf("  %-6s %-4s %u steps/group, %2u-byte %ux%u blocks  %.*s\n", f.name.data(), f.block_codec.data(),
+                    f.steps_per_group, f.block_bytes, f.block.x, f.block.y, int(f.description.size()),
+                    f.description.data());
+    print_astc_rows();
     std::printf("decode profiles:\n");
     for (const auto& p : kProfiles)
       std::printf("  %-9.*s %.*s\n", int(p.name.size()), p.name.data(), int(p.source.size()), p.source.data());

@@ -3,6 +3,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "codec/astc_footprints.h"
 #include "codec/format.h"
 #include "codec/profile.h"
 #include "container/container.h"
@@ -34,6 +35,10 @@ int run(const Args& a) {
   auto s = [](auto v) { return std::string(to_string(v)); };
   std::printf("file        %s (%llu bytes)\n", a.file.c_str(), (unsigned long long)r.file_size());
   std::printf("format      %s, layout %s, stage 1 %s\n", s(h.format).c_str(), s(h.layout).c_str(), s(h.stage1).c_str());
+  if (is_astc(h.format))  // only for ASTC: the other formats' reports keep their bytes
+    std::printf("blocks      ASTC %s, %u steps per group (in %s)\n",
+                footprint_name(format_info(h.format).block).c_str(), format_info(h.format).steps_per_group,
+                format_info(h.format).steps_per_group == 3 ? "R, G, B; A = 255" : "R, G, B, A");
   std::printf("extent      %s, spacing %g x %g x %g\n", h.extent.to_string().c_str(), h.spacing.x, h.spacing.y,
               h.spacing.z);
   std::printf("steps       %u in %u groups\n", h.steps, r.group_count());

@@ -117,7 +117,7 @@ void print_text(const ContainerHeader& h, const ContainerQuality& q, const Decod
   const uint32_t per_group = q.steps_per_group;
   const AnimationStats& st = q.stats;
   const ErrorStats* channel = q.channel;
-  const char* names[3] = {"R", "G", "B"};
+  const char* names[4] = {"R", "G", "B", "A"};
   std::printf("%s against %s: %s, profile %s%s\n", input.c_str(), original.c_str(),
               std::string(to_string(h.format)).c_str(), std::string(to_string(d.profile)).c_str(),
               h.format == Format::EPVTC
@@ -125,10 +125,10 @@ void print_text(const ContainerHeader& h, const ContainerQuality& q, const Decod
                   : "");
   std::printf("  %6s %4s %8s %9s %9s\n", "step", "ch", "max abs", "RMSE", "PSNR dB");
   for (uint32_t t = 0; t < st.steps.size(); ++t)
-    std::printf("  %6u %4s %8d %9.4f %9.3f\n", t, per_group == 3 ? names[t % 3] : "-", st.steps[t].max_abs,
+    std::printf("  %6u %4s %8d %9.4f %9.3f\n", t, per_group >= 3 ? names[t % per_group] : "-", st.steps[t].max_abs,
                 st.steps[t].rmse(), st.steps[t].psnr());
-  if (per_group == 3)
-    for (int c = 0; c < 3; ++c)
+  if (per_group >= 3)
+    for (uint32_t c = 0; c < per_group; ++c)
       std::printf("  steps in %s: max abs %d, RMSE %.4f, PSNR %.3f dB\n", names[c], channel[c].max_abs,
                   channel[c].rmse(), channel[c].psnr());
   std::printf("  overall: max abs %d, RMSE %.4f, PSNR %.3f dB\n", st.overall.max_abs, st.overall.rmse(),

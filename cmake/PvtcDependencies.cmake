@@ -7,6 +7,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(PNG REQUIRED)
 find_package(embree 3 REQUIRED)
+find_package(astcenc REQUIRED)   # ARM's ASTC encoder (libastcenc-dev): the ASTC formats' encoder
 include(PvtcSystemLibraries)
 pkg_check_modules(LZO2 REQUIRED IMPORTED_TARGET lzo2)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)

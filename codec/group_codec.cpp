@@ -8,6 +8,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "codec/astc_encode.h"
 #include "codec/block_decode.h"
 #include "codec/block_encode.h"
 #include "codec/ccc.h"
@@ -64,12 +65,15 @@ std::vector<uint8_t> encode_blocks(const EncodeOptions& opt, Extent3 extent,
 std::vector<uint8_t> encode_group(const EncodeOptions& opt, Extent3 extent,
                                   std::span<const std::span<const uint8_t>> steps) {
   check_steps(opt.format, extent, steps);
+  if (is_astc(opt.format)) return astc::encode_group(opt.format, opt.quality, extent, steps);
   switch (opt.format) {
     case Format::Raw:
       return {steps[0].begin(), steps[0].end()};
     case Format::PVTC:
     case Format::EPVTC:
       return encode_blocks(opt, extent, steps);
+    default:
+      break;
   }
   throw std::invalid_argument("unknown format code " + std::to_string(int(opt.format)));
 }
@@ -98,6 +102,7 @@ void decode_group_into(Format format, Extent3 extent, std::span<const uint8_t> p
     std::copy(payload.begin(), payload.end(), out[0].begin());
     return;
   }
+  if (is_astc(format)) throw std::invalid_argument("decoding astc groups needs the ASTC decoder (h/astcdec)");
   const bool correct = format == Format::EPVTC && opt.apply_ccc;
   const CccMode ccc = !correct ? CccMode::None : opt.ccc == CccFormula::Thesis ? CccMode::Thesis : CccMode::Exact;
   const DecodeKernel k = resolve_kernel(kernel);

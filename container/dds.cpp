@@ -31,6 +31,8 @@ uint32_t fourcc(std::string_view s) {
 
 std::vector<uint8_t> dds_header(Format format, Extent3 extent, const DdsOptions& opt) {
   const FormatInfo& info = format_info(format);
+  if (is_astc(format))
+    throw std::invalid_argument("DDS has no ASTC format: " + std::string(info.name) + " groups are exported as KTX");
   const bool raw = format == Format::Raw;
   std::vector<uint8_t> h(kLegacyBytes + (opt.dx10 ? kDx10Bytes : 0), 0);
   uint8_t* p = h.data();

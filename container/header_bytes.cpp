@@ -54,7 +54,8 @@ std::string header_problem(const ContainerHeader& h) {
     return "unknown CCC formula code " + num(uint8_t(h.encoding.ccc));
   if (h.encoding.format != h.format) return "the encoding options name another format than the header";
   bool raw = h.format == Format::Raw;
-  if (raw != (h.layout == Layout::Linear))
+  // VTC bricks are 4x4x4 bricks of BC1/BC2 blocks: raw and ASTC payloads have no such layout.
+  if (raw != (h.layout == Layout::Linear) || (is_astc(h.format) && h.layout == Layout::VtcBricks))
     return std::string("layout ") + std::string(to_string(h.layout)) + " does not fit format " +
            std::string(to_string(h.format));
   if (h.extent.x == 0 || h.extent.y == 0 || h.extent.z == 0) return "an empty extent " + h.extent.to_string();

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "codec/astc_footprints.h"
+
 #include "codec/profile.h"
 
 namespace pvtc {
@@ -30,6 +32,10 @@ std::string info_json(const ContainerReader& r, const std::string& file) {
                    {"profile", to_string(h.encoding.profile)},
                    {"ccc", to_string(h.encoding.ccc)},
                    {"even_precision", h.encoding.even_precision}};
+  if (is_astc(h.format)) {  // only for ASTC: the other formats' reports keep their bytes
+    const FormatInfo& info = format_info(h.format);
+    j["astc"] = {{"footprint", footprint_name(info.block)}, {"steps_per_group", info.steps_per_group}};
+  }
   nlohmann::json groups = nlohmann::json::array();
   for (uint32_t g = 0; g < r.group_count(); ++g) {
     const GroupEntry& e = r.entry(g);

@@ -58,7 +58,8 @@ ContainerQuality measure_quality(const ContainerReader& r, const Animation& orig
 
 std::string quality_json(const ContainerHeader& h, const ContainerQuality& q, const std::string& file,
                          const std::string& original) {
-  const char* names[3] = {"R", "G", "B"};
+  const char* names[4] = {"R", "G", "B", "A"};
+  const uint32_t n = q.steps_per_group;
   nlohmann::json j;
   j["file"] = file;
   j["original"] = original;
@@ -71,11 +72,11 @@ std::string quality_json(const ContainerHeader& h, const ContainerQuality& q, co
   for (uint32_t t = 0; t < q.stats.steps.size(); ++t) {
     auto s = stats_json(q.stats.steps[t]);
     s["step"] = t;
-    if (q.steps_per_group == 3) s["channel"] = names[t % 3];
+    if (n >= 3) s["channel"] = names[t % n];
     j["steps"].push_back(s);
   }
-  if (q.steps_per_group == 3)
-    for (int c = 0; c < 3; ++c) j["channels"][names[c]] = stats_json(q.channel[c]);
+  if (n >= 3)
+    for (uint32_t c = 0; c < n; ++c) j["channels"][names[c]] = stats_json(q.channel[c]);
   j["flicker"] = {{"psnr_spread_db", q.stats.psnr_spread()},
                   {"psnr_stddev_db", q.stats.psnr_stddev()},
                   {"psnr_jitter_db", q.stats.psnr_jitter()}};

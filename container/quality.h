@@ -17,7 +17,7 @@ struct ContainerQuality {
   DecodeOptions decode;
   uint32_t steps_per_group = 1;
   AnimationStats stats;   // steps in order, and overall
-  ErrorStats channel[3];  // the steps of each channel (3-step formats)
+  ErrorStats channel[4];  // the steps of each channel, R, G, B (and A): formats of 3 or 4 steps per group
 };
 
 // Decodes every group under `opt` and compares each real step with `original`'s. UsageError when the

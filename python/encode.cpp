@@ -24,8 +24,9 @@ namespace {
 
 py::object encode(const py::object& data, const py::object& path, const std::string& format, const std::string& quality,
                   const std::string& lzo, const std::string& profile, const std::string& ccc, bool even_precision,
-                  const std::array<double, 3>& spacing, const std::optional<std::pair<uint32_t, uint32_t>>& part) {
-  const request::EncodeRequest request{format, quality, profile, ccc, lzo, even_precision};
+                  const std::array<double, 3>& spacing, const std::optional<std::pair<uint32_t, uint32_t>>& part,
+                  const std::string& footprint, uint32_t group_steps) {
+  const request::EncodeRequest request{format, quality, profile, ccc, lzo, even_precision, footprint, group_steps};
   const EncodeOptions opt = request::encode_options(request);
   const Stage1 stage1 = request::stage1(request);
   const std::string output = fspath(path);
@@ -94,14 +95,17 @@ void register_encode(py::module_& m) {
   m.def("encode", &encode, py::arg("data"), py::arg("path"), py::arg("format") = d.format,
         py::arg("quality") = d.quality, py::arg("lzo") = d.lzo, py::arg("profile") = d.profile, py::arg("ccc") = d.ccc,
         py::arg("even_precision") = d.even_precision, py::arg("spacing") = std::array<double, 3>{1, 1, 1},
-        py::arg("part") = std::optional<std::pair<uint32_t, uint32_t>>{},
+        py::arg("part") = std::optional<std::pair<uint32_t, uint32_t>>{}, py::arg("footprint") = d.footprint,
+        py::arg("group_steps") = d.group_steps,
         "Encodes an animation into a container file and returns it opened, as `pvtc encode`: data is a "
         "(T, Z, Y, X) or (Z, Y, X) array (uint8 kept as it is; int16, uint16, float32, float64 normalised to "
-        "0..255 over the whole animation, SPEC §1) or the path of any file pvtc encode reads. format raw, pvtc "
-        "or epvtc; quality fast, high or max; lzo none, fast or best; profile: the decoder the encoder optimises "
+        "0..255 over the whole animation, SPEC §1) or the path of any file pvtc encode reads. format raw, pvtc, "
+        "epvtc or astc; quality fast, high or max; lzo none, fast or best; profile: the decoder the encoder optimises "
         "for; ccc exact or thesis (E-PVTC); spacing (x, y, z) for an array. The file is written atomically. "
         "part=(k, n), 1 <= k <= n: write part k of n of the groups to a part file instead (returns None); "
-        "pvtc.merge joins the n parts into the container one encode writes, byte for byte.");
+        "pvtc.merge joins the n parts into the container one encode writes, byte for byte. astc only: footprint "
+        "'WxH' (4x4 to 12x12) or 'WxHxD' (3x3x3 to 6x6x6) and group_steps 3 (R, G, B) or 4 (R, G, B, A), as "
+        "pvtc encode --footprint and --group-steps.");
   m.def("merge", &merge, py::arg("parts"), py::arg("path"),
         "Joins the part files of pvtc.encode(..., part=(k, n)) (or pvtc encode --part K/N), in any order, into "
         "the container at path (atomically) and returns it opened. Refuses (ValueError) a missing, duplicate or "

@@ -1,5 +1,6 @@
 #include "request/encode_request.h"
 
+#include "codec/astc_footprints.h"
 #include "codec/profile.h"
 #include "codec/quality.h"
 #include "util/name_table.h"
@@ -19,7 +20,8 @@ EncodeOptions encode_options(const EncodeRequest& r) {
       o.format = Format::EPVTC;
       break;
     case FormatFamily::Astc:
-      throw FieldError("{format} astc is not available yet (issue 26)");
+      o.format = astc_format_or_throw(r.footprint, r.group_steps);
+      break;
   }
   o.quality = parse_or_throw(kQualityNames, r.quality, "quality");
   o.profile = profile(r.profile);

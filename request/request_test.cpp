@@ -52,6 +52,27 @@ TEST_CASE("an encode request's words come from the tables", "[request]") {
   CHECK(field_error([&] { stage1(r); }) == "--lzo must be none, fast or best, not 'lzo1x-1'");
 }
 
+TEST_CASE("an astc request's footprint and steps pick the table's format", "[request][astc]") {
+  EncodeRequest r;
+  r.format = "astc";
+  CHECK(encode_options(r).format == Format::Astc5x5Rgba);  // the defaults: 5x5, 4 steps
+  r.footprint = "4x4";
+  r.group_steps = 3;
+  CHECK(encode_options(r).format == Format::Astc4x4Rgb);
+  r.footprint = "6x6x6";
+  CHECK(encode_options(r).format == Format::Astc6x6x6Rgb);
+  r.footprint = "7x7";
+  CHECK(field_error([&] { encode_options(r); }) ==
+        "--footprint must be an ASTC footprint, 4x4, 5x4, 5x5, 6x5, 6x6, 8x5, 8x6, 8x8, 10x5, 10x6, 10x8, 10x10, "
+        "12x10, 12x12, 3x3x3, 4x3x3, 4x4x3, 4x4x4, 5x4x4, 5x5x4, 5x5x5, 6x5x5, 6x6x5 or 6x6x6, not '7x7'");
+  r.footprint = "5x5";
+  r.group_steps = 2;
+  CHECK(field_error([&] { encode_options(r); }) ==
+        "--group_steps must be 3 (steps in R, G, B) or 4 (R, G, B, A) for astc, not 2");
+  r.format = "pvtc";  // the astc fields do not apply to the other formats
+  CHECK(encode_options(r).format == Format::PVTC);
+}
+
 TEST_CASE("a raw layout's words", "[request]") {
   RawRequest r;
   r.extent = "4x5x6";

@@ -5,9 +5,10 @@
 #     reference under that model, compared, reported (JSON, JUnit XML, HTML); softpipe's known defect
 #     (softpipe-3d-stale-tile, a raw frame wider than 32 voxels) checked against its fails list, then reduced
 #     to a reproducer (a standalone EGL/GL program that fails on softpipe and passes on llvmpipe);
-#  2. the codec chain on the vortex data set: generate -> encode raw+LZO, PVTC, E-PVTC -> verify every
-#     checksum -> per-step quality against the original -> one frame rendered through GL and the reference,
-#     compared bit for bit.
+#  2. the codec chain on the vortex data set: generate -> encode raw+LZO, PVTC, E-PVTC and ASTC (5x5 blocks
+#     with 4 steps per group, 4x4 with 3; issue 26) -> verify every checksum -> per-step quality against the
+#     original, the formats side by side -> one frame rendered through GL and the reference, compared bit for
+#     bit.
 # Output goes to out/main (PVTC_OUT to change); PVTC_MAIN_SIZE / PVTC_MAIN_STEPS set the vortex's size.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -36,18 +37,35 @@ echo "repro.c: exit $on_softpipe on softpipe, $on_llvmpipe on llvmpipe"
 
 step "generate vortex ${size} x ${steps} steps"
 "$pvtc" generate vortex --size "$size" --steps "$steps" -o "$out/vortex.nrrd"
-for spec in "raw fast" "pvtc none" "epvtc none"; do
+# name, then pvtc encode's options
+encodes=("raw -f raw --lzo fast" "pvtc -f pvtc --lzo none" "epvtc -f epvtc --lzo none"
+         "astc-5x5-4 -f astc --footprint 5x5 --group-steps 4" "astc-4x4-3 -f astc --footprint 4x4 --group-steps 3")
+for spec in "${encodes[@]}"; do
   set -- $spec
-  step "encode -f $1 --lzo $2"
-  "$pvtc" encode "$out/vortex.nrrd" -f "$1" --lzo "$2" -o "$out/vortex-$1.pvtc"
-  "$pvtc" verify "$out/vortex-$1.pvtc"
-  "$pvtc" info "$out/vortex-$1.pvtc" >"$out/info-$1.txt"
-  sed -n 1,14p "$out/info-$1.txt"   # the header and the first groups; the whole index is in the file
+  name=$1; shift
+  step "encode $*"
+  "$pvtc" encode "$out/vortex.nrrd" "$@" -o "$out/vortex-$name.pvtc"
+  "$pvtc" verify "$out/vortex-$name.pvtc"
+  "$pvtc" info "$out/vortex-$name.pvtc" >"$out/info-$name.txt"
+  sed -n 1,14p "$out/info-$name.txt"   # the header and the first groups; the whole index is in the file
 done
-for f in pvtc epvtc; do
+for f in pvtc epvtc astc-5x5-4 astc-4x4-3; do
   step "quality of $f against the original"
   "$pvtc" quality "$out/vortex-$f.pvtc" --original "$out/vortex.nrrd" | tee "$out/quality-$f.txt" | tail -n 12
+  "$pvtc" quality "$out/vortex-$f.pvtc" --original "$out/vortex.nrrd" --json >"$out/quality-$f.json"
 done
+step "the formats side by side (bits per voxel per step: payload bits over X*Y*Z*T)"
+printf '%-12s %-15s %10s %12s %12s\n' file format bits/vox/st "PSNR dB" "jitter dB"
+for f in pvtc epvtc astc-5x5-4 astc-4x4-3; do
+  bits=$("$pvtc" info "$out/vortex-$f.pvtc" --json | python3 -c "
+import json, sys
+t = json.load(sys.stdin)['totals']
+print(f\"{8 * t['decoded_bytes'] / t['voxel_bytes']:.3f}\")")
+  python3 -c "
+import json
+q = json.load(open('$out/quality-$f.json'))
+print(f\"{'$f':<12} {q['format']:<15} {'$bits':>10} {q['overall']['psnr']:12.3f} {q['flicker']['psnr_jitter_db']:12.3f}\")"
+done | tee "$out/quality-summary.txt"
 step "per-step quality of PVTC and E-PVTC as a picture"
 "$pvtc" quality "$out/vortex-pvtc.pvtc" "$out/vortex-epvtc.pvtc" --original "$out/vortex.nrrd" \
   --plot "$out/quality.png" > /dev/null
