@@ -1,7 +1,6 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <random>
 
 #include <astcenc.h>
 #include <tbb/global_control.h>
@@ -9,21 +8,15 @@
 #include "codec/astc_encode.h"
 #include "codec/astc_footprints.h"
 #include "codec/group_codec.h"
+#include "tests/support/noisy_blob.h"
 
 using namespace pvtc;
 
 namespace {
-// `n` smooth, different steps (a moving blob plus a little noise) of a volume.
+// `n` different steps: a blob moving along x, with noise of 8 levels.
 std::vector<std::vector<uint8_t>> blob_steps(Extent3 e, uint32_t n, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::vector<std::vector<uint8_t>> s(n, std::vector<uint8_t>(e.voxels()));
-  for (uint32_t t = 0; t < n; ++t)
-    for (uint32_t z = 0; z < e.z; ++z)
-      for (uint32_t y = 0; y < e.y; ++y)
-        for (uint32_t x = 0; x < e.x; ++x) {
-          const double d = std::hypot(x - 6.0 - t, y - 5.0, z - 2.0);
-          s[t][e.index(x, y, z)] = uint8_t(std::clamp(220.0 * std::exp(-d * d / 30.0) + rng() % 9, 0.0, 255.0));
-        }
+  std::vector<std::vector<uint8_t>> s;
+  for (uint32_t t = 0; t < n; ++t) s.push_back(test::noisy_blob(e, seed + t, {0.4 + 0.05 * t, 0.5, 0.5, 1.6, 8}));
   return s;
 }
 std::vector<std::span<const uint8_t>> spans(const std::vector<std::vector<uint8_t>>& s) { return {s.begin(), s.end()}; }
@@ -123,8 +116,7 @@ TEST_CASE("astc groups of 3 and 4 steps decode near their steps, alpha 255 with 
     REQUIRE(payload.size() == *group_bytes(f, e));
     const Extent3 p = padded_extent(f, e);
     const auto rgba = astcenc_decode(f, e, payload);
-    // The steps carry noise of +-4 (about 40 dB at best); a step read from the wrong channel or texel would
-    // be under 20 dB.
+    // The steps carry noise of 8 levels; a step read from the wrong channel or texel would be under 20 dB.
     CHECK(psnr_of(rgba, p, steps, e) > 32.0);
     if (n == 3)
       for (size_t i = 0; i < p.voxels(); ++i) REQUIRE(rgba[4 * i + 3] == 255);
@@ -169,4 +161,49 @@ TEST_CASE("astc footprint names", "[codec][astc]") {
       CHECK(astc_format(*parse_astc_footprint(footprint_name(info.block)), info.steps_per_group) == info.format);
     }
   CHECK(astc_rows == 48);
+}
+
+TEST_CASE("astc groups decode as astcenc decodes them, padding dropped, under every profile", "[codec][astc]") {
+  const Extent3 e{17, 13, 5};
+  for (Format f :
+       {Format::Astc4x4Rgb, Format::Astc5x5Rgba, Format::Astc12x12Rgba, Format::Astc3x3x3Rgb, Format::Astc6x5x5Rgba}) {
+    CAPTURE(to_string(f));
+    const uint32_t n = format_info(f).steps_per_group;
+    const auto steps = blob_steps(e, n, 21);
+    EncodeOptions opt;
+    opt.format = f;
+    opt.quality = Quality::Fast;
+    const auto payload = encode_group(opt, e, spans(steps));
+    const Extent3 p = padded_extent(f, e);
+    const auto rgba = astcenc_decode(f, e, payload);
+    for (const auto& prof : kProfiles) {  // every row names astcenc's reference model for now
+      CAPTURE(prof.name);
+      DecodeOptions d;
+      d.profile = prof.profile;
+      const auto got = decode_group(f, e, payload, d);
+      REQUIRE(got.size() == n);
+      for (uint32_t c = 0; c < n; ++c)
+        for (uint32_t z = 0; z < e.z; ++z)
+          for (uint32_t y = 0; y < e.y; ++y)
+            for (uint32_t x = 0; x < e.x; ++x) REQUIRE(got[c][e.index(x, y, z)] == rgba[p.index(x, y, z) * 4 + c]);
+    }
+  }
+}
+
+TEST_CASE("astc group decode is the same bytes for any thread count", "[codec][astc]") {
+  const Extent3 e{40, 31, 6};
+  const auto steps = blob_steps(e, 4, 2);
+  EncodeOptions opt;
+  opt.format = Format::Astc6x6Rgba;
+  opt.quality = Quality::Fast;
+  const auto payload = encode_group(opt, e, spans(steps));
+  std::vector<std::vector<uint8_t>> one, many;
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+    one = decode_group(opt.format, e, payload, {});
+  }
+  many = decode_group(opt.format, e, payload, {});
+  CHECK(one == many);
+  std::vector<uint8_t> short_payload(payload.begin(), payload.end() - 16);
+  CHECK_THROWS_WITH(decode_group(opt.format, e, short_payload, {}), Catch::Contains("needs"));
 }

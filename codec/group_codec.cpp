@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "codec/astc_encode.h"
+#include "codec/astc_group_decode.h"
 #include "codec/block_decode.h"
 #include "codec/block_encode.h"
 #include "codec/ccc.h"
@@ -102,7 +103,10 @@ void decode_group_into(Format format, Extent3 extent, std::span<const uint8_t> p
     std::copy(payload.begin(), payload.end(), out[0].begin());
     return;
   }
-  if (is_astc(format)) throw std::invalid_argument("decoding astc groups needs the ASTC decoder (h/astcdec)");
+  if (is_astc(format)) {  // one implementation: `kernel` names the BC decoders' (decode_kernel.h)
+    astc::decode_group_into(format, extent, payload, profile_info(opt.profile).astc_model, out);
+    return;
+  }
   const bool correct = format == Format::EPVTC && opt.apply_ccc;
   const CccMode ccc = !correct ? CccMode::None : opt.ccc == CccFormula::Thesis ? CccMode::Thesis : CccMode::Exact;
   const DecodeKernel k = resolve_kernel(kernel);

@@ -1,6 +1,6 @@
 // Whole-group encode and decode: the one entry point the container, the player and the CLI use to turn
 // steps into a group payload and back, for every format. A group holds format_info(f).steps_per_group
-// steps (SPEC §4); payload layout is Layout::Linear for raw and Layout::BlockArray for PVTC/E-PVTC.
+// steps (SPEC §4); payload layout is Layout::Linear for raw and Layout::BlockArray for PVTC/E-PVTC and ASTC.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,6 @@
 // Decode profiles (SPEC §3): the exact integer arithmetic one BC1/BC2 implementation uses for the
-// interpolated palette entries. E0, E1 and alpha are identical in every profile.
+// interpolated palette entries (E0, E1 and alpha are identical in every profile), and the ASTC decode model
+// of the same implementation.
 #pragma once
 
 #include <cstddef>
@@ -10,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "codec/astc_model.h"
 #include "util/name_table.h"
 
 namespace pvtc {
@@ -20,14 +22,17 @@ struct ProfileInfo {
   DecodeProfile profile;
   std::string_view name;    // as on the command line: "ideal", "llvmpipe", ...
   std::string_view source;  // where the arithmetic comes from
+  // How this profile's decoder turns an ASTC block's 16-bit result into 8 bits (codec/astc_model.h); the
+  // reference model, astcenc's, in every row until the probes measure each driver's.
+  astc::Model astc_model = astc::Model::Astcenc;
 };
 
 inline constexpr ProfileInfo kProfiles[] = {
-    {DecodeProfile::Ideal, "ideal", "Mesa's C decoder, SwiftShader, the dEQP reference"},
-    {DecodeProfile::Llvmpipe, "llvmpipe", "Mesa gallivm lp_bld_format_s3tc.c (Mesa 22.3)"},
-    {DecodeProfile::Nvidia, "nvidia", "NVIDIA Texture Tools evaluatePaletteNV5x, rgbcx"},
-    {DecodeProfile::Amd, "amd", "rgbcx / icbc, read back from an RX 580"},
-    {DecodeProfile::Intel, "intel", "icbc"},
+    {DecodeProfile::Ideal, "ideal", "Mesa's C decoder, SwiftShader, the dEQP reference", astc::Model::Astcenc},
+    {DecodeProfile::Llvmpipe, "llvmpipe", "Mesa gallivm lp_bld_format_s3tc.c (Mesa 22.3)", astc::Model::Astcenc},
+    {DecodeProfile::Nvidia, "nvidia", "NVIDIA Texture Tools evaluatePaletteNV5x, rgbcx", astc::Model::Astcenc},
+    {DecodeProfile::Amd, "amd", "rgbcx / icbc, read back from an RX 580", astc::Model::Astcenc},
+    {DecodeProfile::Intel, "intel", "icbc", astc::Model::Astcenc},
 };
 // Every per-profile array is sized from the table, and row i is DecodeProfile(i): tables indexed by
 // int(profile) (palette.h, the encoder's single-colour tables) and kProfiles[int(p)] rely on it.
