@@ -55,6 +55,8 @@ def table(paths):
         lines += [l.rstrip("\n").split("\t") for l in open(path)][1:]
     seen = set()  # raw runs in every part: its first line counts
     lines = [l for l in lines if (l[0], l[1]) not in seen and not seen.add((l[0], l[1]))]
+    family = {"raw": 0, "pvtc": 1, "epvtc": 2, "astc": 3}
+    lines.sort(key=lambda l: family[l[1].split()[0]])  # stable: each family's rows in the order they ran
     by_ds = {}
     for ds, codec, format_, bits, dpsnr, ipsnr, secs in lines:
         by_ds.setdefault(ds, []).append((codec, format_, float(bits), dpsnr, ipsnr, float(secs)))

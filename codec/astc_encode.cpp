@@ -11,32 +11,26 @@
 
 namespace pvtc::astc {
 
-float encoder_effort(Quality q) {
-  switch (q) {
-    case Quality::Fast:
-      return ASTCENC_PRE_FAST;
-    case Quality::High:
-      return ASTCENC_PRE_MEDIUM;
-    case Quality::Max:
-      return ASTCENC_PRE_THOROUGH;
-  }
+namespace {
+struct Preset {
+  Quality quality;
+  float effort;
+  std::string_view name;  // astcenc's name of the preset
+};
+const Preset kPresets[] = {{Quality::Fast, ASTCENC_PRE_FAST, "fast"},
+                           {Quality::High, ASTCENC_PRE_MEDIUM, "medium"},
+                           {Quality::Max, ASTCENC_PRE_THOROUGH, "thorough"}};
+const Preset& preset(Quality q) {
+  for (const auto& p : kPresets)
+    if (p.quality == q) return p;
   throw std::invalid_argument("unknown quality code " + std::to_string(int(q)));
 }
+}  // namespace
 
-std::string_view encoder_preset_name(Quality q) {
-  switch (q) {
-    case Quality::Fast:
-      return "fast";
-    case Quality::High:
-      return "medium";
-    case Quality::Max:
-      return "thorough";
-  }
-  return "unknown";
-}
+float encoder_effort(Quality q) { return preset(q).effort; }
+std::string_view encoder_preset_name(Quality q) { return preset(q).name; }
 
 namespace {
-
 void check(astcenc_error e, const char* what) {
   if (e != ASTCENC_SUCCESS)
     throw std::runtime_error(std::string("astcenc ") + what + ": " + astcenc_get_error_string(e));
