@@ -391,6 +391,17 @@ TEST_CASE("astc: the decode models' last step, known values", "[astc]") {
     CHECK(to_unorm8(k.c, Model::Float16) == k.float16);
     CHECK(to_unorm8(k.c, Model::DecodeModeUnorm8) == k.unorm8);
   }
+  // Over every C: the integer last steps against the test's own conversions of FP16(C), and the claim the
+  // decode-unorm8 oracle rests on, that FP16(C) still tells C's top byte.
+  uint32_t differing = 0;
+  for (uint32_t c = 0; c < 65536; ++c) {
+    const uint16_t h = to_float16_bits(uint16_t(c));
+    differing += to_unorm8(uint16_t(c), Model::Astcenc) != float16_oracle(h);
+    differing += to_unorm8(uint16_t(c), Model::Float16) != float16_oracle(h);
+    differing += decode_unorm8_oracle(h) != (c >> 8);
+    differing += to_unorm8(uint16_t(c), Model::DecodeModeUnorm8) != (c >> 8);
+  }
+  CHECK(differing == 0);
   CHECK(value_in(kModelNames, "decode-unorm8") == Model::DecodeModeUnorm8);
   CHECK(name_in(kModelNames, Model::Astcenc, "?") == "astcenc");
 }
@@ -415,23 +426,40 @@ TEST_CASE("astc: a void extent and an error block, explained and decoded", "[ast
   CHECK(bad.kind == BlockKind::Error);
   CHECK(bad.error == BlockError::ReservedBlockMode);
   CHECK(to_string(bad).find("error (reserved block mode)") != std::string::npos);
+  CHECK(summary(bad) == "error: reserved block mode");
+  CHECK(summary(info) == "void extent");
   decode_block(bad, Model::Float16, rgba);
   for (int i = 0; i < 16; ++i) CHECK(std::equal(kErrorColour.begin(), kErrorColour.end(), &rgba[4 * i]));
 }
 
-TEST_CASE("astc: an encoded block explained", "[astc]") {
-  Astcenc encoder({8, 8, 1}, ASTCENC_PRE_FAST);
+TEST_CASE("astc: encoded blocks explained", "[astc]") {
+  // Hard edges between few colours: the encoder uses several partitions for some blocks.
+  Astcenc encoder({6, 6, 1}, ASTCENC_PRE_FAST);
   std::mt19937 rng(7);
-  const auto blocks = encoder.compress(test_image(5, 8, 8, 1, rng), 8, 8, 1);
-  const BlockInfo info = explain_block(std::span<const uint8_t, 16>(blocks.data(), 16), {8, 8, 1});
-  REQUIRE(info.kind == BlockKind::Normal);
-  const std::string text = to_string(info);
-  INFO(text);
-  CHECK(text.find("ASTC 8x8 block: block mode " + std::to_string(info.block_mode)) == 0);
-  CHECK(text.find("weight grid " + std::to_string(info.grid.x) + "x" + std::to_string(info.grid.y) + "x1") !=
-        std::string::npos);
-  CHECK(text.find("  partition 0: CEM " + std::to_string(info.partitions[0].cem)) != std::string::npos);
-  CHECK(text.find("weights plane 0 (0..64):") != std::string::npos);
+  const auto blocks = encoder.compress(test_image(5, 48, 48, 1, rng), 48, 48, 1);
+  bool saw_partitions = false;
+  for (size_t b = 0; b < blocks.size(); b += 16) {
+    const BlockInfo info = explain_block(std::span<const uint8_t, 16>(blocks.data() + b, 16), {6, 6, 1});
+    if (info.kind != BlockKind::Normal) continue;
+    const std::string text = to_string(info);
+    INFO(text);
+    CHECK(text.find("ASTC 6x6 block: block mode " + std::to_string(info.block_mode)) == 0);
+    CHECK(text.find("weight grid " + std::to_string(info.grid.x) + "x" + std::to_string(info.grid.y) + "x1") !=
+          std::string::npos);
+    CHECK(text.find("  partition 0: CEM " + std::to_string(info.partitions[0].cem)) != std::string::npos);
+    CHECK(text.find("weights plane 0 (0..64):") != std::string::npos);
+    CHECK(summary(info).find(std::to_string(info.partition_count) + " partition") == 0);
+    const size_t map = text.find("partition of each texel:\n");
+    CHECK((map != std::string::npos) == (info.partition_count > 1));
+    if (map == std::string::npos) continue;
+    saw_partitions = true;
+    // 6 rows of 6 digits, each naming a partition below the count.
+    const std::string row = text.substr(map + 25, 11);
+    CHECK(row.substr(0, 4) == "    ");
+    for (char c : row.substr(4, 6)) CHECK((c >= '0' && c < char('0' + info.partition_count)));
+    CHECK(row[10] == '\n');
+  }
+  CHECK(saw_partitions);
 }
 
 TEST_CASE("astc: decode_image is the blocks decoded one by one, cropped at the edges", "[astc]") {
@@ -464,4 +492,27 @@ TEST_CASE("astc: bad arguments are usage errors naming the problem", "[astc]") {
   std::vector<uint8_t> small(4 * 15);
   CHECK_THROWS_WITH(decode_block(std::span<const uint8_t, 16>(block), {4, 4, 1}, Model::Astcenc, small),
                     Catch::Contains("block of 16 RGBA texels"));
+}
+
+TEST_CASE("astc: unquantisation tables span their range evenly and symmetrically", "[astc]") {
+  // Properties of the specification's tables: each range's values, sorted, rise from 0 to the top (64 for
+  // weights, 255 for endpoints), are symmetric about the middle (x and top − x), and stay within 1.5 of even
+  // spacing (the wrong constants found while writing the decoder broke the last).
+  auto check = [](uint8_t range, uint32_t top, auto unquantise) {
+    const IseRange& r = kIseRanges[range];
+    std::vector<uint32_t> values;
+    for (uint32_t v = 0; v < r.levels; ++v) values.push_back(unquantise(range, uint8_t(v)));
+    std::vector<uint32_t> sorted = values;
+    std::sort(sorted.begin(), sorted.end());
+    INFO("range " << r.levels << " levels");
+    CHECK(sorted.front() == 0);
+    CHECK(sorted.back() == top);
+    for (uint32_t i = 0; i < r.levels; ++i) {
+      CHECK(sorted[i] + sorted[r.levels - 1 - i] == top);
+      CHECK(std::abs(double(sorted[i]) - double(i) * top / (r.levels - 1)) < 1.5);
+      if (i > 0) CHECK(sorted[i] > sorted[i - 1]);
+    }
+  };
+  for (uint8_t range = 0; range < kWeightRangeCount; ++range) check(range, 64, unquantise_weight);
+  for (uint8_t range = kMinColourRange; range < kIseRangeCount; ++range) check(range, 255, unquantise_colour);
 }
