@@ -65,7 +65,7 @@ std::optional<Finding> check_upload(Format format, Extent3 extent, uint32_t grou
       }
     return std::nullopt;
   }
-  const Extent3 blocks{(extent.x + 3) / 4, (extent.y + 3) / 4, extent.z};
+  const Extent3 blocks{blocks_x(format, extent), blocks_y(format, extent), blocks_z(format, extent)};
   const size_t bb = format_info(format).block_bytes;
   uint64_t differing = 0;
   for (uint32_t z = 0; z < blocks.z; ++z)

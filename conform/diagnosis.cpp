@@ -16,8 +16,9 @@
 namespace pvtc::conform {
 namespace {
 
-BlockRef block_of(uint32_t group, int32_t x, int32_t y, int32_t layer) {
-  return {group, uint32_t(std::max(0, x)) / 4, uint32_t(std::max(0, y)) / 4, uint32_t(std::max(0, layer))};
+// The block of texel (x, y, layer) in footprint fp (raw volumes: the 4×4 blocks of an S3TC encoding).
+BlockRef block_of(Footprint fp, uint32_t group, int32_t x, int32_t y, int32_t layer) {
+  return {group, uint32_t(std::max(0, x)) / fp.x, uint32_t(std::max(0, y)) / fp.y, uint32_t(std::max(0, layer)) / fp.z};
 }
 
 auto key(const BlockRef& b) { return std::make_tuple(b.z, b.by, b.bx); }
@@ -55,11 +56,12 @@ PixelDiagnosis diagnose(const reference::Scene& scene, const reference::FrameVol
   d.final_colour = t.final_colour;
   d.original_colour = t.original_colour;
   std::map<std::tuple<uint32_t, uint32_t, uint32_t>, DiagnosisBlock> blocks;
+  const Footprint fp = volume.format == Format::Raw ? Footprint{4, 4, 1} : format_info(volume.format).block;
   for (const reference::TraceSample& s : t.samples) {
     DiagnosisSample r;
     r.slice = s.slice;
     r.v = s.v;
-    r.block = block_of(group, s.block[0] * 4, s.block[1] * 4, s.block[2]);
+    r.block = {group, uint32_t(s.block[0]), uint32_t(s.block[1]), uint32_t(s.block[2])};  // in fp's blocks
     r.value = float(double(s.value) * 255.0);
     r.original_value = float(double(s.original_value) * 255.0);
     r.tf = s.tf;
@@ -74,7 +76,7 @@ PixelDiagnosis diagnose(const reference::Scene& scene, const reference::FrameVol
       const double wx = (i & 1) ? s.weights[0] : 1.0 - s.weights[0];
       const double wy = (i & 2) ? s.weights[1] : 1.0 - s.weights[1];
       const double wz = (i & 4) ? s.weights[2] : 1.0 - s.weights[2];
-      const BlockRef b = block_of(group, s.taps[i][0], s.taps[i][1], s.taps[i][2]);
+      const BlockRef b = block_of(fp, group, s.taps[i][0], s.taps[i][1], s.taps[i][2]);
       share[key(b)] += wx * wy * wz;
       blocks.try_emplace(key(b), DiagnosisBlock{b, 0, 0});
     }

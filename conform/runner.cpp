@@ -306,10 +306,9 @@ std::vector<StageCheck> check_stages(const FrameCase& c, Backend& driver, const 
   gpu::ProbeOptions po;
   po.samples = kStageSamples;
   std::vector<StageCheck> out;
-  const bool blocks = c.format != Format::Raw;
   for (reference::Stage stage : kCheckOrder)
     for (const gpu::ProbeRow& row : gpu::kProbeRows) {
-      if (row.checks != stage || !gpu::checks_frame(row, blocks)) continue;
+      if (row.checks != stage || !gpu::checks_frame(row, c.format)) continue;
       const gpu::ProbeResult r = driver.probe(std::string(row.name), po);
       if (stage != reference::Stage::Decode) {
         out.push_back(judge_probe(stage, r, model));

@@ -101,7 +101,7 @@ FrameCase parse_frame(const Fields& f) {
   for (uint32_t t : c.render_steps)  // a data file's step count is known when it is read (the runner checks)
     if (t >= c.steps && c.data.empty())
       f.fail("render_steps", "step " + std::to_string(t) + " >= steps " + std::to_string(c.steps));
-  f.parse("format", c.format, parse_format, "raw, pvtc, epvtc");
+  f.parse("format", c.format, parse_format, "raw, pvtc, epvtc or astc-WxH[xD]-rgb|rgba (pvtc formats)");
   f.parse("quality", c.quality, parse_quality, "fast, high, max");
   f.parse("encode_profile", c.encode_profile, parse_profile, profile_names().c_str());
   f.parse("reference_profile", c.reference_profile, parse_profile, profile_names().c_str());

@@ -1,8 +1,8 @@
 # gpu/: the headless EGL/OpenGL path (4.5, or the 3.3 core baseline) and the driver probes that compare it with reference/.
 pvtc_add_library(gpu
   SOURCES context.cpp gl_error.cpp gl_features.cpp gl_objects.cpp sample_pass.cpp probe_result.cpp probe_inputs.cpp probe_filter.cpp
-          probe_layer.cpp probe_blend.cpp probe_s3tc.cpp probe_fp32.cpp driver_identification.cpp mesa_encoder.cpp volume_texture.cpp slice_renderer.cpp
-          probe_report.cpp probe_table.cpp mesa_driver.cpp
+          probe_layer.cpp probe_blend.cpp probe_readback.cpp probe_s3tc.cpp probe_fp32.cpp driver_identification.cpp mesa_encoder.cpp volume_texture.cpp slice_renderer.cpp
+          probe_report.cpp probe_table.cpp mesa_driver.cpp probe_astc.cpp probe_astc_blocks.cpp
   PUBLIC_DEPS pvtc::reference pvtc::codec pvtc::util PkgConfig::EPOXY
   PRIVATE_DEPS PkgConfig::EGL nlohmann_json::nlohmann_json)
 

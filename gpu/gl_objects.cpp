@@ -1,10 +1,12 @@
 #include "gpu/gl_objects.h"
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 
 #include "gpu/gl_error.h"
 #include "gpu/gl_features.h"
+#include "gpu/volume_texture.h"
 
 namespace pvtc::gpu {
 namespace {
@@ -61,13 +63,22 @@ int dimensions(GLenum target) {
   }
 }
 
-// Bytes of a DXT1/DXT3 image (the only compressed formats gpu/ allocates).
-size_t s3tc_bytes(GLenum internal_format, uint32_t w, uint32_t h, uint32_t d) {
+bool is_s3tc(GLenum internal_format) { return internal_format >= 0x83F0 && internal_format <= 0x83F3; }
+
+// The 2D ASTC footprint of an internal format, if it is one.
+std::optional<Footprint> astc_footprint(GLenum internal_format) {
+  for (const Footprint& fp : astc_2d_footprints())
+    if (astc_2d_internal_format(fp) == internal_format) return fp;
+  return std::nullopt;
+}
+
+// Bytes of a DXT1/DXT3 or 2D ASTC image (the compressed formats gpu/ allocates without immutable storage).
+size_t compressed_bytes(GLenum internal_format, uint32_t w, uint32_t h, uint32_t d) {
+  if (const auto fp = astc_footprint(internal_format))
+    return size_t((w + fp->x - 1) / fp->x) * ((h + fp->y - 1) / fp->y) * d * 16;
   const size_t block = internal_format == 0x83F0 /* DXT1 */ || internal_format == 0x83F1 ? 8 : 16;
   return size_t((w + 3) / 4) * ((h + 3) / 4) * d * block;
 }
-
-bool is_s3tc(GLenum internal_format) { return internal_format >= 0x83F0 && internal_format <= 0x83F3; }
 
 }  // namespace
 
@@ -123,9 +134,9 @@ void texture_storage(GLuint tex, GLenum target, GLenum internal_format, uint32_t
       PVTC_GL(glTexStorage2D(target, 1, internal_format, x, y));
     else
       PVTC_GL(glTexStorage3D(target, 1, internal_format, x, y, z));
-  } else if (is_s3tc(internal_format)) {
+  } else if (is_s3tc(internal_format) || astc_footprint(internal_format)) {
     // Compressed storage without data still needs its size; no unpack buffer may be bound.
-    const GLsizei bytes = GLsizei(s3tc_bytes(internal_format, w, h, d));
+    const GLsizei bytes = GLsizei(compressed_bytes(internal_format, w, h, d));
     if (dims == 2)
       PVTC_GL(glCompressedTexImage2D(target, 0, internal_format, x, y, 0, bytes, nullptr));
     else

@@ -8,13 +8,15 @@
 #include <string>
 #include <string_view>
 
+#include "codec/format.h"
 #include "reference/stage.h"
 
 namespace pvtc::gpu {
 
-// Which frames' stage checks run a probe: a block format's frames sample a 2D array of S3TC texels (the
-// bilinear filter, layer selection, decode), a raw frame a 3D texture (the trilinear filter).
-enum class ProbeFrames : uint8_t { Any, Blocks, Raw };
+// Which frames' stage checks run a probe: a block format's frames sample a 2D array of 8-bit texels (the
+// bilinear filter, layer selection), decoded from S3TC (PVTC, E-PVTC) or ASTC blocks; a raw frame a 3D
+// texture (the trilinear filter).
+enum class ProbeFrames : uint8_t { Any, Blocks, Raw, S3tc, Astc };
 
 struct ProbeRow {
   std::string_view name;
@@ -38,14 +40,28 @@ inline constexpr ProbeRow kProbeRows[] = {
      ProbeFrames::Any},
     {"blend", "RGBA8 blending", reference::Stage::Blend, reference::Stage::Blend, ProbeFrames::Any},
     {"s3tc", "DXT1/DXT3 decode on GL_TEXTURE_2D_ARRAY", reference::Stage::Decode, reference::Stage::Decode,
-     ProbeFrames::Blocks},
+     ProbeFrames::S3tc},
+    {"astc", "ASTC LDR decode on GL_TEXTURE_2D_ARRAY, every 2D footprint", reference::Stage::Decode,
+     reference::Stage::Decode, ProbeFrames::Astc},
     {"fp32", "fp32 a*b + c in a fragment shader: fused or not", reference::Stage::Fp32, reference::Stage::Coordinates,
      ProbeFrames::Any},
 };
 
-// Whether a frame of a block format (else raw) has its `row.checks` stage checked with this probe.
-constexpr bool checks_frame(const ProbeRow& row, bool blocks) {
-  return row.frames == ProbeFrames::Any || (row.frames == ProbeFrames::Blocks) == blocks;
+// Whether a frame of format f has its `row.checks` stage checked with this probe.
+inline bool checks_frame(const ProbeRow& row, Format f) {
+  switch (row.frames) {
+    case ProbeFrames::Any:
+      return true;
+    case ProbeFrames::Blocks:
+      return f != Format::Raw;
+    case ProbeFrames::Raw:
+      return f == Format::Raw;
+    case ProbeFrames::S3tc:
+      return f == Format::PVTC || f == Format::EPVTC;
+    case ProbeFrames::Astc:
+      return is_astc(f);
+  }
+  return false;
 }
 
 // "bilinear, trilinear, ..." for help texts and messages.

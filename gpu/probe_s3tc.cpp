@@ -7,10 +7,8 @@
 
 #include "codec/block_decode.h"
 #include "codec/palette.h"
-#include "gpu/gl_error.h"
-#include "gpu/gl_objects.h"
 #include "gpu/probe.h"
-#include "gpu/sample_pass.h"
+#include "gpu/probe_readback.h"
 #include "util/endian.h"
 
 namespace pvtc::gpu {
@@ -106,31 +104,9 @@ void probe_s3tc(GlContext& ctx, const ProbeOptions& opt, ProbeResult& r) {
   for (bool dxt3 : {false, true}) {
     const std::string fmt = dxt3 ? "dxt3" : "dxt1";
     const std::vector<uint8_t> blocks = make_blocks(dxt3, opt.seed + (dxt3 ? 6 : 5));
-    Texture tex = create_texture(GL_TEXTURE_2D_ARRAY);
-    PVTC_GL(glBindTexture(GL_TEXTURE_2D_ARRAY, tex.get()));
-    PVTC_GL(glCompressedTexImage3D(GL_TEXTURE_2D_ARRAY, 0, dxt3 ? kDxt3 : kDxt1, kSide, kSide, kLayers, 0,
-                                   GLsizei(blocks.size()), blocks.data()));
-    PVTC_GL(glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0));
-    PVTC_GL(glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST));
-    PVTC_GL(glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST));
-    PVTC_GL(glBindTexture(GL_TEXTURE_2D_ARRAY, 0));
-
-    // Path 1: texelFetch in a fragment shader.
-    SamplePass pass;
-    pass.declarations = "uniform sampler2DArray u_tex;\n";
-    pass.body = "  o_color = texelFetch(u_tex, ivec3(in0.xyz), 0);";
-    for (uint32_t l = 0; l < kLayers; ++l)
-      for (uint32_t y = 0; y < kSide; ++y)
-        for (uint32_t x = 0; x < kSide; ++x) pass.inputs.push_back({float(x), float(y), float(l), 0});
-    pass.bind = [&](GLuint) { bind_texture_unit(0, tex.get(), GL_TEXTURE_2D_ARRAY); };
-    const std::vector<Texel> fetched = run_sample_pass(pass);
-    // Path 2: glGetTexImage (Mesa decodes with a blit through texelFetch).
-    std::vector<uint8_t> image(size_t(kSide) * kSide * kLayers * 4);
-    PVTC_GL(glPixelStorei(GL_PACK_ALIGNMENT, 1));
-    read_texture_image(tex.get(), GL_TEXTURE_2D_ARRAY, GL_RGBA, GL_UNSIGNED_BYTE, image.size(), image.data());
-    std::vector<Texel> got_image(fetched.size());
-    for (size_t i = 0; i < got_image.size(); ++i)
-      got_image[i] = {image[4 * i], image[4 * i + 1], image[4 * i + 2], image[4 * i + 3]};
+    const ArrayReadback read = read_compressed_array(dxt3 ? kDxt3 : kDxt1, kSide, kSide, kLayers, blocks);
+    const std::vector<Texel>& fetched = read.fetched;
+    const std::vector<Texel>& got_image = read.image;
 
     for (size_t pi = 0; pi < std::size(kProfiles); ++pi) {
       const auto& prof = kProfiles[pi];

@@ -14,6 +14,7 @@ void probe_layer(GlContext&, const ProbeOptions&, ProbeResult&);
 void probe_transfer(GlContext&, const ProbeOptions&, ProbeResult&);
 void probe_blend(GlContext&, const ProbeOptions&, ProbeResult&);
 void probe_s3tc(GlContext&, const ProbeOptions&, ProbeResult&);
+void probe_astc(GlContext&, const ProbeOptions&, ProbeResult&);
 void probe_fp32(GlContext&, const ProbeOptions&, ProbeResult&);
 void probe_output(GlContext&, const ProbeOptions&, ProbeResult&);
 
@@ -26,8 +27,9 @@ struct Runner {
   Measure measure;
 };
 constexpr Runner kRunners[] = {
-    {"bilinear", probe_bilinear}, {"trilinear", probe_trilinear}, {"layer", probe_layer}, {"transfer", probe_transfer},
-    {"output", probe_output},     {"blend", probe_blend},         {"s3tc", probe_s3tc},   {"fp32", probe_fp32},
+    {"bilinear", probe_bilinear}, {"trilinear", probe_trilinear}, {"layer", probe_layer},
+    {"transfer", probe_transfer}, {"output", probe_output},       {"blend", probe_blend},
+    {"s3tc", probe_s3tc},         {"astc", probe_astc},           {"fp32", probe_fp32},
 };
 
 constexpr bool every_row_runs() {

@@ -89,6 +89,33 @@ TEST_CASE("the S3TC probe names the driver's decode profile", "[gl][probe][softp
     CHECK(r.find(c + std::string(pvtc::to_string(test::context_model().decode)))->exact());
 }
 
+TEST_CASE("the ASTC probe names the driver's ASTC decode model at every 2D footprint", "[gl][probe][softpipe]") {
+  const ProbeResult r = run("astc");
+  // Not check_stage: llvmpipe's and softpipe's profiles name the same ASTC model (one Mesa decoder), so the
+  // ASTC probe cannot tell the two rows apart (the S3TC probe does).
+  const std::string profile(pvtc::to_string(test::context_model().decode));
+  CHECK(matched(r, profile));
+  CHECK(r.passed);
+  // Both read paths decide; the model is named; the reserved void extents stay within their bound, and Mesa
+  // gives them their colour (its decoder does not check bits 10-11).
+  for (const char* path : {"texelFetch", "glGetTexImage"}) {
+    const std::string p = std::string("astc ") + path + " ";
+    REQUIRE(r.find(p + "vs " + profile + " (decode-unorm8)"));
+    CHECK(r.find(p + "vs " + profile + " (decode-unorm8)")->exact());
+    CHECK(r.find(p + "vs ASTC model decode-unorm8")->exact());
+    CHECK_FALSE(r.find(p + "vs ASTC model astcenc")->exact());
+    const ProbeCase* bound = r.find(p + "void extents with bits 10-11 not both 1 vs error colour or colour");
+    REQUIRE(bound);
+    CHECK(bound->samples > 0);
+    CHECK(bound->exact());
+    CHECK(r.find(p + "void extents with bits 10-11 not both 1 vs their colour (decode-unorm8; coordinates checked)")
+              ->exact());
+  }
+  bool named = false;
+  for (const auto& n : r.notes) named = named || n.find("ASTC decode model matched bit for bit: decode-unorm8") == 0;
+  CHECK(named);
+}
+
 TEST_CASE("a*b + c under precise is not fused", "[gl][probe][softpipe]") {
   const ProbeResult r = run("fp32");
   check_stage(r);

@@ -162,7 +162,7 @@ TEST_CASE("the probe table: one row per name, results named after their row", "[
     CHECK(r.summary == row.summary);
     CHECK(r.stage == row.stage);
   }
-  CHECK(probe_names() == "bilinear, trilinear, layer, transfer, output, blend, s3tc, fp32");
+  CHECK(probe_names() == "bilinear, trilinear, layer, transfer, output, blend, s3tc, astc, fp32");
 }
 
 }  // namespace pvtc::gpu

@@ -219,7 +219,8 @@ void SliceRenderer::set_rotation(const std::array<double, 3>& rotation_deg) {
 
 const Program& SliceRenderer::program_for(Format format, Layout layout, uint32_t channel, bool readout) {
   const bool vtc = layout == Layout::VtcBricks;
-  Program& p = programs_[readout][vtc][int(format)][format == Format::Raw ? 0 : channel];
+  const int kind = format == Format::Raw ? 0 : format == Format::EPVTC ? 2 : 1;
+  Program& p = programs_[readout][vtc][kind][format == Format::Raw ? 0 : channel];
   if (!p.get()) {
     const std::string prologue = current_features().glsl_prologue();
     std::string fs = prologue + kFragmentHead;

@@ -62,7 +62,9 @@ class SliceRenderer {
   Texture slice_texture_;  // slices_ as a buffer texture
   RenderTarget target_;
   VertexArray vao_;
-  Program programs_[2][2][3][3];  // [readout][VTC texture][format][channel], built on first use
+  // [readout][VTC texture][raw, one channel (PVTC, ASTC), E-PVTC][channel], built on first use: an ASTC group
+  // is sampled as a PVTC one (the step's channel of a 2D array), with up to four channels.
+  Program programs_[2][2][3][4];
 };
 
 }  // namespace pvtc::gpu

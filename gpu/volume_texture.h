@@ -2,12 +2,17 @@
 // E-PVTC group is a GL_TEXTURE_2D_ARRAY of z layers in DXT1 / DXT3 (Mesa rejects S3TC on GL_TEXTURE_3D),
 // interpolated between layers in the shader. Where the driver exposes NV_texture_compression_vtc, a PVTC or
 // E-PVTC group can instead be a compressed GL_TEXTURE_3D in the VTC brick order (codec/vtc_layout.h), filtered
-// by the hardware in all three directions. Both GL_LINEAR, CLAMP_TO_EDGE, one level. Payloads stream in
-// through two pixel-unpack buffers used in turn, so filling one overlaps the driver's copy from the other.
+// by the hardware in all three directions. An ASTC group with a 2D footprint is a GL_TEXTURE_2D_ARRAY of
+// GL_COMPRESSED_RGBA_ASTC_<W>x<H>_KHR blocks, sampled as a PVTC one (its step in R, G, B or A); 3D footprints
+// would be GL_TEXTURE_3D (OES_texture_compression_astc) and are refused. Both GL_LINEAR, CLAMP_TO_EDGE, one level.
+// Payloads stream in through two pixel-unpack buffers used in turn, so filling one overlaps the driver's copy from the
+// other.
 #pragma once
 
 #include <cstdint>
 #include <span>
+#include <string>
+#include <string_view>
 
 #include "codec/format.h"
 #include "codec/volume.h"
@@ -20,17 +25,27 @@ namespace pvtc::gpu {
 struct GlFormatInfo {
   Format format;
   GLenum target;           // GL_TEXTURE_3D or GL_TEXTURE_2D_ARRAY
-  GLenum internal_format;  // GL_R8, GL_COMPRESSED_RGB_S3TC_DXT1_EXT, GL_COMPRESSED_RGBA_S3TC_DXT3_EXT
+  GLenum internal_format;  // GL_R8, GL_COMPRESSED_RGB_S3TC_DXT1_EXT, ..._RGBA_ASTC_5x5_KHR, ...
   bool compressed;
+  std::string_view extension;  // the GL extension the texture needs (empty: core GL)
 };
 const GlFormatInfo& gl_format_info(Format f);
+// The 2D ASTC footprints of KHR_texture_compression_astc_ldr, in the order of its enums, and the
+// GL_COMPRESSED_RGBA_ASTC_<W>x<H>_KHR of one (0 for a footprint it does not have).
+std::span<const Footprint> astc_2d_footprints();
+GLenum astc_2d_internal_format(Footprint fp);
+// Empty where the GL path takes groups of format f on this context, else why not (the extension it lacks;
+// 3D ASTC footprints: not drawn by the GL path yet).
+std::string format_unsupported(const GlInfo& info, Format f);
 
 // Whether this context can hold PVTC/E-PVTC groups as VTC 3D textures.
 bool vtc_supported(const GlContext& ctx);
 
 class GroupTexture {
  public:
-  // Allocates the texture at padded_extent(format, extent); needs S3TC for PVTC/E-PVTC. `layout` is the
+  // Allocates the texture at padded_extent(format, extent); needs the format's extension (S3TC for PVTC/E-PVTC,
+  // KHR_texture_compression_astc_ldr for 2D ASTC footprints, OES_texture_compression_astc for 3D ones:
+  // UnsupportedError naming it). `layout` is the
   // texture's: Layout::VtcBricks (PVTC/E-PVTC only; UnsupportedError naming the extension where
   // NV_texture_compression_vtc is not exposed) or anything else for the format's portable layout (R8 3D
   // texture for raw, 2D array for PVTC/E-PVTC), which layout() then reports.

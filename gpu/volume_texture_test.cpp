@@ -27,6 +27,31 @@ TEST_CASE("group payloads reach the texture byte for byte through the PBOs", "[g
   }
 }
 
+TEST_CASE("ASTC groups: 2D footprints reach a 2D array block for block, 3D ones are refused naming the extension",
+          "[gl][texture][astc][softpipe]") {
+  gpu::GlContext& ctx = gpu::test::gl_context();
+  const Extent3 e{23, 19, 3};  // a multiple of no footprint
+  std::mt19937 rng(7);
+  for (const FormatInfo& fi : kFormats) {
+    if (!is_astc(fi.format)) continue;
+    INFO(fi.name);
+    if (fi.block.z > 1) {
+      CHECK_THAT(gpu::format_unsupported(ctx.info(), fi.format),
+                 Catch::Matchers::Contains("GL_OES_texture_compression_astc"));
+      CHECK_THROWS_AS(gpu::GroupTexture(ctx, fi.format, e), UnsupportedError);
+      continue;
+    }
+    CHECK(gpu::format_unsupported(ctx.info(), fi.format).empty());
+    gpu::GroupTexture tex(ctx, fi.format, e);
+    CHECK(tex.target() == GL_TEXTURE_2D_ARRAY);
+    CHECK(tex.padded() == padded_extent(fi.format, e));
+    std::vector<uint8_t> payload(*group_bytes(fi.format, e));
+    for (auto& b : payload) b = uint8_t(rng());
+    tex.upload(payload);
+    CHECK(tex.read_back() == payload);
+  }
+}
+
 TEST_CASE("VTC 3D textures: refused with the extension named where it is not exposed, else exact",
           "[gl][texture][vtc]") {
   gpu::GlContext& ctx = gpu::test::gl_context();

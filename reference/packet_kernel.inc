@@ -160,6 +160,8 @@ void packet_dispatch(Format format, const PacketFrame& f, Packet& p) {
       return packet_loop<Lanes, Format::PVTC>(f, p);
     case Format::EPVTC:
       return packet_loop<Lanes, Format::EPVTC>(f, p);
+    default:  // ASTC: sampled as PVTC (sampled_format.h; render_texels passes PVTC already)
+      return packet_loop<Lanes, Format::PVTC>(f, p);
   }
 }
 

@@ -30,6 +30,7 @@
 #include "reference/packet_loop.h"
 #include "reference/pipeline.h"
 #include "reference/sample_fetch.h"
+#include "reference/sampled_format.h"
 #include "util/cpu.h"
 #include "util/error.h"
 #include "util/name_table.h"
@@ -52,18 +53,19 @@ FrameVolume frame_volume_texels(Format format, Extent3 extent, std::span<const R
   FrameVolume f;
   f.format = format;
   f.extent = extent;
-  f.texture = padded_extent(format, extent);
-  if (texels.size() != f.texture.voxels())
+  f.texture = sampled_texture(format, extent);
+  const Extent3 padded = padded_extent(format, extent);
+  if (texels.size() != padded.voxels())
     throw std::invalid_argument("frame_volume_texels: " + std::to_string(texels.size()) + " texels for a " +
-                                f.texture.to_string() + " texture");
+                                padded.to_string() + " texture");
   if (channel >= format_info(format).steps_per_group)
     throw std::invalid_argument("frame_volume_texels: channel " + std::to_string(channel) + " of a " +
                                 std::string(to_string(format)) + " group");
   f.channels = format == Format::EPVTC ? 2 : 1;
-  f.texels.resize(texels.size() * f.channels);
-  for (size_t i = 0; i < texels.size(); ++i) {
+  f.texels.resize(f.texture.voxels() * f.channels);  // the first layers: a 3D footprint's padding is not sampled
+  for (size_t i = 0; i < f.texture.voxels(); ++i) {
     const Rgba8& t = texels[i];
-    f.texels[i * f.channels] = channel == 0 ? t.r : channel == 1 ? t.g : t.b;
+    f.texels[i * f.channels] = channel == 0 ? t.r : channel == 1 ? t.g : channel == 2 ? t.b : t.a;
     if (f.channels == 2) f.texels[i * 2 + 1] = t.a;
   }
   return f;
@@ -79,10 +81,11 @@ FrameVolume frame_volume_group(Format format, Extent3 extent, std::span<const ui
   FrameVolume f;
   f.format = format;
   f.extent = extent;
-  f.texture = padded_extent(format, extent);
+  f.texture = sampled_texture(format, extent);
   f.channels = format == Format::EPVTC ? 2 : 1;
-  f.texels.resize(f.texture.voxels() * f.channels);
+  f.texels.resize(padded_extent(format, extent).voxels() * f.channels);
   decode_group_channel(format, extent, payload, profile, channel, f.texels);
+  f.texels.resize(f.texture.voxels() * f.channels);  // a 3D footprint's padding layers are last
   return f;
 }
 
@@ -346,6 +349,8 @@ void render_format(const Scene& scene, Format f, const SliceGeometry& g, const t
       return render_tiles<Format::PVTC, Pipeline>(scene, g, fetch, empty, ranges, img, stats);
     case Format::EPVTC:
       return render_tiles<Format::EPVTC, Pipeline>(scene, g, fetch, empty, ranges, img, stats);
+    default:  // ASTC: sampled as PVTC (sampled_format.h; render_texels passes PVTC already)
+      return render_tiles<Format::PVTC, Pipeline>(scene, g, fetch, empty, ranges, img, stats);
   }
 }
 
@@ -454,11 +459,13 @@ void check_frame(const Scene& scene, Extent3 extent) {
 }
 
 // The pixel loop over texels that hold every value a sample outside `empty`'s empty bricks reads.
-std::vector<uint8_t> render_texels(const Scene& scene, const FrameTexels& volume, const EmptySpace* empty,
+std::vector<uint8_t> render_texels(const Scene& scene, const FrameTexels& texels, const EmptySpace* empty,
                                    const RenderOptions& opt) {
   const auto t0 = Clock::now();
   const SliceGeometry g = slice_geometry(scene);
   std::vector<uint8_t> img(size_t(scene.width) * scene.height * 4, 0);
+  FrameTexels volume = texels;
+  volume.format = sampled_format(texels.format);  // ASTC texels are sampled as PVTC's (sampled_format.h)
   switch (pipeline_kind(opt.model)) {
     case PipelineKind::Float32:
       render_with<Float32Pipeline>(scene, volume, g, nullptr, opt, img);
@@ -531,6 +538,18 @@ std::vector<uint8_t> render_frame(const Scene& scene, const FrameGroup& group, c
                                 std::string(to_string(group.format)) + " group");
   check_renders(opt.model, scene.width, scene.height);
   check_loop(opt.loop);
+  if (is_astc(group.format)) {  // decoded whole: the empty-space bricks and block rows below are BC1/BC2's
+    const auto t0 = Clock::now();
+    const FrameVolume volume =
+        frame_volume_group(group.format, group.extent, group.payload, group.channel, opt.model.decode);
+    if (opt.timings) opt.timings->decode_ms = ms_since(t0);
+    if (opt.stats) {
+      opt.stats->blocks = opt.stats->blocks_decoded = uint64_t(blocks_x(group.format, group.extent)) *
+                                                      blocks_y(group.format, group.extent) *
+                                                      blocks_z(group.format, group.extent);
+    }
+    return render_frame(scene, volume, opt);
+  }
   std::optional<EmptySpace> empty;
   if (skips_empty(opt)) {
     const auto t0 = Clock::now();

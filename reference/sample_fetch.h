@@ -196,8 +196,9 @@ class ShaderSampler {
         return value<Format::PVTC>(t, rec);
       case Format::EPVTC:
         return value<Format::EPVTC>(t, rec);
+      default:  // ASTC: the step's channel of an 8-bit 2D array, as PVTC (sampled_format.h)
+        return value<Format::PVTC>(t, rec);
     }
-    return 0;
   }
   float value(Format f, const Vec3f& v) const { return value(f, taps(f, v)); }
 

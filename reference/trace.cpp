@@ -37,8 +37,11 @@ float traced_value(const Fetch& fetch, Format f, const Vec3f& v, TraceSample& s)
     for (int q = 0; q < 4; ++q)
       s.taps[size_t(l * 4 + q)] = {q & 1 ? t.x.i1 : t.x.i0, q & 2 ? t.y.i1 : t.y.i0, l ? z1 : z0};
   s.reads = s.taps;
-  s.block = {(s.weights[0] >= 0.5f ? t.x.i1 : t.x.i0) / 4, (s.weights[1] >= 0.5f ? t.y.i1 : t.y.i0) / 4,
-             s.weights[2] >= 0.5f ? z1 : z0};
+  // A raw volume's "block" is the 4×4 one an S3TC encoding of it would use; a block format's is its footprint's.
+  const Footprint fp = raw ? Footprint{4, 4, 1} : format_info(f).block;
+  const int32_t bz = s.weights[2] >= 0.5f ? z1 : z0;
+  s.block = {(s.weights[0] >= 0.5f ? t.x.i1 : t.x.i0) / int32_t(fp.x),
+             (s.weights[1] >= 0.5f ? t.y.i1 : t.y.i0) / int32_t(fp.y), bz / int32_t(fp.z)};
   const float value = fetch.value(f, t, TraceRecord{s});
   s.defect = s.reads != s.taps;
   return value;

@@ -38,8 +38,9 @@ struct TraceSample {
   // and with fixed8 layers the 8-bit layer interpolation (what the slice shader's readout holds).
   std::array<uint8_t, 4> filtered{};
   uint32_t interpolated = 0;
-  // The 4×4 block (bx, by, layer) holding the tap with the largest weight (per axis the tap whose weight is
-  // ≥ 128/256). For raw volumes this is the block an encoding of the same extent would use.
+  // The block (bx, by, bz) holding the tap with the largest weight (per axis the tap whose weight is
+  // ≥ 128/256), in the format's footprint (4×4×1 for BC1/BC2; bz is the layer for 2D footprints). For raw
+  // volumes this is the 4×4 block an S3TC encoding of the same extent would use.
   Texel3 block{};
   float value = 0;  // what the transfer function is looked up at (filtered, E-PVTC: corrected), 1.0 = 255
   Texel tf{};       // the premultiplied transfer-function colour fetched at `value`, as the output writes it

@@ -6,16 +6,20 @@
 #include "cli/exit_status.h"
 #include "cli/gl/module.h"
 #include "cli/gl_options.h"
+#include "codec/format.h"
 #include "gpu/context.h"
+#include "gpu/volume_texture.h"
 #include "util/error.h"
 
 namespace pvtc::cli {
 namespace {
 
 constexpr const char* kRelevant[] = {
-    "GL_EXT_texture_compression_s3tc",  // DXT1/DXT3 upload (PVTC, E-PVTC)
-    "GL_NV_texture_compression_vtc",    // S3TC on GL_TEXTURE_3D in the VTC brick layout (SPEC §4)
-    "GL_KHR_debug",                     // GL errors as exceptions naming the call
+    "GL_EXT_texture_compression_s3tc",      // DXT1/DXT3 upload (PVTC, E-PVTC)
+    "GL_NV_texture_compression_vtc",        // S3TC on GL_TEXTURE_3D in the VTC brick layout (SPEC §4)
+    "GL_KHR_texture_compression_astc_ldr",  // ASTC 2D footprints (the astc formats' 2D arrays)
+    "GL_OES_texture_compression_astc",      // ASTC 3D footprints
+    "GL_KHR_debug",                         // GL errors as exceptions naming the call
     "GL_ARB_direct_state_access",
     "GL_ARB_texture_storage",
     "GL_ARB_buffer_storage",
@@ -36,6 +40,19 @@ void print_context(const gpu::GlInfo& info) {
     std::printf("  %-34s %s\n", std::string(name).c_str(), used ? "used" : "not offered");
   std::printf("extensions:  %zu, of which:\n", info.extensions.size());
   for (const char* e : kRelevant) std::printf("  %-34s %s\n", e, info.has_extension(e) ? "yes" : "no");
+  // Which of the project's formats the GL path takes here: runs of kFormats that need the same extension.
+  std::printf("formats:     the GL path takes\n");
+  for (size_t i = 0; i < std::size(kFormats);) {
+    const std::string_view ext = gpu::gl_format_info(kFormats[i].format).extension;
+    size_t j = i + 1;
+    while (j < std::size(kFormats) && gpu::gl_format_info(kFormats[j].format).extension == ext) ++j;
+    const std::string run = j - i == 1 ? std::string(kFormats[i].name)
+                                       : std::string(kFormats[i].name) + " .. " + std::string(kFormats[j - 1].name) +
+                                             " (" + std::to_string(j - i) + ")";
+    const std::string why = gpu::format_unsupported(info, kFormats[i].format);
+    std::printf("  %-40s %s\n", run.c_str(), why.empty() ? "yes" : ("no: " + why).c_str());
+    i = j;
+  }
   if (info.is_llvmpipe()) {
     const char* threads = std::getenv("LP_NUM_THREADS");
     std::printf("llvmpipe:    LP_NUM_THREADS=%s (rasteriser threads; default: one per CPU)\n",

@@ -44,6 +44,7 @@ const std::vector<Fault>& catalogue() {
       {"block-bit", "one bit of one uploaded block flipped (texel 0's index)", {}},
       {"block-swap", "one uploaded block's endpoint pair swapped", {}},
       {"dxt1-4colour", "DXT1 3-colour blocks (c0 <= c1) decoded as 4-colour blocks", {}},
+      {"astc-block", "one uploaded ASTC block replaced by a white void-extent block", {}},
       {"layer-half-up",
        "the shader's layer coordinate rounded floor(r + 0.5) instead of RNE",
        {{"int(roundEven(zs))", "int(floor(zs + 0.5))"}}},
@@ -143,7 +144,18 @@ void GLAPIENTRY shader_source(GLuint shader, GLsizei count, const GLchar* const*
 // ---- data faults: the bytes of compressed uploads
 
 bool is_s3tc(GLenum f) { return f >= 0x83F0 && f <= 0x83F3; }
+// GL_COMPRESSED_RGBA_ASTC_4x4_KHR .. _12x12_KHR, whose footprints these are (KHR_texture_compression_astc_ldr).
+bool is_astc(GLenum f) { return f >= 0x93B0 && f <= 0x93BD; }
+constexpr int kAstcFootprint[14][2] = {{4, 4}, {5, 4},  {5, 5},  {6, 5},  {6, 6},   {8, 5},   {8, 6},
+                                       {8, 8}, {10, 5}, {10, 6}, {10, 8}, {10, 10}, {12, 10}, {12, 12}};
 size_t block_bytes(GLenum f) { return f == 0x83F0 || f == 0x83F1 ? 8 : 16; }
+int block_width(GLenum f) { return is_astc(f) ? kAstcFootprint[f - 0x93B0][0] : 4; }
+int block_height(GLenum f) { return is_astc(f) ? kAstcFootprint[f - 0x93B0][1] : 4; }
+
+// An LDR void-extent ASTC block of colour (1, 1, 1, 1): bits 0-8 0x1FC, bit 9 0 (LDR), bits 10-63 1 (no
+// extent coordinates), the four 16-bit channels 0xFFFF.
+constexpr uint8_t kWhiteVoidExtent[16] = {0xFC, 0xFD, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF,
+                                          0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
 
 std::array<int, 3> rgb565(uint16_t c) {
   const int r = c >> 11, g = (c >> 5) & 63, b = c & 31;
@@ -185,8 +197,11 @@ bool pick_block(std::vector<uint8_t>& data, GLenum format, int bx, int by, int b
       for (int j = std::max(0, cy - r); j <= std::min(by - 1, cy + r); ++j)
         for (int i = std::max(0, cx - r); i <= std::min(bx - 1, cx + r); ++i) {
           if (std::max({std::abs(i - cx), std::abs(j - cy), std::abs(k - cz)}) != r) continue;
-          Colour c{data.data() + ((size_t(k) * by + j) * bx + i) * bb + (bb - 8)};
-          const bool ok = is("block-bit") ? flip_is_visible(c, dxt1) : c.c0() != c.c1();
+          const uint8_t* block = data.data() + ((size_t(k) * by + j) * bx + i) * bb;
+          Colour c{const_cast<uint8_t*>(block) + (bb - 8)};
+          const bool ok = is_astc(format)   ? std::memcmp(block, kWhiteVoidExtent, 16) != 0
+                          : is("block-bit") ? flip_is_visible(c, dxt1)
+                                            : c.c0() != c.c1();
           if (ok) {
             x = i, y = j, z = k;
             return true;
@@ -231,7 +246,7 @@ const void* alter_bytes(GLenum format, GLsizei w, GLsizei h, GLsizei d, GLsizei 
 // that buffer and the altered bytes must be uploaded with it unbound).
 const void* alter(GLenum format, GLsizei w, GLsizei h, GLsizei d, GLsizei size, const void* data,
                   std::vector<uint8_t>& copy, GLuint* pbo = nullptr) {
-  if (!is_s3tc(format)) return data;
+  if (is("astc-block") ? !is_astc(format) : !is_s3tc(format)) return data;
   const GLuint buffer = bound_unpack_buffer();
   if (!buffer) return alter_bytes(format, w, h, d, size, data, copy);
   static auto get_sub = real<PFNGLGETBUFFERSUBDATAPROC>("glGetBufferSubData");
@@ -254,7 +269,8 @@ void rebind(GLuint pbo) {
 const void* alter_bytes(GLenum format, GLsizei w, GLsizei h, GLsizei d, GLsizei size, const void* data,
                         std::vector<uint8_t>& copy) {
   if (!data) return data;
-  const int bx = (w + 3) / 4, by = (h + 3) / 4, bz = std::max(d, 1);
+  const int bx = (w + block_width(format) - 1) / block_width(format),
+            by = (h + block_height(format) - 1) / block_height(format), bz = std::max(d, 1);
   const size_t bb = block_bytes(format);
   if (size_t(size) < size_t(bx) * by * bz * bb) return data;
   copy.assign(static_cast<const uint8_t*>(data), static_cast<const uint8_t*>(data) + size);
@@ -268,7 +284,9 @@ const void* alter_bytes(GLenum format, GLsizei w, GLsizei h, GLsizei d, GLsizei 
   int x = 0, y = 0, z = 0;
   if (!pick_block(copy, format, bx, by, bz, x, y, z)) return data;
   uint8_t* p = copy.data() + ((size_t(z) * by + y) * bx + x) * bb + (bb - 8);
-  if (is("block-bit"))
+  if (is("astc-block"))
+    std::memcpy(p - 8, kWhiteVoidExtent, 16);
+  else if (is("block-bit"))
     p[4] ^= 1;
   else
     std::swap(p[0], p[2]), std::swap(p[1], p[3]);
@@ -395,7 +413,7 @@ __attribute__((constructor)) void install() {
   std::atexit(report);
   const std::string_view n = g_fault->name;
   if (!g_fault->shader.empty()) epoxy_glShaderSource = shader_source;
-  if (n == "block-bit" || n == "block-swap" || n == "dxt1-4colour") {
+  if (n == "block-bit" || n == "block-swap" || n == "dxt1-4colour" || n == "astc-block") {
     epoxy_glCompressedTextureSubImage3D = compressed_texture_sub_image_3d;
     epoxy_glCompressedTexSubImage3D = compressed_tex_sub_image_3d;
     epoxy_glCompressedTextureSubImage2D = compressed_texture_sub_image_2d;
