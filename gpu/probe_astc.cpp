@@ -67,7 +67,8 @@ std::vector<Texel> decode_case(const FootprintCase& c, astc::Model m) {
   return out;
 }
 
-// TEMP until h/astcfmt's profile column lands
+// Each profile's ASTC model. Interim: codec/profile.h's ASTC column (h/astcfmt) replaces this, with the two
+// Mesa rows at decode-unorm8 as measured (docs/driver-models.md, "ASTC on Mesa's software drivers").
 astc::Model astc_model(DecodeProfile p) {
   return p == DecodeProfile::Llvmpipe || p == DecodeProfile::Ideal ? astc::Model::DecodeModeUnorm8
                                                                    : astc::Model::Astcenc;
