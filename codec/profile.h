@@ -23,13 +23,16 @@ struct ProfileInfo {
   std::string_view name;    // as on the command line: "ideal", "llvmpipe", ...
   std::string_view source;  // where the arithmetic comes from
   // How this profile's decoder turns an ASTC block's 16-bit result into 8 bits (codec/astc_model.h); the
-  // reference model, astcenc's, in every row until the probes measure each driver's.
+  // reference model, astcenc's, where no driver was measured; Mesa's (probe astc) in its two rows.
   astc::Model astc_model = astc::Model::Astcenc;
 };
 
 inline constexpr ProfileInfo kProfiles[] = {
-    {DecodeProfile::Ideal, "ideal", "Mesa's C decoder, SwiftShader, the dEQP reference", astc::Model::Astcenc},
-    {DecodeProfile::Llvmpipe, "llvmpipe", "Mesa gallivm lp_bld_format_s3tc.c (Mesa 22.3)", astc::Model::Astcenc},
+    // ASTC: Mesa's C decoder (texcompress_astc.cpp), which softpipe's row (decode: ideal) uses; probe astc.
+    {DecodeProfile::Ideal, "ideal", "Mesa's C decoder, SwiftShader, the dEQP reference", astc::Model::DecodeModeUnorm8},
+    // ASTC: the same C decoder at upload (llvmpipe samples no ASTC); probe astc.
+    {DecodeProfile::Llvmpipe, "llvmpipe", "Mesa gallivm lp_bld_format_s3tc.c (Mesa 22.3)",
+     astc::Model::DecodeModeUnorm8},
     {DecodeProfile::Nvidia, "nvidia", "NVIDIA Texture Tools evaluatePaletteNV5x, rgbcx", astc::Model::Astcenc},
     {DecodeProfile::Amd, "amd", "rgbcx / icbc, read back from an RX 580", astc::Model::Astcenc},
     {DecodeProfile::Intel, "intel", "icbc", astc::Model::Astcenc},

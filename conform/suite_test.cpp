@@ -176,7 +176,17 @@ TEST_CASE("the full suite: names unique and stable, every dimension covered", "[
   }
   for (const ExcludedCase& x : s.excluded) CHECK(names.insert(x.name).second);
   CHECK(frames >= 200);
-  CHECK(probes == 8);
+  CHECK(probes == 9);  // every probe of gpu/probe_rows.h
+  // Every 2D ASTC footprint has a frame case.
+  for (const Footprint& fp :
+       {Footprint{4, 4, 1}, Footprint{5, 4, 1}, Footprint{5, 5, 1}, Footprint{6, 5, 1}, Footprint{6, 6, 1},
+        Footprint{8, 5, 1}, Footprint{8, 6, 1}, Footprint{8, 8, 1}, Footprint{10, 5, 1}, Footprint{10, 6, 1},
+        Footprint{10, 8, 1}, Footprint{10, 10, 1}, Footprint{12, 10, 1}, Footprint{12, 12, 1}}) {
+    size_t n = 0;
+    for (const Case& c : s.cases)
+      n += c.kind == Case::Kind::Frame && is_astc(c.frame.format) && format_info(c.frame.format).block == fp;
+    CHECK(n >= 1);
+  }
   // Names are the stable interface of a farm (shards, JUnit history): a few spelled out.
   for (const char* n : {"frame-data-epvtc-thesis-float/jet-21x18x7", "frame-view-raw/y180",
                         "frame-viewport-pvtc/1024x1024", "frame-slices-epvtc/s66-twice-diagonal/oblique",

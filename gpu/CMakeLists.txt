@@ -16,7 +16,7 @@ pvtc_add_tests(gpu_tests
 # (label softpipe; SPEC §11), where they assert the softpipe driver model (gpu/gl_test_context.h).
 pvtc_add_tests(gpu_gl_tests
   SOURCES context_test.cpp probe_test.cpp mesa_encoder_test.cpp volume_texture_test.cpp slice_renderer_test.cpp
-          render_matrix_test.cpp simple_scenes_test.cpp
+          render_matrix_test.cpp render_astc_test.cpp simple_scenes_test.cpp
   LIBS pvtc::gpu
   LABELS gl)
 if(PVTC_BUILD_TESTS)

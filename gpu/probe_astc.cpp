@@ -67,12 +67,6 @@ std::vector<Texel> decode_case(const FootprintCase& c, astc::Model m) {
   return out;
 }
 
-// TEMP until h/astcfmt's profile column lands
-astc::Model astc_model(DecodeProfile p) {
-  return p == DecodeProfile::Llvmpipe || p == DecodeProfile::Ideal ? astc::Model::DecodeModeUnorm8
-                                                                   : astc::Model::Astcenc;
-}
-
 std::string model_name(astc::Model m) { return std::string(name_in(astc::kModelNames, m, "?")); }
 
 std::string where(const FootprintCase& c, size_t i) {
@@ -143,7 +137,7 @@ void probe_astc(GlContext& ctx, const ProbeOptions& opt, ProbeResult& r) {
           if (reserved[k][i] == of_reserved) add(k, i, path == 0 ? got[k].fetched[i] : got[k].image[i]);
     };
     for (const auto& p : kProfiles) {
-      const astc::Model m = astc_model(p.profile);
+      const astc::Model m = p.astc_model;
       CaseRecorder rec("astc " + path_name + " vs " + std::string(p.name) + " (" + model_name(m) + ")", p.profile);
       each(false,
            [&](size_t k, size_t i, const Texel& g) { rec.add(g, want[m][k][i], [&] { return where(cases[k], i); }); });

@@ -41,6 +41,31 @@ PY
   done
 done
 
+# ASTC (2D footprints: a 2D array of ASTC blocks) streams with LZO like the others: 5x5 with 4 steps a group
+# (7 steps: two groups, the last padded), 6x6 with 3; a 3D footprint is refused naming the GL extension.
+"$pvtc" encode v.nrrd -f astc --footprint 5x5 --group-steps 4 --quality fast --lzo fast -o v-astc.pvtc > /dev/null
+"$pvtc" encode v.nrrd -f astc --footprint 6x6 --group-steps 3 --quality fast --lzo fast -o v-astc3.pvtc > /dev/null
+for file in v-astc.pvtc v-astc3.pvtc; do
+  expect_status 0 "$pvtc" play $file --size 32x32 --frames 10 --json s.json
+  grep -q "10 frames" out.txt || fail "play $file: $(cat out.txt)"
+  python3 - $file <<'PY' || fail "JSON of play $file"
+import json, sys
+s = json.load(open("s.json"))
+four = sys.argv[1] == "v-astc.pvtc"
+assert s["format"] == ("astc-5x5-rgba" if four else "astc-6x6-rgb"), s["format"]
+assert s["stage1"] == "lzo1x-1", s["stage1"]
+assert [fr["step"] for fr in s["per_frame"]] == [i % 7 for i in range(10)]
+groups_seen = [fr["group"] for fr in s["per_frame"] if fr["uploaded"]]
+assert groups_seen == ([0, 1, 0] if four else [0, 1, 2, 0]), groups_seen
+PY
+done
+"$pvtc" encode v.nrrd -f astc --footprint 4x4x4 --group-steps 4 --quality fast -o v-astc3d.pvtc > /dev/null
+expect_status 5 "$pvtc" play v-astc3d.pvtc --size 32x32 --frames 2
+grep -q "GL_OES_texture_compression_astc" err.txt || fail "3D ASTC play: $(cat err.txt)"
+expect_status 5 "$pvtc" render v-astc3d.pvtc --renderer gl -o r.png
+grep -q "GL_OES_texture_compression_astc" err.txt || fail "3D ASTC render --renderer gl: $(cat err.txt)"
+expect_status 0 "$pvtc" render v-astc3d.pvtc --renderer reference -o r.png --step 3
+
 # Cold cache: the drop is measured and reported.
 expect_status 0 "$pvtc" play v-pvtc-fast.pvtc --size 32x32 --cache cold --json c.json
 grep -q "cache drop:" out.txt || fail "cold cache not reported: $(cat out.txt)"

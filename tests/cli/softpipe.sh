@@ -47,7 +47,7 @@ expect_list() { echo "$(dirname "$0")/../../data/expectations/$1-mesa-22.3.txt";
 # softpipe: every case bit-exact but the two its known defect reaches; a failure without a fails list, a pass
 # with the checked-in one. llvmpipe: bit-exact throughout, with or without its (empty) list.
 run 2 conform --driver softpipe
-grep -q "14 cases: 12 bit-exact, 0 within bounds, 2 known defect, 0 failed" out.txt || fail "conform --driver softpipe: $(cat out.txt)"
+grep -q "18 cases: 16 bit-exact, 0 within bounds, 2 known defect, 0 failed" out.txt || fail "conform --driver softpipe: $(cat out.txt)"
 grep -q "KNOWN DEFECT softpipe-3d-stale-tile at filter in frame-raw-wide" out.txt || fail "the wide raw frame: $(cat out.txt)"
 grep -q "reproducer: pvtc reduce --suite default --case frame-raw-wide --driver softpipe" out.txt || fail "no reproducer command: $(cat out.txt)"
 for d in softpipe llvmpipe; do
@@ -57,7 +57,7 @@ for d in softpipe llvmpipe; do
   [[ $d == llvmpipe ]] || grep -q "fails list .*: 2 expected, 0 new failures, 0 unexpected passes" out.txt ||
     fail "softpipe against its fails list: $(cat out.txt)"
 done
-grep -q "14 cases: 14 bit-exact" out.txt || fail "conform --driver llvmpipe: $(cat out.txt)"
+grep -q "18 cases: 18 bit-exact" out.txt || fail "conform --driver llvmpipe: $(cat out.txt)"
 [[ $(json_field rep_softpipe/result.json '["outcomes"]["expected"]') == 2 ]] || fail "softpipe: $(json_field rep_softpipe/result.json '["outcomes"]')"
 grep -q '<skipped type="expected-failure"' rep_softpipe/junit.xml || fail "JUnit shows no expected failure"
 grep -q 'known-defect softpipe-3d-stale-tile' rep_softpipe/report.html || fail "the report does not show the known defect"

@@ -37,8 +37,10 @@ expect slice-missing composite
 expect trilinear-nearest filter
 
 # The altered block: the decode stage names the block the library changed.
-for fault in block-bit block-swap; do
-  expect "$fault" decode frame-pvtc
+for fault in block-bit block-swap astc-block; do
+  case=frame-pvtc
+  [[ $fault == astc-block ]] && case=frame-astc-4x4-rgb
+  expect "$fault" decode "$case"
   altered=$(grep -ao 'block [0-9]*,[0-9]*,[0-9]*' err.txt | head -1)
   named=$(python3 -c 'import json; print(" ".join(s["detail"] for c in json.load(open("out.txt"))["cases"] for s in c.get("stages", []) if s["probe"] == "upload"))')
   [[ -n $altered && $named == *"$altered "* ]] || fail "$fault altered $altered; the report says: $named"
