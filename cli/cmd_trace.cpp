@@ -170,7 +170,7 @@ std::function<int()> setup(CLI::App& app) {
     const GroupBytes payload = reader.load_group(group_of_step(h.format, a->scene.step));
     // The texels the driver samples, as pvtc render --renderer reference decodes them.
     const reference::FrameVolume volume = reference::frame_volume_group(
-        h.format, h.extent, payload.bytes(), channel_of_step(h.format, a->scene.step), model.decode);
+        h.format, h.extent, payload.bytes(), channel_of_step(h.format, a->scene.step), model.decode_for(h.format));
     // The image's row 0 is the top one, GL's the bottom one.
     const reference::PixelTrace t = reference::trace_pixel(scene, volume, x, scene.height - 1 - y, original, model);
     if (a->json)

@@ -28,9 +28,11 @@ struct ProfileInfo {
 };
 
 inline constexpr ProfileInfo kProfiles[] = {
-    // ASTC: Mesa's C decoder (texcompress_astc.cpp), which softpipe's row (decode: ideal) uses; probe astc.
-    {DecodeProfile::Ideal, "ideal", "Mesa's C decoder, SwiftShader, the dEQP reference", astc::Model::DecodeModeUnorm8},
-    // ASTC: the same C decoder at upload (llvmpipe samples no ASTC); probe astc.
+    // ASTC: astcenc's reference decode to 8 bits (the FP16 result rounded), what `pvtc decode` and the KTX
+    // export's check against the astcenc tool use.
+    {DecodeProfile::Ideal, "ideal", "Mesa's C decoder, SwiftShader, the dEQP reference", astc::Model::Astcenc},
+    // ASTC: Mesa's C decoder (texcompress_astc.cpp) at upload, for llvmpipe and softpipe alike (neither samples
+    // ASTC itself; reference/driver_model.h's astc_decode); probe astc.
     {DecodeProfile::Llvmpipe, "llvmpipe", "Mesa gallivm lp_bld_format_s3tc.c (Mesa 22.3)",
      astc::Model::DecodeModeUnorm8},
     {DecodeProfile::Nvidia, "nvidia", "NVIDIA Texture Tools evaluatePaletteNV5x, rgbcx", astc::Model::Astcenc},

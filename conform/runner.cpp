@@ -171,7 +171,7 @@ void for_each_step(const FrameCase& c, DataCache& cache, const reference::Driver
     s.group = group_of_step(c.format, t);
     s.channel = channel_of_step(c.format, t);
     s.scene = &scene;
-    s.volume = &cache.volume(c, t, c.reference_profile.value_or(model.decode));
+    s.volume = &cache.volume(c, t, c.reference_profile.value_or(model.decode_for(c.format)));
     s.payload = groups[s.group];
     tbb::task_group reference_side;
     reference_side.run([&] {
@@ -315,7 +315,7 @@ std::vector<StageCheck> check_stages(const FrameCase& c, Backend& driver, const 
         continue;
       }
       // Decode: does the driver decode exactly as the reference's profile does (both formats and paths)?
-      const std::string want(to_string(c.reference_profile.value_or(model.decode)));
+      const std::string want(to_string(c.reference_profile.value_or(model.decode_for(c.format))));
       StageCheck s;
       s.stage = stage;
       s.probe = row.name;
@@ -338,7 +338,7 @@ namespace {
 // How the reference decodes a frame case's steps: the case's profile (else the row's), its CCC.
 DecodeOptions case_decode(const FrameCase& c, const reference::DriverModel& model) {
   DecodeOptions d;
-  d.profile = c.reference_profile.value_or(model.decode);
+  d.profile = c.reference_profile.value_or(model.decode_for(c.format));
   d.ccc = c.ccc;
   return d;
 }
@@ -528,7 +528,8 @@ void write_case_file(const FrameCase& c, DataCache& cache, const reference::Driv
   try {
     write_case_container(file, c, cache.animation(c), cache.groups(c));
     for (StepResult& s : res.steps)
-      if (s.diagnosis) set_container(*s.diagnosis, file.string(), c.reference_profile.value_or(model.decode));
+      if (s.diagnosis)
+        set_container(*s.diagnosis, file.string(), c.reference_profile.value_or(model.decode_for(c.format)));
   } catch (const std::exception& e) {
     res.message += std::string("; the case's container was not written: ") + e.what();
   }
@@ -542,7 +543,7 @@ void run_frame_case(const FrameCase& c, Backend& driver, DataCache& cache, const
                            (c.animation || !c.data.empty() ? std::string("data") : c.dataset) + " " +
                            a.extent.to_string() + " " + std::string(to_string(c.format)) + ", reference model " +
                            std::string(model.name) + ", decode profile " +
-                           std::string(to_string(c.reference_profile.value_or(model.decode)));
+                           std::string(to_string(c.reference_profile.value_or(model.decode_for(c.format))));
   char buf[96];
   std::snprintf(buf, sizeof buf, "%llu differing pixels, max %g LSB", (unsigned long long)fc.differing, fc.worst);
   const DefectCheck dc = check_known_defects(c, cache, model, fc.differing == 0, res);

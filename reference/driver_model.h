@@ -12,6 +12,7 @@
 #include <string>
 #include <string_view>
 
+#include "codec/format.h"
 #include "codec/profile.h"
 #include "reference/driver_defect.h"
 #include "reference/stage.h"
@@ -31,6 +32,14 @@ struct DriverModel {
   // The driver's known defects (driver_defect.h): the reference draws them unless they are taken out, so
   // that it predicts what the driver draws; without them it draws what the driver should have drawn.
   DefectSet defects = {};
+  // The profile whose ASTC decode model (codec/profile.h's astc_model) the driver's ASTC texels follow, where
+  // it differs from `decode`'s: Mesa's two drivers both decode ASTC at upload with the same C decoder
+  // (texcompress_astc.cpp, the llvmpipe row's decode-unorm8), while softpipe decodes BC1/BC2 as `ideal`
+  // (docs/driver-models.md, "ASTC on Mesa's software drivers").
+  std::optional<DecodeProfile> astc_decode = std::nullopt;
+
+  // The decode profile of `format`'s texels.
+  DecodeProfile decode_for(Format format) const { return is_astc(format) && astc_decode ? *astc_decode : decode; }
 
   // Every stage known: the reference renderer can draw this driver's frames bit for bit.
   bool renders() const {
@@ -63,7 +72,8 @@ inline constexpr DriverModel kDriverModels[] = {
      OutputModel::NearestEven,
      Fp32Model::Unfused,
      "Mesa 22.3 softpipe, SPEC §11; every stage probed",
-     {DefectId::SoftpipeStaleTile3d}},
+     {DefectId::SoftpipeStaleTile3d},
+     DecodeProfile::Llvmpipe},
     {"nvidia", DecodeProfile::Nvidia, FilterModel::Bounds, LayerModel::Unknown, BlendModel::Unknown,
      OutputModel::Unknown, Fp32Model::Unknown, "decode: NVIDIA Texture Tools, rgbcx (GTX 1080); the rest not public"},
     {"amd", DecodeProfile::Amd, FilterModel::Bounds, LayerModel::Unknown, BlendModel::Unknown, OutputModel::Unknown,

@@ -540,8 +540,8 @@ std::vector<uint8_t> render_frame(const Scene& scene, const FrameGroup& group, c
   check_loop(opt.loop);
   if (is_astc(group.format)) {  // decoded whole: the empty-space bricks and block rows below are BC1/BC2's
     const auto t0 = Clock::now();
-    const FrameVolume volume =
-        frame_volume_group(group.format, group.extent, group.payload, group.channel, opt.model.decode);
+    const FrameVolume volume = frame_volume_group(group.format, group.extent, group.payload, group.channel,
+                                                  opt.model.decode_for(group.format));
     if (opt.timings) opt.timings->decode_ms = ms_since(t0);
     if (opt.stats) {
       opt.stats->blocks = opt.stats->blocks_decoded = uint64_t(blocks_x(group.format, group.extent)) *
