@@ -1,6 +1,7 @@
 #include "io/isolated_read.h"
 
 #include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -316,96 +317,170 @@ Loaded read_isolated(const LibraryCall& call, const Progress& progress,
 
 namespace {
 
-// A child per read(): the library's state lives only as long as one answer (docs/robustness.md,
-// "Isolated parsers", has the cost).
+constexpr char kRead = 'R';  // a request: ReadRequest
+
+struct ReadRequest {
+  uint32_t t;
+  uint64_t first, count;
+};
+
+// What identifies a file's contents at open: a file changed under the stream is opened again, so that its
+// errors are those of reading it afresh (a whole read's).
+struct FileStamp {
+  dev_t dev;
+  ino_t ino;
+  off_t size;
+  timespec mtime;
+  bool operator==(const FileStamp& o) const {
+    return dev == o.dev && ino == o.ino && size == o.size && mtime.tv_sec == o.mtime.tv_sec &&
+           mtime.tv_nsec == o.mtime.tv_nsec;
+  }
+};
+
+std::vector<FileStamp> stamps(const std::vector<std::filesystem::path>& files) {
+  std::vector<FileStamp> out;
+  for (const auto& f : files) {
+    struct stat st {};
+    if (::stat(f.c_str(), &st) != 0) st = {};
+    out.push_back({st.st_dev, st.st_ino, st.st_size, st.st_mtim});
+  }
+  return out;
+}
+
+// One child for the stream: it opens the file once, sends the layout, then answers each read() with the
+// voxels asked for until the reader closes its requests. The parent holds no library state. A read that
+// fails (an error, or the child's ending) ends that child; the next read starts another, which opens the
+// file again. docs/robustness.md, "Isolated parsers", has the cost.
 class IsolatedSteps final : public StepReader {
  public:
   IsolatedSteps(const LibraryCall& call, std::function<std::unique_ptr<StepReader>()> open)
       : call_(call), open_(std::move(open)) {
-    Receiver rx(call_, {});
-    std::optional<LayoutHeader> h;
-    std::string problem;
-    const ChildEnding end = run_isolated(
-        library_memory(call_),
-        [&](ChildWriter& w) {
-          guarded(w, [&] {
-            const StepLayout l = open_()->layout();
-            const LayoutHeader out{l.extent,
-                                   l.spacing,
-                                   l.source_type,
-                                   l.steps,
-                                   l.recorded_range.has_value(),
-                                   l.metadata_range.has_value(),
-                                   l.recorded_range.value_or(ValueRange{}),
-                                   l.metadata_range.value_or(ValueRange{})};
-            const std::string problem = capped(l.metadata_problem);
-            w.send(kLayout, &out, sizeof out, problem.data(), problem.size());
-          });
-        },
-        [&](ParentReader& r) {
-          char tag;
-          uint64_t bytes;
-          while (r.next(tag, bytes)) {
-            if (rx.common(r, tag, bytes)) continue;
-            if (tag != kLayout || bytes < sizeof(LayoutHeader) || h)
-              throw std::runtime_error("an isolated reader sent an unexpected message");
-            r.read(&h.emplace(), sizeof(LayoutHeader));
-            problem = r.read_string(bytes - sizeof(LayoutHeader));
-          }
-        });
-    rx.finish(end);
-    if (!h) throw std::runtime_error("an isolated reader sent no layout");
-    layout_ = {h->extent, h->spacing, h->source_type, h->steps, std::nullopt, std::nullopt, problem};
-    if (h->has_recorded) layout_.recorded_range = h->recorded;
-    if (h->has_metadata) layout_.metadata_range = h->metadata;
+    start();
+  }
+  ~IsolatedSteps() override {
+    // The child ends at the end of its requests; a sanitizer's report from it is still judged (finish()).
+    if (session_) try {
+        session_->finish();
+      } catch (...) {
+        // The session's destructor kills and reaps it.
+      }
   }
   const StepLayout& layout() const override { return layout_; }
   bool streams() const override { return true; }
   std::vector<std::filesystem::path> files() const override { return call_.files; }
 
   uint64_t read(uint32_t t, uint64_t first, std::span<float> out) override {
-    Receiver rx(call_, {});
+    if (!session_) start();
+    const ReadRequest q{t, first, out.size()};
+    session_->request(kRead, &q, sizeof q);
     uint64_t file_fill = 0;
     bool got = false;
-    const ChildEnding end = run_isolated(
-        library_memory(call_),
-        [&](ChildWriter& w) {
-          guarded(w, [&] {
-            std::vector<float> values(out.size());
-            const uint64_t fill = open_()->read(t, first, values);
-            w.send(kChunk, &fill, sizeof fill);
-            send_step(w, values);
-          });
-        },
-        [&](ParentReader& r) {
-          char tag;
-          uint64_t bytes;
-          while (r.next(tag, bytes)) {
-            if (rx.common(r, tag, bytes)) continue;
-            if (tag == kChunk && bytes == sizeof file_fill && !got) {
-              r.read(&file_fill, bytes);
-            } else if (tag == kStep && bytes >= 1 && !got) {
-              StepPacking packing;
-              r.read(&packing, 1);
-              receive_step(r, packing, bytes - 1, values_);
-              if (values_.size() != out.size()) throw std::runtime_error("an isolated reader sent a malformed step");
-              got = true;
-            } else {
-              throw std::runtime_error("an isolated reader sent an unexpected message");
-            }
-          }
-        });
-    rx.finish(end);
+    exchange([&](ParentReader& r, char tag, uint64_t bytes) {
+      if (tag == kChunk && bytes == sizeof file_fill && !got) {
+        r.read(&file_fill, bytes);
+      } else if (tag == kStep && bytes >= 1 && !got) {
+        StepPacking packing;
+        r.read(&packing, 1);
+        receive_step(r, packing, bytes - 1, values_);
+        if (values_.size() != out.size()) throw std::runtime_error("an isolated reader sent a malformed step");
+        got = true;
+      } else {
+        return false;
+      }
+      return true;
+    });
     if (!got) throw std::runtime_error("an isolated reader sent no voxels");
     std::copy(values_.begin(), values_.end(), out.begin());
     return file_fill;
   }
 
  private:
+  // The child's side: the layout, then the answers to the reads.
+  void serve(ParentReader& requests, ChildWriter& w) const {
+    std::unique_ptr<StepReader> reader;
+    guarded(w, [&] {
+      reader = open_();
+      const StepLayout& l = reader->layout();
+      const LayoutHeader out{l.extent,
+                             l.spacing,
+                             l.source_type,
+                             l.steps,
+                             l.recorded_range.has_value(),
+                             l.metadata_range.has_value(),
+                             l.recorded_range.value_or(ValueRange{}),
+                             l.metadata_range.value_or(ValueRange{})};
+      const std::string problem = capped(l.metadata_problem);
+      w.send(kLayout, &out, sizeof out, problem.data(), problem.size());
+    });
+    if (!reader) return;
+    std::vector<FileStamp> opened = stamps(call_.files);
+    std::vector<float> values;
+    char tag;
+    uint64_t bytes;
+    while (requests.next(tag, bytes)) {
+      ReadRequest q{};
+      if (tag != kRead || bytes != sizeof q) return;  // not from this program's parent
+      requests.read(&q, sizeof q);
+      guarded(w, [&] {
+        if (std::vector<FileStamp> now = stamps(call_.files); now != opened) {
+          reader = open_();
+          opened = std::move(now);
+        }
+        values.resize(q.count);
+        const uint64_t fill = reader->read(q.t, q.first, values);
+        w.send(kChunk, &fill, sizeof fill);
+        send_step(w, values);
+      });
+    }
+  }
+
+  // A child for the stream, and its layout.
+  void start() {
+    session_ = std::make_unique<IsolatedSession>(
+        library_memory(call_), [this](ParentReader& requests, ChildWriter& w) { serve(requests, w); });
+    std::optional<LayoutHeader> h;
+    std::string problem;
+    exchange([&](ParentReader& r, char tag, uint64_t bytes) {
+      if (tag != kLayout || bytes < sizeof(LayoutHeader) || h) return false;
+      r.read(&h.emplace(), sizeof(LayoutHeader));
+      problem = r.read_string(bytes - sizeof(LayoutHeader));
+      return true;
+    });
+    if (!h) throw std::runtime_error("an isolated reader sent no layout");
+    layout_ = {h->extent, h->spacing, h->source_type, h->steps, std::nullopt, std::nullopt, problem};
+    if (h->has_recorded) layout_.recorded_range = h->recorded;
+    if (h->has_metadata) layout_.metadata_range = h->metadata;
+  }
+
+  // The replies to one request, to its end (kDone); `reply` takes the messages of this request's own.
+  // An error, or the child's ending, is thrown as read_isolated() throws it, and ends the child.
+  template <typename Reply>
+  void exchange(Reply&& reply) {
+    Receiver rx(call_, {});
+    try {
+      ParentReader& r = session_->replies();
+      char tag;
+      uint64_t bytes;
+      while (!rx.done && !rx.error && r.next(tag, bytes)) {
+        if (!rx.common(r, tag, bytes) && !reply(r, tag, bytes))
+          throw std::runtime_error("an isolated reader sent an unexpected message");
+      }
+    } catch (const IsolatedStreamCut&) {
+      // What it sent is incomplete; how it ended says why.
+    } catch (...) {
+      session_.reset();
+      throw;
+    }
+    if (rx.done && !rx.error) return;
+    const std::unique_ptr<IsolatedSession> ended = std::move(session_);
+    rx.finish(rx.error ? ChildEnding{} : ended->finish());
+  }
+
   LibraryCall call_;
   std::function<std::unique_ptr<StepReader>()> open_;
   StepLayout layout_;
   std::vector<float> values_;
+  std::unique_ptr<IsolatedSession> session_;
 };
 
 }  // namespace

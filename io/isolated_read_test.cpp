@@ -3,7 +3,12 @@
 // of the process.
 #include "io/isolated_read.h"
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cerrno>
 #include <filesystem>
 #include <functional>
 #include <span>
@@ -220,4 +225,78 @@ TEST_CASE("an isolated step reader's errors and crashes mid-stream keep their ki
   }
   REQUIRE_FALSE(whole.empty());
   CHECK_THROWS_MATCHES(r->read(r->layout().steps - 1, 0, step), FileError, Catch::Matchers::Message(whole));
+}
+
+namespace {
+
+// A reader whose read() answers with where it runs: its process id (or the number of descriptors open
+// there) as the file fill count, for the child's count and lifetime.
+class ProcessSteps final : public StepReader {
+ public:
+  explicit ProcessSteps(bool count_descriptors) : count_descriptors_(count_descriptors) {
+    layout_.extent = {4, 1, 1};
+    layout_.steps = 3;
+  }
+  const StepLayout& layout() const override { return layout_; }
+  bool streams() const override { return true; }
+  std::vector<std::filesystem::path> files() const override { return {}; }
+  uint64_t read(uint32_t, uint64_t, std::span<float> out) override {
+    std::fill(out.begin(), out.end(), 1.0f);
+    if (!count_descriptors_) return uint64_t(::getpid());
+    uint64_t n = 0;
+    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator("/proc/self/fd")) ++n;
+    return n;
+  }
+
+ private:
+  bool count_descriptors_;
+  StepLayout layout_;
+};
+
+bool process_exists(pid_t pid) { return ::kill(pid, 0) == 0 || errno != ESRCH; }
+
+}  // namespace
+
+TEST_CASE("an isolated step reader answers every read from one child, which ends with the reader", "[isolated]") {
+  pvtc::test::TempDir dir;
+  const LibraryCall call{"NetCDF", "netCDF-C", dir / "x.nc", {}, 0};
+  auto r = isolated_steps(call, [] { return std::make_unique<ProcessSteps>(false); });
+  std::vector<float> v(4);
+  const auto child = pid_t(r->read(0, 0, v));
+  CHECK(child != ::getpid());
+  for (uint32_t i = 0; i < 40; ++i) CHECK(r->read(i % 3, i % 4, std::span(v).first(4 - i % 4)) == uint64_t(child));
+  CHECK(v == std::vector<float>(4, 1.0f));
+  REQUIRE(process_exists(child));
+  r.reset();  // mid-stream: the child is ended and reaped (no zombie either: kill() would find one)
+  CHECK_FALSE(process_exists(child));
+}
+
+TEST_CASE("an isolated step reader's child killed between reads is the next read's FileError", "[isolated]") {
+  pvtc::test::TempDir dir;
+  const LibraryCall call{"NetCDF", "netCDF-C", dir / "x.nc", {}, 0};
+  auto r = isolated_steps(call, [] { return std::make_unique<ProcessSteps>(false); });
+  std::vector<float> v(4);
+  const auto child = pid_t(r->read(0, 0, v));
+  REQUIRE(::kill(child, SIGKILL) == 0);
+  CHECK_THROWS_MATCHES(
+      r->read(1, 0, v), FileError,
+      Catch::Matchers::Message((dir / "x.nc").string() +
+                               ": the NetCDF library (netCDF-C) stopped on this file: SIGKILL (Killed)"));
+  CHECK_FALSE(process_exists(child));  // reaped
+  // The read after it starts another child, which opens the file again.
+  const auto next = pid_t(r->read(2, 0, v));
+  CHECK(next != child);
+  CHECK(next != ::getpid());
+}
+
+TEST_CASE("a second isolated step reader's child holds none of the first's channels", "[isolated]") {
+  pvtc::test::TempDir dir;
+  const LibraryCall call{"NetCDF", "netCDF-C", dir / "x.nc", {}, 0};
+  std::vector<float> v(4);
+  auto first = isolated_steps(call, [] { return std::make_unique<ProcessSteps>(true); });
+  const uint64_t alone = first->read(0, 0, v);
+  // Forked while the first child runs: with the first's request channel open in it, the first child
+  // would not see its requests end.
+  auto second = isolated_steps(call, [] { return std::make_unique<ProcessSteps>(true); });
+  CHECK(second->read(0, 0, v) == alone);
 }

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,7 +14,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <system_error>
+#include <vector>
 
 #if defined(__SANITIZE_ADDRESS__)
 #include <sanitizer/common_interface_defs.h>
@@ -39,11 +42,6 @@ std::atomic<bool>& isolation_switch() {
   return on;
 }
 
-// The child ended (was killed, say) in the middle of a message: run_isolated then reports how it ended.
-struct StreamCut : std::runtime_error {
-  StreamCut() : std::runtime_error("an isolated child ended in the middle of a message") {}
-};
-
 [[noreturn]] void system_failure(const char* what) { throw std::system_error(errno, std::generic_category(), what); }
 
 void write_all(int fd, const void* data, uint64_t bytes) {
@@ -67,7 +65,7 @@ bool read_all(int fd, void* into, uint64_t bytes) {
     if (n < 0) system_failure("reading from an isolated child");
     if (n == 0) {
       if (got == 0) return false;
-      throw StreamCut();
+      throw IsolatedStreamCut();
     }
     got += uint64_t(n);
   }
@@ -198,7 +196,7 @@ bool ParentReader::next(char& tag, uint64_t& bytes) {
 }
 
 void ParentReader::read(void* into, uint64_t bytes) {
-  if (bytes > 0 && !read_all(fd_, into, bytes)) throw StreamCut();
+  if (bytes > 0 && !read_all(fd_, into, bytes)) throw IsolatedStreamCut();
 }
 
 std::string ParentReader::read_string(uint64_t bytes) {
@@ -221,51 +219,133 @@ std::string ChildEnding::describe() const {
   return output.empty() ? s : s + ": " + output;
 }
 
-ChildEnding run_isolated(uint64_t memory_bytes, const std::function<void(ChildWriter&)>& child,
-                         const std::function<void(ParentReader&)>& parent) {
+namespace {
+
+// The parent's ends of every live session's channels (and its output file). A child forked for one session closes the others':
+// holding another's requests open, it would keep that child from ever seeing their end, and holding
+// another's replies, a parent from seeing its child's. Forks take the lock, so none sees a half-made set.
+std::mutex& fork_lock() {
+  static std::mutex m;
+  return m;
+}
+std::vector<int>& session_fds() {
+  static std::vector<int> fds;
+  return fds;
+}
+
+void close_session_fd(Fd& f) {
+  if (f.fd < 0) return;
+  std::lock_guard lock(fork_lock());
+  auto& fds = session_fds();
+  fds.erase(std::remove(fds.begin(), fds.end(), f.fd), fds.end());
+  f.close();
+}
+
+// False where the child has gone (its end is closed).
+bool send_all(int fd, const void* data, uint64_t bytes) {
+  const char* p = static_cast<const char*>(data);
+  while (bytes > 0) {
+    const ssize_t n = ::send(fd, p, bytes, MSG_NOSIGNAL);  // no SIGPIPE for a child that has gone
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && (errno == EPIPE || errno == ECONNRESET)) return false;
+    if (n <= 0) system_failure("writing to an isolated child");
+    p += n;
+    bytes -= uint64_t(n);
+  }
+  return true;
+}
+
+}  // namespace
+
+struct IsolatedSession::State {
+  Child child;  // declared first: killed and reaped after the channels close
+  Fd replies, requests, output;
+};
+
+IsolatedSession::IsolatedSession(uint64_t memory_bytes,
+                                 const std::function<void(ParentReader& requests, ChildWriter& replies)>& child)
+    : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  std::lock_guard lock(fork_lock());
   int p[2];
   if (::pipe2(p, O_CLOEXEC) != 0) system_failure("creating a pipe for an isolated child");
-  Fd from_child{p[0]}, to_parent{p[1]};
+  s.replies.fd = p[0];
+  Fd to_parent{p[1]};
   ::fcntl(p[1], F_SETPIPE_SZ, 1 << 20);  // fewer turns between the two for a large hand-over (a hint)
-  Fd output{::memfd_create("pvtc-isolated-output", MFD_CLOEXEC)};
-  if (output.fd < 0) system_failure("creating the output file of an isolated child");
+  // A socket, not a pipe: send() can be told not to raise SIGPIPE in the parent when the child has gone.
+  int q[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, q) != 0)
+    system_failure("creating the request channel of an isolated child");
+  s.requests.fd = q[0];
+  Fd from_parent{q[1]};
+  s.output.fd = ::memfd_create("pvtc-isolated-output", MFD_CLOEXEC);
+  if (s.output.fd < 0) system_failure("creating the output file of an isolated child");
   std::fflush(nullptr);  // nothing buffered here is written twice
-  Child c;
-  c.pid = ::fork();
-  if (c.pid < 0) system_failure("starting an isolated child");
-  if (c.pid == 0) {
-    from_child.close();
-    enter_child(output.fd, memory_bytes);
-    output.fd = -1;
+  s.child.pid = ::fork();
+  if (s.child.pid < 0) system_failure("starting an isolated child");
+  if (s.child.pid == 0) {
+    for (int fd : session_fds()) ::close(fd);
+    s.replies.close();
+    s.requests.close();
+    enter_child(s.output.fd, memory_bytes);
+    s.output.fd = -1;
     int status = 0;
     try {
+      ParentReader r(from_parent.fd);
       ChildWriter w(to_parent.fd);
-      child(w);
+      child(r, w);
     } catch (...) {
       status = 125;
     }
     _exit(status);  // no atexit handlers, no flushing of the parent's buffers, no destructors of its objects
   }
-  to_parent.close();
-  ParentReader r(from_child.fd);
-  try {
-    parent(r);
-  } catch (const StreamCut&) {
-    // What it sent is incomplete; how it ended says why.
-  }
+  session_fds().push_back(s.replies.fd);
+  session_fds().push_back(s.requests.fd);
+  session_fds().push_back(s.output.fd);
+  replies_ = ParentReader(s.replies.fd);
+}
+
+IsolatedSession::~IsolatedSession() {
+  close_session_fd(state_->requests);
+  close_session_fd(state_->replies);
+  close_session_fd(state_->output);
+}
+
+void IsolatedSession::request(char tag, const void* data, uint64_t bytes) {
+  char frame[9];
+  frame[0] = tag;
+  std::memcpy(frame + 1, &bytes, 8);
+  const int fd = state_->requests.fd;
+  if (fd >= 0 && send_all(fd, frame, sizeof frame) && bytes > 0) send_all(fd, data, bytes);
+}
+
+ChildEnding IsolatedSession::finish() {
+  State& s = *state_;
+  close_session_fd(s.requests);
   // Whatever the parent left unread, so that a child still writing is not blocked on a full pipe.
-  for (char buffer[4096];;) {
-    const ssize_t n = ::read(from_child.fd, buffer, sizeof buffer);
+  for (char buffer[4096]; s.replies.fd >= 0;) {
+    const ssize_t n = ::read(s.replies.fd, buffer, sizeof buffer);
     if (n == 0 || (n < 0 && errno != EINTR)) break;
   }
-  from_child.close();
-  c.reap();
+  close_session_fd(s.replies);
+  s.child.reap();
   ChildEnding end;
-  end.exited = WIFEXITED(c.wait_status);
-  end.status = end.exited ? WEXITSTATUS(c.wait_status) : WTERMSIG(c.wait_status);
-  abort_on_sanitizer_report(output.fd);
-  end.output = output_tail(output.fd);
+  end.exited = WIFEXITED(s.child.wait_status);
+  end.status = end.exited ? WEXITSTATUS(s.child.wait_status) : WTERMSIG(s.child.wait_status);
+  abort_on_sanitizer_report(s.output.fd);
+  end.output = output_tail(s.output.fd);
   return end;
+}
+
+ChildEnding run_isolated(uint64_t memory_bytes, const std::function<void(ChildWriter&)>& child,
+                         const std::function<void(ParentReader&)>& parent) {
+  IsolatedSession session(memory_bytes, [&](ParentReader&, ChildWriter& w) { child(w); });
+  try {
+    parent(session.replies());
+  } catch (const IsolatedStreamCut&) {
+    // What it sent is incomplete; how it ended says why.
+  }
+  return session.finish();
 }
 
 void expect_memory(uint64_t bytes) {

@@ -8,6 +8,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -26,13 +28,19 @@ class ChildWriter {
   int fd_;
 };
 
-// The parent's end.
+// The stream ended inside a message (the child killed while sending).
+struct IsolatedStreamCut : std::runtime_error {
+  IsolatedStreamCut() : std::runtime_error("an isolated child ended in the middle of a message") {}
+};
+
+// The parent's end (and, for an IsolatedSession, the child's end of its requests).
 class ParentReader {
  public:
   explicit ParentReader(int fd) : fd_(fd) {}
   // The next message's tag and payload size; false at the end of the stream (the child has ended).
   bool next(char& tag, uint64_t& bytes);
-  // Reads `bytes` of the current payload (callers read exactly the size next() gave, in any pieces).
+  // Reads `bytes` of the current payload (callers read exactly the size next() gave, in any pieces);
+  // throws IsolatedStreamCut where the stream ends first.
   void read(void* into, uint64_t bytes);
   std::string read_string(uint64_t bytes);
 
@@ -46,6 +54,29 @@ struct ChildEnding {
   std::string output;  // the end of what the child printed, lines joined by "; "
   // "exit status 3", "SIGABRT (Aborted)"; with the output, when there is any, after ": ".
   std::string describe() const;
+};
+
+// A child that stays for a stream of requests (run_isolated's child, with a second channel): `child`
+// reads the parent's requests from `requests` until the parent closes them (next() is then false) and
+// answers on `replies`. The same limit, output capture and endings as run_isolated. Destroying the
+// session kills and reaps a child still running; no session's pipes reach another's child.
+class IsolatedSession {
+ public:
+  IsolatedSession(uint64_t memory_bytes,
+                  const std::function<void(ParentReader& requests, ChildWriter& replies)>& child);
+  ~IsolatedSession();
+  IsolatedSession(const IsolatedSession&) = delete;
+  IsolatedSession& operator=(const IsolatedSession&) = delete;
+  // One request of a tag and its payload. A child that has gone is seen in its replies, which end.
+  void request(char tag, const void* data, uint64_t bytes);
+  ParentReader& replies() { return replies_; }
+  // Closes the requests, reads what the child still sends, reaps it: how it ended.
+  ChildEnding finish();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+  ParentReader replies_{-1};
 };
 
 // Runs `child` in a forked copy of this process (one thread: the caller's) while `parent` reads its

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <new>
 #include <stdexcept>
 #include <thread>
@@ -163,4 +164,24 @@ TEST_CASE("an isolated child killed while it sends ends the parent's reading, an
       });
   CHECK_FALSE(end.exited);
   CHECK(end.status == SIGKILL);
+}
+
+TEST_CASE("an isolated session's child answers requests until they end, then exits", "[isolated]") {
+  pvtc::IsolatedSession session(0, [](ParentReader& requests, ChildWriter& w) {
+    char tag;
+    uint64_t bytes;
+    while (requests.next(tag, bytes)) w.send(char(tag + 1), requests.read_string(bytes) + "!");
+    w.send('z', "end");
+  });
+  for (const char* text : {"one", "two", "three"}) {
+    session.request('a', text, std::strlen(text));
+    char tag;
+    uint64_t bytes;
+    REQUIRE(session.replies().next(tag, bytes));
+    CHECK(tag == 'b');
+    CHECK(session.replies().read_string(bytes) == std::string(text) + "!");
+  }
+  const auto end = session.finish();  // what the child sent after its requests ended is read and dropped
+  CHECK(end.exited);
+  CHECK(end.status == 0);
 }
