@@ -40,9 +40,10 @@ Loaded read_isolated(const LibraryCall& call, const Progress& progress,
                      const std::function<Loaded(const Progress&)>& read);
 
 // A step reader whose library runs in a child process: `open` (which must give the same reader each time
-// it runs) runs in a child once for the layout, and then once more for every read(), which answers with
-// the voxels asked for; the parent holds no library state. Errors and endings are those of
-// read_isolated(). Where isolation is off, `open`'s reader itself.
+// it runs) runs once in a child that sends the layout and then answers every read() with the voxels asked
+// for, until the reader is destroyed; the parent holds no library state. Errors and endings are those of
+// read_isolated(); a read that fails ends the child, and the next read starts another. Where isolation is
+// off, `open`'s reader itself.
 std::unique_ptr<StepReader> isolated_steps(const LibraryCall& call,
                                            const std::function<std::unique_ptr<StepReader>()>& open);
 
