@@ -221,9 +221,10 @@ std::string ChildEnding::describe() const {
 
 namespace {
 
-// The parent's ends of every live session's channels (and its output file). A child forked for one session closes the others':
-// holding another's requests open, it would keep that child from ever seeing their end, and holding
-// another's replies, a parent from seeing its child's. Forks take the lock, so none sees a half-made set.
+// The parent's ends of every live session's channels, and its output file. A child forked for one
+// session closes the others': holding another's requests open, it would keep that child from ever seeing
+// their end, and holding another's replies, a parent from seeing its child's. Forks take the lock, so none
+// sees a half-made set.
 std::mutex& fork_lock() {
   static std::mutex m;
   return m;
