@@ -5,6 +5,7 @@
 #include <astcenc.h>
 #include <tbb/global_control.h>
 
+#include "codec/astc_decode.h"
 #include "codec/astc_encode.h"
 #include "codec/astc_footprints.h"
 #include "codec/group_codec.h"
@@ -163,7 +164,7 @@ TEST_CASE("astc footprint names", "[codec][astc]") {
   CHECK(astc_rows == 48);
 }
 
-TEST_CASE("astc groups decode as astcenc decodes them, padding dropped, under every profile", "[codec][astc]") {
+TEST_CASE("astc groups decode as their profile's model decodes them, padding dropped", "[codec][astc]") {
   const Extent3 e{17, 13, 5};
   for (Format f :
        {Format::Astc4x4Rgb, Format::Astc5x5Rgba, Format::Astc12x12Rgba, Format::Astc3x3x3Rgb, Format::Astc6x5x5Rgba}) {
@@ -175,9 +176,15 @@ TEST_CASE("astc groups decode as astcenc decodes them, padding dropped, under ev
     opt.quality = Quality::Fast;
     const auto payload = encode_group(opt, e, spans(steps));
     const Extent3 p = padded_extent(f, e);
-    const auto rgba = astcenc_decode(f, e, payload);
-    for (const auto& prof : kProfiles) {  // every row names astcenc's reference model for now
+    const auto by_astcenc = astcenc_decode(f, e, payload);
+    for (const auto& prof : kProfiles) {
       CAPTURE(prof.name);
+      // astcenc itself where the profile names its model; else the project's block decoder over the padded
+      // image (astc_decode_test checks each model's rule against astcenc), so the group's channels and
+      // padding are what is tested here
+      std::vector<uint8_t> rgba = by_astcenc;
+      if (prof.astc_model != astc::Model::Astcenc)
+        astc::decode_image(payload, format_info(f).block, p.x, p.y, p.z, prof.astc_model, rgba);
       DecodeOptions d;
       d.profile = prof.profile;
       const auto got = decode_group(f, e, payload, d);

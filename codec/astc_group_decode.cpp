@@ -39,4 +39,29 @@ void decode_group_into(Format f, Extent3 extent, std::span<const uint8_t> payloa
   });
 }
 
+void decode_group_channel(Format f, Extent3 extent, std::span<const uint8_t> payload, Model model, uint32_t channel,
+                          std::span<uint8_t> out) {
+  const FormatInfo& info = format_info(f);
+  const Footprint fp = info.block;
+  const Extent3 pe = padded_extent(f, extent);
+  const uint32_t bx = blocks_x(f, extent), by = blocks_y(f, extent);
+  const uint64_t rows = uint64_t(by) * blocks_z(f, extent);
+  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, rows), [&](const tbb::blocked_range<uint64_t>& r) {
+    uint8_t rgba[4 * 6 * 6 * 6];  // the largest footprint's texels
+    for (uint64_t row = r.begin(); row != r.end(); ++row) {
+      const uint32_t j = uint32_t(row % by), k = uint32_t(row / by);
+      for (uint32_t i = 0; i < bx; ++i) {
+        decode_block(std::span<const uint8_t, 16>(payload.data() + (row * bx + i) * info.block_bytes, 16), fp, model,
+                     rgba);
+        const uint8_t* t = rgba + channel;
+        for (uint32_t dz = 0; dz < fp.z; ++dz)
+          for (uint32_t dy = 0; dy < fp.y; ++dy) {
+            uint8_t* o = out.data() + pe.index(i * fp.x, j * fp.y + dy, k * fp.z + dz);
+            for (uint32_t dx = 0; dx < fp.x; ++dx, t += 4) o[dx] = *t;
+          }
+      }
+    }
+  });
+}
+
 }  // namespace pvtc::astc

@@ -17,4 +17,9 @@ namespace pvtc::astc {
 void decode_group_into(Format f, Extent3 extent, std::span<const uint8_t> payload, Model model,
                        std::span<const std::span<uint8_t>> out);
 
+// Step `channel` of the group at padded_extent(f, extent), padding texels kept (decode_group_channel()'s
+// layout in codec/block_decode.h: the texture the reference samples); `out` holds padded voxels bytes.
+void decode_group_channel(Format f, Extent3 extent, std::span<const uint8_t> payload, Model model, uint32_t channel,
+                          std::span<uint8_t> out);
+
 }  // namespace pvtc::astc

@@ -6,8 +6,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "codec/astc_group_decode.h"
 #include "codec/fast_decode.h"
 #include "codec/palette.h"
+#include "codec/profile.h"
 #include "util/endian.h"
 
 namespace pvtc {
@@ -44,6 +46,12 @@ std::vector<Rgba8> decode_group_texels(Format f, Extent3 extent, std::span<const
     throw std::invalid_argument("decode kernel " + std::string(to_string(k)) + " is not available on this CPU");
   const Extent3 pe = padded_extent(f, extent);
   std::vector<Rgba8> out(pe.voxels());
+  if (is_astc(f)) {
+    static_assert(sizeof(Rgba8) == 4);
+    astc::decode_image(payload, format_info(f).block, pe.x, pe.y, pe.z, profile_info(p).astc_model,
+                       {reinterpret_cast<uint8_t*>(out.data()), out.size() * 4});
+    return out;
+  }
   if (f == Format::Raw) {
     for (size_t i = 0; i < out.size(); ++i) out[i] = {payload[i], 0, 0, 255};
     return out;
@@ -70,6 +78,7 @@ void decode_group_channel(Format f, Extent3 extent, std::span<const uint8_t> pay
   if (out.size() != want)
     throw std::invalid_argument("decode_group_channel: " + std::to_string(out.size()) + " bytes for " +
                                 std::to_string(want));
+  if (is_astc(f)) return astc::decode_group_channel(f, extent, payload, profile_info(p).astc_model, channel, out);
   const DecodeKernel k = resolve_kernel(kernel);
   if (!kernel_available(k))
     throw std::invalid_argument("decode kernel " + std::string(to_string(k)) + " is not available on this CPU");

@@ -16,6 +16,7 @@
 #include "gpu/probe_astc_blocks.h"
 #include "gpu/probe_readback.h"
 #include "gpu/volume_texture.h"
+#include "reference/driver_model.h"
 
 namespace pvtc::gpu {
 namespace {
@@ -65,6 +66,24 @@ std::vector<Texel> decode_case(const FootprintCase& c, astc::Model m) {
       }
   }
   return out;
+}
+
+// The decode stage's probes are read together against each driver row's `decode` profile (identify_driver), but
+// a row may decode ASTC by another profile's model (reference/driver_model.h astc_decode: softpipe decodes
+// BC1/BC2 as `ideal`, ASTC with Mesa's upload decoder as `llvmpipe`). The case for profile p holds the driver to
+// the ASTC model of the rows that decode as p; the name says so where that is not p's own.
+struct AstcCandidate {
+  astc::Model model;
+  std::string label;  // "ideal (astcenc)", "ideal (decode-unorm8, as driver row softpipe decodes ASTC)"
+};
+AstcCandidate astc_candidate(const ProfileInfo& p) {
+  for (const reference::DriverModel& row : reference::kDriverModels)
+    if (row.decode == p.profile && row.astc_decode && *row.astc_decode != p.profile) {
+      const astc::Model m = profile_info(*row.astc_decode).astc_model;
+      return {m, std::string(p.name) + " (" + std::string(name_in(astc::kModelNames, m, "?")) + ", as driver row " +
+                     std::string(row.name) + " decodes ASTC)"};
+    }
+  return {p.astc_model, std::string(p.name) + " (" + std::string(name_in(astc::kModelNames, p.astc_model, "?")) + ")"};
 }
 
 std::string model_name(astc::Model m) { return std::string(name_in(astc::kModelNames, m, "?")); }
@@ -137,8 +156,9 @@ void probe_astc(GlContext& ctx, const ProbeOptions& opt, ProbeResult& r) {
           if (reserved[k][i] == of_reserved) add(k, i, path == 0 ? got[k].fetched[i] : got[k].image[i]);
     };
     for (const auto& p : kProfiles) {
-      const astc::Model m = p.astc_model;
-      CaseRecorder rec("astc " + path_name + " vs " + std::string(p.name) + " (" + model_name(m) + ")", p.profile);
+      const AstcCandidate cand = astc_candidate(p);
+      const astc::Model m = cand.model;
+      CaseRecorder rec("astc " + path_name + " vs " + cand.label, p.profile);
       each(false,
            [&](size_t k, size_t i, const Texel& g) { rec.add(g, want[m][k][i], [&] { return where(cases[k], i); }); });
       r.cases.push_back(rec.finish());

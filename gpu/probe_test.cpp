@@ -93,7 +93,9 @@ TEST_CASE("the ASTC probe names the driver's ASTC decode model at every 2D footp
   const ProbeResult r = run("astc");
   // Not check_stage: llvmpipe's and softpipe's profiles name the same ASTC model (one Mesa decoder), so the
   // ASTC probe cannot tell the two rows apart (the S3TC probe does).
-  const std::string profile(pvtc::to_string(test::context_model().decode));
+  CHECK(matched(r, std::string(pvtc::to_string(test::context_model().decode))));
+  // The row's ASTC decode (softpipe: llvmpipe's, Mesa's one upload decoder) is the case that decides.
+  const std::string profile(pvtc::to_string(test::context_model().decode_for(pvtc::Format::Astc4x4Rgba)));
   CHECK(matched(r, profile));
   CHECK(r.passed);
   // Both read paths decide; the model is named; the reserved void extents stay within their bound, and Mesa

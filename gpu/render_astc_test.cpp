@@ -66,7 +66,8 @@ TEST_CASE("ASTC reference frames equal GL frames byte for byte at every 2D footp
     const Scene s = scene_for(e, i);
     gpu::SliceRenderer renderer(ctx, s);
     const auto gl = renderer.render(tex, channel);
-    const auto ref = render_frame(s, frame_volume_group(fi.format, e, payload, channel, ro.model.decode), ro);
+    const auto ref =
+        render_frame(s, frame_volume_group(fi.format, e, payload, channel, ro.model.decode_for(fi.format)), ro);
     const auto on_demand = render_frame(s, FrameGroup{fi.format, e, payload, channel}, ro);
     INFO(fi.name << " channel " << channel << ": " << s.to_string());
     CHECK(differing_bytes(gl, ref) == 0);
@@ -92,7 +93,7 @@ TEST_CASE("3D ASTC footprints: the GL path refuses them naming the extension, th
   RenderOptions ro;
   ro.model = gpu::test::context_model();
   const Scene s = scene_for(e, 0);
-  const FrameVolume v = frame_volume_group(f, e, payload, 3, ro.model.decode);
+  const FrameVolume v = frame_volume_group(f, e, payload, 3, ro.model.decode_for(f));
   CHECK(v.texture == Extent3{12, 12, 7});  // padded in x and y; the padding layers are not sampled
   const auto img = render_frame(s, v, ro);
   size_t visible = 0;
