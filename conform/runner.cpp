@@ -7,7 +7,9 @@
 
 #include <tbb/task_group.h>
 
+#include "codec/astc_model.h"
 #include "codec/group_codec.h"
+#include "codec/profile.h"
 #include "compare/error_maps.h"
 #include "conform/attribution.h"
 #include "data/generators/datasets.h"
@@ -315,14 +317,30 @@ std::vector<StageCheck> check_stages(const FrameCase& c, Backend& driver, const 
         continue;
       }
       // Decode: does the driver decode exactly as the reference's profile does (both formats and paths)?
-      const std::string want(to_string(c.reference_profile.value_or(model.decode_for(c.format))));
+      const DecodeProfile profile = c.reference_profile.value_or(model.decode_for(c.format));
+      const std::string want(to_string(profile));
       StageCheck s;
       s.stage = stage;
       s.probe = row.name;
       s.exact = r.model_matches(want);
       s.within_bounds = r.passed;  // a profile matched exactly or every value is within the D3D11 bound
+      // ASTC: the texels the reference decoded are the profile's ASTC model's; the probe measures each model
+      // alone on both read paths ("astc texelFetch vs ASTC model decode-unorm8").
+      const std::string astc_case =
+          is_astc(c.format)
+              ? " vs ASTC model " + std::string(name_in(astc::kModelNames, profile_info(profile).astc_model, "?"))
+              : std::string();
+      const auto decides = [&](const gpu::ProbeCase& pc) {
+        return astc_case.empty() ? pc.model == want : pc.name.ends_with(astc_case);
+      };
+      if (!astc_case.empty()) {
+        bool any = false;
+        for (const gpu::ProbeCase& pc : r.cases)
+          if (decides(pc)) any = true, s.exact = s.exact && pc.exact();
+        s.exact = s.exact && any;
+      }
       for (const gpu::ProbeCase& pc : r.cases)
-        if (pc.model == want && !pc.exact()) {
+        if (decides(pc) && !pc.exact()) {
           s.detail = pc.name + ": " + std::to_string(pc.mismatches) + " of " + std::to_string(pc.samples) +
                      " texels differ, max " + std::to_string(pc.max_abs_diff) + " LSB";
           break;

@@ -33,13 +33,12 @@ d = json.load(open('bad/result.json'))
 v = {c['name']: (c['verdict'], c['first_stage']) for c in d['cases']}
 raw = [n for n in v if n.startswith('frame-raw')]
 assert len(raw) == 2 and all(v[n] == ('bit-exact', None) for n in raw), v
-# ASTC: profiles ideal and llvmpipe name the same ASTC model (Mesa's one decoder), so these stay bit-exact.
-astc = [n for n in v if n.startswith('frame-astc')]
-assert len(astc) == 3 and all(v[n] == ('bit-exact', None) for n in astc), v
+# ASTC too: ideal's ASTC model is astcenc's, llvmpipe decodes as decode-unorm8 (Mesa's upload decoder).
+assert len([n for n in v if n.startswith('frame-astc')]) == 3, v
 for n, (verdict, stage) in v.items():
-    if n not in raw + astc: assert (verdict, stage) == ('failed', 'decode'), (n, verdict, stage)
+    if n not in raw: assert (verdict, stage) == ('failed', 'decode'), (n, verdict, stage)
 f = ET.parse('bad/junit.xml').getroot().findall('.//failure')
-assert len(f) == len(v) - len(raw) - len(astc) and all(x.get('type') == 'decode' for x in f)
+assert len(f) == len(v) - len(raw) and all(x.get('type') == 'decode' for x in f)
 assert json.load(open('out.txt'))['passed'] is False
 " || fail "profile ideal must fail the compressed frame cases at decode"
 

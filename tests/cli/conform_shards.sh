@@ -14,7 +14,7 @@ sort out.txt > all.txt
 frames=$(grep -c '^frame-[^ ]* *frame ' all.txt)
 probes=$(grep -c '^probe-[^ ]* *probe ' all.txt)
 ((frames >= 200)) || fail "the full suite has $frames frame cases (at least 200)"
-((probes == 8)) || fail "the full suite has $probes probe cases"
+((probes == 9)) || fail "the full suite has $probes probe cases"
 [[ $(cut -d' ' -f1 all.txt | sort -u | wc -l) == $(wc -l < all.txt) ]] || fail "--list repeats a name"
 
 for n in 1 3 16; do
