@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "codec/group_codec.h"
+#include "gpu/frame_bytes_test.h"
 #include "gpu/gl_test_context.h"
 #include "gpu/slice_renderer.h"
 #include "reference/renderer.h"
@@ -14,6 +15,8 @@
 
 using namespace pvtc;
 using namespace pvtc::reference;
+using pvtc::gpu::test::differing_bytes;
+using pvtc::gpu::test::visible_pixels;
 
 namespace {
 
@@ -37,12 +40,6 @@ Scene scene_for(Extent3 e, uint32_t i) {
   p.width = 33;
   p.height = 27;
   return make_scene(e, {1, 1.25, 1.5}, transfer_preset(i % 2 ? "fire" : "vorticity"), p);
-}
-
-size_t differing_bytes(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
-  size_t n = 0;
-  for (size_t i = 0; i < a.size(); ++i) n += a[i] != b[i];
-  return n;
 }
 
 }  // namespace
@@ -96,8 +93,6 @@ TEST_CASE("3D ASTC footprints: the GL path refuses them naming the extension, th
   const FrameVolume v = frame_volume_group(f, e, payload, 3, ro.model.decode_for(f));
   CHECK(v.texture == Extent3{12, 12, 7});  // padded in x and y; the padding layers are not sampled
   const auto img = render_frame(s, v, ro);
-  size_t visible = 0;
-  for (size_t p = 3; p < img.size(); p += 4) visible += img[p] != 0;
-  CHECK(visible > 50);
+  CHECK(visible_pixels(img) > 50);
   CHECK(render_frame(s, FrameGroup{f, e, payload, 3}, ro) == img);
 }

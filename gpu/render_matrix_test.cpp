@@ -8,6 +8,7 @@
 
 #include "codec/block_decode.h"
 #include "codec/group_codec.h"
+#include "gpu/frame_bytes_test.h"
 #include "gpu/gl_test_context.h"
 #include "gpu/slice_renderer.h"
 #include "reference/renderer.h"
@@ -16,6 +17,8 @@
 
 using namespace pvtc;
 using namespace pvtc::reference;
+using pvtc::gpu::test::differing_bytes;
+using pvtc::gpu::test::visible_pixels;
 
 namespace {
 
@@ -28,18 +31,6 @@ struct View {
   double scale;
   uint32_t width, height, slices;
 };
-
-size_t differing_bytes(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
-  size_t n = 0;
-  for (size_t i = 0; i < a.size(); ++i) n += a[i] != b[i];
-  return n;
-}
-
-size_t visible_pixels(const std::vector<uint8_t>& a) {
-  size_t n = 0;
-  for (size_t i = 3; i < a.size(); i += 4) n += a[i] != 0;
-  return n;
-}
 
 }  // namespace
 
